@@ -1,0 +1,40 @@
+// The `sandfall` subcommands and what they share: options, errors, exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace sandfall::cli {
+
+/// Bad usage or bad input: exit 2 with one line on stderr.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Fails with a UsageError unless the folder that `path` would be written into exists.
+void CheckWritable(const std::string& path);
+
+struct RunOptions {
+  std::string scene;
+  int steps = -1;
+  uint64_t seed = 1;
+  int threads = 0;
+  bool no_sleep = false;
+  std::string materials;
+  std::string out, out_scene;
+  bool stats = false;
+};
+void AddRun(CLI::App& app, RunOptions& o);
+int Run(const RunOptions& o);
+
+struct MaterialsOptions {
+  bool json = false;
+  std::string materials;
+};
+void AddMaterials(CLI::App& app, MaterialsOptions& o);
+int Materials(const MaterialsOptions& o);
+
+}  // namespace sandfall::cli

@@ -1,0 +1,15 @@
+# sandfall_engine: the world and its rules. Links only the standard library and threads.
+find_package(Threads REQUIRED)
+add_library(sandfall_engine
+  src/materials.cpp
+  src/world.cpp
+  src/motion.cpp
+  src/powders.cpp
+  src/liquids.cpp
+  src/gases.cpp
+  src/fire.cpp
+  src/thread_pool.cpp
+)
+target_include_directories(sandfall_engine PUBLIC include PRIVATE src)
+target_link_libraries(sandfall_engine PUBLIC Threads::Threads)
+target_compile_features(sandfall_engine PUBLIC cxx_std_20)

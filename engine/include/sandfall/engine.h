@@ -1,0 +1,237 @@
+// sandfall engine: the one public header. A World of cells, its materials and its step.
+//
+// Units: lengths in cells, time in steps (60 steps = 1 s of game time), densities in kg/m^3
+// (empty cells hold air at 1.2), chances are probabilities per step in [0, 1].
+//
+// [SECTION] Limits
+// [SECTION] Cells
+// [SECTION] Materials
+// [SECTION] World
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sandfall {
+
+//-----------------------------------------------------------------------------
+// [SECTION] Limits
+//-----------------------------------------------------------------------------
+
+inline constexpr int kMaxWorldSide = 8192;  ///< largest width or height, cells
+inline constexpr int kChunkSize = 64;       ///< side of a chunk, cells
+inline constexpr int kMaxReach = 16;        ///< furthest a particle moves in one step, cells
+inline constexpr int kMaxMaterials = 255;   ///< ids 0..254; 255 marks the world's edge
+inline constexpr uint8_t kEdge = 255;       ///< material id read beyond the world's edge
+
+//-----------------------------------------------------------------------------
+// [SECTION] Cells
+//-----------------------------------------------------------------------------
+
+/// How a material moves. Chosen by data, never by a material's name.
+enum class Kind : uint8_t {
+  kEmpty,   ///< air: anything may move into it
+  kStatic,  ///< never moves (wall, wood, concrete)
+  kPowder,  ///< falls, slides to a free diagonal, piles (sand, stone)
+  kLiquid,  ///< falls, slides, spreads sideways (water, oil, cement)
+  kGas,     ///< rises and drifts (smoke, steam)
+  kFire,    ///< rises and flickers, short-lived, ignites what burns
+};
+
+/// One grid cell: 4 bytes, the state that the step and the renderer read.
+struct Cell {
+  uint8_t material = 0;  ///< 1 B: id into the material table; 0 is empty
+  uint8_t shade = 0;     ///< 1 B: per-particle colour variant 0..255, fixed when created
+  uint8_t timer = 0;     ///< 1 B: per-kind counter, see kTimer* below
+  uint8_t state = 0;     ///< 1 B: kBurning | kRight | speed << kSpeedShift
+
+  static constexpr uint8_t kBurning = 1 << 0;  ///< on fire; `timer` counts burn ticks left
+  static constexpr uint8_t kRight = 1 << 1;    ///< last sideways direction (liquids, gases, rolling)
+  static constexpr int kSpeedShift = 2;        ///< speed: 0..63 quarter cells per step
+  static constexpr uint8_t kSpeedMask = 0xFC;
+
+  /// Speed of the particle in quarter cells per step (falling, or rolling once landed).
+  int Speed() const { return state >> kSpeedShift; }
+  void SetSpeed(int quarters) {
+    state = static_cast<uint8_t>((state & ~kSpeedMask) | (quarters << kSpeedShift));
+  }
+  bool Burning() const { return (state & kBurning) != 0; }
+  bool Right() const { return (state & kRight) != 0; }
+
+  bool operator==(const Cell&) const = default;
+};
+static_assert(sizeof(Cell) == 4, "the hot cell stays at 4 bytes");
+
+// What `Cell::timer` means, by kind:
+//  - liquid: steps since the particle last fell (saturating); it spreads sideways while this is
+//    under the material's settle time and sets (cement) once it reaches cure_time.
+//  - gas, fire: life ticks left; at zero the particle becomes its decay product.
+//  - any burning particle: burn ticks left; at zero it becomes its burn product.
+
+//-----------------------------------------------------------------------------
+// [SECTION] Materials
+//-----------------------------------------------------------------------------
+
+/// A material as written in the materials file; MaterialTable compiles a list of them.
+struct MaterialDef {
+  std::string name;         ///< lower-case identifier, unique: "sand"
+  std::string description;  ///< one line for the palette tooltip
+  uint32_t color = 0;       ///< 0xRRGGBB: exact colour in scene PNGs, base colour in renders
+  Kind kind = Kind::kStatic;
+  float density = 1000.0f;       ///< kg/m^3; heavier sinks through lighter fluids (air is 1.2)
+  float shade = 0.1f;            ///< 0..1: brightness spread between particles in renders
+  float glow = 0.0f;             ///< 0..1: light emitted in renders (fire, embers)
+  float terminal_speed = 0.0f;   ///< cells/step a falling particle reaches (powder, liquid)
+  int dispersion = 0;            ///< cells/step a liquid spreads or a gas drifts sideways
+  float viscosity = 0.0f;        ///< 0..1: chance per step a liquid holds still; resists sinking
+  float friction = 1.0f;         ///< 0..1: share of a landed powder's speed lost per step
+  int settle_time = 30;          ///< steps a liquid keeps spreading after it last fell
+  float flammability = 0.0f;     ///< 0..1: chance per step per burning neighbour to catch fire
+  int burn_time_min = 0;         ///< steps a burning particle burns, at least
+  int burn_time_max = 0;         ///< ... and at most
+  float flames = 0.5f;           ///< 0..1: chance per step a burning particle throws a flame
+  std::string burns_into;        ///< what a burnt-out particle becomes ("" = empty)
+  int life_min = 0;              ///< steps a gas or fire particle lives (0 = forever)
+  int life_max = 0;              ///< ... at most
+  std::string decays_into;       ///< what it becomes at the end of its life ("" = empty)
+  float decay_yield = 1.0f;      ///< 0..1: share of expiring particles that become decays_into
+  int cure_time = 0;             ///< steps at rest before a liquid sets (0 = never)
+  std::string cures_into;        ///< what it sets into
+};
+
+/// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
+/// `a` becomes `a_into` and `b` becomes `b_into`. A burning cell counts as `fire`; if it
+/// would be replaced as fire, its flame goes out instead.
+struct ReactionDef {
+  std::string a, b;            ///< the two materials; checked by each cell of `a`
+  std::string a_into, b_into;  ///< their products ("" = unchanged)
+  float chance = 1.0f;         ///< 0..1 per step per touching pair
+};
+
+/// A bad material list: which entry, which key, and what is wrong with it.
+class MaterialError : public std::runtime_error {
+ public:
+  enum class Where { kMaterial, kReaction, kTable };
+  MaterialError(Where where, int index, std::string key, const std::string& message)
+      : std::runtime_error(message), where(where), index(index), key(std::move(key)) {}
+  Where where;      ///< a material, a reaction, or the table as a whole
+  int index;        ///< position of the entry in its list, from 0
+  std::string key;  ///< the offending field, e.g. "density"
+};
+
+namespace detail {
+struct Tables;
+}
+
+/// The compiled, read-only material table. The step reads dense per-id arrays, never names.
+class MaterialTable {
+ public:
+  /// Checks `materials` and `reactions` and compiles them; throws MaterialError.
+  /// The first material must be "empty" of kind empty.
+  MaterialTable(std::vector<MaterialDef> materials, std::vector<ReactionDef> reactions);
+  ~MaterialTable();
+  MaterialTable(const MaterialTable&) = delete;
+  MaterialTable& operator=(const MaterialTable&) = delete;
+
+  int Size() const { return static_cast<int>(defs_.size()); }  ///< number of materials
+  const MaterialDef& Def(int id) const { return defs_[static_cast<size_t>(id)]; }
+  std::span<const MaterialDef> Defs() const { return defs_; }
+  std::span<const ReactionDef> Reactions() const { return reactions_; }
+  int Find(std::string_view name) const;         ///< id of a material, or -1
+  int FindColor(uint32_t rgb) const;             ///< id whose scene colour is rgb, or -1
+  const detail::Tables& tables() const { return *tables_; }  ///< for the engine's step
+
+ private:
+  std::vector<MaterialDef> defs_;
+  std::vector<ReactionDef> reactions_;
+  std::unique_ptr<detail::Tables> tables_;
+};
+
+//-----------------------------------------------------------------------------
+// [SECTION] World
+//-----------------------------------------------------------------------------
+
+/// Options of a World; start from DefaultWorldDef() and change what you need.
+struct WorldDef {
+  int width = 600;    ///< cells, 1..8192
+  int height = 600;   ///< cells, 1..8192
+  uint64_t seed = 1;  ///< the same seed, scene and step count give the same world
+  int threads = 1;    ///< threads that share a step; 0 = one per core. Never changes results
+  bool sleep = true;  ///< skip chunks where nothing can change. Never changes results
+  std::shared_ptr<const MaterialTable> materials;  ///< required
+};
+
+/// The defaults: a 600x600 world, seed 1, one thread, sleeping chunks, no materials set.
+WorldDef DefaultWorldDef();
+
+/// A read-only view of the cells, row by row; row 0 is the top.
+struct CellView {
+  const Cell* origin;  ///< cell (0, 0)
+  int width, height;   ///< cells
+  int stride;          ///< cells from one row to the next
+  const Cell& At(int x, int y) const { return origin[y * stride + x]; }
+  std::span<const Cell> Row(int y) const {
+    return {origin + y * stride, static_cast<size_t>(width)};
+  }
+};
+
+/// What the last Step() did, for HUDs and benchmarks.
+struct StepStats {
+  int chunks_awake = 0;       ///< chunks that were updated
+  int64_t cells_visited = 0;  ///< cells inside the updated rectangles
+};
+
+/// A rectangular grid of cells and the rules that move them. Edges behave as walls.
+class World {
+ public:
+  /// Creates an empty world; throws std::invalid_argument on a bad size or missing table.
+  explicit World(const WorldDef& def);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  int Width() const;                    ///< cells
+  int Height() const;                   ///< cells
+  uint64_t Seed() const;                ///< the seed this world was made with
+  uint64_t StepCount() const;           ///< steps taken since creation
+  const MaterialTable& Materials() const;
+  const std::shared_ptr<const MaterialTable>& MaterialsPtr() const;
+
+  /// Advances the world by one step (1/60 s of game time).
+  void Step();
+  /// Advances the world by `steps` steps.
+  void Step(int steps);
+
+  CellView Cells() const;                  ///< all cells, read-only
+  const Cell& At(int x, int y) const;      ///< one cell; (x, y) must be inside
+  bool Inside(int x, int y) const;         ///< whether (x, y) is a cell of the world
+  /// Puts a fresh particle of `material` at (x, y), replacing what was there; outside is ignored.
+  void Set(int x, int y, int material);
+  /// Writes a cell exactly as given (loading saves); outside is ignored.
+  void SetCell(int x, int y, Cell cell);
+  /// Fills a disc of `radius` cells around (cx, cy) with `material`; `density` 0..1 is the
+  /// share of cells painted (sprinkling). Only cells whose material is `only_over` are painted
+  /// when that is >= 0. Returns the number of cells changed.
+  int64_t Paint(int cx, int cy, int radius, int material, float density = 1.0f,
+                int only_over = -1);
+  /// Empties every cell.
+  void Clear();
+
+  /// 64-bit hash of every cell's state and the world size; equal worlds hash equal.
+  uint64_t Hash() const;
+  /// Cells of each material, indexed by id.
+  std::vector<int64_t> Counts() const;
+  /// Cells that are not empty.
+  int64_t Particles() const;
+  const StepStats& LastStepStats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sandfall

@@ -1,0 +1,102 @@
+// Fire and burning: flames rise and die, anything burning throws flames, sets its flammable
+// neighbours alight and burns out into its product; and the pairwise reactions of the table.
+#include "step.h"
+
+namespace sandfall::detail {
+namespace {
+
+constexpr int kNeighbours[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+
+void Ignite(StepContext& c, int x, int y) {
+  for (const auto& d : kNeighbours) {
+    const int nx = x + d[0], ny = y + d[1];
+    Cell& n = c.At(nx, ny);
+    const Props& np = c.P(n);
+    if (!np.flammable || n.Burning()) continue;
+    if (!c.rng.Roll(np.flammability)) continue;
+    n.state |= Cell::kBurning;
+    n.timer = static_cast<uint8_t>(c.rng.Range(np.burn_min, np.burn_max));
+    c.Changed(nx, ny, nx, ny);
+  }
+}
+
+void Extinguish(StepContext& c, int x, int y) {
+  Cell& cell = c.At(x, y);
+  cell.state &= static_cast<uint8_t>(~Cell::kBurning);
+  cell.timer = 0;
+  c.Changed(x, y, x, y);
+}
+
+}  // namespace
+
+bool UpdateReactions(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const bool burning = self.Burning() && self.material != c.t.fire;
+  const uint8_t a = burning ? c.t.fire : self.material;
+  const std::vector<Reaction>& list = c.t.reactions[a];
+  if (list.empty()) return false;
+  const int start = c.rng.Range(0, 3);
+  for (int i = 0; i < 4; ++i) {
+    const auto& d = kNeighbours[(start + i) & 3];
+    const int nx = x + d[0], ny = y + d[1];
+    Cell& n = c.At(nx, ny);
+    const bool n_burning = n.Burning() && n.material != c.t.fire;
+    const uint8_t b = n_burning ? c.t.fire : n.material;
+    for (const Reaction& r : list) {
+      if (r.b != b) continue;
+      if (!c.rng.Roll(r.chance)) {
+        c.Awake(x, y);
+        break;
+      }
+      if (r.b_into >= 0) {
+        if (n_burning) Extinguish(c, nx, ny);
+        else c.Replace(nx, ny, c.Fresh(r.b_into));
+      }
+      if (r.a_into >= 0) {
+        if (burning) {
+          Extinguish(c, x, y);
+        } else {
+          c.Replace(x, y, c.Fresh(r.a_into));
+          return true;
+        }
+      }
+      return false;
+    }
+  }
+  return false;
+}
+
+bool UpdateBurning(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const Props& p = c.P(self);
+  c.Awake(x, y);
+  if (c.rng.Roll(p.burn_tick)) {
+    if (self.timer <= 1) {
+      c.Replace(x, y, c.Fresh(p.burns_into));
+      return true;
+    }
+    --self.timer;
+  }
+  Ignite(c, x, y);
+  if (c.rng.Roll(p.flames)) {
+    // A flame goes up if it can, else to a side.
+    const int dx = c.rng.Range(-1, 1);
+    const int side = c.rng.Bit() ? 1 : -1;
+    const int spots[3][2] = {{x + dx, y - 1}, {x + side, y}, {x - side, y}};
+    for (const auto& s : spots) {
+      if (c.At(s[0], s[1]).material != 0) continue;
+      c.Replace(s[0], s[1], c.Fresh(c.t.fire));
+      break;
+    }
+  }
+  return UpdateReactions(c, x, y);
+}
+
+void UpdateFire(StepContext& c, int x, int y) {
+  if (AgeAndExpire(c, x, y)) return;
+  Ignite(c, x, y);
+  if (UpdateReactions(c, x, y)) return;
+  Buoyant(c, x, y);
+}
+
+}  // namespace sandfall::detail

@@ -1,0 +1,129 @@
+// Liquids (water, oil, cement): fall, slide, then spread sideways up to their dispersion,
+// always towards a nearby drop, and otherwise wander for a while after they last fell. The
+// wandering is what levels a pool; its end is what lets a pool come to rest.
+#include "step.h"
+
+namespace sandfall::detail {
+namespace {
+
+/// One more step without falling. A burning liquid keeps its burn time in the timer instead.
+void Calm(StepContext& c, int x, int y, Cell& self, const Props& p) {
+  if (self.Burning() || self.timer >= p.calm_limit) return;
+  ++self.timer;
+  c.Awake(x, y);
+}
+
+void JustFell(Cell& self) {
+  if (!self.Burning()) self.timer = 0;
+}
+
+/// A particle that moved leaves a gap: the same liquid beside and above it wanders again, with
+/// its calm counter lowered to `calm` (one more than the mover's). A plateau so erodes from its
+/// edge inwards; and since every wake hands on a higher count, waves of wakes die out.
+void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
+  const int spots[3][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}};
+  for (const auto& s : spots) {
+    Cell& n = c.At(s[0], s[1]);
+    if (n.material != material || n.Burning() || n.timer <= calm) continue;
+    n.timer = static_cast<uint8_t>(calm);
+    c.Awake(s[0], s[1]);
+  }
+}
+
+/// Spreads sideways; returns true if the particle moved or is held by its viscosity. A drop
+/// (a free cell with a free cell below) is looked for twice as far as the particle moves.
+bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
+  const bool wandering = self.Burning() || self.timer < p.settle_time;
+  const int pref = self.Right() ? 1 : -1;
+  const int look = p.look;
+  int free[2] = {0, 0}, drop[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    const int dx = i == 0 ? pref : -pref;
+    for (int k = 1; k <= look; ++k) {
+      const Cell& side = c.At(x + dx * k, y);
+      if (side.material != 0 && c.P(side).kind != Kind::kGas) break;
+      if (k <= p.dispersion) free[i] = k;
+      if (c.At(x + dx * k, y + 1).material == 0) {
+        drop[i] = k;
+        break;
+      }
+    }
+  }
+  int side = -1, distance = 0;
+  if (drop[0] > 0 && (drop[1] == 0 || drop[0] <= drop[1])) {
+    side = 0, distance = std::min(drop[0], free[0]);
+  } else if (drop[1] > 0) {
+    side = 1, distance = std::min(drop[1], free[1]);
+  } else if (wandering && free[0] > 0) {
+    side = 0, distance = free[0];
+  } else if (wandering && free[1] > 0) {
+    side = 1, distance = free[1];
+  }
+  if (side < 0 || distance == 0) return false;
+  if (p.viscosity != kNever && c.rng.Roll(p.viscosity)) {
+    Calm(c, x, y, self, p);
+    c.Awake(x, y);
+    return true;
+  }
+  const int dx = side == 0 ? pref : -pref;
+  self.state = static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
+  if (!self.Burning() && self.timer < p.calm_limit) ++self.timer;
+  const uint8_t material = self.material;
+  const int calm = self.Burning() ? 0 : self.timer;
+  c.Swap(x, y, x + dx * distance, y);
+  WakeAround(c, x, y, material, calm + 1);
+  return true;
+}
+
+}  // namespace
+
+void UpdateLiquid(StepContext& c, int x, int y) {
+  const int x0 = x, y0 = y;
+  const uint8_t material = c.At(x, y).material;
+  switch (FallDown(c, x, y)) {
+    case Fall::kMoved: {
+      Cell& self = c.At(x, y);
+      JustFell(self);
+      WakeAround(c, x0, y0, material, 1);
+      return;
+    }
+    case Fall::kHeld:
+      return;
+    case Fall::kBlocked:
+      break;
+  }
+  switch (SlideDiagonal(c, x, y)) {
+    case Fall::kMoved: {
+      Cell& self = c.At(x, y);
+      JustFell(self);
+      self.SetSpeed(0);
+      WakeAround(c, x0, y0, material, 1);
+      return;
+    }
+    case Fall::kHeld:
+      return;
+    case Fall::kBlocked:
+      break;
+  }
+  Cell& self = c.At(x, y);
+  const Props& p = c.P(self);
+  if (self.Speed() != 0) {
+    self.SetSpeed(0);
+    c.Awake(x, y);
+  }
+  if (Spread(c, x, y, self, p)) return;
+  // At rest here.
+  if (p.cure_time > 0 && !self.Burning() && self.timer >= p.cure_time) {
+    if (c.rng.Roll(ToChance(kCureChance))) {
+      Cell set = c.Fresh(p.cures_into);
+      set.shade = self.shade;
+      c.Replace(x, y, set);
+    } else {
+      c.Awake(x, y);
+    }
+    return;
+  }
+  Calm(c, x, y, self, p);
+}
+
+}  // namespace sandfall::detail

@@ -1,0 +1,241 @@
+// MaterialTable: checks a list of material and reaction definitions and compiles them into the
+// dense tables the step reads.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "sandfall/engine.h"
+#include "tables.h"
+
+namespace sandfall {
+namespace {
+
+using detail::Chance;
+using detail::Props;
+using detail::ToChance;
+using Where = MaterialError::Where;
+
+constexpr float kAirDensity = 1.2f;
+
+[[noreturn]] void Fail(Where where, int index, const std::string& key, const std::string& what) {
+  throw MaterialError(where, index, key, what);
+}
+
+bool ValidName(const std::string& name) {
+  if (name.empty() || name.size() > 32 || !(name[0] >= 'a' && name[0] <= 'z')) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+std::string Hex(uint32_t rgb) {
+  static const char* digits = "0123456789abcdef";
+  std::string s = "#";
+  for (int shift = 20; shift >= 0; shift -= 4) s += digits[(rgb >> shift) & 0xF];
+  return s;
+}
+
+/// Ticks of `scale` steps so that `steps` fits the 8-bit timer.
+int TickScale(int max_steps) { return std::max(1, (max_steps + 254) / 255); }
+
+/// Chance that a heavier fluid or grain swaps with a lighter fluid in one step.
+float SwapChance(float heavy, float light, float viscosity) {
+  float base = std::min(1.0f, 1.5f * (heavy - light) / heavy);
+  return std::max(0.02f, base * (1.0f - 0.9f * viscosity));
+}
+
+/// Chance per step that a gas lighter than air rises into an empty cell (or a heavier gas
+/// sinks into one).
+float Buoyancy(float a, float b) {
+  float diff = std::abs(b - a) / std::max(a, b);
+  return std::clamp(2.0f * diff, 0.05f, 1.0f);
+}
+
+bool Movable(Kind k) { return k == Kind::kPowder || k == Kind::kLiquid || k == Kind::kGas; }
+
+}  // namespace
+
+MaterialTable::~MaterialTable() = default;
+
+int MaterialTable::Find(std::string_view name) const {
+  for (size_t i = 0; i < defs_.size(); ++i)
+    if (defs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int MaterialTable::FindColor(uint32_t rgb) const {
+  for (size_t i = 0; i < defs_.size(); ++i)
+    if (defs_[i].color == rgb) return static_cast<int>(i);
+  return -1;
+}
+
+MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<ReactionDef> reactions)
+    : defs_(std::move(materials)), reactions_(std::move(reactions)) {
+  const int n = static_cast<int>(defs_.size());
+  if (n == 0 || defs_[0].name != "empty" || defs_[0].kind != Kind::kEmpty)
+    Fail(Where::kTable, 0, "name", "the first material must be \"empty\" of kind empty");
+  if (n > kMaxMaterials)
+    Fail(Where::kTable, kMaxMaterials, "name",
+         "too many materials: " + std::to_string(n) + " (at most 255)");
+
+  std::unordered_map<std::string, int> by_name;
+  std::unordered_map<uint32_t, int> by_color;
+  for (int i = 0; i < n; ++i) {
+    const MaterialDef& m = defs_[static_cast<size_t>(i)];
+    auto fail = [&](const char* key, const std::string& what) {
+      Fail(Where::kMaterial, i, key, "material \"" + m.name + "\": " + what);
+    };
+    if (!ValidName(m.name))
+      Fail(Where::kMaterial, i, "name",
+           "bad material name \"" + m.name + "\" (lower-case letters, digits and _)");
+    if (!by_name.emplace(m.name, i).second) fail("name", "duplicate name");
+    if (m.color > 0xFFFFFF) fail("color", "colour out of range");
+    if (i > 0 && m.color == 0) fail("color", "black is reserved for empty");
+    if (i == 0 && m.color != 0) fail("color", "empty must be black (#000000)");
+    if (auto [it, fresh] = by_color.emplace(m.color, i); !fresh)
+      fail("color", "colour " + Hex(m.color) + " is already used by \"" +
+                        defs_[static_cast<size_t>(it->second)].name + "\"");
+    if (i > 0 && m.kind == Kind::kEmpty) fail("kind", "only the first material may be empty");
+    if (!(m.density > 0.0f) || !std::isfinite(m.density) || m.density > 1e6f)
+      fail("density", "density must be above 0 and at most 1000000 kg/m^3");
+    auto unit = [&](const char* key, float v) {
+      if (!(v >= 0.0f && v <= 1.0f)) fail(key, std::string(key) + " must be between 0 and 1");
+    };
+    unit("shade", m.shade);
+    unit("glow", m.glow);
+    unit("viscosity", m.viscosity);
+    unit("friction", m.friction);
+    unit("flammability", m.flammability);
+    unit("flames", m.flames);
+    unit("decay_yield", m.decay_yield);
+    if (!(m.terminal_speed >= 0.0f && m.terminal_speed <= kMaxReach - 0.25f))
+      fail("terminal_speed", "terminal_speed must be between 0 and 15.75 cells per step");
+    if (m.dispersion < 0 || m.dispersion > kMaxReach)
+      fail("dispersion", "dispersion must be between 0 and 16 cells per step");
+    if (m.settle_time < 0 || m.settle_time > 255)
+      fail("settle_time", "settle_time must be between 0 and 255 steps");
+    if (m.cure_time < 0 || m.cure_time > 255)
+      fail("cure_time", "cure_time must be between 0 and 255 steps");
+    if (m.burn_time_min < 0 || m.burn_time_max < m.burn_time_min || m.burn_time_max > 60000)
+      fail("burn_time", "burn_time must be 0 <= min <= max <= 60000 steps");
+    if (m.life_min < 0 || m.life_max < m.life_min || m.life_max > 60000)
+      fail("life", "life must be 0 <= min <= max <= 60000 steps");
+    if (m.life_max > 0 && m.kind != Kind::kGas && m.kind != Kind::kFire)
+      fail("life", "only gases and fire have a life");
+    if (m.cure_time > 0 && m.kind != Kind::kLiquid) fail("cure_time", "only liquids cure");
+    if (m.cure_time > 0 && m.cures_into.empty()) fail("cures_into", "cure_time needs cures_into");
+    if (m.flammability > 0.0f && (m.kind == Kind::kEmpty || m.kind == Kind::kFire))
+      fail("flammability", "empty and fire cannot burn");
+  }
+
+  auto product = [&](Where where, int index, const char* key, const std::string& name) -> int {
+    if (name.empty()) return -1;
+    auto it = by_name.find(name);
+    if (it == by_name.end()) Fail(where, index, key, std::string(key) + ": unknown material \"" + name + "\"");
+    return it->second;
+  };
+
+  tables_ = std::make_unique<detail::Tables>();
+  detail::Tables& t = *tables_;
+  t.count = n;
+  int fire = -1;
+  for (int i = 0; i < n && fire < 0; ++i)
+    if (defs_[static_cast<size_t>(i)].kind == Kind::kFire) fire = i;
+
+  int reach = 1;
+  for (int i = 0; i < n; ++i) {
+    const MaterialDef& m = defs_[static_cast<size_t>(i)];
+    Props& p = t.props[static_cast<size_t>(i)];
+    p.kind = m.kind;
+    p.density = m.density;
+    p.fluid = m.kind == Kind::kEmpty || m.kind == Kind::kLiquid || m.kind == Kind::kGas;
+    p.terminal = static_cast<uint8_t>(std::lround(m.terminal_speed * 4.0f));
+    p.dispersion = static_cast<uint8_t>(m.dispersion);
+    p.look = static_cast<uint8_t>(std::min(kMaxReach, 2 * m.dispersion));
+    p.friction = static_cast<uint8_t>(std::clamp<long>(std::lround(m.friction * 16.0f), 1, 63));
+    p.viscosity = ToChance(m.viscosity);
+    p.settle_time = static_cast<uint8_t>(m.settle_time);
+    p.cure_time = static_cast<uint8_t>(m.cure_time);
+    p.calm_limit = static_cast<uint8_t>(std::max(m.settle_time, m.cure_time));
+    int cures = product(Where::kMaterial, i, "cures_into", m.cures_into);
+    p.cures_into = static_cast<uint8_t>(std::max(cures, 0));
+    p.flammable = m.flammability > 0.0f;
+    p.flammability = ToChance(m.flammability);
+    p.flames = ToChance(m.flames);
+    if (p.flammable && fire < 0)
+      Fail(Where::kMaterial, i, "flammability",
+           "material \"" + m.name + "\" burns, but no material is of kind fire");
+    int burn_scale = TickScale(m.burn_time_max);
+    p.burn_min = static_cast<uint8_t>(std::max(1, m.burn_time_min / burn_scale));
+    p.burn_max = static_cast<uint8_t>(std::max<int>(p.burn_min, m.burn_time_max / burn_scale));
+    p.burn_tick = ToChance(1.0f / static_cast<float>(burn_scale));
+    p.burns_into = static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "burns_into", m.burns_into), 0));
+    int life_scale = TickScale(m.life_max);
+    p.life_min = static_cast<uint8_t>(m.life_max > 0 ? std::max(1, m.life_min / life_scale) : 0);
+    p.life_max = static_cast<uint8_t>(m.life_max > 0 ? std::max<int>(p.life_min, m.life_max / life_scale) : 0);
+    p.life_tick = ToChance(1.0f / static_cast<float>(life_scale));
+    p.decays_into = static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "decays_into", m.decays_into), 0));
+    p.decay_yield = ToChance(m.decay_yield);
+    int fall_cells = (p.terminal + 3) / 4;
+    reach = std::max({reach, fall_cells, static_cast<int>(p.dispersion), static_cast<int>(p.look)});
+  }
+  // The edge of the world: never moves, never burns, never reacts, nothing enters it.
+  Props& edge = t.props[kEdge];
+  edge = Props{};
+  edge.kind = Kind::kStatic;
+  edge.density = 1e9f;
+
+  t.fire = static_cast<uint8_t>(std::max(fire, 0));
+  t.reach = reach + 1;
+
+  auto m_viscosity = [&](int id) { return defs_[static_cast<size_t>(id)].viscosity; };
+  t.sink.assign(256 * 256, detail::kNever);
+  t.rise.assign(256 * 256, detail::kNever);
+  for (int a = 0; a < n; ++a) {
+    const Props& pa = t.props[static_cast<size_t>(a)];
+    if (!Movable(pa.kind) && pa.kind != Kind::kFire) continue;
+    for (int b = 0; b < n; ++b) {
+      const Props& pb = t.props[static_cast<size_t>(b)];
+      if (!pb.fluid || a == b) continue;
+      float da = pa.density, db = pb.density;
+      bool gaslike = pa.kind == Kind::kGas || pa.kind == Kind::kFire;
+      float p_sink = 0.0f, p_rise = 0.0f;
+      if (pb.kind == Kind::kEmpty) {
+        if (!gaslike) p_sink = 1.0f;
+        else if (da > kAirDensity && pa.kind == Kind::kGas) p_sink = Buoyancy(da, kAirDensity);
+        else if (da < kAirDensity) p_rise = Buoyancy(da, kAirDensity);
+      } else if (da > db && pa.kind != Kind::kFire) {
+        p_sink = gaslike ? Buoyancy(da, db) : SwapChance(da, db, m_viscosity(b));
+      } else if (da < db && pa.kind != Kind::kPowder) {
+        p_rise = gaslike ? Buoyancy(da, db) : SwapChance(db, da, m_viscosity(b));
+      }
+      t.sink[static_cast<size_t>(a * 256 + b)] = ToChance(p_sink);
+      t.rise[static_cast<size_t>(a * 256 + b)] = ToChance(p_rise);
+    }
+  }
+
+  t.reactions.assign(static_cast<size_t>(n), {});
+  for (int r = 0; r < static_cast<int>(reactions_.size()); ++r) {
+    const ReactionDef& d = reactions_[static_cast<size_t>(r)];
+    int a = product(Where::kReaction, r, "a", d.a);
+    int b = product(Where::kReaction, r, "b", d.b);
+    if (a < 0) Fail(Where::kReaction, r, "a", "reaction needs a material a");
+    if (b < 0) Fail(Where::kReaction, r, "b", "reaction needs a material b");
+    if (!(d.chance >= 0.0f && d.chance <= 1.0f))
+      Fail(Where::kReaction, r, "chance", "chance must be between 0 and 1");
+    if (a == 0) Fail(Where::kReaction, r, "a", "empty cannot react");
+    auto& list = t.reactions[static_cast<size_t>(a)];
+    for (const detail::Reaction& other : list)
+      if (other.b == b)
+        Fail(Where::kReaction, r, "b", "a reaction of \"" + d.a + "\" with \"" + d.b + "\" is already defined");
+    detail::Reaction rx;
+    rx.b = static_cast<uint8_t>(b);
+    rx.a_into = static_cast<int16_t>(product(Where::kReaction, r, "a_into", d.a_into));
+    rx.b_into = static_cast<int16_t>(product(Where::kReaction, r, "b_into", d.b_into));
+    rx.chance = ToChance(d.chance);
+    list.push_back(rx);
+    t.props[static_cast<size_t>(a)].reactive = true;
+  }
+}
+
+}  // namespace sandfall

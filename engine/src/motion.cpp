@@ -1,0 +1,65 @@
+// Motion shared by powders and liquids: falling under gravity and sliding off diagonals.
+#include "step.h"
+
+namespace sandfall::detail {
+
+Fall FallDown(StepContext& c, int& x, int& y) {
+  Cell& self = c.At(x, y);
+  const Cell& below = c.At(x, y + 1);
+  if (below.material != 0) {
+    // Sinking into a lighter fluid: one cell, with a chance, and the fluid's drag stops it.
+    Chance chance = c.t.Sink(self.material, below.material);
+    if (chance == kNever) return Fall::kBlocked;
+    if (!c.rng.Roll(chance)) {
+      c.Awake(x, y);
+      return Fall::kHeld;
+    }
+    self.SetSpeed(0);
+    c.Swap(x, y, x, y + 1);
+    ++y;
+    return Fall::kMoved;
+  }
+  // Free fall: speed in quarter cells per step, spent cell by cell so nothing is jumped over.
+  // The distance depends only on the speed and the step, so particles that fall together
+  // (a released block) move together.
+  const int s = self.Speed();
+  const int phase = static_cast<int>(c.step & 3);
+  const int distance = std::max(1, (((phase + 1) * s) >> 2) - ((phase * s) >> 2));
+  int k = 1;
+  while (k < distance && c.At(x, y + k + 1).material == 0) ++k;
+  // A particle that lands keeps its speed: powders roll with it, liquids drop it.
+  if (k == distance) self.SetSpeed(std::min(s + kGravity, static_cast<int>(c.P(self).terminal)));
+  c.Swap(x, y, x, y + k);
+  y += k;
+  return Fall::kMoved;
+}
+
+Fall SlideDiagonal(StepContext& c, int& x, int& y) {
+  Cell& self = c.At(x, y);
+  const int first = c.rng.Bit() ? 1 : -1;
+  bool held = false;
+  for (int dx : {first, -first}) {
+    const Cell& target = c.At(x + dx, y + 1);
+    Chance chance = c.t.Sink(self.material, target.material);
+    if (chance == kNever) continue;
+    // Never squeeze between two walls touching at a corner.
+    if (c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + 1).kind == Kind::kStatic) continue;
+    if (!c.rng.Roll(chance)) {
+      held = true;
+      continue;
+    }
+    if (target.material != 0) self.SetSpeed(0);
+    self.state = static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
+    c.Swap(x, y, x + dx, y + 1);
+    x += dx;
+    ++y;
+    return Fall::kMoved;
+  }
+  if (held) {
+    c.Awake(x, y);
+    return Fall::kHeld;
+  }
+  return Fall::kBlocked;
+}
+
+}  // namespace sandfall::detail

@@ -1,0 +1,210 @@
+// The step's working parts: the grid with its chunks, the per-cell random stream, and the
+// neighbour API the rule files (powders, liquids, gases, fire) are written against.
+//
+// Order and sleeping. A step updates 64-cell-wide stripes of chunks in two passes (even
+// stripes, then odd, swapping each step); inside a stripe, rows go bottom to top and each row
+// alternates direction. Every chunk keeps a rectangle of cells that may change; a change at a
+// cell marks the cells within `reach` of it (the cells whose rules read it), both for the rest
+// of this step and for the next; a cell that only changed itself, or lost a roll, is marked for
+// the next step. A cell outside every rectangle would do nothing if updated, so skipping it
+// gives exactly the result of updating everything.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "sandfall/engine.h"
+#include "tables.h"
+
+namespace sandfall::detail {
+
+/// An inclusive rectangle of cells in world coordinates; empty when x0 > x1.
+struct Rect {
+  int x0 = 1, y0 = 1, x1 = 0, y1 = 0;
+  bool Empty() const { return x0 > x1; }
+  void Add(int ax0, int ay0, int ax1, int ay1) {
+    if (Empty()) {
+      x0 = ax0, y0 = ay0, x1 = ax1, y1 = ay1;
+      return;
+    }
+    x0 = std::min(x0, ax0), y0 = std::min(y0, ay0);
+    x1 = std::max(x1, ax1), y1 = std::max(y1, ay1);
+  }
+  void Add(const Rect& r) {
+    if (!r.Empty()) Add(r.x0, r.y0, r.x1, r.y1);
+  }
+};
+
+/// One 64x64 chunk's bookkeeping.
+struct Chunk {
+  // Marks waiting for an update, by the parity of the step they are for, and by writer, so
+  // that the two stripes beside the chunk, which may run at once, never write the same one:
+  // [0] is written by the stripe to the left, [1] by its own stripe (and by painting), [2] by
+  // the stripe to the right.
+  Rect pending[2][3];
+  Rect work;  // the cells being updated now; grows as marks arrive
+  int x0, y0, x1, y1;
+  bool updated = false;  // updated during the current step
+};
+
+/// The cells, with a border of edge cells wide enough that no rule ever reads outside.
+struct Grid {
+  int w = 0, h = 0, pad = 0, stride = 0;
+  std::vector<Cell> storage;
+  Cell* origin = nullptr;        // cell (0, 0)
+  std::vector<uint8_t> moved;    // one bit per cell: it moved or was made this step
+  int moved_stride = 0;          // bytes per row of `moved`
+  int cw = 0, ch = 0;            // chunks across and down
+  std::vector<Chunk> chunks;
+
+  Cell& At(int x, int y) { return origin[y * stride + x]; }
+  const Cell& At(int x, int y) const { return origin[y * stride + x]; }
+  Chunk& ChunkAt(int cx, int cy) { return chunks[static_cast<size_t>(cy * cw + cx)]; }
+};
+
+inline uint64_t Mix64(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// Random bits for one cell's update, keyed by (seed, step, cell): the same wherever and
+/// whenever the cell is updated, so neither threads nor sleeping change a result.
+class CellRandom {
+ public:
+  void Reset(uint64_t key) { key_ = key, left_ = 0; }
+  uint32_t Bits16() {
+    if (left_ == 0) {
+      bits_ = Mix64(key_);
+      key_ += 0x9e3779b97f4a7c15ULL;
+      left_ = 4;
+    }
+    uint32_t r = static_cast<uint32_t>(bits_ & 0xFFFF);
+    bits_ >>= 16;
+    --left_;
+    return r;
+  }
+  bool Roll(Chance c) { return c >= kAlways || (c > kNever && Bits16() < c); }
+  bool Bit() { return (Bits16() & 1) != 0; }
+  /// Uniform in [lo, hi].
+  int Range(int lo, int hi) {
+    return lo + static_cast<int>((Bits16() * static_cast<uint32_t>(hi - lo + 1)) >> 16);
+  }
+
+ private:
+  uint64_t key_ = 0, bits_ = 0;
+  int left_ = 0;
+};
+
+/// What one task (a stripe of chunks, or a single-threaded step) needs to update cells.
+class StepContext {
+ public:
+  StepContext(Grid& grid, const Tables& tables, uint64_t step, uint64_t step_key, int stripe)
+      : grid_(grid), t(tables), step(step), step_key_(step_key), stripe_(stripe),
+        reach_(tables.reach) {}
+
+  Grid& grid_;
+  const Tables& t;
+  const uint64_t step;
+  CellRandom rng;
+  Chunk* current = nullptr;  // the chunk being updated
+
+  // -- cells --------------------------------------------------------------------------------
+  Cell& At(int x, int y) { return grid_.At(x, y); }
+  const Props& P(const Cell& c) const { return t.props[c.material]; }
+  const Props& P(int x, int y) { return t.props[At(x, y).material]; }
+
+  bool Moved(int x, int y) const {
+    return (grid_.moved[static_cast<size_t>(y * grid_.moved_stride + (x >> 3))] >> (x & 7)) & 1;
+  }
+  void SetMoved(int x, int y) {
+    grid_.moved[static_cast<size_t>(y * grid_.moved_stride + (x >> 3))] |=
+        static_cast<uint8_t>(1u << (x & 7));
+  }
+
+  /// Starts the update of cell (x, y): keys its random stream.
+  void Begin(int x, int y) {
+    rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid_.w + x) * 0xd1b54a32d192ed03ULL));
+  }
+
+  /// A new particle of `material` with a random shade, life and direction.
+  Cell Fresh(int material) {
+    const Props& p = t.props[static_cast<size_t>(material)];
+    Cell c;
+    c.material = static_cast<uint8_t>(material);
+    c.shade = static_cast<uint8_t>(rng.Bits16());
+    if (p.life_max > 0) c.timer = static_cast<uint8_t>(rng.Range(p.life_min, p.life_max));
+    if (rng.Bit()) c.state |= Cell::kRight;
+    return c;
+  }
+
+  // -- changes ------------------------------------------------------------------------------
+  /// Exchanges cells (x, y) and (nx, ny); both count as moved this step.
+  void Swap(int x, int y, int nx, int ny) {
+    std::swap(At(x, y), At(nx, ny));
+    SetMoved(x, y);
+    SetMoved(nx, ny);
+    Changed(std::min(x, nx), std::min(y, ny), std::max(x, nx), std::max(y, ny));
+  }
+  /// Replaces cell (x, y) with `c`; the new cell waits for the next step.
+  void Replace(int x, int y, Cell c) {
+    At(x, y) = c;
+    SetMoved(x, y);
+    Changed(x, y, x, y);
+  }
+  /// Cells in the box changed what their neighbours read (material or burning): the cells
+  /// within reach update for the rest of this step and the next.
+  void Changed(int bx0, int by0, int bx1, int by1) {
+    Mark(std::max(bx0 - reach_, 0), std::max(by0 - reach_, 0),
+         std::min(bx1 + reach_, grid_.w - 1), std::min(by1 + reach_, grid_.h - 1), true);
+  }
+  /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
+  void Awake(int x, int y) { Mark(x, y, x, y, false); }
+
+ private:
+  void Mark(int bx0, int by0, int bx1, int by1, bool now) {
+    const int here = static_cast<int>(step & 1), next = here ^ 1;
+    for (int cy = by0 >> 6; cy <= (by1 >> 6); ++cy) {
+      for (int cx = bx0 >> 6; cx <= (bx1 >> 6); ++cx) {
+        Chunk& k = grid_.ChunkAt(cx, cy);
+        const int x0 = std::max(bx0, k.x0), y0 = std::max(by0, k.y0);
+        const int x1 = std::min(bx1, k.x1), y1 = std::min(by1, k.y1);
+        const int slot = stripe_ - cx + 1;
+        k.pending[next][slot].Add(x0, y0, x1, y1);
+        if (!now) continue;
+        k.pending[here][slot].Add(x0, y0, x1, y1);
+        if (&k == current) k.work.Add(x0, y0, x1, y1);
+      }
+    }
+  }
+
+  const uint64_t step_key_;
+  const int stripe_;
+  const int reach_;
+};
+
+// Rules, one file per family. Each updates the particle at (x, y), which has not moved yet
+// this step.
+void UpdatePowder(StepContext& c, int x, int y);
+void UpdateLiquid(StepContext& c, int x, int y);
+void UpdateGas(StepContext& c, int x, int y);
+void UpdateFire(StepContext& c, int x, int y);
+/// Burning, ignition and reactions, for any cell; returns true if the cell was replaced.
+bool UpdateBurning(StepContext& c, int x, int y);
+bool UpdateReactions(StepContext& c, int x, int y);
+
+/// Ages a gas or fire particle; returns true if it reached the end of its life and was replaced.
+bool AgeAndExpire(StepContext& c, int x, int y);
+/// Rises (or sinks) one cell by buoyancy with a random sideways flicker; true if it moved.
+bool Buoyant(StepContext& c, int x, int y);
+
+/// How a falling particle fared this step.
+enum class Fall { kBlocked, kHeld, kMoved };
+/// Falls straight down, accelerating, or sinks into a lighter fluid below. Shared by powders
+/// and liquids. On kMoved, (x, y) is updated to where the particle is now.
+Fall FallDown(StepContext& c, int& x, int& y);
+/// Slides to a free diagonal below, in random order. On kMoved, x and y are updated.
+Fall SlideDiagonal(StepContext& c, int& x, int& y);
+
+}  // namespace sandfall::detail

@@ -1,0 +1,75 @@
+// Compiled material tables: what the step reads per cell, as dense arrays indexed by id.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sandfall/engine.h"
+
+namespace sandfall::detail {
+
+/// A chance as a threshold on 16 random bits: an event happens when bits < chance.
+using Chance = uint32_t;
+inline constexpr Chance kAlways = 65536;
+inline constexpr Chance kNever = 0;
+inline Chance ToChance(float p) {
+  if (p <= 0.0f) return kNever;
+  if (p >= 1.0f) return kAlways;
+  return static_cast<Chance>(p * 65536.0f + 0.5f);
+}
+
+/// Gravity: quarter cells per step added to a falling particle's speed each step.
+inline constexpr int kGravity = 1;
+/// Chance per step that a liquid at rest for its cure time sets.
+inline constexpr float kCureChance = 0.05f;
+
+/// The compiled form of one material (about 48 bytes). Times over 255 steps are kept in
+/// "ticks" of `scale` steps: the timer drops by one with chance 1/scale each step.
+struct Props {
+  Kind kind = Kind::kStatic;
+  uint8_t terminal = 0;     // quarter cells per step
+  uint8_t dispersion = 0;   // cells per step
+  uint8_t look = 0;         // cells a liquid looks sideways for a drop
+  uint8_t friction = 4;     // quarter cells per step of speed lost while rolling
+  uint8_t settle_time = 0;  // steps
+  uint8_t calm_limit = 0;   // where a liquid's calm counter saturates
+  uint8_t cure_time = 0;    // steps, 0 = never
+  uint8_t cures_into = 0;
+  bool fluid = false;        // empty, liquid or gas: something heavier may take its place
+  bool reactive = false;     // has reactions of its own (as `a`)
+  bool flammable = false;
+  uint8_t burns_into = 0;
+  uint8_t decays_into = 0;
+  uint8_t burn_min = 0, burn_max = 0;  // ticks
+  uint8_t life_min = 0, life_max = 0;  // ticks, 0 = forever
+  Chance burn_tick = kAlways;          // chance per step the burn timer drops
+  Chance life_tick = kAlways;          // chance per step the life timer drops
+  Chance viscosity = kNever;           // chance per step a liquid holds still sideways
+  Chance flammability = kNever;
+  Chance flames = kNever;
+  Chance decay_yield = kAlways;
+  float density = 0.0f;
+};
+
+/// One reaction as the step applies it: partner, products and chance.
+struct Reaction {
+  uint8_t b = 0;
+  int16_t a_into = -1;  // -1 = unchanged
+  int16_t b_into = -1;
+  Chance chance = kNever;
+};
+
+struct Tables {
+  int count = 0;                  // materials, without the edge
+  std::array<Props, 256> props;   // by id; 255 is the edge of the world
+  std::vector<Chance> sink;       // [a * 256 + b]: a moving down takes b's place
+  std::vector<Chance> rise;       // [a * 256 + b]: a moving up takes b's place
+  std::vector<std::vector<Reaction>> reactions;  // by id of `a`
+  uint8_t fire = 0;               // id that burning cells count as in reactions
+  int reach = 1;                  // furthest cell any rule reads from the cell it updates
+  Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
+  Chance Rise(uint8_t a, uint8_t b) const { return rise[a * 256u + b]; }
+};
+
+}  // namespace sandfall::detail

@@ -1,0 +1,283 @@
+// World: storage, the step's order over stripes and chunks, painting, hashing and counts.
+#include <algorithm>
+#include <cstring>
+#include <thread>
+
+#include "step.h"
+#include "thread_pool.h"
+
+namespace sandfall {
+
+using detail::Chunk;
+using detail::Rect;
+using detail::StepContext;
+
+WorldDef DefaultWorldDef() { return WorldDef{}; }
+
+struct World::Impl {
+  WorldDef def;
+  std::shared_ptr<const MaterialTable> materials;
+  detail::Grid grid;
+  uint64_t step = 0;
+  uint64_t paints = 0;  // keys the random stream of painting
+  std::unique_ptr<detail::ThreadPool> pool;
+  std::vector<StepStats> stripe_stats;
+  StepStats stats;
+
+  explicit Impl(const WorldDef& d) : def(d), materials(d.materials) {
+    if (!materials) throw std::invalid_argument("WorldDef.materials is not set");
+    if (d.width < 1 || d.height < 1 || d.width > kMaxWorldSide || d.height > kMaxWorldSide)
+      throw std::invalid_argument("world size " + std::to_string(d.width) + "x" +
+                                  std::to_string(d.height) + " is outside 1x1 .. 8192x8192");
+    detail::Grid& g = grid;
+    g.w = d.width, g.h = d.height;
+    g.pad = kMaxReach + 2;
+    g.stride = g.w + 2 * g.pad;
+    Cell edge;
+    edge.material = kEdge;
+    g.storage.assign(static_cast<size_t>(g.stride) * static_cast<size_t>(g.h + 2 * g.pad), edge);
+    g.origin = g.storage.data() + static_cast<size_t>(g.pad) * g.stride + g.pad;
+    for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
+    g.moved_stride = (g.w + 7) / 8;
+    g.moved.assign(static_cast<size_t>(g.moved_stride) * g.h, 0);
+    g.cw = (g.w + kChunkSize - 1) / kChunkSize;
+    g.ch = (g.h + kChunkSize - 1) / kChunkSize;
+    g.chunks.resize(static_cast<size_t>(g.cw) * g.ch);
+    for (int cy = 0; cy < g.ch; ++cy) {
+      for (int cx = 0; cx < g.cw; ++cx) {
+        Chunk& k = g.ChunkAt(cx, cy);
+        k.x0 = cx * kChunkSize, k.y0 = cy * kChunkSize;
+        k.x1 = std::min(g.w, k.x0 + kChunkSize) - 1;
+        k.y1 = std::min(g.h, k.y0 + kChunkSize) - 1;
+      }
+    }
+    int threads = d.threads > 0 ? d.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, 64);
+    pool = std::make_unique<detail::ThreadPool>(threads);
+    stripe_stats.resize(static_cast<size_t>(g.cw));
+  }
+
+  const detail::Tables& tables() const { return materials->tables(); }
+
+  /// Marks a box that changed from outside the step (painting), for the next step.
+  void MarkOutside(int x0, int y0, int x1, int y1) {
+    const int r = tables().reach;
+    x0 = std::max(x0 - r, 0), y0 = std::max(y0 - r, 0);
+    x1 = std::min(x1 + r, grid.w - 1), y1 = std::min(y1 + r, grid.h - 1);
+    if (x0 > x1 || y0 > y1) return;
+    for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy) {
+      for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx) {
+        Chunk& k = grid.ChunkAt(cx, cy);
+        k.pending[step & 1][1].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
+                                   std::min(y1, k.y1));
+      }
+    }
+  }
+
+  static void UpdateCell(StepContext& c, int x, int y) {
+    const Cell& self = c.At(x, y);
+    if (self.material == 0 || c.Moved(x, y)) return;
+    const detail::Props& p = c.P(self);
+    if (p.kind == Kind::kStatic && !p.reactive && !self.Burning()) return;
+    c.Begin(x, y);
+    if (self.Burning()) {
+      if (detail::UpdateBurning(c, x, y)) return;
+    } else if (p.reactive && p.kind != Kind::kFire) {
+      if (detail::UpdateReactions(c, x, y)) return;
+    }
+    switch (p.kind) {
+      case Kind::kPowder: detail::UpdatePowder(c, x, y); break;
+      case Kind::kLiquid: detail::UpdateLiquid(c, x, y); break;
+      case Kind::kGas: detail::UpdateGas(c, x, y); break;
+      case Kind::kFire: detail::UpdateFire(c, x, y); break;
+      default: break;
+    }
+  }
+
+  void UpdateStripe(int stripe, uint64_t step_key) {
+    StepContext c(grid, tables(), step, step_key, stripe);
+    StepStats& st = stripe_stats[static_cast<size_t>(stripe)];
+    st = StepStats{};
+    for (int cy = grid.ch - 1; cy >= 0; --cy) {
+      Chunk& k = grid.ChunkAt(stripe, cy);
+      Rect r;
+      Rect(&pending)[3] = k.pending[step & 1];
+      if (def.sleep) {
+        for (Rect& p : pending) r.Add(p);
+      } else {
+        r = Rect{k.x0, k.y0, k.x1, k.y1};
+      }
+      for (Rect& p : pending) p = Rect{};
+      if (r.Empty()) continue;
+      k.work = r;
+      k.updated = true;
+      c.current = &k;
+      ++st.chunks_awake;
+      // Bottom row first; rows alternate direction, and so does each row from step to step.
+      // The bounds are read afresh: marks made while updating can widen them.
+      for (int y = k.work.y1; y >= k.work.y0; --y) {
+        if (((y ^ step) & 1) == 0) {
+          int x = k.work.x0;
+          for (; x <= k.work.x1; ++x) UpdateCell(c, x, y);
+          st.cells_visited += x - k.work.x0;
+        } else {
+          int x = k.work.x1;
+          for (; x >= k.work.x0; --x) UpdateCell(c, x, y);
+          st.cells_visited += k.work.x1 - x;
+        }
+      }
+      c.current = nullptr;
+    }
+  }
+
+  void StepOnce() {
+    const uint64_t step_key = detail::Mix64(def.seed ^ detail::Mix64(step + 0x5eedULL));
+    const int first = static_cast<int>(step & 1);
+    std::vector<int> stripes;
+    for (int pass = 0; pass < 2; ++pass) {
+      stripes.clear();
+      for (int s = first ^ pass; s < grid.cw; s += 2) stripes.push_back(s);
+      pool->Run(static_cast<int>(stripes.size()),
+                [&](int i) { UpdateStripe(stripes[static_cast<size_t>(i)], step_key); });
+    }
+    stats = StepStats{};
+    for (const StepStats& s : stripe_stats) {
+      stats.chunks_awake += s.chunks_awake;
+      stats.cells_visited += s.cells_visited;
+    }
+    // Forget who moved: every moved bit lies in a chunk that was updated or is marked. Marks
+    // for this step that came after a chunk's update are also marked for the next: drop them.
+    const int here = static_cast<int>(step & 1);
+    for (Chunk& k : grid.chunks) {
+      bool marked = false;
+      for (const auto& parity : k.pending)
+        for (const Rect& p : parity) marked = marked || !p.Empty();
+      for (Rect& p : k.pending[here]) p = Rect{};
+      if (!k.updated && !marked) continue;
+      k.updated = false;
+      const int b0 = k.x0 >> 3, b1 = k.x1 >> 3;
+      for (int y = k.y0; y <= k.y1; ++y)
+        std::memset(&grid.moved[static_cast<size_t>(y * grid.moved_stride + b0)], 0,
+                    static_cast<size_t>(b1 - b0 + 1));
+    }
+    ++step;
+  }
+
+  /// The random stream for cells made outside the step (painting, loading).
+  Cell FreshOutside(int x, int y, int material, uint64_t salt) {
+    StepContext c(grid, tables(), step, detail::Mix64(def.seed ^ detail::Mix64(salt)), 1);
+    c.Begin(x, y);
+    return c.Fresh(material);
+  }
+};
+
+World::World(const WorldDef& def) : impl_(std::make_unique<Impl>(def)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+int World::Width() const { return impl_->grid.w; }
+int World::Height() const { return impl_->grid.h; }
+uint64_t World::Seed() const { return impl_->def.seed; }
+uint64_t World::StepCount() const { return impl_->step; }
+const MaterialTable& World::Materials() const { return *impl_->materials; }
+const std::shared_ptr<const MaterialTable>& World::MaterialsPtr() const {
+  return impl_->materials;
+}
+const StepStats& World::LastStepStats() const { return impl_->stats; }
+
+void World::Step() { impl_->StepOnce(); }
+void World::Step(int steps) {
+  for (int i = 0; i < steps; ++i) impl_->StepOnce();
+}
+
+CellView World::Cells() const {
+  const detail::Grid& g = impl_->grid;
+  return CellView{g.origin, g.w, g.h, g.stride};
+}
+
+bool World::Inside(int x, int y) const {
+  return x >= 0 && y >= 0 && x < impl_->grid.w && y < impl_->grid.h;
+}
+
+const Cell& World::At(int x, int y) const { return impl_->grid.At(x, y); }
+
+void World::Set(int x, int y, int material) {
+  if (!Inside(x, y) || material < 0 || material >= Materials().Size()) return;
+  // Keyed by position and a counter of edits, so the same edits give the same cells.
+  SetCell(x, y, impl_->FreshOutside(x, y, material, ~impl_->paints));
+  ++impl_->paints;
+}
+
+void World::SetCell(int x, int y, Cell cell) {
+  if (!Inside(x, y) || cell.material >= Materials().Size()) return;
+  impl_->grid.At(x, y) = cell;
+  impl_->MarkOutside(x, y, x, y);
+}
+
+int64_t World::Paint(int cx, int cy, int radius, int material, float density, int only_over) {
+  if (material < 0 || material >= Materials().Size()) return 0;
+  radius = std::clamp(radius, 0, kMaxWorldSide);
+  const uint64_t salt = ++impl_->paints;
+  const uint32_t keep = detail::ToChance(density);
+  int64_t changed = 0;
+  int bx0 = impl_->grid.w, by0 = impl_->grid.h, bx1 = -1, by1 = -1;
+  for (int y = std::max(cy - radius, 0); y <= std::min(cy + radius, Height() - 1); ++y) {
+    for (int x = std::max(cx - radius, 0); x <= std::min(cx + radius, Width() - 1); ++x) {
+      const int dx = x - cx, dy = y - cy;
+      if (dx * dx + dy * dy > radius * radius + radius) continue;
+      Cell& cell = impl_->grid.At(x, y);
+      if (only_over >= 0 && cell.material != only_over) continue;
+      Cell fresh = impl_->FreshOutside(x, y, material, salt);
+      detail::CellRandom r;
+      r.Reset(detail::Mix64(salt * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(y) * 65537 + x));
+      if (!r.Roll(keep)) continue;
+      if (cell.material == material) continue;
+      cell = fresh;
+      ++changed;
+      bx0 = std::min(bx0, x), by0 = std::min(by0, y);
+      bx1 = std::max(bx1, x), by1 = std::max(by1, y);
+    }
+  }
+  if (changed > 0) impl_->MarkOutside(bx0, by0, bx1, by1);
+  return changed;
+}
+
+void World::Clear() {
+  detail::Grid& g = impl_->grid;
+  for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
+  impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
+}
+
+uint64_t World::Hash() const {
+  const detail::Grid& g = impl_->grid;
+  uint64_t h = 0xcbf29ce484222325ULL;
+  auto mix = [&h](uint64_t v) { h = (h ^ v) * 0x100000001b3ULL; };
+  mix(static_cast<uint64_t>(g.w));
+  mix(static_cast<uint64_t>(g.h));
+  for (int y = 0; y < g.h; ++y) {
+    const Cell* row = &g.At(0, y);
+    for (int x = 0; x < g.w; ++x) {
+      const Cell& c = row[x];
+      mix(c.material | (c.shade << 8) | (c.timer << 16) | (static_cast<uint64_t>(c.state) << 24));
+    }
+  }
+  return detail::Mix64(h);
+}
+
+std::vector<int64_t> World::Counts() const {
+  std::vector<int64_t> counts(static_cast<size_t>(Materials().Size()), 0);
+  const detail::Grid& g = impl_->grid;
+  for (int y = 0; y < g.h; ++y) {
+    const Cell* row = &g.At(0, y);
+    for (int x = 0; x < g.w; ++x) ++counts[row[x].material];
+  }
+  return counts;
+}
+
+int64_t World::Particles() const {
+  std::vector<int64_t> counts = Counts();
+  return static_cast<int64_t>(Width()) * Height() - counts[0];
+}
+
+}  // namespace sandfall

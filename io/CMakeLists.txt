@@ -1,0 +1,18 @@
+# sandfall_io: materials files, scene PNGs, PNG writing, atomic file writes.
+find_package(PNG REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+set(materials_toml ${PROJECT_SOURCE_DIR}/data/materials.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${materials_toml})
+file(READ ${materials_toml} SANDFALL_MATERIALS_TOML)
+configure_file(src/default_materials.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp @ONLY)
+
+add_library(sandfall_io
+  src/materials_file.cpp
+  src/files.cpp
+  src/png.cpp
+  src/scene.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp
+)
+target_include_directories(sandfall_io PUBLIC include PRIVATE src)
+target_link_libraries(sandfall_io PUBLIC sandfall_engine PRIVATE PNG::PNG tomlplusplus::tomlplusplus)

@@ -1,0 +1,270 @@
+// The materials file: TOML in, MaterialTable out. This file checks the shape (known keys,
+// types) and keeps every key's line; the engine checks the meaning, and its errors are
+// mapped back to the line that caused them.
+#include <map>
+#include <mutex>
+#include <set>
+
+#include <toml++/toml.h>
+
+#include "sandfall/io.h"
+
+namespace sandfall::io {
+
+extern const char kDefaultMaterialsToml[];
+
+namespace {
+
+constexpr size_t kMaxMaterialsFileBytes = 4 << 20;
+
+const std::set<std::string_view> kMaterialKeys = {
+    "name",         "description", "color",      "kind",       "density",     "shade",
+    "glow",         "terminal_speed", "dispersion", "viscosity", "friction", "settle_time",
+    "flammability", "burn_time",   "flames",     "burns_into", "life",        "decays_into",
+    "decay_yield",  "cure_time",   "cures_into"};
+const std::set<std::string_view> kReactionKeys = {"a", "b", "a_into", "b_into", "chance"};
+
+/// Where each entry and each of its keys sits in the file.
+struct Lines {
+  std::vector<int> entry;
+  std::vector<std::map<std::string, int>> keys;
+  int Of(int index, const std::string& key) const {
+    if (index < 0 || index >= static_cast<int>(entry.size())) return 1;
+    auto it = keys[static_cast<size_t>(index)].find(key);
+    return it != keys[static_cast<size_t>(index)].end() ? it->second
+                                                        : entry[static_cast<size_t>(index)];
+  }
+};
+
+class Reader {
+ public:
+  Reader(const std::string& file, const toml::table& t, std::string what, int line)
+      : file_(file), t_(t), what_(std::move(what)), line_(line) {}
+
+  [[noreturn]] void Fail(int line, const std::string& message) const {
+    throw Error(Error::Kind::kInput, file_ + ":" + std::to_string(line) + ": " + message);
+  }
+  [[noreturn]] void Fail(const toml::node& n, const std::string& key, const std::string& m) const {
+    Fail(static_cast<int>(n.source().begin.line), what_ + ": " + key + ": " + m);
+  }
+
+  void CheckKeys(const std::set<std::string_view>& known) const {
+    for (auto&& [k, v] : t_) {
+      if (!known.count(k.str()))
+        Fail(v, std::string(k.str()), "unknown key (known keys are listed in docs/materials.md)");
+    }
+  }
+
+  const toml::node* Get(const char* key) const { return t_.get(key); }
+
+  bool String(const char* key, std::string& out) const {
+    const toml::node* n = Get(key);
+    if (!n) return false;
+    if (!n->is_string()) Fail(*n, key, "must be a string");
+    out = n->as_string()->get();
+    return true;
+  }
+  void Number(const char* key, float& out) const {
+    const toml::node* n = Get(key);
+    if (!n) return;
+    if (!n->is_number()) Fail(*n, key, "must be a number");
+    out = static_cast<float>(n->value<double>().value_or(0.0));
+  }
+  void Int(const char* key, int& out) const {
+    const toml::node* n = Get(key);
+    if (!n) return;
+    if (!n->is_integer()) Fail(*n, key, "must be a whole number");
+    int64_t v = n->as_integer()->get();
+    if (v < -1000000 || v > 1000000) Fail(*n, key, "out of range");
+    out = static_cast<int>(v);
+  }
+  /// A whole number, or a pair [min, max] of them.
+  void Range(const char* key, int& lo, int& hi) const {
+    const toml::node* n = Get(key);
+    if (!n) return;
+    if (n->is_integer()) {
+      Int(key, lo);
+      hi = lo;
+      return;
+    }
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer())
+      Fail(*n, key, "must be a whole number or a pair [min, max]");
+    int64_t v0 = (*a)[0].as_integer()->get(), v1 = (*a)[1].as_integer()->get();
+    if (v0 < 0 || v1 > 1000000 || v0 > v1) Fail(*n, key, "must be 0 <= min <= max");
+    lo = static_cast<int>(v0), hi = static_cast<int>(v1);
+  }
+  int KeyLine(const char* key) const {
+    const toml::node* n = Get(key);
+    return n ? static_cast<int>(n->source().begin.line) : line_;
+  }
+
+ private:
+  const std::string& file_;
+  const toml::table& t_;
+  std::string what_;
+  int line_;
+};
+
+uint32_t ParseColor(const Reader& r, const char* key) {
+  std::string s;
+  if (!r.String(key, s)) r.Fail(r.KeyLine(key), std::string("missing key ") + key);
+  bool ok = s.size() == 7 && s[0] == '#';
+  uint32_t v = 0;
+  for (size_t i = 1; ok && i < s.size(); ++i) {
+    char c = s[i];
+    int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10
+            : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    if (d < 0) ok = false;
+    v = v * 16 + static_cast<uint32_t>(std::max(d, 0));
+  }
+  if (!ok) r.Fail(*r.Get(key), key, "must be a colour \"#rrggbb\", not \"" + s + "\"");
+  return v;
+}
+
+Kind ParseKind(const Reader& r) {
+  std::string s;
+  if (!r.String("kind", s)) r.Fail(r.KeyLine("kind"), "missing key kind");
+  for (Kind k : {Kind::kEmpty, Kind::kStatic, Kind::kPowder, Kind::kLiquid, Kind::kGas,
+                 Kind::kFire})
+    if (KindName(k) == s) return k;
+  r.Fail(*r.Get("kind"), "kind",
+         "unknown kind \"" + s + "\" (empty, static, powder, liquid, gas or fire)");
+}
+
+void Record(Lines& lines, const toml::table& t, int line) {
+  lines.entry.push_back(line);
+  std::map<std::string, int> keys;
+  for (auto&& [k, v] : t) keys[std::string(k.str())] = static_cast<int>(v.source().begin.line);
+  lines.keys.push_back(std::move(keys));
+}
+
+const toml::array* EntryArray(const std::string& file, const toml::table& root, const char* key) {
+  const toml::node* n = root.get(key);
+  if (!n) return nullptr;
+  if (!n->is_array_of_tables())
+    throw Error(Error::Kind::kInput, file + ":" + std::to_string(n->source().begin.line) + ": " +
+                                         key + ": must be written as [[" + key + "]] tables");
+  return n->as_array();
+}
+
+}  // namespace
+
+std::string_view KindName(Kind kind) {
+  switch (kind) {
+    case Kind::kEmpty: return "empty";
+    case Kind::kStatic: return "static";
+    case Kind::kPowder: return "powder";
+    case Kind::kLiquid: return "liquid";
+    case Kind::kGas: return "gas";
+    case Kind::kFire: return "fire";
+  }
+  return "static";
+}
+
+std::string ColorHex(uint32_t rgb) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%06x", rgb & 0xFFFFFF);
+  return buf;
+}
+
+std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text, const std::string& file) {
+  if (text.size() > kMaxMaterialsFileBytes)
+    throw Error(Error::Kind::kInput, file + ": materials file is larger than 4 MiB");
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(file));
+  } catch (const toml::parse_error& e) {
+    std::string what(e.description());
+    throw Error(Error::Kind::kInput,
+                file + ":" + std::to_string(e.source().begin.line) + ": " + what);
+  }
+  for (auto&& [k, v] : root) {
+    if (k.str() != "material" && k.str() != "reaction")
+      throw Error(Error::Kind::kInput, file + ":" + std::to_string(v.source().begin.line) +
+                                           ": unknown key " + std::string(k.str()) +
+                                           " (expected [[material]] and [[reaction]] tables)");
+  }
+
+  std::vector<MaterialDef> materials;
+  std::vector<ReactionDef> reactions;
+  Lines material_lines, reaction_lines;
+  if (const toml::array* list = EntryArray(file, root, "material")) {
+    for (const toml::node& node : *list) {
+      const toml::table& t = *node.as_table();
+      int line = static_cast<int>(t.source().begin.line);
+      std::string label = "material " + std::to_string(materials.size() + 1);
+      if (const toml::node* n = t.get("name"); n && n->is_string())
+        label = "material \"" + n->as_string()->get() + "\"";
+      Reader r(file, t, label, line);
+      r.CheckKeys(kMaterialKeys);
+      MaterialDef m;
+      if (!r.String("name", m.name)) r.Fail(line, label + ": missing key name");
+      r.String("description", m.description);
+      m.color = ParseColor(r, "color");
+      m.kind = ParseKind(r);
+      r.Number("density", m.density);
+      r.Number("shade", m.shade);
+      r.Number("glow", m.glow);
+      r.Number("terminal_speed", m.terminal_speed);
+      r.Int("dispersion", m.dispersion);
+      r.Number("viscosity", m.viscosity);
+      r.Number("friction", m.friction);
+      r.Int("settle_time", m.settle_time);
+      r.Number("flammability", m.flammability);
+      r.Range("burn_time", m.burn_time_min, m.burn_time_max);
+      r.Number("flames", m.flames);
+      r.String("burns_into", m.burns_into);
+      r.Range("life", m.life_min, m.life_max);
+      r.String("decays_into", m.decays_into);
+      r.Number("decay_yield", m.decay_yield);
+      r.Int("cure_time", m.cure_time);
+      r.String("cures_into", m.cures_into);
+      Record(material_lines, t, line);
+      materials.push_back(std::move(m));
+    }
+  }
+  if (const toml::array* list = EntryArray(file, root, "reaction")) {
+    for (const toml::node& node : *list) {
+      const toml::table& t = *node.as_table();
+      int line = static_cast<int>(t.source().begin.line);
+      Reader r(file, t, "reaction " + std::to_string(reactions.size() + 1), line);
+      r.CheckKeys(kReactionKeys);
+      ReactionDef d;
+      if (!r.String("a", d.a)) r.Fail(line, "reaction: missing key a");
+      if (!r.String("b", d.b)) r.Fail(line, "reaction: missing key b");
+      r.String("a_into", d.a_into);
+      r.String("b_into", d.b_into);
+      r.Number("chance", d.chance);
+      Record(reaction_lines, t, line);
+      reactions.push_back(std::move(d));
+    }
+  }
+  if (materials.empty()) throw Error(Error::Kind::kInput, file + ": no [[material]] entries");
+
+  try {
+    return std::make_shared<const MaterialTable>(std::move(materials), std::move(reactions));
+  } catch (const MaterialError& e) {
+    const Lines& lines =
+        e.where == MaterialError::Where::kReaction ? reaction_lines : material_lines;
+    int line = lines.Of(e.index, e.key);
+    throw Error(Error::Kind::kInput, file + ":" + std::to_string(line) + ": " + e.key + ": " + e.what());
+  }
+}
+
+std::shared_ptr<const MaterialTable> LoadMaterials(const std::string& path) {
+  std::vector<uint8_t> bytes = ReadFile(path, kMaxMaterialsFileBytes);
+  return ParseMaterials(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                        path);
+}
+
+std::string_view DefaultMaterialsText() { return kDefaultMaterialsToml; }
+
+std::shared_ptr<const MaterialTable> DefaultMaterials() {
+  static std::shared_ptr<const MaterialTable> table;
+  static std::once_flag once;
+  std::call_once(once, [] { table = ParseMaterials(DefaultMaterialsText(), "materials.toml"); });
+  return table;
+}
+
+}  // namespace sandfall::io

@@ -1,0 +1,189 @@
+// The renderer: a palette per material and shade, fire colours by age, and a soft glow
+// computed at quarter resolution.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "sandfall/render.h"
+
+namespace sandfall::render {
+namespace {
+
+struct Rgb {
+  float r, g, b;
+};
+
+constexpr int kShades = 16;
+constexpr int kGlowScale = 4;  // glow is computed on blocks of 4x4 cells
+
+Rgb Unpack(uint32_t c) {
+  return {static_cast<float>((c >> 16) & 0xFF), static_cast<float>((c >> 8) & 0xFF),
+          static_cast<float>(c & 0xFF)};
+}
+
+Rgb Lerp(Rgb a, Rgb b, float t) {
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
+
+uint8_t Byte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f)); }
+
+/// Flame colour by heat 0..1: deep red, orange, yellow, near white.
+Rgb FlameColor(float heat) {
+  static const Rgb stops[] = {{90, 10, 4}, {220, 60, 10}, {255, 150, 30}, {255, 230, 150}};
+  heat = std::clamp(heat, 0.0f, 0.999f) * 3.0f;
+  int i = static_cast<int>(heat);
+  return Lerp(stops[i], stops[i + 1], heat - static_cast<float>(i));
+}
+
+uint32_t Hash32(uint32_t v) {
+  v ^= v >> 16;
+  v *= 0x7feb352dU;
+  v ^= v >> 15;
+  v *= 0x846ca68bU;
+  return v ^ (v >> 16);
+}
+
+/// Share of its life a gas or fire particle has left, from its timer (kept in ticks of
+/// ceil(life_max / 255) steps, as the engine does).
+float LifeLeft(const MaterialDef& m, uint8_t timer) {
+  if (m.life_max <= 0) return 1.0f;
+  const int scale = std::max(1, (m.life_max + 254) / 255);
+  const int ticks = std::max(1, m.life_max / scale);
+  return std::min(1.0f, static_cast<float>(timer) / static_cast<float>(ticks));
+}
+
+/// Per-material palettes: each shade a slightly different brightness and warmth.
+struct Palette {
+  std::vector<std::array<Rgb, kShades>> colors;
+  std::vector<float> glow;
+  explicit Palette(const MaterialTable& table) {
+    colors.resize(256);
+    glow.assign(256, 0.0f);
+    for (int id = 0; id < table.Size(); ++id) {
+      const MaterialDef& m = table.Def(id);
+      Rgb base = Unpack(m.color);
+      for (int s = 0; s < kShades; ++s) {
+        float t = (static_cast<float>(s) / (kShades - 1) - 0.5f) * 2.0f * m.shade;
+        colors[static_cast<size_t>(id)][static_cast<size_t>(s)] = {
+            base.r * (1.0f + t * 1.05f), base.g * (1.0f + t), base.b * (1.0f + t * 0.95f)};
+      }
+      glow[static_cast<size_t>(id)] = m.glow;
+    }
+  }
+};
+
+}  // namespace
+
+void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
+  const int w = world.Width(), h = world.Height();
+  if (rgba.size() < static_cast<size_t>(w) * h * 4) return;
+  const MaterialTable& table = world.Materials();
+  // The palette is rebuilt only when the table changes.
+  static thread_local const MaterialTable* cached = nullptr;
+  static thread_local std::unique_ptr<Palette> palette;
+  if (cached != &table) {
+    palette = std::make_unique<Palette>(table);
+    cached = &table;
+  }
+  const uint32_t frame = static_cast<uint32_t>(world.StepCount());
+  const CellView cells = world.Cells();
+
+  const int gw = (w + kGlowScale - 1) / kGlowScale, gh = (h + kGlowScale - 1) / kGlowScale;
+  std::vector<Rgb> light;
+  bool any_light = false;
+  if (options.glow) light.assign(static_cast<size_t>(gw) * gh, Rgb{0, 0, 0});
+
+  for (int y = 0; y < h; ++y) {
+    // Background: a faint vertical gradient, darker towards the floor.
+    const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
+    const Rgb sky = Lerp({20, 22, 32}, {8, 9, 13}, fy);
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    std::span<const Cell> row = cells.Row(y);
+    for (int x = 0; x < w; ++x) {
+      const Cell& c = row[static_cast<size_t>(x)];
+      Rgb color;
+      float emit = 0.0f;
+      if (c.material == 0) {
+        color = sky;
+      } else {
+        const MaterialDef& m = table.Def(c.material);
+        color = palette->colors[c.material][static_cast<size_t>(c.shade >> 4)];
+        const uint32_t flicker = Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * w + x));
+        if (m.kind == Kind::kFire) {
+          const float age = LifeLeft(m, c.timer);
+          const float heat = 0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
+          color = FlameColor(heat);
+          emit = palette->glow[c.material];
+        } else if (c.Burning()) {
+          const float heat = 0.35f + 0.5f * static_cast<float>(flicker & 0xFF) / 255.0f;
+          color = Lerp(color, FlameColor(heat), 0.7f);
+          emit = 0.6f;
+        } else if (palette->glow[c.material] > 0.0f) {
+          emit = palette->glow[c.material];
+        }
+      }
+      if (emit > 0.0f && options.glow) {
+        Rgb& l = light[static_cast<size_t>(y / kGlowScale) * gw + x / kGlowScale];
+        l.r += color.r * emit, l.g += color.g * emit, l.b += color.b * emit;
+        any_light = true;
+      }
+      out[x * 4 + 0] = Byte(color.r);
+      out[x * 4 + 1] = Byte(color.g);
+      out[x * 4 + 2] = Byte(color.b);
+      out[x * 4 + 3] = 255;
+    }
+  }
+  if (!any_light) return;
+
+  // Blur the light twice with a box of 7 blocks, across then down, then add it.
+  std::vector<Rgb> tmp(light.size());
+  const int r = 3;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int y = 0; y < gh; ++y) {
+      for (int x = 0; x < gw; ++x) {
+        Rgb s{0, 0, 0};
+        for (int k = std::max(0, x - r); k <= std::min(gw - 1, x + r); ++k) {
+          const Rgb& v = light[static_cast<size_t>(y) * gw + k];
+          s.r += v.r, s.g += v.g, s.b += v.b;
+        }
+        tmp[static_cast<size_t>(y) * gw + x] = s;
+      }
+    }
+    for (int y = 0; y < gh; ++y) {
+      for (int x = 0; x < gw; ++x) {
+        Rgb s{0, 0, 0};
+        for (int k = std::max(0, y - r); k <= std::min(gh - 1, y + r); ++k) {
+          const Rgb& v = tmp[static_cast<size_t>(k) * gw + x];
+          s.r += v.r, s.g += v.g, s.b += v.b;
+        }
+        light[static_cast<size_t>(y) * gw + x] = s;
+      }
+    }
+  }
+  // Each block's light was summed over 16 cells and spread over (2r+1)^4 blocks.
+  const float norm = 0.9f / (static_cast<float>(kGlowScale * kGlowScale) * 49.0f) * 6.0f;
+  for (int y = 0; y < h; ++y) {
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    // Bilinear between block centres.
+    const float gy = (static_cast<float>(y) + 0.5f) / kGlowScale - 0.5f;
+    const int y0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh - 1);
+    const int y1 = std::min(y0 + 1, gh - 1);
+    const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
+    for (int x = 0; x < w; ++x) {
+      const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
+      const int x0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw - 1);
+      const int x1 = std::min(x0 + 1, gw - 1);
+      const float tx = std::clamp(gx - static_cast<float>(x0), 0.0f, 1.0f);
+      const Rgb a = Lerp(light[static_cast<size_t>(y0) * gw + x0], light[static_cast<size_t>(y0) * gw + x1], tx);
+      const Rgb b = Lerp(light[static_cast<size_t>(y1) * gw + x0], light[static_cast<size_t>(y1) * gw + x1], tx);
+      const Rgb l = Lerp(a, b, ty);
+      if (l.r + l.g + l.b < 0.5f) continue;
+      out[x * 4 + 0] = Byte(out[x * 4 + 0] + l.r * norm);
+      out[x * 4 + 1] = Byte(out[x * 4 + 1] + l.g * norm);
+      out[x * 4 + 2] = Byte(out[x * 4 + 2] + l.b * norm);
+    }
+  }
+}
+
+}  // namespace sandfall::render

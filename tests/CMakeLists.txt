@@ -1,0 +1,29 @@
+# Tests, mirroring the source tree. Each test states a behaviour in its name.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(sandfall_test_support STATIC support/grid.cpp)
+target_include_directories(sandfall_test_support PUBLIC support)
+target_link_libraries(sandfall_test_support PUBLIC sandfall_engine sandfall_io GTest::gtest)
+
+function(sandfall_test name)
+  if(NOT ARGN)
+    return()
+  endif()
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sandfall_test_support sandfall_render GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SANDFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SANDFALL_BINARY="$<TARGET_FILE:sandfall>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB engine_tests CONFIGURE_DEPENDS engine/*_test.cpp)
+sandfall_test(engine_tests ${engine_tests})
+file(GLOB io_tests CONFIGURE_DEPENDS io/*_test.cpp)
+sandfall_test(io_tests ${io_tests})
+file(GLOB cli_tests CONFIGURE_DEPENDS cli/*_test.cpp)
+sandfall_test(cli_tests ${cli_tests})
+if(TARGET cli_tests)
+  add_dependencies(cli_tests sandfall)
+endif()

@@ -1,0 +1,181 @@
+// make_scenes: draws the demo scenes in scenes/ as scene PNGs (each pixel a material's colour).
+// Usage: make_scenes OUTDIR. The committed PNGs were made with it; run it after changing it.
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "sandfall/io.h"
+
+namespace {
+
+using sandfall::io::Image;
+
+class Canvas {
+ public:
+  Canvas(int w, int h) : image_(w, h), table_(sandfall::io::DefaultMaterials()) {}
+
+  void Set(int x, int y, const char* material) {
+    if (x < 0 || y < 0 || x >= image_.width || y >= image_.height) return;
+    int id = table_->Find(material);
+    if (id < 0) {
+      std::fprintf(stderr, "make_scenes: unknown material %s\n", material);
+      std::exit(1);
+    }
+    uint32_t rgb = table_->Def(id).color;
+    uint8_t* p = &image_.rgba[(static_cast<size_t>(y) * image_.width + x) * 4];
+    p[0] = static_cast<uint8_t>(rgb >> 16), p[1] = static_cast<uint8_t>(rgb >> 8);
+    p[2] = static_cast<uint8_t>(rgb), p[3] = id == 0 ? 0 : 255;
+  }
+  void Rect(int x0, int y0, int x1, int y1, const char* m) {
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) Set(x, y, m);
+  }
+  void Line(double x0, double y0, double x1, double y1, double thick, const char* m) {
+    double len = std::hypot(x1 - x0, y1 - y0);
+    int n = static_cast<int>(len * 2) + 1;
+    for (int i = 0; i <= n; ++i) {
+      double t = static_cast<double>(i) / n;
+      Disc(x0 + (x1 - x0) * t, y0 + (y1 - y0) * t, thick / 2, m);
+    }
+  }
+  void Disc(double cx, double cy, double r, const char* m) {
+    for (int y = static_cast<int>(cy - r) - 1; y <= static_cast<int>(cy + r) + 1; ++y)
+      for (int x = static_cast<int>(cx - r) - 1; x <= static_cast<int>(cx + r) + 1; ++x)
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) Set(x, y, m);
+  }
+  /// Fills where `inside` holds, each cell with `share` probability.
+  void Fill(const std::function<bool(int, int)>& inside, const char* m, double share = 1.0) {
+    for (int y = 0; y < image_.height; ++y)
+      for (int x = 0; x < image_.width; ++x)
+        if (inside(x, y) && (share >= 1.0 || uniform_(rng_) < share)) Set(x, y, m);
+  }
+  /// Walls around the whole scene.
+  void Box(int thick, const char* m = "wall") {
+    Rect(0, 0, image_.width - 1, thick - 1, m);
+    Rect(0, image_.height - thick, image_.width - 1, image_.height - 1, m);
+    Rect(0, 0, thick - 1, image_.height - 1, m);
+    Rect(image_.width - thick, 0, image_.width - 1, image_.height - 1, m);
+  }
+  void Save(const std::string& path) { sandfall::io::WritePng(path, image_); }
+  int W() const { return image_.width; }
+  int H() const { return image_.height; }
+
+ private:
+  Image image_;
+  std::shared_ptr<const sandfall::MaterialTable> table_;
+  std::mt19937 rng_{12345};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+};
+
+void Hourglass(const std::string& dir) {
+  Canvas c(240, 360);
+  const double cx = 120, top = 20, mid = 180, bottom = 340, half = 100, neck = 4;
+  c.Line(cx - half, top, cx + half, top, 4, "wall");
+  c.Line(cx - half, bottom, cx + half, bottom, 4, "wall");
+  c.Line(cx - half, top, cx - neck, mid, 4, "wall");
+  c.Line(cx + half, top, cx + neck, mid, 4, "wall");
+  c.Line(cx - neck, mid, cx - half, bottom, 4, "wall");
+  c.Line(cx + neck, mid, cx + half, bottom, 4, "wall");
+  // Sand in the upper bulb, up to a level below the lid.
+  c.Fill(
+      [&](int x, int y) {
+        if (y < 60 || y > mid - 8) return false;
+        double w = half - (half - neck) * (y - top) / (mid - top) - 6;
+        return std::abs(x - cx) < w;
+      },
+      "sand");
+  c.Save(dir + "/hourglass.png");
+}
+
+void OilOnWater(const std::string& dir) {
+  Canvas c(300, 240);
+  c.Box(4);
+  // Oil poured in first lies at the bottom; the water above it must sink through it.
+  c.Rect(4, 150, 295, 235, "oil");
+  c.Rect(4, 60, 295, 149, "water");
+  c.Save(dir + "/oil_on_water.png");
+}
+
+void Campfire(const std::string& dir) {
+  Canvas c(320, 260);
+  c.Box(4);
+  c.Rect(4, 236, 315, 255, "stone");
+  // A wooden roof on two posts.
+  c.Rect(60, 70, 260, 77, "wood");
+  c.Rect(70, 78, 77, 235, "wood");
+  c.Rect(243, 78, 250, 235, "wood");
+  // Logs, crossed, with a spark at their foot.
+  c.Line(130, 234, 185, 214, 6, "wood");
+  c.Line(190, 234, 135, 214, 6, "wood");
+  c.Rect(150, 226, 170, 232, "fire");
+  c.Save(dir + "/campfire.png");
+}
+
+void CementPour(const std::string& dir) {
+  Canvas c(300, 320);
+  c.Box(4);
+  // A water tank with a column of cement falling into it.
+  c.Rect(40, 180, 44, 315, "wall");
+  c.Rect(255, 180, 259, 315, "wall");
+  c.Rect(45, 200, 254, 315, "water");
+  c.Rect(120, 20, 180, 120, "cement");
+  c.Save(dir + "/cement_pour.png");
+}
+
+void SandAndWater(const std::string& dir) {
+  Canvas c(320, 320);
+  c.Box(4);
+  c.Line(40, 200, 150, 240, 5, "wall");
+  c.Line(280, 200, 170, 240, 5, "wall");
+  c.Fill([](int x, int y) { return y > 20 && y < 130 && x > 20 && x < 300; }, "sand", 0.3);
+  c.Fill([](int x, int y) { return y > 20 && y < 130 && x > 20 && x < 300; }, "water", 0.25);
+  c.Save(dir + "/sand_and_water.png");
+}
+
+void Demo(const std::string& dir) {
+  Canvas c(600, 600);
+  c.Box(6);
+  // Left: a sand funnel over a water basin.
+  c.Line(40, 120, 140, 200, 5, "wall");
+  c.Line(260, 120, 160, 200, 5, "wall");
+  c.Fill([](int x, int y) { return y > 30 && y < 150 && x > 60 && x < 240 && y > 30 + (x < 150 ? (150 - x) / 3 : (x - 150) / 3); }, "sand");
+  c.Rect(20, 460, 24, 593, "wall");
+  c.Rect(280, 460, 284, 593, "wall");
+  c.Rect(25, 500, 279, 593, "water");
+  // Right: oil over water in a tank, and a wooden hut with a fire under it.
+  c.Rect(330, 300, 334, 593, "wall");
+  c.Rect(565, 300, 569, 593, "wall");
+  c.Rect(335, 480, 564, 593, "water");
+  c.Rect(335, 420, 564, 479, "oil");
+  c.Rect(380, 160, 520, 166, "wood");
+  c.Rect(385, 167, 391, 260, "wood");
+  c.Rect(509, 167, 515, 260, "wood");
+  c.Rect(300, 261, 594, 266, "concrete");
+  c.Line(420, 258, 480, 240, 6, "wood");
+  c.Line(480, 258, 420, 240, 6, "wood");
+  c.Rect(440, 250, 460, 256, "fire");
+  // Top right: cement waiting to pour.
+  c.Rect(420, 40, 500, 90, "cement");
+  c.Line(400, 100, 445, 120, 4, "wall");
+  c.Line(520, 100, 475, 120, 4, "wall");
+  c.Save(dir + "/demo.png");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: make_scenes OUTDIR\n");
+    return 2;
+  }
+  std::string dir = argv[1];
+  Hourglass(dir);
+  OilOnWater(dir);
+  Campfire(dir);
+  CementPour(dir);
+  SandAndWater(dir);
+  Demo(dir);
+  return 0;
+}
