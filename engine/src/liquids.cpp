@@ -107,10 +107,6 @@ void UpdateLiquid(StepContext& c, int x, int y) {
   }
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
-  if (self.Speed() != 0) {
-    self.SetSpeed(0);
-    c.Awake(x, y);
-  }
   if (Spread(c, x, y, self, p)) return;
   // At rest here.
   if (p.cure_time > 0 && !self.Burning() && self.timer >= p.cure_time) {

@@ -152,8 +152,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.terminal = static_cast<uint8_t>(std::lround(m.terminal_speed * 4.0f));
     p.dispersion = static_cast<uint8_t>(m.dispersion);
     p.look = static_cast<uint8_t>(std::min(kMaxReach, 2 * m.dispersion));
-    p.friction = static_cast<uint8_t>(std::clamp<long>(std::lround(m.friction * 16.0f), 1, 63));
+    p.round_share = static_cast<uint8_t>(std::clamp<long>(std::lround((1.0f - m.friction) * 256.0f), 0, 255));
     p.viscosity = ToChance(m.viscosity);
+    p.slide = m.kind == Kind::kPowder ? ToChance(detail::kPowderSlide) : ToChance(1.0f - m.viscosity);
     p.settle_time = static_cast<uint8_t>(m.settle_time);
     p.cure_time = static_cast<uint8_t>(m.cure_time);
     p.calm_limit = static_cast<uint8_t>(std::max(m.settle_time, m.cure_time));

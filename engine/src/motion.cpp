@@ -7,6 +7,10 @@ Fall FallDown(StepContext& c, int& x, int& y) {
   Cell& self = c.At(x, y);
   const Cell& below = c.At(x, y + 1);
   if (below.material != 0) {
+    if (self.Speed() != 0) {
+      self.SetSpeed(0);
+      c.Awake(x, y);
+    }
     // Sinking into a lighter fluid: one cell, with a chance, and the fluid's drag stops it.
     Chance chance = c.t.Sink(self.material, below.material);
     if (chance == kNever) return Fall::kBlocked;
@@ -14,7 +18,6 @@ Fall FallDown(StepContext& c, int& x, int& y) {
       c.Awake(x, y);
       return Fall::kHeld;
     }
-    self.SetSpeed(0);
     c.Swap(x, y, x, y + 1);
     ++y;
     return Fall::kMoved;
@@ -27,8 +30,8 @@ Fall FallDown(StepContext& c, int& x, int& y) {
   const int distance = std::max(1, (((phase + 1) * s) >> 2) - ((phase * s) >> 2));
   int k = 1;
   while (k < distance && c.At(x, y + k + 1).material == 0) ++k;
-  // A particle that lands keeps its speed: powders roll with it, liquids drop it.
-  if (k == distance) self.SetSpeed(std::min(s + kGravity, static_cast<int>(c.P(self).terminal)));
+  // A particle that lands stops; one still falling gains speed.
+  self.SetSpeed(k == distance ? std::min(s + kGravity, static_cast<int>(c.P(self).terminal)) : 0);
   c.Swap(x, y, x, y + k);
   y += k;
   return Fall::kMoved;
@@ -38,13 +41,14 @@ Fall SlideDiagonal(StepContext& c, int& x, int& y) {
   Cell& self = c.At(x, y);
   const int first = c.rng.Bit() ? 1 : -1;
   bool held = false;
+  const Chance slide = c.P(self).slide;
   for (int dx : {first, -first}) {
     const Cell& target = c.At(x + dx, y + 1);
     Chance chance = c.t.Sink(self.material, target.material);
     if (chance == kNever) continue;
     // Never squeeze between two walls touching at a corner.
     if (c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + 1).kind == Kind::kStatic) continue;
-    if (!c.rng.Roll(chance)) {
+    if (!c.rng.Roll(chance) || !c.rng.Roll(slide)) {
       held = true;
       continue;
     }

@@ -1,33 +1,30 @@
-// Powders (sand, stone): fall, slide to a free diagonal, and roll on with the speed they land
-// with until friction stops them. Rolling is what brings a pile below 45 degrees.
+// Powders (sand, stone): fall, slide to a free diagonal, and otherwise hold. Grains differ:
+// a share of them (1 - friction) is round and also slips two cells sideways and one down
+// (a knight's move), so it only rests on slopes under 26.6 degrees, while a rough grain rests on
+// anything up to 45. A pile of the mixture stands at an angle in between, set by the data.
 #include "step.h"
 
 namespace sandfall::detail {
 
 void UpdatePowder(StepContext& c, int x, int y) {
   if (FallDown(c, x, y) != Fall::kBlocked) return;
-  const int speed = c.At(x, y).Speed();
-  const int friction = c.P(c.At(x, y)).friction;
-  const int left = std::max(0, speed - friction);
-  switch (SlideDiagonal(c, x, y)) {
-    case Fall::kMoved:
-      c.At(x, y).SetSpeed(left);
-      return;
-    case Fall::kHeld:
-      return;
-    case Fall::kBlocked:
-      break;
-  }
-  if (speed == 0) return;
+  if (SlideDiagonal(c, x, y) != Fall::kBlocked) return;
   Cell& self = c.At(x, y);
-  const int dx = self.Right() ? 1 : -1;
-  if (left > 0 && c.At(x + dx, y).material == 0) {
-    self.SetSpeed(left);
-    c.Swap(x, y, x + dx, y);
+  const Props& p = c.P(self);
+  // Which grains are round is fixed per particle, by its shade.
+  if (((self.shade * 167u + 13u) & 0xFF) >= p.round_share) return;
+  const int first = c.rng.Bit() ? 1 : -1;
+  bool held = false;
+  for (int dx : {first, -first}) {
+    if (c.At(x + dx, y).material != 0 || c.At(x + 2 * dx, y + 1).material != 0) continue;
+    if (!c.rng.Roll(p.slide)) {
+      held = true;
+      continue;
+    }
+    c.Swap(x, y, x + 2 * dx, y + 1);
     return;
   }
-  self.SetSpeed(0);
-  c.Awake(x, y);
+  if (held) c.Awake(x, y);
 }
 
 }  // namespace sandfall::detail

@@ -23,6 +23,9 @@ inline Chance ToChance(float p) {
 inline constexpr int kGravity = 1;
 /// Chance per step that a liquid at rest for its cure time sets.
 inline constexpr float kCureChance = 0.05f;
+/// Chance per step that a grain with a free diagonal slides into it: grains leave a slope one
+/// by one rather than in rows.
+inline constexpr float kPowderSlide = 0.7f;
 
 /// The compiled form of one material (about 48 bytes). Times over 255 steps are kept in
 /// "ticks" of `scale` steps: the timer drops by one with chance 1/scale each step.
@@ -31,7 +34,7 @@ struct Props {
   uint8_t terminal = 0;     // quarter cells per step
   uint8_t dispersion = 0;   // cells per step
   uint8_t look = 0;         // cells a liquid looks sideways for a drop
-  uint8_t friction = 4;     // quarter cells per step of speed lost while rolling
+  uint8_t round_share = 0;  // out of 256: grains that slip down knight's moves
   uint8_t settle_time = 0;  // steps
   uint8_t calm_limit = 0;   // where a liquid's calm counter saturates
   uint8_t cure_time = 0;    // steps, 0 = never
@@ -46,6 +49,7 @@ struct Props {
   Chance burn_tick = kAlways;          // chance per step the burn timer drops
   Chance life_tick = kAlways;          // chance per step the life timer drops
   Chance viscosity = kNever;           // chance per step a liquid holds still sideways
+  Chance slide = kAlways;              // chance per step to take a free diagonal
   Chance flammability = kNever;
   Chance flames = kNever;
   Chance decay_yield = kAlways;

@@ -161,8 +161,10 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
       }
     }
   }
-  // Each block's light was summed over 16 cells and spread over (2r+1)^4 blocks.
-  const float norm = 0.9f / (static_cast<float>(kGlowScale * kGlowScale) * 49.0f) * 6.0f;
+  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
+  // into the average light around a cell, times the glow's strength.
+  const float strength = 2.5f;
+  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 2401.0f);
   for (int y = 0; y < h; ++y) {
     uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
     // Bilinear between block centres.

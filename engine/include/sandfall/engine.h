@@ -88,7 +88,7 @@ struct MaterialDef {
   float terminal_speed = 0.0f;   ///< cells/step a falling particle reaches (powder, liquid)
   int dispersion = 0;            ///< cells/step a liquid spreads or a gas drifts sideways
   float viscosity = 0.0f;        ///< 0..1: chance per step a liquid holds still; resists sinking
-  float friction = 1.0f;         ///< 0..1: share of a landed powder's speed lost per step
+  float friction = 1.0f;         ///< 0..1: share of rough grains; piles are steeper with more
   int settle_time = 30;          ///< steps a liquid keeps spreading after it last fell
   float flammability = 0.0f;     ///< 0..1: chance per step per burning neighbour to catch fire
   int burn_time_min = 0;         ///< steps a burning particle burns, at least
