@@ -70,6 +70,13 @@ bool UpdateBurning(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
   c.Awake(x, y);
+  // Fire needs air: a particle buried in others, or under water, is smothered.
+  bool air = false;
+  for (const auto& d : kNeighbours) air = air || c.P(x + d[0], y + d[1]).airy;
+  if (!air && c.rng.Roll(ToChance(kSmother))) {
+    Extinguish(c, x, y);
+    return false;
+  }
   if (c.rng.Roll(p.burn_tick)) {
     if (self.timer <= 1) {
       c.Replace(x, y, c.Fresh(p.burns_into));

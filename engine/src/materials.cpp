@@ -148,7 +148,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     Props& p = t.props[static_cast<size_t>(i)];
     p.kind = m.kind;
     p.density = m.density;
-    p.fluid = m.kind == Kind::kEmpty || m.kind == Kind::kLiquid || m.kind == Kind::kGas;
+    p.fluid = m.kind == Kind::kEmpty || m.kind == Kind::kLiquid || m.kind == Kind::kGas ||
+              m.kind == Kind::kFire;
+    p.airy = m.kind == Kind::kEmpty || m.kind == Kind::kGas || m.kind == Kind::kFire;
     p.terminal = static_cast<uint8_t>(std::lround(m.terminal_speed * 4.0f));
     p.dispersion = static_cast<uint8_t>(m.dispersion);
     p.look = static_cast<uint8_t>(std::min(kMaxReach, 2 * m.dispersion));
@@ -207,7 +209,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
         else if (da < kAirDensity) p_rise = Buoyancy(da, kAirDensity);
       } else if (da > db && pa.kind != Kind::kFire) {
         p_sink = gaslike ? Buoyancy(da, db) : SwapChance(da, db, m_viscosity(b));
-      } else if (da < db && pa.kind != Kind::kPowder) {
+      } else if (da < db && pa.kind != Kind::kPowder && (pa.kind != Kind::kFire || pb.airy)) {
+        // Flames only move through air and gases, never up through a liquid.
         p_rise = gaslike ? Buoyancy(da, db) : SwapChance(db, da, m_viscosity(b));
       }
       t.sink[static_cast<size_t>(a * 256 + b)] = ToChance(p_sink);
@@ -236,6 +239,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     rx.chance = ToChance(d.chance);
     list.push_back(rx);
     t.props[static_cast<size_t>(a)].reactive = true;
+    // Materials that react meet at their contact; they never pass through each other.
+    for (size_t i : {static_cast<size_t>(a * 256 + b), static_cast<size_t>(b * 256 + a)})
+      t.sink[i] = t.rise[i] = detail::kNever;
   }
 }
 

@@ -23,6 +23,8 @@ inline Chance ToChance(float p) {
 inline constexpr int kGravity = 1;
 /// Chance per step that a liquid at rest for its cure time sets.
 inline constexpr float kCureChance = 0.05f;
+/// Chance per step that a burning particle with no air beside it goes out.
+inline constexpr float kSmother = 0.2f;
 /// Chance per step that a grain with a free diagonal slides into it: grains leave a slope one
 /// by one rather than in rows.
 inline constexpr float kPowderSlide = 0.7f;
@@ -39,7 +41,8 @@ struct Props {
   uint8_t calm_limit = 0;   // where a liquid's calm counter saturates
   uint8_t cure_time = 0;    // steps, 0 = never
   uint8_t cures_into = 0;
-  bool fluid = false;        // empty, liquid or gas: something heavier may take its place
+  bool fluid = false;        // empty, liquid, gas or fire: something heavier may take its place
+  bool airy = false;         // empty, gas or fire: what a burning particle needs beside it
   bool reactive = false;     // has reactions of its own (as `a`)
   bool flammable = false;
   uint8_t burns_into = 0;

@@ -122,6 +122,8 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
         } else if (palette->glow[c.material] > 0.0f) {
           emit = palette->glow[c.material];
         }
+        // Gases are thin: drawn half over what is behind them.
+        if (m.kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
       }
       if (emit > 0.0f && options.glow) {
         Rgb& l = light[static_cast<size_t>(y / kGlowScale) * gw + x / kGlowScale];
@@ -136,9 +138,9 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
   }
   if (!any_light) return;
 
-  // Blur the light twice with a box of 7 blocks, across then down, then add it.
+  // Blur the light twice with a box of 5 blocks, across then down, then add it.
   std::vector<Rgb> tmp(light.size());
-  const int r = 3;
+  const int r = 2;
   for (int pass = 0; pass < 2; ++pass) {
     for (int y = 0; y < gh; ++y) {
       for (int x = 0; x < gw; ++x) {
@@ -163,8 +165,8 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
   }
   // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
   // into the average light around a cell, times the glow's strength.
-  const float strength = 2.5f;
-  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 2401.0f);
+  const float strength = 6.0f;
+  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
   for (int y = 0; y < h; ++y) {
     uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
     // Bilinear between block centres.

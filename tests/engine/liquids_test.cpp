@@ -67,3 +67,74 @@ TEST(Liquids, WaterAtRestStopsChanging) {
 }
 
 }  // namespace sandfall::test
+
+namespace sandfall::test {
+namespace {
+
+/// Mean row of a material's cells (larger is lower).
+double MeanRow(const World& w, const std::string& material) {
+  const int id = w.Materials().Find(material);
+  double sum = 0;
+  int64_t n = 0;
+  for (int y = 0; y < w.Height(); ++y)
+    for (int x = 0; x < w.Width(); ++x)
+      if (w.At(x, y).material == id) sum += y, ++n;
+  return n ? sum / static_cast<double>(n) : -1;
+}
+
+/// Cells of `lower` that have a cell of `upper` somewhere below them in their column.
+int64_t Inversions(const World& w, const std::string& upper, const std::string& lower) {
+  const int u = w.Materials().Find(upper), l = w.Materials().Find(lower);
+  int64_t n = 0;
+  for (int x = 0; x < w.Width(); ++x) {
+    bool upper_below = false;
+    for (int y = w.Height() - 1; y >= 0; --y) {
+      const int m = w.At(x, y).material;
+      if (m == u) upper_below = true;
+      if (m == l && upper_below) ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(Liquids, OilPouredUnderWaterEndsAboveIt) {
+  World w = Empty(80, 80);
+  Walls(w);
+  Fill(w, 1, 50, 78, 78, "oil");
+  Fill(w, 1, 20, 78, 49, "water");
+  w.Step(3000);
+  EXPECT_LT(MeanRow(w, "oil"), MeanRow(w, "water"));
+  // Nearly every oil cell sits above every water cell of its column.
+  EXPECT_LT(Inversions(w, "oil", "water"), Count(w, "oil") / 50);
+  EXPECT_EQ(Count(w, "oil"), 78 * 29);
+  EXPECT_EQ(Count(w, "water"), 78 * 30);
+}
+
+TEST(Liquids, WaterPouredOnOilSinksUnderIt) {
+  World w = Empty(80, 80);
+  Walls(w);
+  Fill(w, 1, 50, 78, 78, "oil");
+  Fill(w, 30, 5, 50, 20, "water");
+  w.Step(2000);
+  EXPECT_GT(MeanRow(w, "water"), MeanRow(w, "oil"));
+  EXPECT_LT(Inversions(w, "oil", "water"), Count(w, "water") / 50);
+}
+
+TEST(Liquids, SpreadNoFurtherThanTheirDispersionInOneStep) {
+  // A single drop on a long floor: it may wander, but never jumps further than 6 cells.
+  World w = Empty(200, 3);
+  Fill(w, 0, 2, 199, 2, "wall");
+  Fill(w, 100, 1, 100, 1, "water");
+  int last = 100;
+  for (int i = 0; i < 150; ++i) {
+    w.Step();
+    int x = 0;
+    while (w.At(x, 1).material != Id("water")) ++x;
+    EXPECT_LE(std::abs(x - last), 6) << "step " << i;
+    last = x;
+  }
+}
+
+}  // namespace sandfall::test

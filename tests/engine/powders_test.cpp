@@ -1,0 +1,152 @@
+// Powders: falling, sliding, piling, sinking; walls hold them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grid.h"
+
+namespace sandfall::test {
+namespace {
+
+/// Height of the topmost cell of `id` in column x (0 if none).
+int Top(const World& w, int x, int id) {
+  for (int y = 0; y < w.Height(); ++y)
+    if (w.At(x, y).material == id) return w.Height() - y;
+  return 0;
+}
+
+/// Slope angle in degrees of one flank of a pile, fitted between 20 % and 80 % of its height.
+double FlankAngle(const World& w, int id, int peak_x, int side) {
+  const int peak = Top(w, peak_x, id);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (int x = peak_x; x > 0 && x < w.Width() - 1; x += side) {
+    const int h = Top(w, x, id);
+    if (h < 0.2 * peak || h > 0.8 * peak) continue;
+    const double d = std::abs(x - peak_x);
+    sx += d, sy += h, sxx += d * d, sxy += d * h, ++n;
+  }
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return std::atan(-slope) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+TEST(Powders, SandFallsStraightDown) {
+  World w = FromGrid({
+      "#...#",
+      "#.s.#",
+      "#...#",
+      "#...#",
+      "#####",
+  });
+  w.Step();
+  EXPECT_EQ(Show(ToGrid(w)), Show({"#...#", "#...#", "#.s.#", "#...#", "#####"}));
+  w.Step(5);
+  EXPECT_EQ(ToGrid(w)[3], "#.s.#");
+}
+
+TEST(Powders, SandSlidesToTheOnlyFreeDiagonal) {
+  World w = FromGrid({
+      "#.s.#",
+      "#.s##",
+      "#####",
+  });
+  w.Step(10);
+  EXPECT_EQ(Show(ToGrid(w)), Show({"#...#", "#ss##", "#####"}));
+}
+
+TEST(Powders, SandNeverSqueezesBetweenWallsMeetingAtACorner) {
+  World w = FromGrid({
+      "#....",
+      "##s#.",
+      "#.#..",
+      "#....",
+      "#####",
+  });
+  w.Step(50);
+  EXPECT_EQ(w.At(2, 1).material, Id("sand")) << Show(ToGrid(w));
+}
+
+TEST(Powders, NothingPassesThroughAWall) {
+  World w = Empty(120, 120);
+  Walls(w);
+  Fill(w, 1, 60, 118, 61, "wall");      // a floor across the middle
+  for (int i = 0; i < 40; ++i) Fill(w, 20 + i, 59 - i, 20 + i, 59 - i, "wall");  // a 1-cell diagonal
+  Fill(w, 10, 2, 110, 40, "sand");
+  Fill(w, 40, 41, 100, 50, "water");
+  w.Step(600);
+  for (int y = 62; y < 119; ++y)
+    for (int x = 1; x < 119; ++x) ASSERT_EQ(w.At(x, y).material, 0) << "at " << x << "," << y;
+}
+
+TEST(Powders, SandPilesAtAPlausibleSymmetricAngle) {
+  World w = Empty(301, 200);
+  Walls(w);
+  const int sand = Id("sand");
+  for (int s = 0; s < 4000; ++s) {
+    if (s < 2400) {
+      w.Set(150, 5, sand);
+      w.Set(149, 5, sand);
+    }
+    w.Step();
+  }
+  int peak_x = 1;
+  for (int x = 1; x < 300; ++x)
+    if (Top(w, x, sand) > Top(w, peak_x, sand)) peak_x = x;
+  const double left = FlankAngle(w, sand, peak_x, -1), right = FlankAngle(w, sand, peak_x, 1);
+  EXPECT_GE(left, 30.0);
+  EXPECT_LE(left, 45.0);
+  EXPECT_GE(right, 30.0);
+  EXPECT_LE(right, 45.0);
+  EXPECT_NEAR(left, right, 4.0);
+  EXPECT_NEAR(peak_x, 150, 4);
+}
+
+TEST(Powders, StonePilesSteeperThanSand) {
+  auto angle = [](const std::string& name) {
+    World w = Empty(301, 200);
+    Walls(w);
+    const int id = Id(name);
+    for (int s = 0; s < 4000; ++s) {
+      if (s < 2400) w.Set(150, 5, id), w.Set(149, 5, id);
+      w.Step();
+    }
+    return (FlankAngle(w, id, 149, -1) + FlankAngle(w, id, 150, 1)) / 2;
+  };
+  EXPECT_GT(angle("stone"), angle("sand") + 3.0);
+}
+
+TEST(Powders, SandSinksThroughWater) {
+  World w = Empty(40, 80);
+  Walls(w);
+  Fill(w, 1, 40, 38, 78, "water");
+  Fill(w, 1, 20, 38, 25, "sand");
+  w.Step(900);
+  // All sand ends on the floor, under the water.
+  const int sand = Id("sand"), water = Id("water");
+  int lowest_water = 0, highest_sand = 1000;
+  for (int y = 0; y < 80; ++y)
+    for (int x = 1; x < 39; ++x) {
+      if (w.At(x, y).material == water) lowest_water = std::max(lowest_water, y);
+      if (w.At(x, y).material == sand) highest_sand = std::min(highest_sand, y);
+    }
+  EXPECT_GT(highest_sand, 70);
+  EXPECT_LT(lowest_water, highest_sand + 2);
+  EXPECT_EQ(Count(w, "sand"), 38 * 6);
+  EXPECT_EQ(Count(w, "water"), 38 * 39);
+}
+
+TEST(Powders, SinkingInWaterIsNotInstant) {
+  World w = Empty(3, 60);
+  Fill(w, 0, 10, 2, 59, "water");
+  Fill(w, 1, 9, 1, 9, "sand");
+  w.Step(20);
+  int y = 0;
+  for (; y < 60; ++y)
+    if (w.At(1, y).material == Id("sand")) break;
+  EXPECT_GT(y, 11);  // it sank
+  EXPECT_LT(y, 29);  // but slower than a cell per step
+}
+
+}  // namespace sandfall::test
