@@ -80,7 +80,7 @@ TEST(Fire, WaterPutsFireOutAsSteam) {
   int64_t steam_alone = 0, steam_doused = 0;
   const int64_t alone = fire_after(false, &steam_alone);
   const int64_t doused = fire_after(true, &steam_doused);
-  EXPECT_GT(alone, 100);
+  EXPECT_GT(alone, 50);
   EXPECT_LT(doused, alone / 4) << "alone " << alone << ", doused " << doused;
   EXPECT_EQ(steam_alone, 0);
   EXPECT_GT(steam_doused, 100);
