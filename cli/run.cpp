@@ -13,6 +13,9 @@
 namespace sandfall::cli {
 
 void AddRun(CLI::App& app, RunOptions& o) {
+  // `--out ""` must be an error, not a run that silently writes nothing.
+  const CLI::Validator file_name(
+      [](std::string& s) { return s.empty() ? "the file name is empty" : std::string(); }, "");
   CLI::App* cmd = app.add_subcommand("run", "Run a scene headless and write what came of it");
   cmd->add_option("SCENE", o.scene, "scene PNG: each pixel a material's exact colour")
       ->required();
@@ -23,8 +26,9 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--threads", o.threads, "threads, 0 = one per core; never changes the result")
       ->check(CLI::Range(0, 64));
   cmd->add_option("--materials", o.materials, "materials file to use instead of the built-in one");
-  cmd->add_option("--out", o.out, "write the world as drawn to this PNG");
-  cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG");
+  cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
+  cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
+      ->check(file_name);
   cmd->add_flag("--stats", o.stats, "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
 }

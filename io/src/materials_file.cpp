@@ -248,7 +248,9 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text, const
     const Lines& lines =
         e.where == MaterialError::Where::kReaction ? reaction_lines : material_lines;
     int line = lines.Of(e.index, e.key);
-    throw Error(Error::Kind::kInput, file + ":" + std::to_string(line) + ": " + e.key + ": " + e.what());
+    std::string what = e.what();
+    if (what.rfind(e.key + ": ", 0) != 0) what = e.key + ": " + what;  // no "key: key: ..."
+    throw Error(Error::Kind::kInput, file + ":" + std::to_string(line) + ": " + what);
   }
 }
 

@@ -1,0 +1,495 @@
+// The `sandfall` command line as scripts use it: the real binary, its stdout, stderr and exit
+// code. See "The command line" in DESIGN.md.
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sandfall/io.h"
+
+namespace sandfall {
+namespace {
+
+using nlohmann::json;
+
+const std::string kBinary = SANDFALL_BINARY;
+const std::string kSource = SANDFALL_SOURCE_DIR;
+
+std::string Scene(const std::string& name) {
+  return kSource + "/scenes/" + name + ".png";
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool Exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    char templ[] = "/tmp/sandfall_cli_XXXXXX";
+    const char* d = ::mkdtemp(templ);
+    EXPECT_NE(d, nullptr);
+    path_ = d ? d : "/tmp";
+  }
+  ~TempDir() {
+    for (const std::string& f : Files()) std::remove((path_ + "/" + f).c_str());
+    ::rmdir(path_.c_str());
+  }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+  std::string Write(const std::string& name, const std::string& bytes) const {
+    std::ofstream(path_ + "/" + name, std::ios::binary) << bytes;
+    return path_ + "/" + name;
+  }
+  /// Names in the folder, hidden ones too.
+  std::set<std::string> Files() const {
+    std::set<std::string> out;
+    if (DIR* d = ::opendir(path_.c_str())) {
+      while (dirent* e = ::readdir(d)) {
+        std::string n = e->d_name;
+        if (n != "." && n != "..") out.insert(n);
+      }
+      ::closedir(d);
+    }
+    return out;
+  }
+
+ private:
+  std::string path_;
+};
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+  /// The lines of stderr.
+  std::vector<std::string> ErrLines() const {
+    std::vector<std::string> lines;
+    size_t start = 0;
+    while (start < err.size()) {
+      size_t end = err.find('\n', start);
+      if (end == std::string::npos) end = err.size();
+      lines.push_back(err.substr(start, end - start));
+      start = end + 1;
+    }
+    return lines;
+  }
+};
+
+/// Runs `sandfall ARGS` through /bin/sh (args are already quoted as needed).
+Result Sandfall(const std::string& args) {
+  char templ[] = "/tmp/sandfall_cli_err_XXXXXX";
+  int fd = ::mkstemp(templ);
+  EXPECT_GE(fd, 0);
+  if (fd >= 0) ::close(fd);
+  std::string command = Quote(kBinary) + " " + args + " 2>" + Quote(templ) + " </dev/null";
+  Result r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  EXPECT_NE(pipe, nullptr) << command;
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.err = ReadText(templ);
+  std::remove(templ);
+  return r;
+}
+
+json Stats(const std::string& args) {
+  Result r = Sandfall("run " + args + " --stats");
+  EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+  EXPECT_EQ(r.err, "") << args;
+  json j = json::parse(r.out, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << r.out;
+  return j;
+}
+
+int64_t Total(const json& counts) {
+  int64_t sum = 0;
+  for (auto& [name, n] : counts.items()) sum += n.get<int64_t>();
+  return sum;
+}
+
+/// Expects the one-line failure the design asks for: exit 2, "sandfall: ..." naming `file`.
+void ExpectUsageError(const Result& r, const std::string& file) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  std::vector<std::string> lines = r.ErrLines();
+  ASSERT_EQ(lines.size(), 1u) << "exactly one line on stderr:\n" << r.err;
+  EXPECT_EQ(lines[0].rfind("sandfall: ", 0), 0u) << lines[0];
+  EXPECT_EQ(r.err.back(), '\n') << "the line ends in a newline";
+  if (!file.empty()) {
+    EXPECT_NE(lines[0].find(file), std::string::npos) << lines[0];
+  }
+  EXPECT_EQ(r.out, "") << "nothing on stdout";
+}
+
+TEST(Cli, HelpExitsZero) {
+  Result r = Sandfall("--help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("run"), std::string::npos);
+  EXPECT_NE(r.out.find("materials"), std::string::npos);
+  Result run = Sandfall("run --help");
+  EXPECT_EQ(run.code, 0) << run.err;
+  for (const char* option : {"--steps", "--seed", "--threads", "--out", "--out-scene", "--stats"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  Result r = Sandfall("--version");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "sandfall 0.1.0\n");
+}
+
+TEST(Cli, MaterialsListsTheNames) {
+  Result r = Sandfall("materials");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  for (const MaterialDef& m : io::DefaultMaterials()->Defs()) {
+    EXPECT_NE(r.out.find(m.name), std::string::npos) << m.name;
+    EXPECT_NE(r.out.find(io::ColorHex(m.color)), std::string::npos) << m.name;
+  }
+}
+
+TEST(Cli, MaterialsJsonHasEveryMaterial) {
+  Result r = Sandfall("materials --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  json j = json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  ASSERT_TRUE(j.is_array());
+  auto table = io::DefaultMaterials();
+  ASSERT_EQ(j.size(), static_cast<size_t>(table->Size()));
+  const std::regex hex("#[0-9a-f]{6}");
+  const std::set<std::string> kinds = {"empty", "static", "powder", "liquid", "gas", "fire"};
+  std::set<std::string> colors;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const json& m = j[i];
+    for (const char* key : {"id", "name", "color", "kind", "density"})
+      ASSERT_TRUE(m.contains(key)) << key << " in " << m.dump();
+    EXPECT_EQ(m["id"].get<int>(), static_cast<int>(i));
+    EXPECT_EQ(m["name"].get<std::string>(), table->Def(static_cast<int>(i)).name);
+    std::string color = m["color"].get<std::string>();
+    EXPECT_TRUE(std::regex_match(color, hex)) << color;
+    EXPECT_TRUE(colors.insert(color).second) << "unique: " << color;
+    EXPECT_EQ(color, io::ColorHex(table->Def(static_cast<int>(i)).color));
+    EXPECT_TRUE(kinds.count(m["kind"].get<std::string>())) << m["kind"];
+    EXPECT_TRUE(m["density"].is_number());
+    EXPECT_GT(m["density"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(j[0]["name"], "empty");
+  EXPECT_EQ(j[0]["color"], "#000000");
+}
+
+TEST(Cli, MaterialsJsonOfACustomFile) {
+  TempDir dir;
+  std::string path = dir.Write(
+      "mine.toml",
+      "[[material]]\nname = \"empty\"\ncolor = \"#000000\"\nkind = \"empty\"\n"
+      "[[material]]\nname = \"goo\"\ncolor = \"#00FF00\"\nkind = \"liquid\"\ndensity = 1200\n");
+  Result r = Sandfall("materials --json --materials " + Quote(path));
+  ASSERT_EQ(r.code, 0) << r.err;
+  json j = json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["name"], "goo");
+  EXPECT_EQ(j[1]["color"], "#00ff00");
+  EXPECT_EQ(j[1]["kind"], "liquid");
+  EXPECT_DOUBLE_EQ(j[1]["density"].get<double>(), 1200.0);
+}
+
+TEST(Cli, RunStatsIsOneJsonObject) {
+  Result r = Sandfall("run " + Quote(Scene("hourglass")) + " --steps 30 --stats");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  ASSERT_FALSE(r.out.empty());
+  EXPECT_EQ(r.out.back(), '\n');
+  EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << "one line: " << r.out;
+  json j = json::parse(r.out);
+  ASSERT_TRUE(j.is_object());
+  for (const char* key : {"width", "height", "steps", "seed", "hash", "counts"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["width"], 240);
+  EXPECT_EQ(j["height"], 360);
+  EXPECT_EQ(j["steps"], 30);
+  EXPECT_EQ(j["seed"], 1);
+  std::string hash = j["hash"].get<std::string>();
+  EXPECT_TRUE(std::regex_match(hash, std::regex("[0-9a-f]{16}"))) << hash;
+  ASSERT_TRUE(j["counts"].is_object());
+  EXPECT_EQ(j["counts"].size(), static_cast<size_t>(io::DefaultMaterials()->Size()));
+  EXPECT_EQ(Total(j["counts"]), 240 * 360);
+
+  json start = Stats(Quote(Scene("hourglass")) + " --steps 0");
+  EXPECT_EQ(start["steps"], 0);
+  EXPECT_GT(start["counts"]["sand"].get<int64_t>(), 1000);
+  EXPECT_EQ(j["counts"]["sand"], start["counts"]["sand"]) << "sand is conserved";
+  EXPECT_EQ(j["counts"]["wall"], start["counts"]["wall"]);
+  EXPECT_NE(j["hash"], start["hash"]) << "the sand moved";
+}
+
+TEST(Cli, TheSameSeedGivesTheSameHash) {
+  std::string args = Quote(Scene("demo")) + " --steps 30 --seed 42";
+  json a = Stats(args), b = Stats(args);
+  EXPECT_EQ(a["seed"], 42);
+  EXPECT_EQ(a["hash"], b["hash"]);
+  EXPECT_EQ(a["counts"], b["counts"]);
+}
+
+TEST(Cli, ADifferentSeedGivesADifferentHash) {
+  json a = Stats(Quote(Scene("demo")) + " --steps 30 --seed 1");
+  json b = Stats(Quote(Scene("demo")) + " --steps 30 --seed 2");
+  EXPECT_NE(a["hash"], b["hash"]);
+  EXPECT_EQ(Total(a["counts"]), Total(b["counts"]));
+}
+
+TEST(Cli, ThreadCountNeverChangesTheHash) {
+  std::string args = Quote(Scene("demo")) + " --steps 40 --seed 7";
+  json one = Stats(args + " --threads 1");
+  json two = Stats(args + " --threads 2");
+  json three = Stats(args + " --threads 3");
+  json all = Stats(args + " --threads 0");
+  EXPECT_EQ(one["hash"], two["hash"]);
+  EXPECT_EQ(one["hash"], three["hash"]);
+  EXPECT_EQ(one["hash"], all["hash"]);
+}
+
+TEST(Cli, NoSleepNeverChangesTheHash) {
+  for (const char* scene : {"demo", "hourglass"}) {
+    std::string args = Quote(Scene(scene)) + " --steps 40 --threads 2";
+    EXPECT_EQ(Stats(args)["hash"], Stats(args + " --no-sleep")["hash"]) << scene;
+  }
+}
+
+TEST(Cli, OutWritesAPngOfTheScenesSize) {
+  TempDir dir;
+  std::string out = dir / "render.png";
+  Result r = Sandfall("run " + Quote(Scene("oil_on_water")) + " --steps 5 --out " + Quote(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "") << "no --stats, nothing on stdout";
+  io::Image img = io::ReadPng(out);
+  EXPECT_EQ(img.width, 300);
+  EXPECT_EQ(img.height, 240);
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"render.png"}) << "no temporary file left";
+}
+
+TEST(Cli, OutSceneLoadsBackWithTheSameCounts) {
+  TempDir dir;
+  std::string out = dir / "after.png";
+  json ran = Stats(Quote(Scene("demo")) + " --steps 25 --out-scene " + Quote(out));
+  ASSERT_TRUE(Exists(out));
+  json again = Stats(Quote(out) + " --steps 0");
+  EXPECT_EQ(again["width"], ran["width"]);
+  EXPECT_EQ(again["height"], ran["height"]);
+  EXPECT_EQ(again["counts"], ran["counts"]);
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"after.png"});
+}
+
+TEST(Cli, OutAndOutSceneTogether) {
+  TempDir dir;
+  Result r = Sandfall("run " + Quote(Scene("campfire")) + " --steps 3 --out " +
+                      Quote(dir / "a.png") + " --out-scene " + Quote(dir / "b.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(io::ReadPng(dir / "a.png").width, 320);
+  EXPECT_EQ(io::ReadPng(dir / "b.png").height, 260);
+}
+
+TEST(Cli, CustomMaterialsRunAScene) {
+  TempDir dir;
+  std::string toml = dir.Write(
+      "m.toml",
+      "[[material]]\nname = \"empty\"\ncolor = \"#000000\"\nkind = \"empty\"\n"
+      "[[material]]\nname = \"grit\"\ncolor = \"#ff00ff\"\nkind = \"powder\"\ndensity = 1500\n"
+      "terminal_speed = 4\n");
+  io::Image img(20, 20);
+  for (int x = 5; x < 15; ++x) {
+    uint8_t* p = &img.rgba[(static_cast<size_t>(2) * 20 + x) * 4];
+    p[0] = 255, p[1] = 0, p[2] = 255, p[3] = 255;
+  }
+  io::WritePng(dir / "grit.png", img);
+  json j = Stats(Quote(dir / "grit.png") + " --steps 30 --materials " + Quote(toml));
+  EXPECT_EQ(j["counts"]["grit"], 10);
+  EXPECT_EQ(j["counts"]["empty"], 390);
+  EXPECT_FALSE(j["counts"].contains("sand"));
+}
+
+// --- Errors: exit 2, one line "sandfall: ..." naming the file, no output file. ---
+
+TEST(CliErrors, MissingSceneFile) {
+  TempDir dir;
+  std::string scene = dir / "nowhere.png", out = dir / "out.png", out_scene = dir / "scene.png";
+  Result r = Sandfall("run " + Quote(scene) + " --steps 3 --out " + Quote(out) + " --out-scene " +
+                      Quote(out_scene) + " --stats");
+  ExpectUsageError(r, scene);
+  EXPECT_FALSE(Exists(out));
+  EXPECT_FALSE(Exists(out_scene));
+  EXPECT_TRUE(dir.Files().empty());
+}
+
+TEST(CliErrors, CorruptPng) {
+  TempDir dir;
+  std::mt19937 rng(5);
+  std::string junk(3000, '\0');
+  for (char& c : junk) c = static_cast<char>(rng());
+  std::string scene = dir.Write("junk.png", junk);
+  Result r = Sandfall("run " + Quote(scene) + " --steps 3 --out " + Quote(dir / "out.png"));
+  ExpectUsageError(r, scene);
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"junk.png"});
+}
+
+TEST(CliErrors, TruncatedPng) {
+  TempDir dir;
+  std::string bytes = ReadText(Scene("hourglass"));
+  std::string scene = dir.Write("half.png", bytes.substr(0, bytes.size() / 2));
+  Result r = Sandfall("run " + Quote(scene) + " --steps 3 --out-scene " + Quote(dir / "o.png"));
+  ExpectUsageError(r, scene);
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"half.png"});
+}
+
+TEST(CliErrors, UnknownColourInScene) {
+  TempDir dir;
+  io::Image img(8, 8);
+  uint8_t* p = &img.rgba[(static_cast<size_t>(5) * 8 + 3) * 4];
+  p[0] = 0x12, p[1] = 0x34, p[2] = 0x56, p[3] = 255;
+  std::string scene = dir / "odd.png";
+  io::WritePng(scene, img);
+  Result r = Sandfall("run " + Quote(scene) + " --steps 3 --out " + Quote(dir / "out.png"));
+  ExpectUsageError(r, scene);
+  EXPECT_NE(r.err.find("#123456"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(3, 5)"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"odd.png"});
+}
+
+TEST(CliErrors, BrokenMaterialsFile) {
+  TempDir dir;
+  std::string toml = dir.Write("bad.toml",
+                               "[[material]]\n"
+                               "name = \"empty\"\n"
+                               "color = \"#000000\"\n"
+                               "kind = \"empty\"\n"
+                               "density = \"heavy\"\n");
+  Result r = Sandfall("run " + Quote(Scene("hourglass")) + " --steps 3 --materials " + Quote(toml) +
+                      " --out " + Quote(dir / "out.png"));
+  ExpectUsageError(r, toml + ":5:");
+  EXPECT_NE(r.err.find("density"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"bad.toml"});
+
+  Result listed = Sandfall("materials --materials " + Quote(toml));
+  ExpectUsageError(listed, toml + ":5:");
+  Result missing = Sandfall("materials --materials " + Quote(dir / "none.toml"));
+  ExpectUsageError(missing, dir / "none.toml");
+}
+
+TEST(CliErrors, SyntaxErrorInMaterialsFileIsOneLine) {
+  TempDir dir;
+  std::string toml = dir.Write("syntax.toml", "[[material]]\nname = \"empty\nkind = = 3\n");
+  Result r = Sandfall("materials --json --materials " + Quote(toml));
+  ExpectUsageError(r, toml + ":2:");
+}
+
+TEST(CliErrors, UnknownOption) {
+  ExpectUsageError(Sandfall("--frobnicate"), "--frobnicate");
+  ExpectUsageError(Sandfall("run " + Quote(Scene("hourglass")) + " --steps 1 --bogus"), "--bogus");
+  ExpectUsageError(Sandfall("dance"), "dance");
+}
+
+TEST(CliErrors, MissingSteps) {
+  TempDir dir;
+  std::string out = dir / "out.png";
+  Result r = Sandfall("run " + Quote(Scene("hourglass")) + " --out " + Quote(out));
+  ExpectUsageError(r, "--steps");
+  EXPECT_FALSE(Exists(out));
+}
+
+TEST(CliErrors, MissingScene) {
+  ExpectUsageError(Sandfall("run --steps 3"), "SCENE");
+}
+
+TEST(CliErrors, BadNumbers) {
+  std::string scene = Quote(Scene("hourglass"));
+  ExpectUsageError(Sandfall("run " + scene + " --steps -1"), "--steps");
+  ExpectUsageError(Sandfall("run " + scene + " --steps lots"), "--steps");
+  ExpectUsageError(Sandfall("run " + scene + " --steps 1 --threads 1000"), "--threads");
+  ExpectUsageError(Sandfall("run " + scene + " --steps 1 --seed banana"), "--seed");
+}
+
+TEST(CliErrors, OutIntoAMissingFolder) {
+  TempDir dir;
+  std::string out = dir / "no/such/out.png";
+  Result r = Sandfall("run " + Quote(Scene("hourglass")) + " --steps 3 --out " + Quote(out));
+  ExpectUsageError(r, out);
+  Result s = Sandfall("run " + Quote(Scene("hourglass")) + " --steps 3 --out-scene " + Quote(out) +
+                      " --stats");
+  ExpectUsageError(s, out);
+  EXPECT_TRUE(dir.Files().empty());
+}
+
+TEST(CliErrors, OutOneGoodOneBadWritesNeither) {
+  TempDir dir;
+  std::string good = dir / "good.png", bad = dir / "missing/bad.png";
+  Result r = Sandfall("run " + Quote(Scene("hourglass")) + " --steps 3 --out " + Quote(good) +
+                      " --out-scene " + Quote(bad));
+  ExpectUsageError(r, bad);
+  EXPECT_FALSE(Exists(good));
+  EXPECT_TRUE(dir.Files().empty());
+}
+
+TEST(CliErrors, OutIsAFolderName) {
+  TempDir dir;
+  Result r =
+      Sandfall("run " + Quote(Scene("hourglass")) + " --steps 1 --out " + Quote(dir.path() + "/"));
+  ExpectUsageError(r, dir.path() + "/");
+  EXPECT_TRUE(dir.Files().empty());
+}
+
+TEST(CliErrors, AnEmptyOutputNameIsAnError) {
+  ExpectUsageError(Sandfall("run " + Quote(Scene("hourglass")) + " --steps 1 --out ''"), "--out");
+  ExpectUsageError(Sandfall("run " + Quote(Scene("hourglass")) + " --steps 1 --out-scene ''"),
+                   "--out-scene");
+}
+
+TEST(CliErrors, OutIsAnExistingFolder) {
+  TempDir dir;
+  std::string sub = dir / "taken";
+  ASSERT_EQ(::mkdir(sub.c_str(), 0755), 0);
+  Result r = Sandfall("run " + Quote(Scene("hourglass")) + " --steps 1 --out " + Quote(sub));
+  ExpectUsageError(r, sub);
+  struct stat st {};
+  EXPECT_EQ(::stat(sub.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISDIR(st.st_mode)) << "the folder is left alone";
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"taken"});
+  ::rmdir(sub.c_str());
+}
+
+TEST(CliErrors, AFailedRunKeepsTheOldOutputFile) {
+  TempDir dir;
+  std::string out = dir.Write("keep.png", "old contents");
+  Result r = Sandfall("run " + Quote(dir / "missing.png") + " --steps 1 --out " + Quote(out));
+  ExpectUsageError(r, dir / "missing.png");
+  EXPECT_EQ(ReadText(out), "old contents");
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"keep.png"});
+}
+
+}  // namespace
+}  // namespace sandfall

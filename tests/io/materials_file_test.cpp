@@ -1,0 +1,394 @@
+// The materials file: the built-in table, and the one-line errors a bad file gives, each naming
+// the file, the line and the key.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sandfall/io.h"
+
+namespace sandfall::io {
+namespace {
+
+// Two materials, one key a line; line numbers below refer to this layout:
+//   1 [[material]]        6 [[material]]
+//   2 name = "empty"      7 name = "sand"
+//   3 color = "#000000"   8 color = "#e6c878"
+//   4 kind = "empty"      9 kind = "powder"
+//   5                    10 density = 1600
+// Lines appended by a test start at line 11, inside the sand entry.
+const char kBase[] =
+    "[[material]]\n"
+    "name = \"empty\"\n"
+    "color = \"#000000\"\n"
+    "kind = \"empty\"\n"
+    "\n"
+    "[[material]]\n"
+    "name = \"sand\"\n"
+    "color = \"#e6c878\"\n"
+    "kind = \"powder\"\n"
+    "density = 1600\n";
+
+/// The message of the io::Error that parsing `text` as "bad.toml" throws, or "" if none.
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseMaterials(text, "bad.toml");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind, Error::Kind::kInput) << e.what();
+    std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
+    return m;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not an io::Error: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+/// Checks that the message starts "bad.toml:LINE: " and mentions each of `parts`.
+void ExpectError(const std::string& text, int line, const std::vector<std::string>& parts) {
+  std::string m = ErrorOf(text);
+  std::string prefix = "bad.toml:" + std::to_string(line) + ": ";
+  EXPECT_EQ(m.rfind(prefix, 0), 0u) << "expected " << prefix << " in: " << m;
+  for (const std::string& p : parts) EXPECT_NE(m.find(p), std::string::npos) << p << " in: " << m;
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    char templ[] = "/tmp/sandfall_materials_XXXXXX";
+    const char* d = ::mkdtemp(templ);
+    EXPECT_NE(d, nullptr);
+    path_ = d ? d : "/tmp";
+  }
+  ~TempDir() {
+    for (const std::string& f : files_) std::remove(f.c_str());
+    ::rmdir(path_.c_str());
+  }
+  std::string Write(const std::string& name, const std::string& text) {
+    std::string p = path_ + "/" + name;
+    std::ofstream(p, std::ios::binary) << text;
+    files_.push_back(p);
+    return p;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> files_;
+};
+
+TEST(DefaultMaterials, HasTheGamesMaterialsWithUniqueColours) {
+  auto table = DefaultMaterials();
+  ASSERT_NE(table, nullptr);
+  for (const char* name : {"empty", "wall", "sand", "water", "oil", "cement", "concrete", "fire",
+                           "smoke", "steam", "wood", "stone"})
+    EXPECT_GE(table->Find(name), 0) << "missing " << name;
+  EXPECT_EQ(table->Def(0).name, "empty");
+  EXPECT_EQ(table->Def(0).kind, Kind::kEmpty);
+  EXPECT_EQ(table->Def(0).color, 0u);
+  std::set<uint32_t> colors;
+  std::set<std::string> names;
+  for (const MaterialDef& m : table->Defs()) {
+    EXPECT_TRUE(colors.insert(m.color).second) << m.name << " shares colour " << ColorHex(m.color);
+    EXPECT_TRUE(names.insert(m.name).second) << m.name;
+    EXPECT_EQ(table->FindColor(m.color), table->Find(m.name)) << m.name;
+  }
+}
+
+TEST(DefaultMaterials, KindsAndProductsAreWhatThePlayerExpects) {
+  auto table = DefaultMaterials();
+  auto kind = [&](const char* name) { return table->Def(table->Find(name)).kind; };
+  EXPECT_EQ(kind("wall"), Kind::kStatic);
+  EXPECT_EQ(kind("sand"), Kind::kPowder);
+  EXPECT_EQ(kind("water"), Kind::kLiquid);
+  EXPECT_EQ(kind("oil"), Kind::kLiquid);
+  EXPECT_EQ(kind("smoke"), Kind::kGas);
+  EXPECT_EQ(kind("fire"), Kind::kFire);
+  const MaterialDef& oil = table->Def(table->Find("oil"));
+  const MaterialDef& water = table->Def(table->Find("water"));
+  EXPECT_LT(oil.density, water.density) << "oil floats";
+  EXPECT_EQ(table->Def(table->Find("cement")).cures_into, "concrete");
+}
+
+TEST(DefaultMaterials, IsTheShippedFileAndCompiledOnce) {
+  EXPECT_EQ(DefaultMaterials().get(), DefaultMaterials().get());
+  auto shipped = LoadMaterials(std::string(SANDFALL_SOURCE_DIR) + "/data/materials.toml");
+  auto built_in = DefaultMaterials();
+  ASSERT_EQ(shipped->Size(), built_in->Size());
+  for (int i = 0; i < shipped->Size(); ++i) {
+    EXPECT_EQ(shipped->Def(i).name, built_in->Def(i).name);
+    EXPECT_EQ(shipped->Def(i).color, built_in->Def(i).color);
+  }
+  EXPECT_EQ(shipped->Reactions().size(), built_in->Reactions().size());
+  EXPECT_NE(DefaultMaterialsText().find("[[material]]"), std::string_view::npos);
+}
+
+TEST(ColorHex, IsLowerCaseSixDigits) {
+  EXPECT_EQ(ColorHex(0), "#000000");
+  EXPECT_EQ(ColorHex(0xE6C878), "#e6c878");
+  EXPECT_EQ(ColorHex(0x0A0B0C), "#0a0b0c");
+}
+
+TEST(KindName, SpellsKindsAsTheFileDoes) {
+  EXPECT_EQ(KindName(Kind::kEmpty), "empty");
+  EXPECT_EQ(KindName(Kind::kStatic), "static");
+  EXPECT_EQ(KindName(Kind::kPowder), "powder");
+  EXPECT_EQ(KindName(Kind::kLiquid), "liquid");
+  EXPECT_EQ(KindName(Kind::kGas), "gas");
+  EXPECT_EQ(KindName(Kind::kFire), "fire");
+}
+
+TEST(MaterialsFile, ACustomFileWithThreeMaterialsLoads) {
+  TempDir dir;
+  std::string path = dir.Write("custom.toml", std::string(kBase) +
+                                                  "friction = 0.4\n"
+                                                  "\n"
+                                                  "[[material]]\n"
+                                                  "name = \"goo\"\n"
+                                                  "description = \"Green goo.\"\n"
+                                                  "color = \"#00FF00\"\n"
+                                                  "kind = \"liquid\"\n"
+                                                  "density = 1200\n"
+                                                  "dispersion = 3\n"
+                                                  "viscosity = 0.5\n"
+                                                  "\n"
+                                                  "[[reaction]]\n"
+                                                  "a = \"goo\"\n"
+                                                  "b = \"sand\"\n"
+                                                  "b_into = \"goo\"\n"
+                                                  "chance = 0.1\n");
+  auto table = LoadMaterials(path);
+  ASSERT_EQ(table->Size(), 3);
+  EXPECT_EQ(table->Def(1).name, "sand");
+  EXPECT_EQ(table->Def(1).kind, Kind::kPowder);
+  EXPECT_FLOAT_EQ(table->Def(1).density, 1600.0f);
+  EXPECT_FLOAT_EQ(table->Def(1).friction, 0.4f);
+  const MaterialDef& goo = table->Def(2);
+  EXPECT_EQ(goo.name, "goo");
+  EXPECT_EQ(goo.description, "Green goo.");
+  EXPECT_EQ(goo.color, 0x00FF00u) << "upper-case hex digits are read too";
+  EXPECT_EQ(goo.kind, Kind::kLiquid);
+  EXPECT_EQ(goo.dispersion, 3);
+  EXPECT_FLOAT_EQ(goo.viscosity, 0.5f);
+  ASSERT_EQ(table->Reactions().size(), 1u);
+  EXPECT_EQ(table->Reactions()[0].a, "goo");
+  EXPECT_EQ(table->Reactions()[0].b_into, "goo");
+  EXPECT_FLOAT_EQ(table->Reactions()[0].chance, 0.1f);
+}
+
+TEST(MaterialsFile, RangesTakeOneNumberOrAPair) {
+  auto table = ParseMaterials(std::string(kBase) +
+                                  "\n[[material]]\nname = \"flame\"\ncolor = \"#ff0000\"\n"
+                                  "kind = \"fire\"\nlife = [5, 9]\n"
+                                  "\n[[material]]\nname = \"log\"\ncolor = \"#884400\"\n"
+                                  "kind = \"static\"\nflammability = 0.1\nburn_time = 50\n",
+                              "ok.toml");
+  const MaterialDef& flame = table->Def(table->Find("flame"));
+  EXPECT_EQ(flame.life_min, 5);
+  EXPECT_EQ(flame.life_max, 9);
+  const MaterialDef& log = table->Def(table->Find("log"));
+  EXPECT_EQ(log.burn_time_min, 50);
+  EXPECT_EQ(log.burn_time_max, 50);
+}
+
+TEST(MaterialsFile, AMissingFileIsAnErrorNamingIt) {
+  TempDir dir;
+  std::string path = dir.path() + "/nope.toml";
+  try {
+    LoadMaterials(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+  }
+}
+
+TEST(MaterialsFile, ErrorsFromAFileNameItsPath) {
+  TempDir dir;
+  std::string path = dir.Write("broken.toml", std::string(kBase) + "density = 5\n");
+  try {
+    LoadMaterials(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
+  }
+}
+
+TEST(MaterialsFile, SyntaxErrorNamesTheLine) {
+  std::string text = kBase;
+  text += "shade = 0.2\nfriction = = 1\n";  // line 12
+  std::string m = ErrorOf(text);
+  EXPECT_EQ(m.rfind("bad.toml:12: ", 0), 0u) << m;
+}
+
+TEST(MaterialsFile, UnterminatedStringNamesTheLine) {
+  ExpectError(std::string(kBase) + "description = \"no end\n", 11, {});
+}
+
+TEST(MaterialsFile, UnknownKeyNamesTheKeyAndEntry) {
+  ExpectError(std::string(kBase) + "colour = \"#ffffff\"\n", 11,
+              {"colour", "unknown key", "material \"sand\""});
+}
+
+TEST(MaterialsFile, UnknownTopLevelKey) {
+  ExpectError("title = \"x\"\n" + std::string(kBase), 1, {"title", "unknown key"});
+}
+
+TEST(MaterialsFile, WrongTypeNamesTheKey) {
+  // The file's own density line is replaced with a string.
+  std::string text = kBase;
+  text.replace(text.find("density = 1600"), 14, "density = \"heavy\"");
+  ExpectError(text, 10, {"density", "must be a number", "material \"sand\""});
+}
+
+TEST(MaterialsFile, FractionalWholeNumberNamesTheKey) {
+  ExpectError(std::string(kBase) + "\ndispersion = 1.5\n", 12, {"dispersion", "whole number"});
+}
+
+TEST(MaterialsFile, BadRangeNamesTheKey) {
+  ExpectError(std::string(kBase) + "burn_time = [9, 3]\n", 11, {"burn_time", "min"});
+}
+
+TEST(MaterialsFile, OutOfRangeValueNamesTheKey) {
+  ExpectError(std::string(kBase) + "viscosity = 2\n", 11, {"viscosity", "between 0 and 1", "sand"});
+}
+
+TEST(MaterialsFile, NegativeDensityNamesTheKey) {
+  std::string text = kBase;
+  text.replace(text.find("density = 1600"), 14, "density = -3");
+  ExpectError(text, 10, {"density"});
+}
+
+TEST(MaterialsFile, DuplicateNameNamesTheSecondEntry) {
+  ExpectError(std::string(kBase) +
+                  "\n"                     // 11
+                  "[[material]]\n"         // 12
+                  "color = \"#112233\"\n"  // 13
+                  "name = \"sand\"\n"      // 14
+                  "kind = \"powder\"\n",   // 15
+              14, {"name", "duplicate", "sand"});
+}
+
+TEST(MaterialsFile, DuplicateColourNamesTheSecondEntry) {
+  ExpectError(std::string(kBase) +
+                  "\n"                      // 11
+                  "[[material]]\n"          // 12
+                  "name = \"stone\"\n"      // 13
+                  "kind = \"powder\"\n"     // 14
+                  "color = \"#E6C878\"\n",  // 15
+              15, {"color", "#e6c878", "sand"});
+}
+
+TEST(MaterialsFile, BlackIsReservedForEmpty) {
+  std::string text = kBase;
+  text.replace(text.find("#e6c878"), 7, "#000000");
+  ExpectError(text, 8, {"color", "black"});
+}
+
+TEST(MaterialsFile, UnknownProductNamesTheKeyAndTheProduct) {
+  ExpectError(std::string(kBase) + "burns_into = \"nothing\"\n", 11,
+              {"burns_into", "unknown material \"nothing\""});
+  EXPECT_EQ(
+      ErrorOf(std::string(kBase) + "burns_into = \"nothing\"\n").find("burns_into: burns_into"),
+      std::string::npos)
+      << "the key is named once";
+}
+
+TEST(MaterialsFile, UnknownReactionMaterialNamesTheKey) {
+  ExpectError(std::string(kBase) +
+                  "\n"               // 11
+                  "[[reaction]]\n"   // 12
+                  "a = \"sand\"\n"   // 13
+                  "b = \"lava\"\n"   // 14
+                  "chance = 0.5\n",  // 15
+              14, {"b", "unknown material \"lava\""});
+}
+
+TEST(MaterialsFile, UnknownReactionProductNamesTheKey) {
+  ExpectError(std::string(kBase) +
+                  "\n"                     // 11
+                  "[[reaction]]\n"         // 12
+                  "a = \"sand\"\n"         // 13
+                  "b = \"sand\"\n"         // 14
+                  "a_into = \"glass\"\n",  // 15
+              15, {"a_into", "unknown material \"glass\""});
+}
+
+TEST(MaterialsFile, ReactionMissingAMaterial) {
+  ExpectError(std::string(kBase) + "\n[[reaction]]\nb = \"sand\"\n", 12, {"missing key a"});
+}
+
+TEST(MaterialsFile, ReactionChanceOutOfRange) {
+  ExpectError(std::string(kBase) + "\n[[reaction]]\na = \"sand\"\nb = \"sand\"\nchance = 1.5\n", 15,
+              {"chance", "between 0 and 1"});
+}
+
+TEST(MaterialsFile, BadColourStringNamesTheKeyAndValue) {
+  std::string text = kBase;
+  text.replace(text.find("\"#e6c878\""), 9, "\"yellow\"");
+  ExpectError(text, 8, {"color", "#rrggbb", "yellow"});
+  std::string short_hex = kBase;
+  short_hex.replace(short_hex.find("\"#e6c878\""), 9, "\"#e6c87\"");
+  ExpectError(short_hex, 8, {"color", "#e6c87"});
+  std::string bad_digit = kBase;
+  bad_digit.replace(bad_digit.find("\"#e6c878\""), 9, "\"#e6c87g\"");
+  ExpectError(bad_digit, 8, {"color", "#e6c87g"});
+}
+
+TEST(MaterialsFile, MissingColourNamesTheEntry) {
+  std::string text = kBase;
+  text.replace(text.find("color = \"#e6c878\"\n"), 18, "");
+  ExpectError(text, 6, {"missing key color"});
+}
+
+TEST(MaterialsFile, MissingNameNamesTheEntry) {
+  std::string text = kBase;
+  text.replace(text.find("name = \"sand\"\n"), 14, "");
+  ExpectError(text, 6, {"name", "material 2"});
+}
+
+TEST(MaterialsFile, FirstMaterialMustBeEmpty) {
+  std::string text =
+      "[[material]]\n"         // 1
+      "name = \"sand\"\n"      // 2
+      "color = \"#e6c878\"\n"  // 3
+      "kind = \"powder\"\n";   // 4
+  ExpectError(text, 2, {"name", "empty"});
+}
+
+TEST(MaterialsFile, BadKindNamesTheKindsThereAre) {
+  std::string text = kBase;
+  text.replace(text.find("\"powder\""), 8, "\"plasma\"");
+  ExpectError(text, 9, {"kind", "plasma", "powder"});
+}
+
+TEST(MaterialsFile, OnlyTheFirstMaterialIsEmpty) {
+  std::string text = kBase;
+  text.replace(text.find("\"powder\""), 8, "\"empty\"");
+  ExpectError(text, 9, {"kind", "empty"});
+}
+
+TEST(MaterialsFile, BadMaterialName) {
+  std::string text = kBase;
+  text.replace(text.find("\"sand\""), 6, "\"Sand Dune\"");
+  ExpectError(text, 7, {"name", "Sand Dune"});
+}
+
+TEST(MaterialsFile, MaterialMustBeATableArray) {
+  ExpectError("material = 3\n", 1, {"material", "[[material]]"});
+}
+
+TEST(MaterialsFile, EmptyFileHasNoMaterials) {
+  std::string m = ErrorOf("");
+  EXPECT_EQ(m.rfind("bad.toml: ", 0), 0u) << m;
+  EXPECT_NE(m.find("[[material]]"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace sandfall::io
