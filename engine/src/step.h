@@ -1,13 +1,20 @@
 // The step's working parts: the grid with its chunks, the per-cell random stream, and the
 // neighbour API the rule files (powders, liquids, gases, fire) are written against.
 //
-// Order and sleeping. A step updates 64-cell-wide stripes of chunks in two passes (even
-// stripes, then odd, swapping each step); inside a stripe, rows go bottom to top and each row
-// alternates direction. Every chunk keeps a rectangle of cells that may change; a change at a
-// cell marks the cells within `reach` of it (the cells whose rules read it), both for the rest
-// of this step and for the next; a cell that only changed itself, or lost a roll, is marked for
-// the next step. A cell outside every rectangle would do nothing if updated, so skipping it
-// gives exactly the result of updating everything.
+// Order and sleeping. A step updates vertical stripes 128 cells wide in two passes: every
+// other stripe in the first, the rest in the second, so the stripes of one pass lie a whole
+// stripe apart and run on threads at once. Where the stripes start, and which pass goes first,
+// are drawn at random each step: the two sides of a stripe's edge are not interleaved row by
+// row within a step, and an edge that stayed put would show (a cliff of sand there stays
+// vertical). Inside a stripe, rows go bottom to top, each in a direction drawn at random for
+// the row and the step.
+//
+// Every 64x64 chunk keeps a rectangle of cells that may change; a change at a cell marks the
+// cells within `reach` of it (the cells whose rules read it), both for the rest of this step
+// and for the next; a cell that only changed itself, or lost a roll, is marked for the next
+// step. A cell outside every rectangle would do nothing if updated, so skipping it gives
+// exactly the result of updating everything. A chunk cut by a stripe's edge is updated in two
+// parts, each stripe taking the part of its marks that lies inside it.
 #pragma once
 
 #include <algorithm>
@@ -38,11 +45,10 @@ struct Rect {
 
 /// One 64x64 chunk's bookkeeping.
 struct Chunk {
-  // Marks waiting for an update, by the parity of the step they are for, and by writer, so
-  // that the two stripes beside the chunk, which may run at once, never write the same one:
-  // [0] is written by the stripe to the left, [1] by its own stripe (and by painting), [2] by
-  // the stripe to the right.
-  Rect pending[2][3];
+  // Marks waiting for an update, by the parity of the step they are for, and by writer: two
+  // stripes of one pass may reach the same chunk from either side, and they have different
+  // slots ((stripe / 2) % 2).
+  Rect pending[2][2];
   Rect work;  // the cells being updated now; grows as marks arrive
   int x0, y0, x1, y1;
   bool updated = false;  // updated during the current step
@@ -97,18 +103,25 @@ class CellRandom {
   int left_ = 0;
 };
 
-/// What one task (a stripe of chunks, or a single-threaded step) needs to update cells.
+/// Width of a stripe, cells. Stripes of one pass are this far apart, more than twice the
+/// furthest a stripe's writes and marks reach beyond its edges.
+inline constexpr int kStripeWidth = 128;
+static_assert(kStripeWidth > 2 * (2 * kMaxReach + 2), "stripes of one pass must never meet");
+
+/// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
-  StepContext(Grid& grid, const Tables& tables, uint64_t step, uint64_t step_key, int stripe)
-      : grid_(grid), t(tables), step(step), step_key_(step_key), stripe_(stripe),
+  StepContext(Grid& grid, const Tables& tables, uint64_t step, uint64_t step_key, int slot,
+              int lo, int hi)
+      : grid_(grid), t(tables), step(step), lo(lo), hi(hi), step_key_(step_key), slot_(slot),
         reach_(tables.reach) {}
 
   Grid& grid_;
   const Tables& t;
   const uint64_t step;
+  const int lo, hi;  // the stripe's columns, inclusive
   CellRandom rng;
-  Chunk* current = nullptr;  // the chunk being updated
+  Chunk* current[3] = {};  // the chunks of the chunk row being updated
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid_.At(x, y); }
@@ -170,17 +183,18 @@ class StepContext {
         Chunk& k = grid_.ChunkAt(cx, cy);
         const int x0 = std::max(bx0, k.x0), y0 = std::max(by0, k.y0);
         const int x1 = std::min(bx1, k.x1), y1 = std::min(by1, k.y1);
-        const int slot = stripe_ - cx + 1;
-        k.pending[next][slot].Add(x0, y0, x1, y1);
+        k.pending[next][slot_].Add(x0, y0, x1, y1);
         if (!now) continue;
-        k.pending[here][slot].Add(x0, y0, x1, y1);
-        if (&k == current) k.work.Add(x0, y0, x1, y1);
+        k.pending[here][slot_].Add(x0, y0, x1, y1);
+        for (Chunk* cur : current)
+          if (cur == &k && x1 >= lo && x0 <= hi)
+            k.work.Add(std::max(x0, lo), y0, std::min(x1, hi), y1);
       }
     }
   }
 
   const uint64_t step_key_;
-  const int stripe_;
+  const int slot_;
   const int reach_;
 };
 

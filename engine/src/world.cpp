@@ -22,6 +22,7 @@ struct World::Impl {
   uint64_t paints = 0;  // keys the random stream of painting
   std::unique_ptr<detail::ThreadPool> pool;
   std::vector<StepStats> stripe_stats;
+  std::vector<uint8_t> rightward;  // this step's direction of each row
   StepStats stats;
 
   explicit Impl(const WorldDef& d) : def(d), materials(d.materials) {
@@ -54,7 +55,7 @@ struct World::Impl {
     int threads = d.threads > 0 ? d.threads : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::clamp(threads, 1, 64);
     pool = std::make_unique<detail::ThreadPool>(threads);
-    stripe_stats.resize(static_cast<size_t>(g.cw));
+    stripe_stats.resize(static_cast<size_t>(g.w / detail::kStripeWidth + 2));
   }
 
   const detail::Tables& tables() const { return materials->tables(); }
@@ -68,7 +69,7 @@ struct World::Impl {
     for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy) {
       for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx) {
         Chunk& k = grid.ChunkAt(cx, cy);
-        k.pending[step & 1][1].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
+        k.pending[step & 1][0].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
                                    std::min(y1, k.y1));
       }
     }
@@ -94,65 +95,110 @@ struct World::Impl {
     }
   }
 
-  void UpdateStripe(int stripe, uint64_t step_key) {
-    StepContext c(grid, tables(), step, step_key, stripe);
-    StepStats& st = stripe_stats[static_cast<size_t>(stripe)];
+  /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them.
+  void UpdateStripe(int j, int offset, uint64_t step_key) {
+    const int lo = std::max(0, j * detail::kStripeWidth - offset);
+    const int hi = std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1);
+    StepContext c(grid, tables(), step, step_key, (j >> 1) & 1, lo, hi);
+    StepStats& st = stripe_stats[static_cast<size_t>(j)];
     st = StepStats{};
+    const int here = static_cast<int>(step & 1);
+    const int c0 = lo / kChunkSize, c1 = hi / kChunkSize;
     for (int cy = grid.ch - 1; cy >= 0; --cy) {
-      Chunk& k = grid.ChunkAt(stripe, cy);
-      Rect r;
-      Rect(&pending)[3] = k.pending[step & 1];
-      if (def.sleep) {
-        for (Rect& p : pending) r.Add(p);
-      } else {
-        r = Rect{k.x0, k.y0, k.x1, k.y1};
-      }
-      for (Rect& p : pending) p = Rect{};
-      if (r.Empty()) continue;
-      k.work = r;
-      k.updated = true;
-      c.current = &k;
-      ++st.chunks_awake;
-      // Bottom row first; rows alternate direction, and so does each row from step to step.
-      // The bounds are read afresh: marks made while updating can widen them.
-      for (int y = k.work.y1; y >= k.work.y0; --y) {
-        if (((y ^ step) & 1) == 0) {
-          int x = k.work.x0;
-          for (; x <= k.work.x1; ++x) UpdateCell(c, x, y);
-          st.cells_visited += x - k.work.x0;
+      // This stripe's part of each chunk's marks. They are not used up: another stripe may
+      // take its own part of the same chunk later in the step.
+      bool any = false;
+      for (int cx = c0; cx <= c1; ++cx) {
+        Chunk& k = grid.ChunkAt(cx, cy);
+        Rect r;
+        if (def.sleep) {
+          r.Add(k.pending[here][0]);
+          r.Add(k.pending[here][1]);
         } else {
-          int x = k.work.x1;
-          for (; x >= k.work.x0; --x) UpdateCell(c, x, y);
-          st.cells_visited += k.work.x1 - x;
+          r = Rect{k.x0, k.y0, k.x1, k.y1};
+        }
+        r.x0 = std::max(r.x0, lo), r.x1 = std::min(r.x1, hi);
+        if (r.x0 > r.x1) r = Rect{};
+        k.work = r;
+        c.current[cx - c0] = &k;
+        any = any || !r.Empty();
+      }
+      if (any) UpdateChunkRow(c, c1 - c0 + 1, st);
+      for (Chunk*& k : c.current) k = nullptr;
+    }
+  }
+
+  /// Updates the stripe's part of one chunk row: the bottom row first, across the chunks in
+  /// the row's direction for this step. Bounds are read afresh: marks can widen them.
+  void UpdateChunkRow(StepContext& c, int n, StepStats& st) {
+    auto top = [&] {
+      int v = grid.h;
+      for (int i = 0; i < n; ++i)
+        if (!c.current[i]->work.Empty()) v = std::min(v, c.current[i]->work.y0);
+      return v;
+    };
+    int bottom = -1;
+    for (int i = 0; i < n; ++i)
+      if (!c.current[i]->work.Empty()) bottom = std::max(bottom, c.current[i]->work.y1);
+    for (int y = bottom; y >= top(); --y) {
+      const bool right = rightward[static_cast<size_t>(y)] != 0;
+      for (int i = 0; i < n; ++i) {
+        Rect& r = c.current[right ? i : n - 1 - i]->work;
+        if (r.Empty() || y < r.y0 || y > r.y1) continue;
+        if (right) {
+          int x = r.x0;
+          for (; x <= r.x1; ++x) UpdateCell(c, x, y);
+          st.cells_visited += x - r.x0;
+        } else {
+          int x = r.x1;
+          for (; x >= r.x0; --x) UpdateCell(c, x, y);
+          st.cells_visited += r.x1 - x;
         }
       }
-      c.current = nullptr;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (c.current[i]->work.Empty()) continue;
+      c.current[i]->updated = true;
+      ++st.chunks_awake;
     }
   }
 
   void StepOnce() {
     const uint64_t step_key = detail::Mix64(def.seed ^ detail::Mix64(step + 0x5eedULL));
-    const int first = static_cast<int>(step & 1);
+    // The direction of each row and which stripes go first are drawn anew each step: a fixed
+    // alternation would meet events that repeat with the step's parity (particles falling in
+    // lockstep do) always in the same order, and bias them to one side.
+    rightward.resize(static_cast<size_t>(grid.h));
+    for (int y = 0; y < grid.h; y += 64) {
+      const uint64_t bits = detail::Mix64(step_key + static_cast<uint64_t>(y) * 0x9e3779b97f4a7c15ULL);
+      for (int i = 0; i < 64 && y + i < grid.h; ++i)
+        rightward[static_cast<size_t>(y + i)] = static_cast<uint8_t>((bits >> i) & 1);
+    }
+    const uint64_t draw = detail::Mix64(step_key ^ 0xf1e2d3c4b5a69788ULL);
+    const int first = static_cast<int>(draw & 1);
+    const int offset = static_cast<int>((draw >> 1) % detail::kStripeWidth);
+    const int count = (grid.w + offset + detail::kStripeWidth - 1) / detail::kStripeWidth;
     std::vector<int> stripes;
     for (int pass = 0; pass < 2; ++pass) {
       stripes.clear();
-      for (int s = first ^ pass; s < grid.cw; s += 2) stripes.push_back(s);
-      pool->Run(static_cast<int>(stripes.size()),
-                [&](int i) { UpdateStripe(stripes[static_cast<size_t>(i)], step_key); });
+      for (int j = first ^ pass; j < count; j += 2) stripes.push_back(j);
+      pool->Run(static_cast<int>(stripes.size()), [&](int i) {
+        UpdateStripe(stripes[static_cast<size_t>(i)], offset, step_key);
+      });
     }
     stats = StepStats{};
     for (const StepStats& s : stripe_stats) {
       stats.chunks_awake += s.chunks_awake;
       stats.cells_visited += s.cells_visited;
     }
-    // Forget who moved: every moved bit lies in a chunk that was updated or is marked. Marks
-    // for this step that came after a chunk's update are also marked for the next: drop them.
+    // Forget who moved: every moved bit lies in a chunk that was updated or is marked. Drop
+    // this step's marks: whatever they still cover was marked for the next step too.
     const int here = static_cast<int>(step & 1);
     for (Chunk& k : grid.chunks) {
       bool marked = false;
       for (const auto& parity : k.pending)
-        for (const Rect& p : parity) marked = marked || !p.Empty();
-      for (Rect& p : k.pending[here]) p = Rect{};
+        for (const Rect& r : parity) marked = marked || !r.Empty();
+      k.pending[here][0] = k.pending[here][1] = Rect{};
       if (!k.updated && !marked) continue;
       k.updated = false;
       const int b0 = k.x0 >> 3, b1 = k.x1 >> 3;
@@ -165,7 +211,8 @@ struct World::Impl {
 
   /// The random stream for cells made outside the step (painting, loading).
   Cell FreshOutside(int x, int y, int material, uint64_t salt) {
-    StepContext c(grid, tables(), step, detail::Mix64(def.seed ^ detail::Mix64(salt)), 1);
+    StepContext c(grid, tables(), step, detail::Mix64(def.seed ^ detail::Mix64(salt)), 0, 0,
+                  grid.w - 1);
     c.Begin(x, y);
     return c.Fresh(material);
   }

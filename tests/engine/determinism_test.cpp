@@ -1,0 +1,81 @@
+// Determinism: the same scene, seed and steps give the same world, whatever the thread count
+// and whether chunks sleep.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "grid.h"
+#include "sandfall/io.h"
+
+namespace sandfall::test {
+namespace {
+
+World LoadDemo(const std::string& name, uint64_t seed, int threads, bool sleep) {
+  WorldDef def = DefaultWorldDef();
+  def.seed = seed, def.threads = threads, def.sleep = sleep, def.materials = Materials();
+  return io::LoadScene(std::string(SANDFALL_SOURCE_DIR) + "/scenes/" + name, def);
+}
+
+std::vector<std::string> SceneNames() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SANDFALL_SOURCE_DIR) + "/scenes"))
+    if (e.path().extension() == ".png") names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+TEST(Determinism, SameSeedGivesTheSameHash) {
+  World a = LoadDemo("demo.png", 7, 1, true), b = LoadDemo("demo.png", 7, 1, true);
+  a.Step(300);
+  b.Step(300);
+  EXPECT_EQ(a.Hash(), b.Hash());
+}
+
+TEST(Determinism, AnotherSeedGivesAnotherWorld) {
+  World a = LoadDemo("demo.png", 1, 1, true), b = LoadDemo("demo.png", 2, 1, true);
+  a.Step(100);
+  b.Step(100);
+  EXPECT_NE(a.Hash(), b.Hash());
+}
+
+TEST(Determinism, ThreadCountNeverChangesTheResult) {
+  for (const char* name : {"demo.png", "sand_and_water.png"}) {
+    World one = LoadDemo(name, 3, 1, true), two = LoadDemo(name, 3, 2, true),
+          three = LoadDemo(name, 3, 3, true);
+    for (int i = 0; i < 300; ++i) {
+      one.Step(), two.Step(), three.Step();
+      ASSERT_EQ(one.Hash(), two.Hash()) << name << " step " << i;
+      ASSERT_EQ(one.Hash(), three.Hash()) << name << " step " << i;
+    }
+  }
+}
+
+TEST(Determinism, SleepingChunksNeverChangeTheResult) {
+  // Every scene, stepped with sleeping chunks and with every chunk updated every step.
+  for (const std::string& name : SceneNames()) {
+    World lazy = LoadDemo(name, 5, 1, true), busy = LoadDemo(name, 5, 1, false);
+    for (int i = 0; i < 1200; ++i) {
+      lazy.Step(), busy.Step();
+      ASSERT_EQ(lazy.Hash(), busy.Hash()) << name << " step " << i;
+    }
+  }
+}
+
+TEST(Determinism, SleepingChunksCostLittleOnceSettled) {
+  World w = LoadDemo("oil_on_water.png", 1, 1, true);
+  w.Step(1800);  // the water has sunk through the oil and both have come to rest
+  EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
+  EXPECT_EQ(w.LastStepStats().cells_visited, 0);
+}
+
+// The hash of a fixed run. It changes only when the rules or the materials change on purpose:
+// then update it here, in the same commit.
+TEST(Determinism, KnownHashOfTheHourglass) {
+  World w = LoadDemo("hourglass.png", 1, 2, true);
+  w.Step(300);
+  EXPECT_EQ(w.Hash(), 0xbc011501f2940bfdULL) << std::hex << w.Hash();
+}
+
+}  // namespace sandfall::test

@@ -1,0 +1,96 @@
+// World: sizes, edges, painting, counts.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "grid.h"
+
+namespace sandfall::test {
+
+TEST(World, DefaultsAreASixHundredSquareWorld) {
+  WorldDef def = DefaultWorldDef();
+  EXPECT_EQ(def.width, 600);
+  EXPECT_EQ(def.height, 600);
+  def.materials = Materials();
+  World w(def);
+  EXPECT_EQ(w.Width(), 600);
+  EXPECT_EQ(w.Particles(), 0);
+}
+
+TEST(World, RejectsBadSizesAndMissingMaterials) {
+  for (auto [w, h] : {std::pair{0, 10}, {10, 0}, {-1, 5}, {8193, 1}, {1, 8193}}) {
+    WorldDef def = DefaultWorldDef();
+    def.width = w, def.height = h, def.materials = Materials();
+    EXPECT_THROW(World{def}, std::invalid_argument) << w << "x" << h;
+  }
+  WorldDef def = DefaultWorldDef();
+  EXPECT_THROW(World{def}, std::invalid_argument);
+}
+
+TEST(World, TinyWorldsStepSafely) {
+  for (auto [w, h] : {std::pair{1, 1}, {1, 50}, {50, 1}, {2, 2}, {65, 1}, {1, 65}}) {
+    World world = Empty(w, h);
+    std::mt19937 rng(static_cast<unsigned>(w * 100 + h));
+    const char* names[] = {"sand", "water", "oil", "fire", "steam", "smoke", "cement", "wood"};
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (rng() % 2) world.Set(x, y, Id(names[rng() % 8]));
+    for (int i = 0; i < 500; ++i) world.Step();
+    int64_t total = 0;
+    for (int64_t n : world.Counts()) total += n;
+    EXPECT_EQ(total, int64_t{w} * h);
+  }
+}
+
+TEST(World, EdgesHoldLikeWalls) {
+  World w = Empty(30, 30);
+  Fill(w, 0, 0, 29, 9, "sand");
+  Fill(w, 0, 10, 29, 19, "water");
+  w.Step(1000);
+  EXPECT_EQ(Count(w, "sand"), 300);
+  EXPECT_EQ(Count(w, "water"), 300);
+  for (int x = 0; x < 30; ++x) EXPECT_EQ(w.At(x, 29).material, Id("sand"));
+}
+
+TEST(World, CountsAreConservedWhereNoReactionRuns) {
+  World w = Empty(160, 120, 9);
+  std::mt19937 rng(4);
+  const char* names[] = {"sand", "water", "oil", "stone"};
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 160; ++x)
+      if (rng() % 10 < 6) w.Set(x, y, Id(names[rng() % 4]));
+  const std::vector<int64_t> before = w.Counts();
+  for (int i = 0; i < 20; ++i) {
+    w.Step(100);
+    EXPECT_EQ(w.Counts(), before);
+  }
+}
+
+TEST(World, PaintFillsADiscAtTheGivenDensity) {
+  World w = Empty(100, 100);
+  const int64_t all = w.Paint(50, 50, 10, Id("wall"));
+  EXPECT_NEAR(static_cast<double>(all), 3.14159 * 10 * 10, 40);
+  EXPECT_EQ(w.At(50, 50).material, Id("wall"));
+  EXPECT_EQ(w.At(50, 39).material, 0);
+  World v = Empty(100, 100);
+  const int64_t sprinkled = v.Paint(50, 50, 20, Id("sand"), 0.25f);
+  EXPECT_NEAR(static_cast<double>(sprinkled), 0.25 * 3.14159 * 400, 80);
+}
+
+TEST(World, PaintCanReplaceOnlyOneMaterial) {
+  World w = FromGrid({"wwww", "....", "ssss"});
+  w.Paint(1, 1, 5, Id("oil"), 1.0f, Id("water"));
+  EXPECT_EQ(Show(ToGrid(w)), Show({"oooo", "....", "ssss"}));
+  w.Paint(1, 1, 5, 0);  // erase everything
+  EXPECT_EQ(w.Particles(), 0);
+}
+
+TEST(World, PaintedSandStartsFalling) {
+  World w = Empty(10, 10);
+  w.Step(50);  // everything asleep
+  w.Paint(5, 2, 0, Id("sand"));
+  w.Step();
+  EXPECT_EQ(w.At(5, 3).material, Id("sand"));
+}
+
+}  // namespace sandfall::test
