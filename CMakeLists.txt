@@ -12,7 +12,7 @@ endif()
 
 option(SANDFALL_WERROR "Treat compiler warnings as errors" OFF)
 option(SANDFALL_TESTS "Build the tests" ON)
-option(SANDFALL_BENCH "Build the benchmarks" ON)
+option(SANDFALL_BENCH "Build the benchmarks" OFF)
 option(SANDFALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

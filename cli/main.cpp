@@ -24,9 +24,10 @@ int Fail(int code, const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace sandfall;
-  CLI::App app{"sandfall: a falling-sand world. Paint sand, water, oil, cement and fire, and "
-               "watch them fall, flow, burn and set.",
-               "sandfall"};
+  CLI::App app{
+      "sandfall: a falling-sand world. Paint sand, water, oil, cement and fire, and "
+      "watch them fall, flow, burn and set.",
+      "sandfall"};
   app.set_version_flag("--version", std::string("sandfall ") + SANDFALL_VERSION);
   app.require_subcommand(0, 1);
   app.footer("Run `sandfall COMMAND --help` for a command's options.");

@@ -16,7 +16,9 @@ void AddMaterials(CLI::App& app, MaterialsOptions& o) {
 
 namespace {
 
-nlohmann::ordered_json Range(int lo, int hi) { return nlohmann::ordered_json::array({lo, hi}); }
+nlohmann::ordered_json Range(int lo, int hi) {
+  return nlohmann::ordered_json::array({lo, hi});
+}
 
 }  // namespace
 
@@ -52,8 +54,8 @@ int Materials(const MaterialsOptions& o) {
       nlohmann::ordered_json reactions = nlohmann::ordered_json::array();
       for (const ReactionDef& r : table->Reactions()) {
         if (r.a != m.name) continue;
-        reactions.push_back({{"with", r.b}, {"into", r.a_into}, {"other_into", r.b_into},
-                             {"chance", r.chance}});
+        reactions.push_back(
+            {{"with", r.b}, {"into", r.a_into}, {"other_into", r.b_into}, {"chance", r.chance}});
       }
       j["reactions"] = reactions;
       out.push_back(j);
@@ -65,9 +67,9 @@ int Materials(const MaterialsOptions& o) {
               "description");
   for (int id = 0; id < table->Size(); ++id) {
     const MaterialDef& m = table->Def(id);
-    std::printf("%-3d %-12s %-8s %-8s %10g  %s\n", id, m.name.c_str(), io::ColorHex(m.color).c_str(),
-                std::string(io::KindName(m.kind)).c_str(), static_cast<double>(m.density),
-                m.description.c_str());
+    std::printf("%-3d %-12s %-8s %-8s %10g  %s\n", id, m.name.c_str(),
+                io::ColorHex(m.color).c_str(), std::string(io::KindName(m.kind)).c_str(),
+                static_cast<double>(m.density), m.description.c_str());
   }
   if (!table->Reactions().empty()) {
     std::printf("\nreactions (a next to b -> a', b' with a chance per step):\n");

@@ -17,8 +17,7 @@ void AddRun(CLI::App& app, RunOptions& o) {
   const CLI::Validator file_name(
       [](std::string& s) { return s.empty() ? "the file name is empty" : std::string(); }, "");
   CLI::App* cmd = app.add_subcommand("run", "Run a scene headless and write what came of it");
-  cmd->add_option("SCENE", o.scene, "scene PNG: each pixel a material's exact colour")
-      ->required();
+  cmd->add_option("SCENE", o.scene, "scene PNG: each pixel a material's exact colour")->required();
   cmd->add_option("--steps", o.steps, "steps to run (60 steps = 1 s of game time)")
       ->required()
       ->check(CLI::Range(0, 100000000));
@@ -29,7 +28,8 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);
-  cmd->add_flag("--stats", o.stats, "print one JSON object on stdout: size, steps, seed, hash, counts");
+  cmd->add_flag("--stats", o.stats,
+                "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
 }
 

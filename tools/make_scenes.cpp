@@ -140,7 +140,12 @@ void Demo(const std::string& dir) {
   // Left: a sand funnel over a water basin.
   c.Line(40, 120, 140, 200, 5, "wall");
   c.Line(260, 120, 160, 200, 5, "wall");
-  c.Fill([](int x, int y) { return y > 30 && y < 150 && x > 60 && x < 240 && y > 30 + (x < 150 ? (150 - x) / 3 : (x - 150) / 3); }, "sand");
+  c.Fill(
+      [](int x, int y) {
+        return y > 30 && y < 150 && x > 60 && x < 240 &&
+               y > 30 + (x < 150 ? (150 - x) / 3 : (x - 150) / 3);
+      },
+      "sand");
   c.Rect(20, 460, 24, 593, "wall");
   c.Rect(280, 460, 284, 593, "wall");
   c.Rect(25, 500, 279, 593, "water");

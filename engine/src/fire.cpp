@@ -49,8 +49,10 @@ bool UpdateReactions(StepContext& c, int x, int y) {
         break;
       }
       if (r.b_into >= 0) {
-        if (n_burning) Extinguish(c, nx, ny);
-        else c.Replace(nx, ny, c.Fresh(r.b_into));
+        if (n_burning)
+          Extinguish(c, nx, ny);
+        else
+          c.Replace(nx, ny, c.Fresh(r.b_into));
       }
       if (r.a_into >= 0) {
         if (burning) {

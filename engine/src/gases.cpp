@@ -25,8 +25,8 @@ bool Buoyant(StepContext& c, int x, int y) {
   const int dx = c.rng.Range(-1, 1);
   for (int dy : {-1, 1}) {
     const Cell& target = c.At(x + dx, y + dy);
-    const Chance chance =
-        dy < 0 ? c.t.Rise(self.material, target.material) : c.t.Sink(self.material, target.material);
+    const Chance chance = dy < 0 ? c.t.Rise(self.material, target.material)
+                                 : c.t.Sink(self.material, target.material);
     if (chance == kNever) continue;
     if (dx != 0 && c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + dy).kind == Kind::kStatic)
       continue;
@@ -51,8 +51,10 @@ void UpdateGas(StepContext& c, int x, int y) {
   const int want = c.rng.Range(1, p.dispersion);
   int k = 0;
   while (k < want && c.At(x + dx * (k + 1), y).material == 0) ++k;
-  if (k > 0) c.Swap(x, y, x + dx * k, y);
-  else if (c.At(x - dx, y).material == 0) c.Awake(x, y);
+  if (k > 0)
+    c.Swap(x, y, x + dx * k, y);
+  else if (c.At(x - dx, y).material == 0)
+    c.Awake(x, y);
 }
 
 }  // namespace sandfall::detail

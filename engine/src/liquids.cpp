@@ -66,7 +66,8 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
     return true;
   }
   const int dx = side == 0 ? pref : -pref;
-  self.state = static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
+  self.state =
+      static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
   if (!self.Burning() && self.timer < p.calm_limit) ++self.timer;
   const uint8_t material = self.material;
   const int calm = self.Burning() ? 0 : self.timer;

@@ -36,7 +36,9 @@ std::string Hex(uint32_t rgb) {
 }
 
 /// Ticks of `scale` steps so that `steps` fits the 8-bit timer.
-int TickScale(int max_steps) { return std::max(1, (max_steps + 254) / 255); }
+int TickScale(int max_steps) {
+  return std::max(1, (max_steps + 254) / 255);
+}
 
 /// Chance that a heavier fluid or grain swaps with a lighter fluid in one step.
 float SwapChance(float heavy, float light, float viscosity) {
@@ -51,7 +53,9 @@ float Buoyancy(float a, float b) {
   return std::clamp(2.0f * diff, 0.05f, 1.0f);
 }
 
-bool Movable(Kind k) { return k == Kind::kPowder || k == Kind::kLiquid || k == Kind::kGas; }
+bool Movable(Kind k) {
+  return k == Kind::kPowder || k == Kind::kLiquid || k == Kind::kGas;
+}
 
 }  // namespace
 
@@ -131,7 +135,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
   auto product = [&](Where where, int index, const char* key, const std::string& name) -> int {
     if (name.empty()) return -1;
     auto it = by_name.find(name);
-    if (it == by_name.end()) Fail(where, index, key, std::string(key) + ": unknown material \"" + name + "\"");
+    if (it == by_name.end())
+      Fail(where, index, key, std::string(key) + ": unknown material \"" + name + "\"");
     return it->second;
   };
 
@@ -154,9 +159,11 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.terminal = static_cast<uint8_t>(std::lround(m.terminal_speed * 4.0f));
     p.dispersion = static_cast<uint8_t>(m.dispersion);
     p.look = static_cast<uint8_t>(std::min(kMaxReach, 2 * m.dispersion));
-    p.round_share = static_cast<uint8_t>(std::clamp<long>(std::lround((1.0f - m.friction) * 256.0f), 0, 255));
+    p.round_share =
+        static_cast<uint8_t>(std::clamp<long>(std::lround((1.0f - m.friction) * 256.0f), 0, 255));
     p.viscosity = ToChance(m.viscosity);
-    p.slide = m.kind == Kind::kPowder ? ToChance(detail::kPowderSlide) : ToChance(1.0f - m.viscosity);
+    p.slide =
+        m.kind == Kind::kPowder ? ToChance(detail::kPowderSlide) : ToChance(1.0f - m.viscosity);
     p.settle_time = static_cast<uint8_t>(m.settle_time);
     p.cure_time = static_cast<uint8_t>(m.cure_time);
     p.calm_limit = static_cast<uint8_t>(std::max(m.settle_time, m.cure_time));
@@ -172,12 +179,15 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.burn_min = static_cast<uint8_t>(std::max(1, m.burn_time_min / burn_scale));
     p.burn_max = static_cast<uint8_t>(std::max<int>(p.burn_min, m.burn_time_max / burn_scale));
     p.burn_tick = ToChance(1.0f / static_cast<float>(burn_scale));
-    p.burns_into = static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "burns_into", m.burns_into), 0));
+    p.burns_into =
+        static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "burns_into", m.burns_into), 0));
     int life_scale = TickScale(m.life_max);
     p.life_min = static_cast<uint8_t>(m.life_max > 0 ? std::max(1, m.life_min / life_scale) : 0);
-    p.life_max = static_cast<uint8_t>(m.life_max > 0 ? std::max<int>(p.life_min, m.life_max / life_scale) : 0);
+    p.life_max = static_cast<uint8_t>(
+        m.life_max > 0 ? std::max<int>(p.life_min, m.life_max / life_scale) : 0);
     p.life_tick = ToChance(1.0f / static_cast<float>(life_scale));
-    p.decays_into = static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "decays_into", m.decays_into), 0));
+    p.decays_into = static_cast<uint8_t>(
+        std::max(product(Where::kMaterial, i, "decays_into", m.decays_into), 0));
     p.decay_yield = ToChance(m.decay_yield);
     int fall_cells = (p.terminal + 3) / 4;
     reach = std::max({reach, fall_cells, static_cast<int>(p.dispersion), static_cast<int>(p.look)});
@@ -204,9 +214,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       bool gaslike = pa.kind == Kind::kGas || pa.kind == Kind::kFire;
       float p_sink = 0.0f, p_rise = 0.0f;
       if (pb.kind == Kind::kEmpty) {
-        if (!gaslike) p_sink = 1.0f;
-        else if (da > kAirDensity && pa.kind == Kind::kGas) p_sink = Buoyancy(da, kAirDensity);
-        else if (da < kAirDensity) p_rise = Buoyancy(da, kAirDensity);
+        if (!gaslike)
+          p_sink = 1.0f;
+        else if (da > kAirDensity && pa.kind == Kind::kGas)
+          p_sink = Buoyancy(da, kAirDensity);
+        else if (da < kAirDensity)
+          p_rise = Buoyancy(da, kAirDensity);
       } else if (da > db && pa.kind != Kind::kFire) {
         p_sink = gaslike ? Buoyancy(da, db) : SwapChance(da, db, m_viscosity(b));
       } else if (da < db && pa.kind != Kind::kPowder && (pa.kind != Kind::kFire || pb.airy)) {
@@ -231,7 +244,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     auto& list = t.reactions[static_cast<size_t>(a)];
     for (const detail::Reaction& other : list)
       if (other.b == b)
-        Fail(Where::kReaction, r, "b", "a reaction of \"" + d.a + "\" with \"" + d.b + "\" is already defined");
+        Fail(Where::kReaction, r, "b",
+             "a reaction of \"" + d.a + "\" with \"" + d.b + "\" is already defined");
     detail::Reaction rx;
     rx.b = static_cast<uint8_t>(b);
     rx.a_into = static_cast<int16_t>(product(Where::kReaction, r, "a_into", d.a_into));

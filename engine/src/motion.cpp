@@ -53,7 +53,8 @@ Fall SlideDiagonal(StepContext& c, int& x, int& y) {
       continue;
     }
     if (target.material != 0) self.SetSpeed(0);
-    self.state = static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
+    self.state =
+        static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
     c.Swap(x, y, x + dx, y + 1);
     x += dx;
     ++y;

@@ -58,10 +58,10 @@ struct Chunk {
 struct Grid {
   int w = 0, h = 0, pad = 0, stride = 0;
   std::vector<Cell> storage;
-  Cell* origin = nullptr;        // cell (0, 0)
-  std::vector<uint8_t> moved;    // one bit per cell: it moved or was made this step
-  int moved_stride = 0;          // bytes per row of `moved`
-  int cw = 0, ch = 0;            // chunks across and down
+  Cell* origin = nullptr;      // cell (0, 0)
+  std::vector<uint8_t> moved;  // one bit per cell: it moved or was made this step
+  int moved_stride = 0;        // bytes per row of `moved`
+  int cw = 0, ch = 0;          // chunks across and down
   std::vector<Chunk> chunks;
 
   Cell& At(int x, int y) { return origin[y * stride + x]; }
@@ -111,9 +111,15 @@ static_assert(kStripeWidth > 2 * (2 * kMaxReach + 2), "stripes of one pass must 
 /// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
-  StepContext(Grid& grid, const Tables& tables, uint64_t step, uint64_t step_key, int slot,
-              int lo, int hi)
-      : grid_(grid), t(tables), step(step), lo(lo), hi(hi), step_key_(step_key), slot_(slot),
+  StepContext(Grid& grid, const Tables& tables, uint64_t step, uint64_t step_key, int slot, int lo,
+              int hi)
+      : grid_(grid),
+        t(tables),
+        step(step),
+        lo(lo),
+        hi(hi),
+        step_key_(step_key),
+        slot_(slot),
         reach_(tables.reach) {}
 
   Grid& grid_;
@@ -169,8 +175,8 @@ class StepContext {
   /// Cells in the box changed what their neighbours read (material or burning): the cells
   /// within reach update for the rest of this step and the next.
   void Changed(int bx0, int by0, int bx1, int by1) {
-    Mark(std::max(bx0 - reach_, 0), std::max(by0 - reach_, 0),
-         std::min(bx1 + reach_, grid_.w - 1), std::min(by1 + reach_, grid_.h - 1), true);
+    Mark(std::max(bx0 - reach_, 0), std::max(by0 - reach_, 0), std::min(bx1 + reach_, grid_.w - 1),
+         std::min(by1 + reach_, grid_.h - 1), true);
   }
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
   void Awake(int x, int y) { Mark(x, y, x, y, false); }

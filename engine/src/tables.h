@@ -41,9 +41,9 @@ struct Props {
   uint8_t calm_limit = 0;   // where a liquid's calm counter saturates
   uint8_t cure_time = 0;    // steps, 0 = never
   uint8_t cures_into = 0;
-  bool fluid = false;        // empty, liquid, gas or fire: something heavier may take its place
-  bool airy = false;         // empty, gas or fire: what a burning particle needs beside it
-  bool reactive = false;     // has reactions of its own (as `a`)
+  bool fluid = false;     // empty, liquid, gas or fire: something heavier may take its place
+  bool airy = false;      // empty, gas or fire: what a burning particle needs beside it
+  bool reactive = false;  // has reactions of its own (as `a`)
   bool flammable = false;
   uint8_t burns_into = 0;
   uint8_t decays_into = 0;
@@ -68,13 +68,13 @@ struct Reaction {
 };
 
 struct Tables {
-  int count = 0;                  // materials, without the edge
-  std::array<Props, 256> props;   // by id; 255 is the edge of the world
-  std::vector<Chance> sink;       // [a * 256 + b]: a moving down takes b's place
-  std::vector<Chance> rise;       // [a * 256 + b]: a moving up takes b's place
+  int count = 0;                                 // materials, without the edge
+  std::array<Props, 256> props;                  // by id; 255 is the edge of the world
+  std::vector<Chance> sink;                      // [a * 256 + b]: a moving down takes b's place
+  std::vector<Chance> rise;                      // [a * 256 + b]: a moving up takes b's place
   std::vector<std::vector<Reaction>> reactions;  // by id of `a`
-  uint8_t fire = 0;               // id that burning cells count as in reactions
-  int reach = 1;                  // furthest cell any rule reads from the cell it updates
+  uint8_t fire = 0;                              // id that burning cells count as in reactions
+  int reach = 1;  // furthest cell any rule reads from the cell it updates
   Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
   Chance Rise(uint8_t a, uint8_t b) const { return rise[a * 256u + b]; }
 };

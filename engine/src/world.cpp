@@ -12,7 +12,9 @@ using detail::Chunk;
 using detail::Rect;
 using detail::StepContext;
 
-WorldDef DefaultWorldDef() { return WorldDef{}; }
+WorldDef DefaultWorldDef() {
+  return WorldDef{};
+}
 
 struct World::Impl {
   WorldDef def;
@@ -87,11 +89,20 @@ struct World::Impl {
       if (detail::UpdateReactions(c, x, y)) return;
     }
     switch (p.kind) {
-      case Kind::kPowder: detail::UpdatePowder(c, x, y); break;
-      case Kind::kLiquid: detail::UpdateLiquid(c, x, y); break;
-      case Kind::kGas: detail::UpdateGas(c, x, y); break;
-      case Kind::kFire: detail::UpdateFire(c, x, y); break;
-      default: break;
+      case Kind::kPowder:
+        detail::UpdatePowder(c, x, y);
+        break;
+      case Kind::kLiquid:
+        detail::UpdateLiquid(c, x, y);
+        break;
+      case Kind::kGas:
+        detail::UpdateGas(c, x, y);
+        break;
+      case Kind::kFire:
+        detail::UpdateFire(c, x, y);
+        break;
+      default:
+        break;
     }
   }
 
@@ -170,7 +181,8 @@ struct World::Impl {
     // lockstep do) always in the same order, and bias them to one side.
     rightward.resize(static_cast<size_t>(grid.h));
     for (int y = 0; y < grid.h; y += 64) {
-      const uint64_t bits = detail::Mix64(step_key + static_cast<uint64_t>(y) * 0x9e3779b97f4a7c15ULL);
+      const uint64_t bits =
+          detail::Mix64(step_key + static_cast<uint64_t>(y) * 0x9e3779b97f4a7c15ULL);
       for (int i = 0; i < 64 && y + i < grid.h; ++i)
         rightward[static_cast<size_t>(y + i)] = static_cast<uint8_t>((bits >> i) & 1);
     }
@@ -182,9 +194,8 @@ struct World::Impl {
     for (int pass = 0; pass < 2; ++pass) {
       stripes.clear();
       for (int j = first ^ pass; j < count; j += 2) stripes.push_back(j);
-      pool->Run(static_cast<int>(stripes.size()), [&](int i) {
-        UpdateStripe(stripes[static_cast<size_t>(i)], offset, step_key);
-      });
+      pool->Run(static_cast<int>(stripes.size()),
+                [&](int i) { UpdateStripe(stripes[static_cast<size_t>(i)], offset, step_key); });
     }
     stats = StepStats{};
     for (const StepStats& s : stripe_stats) {
@@ -223,17 +234,31 @@ World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
-int World::Width() const { return impl_->grid.w; }
-int World::Height() const { return impl_->grid.h; }
-uint64_t World::Seed() const { return impl_->def.seed; }
-uint64_t World::StepCount() const { return impl_->step; }
-const MaterialTable& World::Materials() const { return *impl_->materials; }
+int World::Width() const {
+  return impl_->grid.w;
+}
+int World::Height() const {
+  return impl_->grid.h;
+}
+uint64_t World::Seed() const {
+  return impl_->def.seed;
+}
+uint64_t World::StepCount() const {
+  return impl_->step;
+}
+const MaterialTable& World::Materials() const {
+  return *impl_->materials;
+}
 const std::shared_ptr<const MaterialTable>& World::MaterialsPtr() const {
   return impl_->materials;
 }
-const StepStats& World::LastStepStats() const { return impl_->stats; }
+const StepStats& World::LastStepStats() const {
+  return impl_->stats;
+}
 
-void World::Step() { impl_->StepOnce(); }
+void World::Step() {
+  impl_->StepOnce();
+}
 void World::Step(int steps) {
   for (int i = 0; i < steps; ++i) impl_->StepOnce();
 }
@@ -247,7 +272,9 @@ bool World::Inside(int x, int y) const {
   return x >= 0 && y >= 0 && x < impl_->grid.w && y < impl_->grid.h;
 }
 
-const Cell& World::At(int x, int y) const { return impl_->grid.At(x, y); }
+const Cell& World::At(int x, int y) const {
+  return impl_->grid.At(x, y);
+}
 
 void World::Set(int x, int y, int material) {
   if (!Inside(x, y) || material < 0 || material >= Materials().Size()) return;

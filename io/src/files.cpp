@@ -12,7 +12,9 @@
 namespace sandfall::io {
 namespace {
 
-std::string Reason() { return std::strerror(errno); }
+std::string Reason() {
+  return std::strerror(errno);
+}
 
 }  // namespace
 
@@ -36,7 +38,8 @@ std::vector<uint8_t> ReadFile(const std::string& path, size_t limit) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       ::close(fd);
-      throw Error(Error::Kind::kInput, path + ": read failed: " + (n < 0 ? Reason() : "file shrank"));
+      throw Error(Error::Kind::kInput,
+                  path + ": read failed: " + (n < 0 ? Reason() : "file shrank"));
     }
     got += static_cast<size_t>(n);
   }
@@ -48,7 +51,8 @@ void WriteFileAtomic(const std::string& path, std::span<const uint8_t> bytes) {
   std::string dir = ".";
   if (size_t slash = path.find_last_of('/'); slash != std::string::npos)
     dir = slash == 0 ? "/" : path.substr(0, slash);
-  std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  std::string base =
+      path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   if (base.empty()) throw Error(Error::Kind::kInput, path + ": not a file name");
   std::string tmp = dir + "/." + base + ".tmp.XXXXXX";
   std::vector<char> name(tmp.begin(), tmp.end());

@@ -18,10 +18,10 @@ namespace {
 constexpr size_t kMaxMaterialsFileBytes = 4 << 20;
 
 const std::set<std::string_view> kMaterialKeys = {
-    "name",         "description", "color",      "kind",       "density",     "shade",
-    "glow",         "terminal_speed", "dispersion", "viscosity", "friction", "settle_time",
-    "flammability", "burn_time",   "flames",     "burns_into", "life",        "decays_into",
-    "decay_yield",  "cure_time",   "cures_into"};
+    "name",         "description",    "color",      "kind",       "density",  "shade",
+    "glow",         "terminal_speed", "dispersion", "viscosity",  "friction", "settle_time",
+    "flammability", "burn_time",      "flames",     "burns_into", "life",     "decays_into",
+    "decay_yield",  "cure_time",      "cures_into"};
 const std::set<std::string_view> kReactionKeys = {"a", "b", "a_into", "b_into", "chance"};
 
 /// Where each entry and each of its keys sits in the file.
@@ -113,8 +113,10 @@ uint32_t ParseColor(const Reader& r, const char* key) {
   uint32_t v = 0;
   for (size_t i = 1; ok && i < s.size(); ++i) {
     char c = s[i];
-    int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10
-            : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    int d = c >= '0' && c <= '9'   ? c - '0'
+            : c >= 'a' && c <= 'f' ? c - 'a' + 10
+            : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                   : -1;
     if (d < 0) ok = false;
     v = v * 16 + static_cast<uint32_t>(std::max(d, 0));
   }
@@ -125,8 +127,8 @@ uint32_t ParseColor(const Reader& r, const char* key) {
 Kind ParseKind(const Reader& r) {
   std::string s;
   if (!r.String("kind", s)) r.Fail(r.KeyLine("kind"), "missing key kind");
-  for (Kind k : {Kind::kEmpty, Kind::kStatic, Kind::kPowder, Kind::kLiquid, Kind::kGas,
-                 Kind::kFire})
+  for (Kind k :
+       {Kind::kEmpty, Kind::kStatic, Kind::kPowder, Kind::kLiquid, Kind::kGas, Kind::kFire})
     if (KindName(k) == s) return k;
   r.Fail(*r.Get("kind"), "kind",
          "unknown kind \"" + s + "\" (empty, static, powder, liquid, gas or fire)");
@@ -152,12 +154,18 @@ const toml::array* EntryArray(const std::string& file, const toml::table& root, 
 
 std::string_view KindName(Kind kind) {
   switch (kind) {
-    case Kind::kEmpty: return "empty";
-    case Kind::kStatic: return "static";
-    case Kind::kPowder: return "powder";
-    case Kind::kLiquid: return "liquid";
-    case Kind::kGas: return "gas";
-    case Kind::kFire: return "fire";
+    case Kind::kEmpty:
+      return "empty";
+    case Kind::kStatic:
+      return "static";
+    case Kind::kPowder:
+      return "powder";
+    case Kind::kLiquid:
+      return "liquid";
+    case Kind::kGas:
+      return "gas";
+    case Kind::kFire:
+      return "fire";
   }
   return "static";
 }
@@ -168,7 +176,8 @@ std::string ColorHex(uint32_t rgb) {
   return buf;
 }
 
-std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text, const std::string& file) {
+std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
+                                                    const std::string& file) {
   if (text.size() > kMaxMaterialsFileBytes)
     throw Error(Error::Kind::kInput, file + ": materials file is larger than 4 MiB");
   toml::table root;
@@ -260,7 +269,9 @@ std::shared_ptr<const MaterialTable> LoadMaterials(const std::string& path) {
                         path);
 }
 
-std::string_view DefaultMaterialsText() { return kDefaultMaterialsToml; }
+std::string_view DefaultMaterialsText() {
+  return kDefaultMaterialsToml;
+}
 
 std::shared_ptr<const MaterialTable> DefaultMaterials() {
   static std::shared_ptr<const MaterialTable> table;

@@ -20,7 +20,8 @@ Image DecodePng(std::span<const uint8_t> bytes, const std::string& name) {
       image.height > kMaxWorldSide) {
     std::string size = std::to_string(image.width) + "x" + std::to_string(image.height);
     png_image_free(&image);
-    throw Error(Error::Kind::kInput, name + ": image is " + size + ", at most 8192x8192 is allowed");
+    throw Error(Error::Kind::kInput,
+                name + ": image is " + size + ", at most 8192x8192 is allowed");
   }
   image.format = PNG_FORMAT_RGBA;
   Image out(static_cast<int>(image.width), static_cast<int>(image.height));
@@ -32,7 +33,9 @@ Image DecodePng(std::span<const uint8_t> bytes, const std::string& name) {
   return out;
 }
 
-Image ReadPng(const std::string& path) { return DecodePng(ReadFile(path, kMaxPngFileBytes), path); }
+Image ReadPng(const std::string& path) {
+  return DecodePng(ReadFile(path, kMaxPngFileBytes), path);
+}
 
 std::vector<uint8_t> EncodePng(const Image& img) {
   png_image image{};

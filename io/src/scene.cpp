@@ -33,11 +33,11 @@ World SceneFromImage(const Image& image, const WorldDef& def, const std::string&
     }
   }
   if (unknown > 0)
-    throw Error(Error::Kind::kInput,
-                name + ": colour " + ColorHex(first_color) + " at pixel (" +
-                    std::to_string(first_x) + ", " + std::to_string(first_y) +
-                    ") is no material's scene colour (" + std::to_string(unknown) +
-                    " pixels have unknown colours; see `sandfall materials`)");
+    throw Error(Error::Kind::kInput, name + ": colour " + ColorHex(first_color) + " at pixel (" +
+                                         std::to_string(first_x) + ", " + std::to_string(first_y) +
+                                         ") is no material's scene colour (" +
+                                         std::to_string(unknown) +
+                                         " pixels have unknown colours; see `sandfall materials`)");
   World world(d);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)

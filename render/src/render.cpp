@@ -26,7 +26,9 @@ Rgb Lerp(Rgb a, Rgb b, float t) {
   return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
 }
 
-uint8_t Byte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f)); }
+uint8_t Byte(float v) {
+  return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f));
+}
 
 /// Flame colour by heat 0..1: deep red, orange, yellow, near white.
 Rgb FlameColor(float heat) {
@@ -112,7 +114,8 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
         const uint32_t flicker = Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * w + x));
         if (m.kind == Kind::kFire) {
           const float age = LifeLeft(m, c.timer);
-          const float heat = 0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
+          const float heat =
+              0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
           color = FlameColor(heat);
           emit = palette->glow[c.material];
         } else if (c.Burning()) {
@@ -179,8 +182,10 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
       const int x0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw - 1);
       const int x1 = std::min(x0 + 1, gw - 1);
       const float tx = std::clamp(gx - static_cast<float>(x0), 0.0f, 1.0f);
-      const Rgb a = Lerp(light[static_cast<size_t>(y0) * gw + x0], light[static_cast<size_t>(y0) * gw + x1], tx);
-      const Rgb b = Lerp(light[static_cast<size_t>(y1) * gw + x0], light[static_cast<size_t>(y1) * gw + x1], tx);
+      const Rgb a = Lerp(light[static_cast<size_t>(y0) * gw + x0],
+                         light[static_cast<size_t>(y0) * gw + x1], tx);
+      const Rgb b = Lerp(light[static_cast<size_t>(y1) * gw + x0],
+                         light[static_cast<size_t>(y1) * gw + x1], tx);
       const Rgb l = Lerp(a, b, ty);
       if (l.r + l.g + l.b < 0.5f) continue;
       out[x * 4 + 0] = Byte(out[x * 4 + 0] + l.r * norm);

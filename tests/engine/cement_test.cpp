@@ -24,7 +24,8 @@ TEST(Cement, ConcreteNeverMoves) {
   const std::vector<std::string> before = ToGrid(w);
   w.Step(300);
   std::vector<std::string> after = ToGrid(w);
-  for (int y = 5; y <= 10; ++y) EXPECT_EQ(after[static_cast<size_t>(y)], before[static_cast<size_t>(y)]);
+  for (int y = 5; y <= 10; ++y)
+    EXPECT_EQ(after[static_cast<size_t>(y)], before[static_cast<size_t>(y)]);
 }
 
 TEST(Cement, FlowsAsAThickLiquidAndSinksInWater) {

@@ -18,7 +18,8 @@ World LoadDemo(const std::string& name, uint64_t seed, int threads, bool sleep) 
 
 std::vector<std::string> SceneNames() {
   std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(SANDFALL_SOURCE_DIR) + "/scenes"))
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(SANDFALL_SOURCE_DIR) + "/scenes"))
     if (e.path().extension() == ".png") names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;

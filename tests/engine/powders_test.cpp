@@ -71,8 +71,9 @@ TEST(Powders, SandNeverSqueezesBetweenWallsMeetingAtACorner) {
 TEST(Powders, NothingPassesThroughAWall) {
   World w = Empty(120, 120);
   Walls(w);
-  Fill(w, 1, 60, 118, 61, "wall");      // a floor across the middle
-  for (int i = 0; i < 40; ++i) Fill(w, 20 + i, 59 - i, 20 + i, 59 - i, "wall");  // a 1-cell diagonal
+  Fill(w, 1, 60, 118, 61, "wall");  // a floor across the middle
+  for (int i = 0; i < 40; ++i)
+    Fill(w, 20 + i, 59 - i, 20 + i, 59 - i, "wall");  // a 1-cell diagonal
   Fill(w, 10, 2, 110, 40, "sand");
   Fill(w, 40, 41, 100, 50, "water");
   w.Step(600);

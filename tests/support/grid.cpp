@@ -9,13 +9,15 @@ namespace sandfall::test {
 namespace {
 
 constexpr std::pair<char, const char*> kAlphabet[] = {
-    {'.', "empty"},  {'#', "wall"}, {'s', "sand"}, {'r', "stone"},    {'w', "water"},
-    {'o', "oil"},    {'c', "cement"}, {'C', "concrete"}, {'W', "wood"}, {'f', "fire"},
-    {'k', "smoke"},  {'v', "steam"}};
+    {'.', "empty"}, {'#', "wall"}, {'s', "sand"},   {'r', "stone"},
+    {'w', "water"}, {'o', "oil"},  {'c', "cement"}, {'C', "concrete"},
+    {'W', "wood"},  {'f', "fire"}, {'k', "smoke"},  {'v', "steam"}};
 
 }  // namespace
 
-std::shared_ptr<const MaterialTable> Materials() { return io::DefaultMaterials(); }
+std::shared_ptr<const MaterialTable> Materials() {
+  return io::DefaultMaterials();
+}
 
 int Id(const std::string& name) {
   int id = Materials()->Find(name);
@@ -31,8 +33,8 @@ World Empty(int w, int h, uint64_t seed, bool sleep, int threads) {
 }
 
 World FromGrid(const std::vector<std::string>& rows, uint64_t seed, bool sleep, int threads) {
-  World world = Empty(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), seed, sleep,
-                      threads);
+  World world =
+      Empty(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), seed, sleep, threads);
   for (int y = 0; y < static_cast<int>(rows.size()); ++y) {
     for (int x = 0; x < static_cast<int>(rows[static_cast<size_t>(y)].size()); ++x) {
       char ch = rows[static_cast<size_t>(y)][static_cast<size_t>(x)];

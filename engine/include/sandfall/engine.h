@@ -50,8 +50,8 @@ struct Cell {
   uint8_t state = 0;     ///< 1 B: kBurning | kRight | speed << kSpeedShift
 
   static constexpr uint8_t kBurning = 1 << 0;  ///< on fire; `timer` counts burn ticks left
-  static constexpr uint8_t kRight = 1 << 1;    ///< last sideways direction (liquids, gases, rolling)
-  static constexpr int kSpeedShift = 2;        ///< speed: 0..63 quarter cells per step
+  static constexpr uint8_t kRight = 1 << 1;  ///< last sideways direction (liquids, gases, rolling)
+  static constexpr int kSpeedShift = 2;      ///< speed: 0..63 quarter cells per step
   static constexpr uint8_t kSpeedMask = 0xFC;
 
   /// Speed of the particle in quarter cells per step (falling, or rolling once landed).
@@ -82,25 +82,25 @@ struct MaterialDef {
   std::string description;  ///< one line for the palette tooltip
   uint32_t color = 0;       ///< 0xRRGGBB: exact colour in scene PNGs, base colour in renders
   Kind kind = Kind::kStatic;
-  float density = 1000.0f;       ///< kg/m^3; heavier sinks through lighter fluids (air is 1.2)
-  float shade = 0.1f;            ///< 0..1: brightness spread between particles in renders
-  float glow = 0.0f;             ///< 0..1: light emitted in renders (fire, embers)
-  float terminal_speed = 0.0f;   ///< cells/step a falling particle reaches (powder, liquid)
-  int dispersion = 0;            ///< cells/step a liquid spreads or a gas drifts sideways
-  float viscosity = 0.0f;        ///< 0..1: chance per step a liquid holds still; resists sinking
-  float friction = 1.0f;         ///< 0..1: share of rough grains; piles are steeper with more
-  int settle_time = 30;          ///< steps a liquid keeps spreading after it last fell
-  float flammability = 0.0f;     ///< 0..1: chance per step per burning neighbour to catch fire
-  int burn_time_min = 0;         ///< steps a burning particle burns, at least
-  int burn_time_max = 0;         ///< ... and at most
-  float flames = 0.5f;           ///< 0..1: chance per step a burning particle throws a flame
-  std::string burns_into;        ///< what a burnt-out particle becomes ("" = empty)
-  int life_min = 0;              ///< steps a gas or fire particle lives (0 = forever)
-  int life_max = 0;              ///< ... at most
-  std::string decays_into;       ///< what it becomes at the end of its life ("" = empty)
-  float decay_yield = 1.0f;      ///< 0..1: share of expiring particles that become decays_into
-  int cure_time = 0;             ///< steps at rest before a liquid sets (0 = never)
-  std::string cures_into;        ///< what it sets into
+  float density = 1000.0f;      ///< kg/m^3; heavier sinks through lighter fluids (air is 1.2)
+  float shade = 0.1f;           ///< 0..1: brightness spread between particles in renders
+  float glow = 0.0f;            ///< 0..1: light emitted in renders (fire, embers)
+  float terminal_speed = 0.0f;  ///< cells/step a falling particle reaches (powder, liquid)
+  int dispersion = 0;           ///< cells/step a liquid spreads or a gas drifts sideways
+  float viscosity = 0.0f;       ///< 0..1: chance per step a liquid holds still; resists sinking
+  float friction = 1.0f;        ///< 0..1: share of rough grains; piles are steeper with more
+  int settle_time = 30;         ///< steps a liquid keeps spreading after it last fell
+  float flammability = 0.0f;    ///< 0..1: chance per step per burning neighbour to catch fire
+  int burn_time_min = 0;        ///< steps a burning particle burns, at least
+  int burn_time_max = 0;        ///< ... and at most
+  float flames = 0.5f;          ///< 0..1: chance per step a burning particle throws a flame
+  std::string burns_into;       ///< what a burnt-out particle becomes ("" = empty)
+  int life_min = 0;             ///< steps a gas or fire particle lives (0 = forever)
+  int life_max = 0;             ///< ... at most
+  std::string decays_into;      ///< what it becomes at the end of its life ("" = empty)
+  float decay_yield = 1.0f;     ///< 0..1: share of expiring particles that become decays_into
+  int cure_time = 0;            ///< steps at rest before a liquid sets (0 = never)
+  std::string cures_into;       ///< what it sets into
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -141,8 +141,8 @@ class MaterialTable {
   const MaterialDef& Def(int id) const { return defs_[static_cast<size_t>(id)]; }
   std::span<const MaterialDef> Defs() const { return defs_; }
   std::span<const ReactionDef> Reactions() const { return reactions_; }
-  int Find(std::string_view name) const;         ///< id of a material, or -1
-  int FindColor(uint32_t rgb) const;             ///< id whose scene colour is rgb, or -1
+  int Find(std::string_view name) const;  ///< id of a material, or -1
+  int FindColor(uint32_t rgb) const;      ///< id whose scene colour is rgb, or -1
   const detail::Tables& tables() const { return *tables_; }  ///< for the engine's step
 
  private:
@@ -194,10 +194,10 @@ class World {
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
-  int Width() const;                    ///< cells
-  int Height() const;                   ///< cells
-  uint64_t Seed() const;                ///< the seed this world was made with
-  uint64_t StepCount() const;           ///< steps taken since creation
+  int Width() const;           ///< cells
+  int Height() const;          ///< cells
+  uint64_t Seed() const;       ///< the seed this world was made with
+  uint64_t StepCount() const;  ///< steps taken since creation
   const MaterialTable& Materials() const;
   const std::shared_ptr<const MaterialTable>& MaterialsPtr() const;
 
@@ -206,9 +206,9 @@ class World {
   /// Advances the world by `steps` steps.
   void Step(int steps);
 
-  CellView Cells() const;                  ///< all cells, read-only
-  const Cell& At(int x, int y) const;      ///< one cell; (x, y) must be inside
-  bool Inside(int x, int y) const;         ///< whether (x, y) is a cell of the world
+  CellView Cells() const;              ///< all cells, read-only
+  const Cell& At(int x, int y) const;  ///< one cell; (x, y) must be inside
+  bool Inside(int x, int y) const;     ///< whether (x, y) is a cell of the world
   /// Puts a fresh particle of `material` at (x, y), replacing what was there; outside is ignored.
   void Set(int x, int y, int material);
   /// Writes a cell exactly as given (loading saves); outside is ignored.
@@ -216,8 +216,7 @@ class World {
   /// Fills a disc of `radius` cells around (cx, cy) with `material`; `density` 0..1 is the
   /// share of cells painted (sprinkling). Only cells whose material is `only_over` are painted
   /// when that is >= 0. Returns the number of cells changed.
-  int64_t Paint(int cx, int cy, int radius, int material, float density = 1.0f,
-                int only_over = -1);
+  int64_t Paint(int cx, int cy, int radius, int material, float density = 1.0f, int only_over = -1);
   /// Empties every cell.
   void Clear();
 
