@@ -30,6 +30,23 @@ struct RunOptions {
 void AddRun(CLI::App& app, RunOptions& o);
 int Run(const RunOptions& o);
 
+struct BenchOptions {
+  std::string scene = "mix";
+  std::string size;
+  int steps = 1000;
+  int threads = 0;
+  int warmup = -1;
+  uint64_t seed = 1;
+  bool json = false;
+  bool no_baseline = false;
+  std::string materials;
+};
+void AddBench(CLI::App& app, BenchOptions& o);
+int Bench(const BenchOptions& o);
+
+/// Parses "WxH" into a size of 1..8192 each way; throws UsageError.
+void ParseSize(const std::string& text, int& width, int& height);
+
 struct MaterialsOptions {
   bool json = false;
   std::string materials;

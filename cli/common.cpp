@@ -19,4 +19,18 @@ void CheckWritable(const std::string& path) {
     throw UsageError(path + ": cannot write into folder " + dir);
 }
 
+void ParseSize(const std::string& text, int& width, int& height) {
+  const size_t x = text.find('x');
+  auto number = [&](const std::string& s) {
+    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError("--size " + text + ": expected WxH, e.g. 600x600");
+    return std::stoi(s);
+  };
+  if (x == std::string::npos) throw UsageError("--size " + text + ": expected WxH, e.g. 600x600");
+  width = number(text.substr(0, x));
+  height = number(text.substr(x + 1));
+  if (width < 1 || height < 1 || width > 8192 || height > 8192)
+    throw UsageError("--size " + text + ": each side must be 1 to 8192 cells");
+}
+
 }  // namespace sandfall::cli

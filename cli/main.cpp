@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   cli::AddRun(app, run);
   cli::MaterialsOptions materials;
   cli::AddMaterials(app, materials);
+  cli::BenchOptions bench;
+  cli::AddBench(app, bench);
 
   try {
     app.parse(argc, argv);
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return cli::Run(run);
     if (app.got_subcommand("materials")) return cli::Materials(materials);
+    if (app.got_subcommand("bench")) return cli::Bench(bench);
     std::cout << app.help();
     return 0;
   } catch (const cli::UsageError& e) {

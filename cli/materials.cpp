@@ -51,6 +51,8 @@ int Materials(const MaterialsOptions& o) {
       j["decay_yield"] = m.decay_yield;
       j["cure_time"] = m.cure_time;
       j["cures_into"] = m.cures_into;
+      j["behavior"] = m.behavior;
+      j["rate"] = m.rate;
       nlohmann::ordered_json reactions = nlohmann::ordered_json::array();
       for (const ReactionDef& r : table->Reactions()) {
         if (r.a != m.name) continue;

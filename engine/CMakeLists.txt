@@ -8,6 +8,7 @@ add_library(sandfall_engine
   src/liquids.cpp
   src/gases.cpp
   src/fire.cpp
+  src/behaviors.cpp
   src/thread_pool.cpp
 )
 target_include_directories(sandfall_engine PUBLIC include PRIVATE src)

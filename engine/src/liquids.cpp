@@ -30,19 +30,19 @@ void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
   }
 }
 
-/// Spreads sideways; returns true if the particle moved or is held by its viscosity. A drop
-/// (a free cell with a free cell below) is looked for twice as far as the particle moves.
+/// Spreads sideways; returns true if the particle moved or is held by its viscosity. It goes
+/// to the nearest drop (a free cell with a free cell below) within its dispersion, or, while
+/// it wanders, as far as it can in the direction it last took.
 bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   const bool wandering = self.Burning() || self.timer < p.settle_time;
   const int pref = self.Right() ? 1 : -1;
-  const int look = p.look;
   int free[2] = {0, 0}, drop[2] = {0, 0};
   for (int i = 0; i < 2; ++i) {
     const int dx = i == 0 ? pref : -pref;
-    for (int k = 1; k <= look; ++k) {
+    for (int k = 1; k <= p.dispersion; ++k) {
       const Cell& side = c.At(x + dx * k, y);
       if (side.material != 0 && c.P(side).kind != Kind::kGas) break;
-      if (k <= p.dispersion) free[i] = k;
+      free[i] = k;
       if (c.At(x + dx * k, y + 1).material == 0) {
         drop[i] = k;
         break;
@@ -51,9 +51,9 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   }
   int side = -1, distance = 0;
   if (drop[0] > 0 && (drop[1] == 0 || drop[0] <= drop[1])) {
-    side = 0, distance = std::min(drop[0], free[0]);
+    side = 0, distance = drop[0];
   } else if (drop[1] > 0) {
-    side = 1, distance = std::min(drop[1], free[1]);
+    side = 1, distance = drop[1];
   } else if (wandering && free[0] > 0) {
     side = 0, distance = free[0];
   } else if (wandering && free[1] > 0) {

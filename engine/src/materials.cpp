@@ -130,6 +130,13 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (m.cure_time > 0 && m.cures_into.empty()) fail("cures_into", "cure_time needs cures_into");
     if (m.flammability > 0.0f && (m.kind == Kind::kEmpty || m.kind == Kind::kFire))
       fail("flammability", "empty and fire cannot burn");
+    if (!m.behavior.empty() && m.behavior != "source" && m.behavior != "drain")
+      fail("behavior", "unknown behavior \"" + m.behavior + "\" (source or drain)");
+    if (!m.behavior.empty() && m.kind != Kind::kStatic)
+      fail("behavior", "sources and drains must be static");
+    if (!m.behavior.empty() && m.flammability > 0.0f)
+      fail("behavior", "sources and drains cannot burn");
+    unit("rate", m.rate);
   }
 
   auto product = [&](Where where, int index, const char* key, const std::string& name) -> int {
@@ -158,7 +165,6 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.airy = m.kind == Kind::kEmpty || m.kind == Kind::kGas || m.kind == Kind::kFire;
     p.terminal = static_cast<uint8_t>(std::lround(m.terminal_speed * 4.0f));
     p.dispersion = static_cast<uint8_t>(m.dispersion);
-    p.look = static_cast<uint8_t>(std::min(kMaxReach, 2 * m.dispersion));
     p.round_share =
         static_cast<uint8_t>(std::clamp<long>(std::lround((1.0f - m.friction) * 256.0f), 0, 255));
     p.viscosity = ToChance(m.viscosity);
@@ -170,6 +176,10 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     int cures = product(Where::kMaterial, i, "cures_into", m.cures_into);
     p.cures_into = static_cast<uint8_t>(std::max(cures, 0));
     p.flammable = m.flammability > 0.0f;
+    p.behavior = m.behavior == "source"  ? detail::Behavior::kSource
+                 : m.behavior == "drain" ? detail::Behavior::kDrain
+                                         : detail::Behavior::kNone;
+    p.rate = ToChance(m.rate);
     p.flammability = ToChance(m.flammability);
     p.flames = ToChance(m.flames);
     if (p.flammable && fire < 0)
@@ -190,7 +200,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
         std::max(product(Where::kMaterial, i, "decays_into", m.decays_into), 0));
     p.decay_yield = ToChance(m.decay_yield);
     int fall_cells = (p.terminal + 3) / 4;
-    reach = std::max({reach, fall_cells, static_cast<int>(p.dispersion), static_cast<int>(p.look)});
+    reach = std::max({reach, fall_cells, static_cast<int>(p.dispersion)});
   }
   // The edge of the world: never moves, never burns, never reacts, nothing enters it.
   Props& edge = t.props[kEdge];

@@ -14,7 +14,10 @@
 // and for the next; a cell that only changed itself, or lost a roll, is marked for the next
 // step. A cell outside every rectangle would do nothing if updated, so skipping it gives
 // exactly the result of updating everything. A chunk cut by a stripe's edge is updated in two
-// parts, each stripe taking the part of its marks that lies inside it.
+// parts, each stripe taking the part of its marks that lies inside it. A stripe updates one
+// band (its part of a chunk row) at a time, as one rectangle: a change inside the band only
+// widens that rectangle and a running box of what to mark for the next step, which goes to
+// the band's chunks when the band is done.
 #pragma once
 
 #include <algorithm>
@@ -27,20 +30,16 @@
 namespace sandfall::detail {
 
 /// An inclusive rectangle of cells in world coordinates; empty when x0 > x1.
+/// An empty one spans from +kFar to -kFar, so adding to it needs no test.
 struct Rect {
-  int x0 = 1, y0 = 1, x1 = 0, y1 = 0;
-  bool Empty() const { return x0 > x1; }
+  static constexpr int kFar = 1 << 28;
+  int x0 = kFar, y0 = kFar, x1 = -kFar, y1 = -kFar;
+  bool Empty() const { return x0 > x1 || y0 > y1; }
   void Add(int ax0, int ay0, int ax1, int ay1) {
-    if (Empty()) {
-      x0 = ax0, y0 = ay0, x1 = ax1, y1 = ay1;
-      return;
-    }
     x0 = std::min(x0, ax0), y0 = std::min(y0, ay0);
     x1 = std::max(x1, ax1), y1 = std::max(y1, ay1);
   }
-  void Add(const Rect& r) {
-    if (!r.Empty()) Add(r.x0, r.y0, r.x1, r.y1);
-  }
+  void Add(const Rect& r) { Add(r.x0, r.y0, r.x1, r.y1); }
 };
 
 /// One 64x64 chunk's bookkeeping.
@@ -49,7 +48,6 @@ struct Chunk {
   // stripes of one pass may reach the same chunk from either side, and they have different
   // slots ((stripe / 2) % 2).
   Rect pending[2][2];
-  Rect work;  // the cells being updated now; grows as marks arrive
   int x0, y0, x1, y1;
   bool updated = false;  // updated during the current step
 };
@@ -127,7 +125,9 @@ class StepContext {
   const uint64_t step;
   const int lo, hi;  // the stripe's columns, inclusive
   CellRandom rng;
-  Chunk* current[3] = {};  // the chunks of the chunk row being updated
+  // The band being updated: its bounds, the cells to update (widened by changes) and what to
+  // mark for the next step. Empty bounds outside a band.
+  Rect band, work, touched;
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid_.At(x, y); }
@@ -175,13 +175,37 @@ class StepContext {
   /// Cells in the box changed what their neighbours read (material or burning): the cells
   /// within reach update for the rest of this step and the next.
   void Changed(int bx0, int by0, int bx1, int by1) {
-    Mark(std::max(bx0 - reach_, 0), std::max(by0 - reach_, 0), std::min(bx1 + reach_, grid_.w - 1),
-         std::min(by1 + reach_, grid_.h - 1), true);
+    bx0 = std::max(bx0 - reach_, 0), by0 = std::max(by0 - reach_, 0);
+    bx1 = std::min(bx1 + reach_, grid_.w - 1), by1 = std::min(by1 + reach_, grid_.h - 1);
+    const int ix0 = std::max(bx0, band.x0), iy0 = std::max(by0, band.y0);
+    const int ix1 = std::min(bx1, band.x1), iy1 = std::min(by1, band.y1);
+    if (ix0 > ix1 || iy0 > iy1) {
+      Mark(bx0, by0, bx1, by1, true);
+      return;
+    }
+    // The part inside the band widens its update; the parts around it are marked in their
+    // chunks (above, below, then left and right of the band's rows).
+    work.Add(ix0, iy0, ix1, iy1);
+    touched.Add(ix0, iy0, ix1, iy1);
+    if (by0 < iy0) Mark(bx0, by0, bx1, iy0 - 1, true);
+    if (by1 > iy1) Mark(bx0, iy1 + 1, bx1, by1, true);
+    if (bx0 < ix0) Mark(bx0, iy0, ix0 - 1, iy1, true);
+    if (bx1 > ix1) Mark(ix1 + 1, iy0, bx1, iy1, true);
   }
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
-  void Awake(int x, int y) { Mark(x, y, x, y, false); }
+  void Awake(int x, int y) {
+    if (Inside(band, x, y, x, y)) {
+      touched.Add(x, y, x, y);
+      return;
+    }
+    Mark(x, y, x, y, false);
+  }
 
  private:
+  static bool Inside(const Rect& r, int x0, int y0, int x1, int y1) {
+    return x0 >= r.x0 && x1 <= r.x1 && y0 >= r.y0 && y1 <= r.y1;
+  }
+
   void Mark(int bx0, int by0, int bx1, int by1, bool now) {
     const int here = static_cast<int>(step & 1), next = here ^ 1;
     for (int cy = by0 >> 6; cy <= (by1 >> 6); ++cy) {
@@ -191,10 +215,11 @@ class StepContext {
         const int x1 = std::min(bx1, k.x1), y1 = std::min(by1, k.y1);
         k.pending[next][slot_].Add(x0, y0, x1, y1);
         if (!now) continue;
-        k.pending[here][slot_].Add(x0, y0, x1, y1);
-        for (Chunk* cur : current)
-          if (cur == &k && x1 >= lo && x0 <= hi)
-            k.work.Add(std::max(x0, lo), y0, std::min(x1, hi), y1);
+        // The part inside the band widens its update; the rest is for later in this step.
+        const int ix0 = std::max(x0, band.x0), iy0 = std::max(y0, band.y0);
+        const int ix1 = std::min(x1, band.x1), iy1 = std::min(y1, band.y1);
+        if (ix0 <= ix1 && iy0 <= iy1) work.Add(ix0, iy0, ix1, iy1);
+        if (!Inside(band, x0, y0, x1, y1)) k.pending[here][slot_].Add(x0, y0, x1, y1);
       }
     }
   }
@@ -210,6 +235,9 @@ void UpdatePowder(StepContext& c, int x, int y);
 void UpdateLiquid(StepContext& c, int x, int y);
 void UpdateGas(StepContext& c, int x, int y);
 void UpdateFire(StepContext& c, int x, int y);
+/// Named behaviours (behaviors.cpp).
+void UpdateSource(StepContext& c, int x, int y);
+void UpdateDrain(StepContext& c, int x, int y);
 /// Burning, ignition and reactions, for any cell; returns true if the cell was replaced.
 bool UpdateBurning(StepContext& c, int x, int y);
 bool UpdateReactions(StepContext& c, int x, int y);

@@ -29,13 +29,19 @@ inline constexpr float kSmother = 0.2f;
 /// by one rather than in rows.
 inline constexpr float kPowderSlide = 0.7f;
 
+/// Behaviours that data cannot express, named in the materials file.
+enum class Behavior : uint8_t {
+  kNone,
+  kSource,  // static; takes on the first material that touches it and pours it out
+  kDrain,   // static; swallows every particle that touches it
+};
+
 /// The compiled form of one material (about 48 bytes). Times over 255 steps are kept in
 /// "ticks" of `scale` steps: the timer drops by one with chance 1/scale each step.
 struct Props {
   Kind kind = Kind::kStatic;
   uint8_t terminal = 0;     // quarter cells per step
   uint8_t dispersion = 0;   // cells per step
-  uint8_t look = 0;         // cells a liquid looks sideways for a drop
   uint8_t round_share = 0;  // out of 256: grains that slip down knight's moves
   uint8_t settle_time = 0;  // steps
   uint8_t calm_limit = 0;   // where a liquid's calm counter saturates
@@ -45,6 +51,8 @@ struct Props {
   bool airy = false;      // empty, gas or fire: what a burning particle needs beside it
   bool reactive = false;  // has reactions of its own (as `a`)
   bool flammable = false;
+  Behavior behavior = Behavior::kNone;
+  Chance rate = kNever;  // a source's chance per step per free neighbour
   uint8_t burns_into = 0;
   uint8_t decays_into = 0;
   uint8_t burn_min = 0, burn_max = 0;  // ticks

@@ -81,8 +81,20 @@ struct World::Impl {
     const Cell& self = c.At(x, y);
     if (self.material == 0 || c.Moved(x, y)) return;
     const detail::Props& p = c.P(self);
-    if (p.kind == Kind::kStatic && !p.reactive && !self.Burning()) return;
+    if (p.kind == Kind::kStatic && !p.reactive && !self.Burning() &&
+        p.behavior == detail::Behavior::kNone)
+      return;
     c.Begin(x, y);
+    switch (p.behavior) {
+      case detail::Behavior::kSource:
+        detail::UpdateSource(c, x, y);
+        return;
+      case detail::Behavior::kDrain:
+        detail::UpdateDrain(c, x, y);
+        return;
+      case detail::Behavior::kNone:
+        break;
+    }
     if (self.Burning()) {
       if (detail::UpdateBurning(c, x, y)) return;
     } else if (p.reactive && p.kind != Kind::kFire) {
@@ -106,71 +118,59 @@ struct World::Impl {
     }
   }
 
-  /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them.
+  /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,
+  /// one band (the stripe's part of a chunk row) at a time, bottom band first.
   void UpdateStripe(int j, int offset, uint64_t step_key) {
     const int lo = std::max(0, j * detail::kStripeWidth - offset);
     const int hi = std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1);
-    StepContext c(grid, tables(), step, step_key, (j >> 1) & 1, lo, hi);
+    const int slot = (j >> 1) & 1;
+    StepContext c(grid, tables(), step, step_key, slot, lo, hi);
     StepStats& st = stripe_stats[static_cast<size_t>(j)];
     st = StepStats{};
-    const int here = static_cast<int>(step & 1);
+    const int here = static_cast<int>(step & 1), next = here ^ 1;
     const int c0 = lo / kChunkSize, c1 = hi / kChunkSize;
     for (int cy = grid.ch - 1; cy >= 0; --cy) {
-      // This stripe's part of each chunk's marks. They are not used up: another stripe may
-      // take its own part of the same chunk later in the step.
-      bool any = false;
+      // The band's part of its chunks' marks. They are not used up: another stripe may take
+      // its own part of the same chunks later in the step.
+      c.band = Rect{lo, cy * kChunkSize, hi, std::min(grid.h, (cy + 1) * kChunkSize) - 1};
+      c.work = Rect{};
+      c.touched = Rect{};
+      if (def.sleep) {
+        for (int cx = c0; cx <= c1; ++cx)
+          for (const Rect& p : grid.ChunkAt(cx, cy).pending[here]) c.work.Add(p);
+        c.work.x0 = std::max(c.work.x0, lo), c.work.x1 = std::min(c.work.x1, hi);
+      } else {
+        c.work = c.band;
+      }
+      if (c.work.Empty()) continue;
+      UpdateBand(c, st);
       for (int cx = c0; cx <= c1; ++cx) {
         Chunk& k = grid.ChunkAt(cx, cy);
-        Rect r;
-        if (def.sleep) {
-          r.Add(k.pending[here][0]);
-          r.Add(k.pending[here][1]);
-        } else {
-          r = Rect{k.x0, k.y0, k.x1, k.y1};
+        if (!c.touched.Empty())
+          k.pending[next][slot].Add(std::max(c.touched.x0, k.x0), c.touched.y0,
+                                    std::min(c.touched.x1, k.x1), c.touched.y1);
+        if (c.work.x0 <= k.x1 && c.work.x1 >= k.x0) {
+          k.updated = true;
+          ++st.chunks_awake;
         }
-        r.x0 = std::max(r.x0, lo), r.x1 = std::min(r.x1, hi);
-        if (r.x0 > r.x1) r = Rect{};
-        k.work = r;
-        c.current[cx - c0] = &k;
-        any = any || !r.Empty();
       }
-      if (any) UpdateChunkRow(c, c1 - c0 + 1, st);
-      for (Chunk*& k : c.current) k = nullptr;
     }
+    c.band = Rect{};
   }
 
-  /// Updates the stripe's part of one chunk row: the bottom row first, across the chunks in
-  /// the row's direction for this step. Bounds are read afresh: marks can widen them.
-  void UpdateChunkRow(StepContext& c, int n, StepStats& st) {
-    auto top = [&] {
-      int v = grid.h;
-      for (int i = 0; i < n; ++i)
-        if (!c.current[i]->work.Empty()) v = std::min(v, c.current[i]->work.y0);
-      return v;
-    };
-    int bottom = -1;
-    for (int i = 0; i < n; ++i)
-      if (!c.current[i]->work.Empty()) bottom = std::max(bottom, c.current[i]->work.y1);
-    for (int y = bottom; y >= top(); --y) {
-      const bool right = rightward[static_cast<size_t>(y)] != 0;
-      for (int i = 0; i < n; ++i) {
-        Rect& r = c.current[right ? i : n - 1 - i]->work;
-        if (r.Empty() || y < r.y0 || y > r.y1) continue;
-        if (right) {
-          int x = r.x0;
-          for (; x <= r.x1; ++x) UpdateCell(c, x, y);
-          st.cells_visited += x - r.x0;
-        } else {
-          int x = r.x1;
-          for (; x >= r.x0; --x) UpdateCell(c, x, y);
-          st.cells_visited += r.x1 - x;
-        }
+  /// Updates the band's cells in c.work: the bottom row first, each row in its direction for
+  /// this step. The bounds are read afresh: changes widen them.
+  void UpdateBand(StepContext& c, StepStats& st) {
+    for (int y = c.work.y1; y >= c.work.y0; --y) {
+      if (rightward[static_cast<size_t>(y)]) {
+        int x = c.work.x0;
+        for (; x <= c.work.x1; ++x) UpdateCell(c, x, y);
+        st.cells_visited += x - c.work.x0;
+      } else {
+        int x = c.work.x1;
+        for (; x >= c.work.x0; --x) UpdateCell(c, x, y);
+        st.cells_visited += c.work.x1 - x;
       }
-    }
-    for (int i = 0; i < n; ++i) {
-      if (c.current[i]->work.Empty()) continue;
-      c.current[i]->updated = true;
-      ++st.chunks_awake;
     }
   }
 
@@ -347,6 +347,13 @@ std::vector<int64_t> World::Counts() const {
     for (int x = 0; x < g.w; ++x) ++counts[row[x].material];
   }
   return counts;
+}
+
+size_t World::MemoryBytes() const {
+  const detail::Grid& g = impl_->grid;
+  return sizeof(Impl) + g.storage.capacity() * sizeof(Cell) + g.moved.capacity() +
+         g.chunks.capacity() * sizeof(Chunk) + impl_->rightward.capacity() +
+         impl_->stripe_stats.capacity() * sizeof(StepStats);
 }
 
 int64_t World::Particles() const {

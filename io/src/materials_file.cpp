@@ -21,7 +21,7 @@ const std::set<std::string_view> kMaterialKeys = {
     "name",         "description",    "color",      "kind",       "density",  "shade",
     "glow",         "terminal_speed", "dispersion", "viscosity",  "friction", "settle_time",
     "flammability", "burn_time",      "flames",     "burns_into", "life",     "decays_into",
-    "decay_yield",  "cure_time",      "cures_into"};
+    "decay_yield",  "cure_time",      "cures_into", "behavior",   "rate"};
 const std::set<std::string_view> kReactionKeys = {"a", "b", "a_into", "b_into", "chance"};
 
 /// Where each entry and each of its keys sits in the file.
@@ -229,6 +229,8 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.Number("decay_yield", m.decay_yield);
       r.Int("cure_time", m.cure_time);
       r.String("cures_into", m.cures_into);
+      r.String("behavior", m.behavior);
+      r.Number("rate", m.rate);
       Record(material_lines, t, line);
       materials.push_back(std::move(m));
     }

@@ -71,6 +71,7 @@ static_assert(sizeof(Cell) == 4, "the hot cell stays at 4 bytes");
 //    under the material's settle time and sets (cement) once it reaches cure_time.
 //  - gas, fire: life ticks left; at zero the particle becomes its decay product.
 //  - any burning particle: burn ticks left; at zero it becomes its burn product.
+//  - source: the id of the material it pours (0 until something touches it).
 
 //-----------------------------------------------------------------------------
 // [SECTION] Materials
@@ -101,6 +102,8 @@ struct MaterialDef {
   float decay_yield = 1.0f;     ///< 0..1: share of expiring particles that become decays_into
   int cure_time = 0;            ///< steps at rest before a liquid sets (0 = never)
   std::string cures_into;       ///< what it sets into
+  std::string behavior;         ///< a named behaviour in code: "" (none), "source" or "drain"
+  float rate = 0.5f;            ///< 0..1: chance per step per free neighbour a source pours
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -226,6 +229,8 @@ class World {
   std::vector<int64_t> Counts() const;
   /// Cells that are not empty.
   int64_t Particles() const;
+  /// Bytes the world holds: cells, their border, chunk bookkeeping and per-step scratch.
+  size_t MemoryBytes() const;
   const StepStats& LastStepStats() const;
 
  private:

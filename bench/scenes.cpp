@@ -1,0 +1,204 @@
+// The standard benchmark scenes and the naive baseline.
+#include "scenes.h"
+
+#include <random>
+#include <stdexcept>
+
+namespace sandfall::bench {
+namespace {
+
+int Need(const World& w, const char* name) {
+  int id = w.Materials().Find(name);
+  if (id < 0) throw std::invalid_argument(std::string("the materials have no ") + name);
+  return id;
+}
+
+void Rect(World& w, int x0, int y0, int x1, int y1, int id) {
+  for (int y = std::max(0, y0); y <= std::min(w.Height() - 1, y1); ++y)
+    for (int x = std::max(0, x0); x <= std::min(w.Width() - 1, x1); ++x) w.Set(x, y, id);
+}
+
+/// A liquid cell that is already at rest.
+Cell Resting(int material, int shade) {
+  Cell c;
+  c.material = static_cast<uint8_t>(material);
+  c.shade = static_cast<uint8_t>(shade);
+  c.timer = 255;
+  return c;
+}
+
+void Mix(World& w) {
+  const int sand = Need(w, "sand"), water = Need(w, "water");
+  std::mt19937_64 rng(w.Seed());
+  for (int y = 0; y < w.Height() / 2; ++y)
+    for (int x = 0; x < w.Width(); ++x) {
+      const uint64_t r = rng() % 100;
+      if (r < 30)
+        w.Set(x, y, sand);
+      else if (r < 60)
+        w.Set(x, y, water);
+    }
+}
+
+void Sinking(World& w) {
+  Rect(w, 0, 0, w.Width() - 1, w.Height() / 2 - 1, Need(w, "sand"));
+  Rect(w, 0, w.Height() * 3 / 4, w.Width() - 1, w.Height() - 1, Need(w, "water"));
+}
+
+/// Sources along the top pour sand, water and oil onto rows of slopes; the floor drains.
+void Busy(World& w) {
+  const int W = w.Width(), H = w.Height();
+  const int wall = Need(w, "wall"), source = Need(w, "source"), drain = Need(w, "drain");
+  const int pours[3] = {Need(w, "sand"), Need(w, "water"), Need(w, "oil")};
+  // Source segments 24 cells wide every 48, each primed with one of the three.
+  for (int x0 = 12, i = 0; x0 + 24 <= W; x0 += 48, ++i) {
+    for (int x = x0; x < x0 + 24; ++x) {
+      Cell c;
+      c.material = static_cast<uint8_t>(source);
+      c.timer = static_cast<uint8_t>(pours[i % 3]);
+      w.SetCell(x, 2, c);
+    }
+  }
+  // Rows of slopes, steeper than anything rests on, leaning left and right by turns.
+  const int rows = std::max(1, (H - 40) / 96);
+  for (int r = 0; r < rows; ++r) {
+    const int y0 = 40 + r * 96;
+    for (int x0 = (r % 2) * 40; x0 + 60 <= W; x0 += 80) {
+      for (int i = 0; i < 60; ++i) {
+        const int x = r % 2 ? x0 + i : x0 + 59 - i;
+        Rect(w, x, y0 + i * 2 / 3, x, y0 + i * 2 / 3 + 1, wall);
+      }
+    }
+  }
+  Rect(w, 0, H - 1, W - 1, H - 1, drain);
+}
+
+/// A world at rest: a floor of sand, a pool of water over it, walls standing in both.
+void Settled(World& w) {
+  const int W = w.Width(), H = w.Height();
+  Rect(w, 0, H * 3 / 4, W - 1, H - 1, Need(w, "sand"));
+  const int water = Need(w, "water");
+  std::mt19937 rng(7);
+  for (int y = H * 5 / 8; y < H * 3 / 4; ++y)
+    for (int x = 0; x < W; ++x) w.SetCell(x, y, Resting(water, static_cast<int>(rng() & 0xFF)));
+  const int wall = Need(w, "wall");
+  for (int x = 40; x + 10 < W; x += 120) Rect(w, x, H / 2, x + 6, H - 1, wall);
+}
+
+}  // namespace
+
+const std::vector<SceneInfo>& StandardScenes() {
+  static const std::vector<SceneInfo> scenes = {
+      {"mix", 600, 600, 0, "top half 60 % filled with a random mix of sand and water"},
+      {"sinking", 612, 384, 0, "top half sand, bottom quarter water: the sand sinks through"},
+      {"busy", 600, 600, 600, "sources pour sand, water and oil onto slopes; the floor drains"},
+      {"settled", 600, 600, 10, "sand and water at rest"},
+  };
+  return scenes;
+}
+
+const SceneInfo* FindScene(const std::string& name) {
+  for (const SceneInfo& s : StandardScenes())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+World MakeScene(const std::string& name, int width, int height, const WorldDef& def) {
+  WorldDef d = def;
+  d.width = width;
+  d.height = height;
+  World w(d);
+  if (name == "mix")
+    Mix(w);
+  else if (name == "sinking")
+    Sinking(w);
+  else if (name == "busy")
+    Busy(w);
+  else if (name == "settled")
+    Settled(w);
+  else
+    throw std::invalid_argument("unknown scene " + name);
+  return w;
+}
+
+int64_t MovingParticles(const World& world) {
+  std::vector<int64_t> counts = world.Counts();
+  int64_t n = 0;
+  for (int id = 0; id < world.Materials().Size(); ++id) {
+    const Kind k = world.Materials().Def(id).kind;
+    if (k != Kind::kEmpty && k != Kind::kStatic) n += counts[static_cast<size_t>(id)];
+  }
+  return n;
+}
+
+NaiveWorld::NaiveWorld(const World& world)
+    : w_(world.Width()), h_(world.Height()), cells_(static_cast<size_t>(w_) * h_, kEmpty) {
+  CellView view = world.Cells();
+  for (int y = 0; y < h_; ++y)
+    for (int x = 0; x < w_; ++x) {
+      switch (world.Materials().Def(view.At(x, y).material).kind) {
+        case Kind::kStatic:
+          At(x, y) = kWall;
+          break;
+        case Kind::kPowder:
+          At(x, y) = kSolid;
+          break;
+        case Kind::kLiquid:
+          At(x, y) = kLiquid;
+          break;
+        default:
+          break;
+      }
+    }
+}
+
+uint32_t NaiveWorld::Random() {
+  rng_ ^= rng_ << 13;
+  rng_ ^= rng_ >> 17;
+  rng_ ^= rng_ << 5;
+  return rng_;
+}
+
+void NaiveWorld::UpdateSolid(int x, int y) {
+  if (y + 1 >= h_) return;
+  uint8_t& below = At(x, y + 1);
+  if (below == kEmpty || below == kLiquid) {
+    std::swap(At(x, y), below);
+  } else if (Free(x - 1, y + 1)) {
+    std::swap(At(x, y), At(x - 1, y + 1));
+  } else if (Free(x + 1, y + 1)) {
+    std::swap(At(x, y), At(x + 1, y + 1));
+  }
+}
+
+void NaiveWorld::UpdateLiquid(int x, int y) {
+  if (Free(x, y + 1)) {
+    std::swap(At(x, y), At(x, y + 1));
+  } else if (Free(x - 1, y + 1)) {
+    std::swap(At(x, y), At(x - 1, y + 1));
+  } else if (Free(x + 1, y + 1)) {
+    std::swap(At(x, y), At(x + 1, y + 1));
+  } else {
+    const int dx = (Random() & 1) ? 1 : -1;
+    if (Free(x + dx, y)) std::swap(At(x, y), At(x + dx, y));
+  }
+}
+
+void NaiveWorld::Step() {
+  for (int y = 0; y < h_; ++y)
+    for (int x = 0; x < w_; ++x) {
+      const uint8_t c = At(x, y);
+      if (c == kSolid)
+        UpdateSolid(x, y);
+      else if (c == kLiquid)
+        UpdateLiquid(x, y);
+    }
+}
+
+int64_t NaiveWorld::Particles() const {
+  int64_t n = 0;
+  for (uint8_t c : cells_) n += c == kSolid || c == kLiquid;
+  return n;
+}
+
+}  // namespace sandfall::bench

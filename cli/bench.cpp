@@ -1,0 +1,143 @@
+// `sandfall bench`: times a whole scene, and the seed's naive algorithm on the same scene.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.h"
+#include "sandfall/io.h"
+#include "scenes.h"
+
+namespace sandfall::cli {
+
+void AddBench(CLI::App& app, BenchOptions& o) {
+  std::string names;
+  for (const bench::SceneInfo& s : bench::StandardScenes())
+    names += "\n    " + s.name + ": " + s.description + " (" + std::to_string(s.width) + "x" +
+             std::to_string(s.height) + ")";
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Time a scene, and the seed's naive algorithm on the same scene. Scenes:" + names);
+  cmd->add_option("--scene", o.scene, "a standard scene's name, or a scene PNG");
+  cmd->add_option("--size", o.size, "world size WxH for a standard scene");
+  cmd->add_option("--steps", o.steps, "steps to time")->check(CLI::Range(1, 10000000));
+  cmd->add_option("--threads", o.threads, "threads, 0 = one per core")->check(CLI::Range(0, 64));
+  cmd->add_option("--warmup", o.warmup, "steps to run before timing (default: the scene's own)")
+      ->check(CLI::Range(0, 10000000));
+  cmd->add_option("--seed", o.seed, "random seed");
+  cmd->add_option("--materials", o.materials, "materials file instead of the built-in one");
+  cmd->add_flag("--json", o.json, "print one JSON object");
+  cmd->add_flag("--no-baseline", o.no_baseline, "do not time the naive algorithm");
+}
+
+namespace {
+
+double Seconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+/// Peak resident memory of this process, bytes.
+int64_t PeakRss() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<int64_t>(u.ru_maxrss) * 1024;
+}
+
+}  // namespace
+
+int Bench(const BenchOptions& o) {
+  WorldDef def = DefaultWorldDef();
+  def.seed = o.seed;
+  def.threads = o.threads;
+  def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
+  const bench::SceneInfo* info = bench::FindScene(o.scene);
+  std::unique_ptr<World> world;
+  int warmup = o.warmup;
+  if (info) {
+    int w = info->width, h = info->height;
+    if (!o.size.empty()) ParseSize(o.size, w, h);
+    world = std::make_unique<World>(bench::MakeScene(info->name, w, h, def));
+    if (warmup < 0) warmup = info->warmup;
+  } else {
+    if (!o.size.empty()) throw UsageError("--size only goes with a standard scene");
+    world = std::make_unique<World>(io::LoadScene(o.scene, def));
+  }
+  warmup = std::max(warmup, 0);
+  world->Step(warmup);
+
+  const int64_t before = bench::MovingParticles(*world);
+  std::unique_ptr<bench::NaiveWorld> naive;
+  if (!o.no_baseline) naive = std::make_unique<bench::NaiveWorld>(*world);
+  int64_t awake = 0, visited = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < o.steps; ++i) {
+    world->Step();
+    awake += world->LastStepStats().chunks_awake;
+    visited += world->LastStepStats().cells_visited;
+  }
+  const double seconds = Seconds(std::chrono::steady_clock::now() - t0);
+  const int64_t after = bench::MovingParticles(*world);
+  const double particles = (static_cast<double>(before) + static_cast<double>(after)) / 2.0;
+  const int threads =
+      def.threads > 0 ? def.threads : static_cast<int>(std::thread::hardware_concurrency());
+
+  double base_seconds = 0, base_particles = 0;
+  if (naive) {
+    const int64_t b0 = naive->Particles();
+    const auto t1 = std::chrono::steady_clock::now();
+    for (int i = 0; i < o.steps; ++i) naive->Step();
+    base_seconds = Seconds(std::chrono::steady_clock::now() - t1);
+    base_particles = static_cast<double>(b0 + naive->Particles()) / 2.0;
+  }
+  const double cells = static_cast<double>(world->Width()) * world->Height();
+
+  nlohmann::ordered_json j;
+  j["scene"] = o.scene;
+  j["width"] = world->Width();
+  j["height"] = world->Height();
+  j["steps"] = o.steps;
+  j["warmup"] = warmup;
+  j["threads"] = threads;
+  j["seconds"] = seconds;
+  j["particles"] = particles;
+  j["particle_updates_per_s"] = particles * o.steps / seconds;
+  j["steps_per_s"] = o.steps / seconds;
+  j["ms_per_step"] = 1000.0 * seconds / o.steps;
+  j["chunks_awake_per_step"] = static_cast<double>(awake) / o.steps;
+  j["cells_visited_per_step"] = static_cast<double>(visited) / o.steps;
+  j["hash"] = [&] {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(world->Hash()));
+    return std::string(buf);
+  }();
+  j["world_bytes_per_cell"] = static_cast<double>(world->MemoryBytes()) / cells;
+  j["peak_rss_bytes_per_cell"] = static_cast<double>(PeakRss()) / cells;
+  if (naive) {
+    nlohmann::ordered_json b;
+    b["seconds"] = base_seconds;
+    b["particles"] = base_particles;
+    b["particle_updates_per_s"] = base_particles * o.steps / base_seconds;
+    b["steps_per_s"] = o.steps / base_seconds;
+    j["baseline"] = b;
+    j["speedup"] = base_seconds / seconds;
+  }
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::printf("%s %dx%d, %d steps after %d, %d threads\n", o.scene.c_str(), world->Width(),
+              world->Height(), o.steps, warmup, threads);
+  std::printf("  sandfall: %.3f s, %.1f steps/s, %.2f ms/step, %.1f M particle updates/s\n",
+              seconds, o.steps / seconds, 1000.0 * seconds / o.steps,
+              particles * o.steps / seconds / 1e6);
+  if (naive)
+    std::printf(
+        "  seed:     %.3f s, %.1f steps/s, %.2f ms/step, %.1f M particle updates/s  (%.1fx)\n",
+        base_seconds, o.steps / base_seconds, 1000.0 * base_seconds / o.steps,
+        base_particles * o.steps / base_seconds / 1e6, base_seconds / seconds);
+  return 0;
+}
+
+}  // namespace sandfall::cli

@@ -1,0 +1,51 @@
+// Named behaviours that data cannot express: sources that pour out what touched them first,
+// and drains that swallow what touches them.
+#include "step.h"
+
+namespace sandfall::detail {
+namespace {
+
+// Below first, so a source pours downwards when it can.
+constexpr int kAround[4][2] = {{0, 1}, {-1, 0}, {1, 0}, {0, -1}};
+
+bool Pourable(const Props& p) {
+  return p.kind == Kind::kPowder || p.kind == Kind::kLiquid || p.kind == Kind::kGas ||
+         p.kind == Kind::kFire;
+}
+
+}  // namespace
+
+void UpdateSource(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  if (self.timer == 0) {
+    for (const auto& d : kAround) {
+      const Cell& n = c.At(x + d[0], y + d[1]);
+      if (n.material == 0 || !Pourable(c.P(n))) continue;
+      self.timer = n.material;
+      c.Awake(x, y);
+      return;
+    }
+    return;
+  }
+  const Props& p = c.P(self);
+  const uint8_t pours = self.timer;
+  bool free = false;
+  for (const auto& d : kAround) {
+    const int nx = x + d[0], ny = y + d[1];
+    if (c.At(nx, ny).material != 0) continue;
+    free = true;
+    if (c.rng.Roll(p.rate)) c.Replace(nx, ny, c.Fresh(pours));
+  }
+  if (free) c.Awake(x, y);
+}
+
+void UpdateDrain(StepContext& c, int x, int y) {
+  for (const auto& d : kAround) {
+    const int nx = x + d[0], ny = y + d[1];
+    const Cell& n = c.At(nx, ny);
+    if (n.material == 0 || !Pourable(c.P(n))) continue;
+    c.Replace(nx, ny, Cell{});
+  }
+}
+
+}  // namespace sandfall::detail
