@@ -59,7 +59,15 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   } else if (wandering && free[1] > 0) {
     side = 1, distance = free[1];
   }
-  if (side < 0 || distance == 0) return false;
+  if (side < 0 || distance == 0) {
+    // Boxed in on both sides, it has nowhere to wander: it is done wandering at once (a
+    // neighbour that moves away wakes it again).
+    if (free[0] == 0 && free[1] == 0 && !self.Burning() && self.timer < p.settle_time) {
+      self.timer = p.settle_time;
+      c.Awake(x, y);
+    }
+    return false;
+  }
   if (p.viscosity != kNever && c.rng.Roll(p.viscosity)) {
     Calm(c, x, y, self, p);
     c.Awake(x, y);
@@ -76,9 +84,8 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   return true;
 }
 
-}  // namespace
-
-void UpdateLiquid(StepContext& c, int x, int y) {
+/// Falls or slides if it can; returns true if the particle moved or is held by drag.
+bool FallOrSlide(StepContext& c, int x, int y) {
   const int x0 = x, y0 = y;
   const uint8_t material = c.At(x, y).material;
   switch (FallDown(c, x, y)) {
@@ -86,10 +93,10 @@ void UpdateLiquid(StepContext& c, int x, int y) {
       Cell& self = c.At(x, y);
       JustFell(self);
       WakeAround(c, x0, y0, material, 1);
-      return;
+      return true;
     }
     case Fall::kHeld:
-      return;
+      return true;
     case Fall::kBlocked:
       break;
   }
@@ -99,12 +106,21 @@ void UpdateLiquid(StepContext& c, int x, int y) {
       JustFell(self);
       self.SetSpeed(0);
       WakeAround(c, x0, y0, material, 1);
-      return;
+      return true;
     }
     case Fall::kHeld:
-      return;
+      return true;
     case Fall::kBlocked:
       break;
+  }
+  return false;
+}
+
+}  // namespace
+
+void UpdateLiquid(StepContext& c, int x, int y) {
+  if (!Grounded(c, x, y)) {
+    if (FallOrSlide(c, x, y)) return;
   }
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);

@@ -7,8 +7,10 @@
 namespace sandfall::detail {
 
 void UpdatePowder(StepContext& c, int x, int y) {
-  if (FallDown(c, x, y) != Fall::kBlocked) return;
-  if (SlideDiagonal(c, x, y) != Fall::kBlocked) return;
+  if (!Grounded(c, x, y)) {
+    if (FallDown(c, x, y) != Fall::kBlocked) return;
+    if (SlideDiagonal(c, x, y) != Fall::kBlocked) return;
+  }
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
   // Which grains are round is fixed per particle, by its shade.

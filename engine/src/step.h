@@ -15,9 +15,10 @@
 // step. A cell outside every rectangle would do nothing if updated, so skipping it gives
 // exactly the result of updating everything. A chunk cut by a stripe's edge is updated in two
 // parts, each stripe taking the part of its marks that lies inside it. A stripe updates one
-// band (its part of a chunk row) at a time, as one rectangle: a change inside the band only
-// widens that rectangle and a running box of what to mark for the next step, which goes to
-// the band's chunks when the band is done.
+// band (its part of a chunk row) at a time, as one rectangle: a change widens that rectangle
+// and a running box of changes, which is marked (with its reach) for the next step when the
+// band is done; only what a change reaches above the band or beyond the stripe's sides is
+// marked for later in the step at once.
 #pragma once
 
 #include <algorithm>
@@ -125,9 +126,10 @@ class StepContext {
   const uint64_t step;
   const int lo, hi;  // the stripe's columns, inclusive
   CellRandom rng;
-  // The band being updated: its bounds, the cells to update (widened by changes) and what to
-  // mark for the next step. Empty bounds outside a band.
-  Rect band, work, touched;
+  // The band being updated: its bounds, the cells marked to update, and the cells changed and
+  // kept awake in it (the first widen the update, both are marked for the next step). Empty
+  // bounds outside a band.
+  Rect band, work, changed, awake;
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid_.At(x, y); }
@@ -174,52 +176,53 @@ class StepContext {
   }
   /// Cells in the box changed what their neighbours read (material or burning): the cells
   /// within reach update for the rest of this step and the next.
-  void Changed(int bx0, int by0, int bx1, int by1) {
-    bx0 = std::max(bx0 - reach_, 0), by0 = std::max(by0 - reach_, 0);
-    bx1 = std::min(bx1 + reach_, grid_.w - 1), by1 = std::min(by1 + reach_, grid_.h - 1);
-    const int ix0 = std::max(bx0, band.x0), iy0 = std::max(by0, band.y0);
-    const int ix1 = std::min(bx1, band.x1), iy1 = std::min(by1, band.y1);
-    if (ix0 > ix1 || iy0 > iy1) {
-      Mark(bx0, by0, bx1, by1, true);
-      return;
-    }
-    // The part inside the band widens its update; the parts around it are marked in their
-    // chunks (above, below, then left and right of the band's rows).
-    work.Add(ix0, iy0, ix1, iy1);
-    touched.Add(ix0, iy0, ix1, iy1);
-    if (by0 < iy0) Mark(bx0, by0, bx1, iy0 - 1, true);
-    if (by1 > iy1) Mark(bx0, iy1 + 1, bx1, by1, true);
-    if (bx0 < ix0) Mark(bx0, iy0, ix0 - 1, iy1, true);
-    if (bx1 > ix1) Mark(ix1 + 1, iy0, bx1, iy1, true);
+  void Changed(int x0, int y0, int x1, int y1) {
+    changed.Add(x0, y0, x1, y1);
+    // Cells outside the band still to be updated in this step: above it, and in the stripes
+    // to either side. (Below it, this stripe is done.) Inside, Bounds() widens to the change.
+    const int bx0 = x0 - reach_, by0 = y0 - reach_, bx1 = x1 + reach_, by1 = y1 + reach_;
+    if (by0 < band.y0 || bx0 < band.x0 || bx1 > band.x1) Later(bx0, by0, bx1, by1);
   }
+  /// The cells of the band to update: what was marked, and all within reach of a change.
+  Rect Bounds() const {
+    Rect r = work;
+    r.Add(std::max(changed.x0 - reach_, band.x0), std::max(changed.y0 - reach_, band.y0),
+          std::min(changed.x1 + reach_, band.x1), std::min(changed.y1 + reach_, band.y1));
+    return r;
+  }
+  int reach() const { return reach_; }
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
-  void Awake(int x, int y) {
-    if (Inside(band, x, y, x, y)) {
-      touched.Add(x, y, x, y);
-      return;
-    }
-    Mark(x, y, x, y, false);
+  void Awake(int x, int y) { awake.Add(x, y, x, y); }
+
+  /// At the end of a band: marks what its changes reach, and the cells kept awake, for the
+  /// next step.
+  void FinishBand() {
+    const int next = static_cast<int>(step & 1) ^ 1;
+    if (!changed.Empty())
+      Mark(next, changed.x0 - reach_, changed.y0 - reach_, changed.x1 + reach_,
+           changed.y1 + reach_);
+    if (!awake.Empty()) Mark(next, awake.x0, awake.y0, awake.x1, awake.y1);
   }
 
  private:
-  static bool Inside(const Rect& r, int x0, int y0, int x1, int y1) {
-    return x0 >= r.x0 && x1 <= r.x1 && y0 >= r.y0 && y1 <= r.y1;
+  void Later(int bx0, int by0, int bx1, int by1) {
+    const int here = static_cast<int>(step & 1);
+    if (by0 < band.y0) Mark(here, bx0, by0, bx1, band.y0 - 1);
+    const int y0 = std::max(by0, band.y0);
+    if (bx0 < band.x0) Mark(here, bx0, y0, band.x0 - 1, by1);
+    if (bx1 > band.x1) Mark(here, band.x1 + 1, y0, bx1, by1);
   }
 
-  void Mark(int bx0, int by0, int bx1, int by1, bool now) {
-    const int here = static_cast<int>(step & 1), next = here ^ 1;
+  /// Adds the box, clipped to the world, to the marks of every chunk it touches.
+  void Mark(int parity, int bx0, int by0, int bx1, int by1) {
+    bx0 = std::max(bx0, 0), by0 = std::max(by0, 0);
+    bx1 = std::min(bx1, grid_.w - 1), by1 = std::min(by1, grid_.h - 1);
+    if (bx0 > bx1 || by0 > by1) return;
     for (int cy = by0 >> 6; cy <= (by1 >> 6); ++cy) {
       for (int cx = bx0 >> 6; cx <= (bx1 >> 6); ++cx) {
         Chunk& k = grid_.ChunkAt(cx, cy);
-        const int x0 = std::max(bx0, k.x0), y0 = std::max(by0, k.y0);
-        const int x1 = std::min(bx1, k.x1), y1 = std::min(by1, k.y1);
-        k.pending[next][slot_].Add(x0, y0, x1, y1);
-        if (!now) continue;
-        // The part inside the band widens its update; the rest is for later in this step.
-        const int ix0 = std::max(x0, band.x0), iy0 = std::max(y0, band.y0);
-        const int ix1 = std::min(x1, band.x1), iy1 = std::min(y1, band.y1);
-        if (ix0 <= ix1 && iy0 <= iy1) work.Add(ix0, iy0, ix1, iy1);
-        if (!Inside(band, x0, y0, x1, y1)) k.pending[here][slot_].Add(x0, y0, x1, y1);
+        k.pending[parity][slot_].Add(std::max(bx0, k.x0), std::max(by0, k.y0), std::min(bx1, k.x1),
+                                     std::min(by1, k.y1));
       }
     }
   }
@@ -246,6 +249,23 @@ bool UpdateReactions(StepContext& c, int x, int y);
 bool AgeAndExpire(StepContext& c, int x, int y);
 /// Rises (or sinks) one cell by buoyancy with a random sideways flicker; true if it moved.
 bool Buoyant(StepContext& c, int x, int y);
+
+/// Whether a powder or liquid at (x, y) can neither fall, sink nor slide: the cell below it
+/// and both below it diagonally hold what it cannot pass into. True of most particles in a
+/// pile or a pool, and cheap: it draws no random numbers. Stops the particle if it was moving.
+inline bool Grounded(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const Chance* sink = c.t.sink.data() + self.material * 256u;
+  const Cell* below = &c.At(x, y + 1);
+  if (sink[below[0].material] != kNever || sink[below[-1].material] != kNever ||
+      sink[below[1].material] != kNever)
+    return false;
+  if (self.Speed() != 0) {
+    self.SetSpeed(0);
+    c.Awake(x, y);
+  }
+  return true;
+}
 
 /// How a falling particle fared this step.
 enum class Fall { kBlocked, kHeld, kMoved };

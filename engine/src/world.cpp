@@ -77,9 +77,10 @@ struct World::Impl {
     }
   }
 
+  /// Updates the particle at (x, y), which is not empty.
   static void UpdateCell(StepContext& c, int x, int y) {
     const Cell& self = c.At(x, y);
-    if (self.material == 0 || c.Moved(x, y)) return;
+    if (c.Moved(x, y)) return;
     const detail::Props& p = c.P(self);
     if (p.kind == Kind::kStatic && !p.reactive && !self.Burning() &&
         p.behavior == detail::Behavior::kNone)
@@ -127,14 +128,13 @@ struct World::Impl {
     StepContext c(grid, tables(), step, step_key, slot, lo, hi);
     StepStats& st = stripe_stats[static_cast<size_t>(j)];
     st = StepStats{};
-    const int here = static_cast<int>(step & 1), next = here ^ 1;
+    const int here = static_cast<int>(step & 1);
     const int c0 = lo / kChunkSize, c1 = hi / kChunkSize;
     for (int cy = grid.ch - 1; cy >= 0; --cy) {
       // The band's part of its chunks' marks. They are not used up: another stripe may take
       // its own part of the same chunks later in the step.
       c.band = Rect{lo, cy * kChunkSize, hi, std::min(grid.h, (cy + 1) * kChunkSize) - 1};
-      c.work = Rect{};
-      c.touched = Rect{};
+      c.work = c.changed = c.awake = Rect{};
       if (def.sleep) {
         for (int cx = c0; cx <= c1; ++cx)
           for (const Rect& p : grid.ChunkAt(cx, cy).pending[here]) c.work.Add(p);
@@ -144,11 +144,9 @@ struct World::Impl {
       }
       if (c.work.Empty()) continue;
       UpdateBand(c, st);
+      c.FinishBand();
       for (int cx = c0; cx <= c1; ++cx) {
         Chunk& k = grid.ChunkAt(cx, cy);
-        if (!c.touched.Empty())
-          k.pending[next][slot].Add(std::max(c.touched.x0, k.x0), c.touched.y0,
-                                    std::min(c.touched.x1, k.x1), c.touched.y1);
         if (c.work.x0 <= k.x1 && c.work.x1 >= k.x0) {
           k.updated = true;
           ++st.chunks_awake;
@@ -158,20 +156,28 @@ struct World::Impl {
     c.band = Rect{};
   }
 
-  /// Updates the band's cells in c.work: the bottom row first, each row in its direction for
-  /// this step. The bounds are read afresh: changes widen them.
+  /// Updates the band's cells: the bottom row first, each row in its direction for this step.
+  /// The bounds are read afresh: changes widen them. Leaves c.work at what was updated.
   void UpdateBand(StepContext& c, StepStats& st) {
-    for (int y = c.work.y1; y >= c.work.y0; --y) {
+    const int reach = c.reach();
+    const int band_x0 = c.band.x0, band_x1 = c.band.x1;
+    for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
+      const Rect b = c.Bounds();
+      const Cell* row = &grid.At(0, y);
+      // Empty cells are skipped here, without a call: most visited cells are empty.
       if (rightward[static_cast<size_t>(y)]) {
-        int x = c.work.x0;
-        for (; x <= c.work.x1; ++x) UpdateCell(c, x, y);
-        st.cells_visited += x - c.work.x0;
+        int x = b.x0;
+        for (; x <= std::max(b.x1, std::min(c.changed.x1 + reach, band_x1)); ++x)
+          if (row[x].material != 0) UpdateCell(c, x, y);
+        st.cells_visited += x - b.x0;
       } else {
-        int x = c.work.x1;
-        for (; x >= c.work.x0; --x) UpdateCell(c, x, y);
-        st.cells_visited += c.work.x1 - x;
+        int x = b.x1;
+        for (; x >= std::min(b.x0, std::max(c.changed.x0 - reach, band_x0)); --x)
+          if (row[x].material != 0) UpdateCell(c, x, y);
+        st.cells_visited += b.x1 - x;
       }
     }
+    c.work = c.Bounds();
   }
 
   void StepOnce() {
