@@ -22,6 +22,8 @@ void AddBench(CLI::App& app, BenchOptions& o) {
       "bench", "Time a scene, and the seed's naive algorithm on the same scene. Scenes:" + names);
   cmd->add_option("--scene", o.scene, "a standard scene's name, or a scene PNG");
   cmd->add_option("--size", o.size, "world size WxH for a standard scene");
+  cmd->add_option("--in", o.in,
+                  "put the scene, walled in, in the corner of an otherwise empty world WxH");
   cmd->add_option("--steps", o.steps, "steps to time")->check(CLI::Range(1, 10000000));
   cmd->add_option("--threads", o.threads, "threads, 0 = one per core")->check(CLI::Range(0, 64));
   cmd->add_option("--warmup", o.warmup, "steps to run before timing (default: the scene's own)")
@@ -63,6 +65,23 @@ int Bench(const BenchOptions& o) {
   } else {
     if (!o.size.empty()) throw UsageError("--size only goes with a standard scene");
     world = std::make_unique<World>(io::LoadScene(o.scene, def));
+  }
+  if (!o.in.empty()) {
+    int w = 0, h = 0;
+    ParseSize(o.in, w, h);
+    if (w < world->Width() + 1 || h < world->Height() + 1)
+      throw UsageError("--in " + o.in + ": must be larger than the scene");
+    WorldDef big = def;
+    big.width = w, big.height = h;
+    auto larger = std::make_unique<World>(big);
+    for (int y = 0; y < world->Height(); ++y)
+      for (int x = 0; x < world->Width(); ++x)
+        if (world->At(x, y).material != 0) larger->SetCell(x, y, world->At(x, y));
+    // A wall where the scene's own edges were, so the same things happen in it.
+    const int wall = def.materials->Find("wall");
+    for (int x = 0; x <= world->Width(); ++x) larger->Set(x, world->Height(), wall);
+    for (int y = 0; y <= world->Height(); ++y) larger->Set(world->Width(), y, wall);
+    world = std::move(larger);
   }
   warmup = std::max(warmup, 0);
   world->Step(warmup);

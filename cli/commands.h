@@ -33,6 +33,7 @@ int Run(const RunOptions& o);
 struct BenchOptions {
   std::string scene = "mix";
   std::string size;
+  std::string in;
   int steps = 1000;
   int threads = 0;
   int warmup = -1;

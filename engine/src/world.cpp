@@ -208,22 +208,31 @@ struct World::Impl {
       stats.chunks_awake += s.chunks_awake;
       stats.cells_visited += s.cells_visited;
     }
-    // Forget who moved: every moved bit lies in a chunk that was updated or is marked. Drop
-    // this step's marks: whatever they still cover was marked for the next step too.
+    pool->Run(grid.ch, [&](int cy) { EndStep(cy); });
+    ++step;
+  }
+
+  /// After both passes, for chunk row `cy`: forget who moved (every moved bit lies in a chunk
+  /// that was updated or is marked), and drop this step's marks: whatever they still cover was
+  /// marked for the next step too. Rows of the moved bits that need clearing are cleared whole.
+  void EndStep(int cy) {
     const int here = static_cast<int>(step & 1);
-    for (Chunk& k : grid.chunks) {
+    int b0 = grid.moved_stride, b1 = -1;
+    for (int cx = 0; cx < grid.cw; ++cx) {
+      Chunk& k = grid.ChunkAt(cx, cy);
       bool marked = false;
       for (const auto& parity : k.pending)
         for (const Rect& r : parity) marked = marked || !r.Empty();
       k.pending[here][0] = k.pending[here][1] = Rect{};
       if (!k.updated && !marked) continue;
       k.updated = false;
-      const int b0 = k.x0 >> 3, b1 = k.x1 >> 3;
-      for (int y = k.y0; y <= k.y1; ++y)
-        std::memset(&grid.moved[static_cast<size_t>(y * grid.moved_stride + b0)], 0,
-                    static_cast<size_t>(b1 - b0 + 1));
+      b0 = std::min(b0, k.x0 >> 3), b1 = std::max(b1, k.x1 >> 3);
     }
-    ++step;
+    if (b1 < b0) return;
+    const int y1 = std::min(grid.h, (cy + 1) * kChunkSize);
+    for (int y = cy * kChunkSize; y < y1; ++y)
+      std::memset(&grid.moved[static_cast<size_t>(y * grid.moved_stride + b0)], 0,
+                  static_cast<size_t>(b1 - b0 + 1));
   }
 
   /// The random stream for cells made outside the step (painting, loading).
