@@ -27,14 +27,14 @@ class ThreadPool {
   void Drain();
 
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  const std::function<void(int)>* task_ = nullptr;
+  std::mutex mutex_;  // guards sleeping on wake_
+  std::condition_variable wake_;
+  const std::function<void(int)>* task_ = nullptr;  // set before generation_ moves on
   int count_ = 0;
   std::atomic<int> next_{0};
-  int busy_ = 0;
-  uint64_t generation_ = 0;
-  bool stop_ = false;
+  std::atomic<int> busy_{0};             // workers still in the current run
+  std::atomic<uint64_t> generation_{0};  // one more for each run
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace sandfall::detail

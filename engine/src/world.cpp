@@ -127,7 +127,6 @@ struct World::Impl {
     const int slot = (j >> 1) & 1;
     StepContext c(grid, tables(), step, step_key, slot, lo, hi);
     StepStats& st = stripe_stats[static_cast<size_t>(j)];
-    st = StepStats{};
     const int here = static_cast<int>(step & 1);
     const int c0 = lo / kChunkSize, c1 = hi / kChunkSize;
     for (int cy = grid.ch - 1; cy >= 0; --cy) {
@@ -196,10 +195,30 @@ struct World::Impl {
     const int first = static_cast<int>(draw & 1);
     const int offset = static_cast<int>((draw >> 1) % detail::kStripeWidth);
     const int count = (grid.w + offset + detail::kStripeWidth - 1) / detail::kStripeWidth;
+    // Only stripes with something marked take part (the first pass may mark the second's):
+    // a sleeping world wakes no thread.
+    const int here = static_cast<int>(step & 1);
+    std::vector<uint8_t> marked(static_cast<size_t>(grid.cw));
     std::vector<int> stripes;
+    for (StepStats& s : stripe_stats) s = StepStats{};
     for (int pass = 0; pass < 2; ++pass) {
+      std::fill(marked.begin(), marked.end(), def.sleep ? 0 : 1);
+      if (def.sleep)
+        for (int cy = 0; cy < grid.ch; ++cy)
+          for (int cx = 0; cx < grid.cw; ++cx) {
+            const Chunk& k = grid.ChunkAt(cx, cy);
+            if (!k.pending[here][0].Empty() || !k.pending[here][1].Empty())
+              marked[static_cast<size_t>(cx)] = 1;
+          }
       stripes.clear();
-      for (int j = first ^ pass; j < count; j += 2) stripes.push_back(j);
+      for (int j = first ^ pass; j < count; j += 2) {
+        const int lo = std::max(0, j * detail::kStripeWidth - offset) / kChunkSize;
+        const int hi =
+            std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1) / kChunkSize;
+        bool work = false;
+        for (int cx = lo; cx <= hi; ++cx) work = work || marked[static_cast<size_t>(cx)];
+        if (work) stripes.push_back(j);
+      }
       pool->Run(static_cast<int>(stripes.size()),
                 [&](int i) { UpdateStripe(stripes[static_cast<size_t>(i)], offset, step_key); });
     }
@@ -208,7 +227,11 @@ struct World::Impl {
       stats.chunks_awake += s.chunks_awake;
       stats.cells_visited += s.cells_visited;
     }
-    pool->Run(grid.ch, [&](int cy) { EndStep(cy); });
+    if (stats.chunks_awake > 64) {
+      pool->Run(grid.ch, [&](int cy) { EndStep(cy); });
+    } else {
+      for (int cy = 0; cy < grid.ch; ++cy) EndStep(cy);
+    }
     ++step;
   }
 
