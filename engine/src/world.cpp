@@ -198,8 +198,8 @@ struct World::Impl {
     // Only stripes with something marked take part (the first pass may mark the second's):
     // a sleeping world wakes no thread.
     const int here = static_cast<int>(step & 1);
-    std::vector<uint8_t> marked(static_cast<size_t>(grid.cw));
-    std::vector<int> stripes;
+    std::vector<int> marked(static_cast<size_t>(grid.cw));
+    std::vector<std::pair<int, int>> stripes;  // (marked chunks, stripe)
     for (StepStats& s : stripe_stats) s = StepStats{};
     for (int pass = 0; pass < 2; ++pass) {
       std::fill(marked.begin(), marked.end(), def.sleep ? 0 : 1);
@@ -208,19 +208,23 @@ struct World::Impl {
           for (int cx = 0; cx < grid.cw; ++cx) {
             const Chunk& k = grid.ChunkAt(cx, cy);
             if (!k.pending[here][0].Empty() || !k.pending[here][1].Empty())
-              marked[static_cast<size_t>(cx)] = 1;
+              ++marked[static_cast<size_t>(cx)];
           }
       stripes.clear();
       for (int j = first ^ pass; j < count; j += 2) {
         const int lo = std::max(0, j * detail::kStripeWidth - offset) / kChunkSize;
         const int hi =
             std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1) / kChunkSize;
-        bool work = false;
-        for (int cx = lo; cx <= hi; ++cx) work = work || marked[static_cast<size_t>(cx)];
-        if (work) stripes.push_back(j);
+        int work = 0;
+        for (int cx = lo; cx <= hi; ++cx) work += marked[static_cast<size_t>(cx)];
+        if (work > 0) stripes.emplace_back(work, j);
       }
-      pool->Run(static_cast<int>(stripes.size()),
-                [&](int i) { UpdateStripe(stripes[static_cast<size_t>(i)], offset, step_key); });
+      // The busiest first, so that no thread is left with a big one at the end of the pass.
+      // (Stripes of a pass never touch each other: their order never changes the result.)
+      std::sort(stripes.begin(), stripes.end(), std::greater<>());
+      pool->Run(static_cast<int>(stripes.size()), [&](int i) {
+        UpdateStripe(stripes[static_cast<size_t>(i)].second, offset, step_key);
+      });
     }
     stats = StepStats{};
     for (const StepStats& s : stripe_stats) {
