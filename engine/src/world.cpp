@@ -1,6 +1,7 @@
 // World: storage, the step's order over stripes and chunks, painting, hashing and counts.
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <thread>
 
 #include "step.h"
@@ -262,6 +263,10 @@ struct World::Impl {
                   static_cast<size_t>(b1 - b0 + 1));
   }
 
+  /// Paints `material` on the cells of the box where `inside` holds, as the brush allows.
+  int64_t PaintWhere(int x0, int y0, int x1, int y1, int material, const Brush& brush,
+                     const std::function<bool(int, int)>& inside);
+
   /// The random stream for cells made outside the step (painting, loading).
   Cell FreshOutside(int x, int y, int material, uint64_t salt) {
     StepContext c(grid, tables(), step, detail::Mix64(def.seed ^ detail::Mix64(salt)), 0, 0,
@@ -331,32 +336,106 @@ void World::SetCell(int x, int y, Cell cell) {
   impl_->MarkOutside(x, y, x, y);
 }
 
-int64_t World::Paint(int cx, int cy, int radius, int material, float density, int only_over) {
-  if (material < 0 || material >= Materials().Size()) return 0;
-  radius = std::clamp(radius, 0, kMaxWorldSide);
-  const uint64_t salt = ++impl_->paints;
-  const uint32_t keep = detail::ToChance(density);
+namespace {
+
+/// The squared distance from (px, py) to the segment from (ax, ay) to (bx, by).
+double SegmentDistance2(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double ex = ax + t * dx - px, ey = ay + t * dy - py;
+  return ex * ex + ey * ey;
+}
+
+}  // namespace
+
+int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, const Brush& brush,
+                                const std::function<bool(int, int)>& inside) {
+  if (material < 0 || material >= materials->Size()) return 0;
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, grid.w - 1), y1 = std::min(y1, grid.h - 1);
+  const uint64_t salt = ++paints;
+  const uint32_t keep = detail::ToChance(brush.density);
   int64_t changed = 0;
-  int bx0 = impl_->grid.w, by0 = impl_->grid.h, bx1 = -1, by1 = -1;
-  for (int y = std::max(cy - radius, 0); y <= std::min(cy + radius, Height() - 1); ++y) {
-    for (int x = std::max(cx - radius, 0); x <= std::min(cx + radius, Width() - 1); ++x) {
-      const int dx = x - cx, dy = y - cy;
-      if (dx * dx + dy * dy > radius * radius + radius) continue;
-      Cell& cell = impl_->grid.At(x, y);
-      if (only_over >= 0 && cell.material != only_over) continue;
-      Cell fresh = impl_->FreshOutside(x, y, material, salt);
-      detail::CellRandom r;
-      r.Reset(detail::Mix64(salt * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(y) * 65537 + x));
-      if (!r.Roll(keep)) continue;
+  int bx0 = grid.w, by0 = grid.h, bx1 = -1, by1 = -1;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      Cell& cell = grid.At(x, y);
       if (cell.material == material) continue;
-      cell = fresh;
+      if (brush.only_over >= 0 && cell.material != brush.only_over) continue;
+      if (!inside(x, y)) continue;
+      if (keep < detail::kAlways) {
+        detail::CellRandom r;
+        r.Reset(detail::Mix64(salt * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(y) * 65537 + x));
+        if (!r.Roll(keep)) continue;
+      }
+      cell = FreshOutside(x, y, material, salt);
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);
     }
   }
-  if (changed > 0) impl_->MarkOutside(bx0, by0, bx1, by1);
+  if (changed > 0) MarkOutside(bx0, by0, bx1, by1);
   return changed;
+}
+
+int64_t World::Paint(int cx, int cy, int material, const Brush& brush) {
+  return PaintLine(cx, cy, cx, cy, material, brush);
+}
+
+int64_t World::PaintLine(int x0, int y0, int x1, int y1, int material, const Brush& brush) {
+  const int r = std::clamp(brush.radius, 0, kMaxWorldSide);
+  const double reach2 = static_cast<double>(r) * r + r;  // a round edge, not a diamond
+  const int steps = std::max(std::abs(x1 - x0), std::abs(y1 - y0));
+  auto inside = [&](int x, int y) {
+    if (!brush.square) return SegmentDistance2(x, y, x0, y0, x1, y1) <= reach2;
+    // A square swept along the line: within r of some point of it along both axes.
+    for (int i = 0; i <= steps; ++i) {
+      const int px = steps ? x0 + (x1 - x0) * i / steps : x0;
+      const int py = steps ? y0 + (y1 - y0) * i / steps : y0;
+      if (std::abs(x - px) <= r && std::abs(y - py) <= r) return true;
+    }
+    return false;
+  };
+  return impl_->PaintWhere(std::min(x0, x1) - r, std::min(y0, y1) - r, std::max(x0, x1) + r,
+                           std::max(y0, y1) + r, material, brush, inside);
+}
+
+int64_t World::PaintRect(int x0, int y0, int x1, int y1, int material, const Brush& brush) {
+  return impl_->PaintWhere(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1),
+                           material, brush, [](int, int) { return true; });
+}
+
+int64_t World::Fill(int x, int y, int material) {
+  if (!Inside(x, y) || material < 0 || material >= Materials().Size()) return 0;
+  const int from = At(x, y).material;
+  if (from == material) return 0;
+  const int w = Width();
+  std::vector<uint8_t> seen(static_cast<size_t>(w) * Height(), 0);
+  std::vector<std::pair<int, int>> todo{{x, y}};
+  seen[static_cast<size_t>(y) * w + x] = 1;
+  int bx0 = x, by0 = y, bx1 = x, by1 = y;
+  while (!todo.empty()) {
+    auto [px, py] = todo.back();
+    todo.pop_back();
+    const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& s : d) {
+      const int nx = px + s[0], ny = py + s[1];
+      if (!Inside(nx, ny)) continue;
+      uint8_t& v = seen[static_cast<size_t>(ny) * w + nx];
+      if (v || At(nx, ny).material != from) continue;
+      v = 1;
+      todo.emplace_back(nx, ny);
+      bx0 = std::min(bx0, nx), by0 = std::min(by0, ny);
+      bx1 = std::max(bx1, nx), by1 = std::max(by1, ny);
+    }
+  }
+  Brush all;
+  all.radius = 0;
+  return impl_->PaintWhere(bx0, by0, bx1, by1, material, all, [&](int cx, int cy) {
+    return seen[static_cast<size_t>(cy) * w + cx] != 0;
+  });
 }
 
 void World::Clear() {

@@ -66,29 +66,63 @@ TEST(World, CountsAreConservedWhereNoReactionRuns) {
   }
 }
 
+Brush Of(int radius, float density = 1.0f, int only_over = -1, bool square = false) {
+  Brush b;
+  b.radius = radius, b.density = density, b.only_over = only_over, b.square = square;
+  return b;
+}
+
 TEST(World, PaintFillsADiscAtTheGivenDensity) {
   World w = Empty(100, 100);
-  const int64_t all = w.Paint(50, 50, 10, Id("wall"));
+  const int64_t all = w.Paint(50, 50, Id("wall"), Of(10));
   EXPECT_NEAR(static_cast<double>(all), 3.14159 * 10 * 10, 40);
   EXPECT_EQ(w.At(50, 50).material, Id("wall"));
   EXPECT_EQ(w.At(50, 39).material, 0);
   World v = Empty(100, 100);
-  const int64_t sprinkled = v.Paint(50, 50, 20, Id("sand"), 0.25f);
+  const int64_t sprinkled = v.Paint(50, 50, Id("sand"), Of(20, 0.25f));
   EXPECT_NEAR(static_cast<double>(sprinkled), 0.25 * 3.14159 * 400, 80);
+}
+
+TEST(World, SquareBrushPaintsASquare) {
+  World w = Empty(40, 40);
+  EXPECT_EQ(w.Paint(20, 20, Id("wall"), Of(3, 1.0f, -1, true)), 49);
+  EXPECT_EQ(w.At(23, 23).material, Id("wall"));
+  EXPECT_EQ(w.At(24, 23).material, 0);
 }
 
 TEST(World, PaintCanReplaceOnlyOneMaterial) {
   World w = FromGrid({"wwww", "....", "ssss"});
-  w.Paint(1, 1, 5, Id("oil"), 1.0f, Id("water"));
+  w.Paint(1, 1, Id("oil"), Of(5, 1.0f, Id("water")));
   EXPECT_EQ(Show(ToGrid(w)), Show({"oooo", "....", "ssss"}));
-  w.Paint(1, 1, 5, 0);  // erase everything
+  w.Paint(1, 1, Id("sand"), Of(5, 1.0f, 0));  // only over empty
+  EXPECT_EQ(Show(ToGrid(w)), Show({"oooo", "ssss", "ssss"}));
+  w.Paint(1, 1, 0, Of(5));  // erase everything
   EXPECT_EQ(w.Particles(), 0);
+}
+
+TEST(World, AFastStrokeIsAContinuousLine) {
+  World w = Empty(200, 50);
+  w.PaintLine(10, 10, 190, 40, Id("wall"), Of(1));
+  for (int x = 10; x <= 190; ++x) {
+    bool any = false;
+    for (int y = 0; y < 50; ++y) any = any || w.At(x, y).material == Id("wall");
+    ASSERT_TRUE(any) << "gap at x=" << x;
+  }
+}
+
+TEST(World, RectangleAndFloodFill) {
+  World w = Empty(30, 30);
+  EXPECT_EQ(w.PaintRect(25, 25, 5, 5, Id("wall"), Of(0)), 21 * 21);
+  EXPECT_EQ(w.PaintRect(6, 6, 24, 24, 0, Of(0)), 19 * 19);  // hollow it out
+  EXPECT_EQ(w.Fill(15, 15, Id("water")), 19 * 19);          // fills the inside only
+  EXPECT_EQ(w.At(2, 2).material, 0);
+  EXPECT_EQ(w.Fill(2, 2, Id("sand")), 30 * 30 - 21 * 21);
 }
 
 TEST(World, PaintedSandStartsFalling) {
   World w = Empty(10, 10);
   w.Step(50);  // everything asleep
-  w.Paint(5, 2, 0, Id("sand"));
+  w.Paint(5, 2, Id("sand"), Of(0));
   w.Step();
   EXPECT_EQ(w.At(5, 3).material, Id("sand"));
 }

@@ -182,6 +182,14 @@ struct CellView {
   }
 };
 
+/// How painting lays a material down.
+struct Brush {
+  int radius = 4;        ///< cells; 0 paints a single cell
+  bool square = false;   ///< a square of side 2 * radius + 1 instead of a disc
+  float density = 1.0f;  ///< 0..1: share of the cells painted, so a stroke of sand is poured
+  int only_over = -1;    ///< paint only over cells of this material (0: only over empty); -1 any
+};
+
 /// What the last Step() did, for HUDs and benchmarks.
 struct StepStats {
   int chunks_awake = 0;       ///< chunks that were updated
@@ -216,10 +224,18 @@ class World {
   void Set(int x, int y, int material);
   /// Writes a cell exactly as given (loading saves); outside is ignored.
   void SetCell(int x, int y, Cell cell);
-  /// Fills a disc of `radius` cells around (cx, cy) with `material`; `density` 0..1 is the
-  /// share of cells painted (sprinkling). Only cells whose material is `only_over` are painted
-  /// when that is >= 0. Returns the number of cells changed.
-  int64_t Paint(int cx, int cy, int radius, int material, float density = 1.0f, int only_over = -1);
+  /// Paints one dab of `brush` around (cx, cy) with `material` (0 erases). Returns the number
+  /// of cells changed.
+  int64_t Paint(int cx, int cy, int material, const Brush& brush);
+  /// Paints the stroke swept by the brush from (x0, y0) to (x1, y1): a fast drag leaves a
+  /// continuous line. Returns the number of cells changed.
+  int64_t PaintLine(int x0, int y0, int x1, int y1, int material, const Brush& brush);
+  /// Fills the rectangle between two corners (inclusive) with `material`, at the brush's
+  /// density and over what it allows. Returns the number of cells changed.
+  int64_t PaintRect(int x0, int y0, int x1, int y1, int material, const Brush& brush);
+  /// Flood fill: the 4-connected region of cells of the same material as (x, y) becomes
+  /// `material`. Returns the number of cells changed.
+  int64_t Fill(int x, int y, int material);
   /// Empties every cell.
   void Clear();
 
