@@ -126,11 +126,7 @@ int Bench(const BenchOptions& o) {
   j["ms_per_step"] = 1000.0 * seconds / o.steps;
   j["chunks_awake_per_step"] = static_cast<double>(awake) / o.steps;
   j["cells_visited_per_step"] = static_cast<double>(visited) / o.steps;
-  j["hash"] = [&] {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(world->Hash()));
-    return std::string(buf);
-  }();
+  j["hash"] = io::HashHex(world->Hash());
   j["world_bytes_per_cell"] = static_cast<double>(world->MemoryBytes()) / cells;
   j["peak_rss_bytes_per_cell"] = static_cast<double>(PeakRss()) / cells;
   if (naive) {

@@ -19,6 +19,7 @@ void CheckWritable(const std::string& path);
 
 struct RunOptions {
   std::string scene;
+  std::string replay;
   int steps = -1;
   uint64_t seed = 1;
   int threads = 0;
@@ -44,6 +45,16 @@ struct BenchOptions {
 };
 void AddBench(CLI::App& app, BenchOptions& o);
 int Bench(const BenchOptions& o);
+
+struct PlayCliOptions {
+  std::string scene, size, materials, replay, record;
+  uint64_t seed = 1;
+  int threads = 0;
+  int rate = 60;
+  bool stats = false, quit_at_end = false;
+};
+void AddPlay(CLI::App& app, PlayCliOptions& o);
+int Play(const PlayCliOptions& o);
 
 /// Parses "WxH" into a size of 1..8192 each way; throws UsageError.
 void ParseSize(const std::string& text, int& width, int& height);

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   cli::AddMaterials(app, materials);
   cli::BenchOptions bench;
   cli::AddBench(app, bench);
+  cli::PlayCliOptions play;
+  cli::AddPlay(app, play);
 
   try {
     app.parse(argc, argv);
@@ -55,14 +57,15 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return cli::Run(run);
     if (app.got_subcommand("materials")) return cli::Materials(materials);
     if (app.got_subcommand("bench")) return cli::Bench(bench);
-    std::cout << app.help();
-    return 0;
+    return cli::Play(play);  // `sandfall` alone opens the game
   } catch (const cli::UsageError& e) {
     return Fail(2, e.what());
   } catch (const io::Error& e) {
     return Fail(e.kind == io::Error::Kind::kInput ? 2 : 1, e.what());
   } catch (const std::invalid_argument& e) {
     return Fail(2, e.what());
+  } catch (const std::runtime_error& e) {
+    return Fail(1, e.what());
   } catch (const std::bad_alloc&) {
     return Fail(1, "out of memory");
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "sandfall/io.h"
 #include "sandfall/render.h"
+#include "sandfall/replay.h"
 
 namespace sandfall::cli {
 
@@ -17,10 +18,12 @@ void AddRun(CLI::App& app, RunOptions& o) {
   const CLI::Validator file_name(
       [](std::string& s) { return s.empty() ? "the file name is empty" : std::string(); }, "");
   CLI::App* cmd = app.add_subcommand("run", "Run a scene headless and write what came of it");
-  cmd->add_option("SCENE", o.scene, "scene PNG: each pixel a material's exact colour")->required();
-  cmd->add_option("--steps", o.steps, "steps to run (60 steps = 1 s of game time)")
-      ->required()
+  cmd->add_option("SCENE", o.scene, "scene PNG: each pixel a material's exact colour");
+  cmd->add_option("--steps", o.steps,
+                  "steps to run (60 steps = 1 s of game time); with --replay, its end by default")
       ->check(CLI::Range(0, 100000000));
+  cmd->add_option("--replay", o.replay,
+                  "play a recording of the window's input (sandfall play --record) into its world");
   cmd->add_option("--seed", o.seed, "random seed; the same seed gives the same world");
   cmd->add_option("--threads", o.threads, "threads, 0 = one per core; never changes the result")
       ->check(CLI::Range(0, 64));
@@ -33,12 +36,6 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
 }
 
-std::string HexHash(uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 int Run(const RunOptions& o) {
   if (!o.out.empty()) CheckWritable(o.out);
   if (!o.out_scene.empty()) CheckWritable(o.out_scene);
@@ -47,26 +44,42 @@ int Run(const RunOptions& o) {
   def.threads = o.threads;
   def.sleep = !o.no_sleep;
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
-  World world = io::LoadScene(o.scene, def);
+  if (o.replay.empty() && o.scene.empty()) throw UsageError("run: a SCENE or --replay is needed");
+  if (!o.replay.empty() && !o.scene.empty())
+    throw UsageError("run: give a SCENE or --replay, not both (a replay names its scene)");
+  std::unique_ptr<io::ReplayPlayer> player;
+  io::History history;
+  std::unique_ptr<World> made;
+  if (!o.replay.empty()) {
+    player = std::make_unique<io::ReplayPlayer>(io::LoadReplay(o.replay, *def.materials));
+    made = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
+  } else {
+    if (o.steps < 0) throw UsageError("run: --steps is required");
+    made = std::make_unique<World>(io::LoadScene(o.scene, def));
+  }
+  World& world = *made;
+  const int steps = o.steps >= 0 ? o.steps : static_cast<int>(player->replay().end);
 
   // Progress on a terminal, once the run has taken more than a second.
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   auto last = start;
   bool shown = false;
-  for (int i = 0; i < o.steps; ++i) {
+  for (int i = 0; i < steps; ++i) {
+    if (player) player->ApplyDue(world, history);
     world.Step();
     if (tty && (i & 15) == 15) {
       auto now = std::chrono::steady_clock::now();
       if (now - start > std::chrono::seconds(1) && now - last > std::chrono::milliseconds(250)) {
-        std::fprintf(stderr, "\rstep %d of %d (%d%%)", i + 1, o.steps,
-                     static_cast<int>(100.0 * (i + 1) / o.steps));
+        std::fprintf(stderr, "\rstep %d of %d (%d%%)", i + 1, steps,
+                     static_cast<int>(100.0 * (i + 1) / steps));
         last = now;
         shown = true;
       }
     }
   }
   if (shown) std::fprintf(stderr, "\r%*s\r", 40, "");
+  if (player) player->ApplyDue(world, history);
 
   if (!o.out.empty()) {
     io::Image image(world.Width(), world.Height());
@@ -74,20 +87,7 @@ int Run(const RunOptions& o) {
     io::WritePng(o.out, image);
   }
   if (!o.out_scene.empty()) io::WritePng(o.out_scene, io::SceneImage(world));
-  if (o.stats) {
-    nlohmann::ordered_json j;
-    j["width"] = world.Width();
-    j["height"] = world.Height();
-    j["steps"] = world.StepCount();
-    j["seed"] = world.Seed();
-    j["hash"] = HexHash(world.Hash());
-    nlohmann::ordered_json counts = nlohmann::ordered_json::object();
-    std::vector<int64_t> n = world.Counts();
-    for (int id = 0; id < world.Materials().Size(); ++id)
-      counts[world.Materials().Def(id).name] = n[static_cast<size_t>(id)];
-    j["counts"] = counts;
-    std::cout << j.dump() << "\n";
-  }
+  if (o.stats) std::cout << io::StatsJson(world) << "\n";
   return 0;
 }
 

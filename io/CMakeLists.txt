@@ -1,6 +1,9 @@
 # sandfall_io: materials files, scene PNGs, PNG writing, atomic file writes.
 find_package(PNG REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 set(materials_toml ${PROJECT_SOURCE_DIR}/data/materials.toml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${materials_toml})
@@ -12,7 +15,11 @@ add_library(sandfall_io
   src/files.cpp
   src/png.cpp
   src/scene.cpp
+  src/replay.cpp
+  src/stats.cpp
+  src/gif.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp
 )
 target_include_directories(sandfall_io PUBLIC include PRIVATE src)
-target_link_libraries(sandfall_io PUBLIC sandfall_engine PRIVATE PNG::PNG tomlplusplus::tomlplusplus)
+target_link_libraries(sandfall_io PUBLIC sandfall_engine PRIVATE PNG::PNG tomlplusplus::tomlplusplus
+                      PkgConfig::ZSTD nlohmann_json::nlohmann_json gif)

@@ -438,6 +438,21 @@ int64_t World::Fill(int x, int y, int material) {
   });
 }
 
+void World::Restore(std::span<const Cell> cells) {
+  detail::Grid& g = impl_->grid;
+  if (cells.size() != static_cast<size_t>(g.w) * g.h)
+    throw std::invalid_argument("a snapshot of " + std::to_string(cells.size()) +
+                                " cells does not fit a world of " + std::to_string(g.w) + "x" +
+                                std::to_string(g.h));
+  for (const Cell& c : cells)
+    if (c.material >= Materials().Size())
+      throw std::invalid_argument("a snapshot holds unknown material " +
+                                  std::to_string(c.material));
+  for (int y = 0; y < g.h; ++y)
+    std::copy_n(cells.data() + static_cast<size_t>(y) * g.w, g.w, &g.At(0, y));
+  impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
+}
+
 void World::Clear() {
   detail::Grid& g = impl_->grid;
   for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});

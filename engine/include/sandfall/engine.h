@@ -238,6 +238,9 @@ class World {
   int64_t Fill(int x, int y, int material);
   /// Empties every cell.
   void Clear();
+  /// Replaces every cell, row by row from the top (Width() * Height() of them), as in a
+  /// snapshot; throws std::invalid_argument on a wrong count or an unknown material.
+  void Restore(std::span<const Cell> cells);
 
   /// 64-bit hash of every cell's state and the world size; equal worlds hash equal.
   uint64_t Hash() const;

@@ -85,4 +85,13 @@ World LoadScene(const std::string& path, const WorldDef& def);
 /// The world in scene colours: loading it again gives the same materials in the same cells.
 Image SceneImage(const World& world);
 
+//-----------------------------------------------------------------------------
+// Figures
+//-----------------------------------------------------------------------------
+
+/// "0123456789abcdef": a world hash as 16 hex digits.
+std::string HashHex(uint64_t hash);
+/// One line of JSON: width, height, steps, seed, hash, counts (material name -> cells).
+std::string StatsJson(const World& world);
+
 }  // namespace sandfall::io

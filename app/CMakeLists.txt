@@ -1,0 +1,20 @@
+# sandfall_app: the game window. SDL2 and Dear ImGui (Debian's libimgui-dev, with its SDL and
+# SDL_Renderer backends compiled from the sources Debian ships) are used here and nowhere else.
+find_package(SDL2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
+find_path(IMGUI_BACKENDS_INCLUDE imgui_impl_sdl.h PATH_SUFFIXES imgui/backends REQUIRED)
+find_path(IMGUI_INCLUDE imgui.h PATH_SUFFIXES imgui REQUIRED)
+add_library(sandfall_imgui_backends STATIC
+  ${imgui_backends}/imgui_impl_sdl.cpp
+  ${imgui_backends}/imgui_impl_sdlrenderer.cpp)
+target_include_directories(sandfall_imgui_backends PUBLIC ${IMGUI_INCLUDE} ${IMGUI_BACKENDS_INCLUDE})
+target_link_libraries(sandfall_imgui_backends PUBLIC PkgConfig::IMGUI SDL2::SDL2)
+target_compile_options(sandfall_imgui_backends PRIVATE -w)  # not our code
+
+add_library(sandfall_app STATIC src/app.cpp src/game.cpp src/panels.cpp)
+target_include_directories(sandfall_app PUBLIC include PRIVATE src)
+target_link_libraries(sandfall_app PUBLIC sandfall_engine PRIVATE sandfall_render sandfall_io
+                      sandfall_imgui_backends)

@@ -1,0 +1,164 @@
+// Game: the world, the brush, the undo history and the recording, and every action a player
+// can take. Each edit is recorded as a replay event, so `sandfall run --replay` can redo it.
+#include "game.h"
+
+#include <algorithm>
+
+#include "sandfall/io.h"
+
+namespace sandfall::app {
+
+Game::Game(const PlayOptions& o) : options(o), rate(o.rate) {
+  table = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
+  WorldDef def = DefaultWorldDef();
+  def.threads = o.threads;
+  def.materials = table;
+  def.seed = o.seed;
+  if (!o.replay.empty()) {
+    player = std::make_unique<io::ReplayPlayer>(io::LoadReplay(o.replay, *table));
+    world = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
+    recording = player->replay();
+    recording.events.clear();
+  } else if (!o.scene.empty()) {
+    world = std::make_unique<World>(io::LoadScene(o.scene, def));
+    recording.scene = o.scene;
+  } else {
+    def.width = o.width;
+    def.height = o.height;
+    world = std::make_unique<World>(def);
+  }
+  recording.width = world->Width();
+  recording.height = world->Height();
+  recording.seed = world->Seed();
+  material = std::max(0, table->Find("sand"));
+  brush.radius = 6;
+}
+
+void Game::Say(const std::string& text, double seconds) {
+  message = text;
+  message_until = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(seconds));
+}
+
+Brush Game::StrokeBrush(int painted) const {
+  Brush b = brush;
+  // Powders, liquids and gases are sprinkled, so a stroke of sand looks poured; solids and
+  // erasing are laid down whole.
+  const Kind kind = table->Def(painted).kind;
+  const bool sprinkled = painted != 0 && kind != Kind::kStatic && kind != Kind::kFire;
+  b.density = sprinkled ? density : 1.0f;
+  b.only_over = over == Over::kAnything ? -1 : over == Over::kEmpty ? 0 : over_material;
+  return b;
+}
+
+void Game::Record(io::ReplayEvent e) {
+  e.step = world->StepCount();
+  recording.events.push_back(e);
+  io::Apply(*world, history, e);
+}
+
+void Game::BeginStroke() {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kBegin;
+  Record(e);
+}
+
+void Game::StrokeTo(int x0, int y0, int x1, int y1, bool erase) {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kLine;
+  e.material = erase ? 0 : material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.brush = StrokeBrush(e.material);
+  Record(e);
+}
+
+void Game::Rect(int x0, int y0, int x1, int y1, bool erase) {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kRect;
+  e.material = erase ? 0 : material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.brush = StrokeBrush(e.material);
+  Record(e);
+}
+
+void Game::FloodFill(int x, int y, bool erase) {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kFill;
+  e.material = erase ? 0 : material;
+  e.x0 = x, e.y0 = y;
+  Record(e);
+}
+
+void Game::Clear() {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kClear;
+  Record(e);
+  Say("cleared (ctrl+z brings it back)");
+}
+
+void Game::Undo() {
+  if (history.UndoSteps() == 0) return Say("nothing to undo");
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kUndo;
+  Record(e);
+}
+
+void Game::Redo() {
+  if (history.RedoSteps() == 0) return Say("nothing to redo");
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kRedo;
+  Record(e);
+}
+
+void Game::Step() {
+  if (player) player->ApplyDue(*world, history);
+  const auto t0 = std::chrono::steady_clock::now();
+  world->Step();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  step_ms = step_ms == 0 ? ms : 0.9 * step_ms + 0.1 * ms;
+}
+
+void Game::Open(const std::string& path) {
+  try {
+    WorldDef def = DefaultWorldDef();
+    def.threads = options.threads;
+    def.materials = table;
+    def.seed = world->Seed();
+    auto opened = std::make_unique<World>(io::LoadScene(path, def));
+    history.Push(*world);  // the old world can be had back only if it had the same size
+    if (opened->Width() != world->Width() || opened->Height() != world->Height())
+      history = io::History();
+    world = std::move(opened);
+    recording = io::Replay();
+    recording.scene = path;
+    recording.width = world->Width(), recording.height = world->Height();
+    recording.seed = world->Seed();
+    Say("opened " + path);
+  } catch (const std::exception& e) {
+    Say(e.what(), 8.0);  // the world stays as it was
+  }
+}
+
+void Game::Save(const std::string& path) {
+  try {
+    io::WritePng(path, io::SceneImage(*world));
+    Say("saved " + path);
+  } catch (const std::exception& e) {
+    Say(e.what(), 8.0);
+  }
+}
+
+void Game::SaveRecording() const {
+  if (options.record.empty()) return;
+  io::Replay r = recording;
+  r.end = world->StepCount();
+  io::SaveReplay(options.record, r, *table);
+}
+
+std::string Game::StatsJson() const {
+  return io::StatsJson(*world);
+}
+
+}  // namespace sandfall::app

@@ -1,0 +1,32 @@
+// GIF clips of a world's frames (giflib), for F9 in the window and `sandfall run --gif`.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "sandfall/io.h"
+
+namespace sandfall::io {
+
+/// Writes frames to a GIF through a temporary file beside `path`: the clip appears under its
+/// name only when Finish() succeeds, never half-written.
+class GifWriter {
+ public:
+  /// `delay` is the time each frame shows, in hundredths of a second.
+  GifWriter(const std::string& path, int width, int height, int delay);
+  ~GifWriter();
+  GifWriter(const GifWriter&) = delete;
+  GifWriter& operator=(const GifWriter&) = delete;
+  /// Adds a frame of the writer's size, quantised to a fixed 252-colour palette.
+  void Add(const Image& frame);
+  /// Closes the clip and puts it in place.
+  void Finish();
+  int Frames() const { return frames_; }
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+  int frames_ = 0;
+};
+
+}  // namespace sandfall::io

@@ -1,0 +1,93 @@
+// Undo history and replays: both shared by the window and the command line, so that a
+// replay of the player's input gives the same world in either.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sandfall/engine.h"
+
+namespace sandfall::io {
+
+/// Snapshots of the world for undo and redo, compressed (zstd), within a memory bound.
+class History {
+ public:
+  /// Keeps at most `max_steps` undo steps and `max_bytes` of compressed snapshots.
+  explicit History(int max_steps = 100, size_t max_bytes = 256u << 20);
+  /// Call before an edit: remembers the world as it is, and forgets what could be redone.
+  void Push(const World& world);
+  /// Puts the world back as it was before the last edit; false if there is none.
+  bool Undo(World& world);
+  /// Does again what was undone; false if there is nothing to redo.
+  bool Redo(World& world);
+  int UndoSteps() const { return static_cast<int>(undo_.size()); }
+  int RedoSteps() const { return static_cast<int>(redo_.size()); }
+  size_t Bytes() const;  ///< compressed snapshots held
+
+ private:
+  std::vector<uint8_t> Snapshot(const World& world) const;
+  void Load(World& world, const std::vector<uint8_t>& snapshot) const;
+  void Trim();
+
+  int max_steps_;
+  size_t max_bytes_;
+  std::vector<std::vector<uint8_t>> undo_, redo_;
+};
+
+/// One thing the player did to the world, at a step.
+struct ReplayEvent {
+  /// kBegin starts an undoable stroke of kLine events; kRect, kFill and kClear are undoable
+  /// on their own.
+  enum class Type { kBegin, kLine, kRect, kFill, kClear, kUndo, kRedo };
+  uint64_t step = 0;  ///< done after this many steps, before the next
+  Type type = Type::kLine;
+  int material = 0;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< cells: a stroke's ends, a rectangle's corners
+  Brush brush;
+  bool operator==(const ReplayEvent&) const;
+};
+
+/// A recorded session: how its world began, and what was done to it when.
+struct Replay {
+  std::string scene;  ///< the scene file it began from, or "" for an empty world
+  int width = 600, height = 600;
+  uint64_t seed = 1;
+  uint64_t end = 0;  ///< the step count at the end of the recording
+  std::vector<ReplayEvent> events;
+};
+
+inline constexpr size_t kMaxReplayBytes = 64u << 20;
+
+/// Parses a replay; errors name `name`, the line and what is wrong.
+Replay ParseReplay(std::string_view text, const std::string& name, const MaterialTable& table);
+/// The text form of a replay (see docs/replay-format.md).
+std::string FormatReplay(const Replay& replay, const MaterialTable& table);
+Replay LoadReplay(const std::string& path, const MaterialTable& table);
+void SaveReplay(const std::string& path, const Replay& replay, const MaterialTable& table);
+
+/// Does one event to the world, keeping the history for undo and redo.
+void Apply(World& world, History& history, const ReplayEvent& event);
+
+/// Plays a replay's events into a world as its step count reaches theirs.
+class ReplayPlayer {
+ public:
+  explicit ReplayPlayer(Replay replay) : replay_(std::move(replay)) {}
+  /// Does every event due at the world's step count; call before each step, and once at the
+  /// end.
+  void ApplyDue(World& world, History& history);
+  /// Whether the world has reached the replay's end.
+  bool Done(const World& world) const { return world.StepCount() >= replay_.end; }
+  const Replay& replay() const { return replay_; }
+
+ private:
+  Replay replay_;
+  size_t next_ = 0;
+};
+
+/// The world a replay begins from: its scene (a path relative to the replay's folder if it is
+/// not found as given) or an empty world of its size, with its seed.
+World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def);
+
+}  // namespace sandfall::io
