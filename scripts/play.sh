@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds a release and starts sandfall. Until the game window lands,
-# that is a headless run of the demo scene, rendered to out/demo.png.
+# Installs what is missing, builds a release and opens the game window (600x600 world).
+# Arguments go to `sandfall play`, e.g. scripts/play.sh scenes/demo.png
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,6 +8,9 @@ scripts/install-deps.sh
 cmake --preset release -DSANDFALL_TESTS=OFF -DSANDFALL_BENCH=OFF >/dev/null
 cmake --build --preset release -j"$(nproc)"
 
-mkdir -p out
-build/release/cli/sandfall run scenes/demo.png --steps 600 --out out/demo.png --stats
-echo "sandfall: the demo scene after 10 s of game time is in out/demo.png" >&2
+if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
+  echo "sandfall: no display to open a window on; rendering the demo scene to out/demo.png instead" >&2
+  mkdir -p out
+  exec build/release/cli/sandfall run scenes/demo.png --steps 600 --out out/demo.png --stats
+fi
+exec build/release/cli/sandfall play "$@"

@@ -29,3 +29,16 @@ if(TARGET cli_tests)
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
+
+# End to end: the real window under Xvfb, driven by xdotool.
+add_executable(shotcheck app/shotcheck.cpp)
+target_link_libraries(shotcheck PRIVATE sandfall_io)
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+if(XVFB_RUN AND XDOTOOL)
+  add_test(NAME App.EndToEndStrokeFallsSavesAndReplays
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e.sh $<TARGET_FILE:sandfall> $<TARGET_FILE:shotcheck>)
+  set_tests_properties(App.EndToEndStrokeFallsSavesAndReplays PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+else()
+  message(WARNING "xvfb-run or xdotool missing: the end-to-end test of the window is left out")
+endif()
