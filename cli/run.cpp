@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "sandfall/gif.h"
 #include "sandfall/io.h"
 #include "sandfall/render.h"
 #include "sandfall/replay.h"
@@ -34,11 +35,15 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--stats", o.stats,
                 "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
+  cmd->add_option("--gif", o.gif, "write a GIF clip of the run to this file")->check(file_name);
+  cmd->add_option("--every", o.every, "with --gif: one frame every K steps (default 4)")
+      ->check(CLI::Range(1, 1000000));
 }
 
 int Run(const RunOptions& o) {
   if (!o.out.empty()) CheckWritable(o.out);
   if (!o.out_scene.empty()) CheckWritable(o.out_scene);
+  if (!o.gif.empty()) CheckWritable(o.gif);
   WorldDef def = DefaultWorldDef();
   def.seed = o.seed;
   def.threads = o.threads;
@@ -59,6 +64,19 @@ int Run(const RunOptions& o) {
   }
   World& world = *made;
   const int steps = o.steps >= 0 ? o.steps : static_cast<int>(player->replay().end);
+  // A clip: a frame every K steps, shown for K/60 s (GIF delays are in 1/100 s).
+  std::unique_ptr<io::GifWriter> gif;
+  io::Image frame;
+  auto add_frame = [&] {
+    render::Render(world, frame.rgba);
+    gif->Add(frame);
+  };
+  if (!o.gif.empty()) {
+    frame = io::Image(world.Width(), world.Height());
+    gif = std::make_unique<io::GifWriter>(o.gif, world.Width(), world.Height(),
+                                          std::max(2, o.every * 100 / 60));
+    add_frame();
+  }
 
   // Progress on a terminal, once the run has taken more than a second.
   const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -68,6 +86,7 @@ int Run(const RunOptions& o) {
   for (int i = 0; i < steps; ++i) {
     if (player) player->ApplyDue(world, history);
     world.Step();
+    if (gif && (i + 1) % o.every == 0) add_frame();
     if (tty && (i & 15) == 15) {
       auto now = std::chrono::steady_clock::now();
       if (now - start > std::chrono::seconds(1) && now - last > std::chrono::milliseconds(250)) {
@@ -80,6 +99,7 @@ int Run(const RunOptions& o) {
   }
   if (shown) std::fprintf(stderr, "\r%*s\r", 40, "");
   if (player) player->ApplyDue(world, history);
+  if (gif) gif->Finish();
 
   if (!o.out.empty()) {
     io::Image image(world.Width(), world.Height());

@@ -493,3 +493,59 @@ TEST(CliErrors, AFailedRunKeepsTheOldOutputFile) {
 
 }  // namespace
 }  // namespace sandfall
+
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST(CliClips, GifWritesAFrameEveryKSteps) {
+  const std::string gif = "/tmp/sandfall_cli_clip.gif";
+  std::remove(gif.c_str());
+  const std::string cmd = std::string(SANDFALL_BINARY) + " run " + SANDFALL_SOURCE_DIR +
+                          "/scenes/campfire.png --steps 40 --gif " + gif + " --every 10";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string bytes = Slurp(gif);
+  ASSERT_GT(bytes.size(), 100u);
+  EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
+  EXPECT_EQ(static_cast<unsigned char>(bytes[6]) | (static_cast<unsigned char>(bytes[7]) << 8),
+            320);
+  // 5 frames: at steps 0, 10, 20, 30 and 40, each opened by a graphics control extension.
+  size_t frames = 0;
+  for (size_t i = 0; (i = bytes.find("\x21\xf9\x04", i)) != std::string::npos; ++i) ++frames;
+  EXPECT_EQ(frames, 5u);
+  std::remove(gif.c_str());
+}
+
+TEST(CliClips, ReplayRunsToItsEndAndNamesBadLines) {
+  const std::string replay = "/tmp/sandfall_cli_test.replay";
+  {
+    std::ofstream out(replay);
+    out << "sandfall-replay 1\nsize 80 60\nseed 2\n0 begin\n0 line sand 10 5 70 5 3 round 1 any\n"
+           "end 120\n";
+  }
+  const std::string run = std::string(SANDFALL_BINARY) + " run --replay " + replay + " --stats";
+  FILE* p = popen(run.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[4096] = {};
+  const size_t n = fread(buf, 1, sizeof buf - 1, p);
+  ASSERT_EQ(pclose(p), 0);
+  const std::string out(buf, n);
+  EXPECT_NE(out.find("\"steps\":120"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"seed\":2"), std::string::npos) << out;
+  {
+    std::ofstream bad(replay);
+    bad << "sandfall-replay 1\n3 line gold 1 1 2 2 3 round 1 any\nend 9\n";
+  }
+  const std::string err = "/tmp/sandfall_cli_test.err";
+  const int code = std::system((run + " 2>" + err + " >/dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(code), 2);
+  EXPECT_NE(Slurp(err).find(replay + ":2: unknown material \"gold\""), std::string::npos)
+      << Slurp(err);
+  std::remove(replay.c_str());
+  std::remove(err.c_str());
+}

@@ -1,0 +1,155 @@
+// Undo history and replays: exact restores, the text format, its errors, and playing it back.
+#include "sandfall/replay.h"
+
+#include <gtest/gtest.h>
+
+#include "grid.h"
+#include "sandfall/io.h"
+
+namespace sandfall::test {
+namespace {
+
+io::ReplayEvent Line(uint64_t step, int material, int x0, int y0, int x1, int y1, int radius) {
+  io::ReplayEvent e;
+  e.step = step;
+  e.type = io::ReplayEvent::Type::kLine;
+  e.material = material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.brush.radius = radius;
+  e.brush.density = 0.5f;
+  return e;
+}
+
+io::ReplayEvent Of(uint64_t step, io::ReplayEvent::Type type) {
+  io::ReplayEvent e;
+  e.step = step;
+  e.type = type;
+  return e;
+}
+
+}  // namespace
+
+TEST(History, UndoAndRedoRestoreTheWorldExactly) {
+  World w = Empty(80, 60);
+  Fill(w, 10, 10, 30, 20, "sand");
+  w.Step(20);
+  io::History h;
+  const uint64_t before = w.Hash();
+  h.Push(w);
+  Brush b;
+  b.radius = 8;
+  w.Paint(40, 30, Id("water"), b);
+  const uint64_t after = w.Hash();
+  ASSERT_NE(before, after);
+  EXPECT_TRUE(h.Undo(w));
+  EXPECT_EQ(w.Hash(), before);
+  EXPECT_TRUE(h.Redo(w));
+  EXPECT_EQ(w.Hash(), after);
+  EXPECT_FALSE(h.Redo(w));
+}
+
+TEST(History, KeepsAtLeastFiftyStepsWithinItsBound) {
+  World w = Empty(200, 200);
+  io::History h(100, 64u << 20);
+  Brush b;
+  b.radius = 3;
+  uint64_t after_twenty = 0;
+  for (int i = 0; i < 120; ++i) {
+    if (i == 20) after_twenty = w.Hash();
+    h.Push(w);
+    w.Paint(i, i, Id("wall"), b);
+  }
+  EXPECT_EQ(h.UndoSteps(), 100);
+  EXPECT_LT(h.Bytes(), size_t{64} << 20);
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(h.Undo(w));
+  EXPECT_FALSE(h.Undo(w)) << "the oldest steps were let go";
+  EXPECT_EQ(w.Hash(), after_twenty) << "100 undos go back to just after the 20th stroke";
+}
+
+TEST(Replay, FormatsAndParsesBackTheSame) {
+  io::Replay r;
+  r.width = 120, r.height = 80, r.seed = 9, r.end = 500;
+  r.events = {Of(0, io::ReplayEvent::Type::kBegin), Line(0, Id("sand"), 10, 10, 100, 20, 4),
+              Of(30, io::ReplayEvent::Type::kUndo), Of(31, io::ReplayEvent::Type::kRedo),
+              Of(60, io::ReplayEvent::Type::kClear)};
+  io::ReplayEvent rect;
+  rect.step = 70, rect.type = io::ReplayEvent::Type::kRect, rect.material = Id("wall");
+  rect.x0 = 1, rect.y0 = 70, rect.x1 = 118, rect.y1 = 75, rect.brush.only_over = 0;
+  r.events.push_back(rect);
+  io::ReplayEvent fill;
+  fill.step = 80, fill.type = io::ReplayEvent::Type::kFill, fill.material = Id("water");
+  fill.x0 = 5, fill.y0 = 5;
+  r.events.push_back(fill);
+  const std::string text = io::FormatReplay(r, *Materials());
+  const io::Replay back = io::ParseReplay(text, "r.replay", *Materials());
+  EXPECT_EQ(back.width, 120);
+  EXPECT_EQ(back.seed, 9u);
+  EXPECT_EQ(back.end, 500u);
+  ASSERT_EQ(back.events.size(), r.events.size());
+  for (size_t i = 0; i < r.events.size(); ++i) EXPECT_TRUE(back.events[i] == r.events[i]) << i;
+  EXPECT_EQ(io::FormatReplay(back, *Materials()), text);
+}
+
+TEST(Replay, BadReplaysNameTheLine) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"", "empty replay"},
+      {"hello\n", "r.replay:1: not a sandfall replay"},
+      {"sandfall-replay 2\n", "r.replay:1: unknown replay version 2"},
+      {"sandfall-replay 1\nsize 0 10\nend 1\n", "r.replay:2: width 0 is out of range"},
+      {"sandfall-replay 1\n5 line lava 1 1 2 2 3 round 1 any\nend 9\n",
+       "r.replay:2: unknown material \"lava\""},
+      {"sandfall-replay 1\n5 line sand 1 1 2 2 3 oval 1 any\nend 9\n",
+       "r.replay:2: the shape must be round or square"},
+      {"sandfall-replay 1\n5 line sand 1 1 2 2 3 round 2 any\nend 9\n",
+       "r.replay:2: density \"2\" must be a number from 0 to 1"},
+      {"sandfall-replay 1\n9 clear\n5 clear\nend 9\n",
+       "r.replay:3: events must come in the order of their steps"},
+      {"sandfall-replay 1\n5 dance\nend 9\n", "r.replay:2: unknown event \"dance\""},
+      {"sandfall-replay 1\n5 fill sand 1\nend 9\n", "r.replay:2: the line ends too soon"},
+      {"sandfall-replay 1\n5 clear\n", "r.replay: the replay has no \"end\" line"},
+      {"sandfall-replay 1\nend 3\n5 clear\n", "r.replay:3: nothing may follow \"end\""},
+      {"sandfall-replay 1\n5 line sand 1 1 2 2 9999 round 1 any\nend 9\n",
+       "r.replay:2: radius 9999 is out of range"},
+  };
+  for (const auto& [text, message] : cases) {
+    try {
+      io::ParseReplay(text, "r.replay", *Materials());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const io::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos)
+          << "got: " << e.what() << "\nwanted: " << message;
+    }
+  }
+}
+
+TEST(Replay, PlayingItGivesTheSameWorldAsDoingItByHand) {
+  io::Replay r;
+  r.width = 100, r.height = 80, r.seed = 4, r.end = 200;
+  r.events = {Of(0, io::ReplayEvent::Type::kBegin),   Line(0, Id("sand"), 10, 5, 90, 10, 3),
+              Line(0, Id("sand"), 90, 10, 90, 20, 3), Of(50, io::ReplayEvent::Type::kBegin),
+              Line(50, Id("water"), 20, 5, 60, 5, 5), Of(90, io::ReplayEvent::Type::kUndo)};
+  WorldDef def = DefaultWorldDef();
+  def.materials = Materials();
+  World played = io::ReplayWorld(r, "", def);
+  io::History h;
+  io::ReplayPlayer player(r);
+  while (!player.Done(played)) {
+    player.ApplyDue(played, h);
+    played.Step();
+  }
+  player.ApplyDue(played, h);
+
+  World by_hand = Empty(100, 80, 4);
+  io::History h2;
+  for (int s = 0; s < 200; ++s) {
+    for (const io::ReplayEvent& e : r.events)
+      if (e.step == static_cast<uint64_t>(s)) io::Apply(by_hand, h2, e);
+    by_hand.Step();
+  }
+  EXPECT_EQ(played.Hash(), by_hand.Hash());
+  EXPECT_EQ(played.StepCount(), 200u);
+  EXPECT_EQ(Count(played, "water"), 0) << "the water stroke was undone";
+  EXPECT_GT(Count(played, "sand"), 100);
+}
+
+}  // namespace sandfall::test
