@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "sandfall/app.h"
 #include "sandfall/io.h"
 #include "scenes.h"
 
@@ -32,6 +33,10 @@ void AddBench(CLI::App& app, BenchOptions& o) {
   cmd->add_option("--materials", o.materials, "materials file instead of the built-in one");
   cmd->add_flag("--json", o.json, "print one JSON object");
   cmd->add_flag("--no-baseline", o.no_baseline, "do not time the naive algorithm");
+  cmd->add_option("--app", o.app_frames,
+                  "instead: open the game window on the scene and time the parts of N frames")
+      ->expected(0, 1)
+      ->default_str("600");
 }
 
 namespace {
@@ -85,6 +90,13 @@ int Bench(const BenchOptions& o) {
   }
   warmup = std::max(warmup, 0);
   world->Step(warmup);
+  if (o.app_frames > 0) {
+    app::PlayOptions p;
+    p.threads = o.threads;
+    p.measure_frames = o.app_frames;
+    p.materials = o.materials;
+    return app::Play(p, std::move(world));
+  }
 
   const int64_t before = bench::MovingParticles(*world);
   std::unique_ptr<bench::NaiveWorld> naive;

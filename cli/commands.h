@@ -42,6 +42,7 @@ struct BenchOptions {
   uint64_t seed = 1;
   bool json = false;
   bool no_baseline = false;
+  int app_frames = 0;
   std::string materials;
 };
 void AddBench(CLI::App& app, BenchOptions& o);

@@ -198,7 +198,12 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
 //-----------------------------------------------------------------------------
 
 int Play(const PlayOptions& options) {
-  Game game(options);  // reads the files first: a bad file is an error before any window
+  return Play(options, nullptr);
+}
+
+int Play(const PlayOptions& options, std::unique_ptr<World> start) {
+  Game game(options, std::move(start));  // reads the files first: a bad file is an error
+                                         // before any window
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0)
     throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError());
   SDL_SetHint(SDL_HINT_RENDER_SCALE_QUALITY, "0");  // nearest: sharp cells
@@ -246,8 +251,21 @@ int Play(const PlayOptions& options) {
   auto fps_mark = last;
   int frames = 0, steps = 0;
   int exit_code = 0;
+  // --measure: the time of each part of a frame, summed over the frames measured.
+  struct Parts {
+    double events = 0, step = 0, render = 0, upload = 0, ui = 0, present = 0;
+    int frames = 0, steps = 0;
+  } parts;
+  const auto measure_start = Clock::now();
+  auto lap = Clock::now();
+  auto take = [&](double& into) {
+    const auto t = Clock::now();
+    into += std::chrono::duration<double, std::milli>(t - lap).count();
+    lap = t;
+  };
 
   while (!quit) {
+    lap = Clock::now();
     // Events.
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
@@ -317,6 +335,8 @@ int Play(const PlayOptions& options) {
       pixels = io::Image(game.world->Width(), game.world->Height());
       make_texture();
     }
+    take(parts.events);
+    const int steps_before = steps;
 
     // Simulation at its own rate, decoupled from the display.
     const auto now = Clock::now();
@@ -353,10 +373,15 @@ int Play(const PlayOptions& options) {
       game.Say("replay finished");
     }
 
+    parts.steps += steps - steps_before;
+    take(parts.step);
+
     // Draw the world through the shared renderer.
     const auto r0 = Clock::now();
     render::Render(*game.world, pixels.rgba);
+    take(parts.render);
     SDL_UpdateTexture(texture, nullptr, pixels.rgba.data(), pixels.width * 4);
+    take(parts.upload);
     game.render_ms = std::chrono::duration<double, std::milli>(Clock::now() - r0).count();
 
     ++frames;
@@ -392,12 +417,27 @@ int Play(const PlayOptions& options) {
     }
     panels.FrameGif(game, pixels);
     ImGui::Render();
+    take(parts.ui);
 
     SDL_SetRenderDrawColor(renderer, 12, 12, 16, 255);
     SDL_RenderClear(renderer);
     SDL_RenderCopy(renderer, texture, nullptr, &view.rect);
     ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
     SDL_RenderPresent(renderer);
+    take(parts.present);
+    if (options.measure_frames > 0 && ++parts.frames >= options.measure_frames) {
+      const double seconds = std::chrono::duration<double>(Clock::now() - measure_start).count();
+      const double n = parts.frames;
+      std::printf(
+          "{\"frames\":%d,\"seconds\":%.3f,\"fps\":%.1f,\"steps_per_s\":%.1f,\"width\":%d,"
+          "\"height\":%d,\"threads\":%d,\"ms_per_frame\":{\"events\":%.3f,\"step\":%.3f,"
+          "\"render\":%.3f,\"upload\":%.3f,\"ui\":%.3f,\"present\":%.3f,\"total\":%.3f}}\n",
+          parts.frames, seconds, n / seconds, parts.steps / seconds, game.world->Width(),
+          game.world->Height(), options.threads, parts.events / n, parts.step / n, parts.render / n,
+          parts.upload / n, parts.ui / n, parts.present / n, 1000.0 * seconds / n);
+      std::fflush(stdout);
+      quit = true;
+    }
   }
 
   try {

@@ -8,13 +8,16 @@
 
 namespace sandfall::app {
 
-Game::Game(const PlayOptions& o) : options(o), rate(o.rate) {
+Game::Game(const PlayOptions& o, std::unique_ptr<World> start) : options(o), rate(o.rate) {
   table = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   WorldDef def = DefaultWorldDef();
   def.threads = o.threads;
   def.materials = table;
   def.seed = o.seed;
-  if (!o.replay.empty()) {
+  if (start) {
+    world = std::move(start);
+    table = world->MaterialsPtr();
+  } else if (!o.replay.empty()) {
     player = std::make_unique<io::ReplayPlayer>(io::LoadReplay(o.replay, *table));
     world = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
     recording = player->replay();

@@ -19,7 +19,7 @@ enum class Tool { kBrush, kLine, kRect, kFill };
 enum class Over { kAnything, kEmpty, kMaterial };
 
 struct Game {
-  explicit Game(const PlayOptions& options);
+  explicit Game(const PlayOptions& options, std::unique_ptr<World> start = nullptr);
 
   // [SECTION] World
   PlayOptions options;

@@ -88,4 +88,11 @@ window=$(timeout 60 xvfb-run -a -s "-screen 0 1280x1024x24" "$sandfall" play --r
 h1=$(echo "$headless" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
 h2=$(echo "$window" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
 [ -n "$h1" ] && [ "$h1" = "$h2" ] || fail "the replay's hash differs: headless $h1, window $h2"
+# The frame's parts can be timed in the window.
+timing=$(timeout 60 xvfb-run -a -s "-screen 0 1280x1024x24" "$sandfall" bench --app 30 --scene mix \
+  --size 200x150 --threads 1)
+for part in step render upload ui present total; do
+  echo "$timing" | grep -q "\"$part\":[0-9]" || fail "bench --app gives no $part time: $timing"
+done
+echo "$timing" | grep -q '"frames":30,' || fail "bench --app did not time 30 frames: $timing"
 echo "e2e: ok (stroke $n px, fallen to y=$fy1, saved sand $sand, replay hash $h1)"

@@ -2,7 +2,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
+
+#include "sandfall/engine.h"
 
 namespace sandfall::app {
 
@@ -18,10 +21,13 @@ struct PlayOptions {
   bool stats = false;        ///< print the world's figures as JSON on stdout when done
   bool quit_at_end = false;  ///< close the window when the replay ends
   int rate = 60;             ///< steps per second, 1..240; 0 = as fast as it goes
+  int measure_frames = 0;    ///< time this many frames, print their parts as JSON, and close
 };
 
 /// Opens the window and runs the game until it is closed. Returns the exit code; throws
 /// sandfall::io::Error for bad input files and std::runtime_error if no window can be opened.
 int Play(const PlayOptions& options);
+/// The same, on a world made by the caller (benchmarks).
+int Play(const PlayOptions& options, std::unique_ptr<World> world);
 
 }  // namespace sandfall::app
