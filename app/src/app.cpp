@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <stdexcept>
 
@@ -204,8 +205,20 @@ int Play(const PlayOptions& options) {
 int Play(const PlayOptions& options, std::unique_ptr<World> start) {
   Game game(options, std::move(start));  // reads the files first: a bad file is an error
                                          // before any window
+  const char* no_display =
+      "no display to open a window on (is DISPLAY set?); `sandfall run` works without one";
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("SDL_VIDEODRIVER"))
+    throw std::runtime_error(no_display);
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0)
     throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError());
+  // Without a display SDL may fall back to a driver that shows nothing; a player would see a
+  // program that hangs. Only use one of those if asked to (SDL_VIDEODRIVER).
+  const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+  if ((driver == "offscreen" || driver == "dummy" || driver == "evdev") &&
+      !SDL_getenv("SDL_VIDEODRIVER")) {
+    SDL_Quit();
+    throw std::runtime_error(no_display);
+  }
   SDL_SetHint(SDL_HINT_RENDER_SCALE_QUALITY, "0");  // nearest: sharp cells
   View view;
   view.base = FitScale(game.world->Width(), game.world->Height());
@@ -424,6 +437,12 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     SDL_RenderCopy(renderer, texture, nullptr, &view.rect);
     ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
     SDL_RenderPresent(renderer);
+    // At most about 60 frames a second, whatever the display does: the simulation keeps its
+    // own rate, and an idle window does not spin a core.
+    if (game.rate > 0) {
+      const double spent = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+      if (spent < 15.5) SDL_Delay(static_cast<Uint32>(15.5 - spent));
+    }
     take(parts.present);
     if (options.measure_frames > 0 && ++parts.frames >= options.measure_frames) {
       const double seconds = std::chrono::duration<double>(Clock::now() - measure_start).count();
