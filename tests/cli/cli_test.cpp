@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -547,5 +548,17 @@ TEST(CliClips, ReplayRunsToItsEndAndNamesBadLines) {
   EXPECT_NE(Slurp(err).find(replay + ":2: unknown material \"gold\""), std::string::npos)
       << Slurp(err);
   std::remove(replay.c_str());
+  std::remove(err.c_str());
+}
+
+TEST(CliPlay, WithoutADisplayItSaysSoInOneLine) {
+  const std::string err = "/tmp/sandfall_cli_nodisplay.err";
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " +
+                          std::string(SANDFALL_BINARY) + " >/dev/null 2>" + err;
+  const int code = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(code), 1);
+  const std::string text = Slurp(err);
+  EXPECT_EQ(text.rfind("sandfall: no display", 0), 0u) << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
   std::remove(err.c_str());
 }
