@@ -289,7 +289,11 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           quit = true;
           break;
         case SDL_KEYDOWN:
-          if (!io.WantCaptureKeyboard) HandleKey(game, view, panels, ev.key, quit);
+          // ctrl+q quits whatever has the keyboard; other keys go to the panels first.
+          if (ev.key.keysym.sym == SDLK_q && (ev.key.keysym.mod & KMOD_CTRL))
+            quit = true;
+          else if (!io.WantCaptureKeyboard)
+            HandleKey(game, view, panels, ev.key, quit);
           break;
         case SDL_MOUSEBUTTONDOWN: {
           if (io.WantCaptureMouse) break;  // the mouse belongs to the panels

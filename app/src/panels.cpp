@@ -83,6 +83,11 @@ Panels::~Panels() = default;
 void Panels::AskPath(PathPrompt kind) {
   prompt_ = kind;
   focus_path_ = true;
+  if (kind == PathPrompt::kSave) {
+    // A fresh name by default, so saving never overwrites an earlier world by accident.
+    const std::time_t t = std::time(nullptr);
+    std::strftime(path_, sizeof path_, "world-%Y%m%d-%H%M%S.png", std::localtime(&t));
+  }
 }
 
 void Panels::SelectNth(Game& g, int n) {

@@ -46,14 +46,19 @@ sleep 3
 xdotool key --window "$win" space          # pause again
 sleep 0.3
 import -window root fallen.png
+# Save under the name the prompt offers (world-DATE-TIME.png in the working folder).
 xdotool key --window "$win" ctrl+s
-sleep 0.5
-xdotool key --window "$win" ctrl+a
-xdotool type --window "$win" --delay 20 "$PWD/saved.png"
-xdotool key --window "$win" Return
-sleep 0.5
-xdotool key --window "$win" ctrl+q
-for i in $(seq 1 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+for try in 1 2 3 4 5; do
+  sleep 0.4
+  xdotool key --window "$win" Return
+  sleep 0.3
+  ls world-*.png >/dev/null 2>&1 && break
+done
+for try in 1 2 3; do
+  xdotool key --window "$win" ctrl+q 2>/dev/null || true
+  for i in $(seq 1 30); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+  kill -0 $pid 2>/dev/null || break
+done
 if kill -0 $pid 2>/dev/null; then kill $pid; echo "ctrl+q did not close the window" >&2; exit 1; fi
 wait $pid
 INNER
@@ -75,8 +80,9 @@ read -r n2 fx0 fy0 fx1 fy1 < <("$shotcheck" fallen.png e6c878 40 "$cl" "$ct" "$c
 [ "$fy0" -gt "$stroke_bottom" ] || fail "sand is still up where it was drawn"
 
 # The saved world loads in `sandfall run` and holds the sand.
-[ -f saved.png ] || fail "ctrl+s saved nothing"
-"$sandfall" run saved.png --steps 0 --stats > saved.json
+saved=$(ls world-*.png 2>/dev/null | head -1)
+[ -n "$saved" ] || fail "ctrl+s saved nothing"
+"$sandfall" run "$saved" --steps 0 --stats > saved.json
 sand=$(sed -n 's/.*"sand":\([0-9]*\).*/\1/p' saved.json)
 [ "${sand:-0}" -gt 100 ] || fail "the saved world has no sand ($sand)"
 
