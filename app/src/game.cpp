@@ -61,57 +61,44 @@ void Game::Record(io::ReplayEvent e) {
   io::Apply(*world, history, e);
 }
 
-void Game::BeginStroke() {
+void Game::Edit(io::ReplayEvent::Type type, bool erase, int x0, int y0, int x1, int y1) {
   io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kBegin;
+  e.type = type;
+  e.material = erase ? 0 : material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.brush = StrokeBrush(e.material);
   Record(e);
+}
+
+void Game::BeginStroke() {
+  Edit(io::ReplayEvent::Type::kBegin);
 }
 
 void Game::StrokeTo(int x0, int y0, int x1, int y1, bool erase) {
-  io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kLine;
-  e.material = erase ? 0 : material;
-  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
-  e.brush = StrokeBrush(e.material);
-  Record(e);
+  Edit(io::ReplayEvent::Type::kLine, erase, x0, y0, x1, y1);
 }
 
 void Game::Rect(int x0, int y0, int x1, int y1, bool erase) {
-  io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kRect;
-  e.material = erase ? 0 : material;
-  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
-  e.brush = StrokeBrush(e.material);
-  Record(e);
+  Edit(io::ReplayEvent::Type::kRect, erase, x0, y0, x1, y1);
 }
 
 void Game::FloodFill(int x, int y, bool erase) {
-  io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kFill;
-  e.material = erase ? 0 : material;
-  e.x0 = x, e.y0 = y;
-  Record(e);
+  Edit(io::ReplayEvent::Type::kFill, erase, x, y);
 }
 
 void Game::Clear() {
-  io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kClear;
-  Record(e);
+  Edit(io::ReplayEvent::Type::kClear);
   Say("cleared (ctrl+z brings it back)");
 }
 
 void Game::Undo() {
   if (history.UndoSteps() == 0) return Say("nothing to undo");
-  io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kUndo;
-  Record(e);
+  Edit(io::ReplayEvent::Type::kUndo);
 }
 
 void Game::Redo() {
   if (history.RedoSteps() == 0) return Say("nothing to redo");
-  io::ReplayEvent e;
-  e.type = io::ReplayEvent::Type::kRedo;
-  Record(e);
+  Edit(io::ReplayEvent::Type::kRedo);
 }
 
 void Game::Step() {

@@ -56,6 +56,9 @@ struct Game {
 
   // [SECTION] Actions: each edit is one undo step and one recorded event
   void Record(io::ReplayEvent e);
+  /// Records and does one event of the selected material (or empty, erasing).
+  void Edit(io::ReplayEvent::Type type, bool erase = false, int x0 = 0, int y0 = 0, int x1 = 0,
+            int y1 = 0);
   void BeginStroke();
   void StrokeTo(int x0, int y0, int x1, int y1, bool erase);
   void Rect(int x0, int y0, int x1, int y1, bool erase);

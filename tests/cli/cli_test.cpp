@@ -18,9 +18,12 @@
 #include <vector>
 
 #include "sandfall/io.h"
+#include "temp_dir.h"
 
 namespace sandfall {
 namespace {
+
+using sandfall::test::TempDir;
 
 using nlohmann::json;
 
@@ -46,41 +49,6 @@ bool Exists(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    char templ[] = "/tmp/sandfall_cli_XXXXXX";
-    const char* d = ::mkdtemp(templ);
-    EXPECT_NE(d, nullptr);
-    path_ = d ? d : "/tmp";
-  }
-  ~TempDir() {
-    for (const std::string& f : Files()) std::remove((path_ + "/" + f).c_str());
-    ::rmdir(path_.c_str());
-  }
-  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
-  const std::string& path() const { return path_; }
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    std::ofstream(path_ + "/" + name, std::ios::binary) << bytes;
-    return path_ + "/" + name;
-  }
-  /// Names in the folder, hidden ones too.
-  std::set<std::string> Files() const {
-    std::set<std::string> out;
-    if (DIR* d = ::opendir(path_.c_str())) {
-      while (dirent* e = ::readdir(d)) {
-        std::string n = e->d_name;
-        if (n != "." && n != "..") out.insert(n);
-      }
-      ::closedir(d);
-    }
-    return out;
-  }
-
- private:
-  std::string path_;
-};
 
 struct Result {
   int code = -1;

@@ -8,43 +8,17 @@
 
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "sandfall/io.h"
+#include "temp_dir.h"
 
 namespace sandfall::io {
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    char templ[] = "/tmp/sandfall_png_XXXXXX";
-    const char* d = ::mkdtemp(templ);
-    EXPECT_NE(d, nullptr);
-    path_ = d ? d : "/tmp";
-  }
-  ~TempDir() {
-    for (const std::string& f : Files()) std::remove((path_ + "/" + f).c_str());
-    ::rmdir(path_.c_str());
-  }
-  const std::string& path() const { return path_; }
-  /// Names in the folder, hidden ones too, without "." and "..".
-  std::vector<std::string> Files() const {
-    std::vector<std::string> out;
-    if (DIR* d = ::opendir(path_.c_str())) {
-      while (dirent* e = ::readdir(d)) {
-        std::string n = e->d_name;
-        if (n != "." && n != "..") out.push_back(n);
-      }
-      ::closedir(d);
-    }
-    return out;
-  }
-
- private:
-  std::string path_;
-};
+using sandfall::test::TempDir;
 
 std::vector<uint8_t> Bytes(const std::string& s) {
   return {s.begin(), s.end()};
@@ -140,7 +114,7 @@ TEST(Png, WriteAndReadRoundTripThroughAFile) {
   EXPECT_EQ(back.width, 64);
   EXPECT_EQ(back.height, 3);
   EXPECT_EQ(back.rgba, img.rgba);
-  EXPECT_EQ(dir.Files(), std::vector<std::string>{"out.png"}) << "no temporary file left";
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"out.png"}) << "no temporary file left";
 }
 
 TEST(Png, ReadsTheShippedScenes) {
@@ -262,7 +236,7 @@ TEST(WriteFileAtomic, WritesTheBytesAndNoTemporaryFile) {
   std::string path = dir.path() + "/data.bin";
   WriteFileAtomic(path, Bytes("hello"));
   EXPECT_EQ(ReadText(path), "hello");
-  EXPECT_EQ(dir.Files(), std::vector<std::string>{"data.bin"});
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"data.bin"});
   struct stat st {};
   ASSERT_EQ(::stat(path.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0644u);
@@ -276,7 +250,7 @@ TEST(WriteFileAtomic, ReplacesTheOldFile) {
   EXPECT_EQ(ReadText(path), "new");
   WriteFileAtomic(path, {});
   EXPECT_EQ(ReadText(path), "");
-  EXPECT_EQ(dir.Files(), std::vector<std::string>{"data.bin"});
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"data.bin"});
 }
 
 TEST(WriteFileAtomic, WorksWithARelativePath) {
@@ -287,7 +261,7 @@ TEST(WriteFileAtomic, WorksWithARelativePath) {
   WriteFileAtomic("plain.bin", Bytes("x"));
   ASSERT_EQ(::chdir(old), 0);
   EXPECT_EQ(ReadText(dir.path() + "/plain.bin"), "x");
-  EXPECT_EQ(dir.Files(), std::vector<std::string>{"plain.bin"});
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"plain.bin"});
 }
 
 TEST(WriteFileAtomic, AMissingFolderThrowsAndLeavesNothing) {
@@ -309,7 +283,7 @@ TEST(WriteFileAtomic, AFolderInTheWayThrowsAndLeavesItAlone) {
   std::string sub = dir.path() + "/taken";
   ASSERT_EQ(::mkdir(sub.c_str(), 0755), 0);
   EXPECT_THROW(WriteFileAtomic(sub, Bytes("x")), Error);
-  EXPECT_EQ(dir.Files(), std::vector<std::string>{"taken"}) << "no temporary file left";
+  EXPECT_EQ(dir.Files(), std::set<std::string>{"taken"}) << "no temporary file left";
   struct stat st {};
   ASSERT_EQ(::stat(sub.c_str(), &st), 0);
   EXPECT_TRUE(S_ISDIR(st.st_mode));
