@@ -25,7 +25,8 @@ struct RunOptions {
   int threads = 0;
   bool no_sleep = false;
   std::string materials;
-  std::string out, out_scene, gif;
+  std::string out, out_scene, gif, save;
+  bool drop_unknown = false;
   int every = 4;
   bool stats = false;
 };

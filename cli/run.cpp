@@ -11,6 +11,7 @@
 #include "sandfall/io.h"
 #include "sandfall/render.h"
 #include "sandfall/replay.h"
+#include "sandfall/save.h"
 
 namespace sandfall::cli {
 
@@ -19,7 +20,8 @@ void AddRun(CLI::App& app, RunOptions& o) {
   const CLI::Validator file_name(
       [](std::string& s) { return s.empty() ? "the file name is empty" : std::string(); }, "");
   CLI::App* cmd = app.add_subcommand("run", "Run a scene headless and write what came of it");
-  cmd->add_option("SCENE", o.scene, "scene PNG: each pixel a material's exact colour");
+  cmd->add_option("SCENE", o.scene,
+                  "scene PNG (each pixel a material's exact colour) or a FILE.sand save");
   cmd->add_option("--steps", o.steps,
                   "steps to run (60 steps = 1 s of game time); with --replay, its end by default")
       ->check(CLI::Range(0, 100000000));
@@ -35,6 +37,10 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--stats", o.stats,
                 "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
+  cmd->add_option("--save", o.save, "save the world at the end to this FILE.sand")
+      ->check(file_name);
+  cmd->add_flag("--drop-unknown", o.drop_unknown,
+                "loading a save: empty the cells of materials the table lacks, and say how many");
   cmd->add_option("--gif", o.gif, "write a GIF clip of the run to this file")->check(file_name);
   cmd->add_option("--every", o.every, "with --gif: one frame every K steps (default 4)")
       ->check(CLI::Range(1, 1000000));
@@ -44,6 +50,7 @@ int Run(const RunOptions& o) {
   if (!o.out.empty()) CheckWritable(o.out);
   if (!o.out_scene.empty()) CheckWritable(o.out_scene);
   if (!o.gif.empty()) CheckWritable(o.gif);
+  if (!o.save.empty()) CheckWritable(o.save);
   WorldDef def = DefaultWorldDef();
   def.seed = o.seed;
   def.threads = o.threads;
@@ -60,7 +67,14 @@ int Run(const RunOptions& o) {
     made = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
   } else {
     if (o.steps < 0) throw UsageError("run: --steps is required");
-    made = std::make_unique<World>(io::LoadScene(o.scene, def));
+    int64_t dropped = 0;
+    io::LoadOptions load;
+    load.drop_unknown = o.drop_unknown;
+    load.dropped = &dropped;
+    made = std::make_unique<World>(io::LoadAny(o.scene, def, load));
+    if (dropped > 0)
+      std::fprintf(stderr, "sandfall: %s: emptied %lld cells of materials the table lacks\n",
+                   o.scene.c_str(), static_cast<long long>(dropped));
   }
   World& world = *made;
   const int steps = o.steps >= 0 ? o.steps : static_cast<int>(player->replay().end);
@@ -107,6 +121,7 @@ int Run(const RunOptions& o) {
     io::WritePng(o.out, image);
   }
   if (!o.out_scene.empty()) io::WritePng(o.out_scene, io::SceneImage(world));
+  if (!o.save.empty()) io::SaveWorld(o.save, world);
   if (o.stats) std::cout << io::StatsJson(world) << "\n";
   return 0;
 }

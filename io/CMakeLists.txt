@@ -18,6 +18,7 @@ add_library(sandfall_io
   src/replay.cpp
   src/stats.cpp
   src/gif.cpp
+  src/save.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp
 )
 target_include_directories(sandfall_io PUBLIC include PRIVATE src)

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "sandfall/io.h"
+#include "sandfall/save.h"
 
 namespace sandfall::app {
 
@@ -23,7 +24,7 @@ Game::Game(const PlayOptions& o, std::unique_ptr<World> start) : options(o), rat
     recording = player->replay();
     recording.events.clear();
   } else if (!o.scene.empty()) {
-    world = std::make_unique<World>(io::LoadScene(o.scene, def));
+    world = std::make_unique<World>(io::LoadAny(o.scene, def));
     recording.scene = o.scene;
   } else {
     def.width = o.width;
@@ -116,7 +117,7 @@ void Game::Open(const std::string& path) {
     def.threads = options.threads;
     def.materials = table;
     def.seed = world->Seed();
-    auto opened = std::make_unique<World>(io::LoadScene(path, def));
+    auto opened = std::make_unique<World>(io::LoadAny(path, def));
     history.Push(*world);  // the old world can be had back only if it had the same size
     if (opened->Width() != world->Width() || opened->Height() != world->Height())
       history = io::History();
@@ -133,7 +134,10 @@ void Game::Open(const std::string& path) {
 
 void Game::Save(const std::string& path) {
   try {
-    io::WritePng(path, io::SceneImage(*world));
+    if (io::IsSaveFile(path))
+      io::SaveWorld(path, *world);
+    else
+      io::WritePng(path, io::SceneImage(*world));
     Say("saved " + path);
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);

@@ -86,7 +86,7 @@ void Panels::AskPath(PathPrompt kind) {
   if (kind == PathPrompt::kSave) {
     // A fresh name by default, so saving never overwrites an earlier world by accident.
     const std::time_t t = std::time(nullptr);
-    std::strftime(path_, sizeof path_, "world-%Y%m%d-%H%M%S.png", std::localtime(&t));
+    std::strftime(path_, sizeof path_, "world-%Y%m%d-%H%M%S.sand", std::localtime(&t));
   }
 }
 
@@ -238,7 +238,7 @@ void Panels::Prompt(Game& g) {
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x / 2, vp->Size.y / 2), ImGuiCond_Always,
                           ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted("file (a scene PNG):");
+    ImGui::TextUnformatted("file: a world (.sand, everything) or a scene PNG (materials only)");
     if (focus_path_) ImGui::SetKeyboardFocusHere(), focus_path_ = false;
     ImGui::SetNextItemWidth(420);
     const bool enter =

@@ -453,6 +453,21 @@ void World::Restore(std::span<const Cell> cells) {
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
 }
 
+void World::Restore(std::span<const Cell> cells, uint64_t step, uint64_t edits) {
+  Restore(cells);
+  impl_->step = step;
+  impl_->paints = edits;
+  // Marks are kept by the parity of the step they are for: move them to the new one.
+  for (Chunk& k : impl_->grid.chunks) {
+    k.pending[step & 1][0].Add(k.pending[(step & 1) ^ 1][0]);
+    k.pending[step & 1][0].Add(k.pending[(step & 1) ^ 1][1]);
+  }
+}
+
+uint64_t World::Edits() const {
+  return impl_->paints;
+}
+
 void World::Clear() {
   detail::Grid& g = impl_->grid;
   for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});

@@ -3,8 +3,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "sandfall/io.h"
@@ -65,9 +67,19 @@ void WriteFileAtomic(const std::string& path, std::span<const uint8_t> bytes) {
     ::unlink(name.data());
     throw Error(Error::Kind::kSystem, path + ": " + what + ": " + reason);
   };
+  // For the crash test only: SANDFALL_TEST_CRASH_AFTER=N kills the process once N bytes of a
+  // file are written, as a power cut would.
+  static const long long crash_after = [] {
+    const char* v = std::getenv("SANDFALL_TEST_CRASH_AFTER");
+    return v ? std::atoll(v) : -1LL;
+  }();
   size_t done = 0;
   while (done < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    size_t chunk = std::min<size_t>(bytes.size() - done, 1 << 16);
+    if (crash_after >= 0 && static_cast<long long>(done + chunk) > crash_after)
+      chunk = static_cast<size_t>(std::max(0LL, crash_after - static_cast<long long>(done)));
+    ssize_t n = chunk ? ::write(fd, bytes.data() + done, chunk) : 0;
+    if (crash_after >= 0 && static_cast<long long>(done) + n >= crash_after) ::_exit(86);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) fail("write failed");
     done += static_cast<size_t>(n);

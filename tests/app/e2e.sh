@@ -52,7 +52,7 @@ for try in 1 2 3 4 5; do
   sleep 0.4
   xdotool key --window "$win" Return
   sleep 0.3
-  ls world-*.png >/dev/null 2>&1 && break
+  ls world-*.sand >/dev/null 2>&1 && break
 done
 for try in 1 2 3; do
   xdotool key --window "$win" ctrl+q 2>/dev/null || true
@@ -80,7 +80,7 @@ read -r n2 fx0 fy0 fx1 fy1 < <("$shotcheck" fallen.png e6c878 40 "$cl" "$ct" "$c
 [ "$fy0" -gt "$stroke_bottom" ] || fail "sand is still up where it was drawn"
 
 # The saved world loads in `sandfall run` and holds the sand.
-saved=$(ls world-*.png 2>/dev/null | head -1)
+saved=$(ls world-*.sand 2>/dev/null | head -1)
 [ -n "$saved" ] || fail "ctrl+s saved nothing"
 "$sandfall" run "$saved" --steps 0 --stats > saved.json
 sand=$(sed -n 's/.*"sand":\([0-9]*\).*/\1/p' saved.json)

@@ -241,6 +241,10 @@ class World {
   /// Replaces every cell, row by row from the top (Width() * Height() of them), as in a
   /// snapshot; throws std::invalid_argument on a wrong count or an unknown material.
   void Restore(std::span<const Cell> cells);
+  /// The same, and the counters a saved world continues from: its step count and its edits.
+  void Restore(std::span<const Cell> cells, uint64_t step, uint64_t edits);
+  /// Edits made so far (painting, setting cells): they key the edits' random numbers.
+  uint64_t Edits() const;
 
   /// 64-bit hash of every cell's state and the world size; equal worlds hash equal.
   uint64_t Hash() const;

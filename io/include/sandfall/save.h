@@ -1,0 +1,43 @@
+// .sand save files: a whole world, exactly, so that a loaded world goes on as the saved one
+// would have. The format is described in docs/save-format.md.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sandfall/engine.h"
+
+namespace sandfall::io {
+
+inline constexpr char kSaveMagic[8] = {'S', 'A', 'N', 'D', 'F', 'A', 'L', 'L'};
+inline constexpr uint32_t kSaveVersion = 1;
+
+/// The bytes of a save of `world`: the same world always gives the same bytes.
+std::vector<uint8_t> EncodeWorld(const World& world);
+/// Saves `world` to `path` atomically (a temporary file, flushed, then renamed).
+void SaveWorld(const std::string& path, const World& world);
+
+struct LoadOptions {
+  /// Cells of materials the current table lacks become empty (and are counted in `dropped`)
+  /// instead of failing the load.
+  bool drop_unknown = false;
+  int64_t* dropped = nullptr;
+};
+
+/// Checks a save completely before building the world from it; `def` gives the materials and
+/// threads (size, seed and step come from the save). Errors name `name` and the problem.
+World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, WorldDef def,
+                  const LoadOptions& options = {});
+World LoadWorld(const std::string& path, const WorldDef& def, const LoadOptions& options = {});
+
+/// The checksum a save ends with: of every byte before it.
+uint64_t SaveChecksum(std::span<const uint8_t> bytes);
+
+/// Whether a path names a save (ends in .sand) rather than a scene PNG.
+bool IsSaveFile(const std::string& path);
+/// A scene PNG or a save, by its name.
+World LoadAny(const std::string& path, const WorldDef& def, const LoadOptions& options = {});
+
+}  // namespace sandfall::io

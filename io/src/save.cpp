@@ -1,0 +1,231 @@
+// .sand save files: a little-endian header with the material names, the cells compressed with
+// zstd, and a checksum over everything before it. Loading checks every size against the file
+// and the limits before it allocates, and every cell before it builds the world.
+#include "sandfall/save.h"
+
+#include <zstd.h>
+
+#include <cstring>
+#include <unordered_map>
+
+#include "sandfall/io.h"
+
+namespace sandfall::io {
+namespace {
+
+constexpr size_t kMaxSaveBytes = size_t{1} << 30;  // a full 8192x8192 world packs far smaller
+constexpr int kMaxNames = 255;
+
+/// A 64-bit checksum of the bytes (FNV-1a over 8-byte words, then mixed).
+uint64_t Checksum(std::span<const uint8_t> bytes) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  size_t i = 0;
+  for (; i + 8 <= bytes.size(); i += 8) {
+    uint64_t w;
+    std::memcpy(&w, bytes.data() + i, 8);
+    h = (h ^ w) * 0x100000001b3ULL;
+  }
+  for (; i < bytes.size(); ++i) h = (h ^ bytes[i]) * 0x100000001b3ULL;
+  h ^= h >> 31;
+  h *= 0x7fb5d329728ea185ULL;
+  return h ^ (h >> 27);
+}
+
+class Writer {
+ public:
+  void U8(uint8_t v) { out.push_back(v); }
+  void U16(uint16_t v) { Le(v, 2); }
+  void U32(uint32_t v) { Le(v, 4); }
+  void U64(uint64_t v) { Le(v, 8); }
+  void Bytes(const void* p, size_t n) {
+    const uint8_t* b = static_cast<const uint8_t*>(p);
+    out.insert(out.end(), b, b + n);
+  }
+  std::vector<uint8_t> out;
+
+ private:
+  void Le(uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  }
+};
+
+class Reader {
+ public:
+  Reader(std::span<const uint8_t> b, const std::string& name) : b_(b), name_(name) {}
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw Error(Error::Kind::kInput, name_ + ": " + what);
+  }
+  void Need(size_t n, const char* what) const {
+    if (b_.size() - pos_ < n) Fail(std::string("truncated (the file ends inside ") + what + ")");
+  }
+  uint64_t Le(int n, const char* what) {
+    Need(static_cast<size_t>(n), what);
+    uint64_t v = 0;
+    for (int i = 0; i < n; ++i) v |= uint64_t{b_[pos_ + static_cast<size_t>(i)]} << (8 * i);
+    pos_ += static_cast<size_t>(n);
+    return v;
+  }
+  std::span<const uint8_t> Take(size_t n, const char* what) {
+    Need(n, what);
+    std::span<const uint8_t> s = b_.subspan(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  size_t pos() const { return pos_; }
+  size_t left() const { return b_.size() - pos_; }
+
+ private:
+  std::span<const uint8_t> b_;
+  const std::string& name_;
+  size_t pos_ = 0;
+};
+
+}  // namespace
+
+uint64_t SaveChecksum(std::span<const uint8_t> bytes) {
+  return Checksum(bytes);
+}
+
+bool IsSaveFile(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".sand") == 0;
+}
+
+std::vector<uint8_t> EncodeWorld(const World& world) {
+  const MaterialTable& table = world.Materials();
+  const size_t cells = static_cast<size_t>(world.Width()) * world.Height();
+  std::vector<uint8_t> raw;
+  raw.reserve(cells * 4);
+  CellView view = world.Cells();
+  for (int y = 0; y < view.height; ++y)
+    for (const Cell& c : view.Row(y)) {
+      raw.push_back(c.material);
+      raw.push_back(c.shade);
+      raw.push_back(c.timer);
+      raw.push_back(c.state);
+    }
+  std::vector<uint8_t> packed(ZSTD_compressBound(raw.size()));
+  const size_t n = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3);
+  if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
+  packed.resize(n);
+
+  Writer w;
+  w.Bytes(kSaveMagic, sizeof kSaveMagic);
+  w.U32(kSaveVersion);
+  w.U32(static_cast<uint32_t>(world.Width()));
+  w.U32(static_cast<uint32_t>(world.Height()));
+  w.U64(world.StepCount());
+  w.U64(world.Seed());
+  w.U64(world.Edits());
+  w.U16(static_cast<uint16_t>(table.Size()));
+  for (int id = 0; id < table.Size(); ++id) {
+    const std::string& name = table.Def(id).name;
+    w.U8(static_cast<uint8_t>(name.size()));
+    w.Bytes(name.data(), name.size());
+  }
+  w.U32(4);  // bytes per cell: material, shade, timer, state
+  w.U64(raw.size());
+  w.U64(packed.size());
+  w.Bytes(packed.data(), packed.size());
+  w.U64(Checksum(w.out));
+  return std::move(w.out);
+}
+
+void SaveWorld(const std::string& path, const World& world) {
+  WriteFileAtomic(path, EncodeWorld(world));
+}
+
+World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, WorldDef def,
+                  const LoadOptions& options) {
+  Reader r(bytes, name);
+  if (bytes.size() < sizeof kSaveMagic ||
+      std::memcmp(bytes.data(), kSaveMagic, sizeof kSaveMagic) != 0)
+    r.Fail("not a sandfall save (wrong magic)");
+  r.Take(sizeof kSaveMagic, "the magic");
+  const uint64_t version = r.Le(4, "the version");
+  if (version != kSaveVersion)
+    r.Fail("unknown save version " + std::to_string(version) + " (this sandfall reads " +
+           std::to_string(kSaveVersion) + ")");
+  const uint64_t width = r.Le(4, "the header"), height = r.Le(4, "the header");
+  if (width < 1 || height < 1 || width > kMaxWorldSide || height > kMaxWorldSide)
+    r.Fail("world size " + std::to_string(width) + "x" + std::to_string(height) +
+           " is outside 1x1 .. 8192x8192");
+  const uint64_t step = r.Le(8, "the header"), seed = r.Le(8, "the header");
+  const uint64_t edits = r.Le(8, "the header");
+  const uint64_t count = r.Le(2, "the material names");
+  if (count < 1 || count > kMaxNames) r.Fail("bad number of materials " + std::to_string(count));
+  std::vector<std::string> names;
+  for (uint64_t i = 0; i < count; ++i) {
+    const size_t len = r.Le(1, "the material names");
+    std::span<const uint8_t> s = r.Take(len, "the material names");
+    names.emplace_back(s.begin(), s.end());
+  }
+  const uint64_t per_cell = r.Le(4, "the header");
+  if (per_cell != 4) r.Fail("bad cell size " + std::to_string(per_cell));
+  const uint64_t raw_size = r.Le(8, "the header"), packed_size = r.Le(8, "the header");
+  if (raw_size != width * height * 4)
+    r.Fail("the payload holds " + std::to_string(raw_size) + " bytes, not the " +
+           std::to_string(width * height * 4) + " a " + std::to_string(width) + "x" +
+           std::to_string(height) + " world needs");
+  if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
+  if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
+  if (packed_size > ZSTD_compressBound(raw_size)) r.Fail("the payload is larger than it can be");
+  const size_t body = r.pos() + static_cast<size_t>(packed_size);
+  std::span<const uint8_t> packed = r.Take(static_cast<size_t>(packed_size), "the payload");
+  const uint64_t stored = r.Le(8, "the checksum");
+  if (stored != Checksum(bytes.first(body))) r.Fail("checksum mismatch: the file is damaged");
+
+  std::vector<uint8_t> raw(static_cast<size_t>(raw_size));
+  const size_t got = ZSTD_decompress(raw.data(), raw.size(), packed.data(), packed.size());
+  if (ZSTD_isError(got) || got != raw.size()) r.Fail("the payload does not decompress");
+
+  // Materials by name: the saved ids become the current table's.
+  const MaterialTable& table = *def.materials;
+  std::vector<int> to(names.size(), -1);
+  for (size_t i = 0; i < names.size(); ++i) to[i] = table.Find(names[i]);
+  if (to[0] != 0) r.Fail("the first saved material is not empty");
+  std::vector<Cell> cells(static_cast<size_t>(width * height));
+  int64_t dropped = 0;
+  std::string unknown;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const uint8_t* p = &raw[i * 4];
+    if (p[0] >= names.size())
+      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(p[0]) +
+             ", but the save names only " + std::to_string(names.size()));
+    Cell c{p[0], p[1], p[2], p[3]};
+    const int id = to[p[0]];
+    if (id < 0) {
+      if (unknown.empty()) unknown = names[p[0]];
+      ++dropped;
+      cells[i] = Cell{};
+      continue;
+    }
+    c.material = static_cast<uint8_t>(id);
+    // A source keeps the material it pours in its timer: that is a saved id too.
+    if (table.Def(id).behavior == "source" && c.timer != 0)
+      c.timer = static_cast<uint8_t>(c.timer < names.size() && to[c.timer] > 0 ? to[c.timer] : 0);
+    cells[i] = c;
+  }
+  if (dropped > 0 && !options.drop_unknown)
+    r.Fail(std::to_string(dropped) + " cells are of material \"" + unknown +
+           "\", which the materials lack (--drop-unknown empties them)");
+  if (options.dropped) *options.dropped = dropped;
+
+  def.width = static_cast<int>(width);
+  def.height = static_cast<int>(height);
+  def.seed = seed;
+  World world(def);
+  world.Restore(cells, step, edits);
+  return world;
+}
+
+World LoadWorld(const std::string& path, const WorldDef& def, const LoadOptions& options) {
+  WorldDef d = def;
+  if (!d.materials) d.materials = DefaultMaterials();
+  return DecodeWorld(ReadFile(path, kMaxSaveBytes), path, d, options);
+}
+
+World LoadAny(const std::string& path, const WorldDef& def, const LoadOptions& options) {
+  return IsSaveFile(path) ? LoadWorld(path, def, options) : LoadScene(path, def);
+}
+
+}  // namespace sandfall::io

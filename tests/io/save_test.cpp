@@ -1,0 +1,244 @@
+// .sand saves: exact round trips, a loaded world goes on as the saved one, every kind of
+// damaged file refused with its own message, materials found by name, and saving that
+// survives being killed at any moment.
+#include "sandfall/save.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <random>
+#include <thread>
+
+#include "grid.h"
+#include "sandfall/io.h"
+#include "temp_dir.h"
+
+namespace sandfall::test {
+namespace {
+
+World Busy(uint64_t seed = 3) {
+  WorldDef def = DefaultWorldDef();
+  def.seed = seed;
+  def.materials = Materials();
+  World w = io::LoadScene(std::string(SANDFALL_SOURCE_DIR) + "/scenes/demo.png", def);
+  w.Step(90);  // fire burning, cement flowing, sand falling, water sloshing
+  return w;
+}
+
+WorldDef Def() {
+  WorldDef def = DefaultWorldDef();
+  def.materials = Materials();
+  return def;
+}
+
+std::string LoadError(const std::vector<uint8_t>& bytes, const io::LoadOptions& o = {}) {
+  try {
+    io::DecodeWorld(bytes, "w.sand", Def(), o);
+  } catch (const io::Error& e) {
+    EXPECT_EQ(e.kind, io::Error::Kind::kInput);
+    return e.what();
+  }
+  return "";
+}
+
+/// Recomputes the checksum at the end after a deliberate change.
+void Reseal(std::vector<uint8_t>& b) {
+  const uint64_t c = io::SaveChecksum(std::span(b).first(b.size() - 8));
+  for (int i = 0; i < 8; ++i)
+    b[b.size() - 8 + static_cast<size_t>(i)] = static_cast<uint8_t>(c >> (8 * i));
+}
+
+}  // namespace
+
+TEST(Save, SaveLoadSaveGivesTheSameBytes) {
+  World w = Busy();
+  const std::vector<uint8_t> a = io::EncodeWorld(w);
+  World loaded = io::DecodeWorld(a, "w.sand", Def());
+  EXPECT_EQ(loaded.Hash(), w.Hash());
+  EXPECT_EQ(loaded.StepCount(), w.StepCount());
+  EXPECT_EQ(loaded.Seed(), w.Seed());
+  EXPECT_EQ(io::EncodeWorld(loaded), a);
+}
+
+TEST(Save, ALoadedWorldGoesOnExactlyAsTheSavedOne) {
+  for (uint64_t seed : {1, 7}) {
+    World w = Busy(seed);
+    World loaded = io::DecodeWorld(io::EncodeWorld(w), "w.sand", Def());
+    Brush b;
+    b.radius = 5, b.density = 0.5f;
+    w.Paint(100, 50, Id("sand"), b);  // edits go on the same too
+    loaded.Paint(100, 50, Id("sand"), b);
+    for (int i = 0; i < 300; ++i) {
+      w.Step(), loaded.Step();
+      ASSERT_EQ(w.Hash(), loaded.Hash()) << "seed " << seed << " step " << i;
+    }
+  }
+}
+
+TEST(Save, MaterialsAreFoundByNameWhenIdsChange) {
+  // The same materials in another order: ids differ, names do not.
+  std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());
+  std::vector<ReactionDef> reactions(Materials()->Reactions().begin(),
+                                     Materials()->Reactions().end());
+  std::reverse(defs.begin() + 1, defs.end());
+  auto other = std::make_shared<const MaterialTable>(defs, reactions);
+  World w = Busy();
+  WorldDef def = Def();
+  def.materials = other;
+  World loaded = io::DecodeWorld(io::EncodeWorld(w), "w.sand", def);
+  for (int id = 0; id < Materials()->Size(); ++id) {
+    const std::string& name = Materials()->Def(id).name;
+    EXPECT_EQ(loaded.Counts()[static_cast<size_t>(other->Find(name))],
+              w.Counts()[static_cast<size_t>(id)])
+        << name;
+  }
+}
+
+TEST(Save, ASourceStillPoursWhatItPouredAfterIdsChange) {
+  World w = Empty(20, 20);
+  Cell source;
+  source.material = static_cast<uint8_t>(Id("source"));
+  source.timer = static_cast<uint8_t>(Id("oil"));
+  w.SetCell(10, 2, source);
+  std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());
+  std::swap(defs[2], defs[5]);  // two materials change places
+  auto other = std::make_shared<const MaterialTable>(
+      defs,
+      std::vector<ReactionDef>(Materials()->Reactions().begin(), Materials()->Reactions().end()));
+  WorldDef def = Def();
+  def.materials = other;
+  World loaded = io::DecodeWorld(io::EncodeWorld(w), "w.sand", def);
+  EXPECT_EQ(loaded.At(10, 2).timer, other->Find("oil"));
+}
+
+TEST(Save, UnknownMaterialsAreAnErrorOrDroppedOnRequest) {
+  std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());
+  MaterialDef goo = defs[static_cast<size_t>(Id("oil"))];
+  goo.name = "goo";
+  goo.color = 0x123456;
+  defs.push_back(goo);
+  auto with_goo = std::make_shared<const MaterialTable>(defs, std::vector<ReactionDef>{});
+  WorldDef def = Def();
+  def.materials = with_goo;
+  def.width = 30, def.height = 30;
+  World w(def);
+  Brush b;
+  b.radius = 3;
+  w.Paint(15, 15, with_goo->Find("goo"), b);
+  w.Paint(5, 5, with_goo->Find("sand"), b);
+  const std::vector<uint8_t> bytes = io::EncodeWorld(w);
+  EXPECT_NE(LoadError(bytes).find("cells are of material \"goo\""), std::string::npos);
+  int64_t dropped = 0;
+  io::LoadOptions o;
+  o.drop_unknown = true;
+  o.dropped = &dropped;
+  World loaded = io::DecodeWorld(bytes, "w.sand", Def(), o);
+  EXPECT_EQ(dropped, w.Counts()[static_cast<size_t>(with_goo->Find("goo"))]);
+  EXPECT_EQ(Count(loaded, "sand"), w.Counts()[static_cast<size_t>(with_goo->Find("sand"))]);
+}
+
+TEST(Save, EveryDamagedFileGetsItsOwnError) {
+  const std::vector<uint8_t> good = io::EncodeWorld(Busy());
+  auto with = [&](auto change) {
+    std::vector<uint8_t> b = good;
+    change(b);
+    return LoadError(b);
+  };
+  EXPECT_NE(with([](auto& b) { b[0] = 'X'; }).find("wrong magic"), std::string::npos);
+  EXPECT_NE(with([](auto& b) { b[8] = 9; }).find("unknown save version 9"), std::string::npos);
+  EXPECT_NE(with([](auto& b) { b[b.size() / 2] ^= 0x40; }).find("checksum mismatch"),
+            std::string::npos);
+  // A size over the limit, and one that disagrees with the payload (resealed, so only the
+  // size is wrong).
+  EXPECT_NE(with([](auto& b) {
+              b[12] = 0x10, b[13] = 0x27, b[14] = 0, b[15] = 0;
+            }).find("world size 10000x600 is outside"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& b) {
+              b[16] = 0x59;  // 600 -> 601 rows high
+              b[17] = 0x02;
+              Reseal(b);
+            }).find("bytes, not the"),
+            std::string::npos);
+  // Truncated anywhere: an error, never a crash.
+  for (size_t n : {size_t{0}, size_t{4}, size_t{10}, size_t{30}, size_t{60}, good.size() / 3,
+                   good.size() - 9, good.size() - 1}) {
+    const std::string e = LoadError(std::vector<uint8_t>(good.begin(), good.begin() + n));
+    EXPECT_FALSE(e.empty()) << n;
+    EXPECT_EQ(e.rfind("w.sand: ", 0), 0u) << e;
+  }
+}
+
+TEST(Save, AnOutOfRangeMaterialIsRefused) {
+  // A save whose cell is of the last material, with that material's name then taken off the
+  // list (and the checksum made good): the cell's id is now beyond the names.
+  std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());
+  auto table = std::make_shared<const MaterialTable>(defs, std::vector<ReactionDef>{});
+  WorldDef def = Def();
+  def.materials = table;
+  def.width = def.height = 4;
+  World v(def);
+  v.Set(0, 0, Id("drain"));  // the last material
+  std::vector<uint8_t> c = io::EncodeWorld(v);
+  const size_t count_at = 8 + 4 + 8 + 24;
+  c[count_at] = static_cast<uint8_t>(c[count_at] - 1);
+  const size_t names_end = [&] {
+    size_t p = count_at + 2;
+    for (int i = 0; i < c[count_at]; ++i) p += 1 + c[p];
+    return p;
+  }();
+  c.erase(c.begin() + static_cast<long>(names_end),
+          c.begin() + static_cast<long>(names_end + 1 + c[names_end]));
+  Reseal(c);
+  EXPECT_NE(LoadError(c).find("but the save names only"), std::string::npos) << LoadError(c);
+}
+
+TEST(Save, CrashingWhileSavingLeavesTheOldSaveOrTheNew) {
+  TempDir dir;
+  const std::string path = dir / "world.sand";
+  const std::string scene = std::string(SANDFALL_SOURCE_DIR) + "/scenes/demo.png";
+  const std::string bin = SANDFALL_BINARY;
+  ASSERT_EQ(std::system((bin + " run " + scene + " --steps 1 --save " + path).c_str()), 0);
+  const uint64_t old_hash = io::LoadWorld(path, Def()).Hash();
+  const size_t size = io::ReadFile(path, 1 << 30).size();
+  // Crash after every part of the new save's bytes: the old save must stay whole.
+  for (size_t after : {size_t{0}, size_t{1}, size_t{100}, size / 2, size - 1}) {
+    const std::string cmd = "SANDFALL_TEST_CRASH_AFTER=" + std::to_string(after) + " " + bin +
+                            " run " + scene + " --steps 30 --save " + path + " 2>/dev/null";
+    const int code = std::system(cmd.c_str());
+    ASSERT_EQ(WEXITSTATUS(code), 86) << "the fault was not injected after " << after;
+    EXPECT_EQ(io::LoadWorld(path, Def()).Hash(), old_hash) << "after " << after << " bytes";
+  }
+}
+
+TEST(Save, KillingASaveAtRandomMomentsNeverBreaksIt) {
+  TempDir dir;
+  const std::string path = dir / "world.sand";
+  const std::string scene = std::string(SANDFALL_SOURCE_DIR) + "/scenes/demo.png";
+  std::mt19937 rng(11);
+  int killed = 0;
+  for (int i = 0; i < 25; ++i) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::execl(SANDFALL_BINARY, SANDFALL_BINARY, "run", scene.c_str(), "--steps",
+              std::to_string(1 + i % 7).c_str(), "--save", path.c_str(),
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(rng() % 60000));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    killed += WIFSIGNALED(status) ? 1 : 0;
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+      EXPECT_NO_THROW(io::LoadWorld(path, Def())) << "try " << i;
+    }
+  }
+  EXPECT_GT(killed, 5) << "few processes were killed mid-run";
+}
+
+}  // namespace sandfall::test
