@@ -22,5 +22,11 @@ add_library(sandfall_io
   ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp
 )
 target_include_directories(sandfall_io PUBLIC include PRIVATE src)
-target_link_libraries(sandfall_io PUBLIC sandfall_engine PRIVATE PNG::PNG tomlplusplus::tomlplusplus
+# Fuzzing compiles toml++ header-only, so that the parser is instrumented too.
+if(SANDFALL_FUZZ)
+  set(toml_lib)
+else()
+  set(toml_lib tomlplusplus::tomlplusplus)
+endif()
+target_link_libraries(sandfall_io PUBLIC sandfall_engine PRIVATE PNG::PNG ${toml_lib}
                       PkgConfig::ZSTD nlohmann_json::nlohmann_json gif)

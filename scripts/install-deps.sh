@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config clang-format
+  build-essential cmake pkg-config clang-format clang libclang-rt-14-dev
   libgtest-dev libbenchmark-dev
   libpng-dev libzstd-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgif-dev
   libsdl2-dev libimgui-dev

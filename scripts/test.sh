@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds with warnings as errors, and runs every test.
+# Installs what is missing, builds with warnings as errors, and runs every test; then the
+# whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset),
+# and each fuzz target for a minute. `scripts/test.sh --quick` stops after the first run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,3 +10,9 @@ scripts/check-format.sh
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j"$(nproc)"
 ctest --preset ci -j"$(nproc)"
+if [ "${1:-}" = "--quick" ]; then exit 0; fi
+
+cmake --preset asan >/dev/null
+cmake --build --preset asan -j"$(nproc)"
+ASAN_OPTIONS=detect_leaks=1 ctest --preset asan -j"$(nproc)"
+scripts/fuzz.sh "${SANDFALL_FUZZ_SECONDS:-60}"

@@ -149,8 +149,9 @@ class StepContext {
     rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid_.w + x) * 0xd1b54a32d192ed03ULL));
   }
 
-  /// A new particle of `material` with a random shade, life and direction.
+  /// A new particle of `material` with a random shade, life and direction. Empty is all zero.
   Cell Fresh(int material) {
+    if (material == 0) return Cell{};
     const Props& p = t.props[static_cast<size_t>(material)];
     Cell c;
     c.material = static_cast<uint8_t>(material);

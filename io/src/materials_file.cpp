@@ -1,6 +1,7 @@
 // The materials file: TOML in, MaterialTable out. This file checks the shape (known keys,
 // types) and keeps every key's line; the engine checks the meaning, and its errors are
 // mapped back to the line that caused them.
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <set>
@@ -16,6 +17,48 @@ extern const char kDefaultMaterialsToml[];
 namespace {
 
 constexpr size_t kMaxMaterialsFileBytes = 4 << 20;
+
+// TOML allows characters beyond ASCII only inside strings and comments. toml++ 3.3 (Debian
+// 12) reaches __builtin_unreachable() classifying some of them as whitespace elsewhere
+// (found by fuzz/fuzz_materials), so such a character is refused here, before toml++ sees it.
+void CheckNonAsciiPlacement(std::string_view text, const std::string& file) {
+  size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;  // a byte order mark
+  int line = 1;
+  auto at = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
+  auto step = [&] {
+    if (text[i] == '\n') ++line;
+    ++i;
+  };
+  while (i < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (at("\"\"\"") || at("'''")) {
+      const std::string_view close = text.substr(i, 3);
+      const bool escapes = close[0] == '"';
+      i += 3;
+      while (i < text.size() && !at(close)) {
+        if (escapes && text[i] == '\\' && i + 1 < text.size()) step();
+        step();
+      }
+      i = std::min(i + 3, text.size());
+      for (int extra = 0; extra < 2 && i < text.size() && text[i] == close[0]; ++extra) ++i;
+    } else if (c == '"' || c == '\'') {
+      ++i;
+      while (i < text.size() && text[i] != static_cast<char>(c) && text[i] != '\n') {
+        if (c == '"' && text[i] == '\\' && i + 1 < text.size() && text[i + 1] != '\n') ++i;
+        ++i;
+      }
+      if (i < text.size() && text[i] == static_cast<char>(c)) ++i;
+    } else if (c >= 0x80) {
+      throw Error(Error::Kind::kInput,
+                  file + ":" + std::to_string(line) +
+                      ": a character beyond ASCII outside a string or comment");
+    } else {
+      step();
+    }
+  }
+}
 
 const std::set<std::string_view> kMaterialKeys = {
     "name",         "description",    "color",      "kind",       "density",  "shade",
@@ -180,6 +223,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
                                                     const std::string& file) {
   if (text.size() > kMaxMaterialsFileBytes)
     throw Error(Error::Kind::kInput, file + ": materials file is larger than 4 MiB");
+  CheckNonAsciiPlacement(text, file);
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(file));

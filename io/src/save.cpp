@@ -174,6 +174,9 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   const uint64_t stored = r.Le(8, "the checksum");
   if (stored != Checksum(bytes.first(body))) r.Fail("checksum mismatch: the file is damaged");
 
+  // The frame says what it holds: check it before making room for it.
+  const unsigned long long content = ZSTD_getFrameContentSize(packed.data(), packed.size());
+  if (content != raw_size) r.Fail("the payload does not hold the world's cells");
   std::vector<uint8_t> raw(static_cast<size_t>(raw_size));
   const size_t got = ZSTD_decompress(raw.data(), raw.size(), packed.data(), packed.size());
   if (ZSTD_isError(got) || got != raw.size()) r.Fail("the payload does not decompress");

@@ -231,6 +231,24 @@ TEST(MaterialsFile, UnterminatedStringNamesTheLine) {
   ExpectError(std::string(kBase) + "description = \"no end\n", 11, {});
 }
 
+TEST(MaterialsFile, NonAsciiIsFineInStringsAndComments) {
+  std::string text = "# caf\xc3\xa9\n" + std::string(kBase) +
+                     "description = \"caf\xc3\xa9 \\\" \xe2\x80\x83\"\n# \xc3\xa9\n";
+  text += "[[material]]\nname = 'glass'\ncolor = \"#ffffff\"\nkind = \"static\"\n";
+  text += "description = '''caf\xc3\xa9\n\xc3\xa9'''\n";
+  auto table = ParseMaterials(text, "ok.toml");
+  EXPECT_EQ(table->Def(table->Find("sand")).description, "caf\xc3\xa9 \" \xe2\x80\x83");
+  EXPECT_EQ(table->Def(table->Find("glass")).description, "caf\xc3\xa9\n\xc3\xa9");
+}
+
+TEST(MaterialsFile, NonAsciiOutsideAStringNamesTheLine) {
+  // Once a crash found by fuzz/fuzz_materials: toml++ 3.3 reached __builtin_unreachable().
+  ExpectError("[[ma\xd1\xb9terial]]\nname = 1\n", 1, {"beyond ASCII"});
+  ExpectError(std::string(kBase) + "shade = 0.2 \xe3\x80\x80\n", 11, {"beyond ASCII"});
+  ExpectError(std::string(kBase) + "description = \"\"\"a\n\"\"\" \xc3\xa9\n", 12,
+              {"beyond ASCII"});
+}
+
 TEST(MaterialsFile, UnknownKeyNamesTheKeyAndEntry) {
   ExpectError(std::string(kBase) + "colour = \"#ffffff\"\n", 11,
               {"colour", "unknown key", "material \"sand\""});

@@ -1,0 +1,158 @@
+// Soak: random painting of random materials with random brushes, over worlds from 1x1 up to
+// a few chunks, for thousands of steps each. After every step every cell must be a valid
+// particle, the materials that nothing creates or destroys must keep their counts, and two
+// worlds with the same seed (one on one thread with sleeping chunks, one on two threads
+// without) must agree. Now and then one of them goes through a save and a load.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <random>
+
+#include "grid.h"
+#include "sandfall/save.h"
+
+namespace sandfall::test {
+namespace {
+
+struct Size {
+  int w, h;
+};
+void PrintTo(const Size& s, std::ostream* os) {
+  *os << s.w << "x" << s.h;
+}
+
+/// What a cell may hold; the empty string if it is a valid particle.
+std::string CheckCell(const MaterialTable& table, const Cell& c) {
+  if (c.material >= table.Size()) return "unknown material " + std::to_string(c.material);
+  const MaterialDef& def = table.Def(c.material);
+  if (def.kind == Kind::kEmpty && !(c == Cell{})) return "an empty cell with state";
+  if (c.Burning() && def.flammability <= 0.0f) return def.name + " burning";
+  if (def.kind == Kind::kStatic && c.Speed() != 0) return def.name + " moving";
+  if (def.behavior == "source" && c.timer >= table.Size()) return "source of an unknown material";
+  return "";
+}
+
+void ExpectValid(const World& world, uint64_t step) {
+  const MaterialTable& table = world.Materials();
+  CellView v = world.Cells();
+  for (int y = 0; y < v.height; ++y)
+    for (int x = 0; x < v.width; ++x) {
+      std::string bad = CheckCell(table, v.At(x, y));
+      ASSERT_EQ(bad, "") << "cell (" << x << ", " << y << ") after step " << step;
+    }
+  std::vector<int64_t> counts = world.Counts();
+  int64_t total = 0;
+  for (int64_t n : counts) total += n;
+  ASSERT_EQ(total, int64_t{world.Width()} * world.Height());
+  ASSERT_EQ(world.Particles(), total - counts[0]);
+}
+
+/// Random edits, the same for both worlds of a run.
+class Painter {
+ public:
+  Painter(uint64_t seed, std::vector<int> materials)
+      : rng_(seed), materials_(std::move(materials)) {}
+
+  int Below(int n) { return static_cast<int>(rng_() % static_cast<uint64_t>(n)); }
+
+  /// One edit, applied to both worlds.
+  void Edit(World& a, World& b) {
+    const int w = a.Width(), h = a.Height();
+    // Coordinates reach a little outside the world: painting there must clip.
+    auto x = [&] { return Below(w + 8) - 4; };
+    auto y = [&] { return Below(h + 8) - 4; };
+    const int material =
+        materials_[static_cast<size_t>(Below(static_cast<int>(materials_.size())))];
+    Brush brush;
+    brush.radius = Below(4) == 0 ? 0 : Below(14);
+    brush.square = Below(2) == 0;
+    brush.density = std::array{1.0f, 0.5f, 0.08f}[static_cast<size_t>(Below(3))];
+    brush.only_over = Below(4) == 0 ? Below(2) - 1 : -1;
+    const int tool = Below(10);
+    if (tool < 5) {
+      const int cx = x(), cy = y();
+      a.Paint(cx, cy, material, brush);
+      b.Paint(cx, cy, material, brush);
+    } else if (tool < 7) {
+      const int x0 = x(), y0 = y(), x1 = x(), y1 = y();
+      a.PaintLine(x0, y0, x1, y1, material, brush);
+      b.PaintLine(x0, y0, x1, y1, material, brush);
+    } else if (tool < 8) {
+      const int x0 = x(), y0 = y(), x1 = x(), y1 = y();
+      a.PaintRect(x0, y0, x1, y1, material, brush);
+      b.PaintRect(x0, y0, x1, y1, material, brush);
+    } else if (tool < 9) {
+      const int fx = Below(w), fy = Below(h);
+      a.Fill(fx, fy, material);
+      b.Fill(fx, fy, material);
+    } else {
+      const int sx = Below(w), sy = Below(h);
+      a.Set(sx, sy, material);
+      b.Set(sx, sy, material);
+    }
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  std::vector<int> materials_;
+};
+
+/// Runs `steps` steps of random painting; `conserved` says whether the materials used are ones
+/// that no step creates or destroys, so their counts must hold across every step.
+void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64_t seed,
+             bool conserved) {
+  std::vector<int> ids;
+  for (const std::string& n : names) ids.push_back(Id(n));
+  World a = Empty(size.w, size.h, seed, /*sleep=*/true, /*threads=*/1);
+  World b = Empty(size.w, size.h, seed, /*sleep=*/false, /*threads=*/2);
+  Painter painter(seed * 7919 + static_cast<uint64_t>(size.w) * 131 + size.h, ids);
+  for (int i = 0; i < steps; ++i) {
+    // Bursts of painting, then quiet stretches in which chunks fall asleep.
+    const bool painting = (i / 200) % 3 != 2;
+    if (painting && painter.Below(6) == 0) painter.Edit(a, b);
+    if (painter.Below(1500) == 0) {
+      a.Clear();
+      b.Clear();
+    }
+    if (i % 997 == 500) {
+      WorldDef def = DefaultWorldDef();
+      def.materials = Materials(), def.threads = 1, def.sleep = true;
+      a = io::DecodeWorld(io::EncodeWorld(a), "soak.sand", def);
+    }
+    const std::vector<int64_t> before = a.Counts();
+    a.Step();
+    b.Step();
+    ASSERT_NO_FATAL_FAILURE(ExpectValid(a, a.StepCount()));
+    if (conserved) {
+      ASSERT_EQ(a.Counts(), before) << "counts changed in step " << a.StepCount();
+    }
+    ASSERT_EQ(a.Hash(), b.Hash()) << "the two runs parted in step " << a.StepCount() << " at "
+                                  << size.w << "x" << size.h;
+  }
+  ASSERT_NO_FATAL_FAILURE(ExpectValid(b, b.StepCount()));
+}
+
+// Sizes that are a single cell, a single row or column, thinner than a chunk, and across
+// chunk and stripe boundaries (chunks are 64x64, stripes 128 wide).
+const Size kSizes[] = {{1, 1}, {1, 40},   {40, 1},   {2, 150},  {150, 2},
+                       {3, 3}, {67, 129}, {130, 65}, {257, 190}};
+
+class Soak : public ::testing::TestWithParam<Size> {};
+
+TEST_P(Soak, ConservedMaterialsKeepTheirCountsAndBothRunsAgree) {
+  RunSoak(GetParam(), {"empty", "wall", "sand", "stone", "water", "oil", "wood"}, 3000, 11, true);
+}
+
+TEST_P(Soak, EveryMaterialLeavesValidCellsAndBothRunsAgree) {
+  std::vector<std::string> all;
+  for (const MaterialDef& m : Materials()->Defs()) all.push_back(m.name);
+  RunSoak(GetParam(), all, 3000, 12, false);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, Soak, ::testing::ValuesIn(kSizes),
+                         [](const ::testing::TestParamInfo<Size>& info) {
+                           return std::to_string(info.param.w) + "x" + std::to_string(info.param.h);
+                         });
+
+}  // namespace
+}  // namespace sandfall::test
