@@ -10,10 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+option(SANDFALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SANDFALL_FUZZ "Build the libFuzzer targets (clang only; implies the sanitizers)" OFF)
+
 # The step is spread over files by rule family; link-time optimisation lets it inline across them.
+# Sanitized builds are for finding faults, not speed: they skip it and build in half the time.
 include(CheckIPOSupported)
 check_ipo_supported(RESULT SANDFALL_IPO OUTPUT ipo_error LANGUAGES CXX)
-if(SANDFALL_IPO)
+if(SANDFALL_IPO AND NOT SANDFALL_SANITIZE AND NOT SANDFALL_FUZZ)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
 endif()
@@ -21,8 +25,6 @@ endif()
 option(SANDFALL_WERROR "Treat compiler warnings as errors" OFF)
 option(SANDFALL_TESTS "Build the tests" ON)
 option(SANDFALL_BENCH "Build the Google Benchmark timings" ON)
-option(SANDFALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(SANDFALL_FUZZ "Build the libFuzzer targets (clang only; implies the sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SANDFALL_WERROR)
@@ -35,6 +37,11 @@ endif()
 if(SANDFALL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's instrumentation makes it see uninitialised reads in libstdc++'s <regex> and
+  # <functional> that are not there.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 add_subdirectory(engine)

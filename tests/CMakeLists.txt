@@ -38,7 +38,10 @@ find_program(XDOTOOL xdotool)
 if(XVFB_RUN AND XDOTOOL)
   add_test(NAME App.EndToEndStrokeFallsSavesAndReplays
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e.sh $<TARGET_FILE:sandfall> $<TARGET_FILE:shotcheck>)
-  set_tests_properties(App.EndToEndStrokeFallsSavesAndReplays PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  set_tests_properties(App.EndToEndStrokeFallsSavesAndReplays PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+    # Under the asan preset: the system's D-Bus library, loaded by SDL, keeps memory until exit
+    # that LeakSanitizer cannot attribute; the headless tests check sandfall's own leaks.
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 else()
   message(WARNING "xvfb-run or xdotool missing: the end-to-end test of the window is left out")
 endif()
