@@ -3,10 +3,13 @@
 // evolving across iterations, as it would in the game.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "sandfall/io.h"
 #include "sandfall/render.h"
+#include "sandfall/save.h"
 #include "scenes.h"
 
 namespace {
@@ -48,6 +51,52 @@ void Render(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * world->Width() * world->Height());
 }
 
+/// A full world: every cell a particle of one of the non-empty materials, at random, which is
+/// the hardest case for the compressor. Its side is the benchmark's argument.
+std::unique_ptr<World> FullWorld(int side) {
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  def.width = def.height = side;
+  def.materials = sandfall::io::DefaultMaterials();
+  auto world = std::make_unique<World>(def);
+  uint64_t x = 0x9e3779b97f4a7c15ULL;
+  const int kinds = world->Materials().Size() - 1;
+  for (int cy = 0; cy < side; ++cy)
+    for (int cx = 0; cx < side; ++cx) {
+      x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+      world->Set(cx, cy, 1 + static_cast<int>(x % static_cast<uint64_t>(kinds)));
+    }
+  return world;
+}
+
+std::string SavePath(int side) {
+  return (std::filesystem::temp_directory_path() /
+          ("sandfall_bench_" + std::to_string(side) + ".sand"))
+      .string();
+}
+
+/// Saving to disk as the game does: encode, write a temporary file, flush it, rename it.
+void Save(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  auto world = FullWorld(side);
+  const std::string path = SavePath(side);
+  for (auto _ : state) sandfall::io::SaveWorld(path, *world);
+  state.counters["file_bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  state.counters["cells"] = static_cast<double>(side) * side;
+  std::filesystem::remove(path);
+}
+
+/// Loading from disk: read, check everything, decompress, build the world.
+void Load(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  const std::string path = SavePath(side);
+  sandfall::io::SaveWorld(path, *FullWorld(side));
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  def.materials = sandfall::io::DefaultMaterials();
+  for (auto _ : state) benchmark::DoNotOptimize(sandfall::io::LoadWorld(path, def).Hash());
+  state.counters["file_bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(Step, mix, "mix", 1)->Unit(benchmark::kMillisecond);
@@ -60,5 +109,7 @@ BENCHMARK_CAPTURE(NaiveStep, busy, "busy")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, settled, "settled", 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(NaiveStep, settled, "settled")->Unit(benchmark::kMillisecond);
 BENCHMARK(Render)->Unit(benchmark::kMillisecond);
+BENCHMARK(Save)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
+BENCHMARK(Load)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

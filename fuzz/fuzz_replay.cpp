@@ -1,11 +1,11 @@
 // Fuzz target: a replay, parsed and played into a small world (its size capped for speed).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <string_view>
 
-#include "sandfall/replay.h"
 #include "sandfall/io.h"
+#include "sandfall/replay.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto table = sandfall::io::DefaultMaterials();

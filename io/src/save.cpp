@@ -6,6 +6,7 @@
 #include <zstd.h>
 
 #include <cstring>
+#include <memory>
 #include <unordered_map>
 
 #include "sandfall/io.h"
@@ -93,20 +94,19 @@ bool IsSaveFile(const std::string& path) {
 std::vector<uint8_t> EncodeWorld(const World& world) {
   const MaterialTable& table = world.Materials();
   const size_t cells = static_cast<size_t>(world.Width()) * world.Height();
-  std::vector<uint8_t> raw;
-  raw.reserve(cells * 4);
+  // Planes: every cell's material, then every shade, timer and state. Materials come in long
+  // runs and most timers and states are zero, so each plane packs far better than the cells
+  // interleaved would.
+  auto raw = std::make_unique_for_overwrite<uint8_t[]>(cells * 4);
+  uint8_t* plane[4] = {raw.get(), raw.get() + cells, raw.get() + 2 * cells, raw.get() + 3 * cells};
   CellView view = world.Cells();
+  size_t i = 0;
   for (int y = 0; y < view.height; ++y)
     for (const Cell& c : view.Row(y)) {
-      raw.push_back(c.material);
-      raw.push_back(c.shade);
-      raw.push_back(c.timer);
-      raw.push_back(c.state);
+      plane[0][i] = c.material, plane[1][i] = c.shade, plane[2][i] = c.timer;
+      plane[3][i] = c.state;
+      ++i;
     }
-  std::vector<uint8_t> packed(ZSTD_compressBound(raw.size()));
-  const size_t n = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3);
-  if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
-  packed.resize(n);
 
   Writer w;
   w.Bytes(kSaveMagic, sizeof kSaveMagic);
@@ -123,9 +123,18 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
     w.Bytes(name.data(), name.size());
   }
   w.U32(4);  // bytes per cell: material, shade, timer, state
-  w.U64(raw.size());
-  w.U64(packed.size());
-  w.Bytes(packed.data(), packed.size());
+  w.U64(cells * 4);
+  // The compressed size goes here once it is known; the frame is written in place after it.
+  const size_t size_at = w.out.size();
+  w.U64(0);
+  const size_t header = w.out.size();
+  w.out.resize(header + ZSTD_compressBound(cells * 4));
+  const size_t n =
+      ZSTD_compress(w.out.data() + header, w.out.size() - header, raw.get(), cells * 4, 3);
+  if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
+  w.out.resize(header + n);
+  for (int b = 0; b < 8; ++b)
+    w.out[size_at + static_cast<size_t>(b)] = static_cast<uint8_t>(n >> (8 * b));
   w.U64(Checksum(w.out));
   return std::move(w.out);
 }
@@ -142,8 +151,8 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     r.Fail("not a sandfall save (wrong magic)");
   r.Take(sizeof kSaveMagic, "the magic");
   const uint64_t version = r.Le(4, "the version");
-  if (version != kSaveVersion)
-    r.Fail("unknown save version " + std::to_string(version) + " (this sandfall reads " +
+  if (version < 1 || version > kSaveVersion)
+    r.Fail("unknown save version " + std::to_string(version) + " (this sandfall reads 1 to " +
            std::to_string(kSaveVersion) + ")");
   const uint64_t width = r.Le(4, "the header"), height = r.Le(4, "the header");
   if (width < 1 || height < 1 || width > kMaxWorldSide || height > kMaxWorldSide)
@@ -177,35 +186,57 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   // The frame says what it holds: check it before making room for it.
   const unsigned long long content = ZSTD_getFrameContentSize(packed.data(), packed.size());
   if (content != raw_size) r.Fail("the payload does not hold the world's cells");
-  std::vector<uint8_t> raw(static_cast<size_t>(raw_size));
-  const size_t got = ZSTD_decompress(raw.data(), raw.size(), packed.data(), packed.size());
-  if (ZSTD_isError(got) || got != raw.size()) r.Fail("the payload does not decompress");
+  const size_t cell_count = static_cast<size_t>(width * height);
+  auto raw = std::make_unique_for_overwrite<uint8_t[]>(cell_count * 4);
+  const size_t got = ZSTD_decompress(raw.get(), cell_count * 4, packed.data(), packed.size());
+  if (ZSTD_isError(got) || got != cell_count * 4) r.Fail("the payload does not decompress");
 
-  // Materials by name: the saved ids become the current table's.
+  // Materials by name: the saved ids become the current table's. What a cell's other fields
+  // may hold depends on its material in the current table; what it may not is cleared.
   const MaterialTable& table = *def.materials;
-  std::vector<int> to(names.size(), -1);
-  for (size_t i = 0; i < names.size(); ++i) to[i] = table.Find(names[i]);
-  if (to[0] != 0) r.Fail("the first saved material is not empty");
-  std::vector<Cell> cells(static_cast<size_t>(width * height));
+  struct Saved {
+    int id;         // in the current table, or -1
+    bool source;    // its timer is a saved material id
+    bool can_burn;  // the burning flag means something
+    bool still;     // empty or static: no speed, no state
+  };
+  std::vector<Saved> saved(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    const int id = table.Find(names[i]);
+    saved[i].id = id;
+    if (id < 0) continue;
+    const MaterialDef& d = table.Def(id);
+    saved[i].source = d.behavior == "source";
+    saved[i].can_burn = d.flammability > 0.0f;
+    saved[i].still = d.kind == Kind::kEmpty || d.kind == Kind::kStatic;
+  }
+  if (saved[0].id != 0) r.Fail("the first saved material is not empty");
+  // Version 1 kept each cell's four bytes together; version 2 keeps four planes.
+  const size_t stride = version == 1 ? 4 : 1, plane = version == 1 ? 1 : cell_count;
+  std::vector<Cell> cells(cell_count);
   int64_t dropped = 0;
   std::string unknown;
-  for (size_t i = 0; i < cells.size(); ++i) {
-    const uint8_t* p = &raw[i * 4];
-    if (p[0] >= names.size())
-      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(p[0]) +
+  for (size_t i = 0; i < cell_count; ++i) {
+    const uint8_t* p = &raw[i * stride];
+    const uint8_t m = p[0];
+    if (m >= names.size())
+      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(m) +
              ", but the save names only " + std::to_string(names.size()));
-    Cell c{p[0], p[1], p[2], p[3]};
-    const int id = to[p[0]];
-    if (id < 0) {
-      if (unknown.empty()) unknown = names[p[0]];
-      ++dropped;
-      cells[i] = Cell{};
-      continue;
+    const Saved& sm = saved[m];
+    if (sm.id <= 0) {
+      if (sm.id < 0) {
+        if (unknown.empty()) unknown = names[m];
+        ++dropped;
+      }
+      continue;  // stays empty, all zero
     }
-    c.material = static_cast<uint8_t>(id);
+    Cell c{static_cast<uint8_t>(sm.id), p[plane], p[2 * plane], p[3 * plane]};
     // A source keeps the material it pours in its timer: that is a saved id too.
-    if (table.Def(id).behavior == "source" && c.timer != 0)
-      c.timer = static_cast<uint8_t>(c.timer < names.size() && to[c.timer] > 0 ? to[c.timer] : 0);
+    if (sm.source && c.timer != 0)
+      c.timer = static_cast<uint8_t>(
+          c.timer < names.size() && saved[c.timer].id > 0 ? saved[c.timer].id : 0);
+    if (!sm.can_burn) c.state &= static_cast<uint8_t>(~Cell::kBurning);
+    if (sm.still) c.SetSpeed(0);
     cells[i] = c;
   }
   if (dropped > 0 && !options.drop_unknown)

@@ -195,6 +195,38 @@ TEST(Save, AnOutOfRangeMaterialIsRefused) {
   EXPECT_NE(LoadError(c).find("but the save names only"), std::string::npos) << LoadError(c);
 }
 
+TEST(Save, AVersionOneSaveStillLoads) {
+  // Made by the first sandfall that saved (cells interleaved rather than in planes); kept in the
+  // fuzz corpus too. It loads, and saving it again writes the current version.
+  const std::vector<uint8_t> v1 =
+      io::ReadFile(std::string(SANDFALL_SOURCE_DIR) + "/fuzz/corpus/sand/burning.sand", 1 << 20);
+  ASSERT_EQ(v1[8], 1);
+  World w = io::DecodeWorld(v1, "burning.sand", Def());
+  EXPECT_GT(w.Particles(), 0);
+  EXPECT_GT(Count(w, "fire") + Count(w, "smoke"), 0);
+  const std::vector<uint8_t> v2 = io::EncodeWorld(w);
+  EXPECT_EQ(v2[8], io::kSaveVersion);
+  EXPECT_EQ(io::DecodeWorld(v2, "w.sand", Def()).Hash(), w.Hash());
+}
+
+TEST(Save, FieldsAMaterialCannotHaveAreCleared) {
+  // Burning stone, moving wall and an empty cell with a shade: none of them can be.
+  WorldDef def = Def();
+  def.width = def.height = 3;
+  World v(def);
+  Cell stone{static_cast<uint8_t>(Id("stone")), 7, 3, Cell::kBurning};
+  Cell wall{static_cast<uint8_t>(Id("wall")), 9, 0, 0};
+  wall.SetSpeed(12);
+  v.SetCell(0, 0, stone);
+  v.SetCell(1, 0, wall);
+  v.SetCell(2, 0, Cell{0, 200, 5, 6});
+  World w = io::DecodeWorld(io::EncodeWorld(v), "w.sand", def);
+  EXPECT_FALSE(w.At(0, 0).Burning());
+  EXPECT_EQ(w.At(0, 0).shade, 7);
+  EXPECT_EQ(w.At(1, 0).Speed(), 0);
+  EXPECT_EQ(w.At(2, 0), Cell{});
+}
+
 TEST(Save, CrashingWhileSavingLeavesTheOldSaveOrTheNew) {
   TempDir dir;
   const std::string path = dir / "world.sand";
