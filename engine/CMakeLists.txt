@@ -8,9 +8,13 @@ add_library(sandfall_engine
   src/liquids.cpp
   src/gases.cpp
   src/fire.cpp
+  src/heat.cpp
   src/behaviors.cpp
   src/thread_pool.cpp
 )
 target_include_directories(sandfall_engine PUBLIC include PRIVATE src)
 target_link_libraries(sandfall_engine PUBLIC Threads::Threads)
 target_compile_features(sandfall_engine PUBLIC cxx_std_20)
+# Temperatures are floats: no fused multiply-add, so every machine and compiler computes the
+# same heat flow, bit for bit.
+target_compile_options(sandfall_engine PRIVATE -ffp-contract=off)

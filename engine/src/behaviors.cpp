@@ -34,7 +34,7 @@ void UpdateSource(StepContext& c, int x, int y) {
     const int nx = x + d[0], ny = y + d[1];
     if (c.At(nx, ny).material != 0) continue;
     free = true;
-    if (c.rng.Roll(p.rate)) c.Replace(nx, ny, c.Fresh(pours));
+    if (c.rng.Roll(p.rate)) c.Spawn(nx, ny, pours);
   }
   if (free) c.Awake(x, y);
 }

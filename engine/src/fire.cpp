@@ -44,6 +44,8 @@ bool UpdateReactions(StepContext& c, int x, int y) {
     const uint8_t b = n_burning ? c.t.fire : n.material;
     for (const Reaction& r : list) {
       if (r.b != b) continue;
+      const float t = c.T(x, y);
+      if (t < r.min_t || t > r.max_t) break;
       if (!c.rng.Roll(r.chance)) {
         c.Awake(x, y);
         break;
@@ -52,13 +54,13 @@ bool UpdateReactions(StepContext& c, int x, int y) {
         if (n_burning)
           Extinguish(c, nx, ny);
         else
-          c.Replace(nx, ny, c.Fresh(r.b_into));
+          c.Become(nx, ny, r.b_into);
       }
       if (r.a_into >= 0) {
         if (burning) {
           Extinguish(c, x, y);
         } else {
-          c.Replace(x, y, c.Fresh(r.a_into));
+          c.Become(x, y, r.a_into);
           return true;
         }
       }
@@ -68,10 +70,20 @@ bool UpdateReactions(StepContext& c, int x, int y) {
   return false;
 }
 
+/// Burning gives off heat: the cell is kept at least at its burning temperature.
+static void KeepHot(StepContext& c, int x, int y, const Props& p) {
+  float& t = c.T(x, y);
+  if (t < p.burn_temperature) {
+    t = p.burn_temperature;
+    c.Changed(x, y, x, y);
+  }
+}
+
 bool UpdateBurning(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
   c.Awake(x, y);
+  KeepHot(c, x, y, p);
   // Fire needs air: a particle buried in others, or under water, is smothered.
   bool air = false;
   for (const auto& d : kNeighbours) air = air || c.P(x + d[0], y + d[1]).airy;
@@ -81,7 +93,7 @@ bool UpdateBurning(StepContext& c, int x, int y) {
   }
   if (c.rng.Roll(p.burn_tick)) {
     if (self.timer <= 1) {
-      c.Replace(x, y, c.Fresh(p.burns_into));
+      c.Become(x, y, p.burns_into);
       return true;
     }
     --self.timer;
@@ -94,7 +106,7 @@ bool UpdateBurning(StepContext& c, int x, int y) {
     const int spots[3][2] = {{x + dx, y - 1}, {x + side, y}, {x - side, y}};
     for (const auto& s : spots) {
       if (c.At(s[0], s[1]).material != 0) continue;
-      c.Replace(s[0], s[1], c.Fresh(c.t.fire));
+      c.Spawn(s[0], s[1], c.t.fire);
       break;
     }
   }
@@ -103,6 +115,7 @@ bool UpdateBurning(StepContext& c, int x, int y) {
 
 void UpdateFire(StepContext& c, int x, int y) {
   if (AgeAndExpire(c, x, y)) return;
+  KeepHot(c, x, y, c.P(x, y));
   Ignite(c, x, y);
   if (UpdateReactions(c, x, y)) return;
   Buoyant(c, x, y);

@@ -15,7 +15,7 @@ bool AgeAndExpire(StepContext& c, int x, int y) {
     return false;
   }
   const int into = c.rng.Roll(p.decay_yield) ? p.decays_into : 0;
-  c.Replace(x, y, c.Fresh(into));
+  c.Become(x, y, into);
   return true;
 }
 

@@ -130,13 +130,51 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (m.cure_time > 0 && m.cures_into.empty()) fail("cures_into", "cure_time needs cures_into");
     if (m.flammability > 0.0f && (m.kind == Kind::kEmpty || m.kind == Kind::kFire))
       fail("flammability", "empty and fire cannot burn");
-    if (!m.behavior.empty() && m.behavior != "source" && m.behavior != "drain")
-      fail("behavior", "unknown behavior \"" + m.behavior + "\" (source or drain)");
-    if (!m.behavior.empty() && m.kind != Kind::kStatic)
-      fail("behavior", "sources and drains must be static");
-    if (!m.behavior.empty() && m.flammability > 0.0f)
-      fail("behavior", "sources and drains cannot burn");
+    const bool pours = m.behavior == "source" || m.behavior == "drain";
+    if (!m.behavior.empty() && !pours && m.behavior != "explode")
+      fail("behavior", "unknown behavior \"" + m.behavior + "\" (source, drain or explode)");
+    if (pours && m.kind != Kind::kStatic) fail("behavior", "sources and drains must be static");
+    if (pours && m.flammability > 0.0f) fail("behavior", "sources and drains cannot burn");
+    if (m.behavior == "explode" && m.flammability <= 0.0f && m.ignites_at >= kNoTemperature)
+      fail("behavior", "explode needs flammability or ignites_at: it goes off on catching fire");
+    if (m.behavior == "explode" && (m.blast_radius < 1 || m.blast_radius > 10))
+      fail("blast_radius", "explode needs a blast_radius between 1 and 10 cells");
     unit("rate", m.rate);
+
+    auto degrees = [&](const char* key, float v) {
+      if (!(v >= kMinTemperature && v <= kMaxTemperature))
+        fail(key, std::string(key) + " must be between -273 and 9999 degrees C");
+    };
+    degrees("temperature", m.temperature);
+    unit("conductivity", m.conductivity);
+    if (!(m.heat_capacity > 0.0f && m.heat_capacity <= 100.0f))
+      fail("heat_capacity", "heat_capacity must be above 0 and at most 100");
+    if (m.holds_temperature && m.kind != Kind::kStatic)
+      fail("holds_temperature", "only static materials hold their temperature");
+    const bool hot = m.hot_at<kNoTemperature, cold = m.cold_at> - kNoTemperature;
+    if (hot) degrees("hot_at", m.hot_at);
+    if (cold) degrees("cold_at", m.cold_at);
+    if (hot != !m.hot_into.empty()) fail("hot_into", "hot_at and hot_into go together");
+    if (cold != !m.cold_into.empty()) fail("cold_into", "cold_at and cold_into go together");
+    if (!m.hot_emits.empty() && !hot) fail("hot_emits", "hot_emits needs hot_at");
+    if (!(m.hot_latent >= 0.0f && m.hot_latent <= 5000.0f))
+      fail("hot_latent", "hot_latent must be between 0 and 5000 degrees");
+    if (!(m.cold_latent >= 0.0f && m.cold_latent <= 5000.0f))
+      fail("cold_latent", "cold_latent must be between 0 and 5000 degrees");
+    if (hot && cold && !(m.cold_at < m.hot_at)) fail("cold_at", "cold_at must be below hot_at");
+    if (hot && !(m.temperature < m.hot_at + m.hot_latent))
+      fail("temperature", "a new particle would change at once: temperature reaches hot_at");
+    if (cold && !(m.temperature > m.cold_at - m.cold_latent))
+      fail("temperature", "a new particle would change at once: temperature reaches cold_at");
+    if (m.ignites_at < kNoTemperature) {
+      degrees("ignites_at", m.ignites_at);
+      if (m.flammability <= 0.0f && m.behavior != "explode")
+        fail("ignites_at", "only what burns has an ignition point (flammability above 0)");
+      if (!(m.temperature < m.ignites_at))
+        fail("temperature",
+             "a new particle would catch fire at once: temperature reaches ignites_at");
+    }
+    if (m.burn_temperature != 0.0f) degrees("burn_temperature", m.burn_temperature);
   }
 
   auto product = [&](Where where, int index, const char* key, const std::string& name) -> int {
@@ -201,6 +239,32 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.decay_yield = ToChance(m.decay_yield);
     int fall_cells = (p.terminal + 3) / 4;
     reach = std::max({reach, fall_cells, static_cast<int>(p.dispersion)});
+
+    p.temperature = m.temperature;
+    p.capacity = m.heat_capacity;
+    p.holds = m.holds_temperature;
+    if (m.hot_at < kNoTemperature) {
+      p.hot_at = m.hot_at + m.hot_latent;
+      p.hot_latent = m.hot_latent;
+      p.hot_into = static_cast<uint8_t>(product(Where::kMaterial, i, "hot_into", m.hot_into));
+      p.hot_emits =
+          static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "hot_emits", m.hot_emits), 0));
+    }
+    if (m.cold_at > -kNoTemperature) {
+      p.cold_at = m.cold_at - m.cold_latent;
+      p.cold_latent = m.cold_latent;
+      p.cold_into = static_cast<uint8_t>(product(Where::kMaterial, i, "cold_into", m.cold_into));
+    }
+    p.ignites_at = m.ignites_at;
+    p.burn_temperature = m.burn_temperature;
+    p.heat_rules = p.holds || p.hot_at < kNoTemperature || p.cold_at > -kNoTemperature ||
+                   (p.flammable && p.ignites_at < kNoTemperature) ||
+                   (m.behavior == "explode" && p.ignites_at < kNoTemperature);
+    if (m.behavior == "explode") {
+      p.behavior = detail::Behavior::kExplode;
+      p.blast = static_cast<uint8_t>(m.blast_radius);
+      reach = std::max(reach, m.blast_radius + 3);
+    }
   }
   // The edge of the world: never moves, never burns, never reacts, nothing enters it.
   Props& edge = t.props[kEdge];
@@ -210,6 +274,36 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
 
   t.fire = static_cast<uint8_t>(std::max(fire, 0));
   t.reach = reach + 1;
+
+  // Heat exchange: the pair's conductance is the harmonic mean of their conductivities (heat
+  // crosses both halves in series), at most a quarter of the difference per step so that a
+  // cell with four neighbours never overshoots; each side moves by the other's share of the
+  // capacity.
+  t.heat_a.assign(256 * 256, 0.0f);
+  t.heat_b.assign(256 * 256, 0.0f);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const MaterialDef& ma = defs_[static_cast<size_t>(a)];
+      const MaterialDef& mb = defs_[static_cast<size_t>(b)];
+      const float ka = ma.conductivity, kb = mb.conductivity;
+      if (ka <= 0.0f || kb <= 0.0f) continue;
+      const float f = 0.25f * 2.0f * ka * kb / (ka + kb);
+      const float ca = ma.heat_capacity, cb = mb.heat_capacity;
+      t.heat_a[static_cast<size_t>(a * 256 + b)] = f * cb / (ca + cb);
+      t.heat_b[static_cast<size_t>(a * 256 + b)] = f * ca / (ca + cb);
+    }
+  }
+  t.blasts.assign(11, {});
+  for (int r = 1; r <= 10; ++r) {
+    auto& cells = t.blasts[static_cast<size_t>(r)];
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (dx * dx + dy * dy <= r * r + r && (dx || dy))
+          cells.emplace_back(static_cast<int8_t>(dx), static_cast<int8_t>(dy));
+    std::stable_sort(cells.begin(), cells.end(), [](auto p, auto q) {
+      return p.first * p.first + p.second * p.second > q.first * q.first + q.second * q.second;
+    });
+  }
 
   auto m_viscosity = [&](int id) { return defs_[static_cast<size_t>(id)].viscosity; };
   t.sink.assign(256 * 256, detail::kNever);
@@ -261,6 +355,11 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     rx.a_into = static_cast<int16_t>(product(Where::kReaction, r, "a_into", d.a_into));
     rx.b_into = static_cast<int16_t>(product(Where::kReaction, r, "b_into", d.b_into));
     rx.chance = ToChance(d.chance);
+    if (!(d.min_temperature <= d.max_temperature))
+      Fail(Where::kReaction, r, "min_temperature",
+           "min_temperature must not be above max_temperature");
+    rx.min_t = d.min_temperature;
+    rx.max_t = d.max_temperature;
     list.push_back(rx);
     t.props[static_cast<size_t>(a)].reactive = true;
     // Materials that react meet at their contact; they never pass through each other.

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -58,6 +59,8 @@ struct Grid {
   int w = 0, h = 0, pad = 0, stride = 0;
   std::vector<Cell> storage;
   Cell* origin = nullptr;      // cell (0, 0)
+  std::vector<float> heat;     // temperatures, degrees C, laid out as `storage`
+  float* temp = nullptr;       // temperature of cell (0, 0)
   std::vector<uint8_t> moved;  // one bit per cell: it moved or was made this step
   int moved_stride = 0;        // bytes per row of `moved`
   int cw = 0, ch = 0;          // chunks across and down
@@ -65,6 +68,8 @@ struct Grid {
 
   Cell& At(int x, int y) { return origin[y * stride + x]; }
   const Cell& At(int x, int y) const { return origin[y * stride + x]; }
+  float& T(int x, int y) { return temp[y * stride + x]; }
+  const float& T(int x, int y) const { return temp[y * stride + x]; }
   Chunk& ChunkAt(int cx, int cy) { return chunks[static_cast<size_t>(cy * cw + cx)]; }
 };
 
@@ -133,6 +138,7 @@ class StepContext {
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid_.At(x, y); }
+  float& T(int x, int y) { return grid_.T(x, y); }
   const Props& P(const Cell& c) const { return t.props[c.material]; }
   const Props& P(int x, int y) { return t.props[At(x, y).material]; }
 
@@ -148,6 +154,10 @@ class StepContext {
   void Begin(int x, int y) {
     rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid_.w + x) * 0xd1b54a32d192ed03ULL));
   }
+  /// Keys the random stream of what heat does to cell (x, y), apart from its motion's.
+  void BeginHeat(int x, int y) {
+    rng.Reset(~step_key_ ^ (static_cast<uint64_t>(y * grid_.w + x) * 0x9e3779b97f4a7c15ULL));
+  }
 
   /// A new particle of `material` with a random shade, life and direction. Empty is all zero.
   Cell Fresh(int material) {
@@ -162,14 +172,32 @@ class StepContext {
   }
 
   // -- changes ------------------------------------------------------------------------------
-  /// Exchanges cells (x, y) and (nx, ny); both count as moved this step.
+  /// Exchanges cells (x, y) and (nx, ny), with their temperatures; both count as moved.
   void Swap(int x, int y, int nx, int ny) {
     std::swap(At(x, y), At(nx, ny));
+    std::swap(T(x, y), T(nx, ny));
     SetMoved(x, y);
     SetMoved(nx, ny);
     Changed(std::min(x, nx), std::min(y, ny), std::max(x, nx), std::max(y, ny));
   }
-  /// Replaces cell (x, y) with `c`; the new cell waits for the next step.
+  /// Puts a new particle of `material` at (x, y), at the material's own temperature (a
+  /// flame, a poured particle): it waits for the next step.
+  void Spawn(int x, int y, int material) {
+    Replace(x, y, Fresh(material));
+    T(x, y) = t.props[static_cast<size_t>(material)].temperature;
+  }
+  /// Turns the particle at (x, y) into a new one of `material` (a change of phase, a reaction,
+  /// burning out), keeping its temperature if the new material can have it, else taking the
+  /// new material's own (steam from water on a flame is as hot as steam): a product never
+  /// changes back at once. It waits for the next step.
+  void Become(int x, int y, int material) {
+    Replace(x, y, Fresh(material));
+    const Props& p = t.props[static_cast<size_t>(material)];
+    float& temp = T(x, y);
+    if (temp >= p.hot_at || temp <= p.cold_at || (p.flammable && temp >= p.ignites_at))
+      temp = p.temperature;
+  }
+  /// Replaces cell (x, y) with `c`, keeping its temperature; it waits for the next step.
   void Replace(int x, int y, Cell c) {
     At(x, y) = c;
     SetMoved(x, y);
@@ -242,6 +270,13 @@ void UpdateFire(StepContext& c, int x, int y);
 /// Named behaviours (behaviors.cpp).
 void UpdateSource(StepContext& c, int x, int y);
 void UpdateDrain(StepContext& c, int x, int y);
+/// Heat, for the cell at (x, y), empty or not: exchanges heat with the cells to its right and
+/// below, and applies what their temperatures do to them (heat.cpp).
+void UpdateHeat(StepContext& c, int x, int y);
+/// The effects of (x, y)'s temperature: a phase change, catching fire. True if replaced.
+bool HeatRules(StepContext& c, int x, int y);
+/// The blast of an exploding particle at (x, y).
+void Explode(StepContext& c, int x, int y);
 /// Burning, ignition and reactions, for any cell; returns true if the cell was replaced.
 bool UpdateBurning(StepContext& c, int x, int y);
 bool UpdateReactions(StepContext& c, int x, int y);

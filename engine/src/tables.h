@@ -32,11 +32,16 @@ inline constexpr float kPowderSlide = 0.7f;
 /// Behaviours that data cannot express, named in the materials file.
 enum class Behavior : uint8_t {
   kNone,
-  kSource,  // static; takes on the first material that touches it and pours it out
-  kDrain,   // static; swallows every particle that touches it
+  kSource,   // static; takes on the first material that touches it and pours it out
+  kDrain,    // static; swallows every particle that touches it
+  kExplode,  // on catching fire: a blast that throws particles outward and sets off its kind
 };
 
-/// The compiled form of one material (about 48 bytes). Times over 255 steps are kept in
+/// The least heat flow a pair of cells exchanges, degrees C: below it their temperatures count
+/// as even, so a world whose temperatures have settled sleeps.
+inline constexpr float kHeatQuantum = 0.01f;
+
+/// The compiled form of one material (about 100 bytes). Times over 255 steps are kept in
 /// "ticks" of `scale` steps: the timer drops by one with chance 1/scale each step.
 struct Props {
   Kind kind = Kind::kStatic;
@@ -65,6 +70,17 @@ struct Props {
   Chance flames = kNever;
   Chance decay_yield = kAlways;
   float density = 0.0f;
+  // Heat.
+  bool holds = false;       // holds_temperature
+  bool heat_rules = false;  // has a phase change, an ignition point or holds its temperature
+  uint8_t hot_into = 0, hot_emits = 0, cold_into = 0;  // 0 with hot_at/cold_at = never: empty
+  uint8_t blast = 0;                                   // explode: radius
+  float temperature = 22.0f;
+  float capacity = 1.0f;
+  float hot_at = kNoTemperature, hot_latent = 0.0f;  // hot_at includes the latent heat
+  float cold_at = -kNoTemperature, cold_latent = 0.0f;
+  float ignites_at = kNoTemperature;
+  float burn_temperature = 0.0f;
 };
 
 /// One reaction as the step applies it: partner, products and chance.
@@ -73,6 +89,7 @@ struct Reaction {
   int16_t a_into = -1;  // -1 = unchanged
   int16_t b_into = -1;
   Chance chance = kNever;
+  float min_t = -kNoTemperature, max_t = kNoTemperature;
 };
 
 struct Tables {
@@ -82,6 +99,11 @@ struct Tables {
   std::vector<Chance> rise;                      // [a * 256 + b]: a moving up takes b's place
   std::vector<std::vector<Reaction>> reactions;  // by id of `a`
   uint8_t fire = 0;                              // id that burning cells count as in reactions
+  // Heat exchange of a pair (a above or left of b), by a * 256 + b: the share of their
+  // difference each one moves, so that capacity x change is equal and opposite.
+  std::vector<float> heat_a, heat_b;
+  // The blast's cells, furthest first, by radius: offsets (dx, dy).
+  std::vector<std::vector<std::pair<int8_t, int8_t>>> blasts;
   int reach = 1;  // furthest cell any rule reads from the cell it updates
   Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
   Chance Rise(uint8_t a, uint8_t b) const { return rise[a * 256u + b]; }

@@ -1,5 +1,6 @@
 // World: storage, the step's order over stripes and chunks, painting, hashing and counts.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <thread>
@@ -42,6 +43,9 @@ struct World::Impl {
     g.storage.assign(static_cast<size_t>(g.stride) * static_cast<size_t>(g.h + 2 * g.pad), edge);
     g.origin = g.storage.data() + static_cast<size_t>(g.pad) * g.stride + g.pad;
     for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
+    g.heat.assign(g.storage.size(), 0.0f);
+    g.temp = g.heat.data() + (g.origin - g.storage.data());
+    for (int y = 0; y < g.h; ++y) std::fill_n(&g.T(0, y), g.w, AirTemperature());
     g.moved_stride = (g.w + 7) / 8;
     g.moved.assign(static_cast<size_t>(g.moved_stride) * g.h, 0);
     g.cw = (g.w + kChunkSize - 1) / kChunkSize;
@@ -62,6 +66,7 @@ struct World::Impl {
   }
 
   const detail::Tables& tables() const { return materials->tables(); }
+  float AirTemperature() const { return tables().props[0].temperature; }
 
   /// Marks a box that changed from outside the step (painting), for the next step.
   void MarkOutside(int x0, int y0, int x1, int y1) {
@@ -88,6 +93,12 @@ struct World::Impl {
       return;
     c.Begin(x, y);
     switch (p.behavior) {
+      case detail::Behavior::kExplode:
+        if (self.Burning()) {
+          detail::Explode(c, x, y);
+          return;
+        }
+        break;
       case detail::Behavior::kSource:
         detail::UpdateSource(c, x, y);
         return;
@@ -177,7 +188,20 @@ struct World::Impl {
         st.cells_visited += b.x1 - x;
       }
     }
+    HeatBand(c);
     c.work = c.Bounds();
+  }
+
+  /// Heat, after the band's particles have moved: every cell of the bounds, empty or not,
+  /// bottom row first and left to right, widening with the changes as the motion does.
+  void HeatBand(StepContext& c) {
+    const int reach = c.reach();
+    const int band_x1 = c.band.x1;
+    for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
+      const Rect b = c.Bounds();
+      for (int x = b.x0; x <= std::max(b.x1, std::min(c.changed.x1 + reach, band_x1)); ++x)
+        detail::UpdateHeat(c, x, y);
+    }
   }
 
   void StepOnce() {
@@ -327,6 +351,7 @@ void World::Set(int x, int y, int material) {
   if (!Inside(x, y) || material < 0 || material >= Materials().Size()) return;
   // Keyed by position and a counter of edits, so the same edits give the same cells.
   SetCell(x, y, impl_->FreshOutside(x, y, material, ~impl_->paints));
+  impl_->grid.T(x, y) = impl_->tables().props[static_cast<size_t>(material)].temperature;
   ++impl_->paints;
 }
 
@@ -334,6 +359,70 @@ void World::SetCell(int x, int y, Cell cell) {
   if (!Inside(x, y) || cell.material >= Materials().Size()) return;
   impl_->grid.At(x, y) = cell;
   impl_->MarkOutside(x, y, x, y);
+}
+
+TemperatureView World::Temperatures() const {
+  const detail::Grid& g = impl_->grid;
+  return TemperatureView{g.temp, g.w, g.h, g.stride};
+}
+
+float World::Temperature(int x, int y) const {
+  return impl_->grid.T(x, y);
+}
+
+void World::SetTemperature(int x, int y, float celsius) {
+  if (!Inside(x, y) || std::isnan(celsius)) return;
+  impl_->grid.T(x, y) = std::clamp(celsius, kMinTemperature, kMaxTemperature);
+  impl_->MarkOutside(x, y, x, y);
+}
+
+int64_t World::Heat(int cx, int cy, float degrees, const Brush& brush) {
+  if (std::isnan(degrees) || degrees == 0.0f) return 0;
+  detail::Grid& g = impl_->grid;
+  const int r = std::clamp(brush.radius, 0, kMaxWorldSide);
+  const int x0 = std::max(cx - r, 0), y0 = std::max(cy - r, 0);
+  const int x1 = std::min(cx + r, g.w - 1), y1 = std::min(cy + r, g.h - 1);
+  int64_t changed = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const int dx = x - cx, dy = y - cy;
+      if (!brush.square && dx * dx + dy * dy > r * r + r) continue;
+      float& t = g.T(x, y);
+      const float to = std::clamp(t + degrees, kMinTemperature, kMaxTemperature);
+      if (to == t) continue;
+      t = to;
+      ++changed;
+    }
+  if (changed > 0) impl_->MarkOutside(x0, y0, x1, y1);
+  return changed;
+}
+
+void World::RestoreTemperatures(std::span<const float> celsius) {
+  detail::Grid& g = impl_->grid;
+  if (celsius.size() != static_cast<size_t>(g.w) * g.h)
+    throw std::invalid_argument("a snapshot of " + std::to_string(celsius.size()) +
+                                " temperatures does not fit a world of " + std::to_string(g.w) +
+                                "x" + std::to_string(g.h));
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x) {
+      const float t = celsius[static_cast<size_t>(y) * g.w + x];
+      g.T(x, y) =
+          std::isnan(t) ? impl_->AirTemperature() : std::clamp(t, kMinTemperature, kMaxTemperature);
+    }
+  impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
+}
+
+double World::TotalHeat() const {
+  const detail::Grid& g = impl_->grid;
+  const detail::Tables& t = impl_->tables();
+  double sum = 0.0;
+  for (int y = 0; y < g.h; ++y) {
+    const Cell* row = &g.At(0, y);
+    const float* temp = &g.T(0, y);
+    for (int x = 0; x < g.w; ++x)
+      sum += static_cast<double>(t.props[row[x].material].capacity) * temp[x];
+  }
+  return sum;
 }
 
 namespace {
@@ -371,6 +460,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
         if (!r.Roll(keep)) continue;
       }
       cell = FreshOutside(x, y, material, salt);
+      grid.T(x, y) = tables().props[static_cast<size_t>(material)].temperature;
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);
@@ -471,6 +561,7 @@ uint64_t World::Edits() const {
 void World::Clear() {
   detail::Grid& g = impl_->grid;
   for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
+  for (int y = 0; y < g.h; ++y) std::fill_n(&g.T(0, y), g.w, impl_->AirTemperature());
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
 }
 
@@ -482,9 +573,13 @@ uint64_t World::Hash() const {
   mix(static_cast<uint64_t>(g.h));
   for (int y = 0; y < g.h; ++y) {
     const Cell* row = &g.At(0, y);
+    const float* temp = &g.T(0, y);
     for (int x = 0; x < g.w; ++x) {
       const Cell& c = row[x];
-      mix(c.material | (c.shade << 8) | (c.timer << 16) | (static_cast<uint64_t>(c.state) << 24));
+      uint32_t bits;
+      std::memcpy(&bits, &temp[x], 4);
+      mix(c.material | (c.shade << 8) | (c.timer << 16) | (static_cast<uint64_t>(c.state) << 24) |
+          (static_cast<uint64_t>(bits) << 32));
     }
   }
   return detail::Mix64(h);
@@ -502,8 +597,8 @@ std::vector<int64_t> World::Counts() const {
 
 size_t World::MemoryBytes() const {
   const detail::Grid& g = impl_->grid;
-  return sizeof(Impl) + g.storage.capacity() * sizeof(Cell) + g.moved.capacity() +
-         g.chunks.capacity() * sizeof(Chunk) + impl_->rightward.capacity() +
+  return sizeof(Impl) + g.storage.capacity() * sizeof(Cell) + g.heat.capacity() * sizeof(float) +
+         g.moved.capacity() + g.chunks.capacity() * sizeof(Chunk) + impl_->rightward.capacity() +
          impl_->stripe_stats.capacity() * sizeof(StepStats);
 }
 

@@ -2,6 +2,8 @@
 // types) and keeps every key's line; the engine checks the meaning, and its errors are
 // mapped back to the line that caused them.
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <set>
@@ -18,54 +20,118 @@ namespace {
 
 constexpr size_t kMaxMaterialsFileBytes = 4 << 20;
 
-// TOML allows characters beyond ASCII only inside strings and comments. toml++ 3.3 (Debian
-// 12) reaches __builtin_unreachable() classifying some of them as whitespace elsewhere
-// (found by fuzz/fuzz_materials), so such a character is refused here, before toml++ sees it.
-void CheckNonAsciiPlacement(std::string_view text, const std::string& file) {
+// toml++ 3.3 (Debian 12) reaches __builtin_unreachable() when it asks whether some characters
+// beyond ASCII are whitespace, which it does outside strings and also while it reads on past a
+// malformed value (found by fuzz/fuzz_materials). So toml++ is never shown such a character:
+// in comments they become '?', in "basic strings" \u escapes (which toml++ turns back into the
+// same UTF-8), and anywhere else, including 'literal strings' that have no escapes, they are
+// refused here. Lines stay where they were, so errors still name the right one.
+std::string ToAscii(std::string_view text, const std::string& file) {
+  std::string out;
+  out.reserve(text.size());
   size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;  // a byte order mark
   int line = 1;
+  auto fail = [&](const std::string& what) {
+    throw Error(Error::Kind::kInput, file + ":" + std::to_string(line) + ": " + what);
+  };
   auto at = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
-  auto step = [&] {
+  auto high = [&](size_t k) { return static_cast<unsigned char>(text[k]) >= 0x80; };
+  // The UTF-8 sequence at i, as a \u or \U escape.
+  auto escape = [&] {
+    const auto b = [&](size_t k) { return static_cast<unsigned char>(text[i + k]); };
+    const unsigned char lead = b(0);
+    const int n = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC2 ? 2 : 0;
+    if (n == 0 || lead >= 0xF5 || i + static_cast<size_t>(n) > text.size()) fail("invalid UTF-8");
+    uint32_t cp = lead & (0x7Fu >> n);
+    for (int k = 1; k < n; ++k) {
+      if ((b(static_cast<size_t>(k)) & 0xC0) != 0x80) fail("invalid UTF-8");
+      cp = (cp << 6) | (b(static_cast<size_t>(k)) & 0x3Fu);
+    }
+    if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
+        (cp >= 0xD800 && cp <= 0xDFFF))
+      fail("invalid UTF-8");
+    char buf[16];
+    std::snprintf(buf, sizeof buf, cp > 0xFFFF ? "\\U%08X" : "\\u%04X", cp);
+    out += buf;
+    i += static_cast<size_t>(n);
+  };
+  auto copy = [&] {
     if (text[i] == '\n') ++line;
-    ++i;
+    out += text[i++];
   };
   while (i < text.size()) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const char c = text[i];
     if (c == '#') {
-      while (i < text.size() && text[i] != '\n') ++i;
-    } else if (at("\"\"\"") || at("'''")) {
-      const std::string_view close = text.substr(i, 3);
-      const bool escapes = close[0] == '"';
-      i += 3;
-      while (i < text.size() && !at(close)) {
-        if (escapes && text[i] == '\\' && i + 1 < text.size()) step();
-        step();
-      }
-      i = std::min(i + 3, text.size());
-      for (int extra = 0; extra < 2 && i < text.size() && text[i] == close[0]; ++extra) ++i;
+      for (; i < text.size() && text[i] != '\n'; ++i) out += high(i) ? '?' : text[i];
     } else if (c == '"' || c == '\'') {
-      ++i;
-      while (i < text.size() && text[i] != static_cast<char>(c) && text[i] != '\n') {
-        if (c == '"' && text[i] == '\\' && i + 1 < text.size() && text[i + 1] != '\n') ++i;
-        ++i;
+      const bool multi = at(std::string(3, c));
+      const std::string close(multi ? 3 : 1, c);
+      for (size_t k = 0; k < close.size(); ++k) copy();
+      while (i < text.size() && !at(close) && (multi || text[i] != '\n')) {
+        if (high(i)) {
+          if (c == '\'')
+            fail("a character beyond ASCII in a 'literal string' (write it in a \"string\")");
+          escape();
+        } else if (c == '"' && text[i] == '\\' && i + 1 < text.size() && !high(i + 1) &&
+                   text[i + 1] != '\n') {
+          copy();
+          copy();
+        } else {
+          copy();
+        }
       }
-      if (i < text.size() && text[i] == static_cast<char>(c)) ++i;
-    } else if (c >= 0x80) {
-      throw Error(Error::Kind::kInput,
-                  file + ":" + std::to_string(line) +
-                      ": a character beyond ASCII outside a string or comment");
+      if (at(close))
+        for (size_t k = 0; k < close.size(); ++k) copy();
+      // A multi-line string may end with one or two quotes of its own before the three.
+      for (int extra = 0; multi && extra < 2 && i < text.size() && text[i] == c; ++extra) copy();
+    } else if (high(i)) {
+      fail("a character beyond ASCII outside a string or comment");
     } else {
-      step();
+      copy();
     }
   }
+  return out;
 }
 
-const std::set<std::string_view> kMaterialKeys = {
-    "name",         "description",    "color",      "kind",       "density",  "shade",
-    "glow",         "terminal_speed", "dispersion", "viscosity",  "friction", "settle_time",
-    "flammability", "burn_time",      "flames",     "burns_into", "life",     "decays_into",
-    "decay_yield",  "cure_time",      "cures_into", "behavior",   "rate"};
-const std::set<std::string_view> kReactionKeys = {"a", "b", "a_into", "b_into", "chance"};
+const std::set<std::string_view> kMaterialKeys = {"name",
+                                                  "description",
+                                                  "color",
+                                                  "kind",
+                                                  "density",
+                                                  "shade",
+                                                  "glow",
+                                                  "terminal_speed",
+                                                  "dispersion",
+                                                  "viscosity",
+                                                  "friction",
+                                                  "settle_time",
+                                                  "flammability",
+                                                  "burn_time",
+                                                  "flames",
+                                                  "burns_into",
+                                                  "life",
+                                                  "decays_into",
+                                                  "decay_yield",
+                                                  "cure_time",
+                                                  "cures_into",
+                                                  "behavior",
+                                                  "rate",
+                                                  "blast_radius",
+                                                  "temperature",
+                                                  "conductivity",
+                                                  "heat_capacity",
+                                                  "holds_temperature",
+                                                  "hot_at",
+                                                  "hot_latent",
+                                                  "hot_into",
+                                                  "hot_emits",
+                                                  "cold_at",
+                                                  "cold_latent",
+                                                  "cold_into",
+                                                  "ignites_at",
+                                                  "burn_temperature"};
+const std::set<std::string_view> kReactionKeys = {
+    "a", "b", "a_into", "b_into", "chance", "min_temperature", "max_temperature"};
 
 /// Where each entry and each of its keys sits in the file.
 struct Lines {
@@ -111,7 +177,15 @@ class Reader {
     const toml::node* n = Get(key);
     if (!n) return;
     if (!n->is_number()) Fail(*n, key, "must be a number");
-    out = static_cast<float>(n->value<double>().value_or(0.0));
+    const double v = n->value<double>().value_or(0.0);
+    if (!std::isfinite(v) || std::abs(v) > 1e9) Fail(*n, key, "must be a finite number");
+    out = static_cast<float>(v);
+  }
+  void Bool(const char* key, bool& out) const {
+    const toml::node* n = Get(key);
+    if (!n) return;
+    if (!n->is_boolean()) Fail(*n, key, "must be true or false");
+    out = n->as_boolean()->get();
   }
   void Int(const char* key, int& out) const {
     const toml::node* n = Get(key);
@@ -223,10 +297,10 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
                                                     const std::string& file) {
   if (text.size() > kMaxMaterialsFileBytes)
     throw Error(Error::Kind::kInput, file + ": materials file is larger than 4 MiB");
-  CheckNonAsciiPlacement(text, file);
+  const std::string ascii = ToAscii(text, file);
   toml::table root;
   try {
-    root = toml::parse(text, std::string_view(file));
+    root = toml::parse(ascii, std::string_view(file));
   } catch (const toml::parse_error& e) {
     std::string what(e.description());
     throw Error(Error::Kind::kInput,
@@ -275,6 +349,20 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.String("cures_into", m.cures_into);
       r.String("behavior", m.behavior);
       r.Number("rate", m.rate);
+      r.Int("blast_radius", m.blast_radius);
+      r.Number("temperature", m.temperature);
+      r.Number("conductivity", m.conductivity);
+      r.Number("heat_capacity", m.heat_capacity);
+      r.Bool("holds_temperature", m.holds_temperature);
+      r.Number("hot_at", m.hot_at);
+      r.Number("hot_latent", m.hot_latent);
+      r.String("hot_into", m.hot_into);
+      r.String("hot_emits", m.hot_emits);
+      r.Number("cold_at", m.cold_at);
+      r.Number("cold_latent", m.cold_latent);
+      r.String("cold_into", m.cold_into);
+      r.Number("ignites_at", m.ignites_at);
+      r.Number("burn_temperature", m.burn_temperature);
       Record(material_lines, t, line);
       materials.push_back(std::move(m));
     }
@@ -291,6 +379,8 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.String("a_into", d.a_into);
       r.String("b_into", d.b_into);
       r.Number("chance", d.chance);
+      r.Number("min_temperature", d.min_temperature);
+      r.Number("max_temperature", d.max_temperature);
       Record(reaction_lines, t, line);
       reactions.push_back(std::move(d));
     }

@@ -5,6 +5,7 @@
 #include <zstd.h>
 
 #include <charconv>
+#include <cstring>
 #include <sstream>
 
 #include "sandfall/io.h"
@@ -22,29 +23,38 @@ size_t History::Bytes() const {
   return n;
 }
 
+// A snapshot: the cells, then the temperatures, compressed together.
 std::vector<uint8_t> History::Snapshot(const World& world) const {
   CellView view = world.Cells();
-  std::vector<Cell> cells;
-  cells.reserve(static_cast<size_t>(view.width) * view.height);
+  TemperatureView heat = world.Temperatures();
+  const size_t count = static_cast<size_t>(view.width) * view.height;
+  std::vector<uint8_t> raw(count * (sizeof(Cell) + sizeof(float)));
+  uint8_t* cells = raw.data();
+  uint8_t* temps = raw.data() + count * sizeof(Cell);
   for (int y = 0; y < view.height; ++y) {
-    std::span<const Cell> row = view.Row(y);
-    cells.insert(cells.end(), row.begin(), row.end());
+    const size_t at = static_cast<size_t>(y) * view.width;
+    std::memcpy(cells + at * sizeof(Cell), view.Row(y).data(), view.Row(y).size_bytes());
+    std::memcpy(temps + at * sizeof(float), heat.Row(y).data(), heat.Row(y).size_bytes());
   }
-  const size_t raw = cells.size() * sizeof(Cell);
-  std::vector<uint8_t> out(ZSTD_compressBound(raw));
-  const size_t n = ZSTD_compress(out.data(), out.size(), cells.data(), raw, 1);
+  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
+  const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), 1);
   if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "undo: compression failed");
   out.resize(n);
   return out;
 }
 
 void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
-  std::vector<Cell> cells(static_cast<size_t>(world.Width()) * world.Height());
-  const size_t n =
-      ZSTD_decompress(cells.data(), cells.size() * sizeof(Cell), snapshot.data(), snapshot.size());
-  if (ZSTD_isError(n) || n != cells.size() * sizeof(Cell))
+  const size_t count = static_cast<size_t>(world.Width()) * world.Height();
+  std::vector<uint8_t> raw(count * (sizeof(Cell) + sizeof(float)));
+  const size_t n = ZSTD_decompress(raw.data(), raw.size(), snapshot.data(), snapshot.size());
+  if (ZSTD_isError(n) || n != raw.size())
     throw Error(Error::Kind::kSystem, "undo: a snapshot does not fit this world");
+  std::vector<Cell> cells(count);
+  std::vector<float> temps(count);
+  std::memcpy(cells.data(), raw.data(), count * sizeof(Cell));
+  std::memcpy(temps.data(), raw.data() + count * sizeof(Cell), count * sizeof(float));
   world.Restore(cells);
+  world.RestoreTemperatures(temps);
 }
 
 void History::Trim() {

@@ -16,6 +16,7 @@ namespace {
 
 constexpr size_t kMaxSaveBytes = size_t{1} << 30;  // a full 8192x8192 world packs far smaller
 constexpr int kMaxNames = 255;
+constexpr uint32_t kBytesPerCell = 8;  // material, shade, timer, state, temperature (float)
 
 /// A 64-bit checksum of the bytes (FNV-1a over 8-byte words, then mixed).
 uint64_t Checksum(std::span<const uint8_t> bytes) {
@@ -97,16 +98,27 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
   // Planes: every cell's material, then every shade, timer and state. Materials come in long
   // runs and most timers and states are zero, so each plane packs far better than the cells
   // interleaved would.
-  auto raw = std::make_unique_for_overwrite<uint8_t[]>(cells * 4);
+  // Then every temperature, as a little-endian IEEE float.
+  const size_t raw_size = cells * kBytesPerCell;
+  auto raw = std::make_unique_for_overwrite<uint8_t[]>(raw_size);
   uint8_t* plane[4] = {raw.get(), raw.get() + cells, raw.get() + 2 * cells, raw.get() + 3 * cells};
+  uint8_t* temps = raw.get() + 4 * cells;
   CellView view = world.Cells();
+  TemperatureView heat = world.Temperatures();
   size_t i = 0;
-  for (int y = 0; y < view.height; ++y)
+  for (int y = 0; y < view.height; ++y) {
+    std::span<const float> trow = heat.Row(y);
+    size_t x = 0;
     for (const Cell& c : view.Row(y)) {
       plane[0][i] = c.material, plane[1][i] = c.shade, plane[2][i] = c.timer;
       plane[3][i] = c.state;
+      uint32_t bits;
+      std::memcpy(&bits, &trow[x++], 4);
+      for (int b = 0; b < 4; ++b)
+        temps[i * 4 + static_cast<size_t>(b)] = static_cast<uint8_t>(bits >> (8 * b));
       ++i;
     }
+  }
 
   Writer w;
   w.Bytes(kSaveMagic, sizeof kSaveMagic);
@@ -122,15 +134,15 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
     w.U8(static_cast<uint8_t>(name.size()));
     w.Bytes(name.data(), name.size());
   }
-  w.U32(4);  // bytes per cell: material, shade, timer, state
-  w.U64(cells * 4);
+  w.U32(kBytesPerCell);  // material, shade, timer, state, temperature
+  w.U64(raw_size);
   // The compressed size goes here once it is known; the frame is written in place after it.
   const size_t size_at = w.out.size();
   w.U64(0);
   const size_t header = w.out.size();
-  w.out.resize(header + ZSTD_compressBound(cells * 4));
+  w.out.resize(header + ZSTD_compressBound(raw_size));
   const size_t n =
-      ZSTD_compress(w.out.data() + header, w.out.size() - header, raw.get(), cells * 4, 3);
+      ZSTD_compress(w.out.data() + header, w.out.size() - header, raw.get(), raw_size, 3);
   if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
   w.out.resize(header + n);
   for (int b = 0; b < 8; ++b)
@@ -169,11 +181,13 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     names.emplace_back(s.begin(), s.end());
   }
   const uint64_t per_cell = r.Le(4, "the header");
-  if (per_cell != 4) r.Fail("bad cell size " + std::to_string(per_cell));
+  // Versions 1 and 2 had no temperatures.
+  const uint64_t want_per_cell = version < 3 ? 4 : kBytesPerCell;
+  if (per_cell != want_per_cell) r.Fail("bad cell size " + std::to_string(per_cell));
   const uint64_t raw_size = r.Le(8, "the header"), packed_size = r.Le(8, "the header");
-  if (raw_size != width * height * 4)
+  if (raw_size != width * height * per_cell)
     r.Fail("the payload holds " + std::to_string(raw_size) + " bytes, not the " +
-           std::to_string(width * height * 4) + " a " + std::to_string(width) + "x" +
+           std::to_string(width * height * per_cell) + " a " + std::to_string(width) + "x" +
            std::to_string(height) + " world needs");
   if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
   if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
@@ -187,9 +201,10 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   const unsigned long long content = ZSTD_getFrameContentSize(packed.data(), packed.size());
   if (content != raw_size) r.Fail("the payload does not hold the world's cells");
   const size_t cell_count = static_cast<size_t>(width * height);
-  auto raw = std::make_unique_for_overwrite<uint8_t[]>(cell_count * 4);
-  const size_t got = ZSTD_decompress(raw.get(), cell_count * 4, packed.data(), packed.size());
-  if (ZSTD_isError(got) || got != cell_count * 4) r.Fail("the payload does not decompress");
+  auto raw = std::make_unique_for_overwrite<uint8_t[]>(static_cast<size_t>(raw_size));
+  const size_t got =
+      ZSTD_decompress(raw.get(), static_cast<size_t>(raw_size), packed.data(), packed.size());
+  if (ZSTD_isError(got) || got != raw_size) r.Fail("the payload does not decompress");
 
   // Materials by name: the saved ids become the current table's. What a cell's other fields
   // may hold depends on its material in the current table; what it may not is cleared.
@@ -247,8 +262,26 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   def.width = static_cast<int>(width);
   def.height = static_cast<int>(height);
   def.seed = seed;
+  // Temperatures: as saved, each checked; before version 3, each material's own.
+  std::vector<float> temps(cell_count);
+  const MaterialTable& now = *def.materials;
+  for (size_t i = 0; i < cell_count; ++i) {
+    if (version < 3) {
+      temps[i] = now.Def(cells[i].material).temperature;
+      continue;
+    }
+    const uint8_t* b = &raw[4 * cell_count + i * 4];
+    const uint32_t bits = b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<uint32_t>(b[3]) << 24);
+    float t;
+    std::memcpy(&t, &bits, 4);
+    if (!(t >= kMinTemperature && t <= kMaxTemperature))
+      r.Fail("cell " + std::to_string(i) + " has temperature " + std::to_string(t) +
+             ", outside -273 .. 9999 C");
+    temps[i] = t;
+  }
   World world(def);
   world.Restore(cells, step, edits);
+  world.RestoreTemperatures(temps);
   return world;
 }
 

@@ -47,6 +47,23 @@ void ExpectValid(const World& world, uint64_t step) {
   ASSERT_EQ(world.Particles(), total - counts[0]);
 }
 
+/// Where two worlds of the same size first differ, for a failure message.
+std::string FirstDifference(const World& a, const World& b) {
+  for (int y = 0; y < a.Height(); ++y)
+    for (int x = 0; x < a.Width(); ++x) {
+      const Cell &ca = a.At(x, y), &cb = b.At(x, y);
+      if (ca == cb && a.Temperature(x, y) == b.Temperature(x, y)) continue;
+      auto show = [&](const World& w, const Cell& c) {
+        return w.Materials().Def(c.material).name + " " + std::to_string(c.shade) + "/" +
+               std::to_string(c.timer) + "/" + std::to_string(c.state) + " at " +
+               std::to_string(w.Temperature(x, y)) + " C";
+      };
+      return "(" + std::to_string(x) + ", " + std::to_string(y) + "): " + show(a, ca) + " vs " +
+             show(b, cb);
+    }
+  return "no cell differs";
+}
+
 /// Random edits, the same for both worlds of a run.
 class Painter {
  public:
@@ -127,7 +144,7 @@ void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64
       ASSERT_EQ(a.Counts(), before) << "counts changed in step " << a.StepCount();
     }
     ASSERT_EQ(a.Hash(), b.Hash()) << "the two runs parted in step " << a.StepCount() << " at "
-                                  << size.w << "x" << size.h;
+                                  << size.w << "x" << size.h << ": " << FirstDifference(a, b);
   }
   ASSERT_NO_FATAL_FAILURE(ExpectValid(b, b.StepCount()));
 }

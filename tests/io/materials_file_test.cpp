@@ -232,21 +232,27 @@ TEST(MaterialsFile, UnterminatedStringNamesTheLine) {
 }
 
 TEST(MaterialsFile, NonAsciiIsFineInStringsAndComments) {
-  std::string text = "# caf\xc3\xa9\n" + std::string(kBase) +
-                     "description = \"caf\xc3\xa9 \\\" \xe2\x80\x83\"\n# \xc3\xa9\n";
+  std::string text =
+      "# caf\xc3\xa9\n" + std::string(kBase) +
+      "description = \"caf\xc3\xa9 \\\" \xe2\x80\x83 \xf0\x9f\x94\xa5\"\n# \xc3\xa9\n";
   text += "[[material]]\nname = 'glass'\ncolor = \"#ffffff\"\nkind = \"static\"\n";
-  text += "description = '''caf\xc3\xa9\n\xc3\xa9'''\n";
+  text += "description = \"\"\"caf\xc3\xa9\n\xc3\xa9\"\"\"\n";
   auto table = ParseMaterials(text, "ok.toml");
-  EXPECT_EQ(table->Def(table->Find("sand")).description, "caf\xc3\xa9 \" \xe2\x80\x83");
+  EXPECT_EQ(table->Def(table->Find("sand")).description,
+            "caf\xc3\xa9 \" \xe2\x80\x83 \xf0\x9f\x94\xa5");
   EXPECT_EQ(table->Def(table->Find("glass")).description, "caf\xc3\xa9\n\xc3\xa9");
 }
 
 TEST(MaterialsFile, NonAsciiOutsideAStringNamesTheLine) {
-  // Once a crash found by fuzz/fuzz_materials: toml++ 3.3 reached __builtin_unreachable().
+  // Once crashes found by fuzz/fuzz_materials: toml++ 3.3 reached __builtin_unreachable().
   ExpectError("[[ma\xd1\xb9terial]]\nname = 1\n", 1, {"beyond ASCII"});
   ExpectError(std::string(kBase) + "shade = 0.2 \xe3\x80\x80\n", 11, {"beyond ASCII"});
   ExpectError(std::string(kBase) + "description = \"\"\"a\n\"\"\" \xc3\xa9\n", 12,
               {"beyond ASCII"});
+  ExpectError(std::string(kBase) + "description = 'caf\xc3\xa9'\n", 11, {"literal string"});
+  ExpectError(std::string(kBase) + "description = \"caf\xc3\"\n", 11, {"invalid UTF-8"});
+  // A malformed value that toml++ reads on past its quotes: an error, not a crash.
+  ExpectError(std::string(kBase) + "shade = 15T\"\"\"\xc9\xaf\"\"\"\n", 11, {});
 }
 
 TEST(MaterialsFile, UnknownKeyNamesTheKeyAndEntry) {

@@ -180,7 +180,7 @@ TEST(Save, AnOutOfRangeMaterialIsRefused) {
   def.materials = table;
   def.width = def.height = 4;
   World v(def);
-  v.Set(0, 0, Id("drain"));  // the last material
+  v.Set(0, 0, Materials()->Size() - 1);  // the last material
   std::vector<uint8_t> c = io::EncodeWorld(v);
   const size_t count_at = 8 + 4 + 8 + 24;
   c[count_at] = static_cast<uint8_t>(c[count_at] - 1);

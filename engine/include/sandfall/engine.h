@@ -1,7 +1,8 @@
 // sandfall engine: the one public header. A World of cells, its materials and its step.
 //
 // Units: lengths in cells, time in steps (60 steps = 1 s of game time), densities in kg/m^3
-// (empty cells hold air at 1.2), chances are probabilities per step in [0, 1].
+// (empty cells hold air at 1.2), temperatures in degrees Celsius, chances are probabilities
+// per step in [0, 1].
 //
 // [SECTION] Limits
 // [SECTION] Cells
@@ -22,11 +23,14 @@ namespace sandfall {
 // [SECTION] Limits
 //-----------------------------------------------------------------------------
 
-inline constexpr int kMaxWorldSide = 8192;  ///< largest width or height, cells
-inline constexpr int kChunkSize = 64;       ///< side of a chunk, cells
-inline constexpr int kMaxReach = 16;        ///< furthest a particle moves in one step, cells
-inline constexpr int kMaxMaterials = 255;   ///< ids 0..254; 255 marks the world's edge
-inline constexpr uint8_t kEdge = 255;       ///< material id read beyond the world's edge
+inline constexpr int kMaxWorldSide = 8192;         ///< largest width or height, cells
+inline constexpr int kChunkSize = 64;              ///< side of a chunk, cells
+inline constexpr int kMaxReach = 16;               ///< furthest a particle moves in one step, cells
+inline constexpr int kMaxMaterials = 255;          ///< ids 0..254; 255 marks the world's edge
+inline constexpr uint8_t kEdge = 255;              ///< material id read beyond the world's edge
+inline constexpr float kMinTemperature = -273.0f;  ///< coldest a cell can be, degrees C
+inline constexpr float kMaxTemperature = 9999.0f;  ///< hottest a cell can be, degrees C
+inline constexpr float kNoTemperature = 1e9f;      ///< "never" for the temperature thresholds
 
 //-----------------------------------------------------------------------------
 // [SECTION] Cells
@@ -102,17 +106,39 @@ struct MaterialDef {
   float decay_yield = 1.0f;     ///< 0..1: share of expiring particles that become decays_into
   int cure_time = 0;            ///< steps at rest before a liquid sets (0 = never)
   std::string cures_into;       ///< what it sets into
-  std::string behavior;         ///< a named behaviour in code: "" (none), "source" or "drain"
+  std::string behavior;         ///< a named behaviour in code: "", "source", "drain", "explode"
   float rate = 0.5f;            ///< 0..1: chance per step per free neighbour a source pours
+  int blast_radius = 0;         ///< explode: cells the blast reaches, 1..12
+
+  // Heat. A particle's heat is heat_capacity x temperature; neighbours exchange heat at a rate
+  // set by both conductivities, so a closed world keeps its total heat.
+  float temperature = 22.0f;       ///< of a new particle (empty: the air's)
+  float conductivity = 0.2f;       ///< 0..1: share of a temperature difference evened out per step
+  float heat_capacity = 1.0f;      ///< heat per degree, relative (water 4)
+  bool holds_temperature = false;  ///< keeps `temperature` whatever touches it (heater, cooler)
+  // Phase changes, with hysteresis and latent heat: at or above hot_at + hot_latent the
+  // particle becomes hot_into, hot_latent degrees cooler (the heat it took to change); at or
+  // below cold_at - cold_latent it becomes cold_into, cold_latent degrees warmer.
+  float hot_at = kNoTemperature;
+  float hot_latent = 0.0f;
+  std::string hot_into;
+  std::string hot_emits;  ///< also put into a free neighbour, which the change waits for
+  float cold_at = -kNoTemperature;
+  float cold_latent = 0.0f;
+  std::string cold_into;
+  float ignites_at = kNoTemperature;  ///< a flammable particle this hot catches fire by itself
+  float burn_temperature = 0.0f;      ///< burning (or fire) stays at least this hot
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
 /// `a` becomes `a_into` and `b` becomes `b_into`. A burning cell counts as `fire`; if it
 /// would be replaced as fire, its flame goes out instead.
 struct ReactionDef {
-  std::string a, b;            ///< the two materials; checked by each cell of `a`
-  std::string a_into, b_into;  ///< their products ("" = unchanged)
-  float chance = 1.0f;         ///< 0..1 per step per touching pair
+  std::string a, b;                         ///< the two materials; checked by each cell of `a`
+  std::string a_into, b_into;               ///< their products ("" = unchanged)
+  float chance = 1.0f;                      ///< 0..1 per step per touching pair
+  float min_temperature = -kNoTemperature;  ///< only when a's cell is at least this hot
+  float max_temperature = kNoTemperature;   ///< ... and at most this hot
 };
 
 /// A bad material list: which entry, which key, and what is wrong with it.
@@ -170,6 +196,16 @@ struct WorldDef {
 
 /// The defaults: a 600x600 world, seed 1, one thread, sleeping chunks, no materials set.
 WorldDef DefaultWorldDef();
+
+/// A read-only view of the temperatures, laid out as the cells.
+struct TemperatureView {
+  const float* origin;
+  int width, height, stride;
+  float At(int x, int y) const { return origin[y * stride + x]; }
+  std::span<const float> Row(int y) const {
+    return {origin + y * stride, static_cast<size_t>(width)};
+  }
+};
 
 /// A read-only view of the cells, row by row; row 0 is the top.
 struct CellView {
@@ -236,8 +272,20 @@ class World {
   /// Flood fill: the 4-connected region of cells of the same material as (x, y) becomes
   /// `material`. Returns the number of cells changed.
   int64_t Fill(int x, int y, int material);
-  /// Empties every cell.
+  /// Empties every cell (the air at its initial temperature).
   void Clear();
+
+  TemperatureView Temperatures() const;   ///< all temperatures, degrees C
+  float Temperature(int x, int y) const;  ///< one cell's; (x, y) must be inside
+  /// Sets one cell's temperature (clamped to kMinTemperature..kMaxTemperature).
+  void SetTemperature(int x, int y, float celsius);
+  /// Adds `degrees` (negative cools) to the cells of one dab of `brush` around (cx, cy).
+  /// Returns the number of cells changed.
+  int64_t Heat(int cx, int cy, float degrees, const Brush& brush);
+  /// Replaces every temperature, row by row (Width() * Height() of them).
+  void RestoreTemperatures(std::span<const float> celsius);
+  /// Sum over the cells of heat capacity x temperature (degrees C).
+  double TotalHeat() const;
   /// Replaces every cell, row by row from the top (Width() * Height() of them), as in a
   /// snapshot; throws std::invalid_argument on a wrong count or an unknown material.
   void Restore(std::span<const Cell> cells);

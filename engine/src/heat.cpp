@@ -1,0 +1,150 @@
+// Heat: neighbours exchange heat in pairs, so the total is kept; temperatures change phases,
+// set things alight, and blasts throw particles outward.
+//
+// Each cell, empty or not, exchanges with the cell to its right and the one below it, once a
+// step, after the band's particles have moved. A pair whose flow would be under kHeatQuantum
+// counts as even and is left alone, which is what lets a settled world sleep: a cell outside
+// every marked rectangle has no uneven pair, because every change of temperature marks the
+// cells around it like any other change.
+#include <cmath>
+
+#include "step.h"
+
+namespace sandfall::detail {
+namespace {
+
+constexpr int kAround[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+
+/// Evens out the temperatures of (ax, ay) and (bx, by) by their conductance; true if it did.
+inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
+  float& ta = c.T(ax, ay);
+  float& tb = c.T(bx, by);
+  const float d = ta - tb;
+  if (d == 0.0f) return false;
+  const size_t k = c.At(ax, ay).material * 256u + c.At(bx, by).material;
+  const float wa = c.t.heat_a[k], wb = c.t.heat_b[k];
+  if (std::abs(d) * (wa + wb) < kHeatQuantum) return false;
+  ta -= d * wa;
+  tb += d * wb;
+  c.Changed(ax, ay, bx, by);
+  return true;
+}
+
+/// Sets the particle at (x, y) burning, as a flame would.
+void Kindle(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const Props& p = c.P(self);
+  self.state |= Cell::kBurning;
+  self.timer = static_cast<uint8_t>(c.rng.Range(p.burn_min, p.burn_max));
+  c.Changed(x, y, x, y);
+}
+
+}  // namespace
+
+bool HeatRules(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const Props& p = c.P(self);
+  float& t = c.T(x, y);
+  // Each change draws from the cell's own stream: it may happen while another cell is updated.
+  if (t >= p.hot_at) {
+    c.BeginHeat(x, y);
+    if (p.hot_emits != 0) {
+      // What it gives off needs room beside it: the first free neighbour, from a random one.
+      const int start = c.rng.Range(0, 3);
+      int free = -1;
+      for (int i = 0; i < 4 && free < 0; ++i) {
+        const auto& d = kAround[(start + i) & 3];
+        if (c.At(x + d[0], y + d[1]).material == 0) free = (start + i) & 3;
+      }
+      if (free < 0) return false;
+      const int ex = x + kAround[free][0], ey = y + kAround[free][1];
+      c.T(ex, ey) = t - p.hot_latent;
+      c.Become(ex, ey, p.hot_emits);
+    }
+    t -= p.hot_latent;
+    c.Become(x, y, p.hot_into);
+    return true;
+  }
+  if (t <= p.cold_at) {
+    c.BeginHeat(x, y);
+    t += p.cold_latent;
+    c.Become(x, y, p.cold_into);
+    return true;
+  }
+  if (t >= p.ignites_at && !self.Burning() && (p.flammable || p.behavior == Behavior::kExplode)) {
+    // Catching fire needs air (or a flame) beside it, or to be a gas: hot wood under water
+    // stays out.
+    bool air = p.kind == Kind::kGas;
+    for (const auto& d : kAround) {
+      const Props& n = c.P(x + d[0], y + d[1]);
+      air = air || n.kind == Kind::kEmpty || n.kind == Kind::kFire;
+    }
+    if (!air) return false;
+    c.BeginHeat(x, y);
+    Kindle(c, x, y);
+  }
+  return false;
+}
+
+void UpdateHeat(StepContext& c, int x, int y) {
+  const Cell& self = c.At(x, y);
+  if (c.t.props[self.material].heat_rules) {
+    const Props& p = c.P(self);
+    float& t = c.T(x, y);
+    if (p.holds && t != p.temperature) {
+      t = p.temperature;
+      c.Changed(x, y, x, y);
+    }
+    HeatRules(c, x, y);
+  }
+  if (Exchange(c, x, y, x + 1, y)) {
+    HeatRules(c, x, y);
+    HeatRules(c, x + 1, y);
+  }
+  if (Exchange(c, x, y, x, y + 1)) {
+    HeatRules(c, x, y);
+    HeatRules(c, x, y + 1);
+  }
+}
+
+void Explode(StepContext& c, int x, int y) {
+  const Props& p = c.P(c.At(x, y));
+  const int r = p.blast;
+  const float heat = p.burn_temperature;
+  c.Spawn(x, y, c.t.fire);
+  c.T(x, y) = std::max(c.T(x, y), heat);
+  for (const auto& [dx, dy] : c.t.blasts[static_cast<size_t>(r)]) {
+    const int nx = x + dx, ny = y + dy;
+    Cell& n = c.At(nx, ny);
+    if (n.material == kEdge) continue;
+    const Props& np = c.P(n);
+    const float dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
+    const float near = 1.0f - dist / static_cast<float>(r + 1);
+    float& t = c.T(nx, ny);
+    t = std::max(t, heat * near);
+    if (np.behavior == Behavior::kExplode) {
+      if (!n.Burning()) Kindle(c, nx, ny);  // sets off its neighbours next step
+    } else if ((np.kind == Kind::kPowder || np.kind == Kind::kLiquid || np.kind == Kind::kGas) &&
+               !c.Moved(nx, ny)) {
+      // Thrown outward along its ray, as far as the free cells beyond it let it.
+      const int push = 1 + c.rng.Range(0, r - static_cast<int>(dist) + 1);
+      int tx = -1, ty = -1;
+      for (int s = 1; s <= push; ++s) {
+        const float k = (dist + static_cast<float>(s)) / dist;
+        const int px = x + static_cast<int>(std::lround(static_cast<float>(dx) * k));
+        const int py = y + static_cast<int>(std::lround(static_cast<float>(dy) * k));
+        if (c.At(px, py).material != 0) break;
+        tx = px, ty = py;
+      }
+      if (tx >= 0) c.Swap(nx, ny, tx, ty);
+    } else if (n.material == 0 && dist < 0.7f * static_cast<float>(r) && c.rng.Bit()) {
+      c.Spawn(nx, ny, c.t.fire);
+      c.T(nx, ny) = std::max(c.T(nx, ny), heat * near);
+    } else if (np.flammable && !n.Burning()) {
+      Kindle(c, nx, ny);
+    }
+  }
+  c.Changed(x - r - 2, y - r - 2, x + r + 2, y + r + 2);
+}
+
+}  // namespace sandfall::detail
