@@ -24,8 +24,9 @@ inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
   const size_t k = c.At(ax, ay).material * 256u + c.At(bx, by).material;
   const float wa = c.t.heat_a[k], wb = c.t.heat_b[k];
   if (std::abs(d) * (wa + wb) < kHeatQuantum) return false;
-  ta -= d * wa;
-  tb += d * wb;
+  // A heater or cooler holds its temperature whatever it gives or takes.
+  if (!c.t.props[c.At(ax, ay).material].holds) ta -= d * wa;
+  if (!c.t.props[c.At(bx, by).material].holds) tb += d * wb;
   c.Changed(ax, ay, bx, by);
   return true;
 }
@@ -49,17 +50,17 @@ bool HeatRules(StepContext& c, int x, int y) {
   if (t >= p.hot_at) {
     c.BeginHeat(x, y);
     if (p.hot_emits != 0) {
-      // What it gives off needs room beside it: the first free neighbour, from a random one.
+      // What it gives off goes into a free neighbour (the first from a random one); with no
+      // room beside it, it escapes unseen, as vapour does through sand.
       const int start = c.rng.Range(0, 3);
-      int free = -1;
-      for (int i = 0; i < 4 && free < 0; ++i) {
+      for (int i = 0; i < 4; ++i) {
         const auto& d = kAround[(start + i) & 3];
-        if (c.At(x + d[0], y + d[1]).material == 0) free = (start + i) & 3;
+        const int ex = x + d[0], ey = y + d[1];
+        if (c.At(ex, ey).material != 0) continue;
+        c.T(ex, ey) = t - p.hot_latent;
+        c.Become(ex, ey, p.hot_emits);
+        break;
       }
-      if (free < 0) return false;
-      const int ex = x + kAround[free][0], ey = y + kAround[free][1];
-      c.T(ex, ey) = t - p.hot_latent;
-      c.Become(ex, ey, p.hot_emits);
     }
     t -= p.hot_latent;
     c.Become(x, y, p.hot_into);
@@ -74,7 +75,8 @@ bool HeatRules(StepContext& c, int x, int y) {
   if (t >= p.ignites_at && !self.Burning() && (p.flammable || p.behavior == Behavior::kExplode)) {
     // Catching fire needs air (or a flame) beside it, or to be a gas: hot wood under water
     // stays out.
-    bool air = p.kind == Kind::kGas;
+    // What explodes carries what it burns with.
+    bool air = p.kind == Kind::kGas || p.behavior == Behavior::kExplode;
     for (const auto& d : kAround) {
       const Props& n = c.P(x + d[0], y + d[1]);
       air = air || n.kind == Kind::kEmpty || n.kind == Kind::kFire;
@@ -126,8 +128,9 @@ void Explode(StepContext& c, int x, int y) {
       if (!n.Burning()) Kindle(c, nx, ny);  // sets off its neighbours next step
     } else if ((np.kind == Kind::kPowder || np.kind == Kind::kLiquid || np.kind == Kind::kGas) &&
                !c.Moved(nx, ny)) {
-      // Thrown outward along its ray, as far as the free cells beyond it let it.
-      const int push = 1 + c.rng.Range(0, r - static_cast<int>(dist) + 1);
+      // Thrown outward along its ray, as far as the free cells beyond it let it, up to three
+      // cells past the blast's edge (the furthest cells go first and make room).
+      const int push = std::max(1, r + 3 - static_cast<int>(dist) - c.rng.Range(0, 1));
       int tx = -1, ty = -1;
       for (int s = 1; s <= push; ++s) {
         const float k = (dist + static_cast<float>(s)) / dist;
@@ -144,7 +147,7 @@ void Explode(StepContext& c, int x, int y) {
       Kindle(c, nx, ny);
     }
   }
-  c.Changed(x - r - 2, y - r - 2, x + r + 2, y + r + 2);
+  c.Changed(x - r - 3, y - r - 3, x + r + 3, y + r + 3);
 }
 
 }  // namespace sandfall::detail

@@ -263,7 +263,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (m.behavior == "explode") {
       p.behavior = detail::Behavior::kExplode;
       p.blast = static_cast<uint8_t>(m.blast_radius);
-      reach = std::max(reach, m.blast_radius + 3);
+      reach = std::max(reach, m.blast_radius + 4);
     }
   }
   // The edge of the world: never moves, never burns, never reacts, nothing enters it.
