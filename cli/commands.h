@@ -26,6 +26,7 @@ struct RunOptions {
   bool no_sleep = false;
   std::string materials;
   std::string out, out_scene, gif, save;
+  std::string view = "materials";  // or "heat", for --out
   bool drop_unknown = false;
   int every = 4;
   bool stats = false;

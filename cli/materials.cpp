@@ -1,4 +1,5 @@
 // `sandfall materials`: the material table, as a text table or as JSON with every field.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -53,11 +54,37 @@ int Materials(const MaterialsOptions& o) {
       j["cures_into"] = m.cures_into;
       j["behavior"] = m.behavior;
       j["rate"] = m.rate;
+      j["blast_radius"] = m.blast_radius;
+      j["temperature"] = m.temperature;
+      j["conductivity"] = m.conductivity;
+      j["heat_capacity"] = m.heat_capacity;
+      j["holds_temperature"] = m.holds_temperature;
+      // Thresholds that never happen are null.
+      auto degrees = [](float t) {
+        return std::abs(t) >= kNoTemperature ? nlohmann::ordered_json() : nlohmann::ordered_json(t);
+      };
+      j["hot_at"] = degrees(m.hot_at);
+      j["hot_latent"] = m.hot_latent;
+      j["hot_into"] = m.hot_into;
+      j["hot_emits"] = m.hot_emits;
+      j["cold_at"] = degrees(m.cold_at);
+      j["cold_latent"] = m.cold_latent;
+      j["cold_into"] = m.cold_into;
+      j["ignites_at"] = degrees(m.ignites_at);
+      j["burn_temperature"] = m.burn_temperature;
       nlohmann::ordered_json reactions = nlohmann::ordered_json::array();
       for (const ReactionDef& r : table->Reactions()) {
         if (r.a != m.name) continue;
-        reactions.push_back(
-            {{"with", r.b}, {"into", r.a_into}, {"other_into", r.b_into}, {"chance", r.chance}});
+        auto degrees = [](float t) {
+          return std::abs(t) >= kNoTemperature ? nlohmann::ordered_json()
+                                               : nlohmann::ordered_json(t);
+        };
+        reactions.push_back({{"with", r.b},
+                             {"into", r.a_into},
+                             {"other_into", r.b_into},
+                             {"chance", r.chance},
+                             {"min_temperature", degrees(r.min_temperature)},
+                             {"max_temperature", degrees(r.max_temperature)}});
       }
       j["reactions"] = reactions;
       out.push_back(j);

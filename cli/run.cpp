@@ -32,6 +32,11 @@ void AddRun(CLI::App& app, RunOptions& o) {
       ->check(CLI::Range(0, 64));
   cmd->add_option("--materials", o.materials, "materials file to use instead of the built-in one");
   cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
+  cmd->add_option("--view", o.view,
+                  "what --out shows: materials, or heat (temperature from -60 C blue, 0 cyan, "
+                  "22 grey, 100 green, 300 yellow, 800 orange to 1500 C white; legend at the "
+                  "bottom)")
+      ->check(CLI::IsMember({"materials", "heat"}));
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);
   cmd->add_flag("--stats", o.stats,
@@ -117,7 +122,9 @@ int Run(const RunOptions& o) {
 
   if (!o.out.empty()) {
     io::Image image(world.Width(), world.Height());
-    render::Render(world, image.rgba);
+    render::RenderOptions view;
+    if (o.view == "heat") view.view = render::View::kHeat;
+    render::Render(world, image.rgba, view);
     io::WritePng(o.out, image);
   }
   if (!o.out_scene.empty()) io::WritePng(o.out_scene, io::SceneImage(world));

@@ -38,6 +38,20 @@ Rgb FlameColor(float heat) {
   return Lerp(stops[i], stops[i + 1], heat - static_cast<float>(i));
 }
 
+/// Incandescence: what a hot body's own light adds, by temperature. Nothing below about
+/// 480 C (the Draper point, where everything starts to glow dull red), then red, orange,
+/// yellow, and near white by 1500 C. Returns the colour and how much of it shows.
+std::pair<Rgb, float> Incandescence(float celsius) {
+  if (celsius < 480.0f) return {{0, 0, 0}, 0.0f};
+  const float heat = std::clamp((celsius - 480.0f) / 1020.0f, 0.0f, 1.0f);
+  return {FlameColor(0.15f + 0.85f * heat), std::min(1.0f, 0.35f + 0.9f * heat)};
+}
+
+constexpr HeatStop kHeatStops[] = {
+    {-60.0f, 0x2030c0}, {0.0f, 0x40b0ff},   {22.0f, 0x283040},   {100.0f, 0x30c050},
+    {300.0f, 0xf0e040}, {800.0f, 0xff6020}, {1500.0f, 0xffffff},
+};
+
 uint32_t Hash32(uint32_t v) {
   v ^= v >> 16;
   v *= 0x7feb352dU;
@@ -77,9 +91,71 @@ struct Palette {
 
 }  // namespace
 
+std::span<const HeatStop> HeatLegend() {
+  return kHeatStops;
+}
+
+uint32_t HeatColor(float celsius) {
+  const auto& s = kHeatStops;
+  const size_t n = std::size(s);
+  if (!(celsius > s[0].celsius)) return s[0].rgb;
+  for (size_t i = 1; i < n; ++i) {
+    if (celsius > s[i].celsius) continue;
+    const float t = (celsius - s[i - 1].celsius) / (s[i].celsius - s[i - 1].celsius);
+    const Rgb c = Lerp(Unpack(s[i - 1].rgb), Unpack(s[i].rgb), t);
+    return (uint32_t{Byte(c.r)} << 16) | (uint32_t{Byte(c.g)} << 8) | Byte(c.b);
+  }
+  return s[n - 1].rgb;
+}
+
+namespace {
+
+/// The heat view: each cell's temperature (air dimmer than particles), and along the bottom a
+/// legend bar from the coldest stop to the hottest, with a tick at each stop.
+void RenderHeat(const World& world, std::span<uint8_t> rgba) {
+  const int w = world.Width(), h = world.Height();
+  const CellView cells = world.Cells();
+  const TemperatureView temps = world.Temperatures();
+  for (int y = 0; y < h; ++y) {
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    for (int x = 0; x < w; ++x) {
+      Rgb c = Unpack(HeatColor(temps.At(x, y)));
+      if (cells.At(x, y).material == 0) c = Lerp({0, 0, 0}, c, 0.55f);
+      out[x * 4 + 0] = Byte(c.r), out[x * 4 + 1] = Byte(c.g), out[x * 4 + 2] = Byte(c.b);
+      out[x * 4 + 3] = 255;
+    }
+  }
+  const int bar = std::min(6, h / 8);
+  if (bar < 2 || w < 16) return;
+  const auto& s = kHeatStops;
+  const size_t n = std::size(s);
+  for (int x = 0; x < w; ++x) {
+    // Evenly spaced stops along the bar, so the cold end is as readable as the hot one.
+    const float pos = static_cast<float>(x) / static_cast<float>(w - 1) * static_cast<float>(n - 1);
+    const size_t i = std::min(n - 2, static_cast<size_t>(pos));
+    const float t =
+        s[i].celsius + (s[i + 1].celsius - s[i].celsius) * (pos - static_cast<float>(i));
+    const Rgb c = Unpack(HeatColor(t));
+    const bool tick =
+        std::abs(pos - std::round(pos)) * static_cast<float>(w) / static_cast<float>(n - 1) < 0.5f;
+    for (int y = h - bar; y < h; ++y) {
+      uint8_t* out = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+      const bool edge = y == h - bar;
+      const Rgb v = tick || edge ? Rgb{255, 255, 255} : c;
+      out[0] = Byte(v.r), out[1] = Byte(v.g), out[2] = Byte(v.b), out[3] = 255;
+    }
+  }
+}
+
+}  // namespace
+
 void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
   const int w = world.Width(), h = world.Height();
   if (rgba.size() < static_cast<size_t>(w) * h * 4) return;
+  if (options.view == View::kHeat) {
+    RenderHeat(world, rgba);
+    return;
+  }
   const MaterialTable& table = world.Materials();
   // The palette is rebuilt only when the table changes.
   static thread_local const MaterialTable* cached = nullptr;
@@ -90,6 +166,7 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
   }
   const uint32_t frame = static_cast<uint32_t>(world.StepCount());
   const CellView cells = world.Cells();
+  const TemperatureView temps = world.Temperatures();
 
   const int gw = (w + kGlowScale - 1) / kGlowScale, gh = (h + kGlowScale - 1) / kGlowScale;
   std::vector<Rgb> light;
@@ -124,6 +201,14 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
           emit = 0.6f;
         } else if (palette->glow[c.material] > 0.0f) {
           emit = palette->glow[c.material];
+        }
+        // Hot particles glow by their temperature, whatever they are.
+        if (m.kind != Kind::kFire) {
+          const auto [light_color, amount] = Incandescence(temps.At(x, y));
+          if (amount > 0.0f) {
+            color = Lerp(color, light_color, amount);
+            emit = std::max(emit, 0.5f * amount);
+          }
         }
         // Gases are thin: drawn half over what is behind them.
         if (m.kind == Kind::kGas) color = Lerp(sky, color, 0.55f);

@@ -8,9 +8,26 @@
 
 namespace sandfall::render {
 
+/// What a picture shows.
+enum class View {
+  kMaterials,  ///< the world as it looks: colours, flames, glow and incandescence
+  kHeat,       ///< every cell's temperature as a colour (HeatColor), with a legend bar
+};
+
 struct RenderOptions {
   bool glow = true;  ///< light from fire and burning cells spills onto their surroundings
+  View view = View::kMaterials;
 };
+
+/// One stop of the heat view's colour map: a temperature and its colour (0xRRGGBB).
+struct HeatStop {
+  float celsius;
+  uint32_t rgb;
+};
+/// The heat view's stops, coldest first; colours between them are blended.
+std::span<const HeatStop> HeatLegend();
+/// The heat view's colour for a temperature.
+uint32_t HeatColor(float celsius);
 
 /// Draws `world` into `rgba`: width * height * 4 bytes, row by row from the top. Each particle
 /// gets its material's colour varied by its shade; fire flickers with the step.
