@@ -31,6 +31,7 @@ namespace {
 struct View {
   int base = 1, zoom = 1;
   float pan_x = 0, pan_y = 0;
+  bool heat = false;  // the heat view instead of the materials
   SDL_Rect rect{};
 
   /// Centres the world in the window right of the sidebar.
@@ -150,6 +151,14 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
       break;
     case SDLK_F9:
       panels.toggle_gif = true;
+      break;
+    case SDLK_h:
+      if (!ctrl) {
+        v.heat = !v.heat;
+        g.Say(v.heat ? "heat view: blue -60 C, cyan 0, grey 22, green 100, yellow 300, "
+                       "orange 800, white 1500"
+                     : "materials view");
+      }
       break;
     case SDLK_LEFTBRACKET:
       g.brush.radius = std::max(0, g.brush.radius - 1);
@@ -395,7 +404,9 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
 
     // Draw the world through the shared renderer.
     const auto r0 = Clock::now();
-    render::Render(*game.world, pixels.rgba);
+    render::RenderOptions look;
+    if (view.heat) look.view = render::View::kHeat;
+    render::Render(*game.world, pixels.rgba, look);
     take(parts.render);
     SDL_UpdateTexture(texture, nullptr, pixels.rgba.data(), pixels.width * 4);
     take(parts.upload);
