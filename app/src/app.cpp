@@ -152,6 +152,9 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
     case SDLK_F9:
       panels.toggle_gif = true;
       break;
+    case SDLK_F5:
+      g.ReloadMaterials();
+      break;
     case SDLK_h:
       if (!ctrl) {
         v.heat = !v.heat;

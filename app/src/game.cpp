@@ -132,6 +132,35 @@ void Game::Open(const std::string& path) {
   }
 }
 
+void Game::ReloadMaterials() {
+  if (options.materials.empty()) {
+    Say("F5 reloads a materials file: start with sandfall play --materials FILE", 8.0);
+    return;
+  }
+  try {
+    WorldDef def = DefaultWorldDef();
+    def.threads = options.threads;
+    def.materials = io::LoadMaterials(options.materials);
+    int64_t dropped = 0;
+    auto changed = std::make_unique<World>(io::WithMaterials(*world, def, &dropped));
+    const std::string selected = table->Def(material).name;
+    const std::string over_name = table->Def(over_material).name;
+    world = std::move(changed);
+    table = world->MaterialsPtr();
+    material = std::max(0, table->Find(selected));
+    over_material = std::max(0, table->Find(over_name));
+    history = io::History();  // its snapshots hold the old table's ids
+    std::string said =
+        "reloaded " + options.materials + ": " + std::to_string(table->Size()) + " materials";
+    if (dropped > 0)
+      said += "; warning: " + std::to_string(dropped) +
+              " cells of materials no longer in the file are now empty";
+    Say(said, dropped > 0 ? 10.0 : 4.0);
+  } catch (const std::exception& e) {
+    Say(e.what(), 10.0);  // the world and its materials stay as they were
+  }
+}
+
 void Game::Save(const std::string& path) {
   try {
     if (io::IsSaveFile(path))

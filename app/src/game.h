@@ -70,6 +70,8 @@ struct Game {
   /// Opens a scene PNG (or a world file): the world stays as it was on an error.
   void Open(const std::string& path);
   void Save(const std::string& path);
+  /// Re-reads the materials file (F5) and carries the world over to it by material name.
+  void ReloadMaterials();
   void SaveRecording() const;
   std::string StatsJson() const;
 };

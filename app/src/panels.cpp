@@ -68,6 +68,7 @@ constexpr Key kKeys[] = {
     {"ctrl+z / ctrl+y", "undo / redo"},
     {"ctrl+s / ctrl+o", "save / open a scene PNG (or drop one on the window)"},
     {"h", "heat view: temperatures as colours, legend along the bottom"},
+    {"F5", "reload the materials file (--materials), keeping the world"},
     {"F12", "screenshot (PNG)"},
     {"F9", "start or stop recording a GIF clip"},
     {"+ / - / 0", "zoom in, out, reset"},

@@ -285,6 +285,15 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   return world;
 }
 
+World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped) {
+  // A save and a load, without the file: the load already maps materials by name and checks
+  // every cell against the table it is given.
+  LoadOptions o;
+  o.drop_unknown = true;
+  o.dropped = dropped;
+  return DecodeWorld(EncodeWorld(world), "the world", def, o);
+}
+
 World LoadWorld(const std::string& path, const WorldDef& def, const LoadOptions& options) {
   WorldDef d = def;
   if (!d.materials) d.materials = DefaultMaterials();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "sandfall/render.h"
@@ -110,6 +111,29 @@ uint32_t HeatColor(float celsius) {
 
 namespace {
 
+/// Digits and a minus sign, 3x5 pixels each, row by row from the top, for the legend.
+constexpr uint16_t kGlyphs[11] = {
+    0b111101101101111, 0b010110010010111, 0b111001111100111, 0b111001111001111,
+    0b101101111001001, 0b111100111001111, 0b111100111101111, 0b111001001001001,
+    0b111101111101111, 0b111101111001111, 0b000000111000000,
+};
+
+/// Writes `text` (digits and '-') with its left edge at x and its top at y, clipped.
+void Label(std::span<uint8_t> rgba, int w, int h, int x, int y, const std::string& text) {
+  for (char ch : text) {
+    const uint16_t g = ch == '-' ? kGlyphs[10] : kGlyphs[ch - '0'];
+    for (int gy = 0; gy < 5; ++gy)
+      for (int gx = 0; gx < 3; ++gx) {
+        if (!((g >> (14 - gy * 3 - gx)) & 1)) continue;
+        const int px = x + gx, py = y + gy;
+        if (px < 0 || py < 0 || px >= w || py >= h) continue;
+        uint8_t* o = &rgba[(static_cast<size_t>(py) * w + px) * 4];
+        o[0] = o[1] = o[2] = 255;
+      }
+    x += 4;
+  }
+}
+
 /// The heat view: each cell's temperature (air dimmer than particles), and along the bottom a
 /// legend bar from the coldest stop to the hottest, with a tick at each stop.
 void RenderHeat(const World& world, std::span<uint8_t> rgba) {
@@ -144,6 +168,16 @@ void RenderHeat(const World& world, std::span<uint8_t> rgba) {
       const Rgb v = tick || edge ? Rgb{255, 255, 255} : c;
       out[0] = Byte(v.r), out[1] = Byte(v.g), out[2] = Byte(v.b), out[3] = 255;
     }
+  }
+  // Each stop's temperature above its tick, when there is room for the labels.
+  if (h < 24 || w < 7 * 24) return;
+  for (size_t i = 0; i < n; ++i) {
+    const std::string text = std::to_string(static_cast<int>(s[i].celsius));
+    const int width = static_cast<int>(text.size()) * 4 - 1;
+    const int tick = static_cast<int>(
+        std::lround(static_cast<float>(i) * static_cast<float>(w - 1) / static_cast<float>(n - 1)));
+    const int x = std::clamp(tick - width / 2, 0, w - width);
+    Label(rgba, w, h, x, h - bar - 7, text);
   }
 }
 

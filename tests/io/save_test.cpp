@@ -227,6 +227,42 @@ TEST(Save, FieldsAMaterialCannotHaveAreCleared) {
   EXPECT_EQ(w.At(2, 0), Cell{});
 }
 
+TEST(Save, AWorldCarriesOverToReloadedMaterialsByName) {
+  auto def_of = [](const std::string& name, Kind kind, uint32_t color) {
+    MaterialDef m;
+    m.name = name, m.kind = kind, m.color = color;
+    return m;
+  };
+  const MaterialDef empty = def_of("empty", Kind::kEmpty, 0),
+                    wall = def_of("wall", Kind::kStatic, 1),
+                    sand = def_of("sand", Kind::kPowder, 2),
+                    water = def_of("water", Kind::kLiquid, 3);
+  auto before = std::make_shared<const MaterialTable>(std::vector{empty, wall, sand, water},
+                                                      std::vector<ReactionDef>{});
+  auto after = std::make_shared<const MaterialTable>(std::vector{empty, sand, wall},
+                                                     std::vector<ReactionDef>{});
+  WorldDef def = Def();
+  def.materials = before;
+  def.width = def.height = 8;
+  World w(def);
+  w.Set(1, 7, 1);  // wall
+  w.Set(2, 7, 2);  // sand
+  w.Set(3, 7, 3);  // water
+  w.Set(4, 7, 3);
+  w.SetTemperature(3, 7, 80.0f);
+  w.Step(3);
+  def.materials = after;
+  int64_t dropped = -1;
+  World moved = io::WithMaterials(w, def, &dropped);
+  EXPECT_EQ(dropped, 2);
+  EXPECT_EQ(moved.StepCount(), w.StepCount());
+  EXPECT_EQ(moved.At(1, 7).material, 2) << "wall, by name";
+  EXPECT_EQ(moved.At(2, 7).material, 1) << "sand, by name";
+  EXPECT_EQ(moved.At(2, 7).shade, w.At(2, 7).shade);
+  EXPECT_EQ(moved.At(3, 7), Cell{}) << "water is gone";
+  EXPECT_EQ(moved.Temperature(3, 7), w.Temperature(3, 7)) << "its heat stays in the air";
+}
+
 TEST(Save, CrashingWhileSavingLeavesTheOldSaveOrTheNew) {
   TempDir dir;
   const std::string path = dir / "world.sand";

@@ -32,6 +32,12 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
                   const LoadOptions& options = {});
 World LoadWorld(const std::string& path, const WorldDef& def, const LoadOptions& options = {});
 
+/// The same world under another materials table, `def.materials` (a reloaded materials file),
+/// and `def`'s threads: materials are matched by name, and the cells of materials the new
+/// table lacks become empty air at their temperature; `dropped` (if given) counts them. Size,
+/// seed, steps and every other cell go on exactly.
+World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped = nullptr);
+
 /// The checksum a save ends with: of every byte before it.
 uint64_t SaveChecksum(std::span<const uint8_t> bytes);
 
