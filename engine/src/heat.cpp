@@ -89,15 +89,16 @@ bool HeatRules(StepContext& c, int x, int y) {
 }
 
 void UpdateHeat(StepContext& c, int x, int y) {
-  const Cell& self = c.At(x, y);
-  if (c.t.props[self.material].heat_rules) {
-    const Props& p = c.P(self);
-    float& t = c.T(x, y);
-    if (p.holds && t != p.temperature) {
+  const uint8_t m = c.At(x, y).material;
+  float& t = c.T(x, y);
+  if (t <= c.t.heat_lo[m] || t >= c.t.heat_hi[m]) {
+    const Props& p = c.t.props[m];
+    if (p.holds) {
       t = p.temperature;
       c.Changed(x, y, x, y);
+    } else {
+      HeatRules(c, x, y);
     }
-    HeatRules(c, x, y);
   }
   if (Exchange(c, x, y, x + 1, y)) {
     HeatRules(c, x, y);

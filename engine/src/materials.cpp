@@ -293,6 +293,19 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       t.heat_b[static_cast<size_t>(a * 256 + b)] = f * ca / (ca + cb);
     }
   }
+  t.heat_lo.fill(-kNoTemperature * 2);
+  t.heat_hi.fill(kNoTemperature * 2);
+  for (int i = 0; i < n; ++i) {
+    const Props& p = t.props[static_cast<size_t>(i)];
+    float lo = p.cold_at, hi = p.hot_at;
+    if (p.flammable || p.behavior == detail::Behavior::kExplode) hi = std::min(hi, p.ignites_at);
+    if (p.holds) {
+      lo = std::nextafter(p.temperature, -kNoTemperature);
+      hi = std::nextafter(p.temperature, kNoTemperature);
+    }
+    t.heat_lo[static_cast<size_t>(i)] = lo;
+    t.heat_hi[static_cast<size_t>(i)] = hi;
+  }
   t.blasts.assign(11, {});
   for (int r = 1; r <= 10; ++r) {
     auto& cells = t.blasts[static_cast<size_t>(r)];

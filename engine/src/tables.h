@@ -102,6 +102,9 @@ struct Tables {
   // Heat exchange of a pair (a above or left of b), by a * 256 + b: the share of their
   // difference each one moves, so that capacity x change is equal and opposite.
   std::vector<float> heat_a, heat_b;
+  // By id: a cell whose temperature is at or below heat_lo, or at or above heat_hi, has
+  // something to do about it (change phase, catch fire, go back to the temperature it holds).
+  std::array<float, 256> heat_lo, heat_hi;
   // The blast's cells, furthest first, by radius: offsets (dx, dy).
   std::vector<std::vector<std::pair<int8_t, int8_t>>> blasts;
   int reach = 1;  // furthest cell any rule reads from the cell it updates

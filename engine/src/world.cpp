@@ -193,14 +193,25 @@ struct World::Impl {
   }
 
   /// Heat, after the band's particles have moved: every cell of the bounds, empty or not,
-  /// bottom row first and left to right, widening with the changes as the motion does.
+  /// bottom row first and left to right, widening with the changes as the motion does. Most
+  /// cells have the temperature of their right and lower neighbours and nothing to do about
+  /// it: they are passed over here, without a call.
   void HeatBand(StepContext& c) {
     const int reach = c.reach();
     const int band_x1 = c.band.x1;
+    const detail::Tables& t = tables();
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
-      for (int x = b.x0; x <= std::max(b.x1, std::min(c.changed.x1 + reach, band_x1)); ++x)
+      const Cell* row = &grid.At(0, y);
+      const float* temp = &grid.T(0, y);
+      const float* below = &grid.T(0, y + 1);
+      for (int x = b.x0; x <= std::max(b.x1, std::min(c.changed.x1 + reach, band_x1)); ++x) {
+        const float here = temp[x];
+        if (here == temp[x + 1] && here == below[x] && here > t.heat_lo[row[x].material] &&
+            here < t.heat_hi[row[x].material])
+          continue;
         detail::UpdateHeat(c, x, y);
+      }
     }
   }
 
