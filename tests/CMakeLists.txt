@@ -42,6 +42,11 @@ if(XVFB_RUN AND XDOTOOL)
     # Under the asan preset: the system's D-Bus library, loaded by SDL, keeps memory until exit
     # that LeakSanitizer cannot attribute; the headless tests check sandfall's own leaks.
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  add_test(NAME App.HeatViewAndReloadingTheMaterials
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_heat.sh $<TARGET_FILE:sandfall>
+                   $<TARGET_FILE:shotcheck> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(App.HeatViewAndReloadingTheMaterials PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 else()
   message(WARNING "xvfb-run or xdotool missing: the end-to-end test of the window is left out")
 endif()
