@@ -21,6 +21,11 @@ nlohmann::ordered_json Range(int lo, int hi) {
   return nlohmann::ordered_json::array({lo, hi});
 }
 
+/// A temperature threshold, or null for one that never happens.
+nlohmann::ordered_json Degrees(float t) {
+  return std::abs(t) >= kNoTemperature ? nlohmann::ordered_json() : nlohmann::ordered_json(t);
+}
+
 }  // namespace
 
 int Materials(const MaterialsOptions& o) {
@@ -59,32 +64,24 @@ int Materials(const MaterialsOptions& o) {
       j["conductivity"] = m.conductivity;
       j["heat_capacity"] = m.heat_capacity;
       j["holds_temperature"] = m.holds_temperature;
-      // Thresholds that never happen are null.
-      auto degrees = [](float t) {
-        return std::abs(t) >= kNoTemperature ? nlohmann::ordered_json() : nlohmann::ordered_json(t);
-      };
-      j["hot_at"] = degrees(m.hot_at);
+      j["hot_at"] = Degrees(m.hot_at);
       j["hot_latent"] = m.hot_latent;
       j["hot_into"] = m.hot_into;
       j["hot_emits"] = m.hot_emits;
-      j["cold_at"] = degrees(m.cold_at);
+      j["cold_at"] = Degrees(m.cold_at);
       j["cold_latent"] = m.cold_latent;
       j["cold_into"] = m.cold_into;
-      j["ignites_at"] = degrees(m.ignites_at);
+      j["ignites_at"] = Degrees(m.ignites_at);
       j["burn_temperature"] = m.burn_temperature;
       nlohmann::ordered_json reactions = nlohmann::ordered_json::array();
       for (const ReactionDef& r : table->Reactions()) {
         if (r.a != m.name) continue;
-        auto degrees = [](float t) {
-          return std::abs(t) >= kNoTemperature ? nlohmann::ordered_json()
-                                               : nlohmann::ordered_json(t);
-        };
         reactions.push_back({{"with", r.b},
                              {"into", r.a_into},
                              {"other_into", r.b_into},
                              {"chance", r.chance},
-                             {"min_temperature", degrees(r.min_temperature)},
-                             {"max_temperature", degrees(r.max_temperature)}});
+                             {"min_temperature", Degrees(r.min_temperature)},
+                             {"max_temperature", Degrees(r.max_temperature)}});
       }
       j["reactions"] = reactions;
       out.push_back(j);

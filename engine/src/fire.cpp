@@ -5,18 +5,14 @@
 namespace sandfall::detail {
 namespace {
 
-constexpr int kNeighbours[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
-
 void Ignite(StepContext& c, int x, int y) {
   for (const auto& d : kNeighbours) {
     const int nx = x + d[0], ny = y + d[1];
-    Cell& n = c.At(nx, ny);
+    const Cell& n = c.At(nx, ny);
     const Props& np = c.P(n);
     if (!np.flammable || n.Burning()) continue;
     if (!c.rng.Roll(np.flammability)) continue;
-    n.state |= Cell::kBurning;
-    n.timer = static_cast<uint8_t>(c.rng.Range(np.burn_min, np.burn_max));
-    c.Changed(nx, ny, nx, ny);
+    Kindle(c, nx, ny);
   }
 }
 
@@ -28,6 +24,14 @@ void Extinguish(StepContext& c, int x, int y) {
 }
 
 }  // namespace
+
+void Kindle(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const Props& p = c.P(self);
+  self.state |= Cell::kBurning;
+  self.timer = static_cast<uint8_t>(c.rng.Range(p.burn_min, p.burn_max));
+  c.Changed(x, y, x, y);
+}
 
 bool UpdateReactions(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);

@@ -13,8 +13,6 @@
 namespace sandfall::detail {
 namespace {
 
-constexpr int kAround[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
-
 /// Evens out the temperatures of (ax, ay) and (bx, by) by their conductance; true if it did.
 inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
   float& ta = c.T(ax, ay);
@@ -31,15 +29,6 @@ inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
   return true;
 }
 
-/// Sets the particle at (x, y) burning, as a flame would.
-void Kindle(StepContext& c, int x, int y) {
-  Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
-  self.state |= Cell::kBurning;
-  self.timer = static_cast<uint8_t>(c.rng.Range(p.burn_min, p.burn_max));
-  c.Changed(x, y, x, y);
-}
-
 }  // namespace
 
 bool HeatRules(StepContext& c, int x, int y) {
@@ -54,7 +43,7 @@ bool HeatRules(StepContext& c, int x, int y) {
       // room beside it, it escapes unseen, as vapour does through sand.
       const int start = c.rng.Range(0, 3);
       for (int i = 0; i < 4; ++i) {
-        const auto& d = kAround[(start + i) & 3];
+        const auto& d = kNeighbours[(start + i) & 3];
         const int ex = x + d[0], ey = y + d[1];
         if (c.At(ex, ey).material != 0) continue;
         c.T(ex, ey) = t - p.hot_latent;
@@ -77,7 +66,7 @@ bool HeatRules(StepContext& c, int x, int y) {
     // stays out.
     // What explodes carries what it burns with.
     bool air = p.kind == Kind::kGas || p.behavior == Behavior::kExplode;
-    for (const auto& d : kAround) {
+    for (const auto& d : kNeighbours) {
       const Props& n = c.P(x + d[0], y + d[1]);
       air = air || n.kind == Kind::kEmpty || n.kind == Kind::kFire;
     }

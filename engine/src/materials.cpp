@@ -151,7 +151,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       fail("heat_capacity", "heat_capacity must be above 0 and at most 100");
     if (m.holds_temperature && m.kind != Kind::kStatic)
       fail("holds_temperature", "only static materials hold their temperature");
-    const bool hot = m.hot_at<kNoTemperature, cold = m.cold_at> - kNoTemperature;
+    const bool hot = m.hot_at < kNoTemperature;
+    const bool cold = m.cold_at > -kNoTemperature;
     if (hot) degrees("hot_at", m.hot_at);
     if (cold) degrees("cold_at", m.cold_at);
     if (hot != !m.hot_into.empty()) fail("hot_into", "hot_at and hot_into go together");
@@ -257,9 +258,6 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     }
     p.ignites_at = m.ignites_at;
     p.burn_temperature = m.burn_temperature;
-    p.heat_rules = p.holds || p.hot_at < kNoTemperature || p.cold_at > -kNoTemperature ||
-                   (p.flammable && p.ignites_at < kNoTemperature) ||
-                   (m.behavior == "explode" && p.ignites_at < kNoTemperature);
     if (m.behavior == "explode") {
       p.behavior = detail::Behavior::kExplode;
       p.blast = static_cast<uint8_t>(m.blast_radius);

@@ -71,8 +71,7 @@ struct Props {
   Chance decay_yield = kAlways;
   float density = 0.0f;
   // Heat.
-  bool holds = false;       // holds_temperature
-  bool heat_rules = false;  // has a phase change, an ignition point or holds its temperature
+  bool holds = false;                                  // holds_temperature
   uint8_t hot_into = 0, hot_emits = 0, cold_into = 0;  // 0 with hot_at/cold_at = never: empty
   uint8_t blast = 0;                                   // explode: radius
   float temperature = 22.0f;

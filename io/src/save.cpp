@@ -264,10 +264,9 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   def.seed = seed;
   // Temperatures: as saved, each checked; before version 3, each material's own.
   std::vector<float> temps(cell_count);
-  const MaterialTable& now = *def.materials;
   for (size_t i = 0; i < cell_count; ++i) {
     if (version < 3) {
-      temps[i] = now.Def(cells[i].material).temperature;
+      temps[i] = table.Def(cells[i].material).temperature;
       continue;
     }
     const uint8_t* b = &raw[4 * cell_count + i * 4];

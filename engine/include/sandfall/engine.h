@@ -108,7 +108,7 @@ struct MaterialDef {
   std::string cures_into;       ///< what it sets into
   std::string behavior;         ///< a named behaviour in code: "", "source", "drain", "explode"
   float rate = 0.5f;            ///< 0..1: chance per step per free neighbour a source pours
-  int blast_radius = 0;         ///< explode: cells the blast reaches, 1..12
+  int blast_radius = 0;         ///< explode: cells the blast reaches, 1..10
 
   // Heat. A particle's heat is heat_capacity x temperature; neighbours exchange heat at a rate
   // set by both conductivities, so a closed world keeps its total heat.
@@ -122,7 +122,7 @@ struct MaterialDef {
   float hot_at = kNoTemperature;
   float hot_latent = 0.0f;
   std::string hot_into;
-  std::string hot_emits;  ///< also put into a free neighbour, which the change waits for
+  std::string hot_emits;  ///< also put into a free neighbour, if there is one
   float cold_at = -kNoTemperature;
   float cold_latent = 0.0f;
   std::string cold_into;
