@@ -5,6 +5,7 @@
 # Usage: e2e_heat.sh SANDFALL SHOTCHECK SOURCE_DIR
 set -euo pipefail
 sandfall=$(realpath "$1")
+lib=$(dirname "$(realpath "$0")")/session_lib.sh
 shotcheck=$(realpath "$2")
 source_dir=$(realpath "$3")
 dir=$(mktemp -d)
@@ -23,16 +24,8 @@ set -euo pipefail
 sandfall=$1
 "$sandfall" play hot.sand --materials mats.toml > play.out 2> play.err &
 pid=$!
-win=""
-for i in $(seq 1 100); do
-  win=$(xdotool search --onlyvisible --name '^sandfall$' 2>/dev/null | head -1 || true)
-  [ -n "$win" ] && break
-  kill -0 $pid 2>/dev/null || { echo "the window did not open: $(cat play.err)" >&2; exit 1; }
-  sleep 0.1
-done
-[ -n "$win" ] || { echo "no window after 10 s" >&2; kill $pid; exit 1; }
-xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
-sleep 1
+source "$2"
+wait_for_window $pid
 eval "$(xdotool getwindowgeometry --shell "$win")"   # X Y WIDTH HEIGHT
 echo "$((X + 250)) $Y $((X + WIDTH - 1)) $((Y + HEIGHT - 1))" > canvas
 xdotool key --window "$win" space          # pause: the lava stays lava while we look
@@ -52,23 +45,13 @@ open('mats.toml', 'w').write(s)
 PY
 xdotool key --window "$win" F5
 sleep 0.5
-xdotool key --window "$win" ctrl+s
-for try in 1 2 3 4 5; do
-  sleep 0.4
-  xdotool key --window "$win" Return
-  sleep 0.3
-  ls world-*.sand >/dev/null 2>&1 && break
-done
-for try in 1 2 3; do
-  xdotool key --window "$win" ctrl+q 2>/dev/null || true
-  for i in $(seq 1 30); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
-  kill -0 $pid 2>/dev/null || break
-done
-if kill -0 $pid 2>/dev/null; then kill $pid; echo "ctrl+q did not close the window" >&2; exit 1; fi
-wait $pid
+save_as_offered
+quit_window $pid
 INNER
 chmod +x session.sh
-timeout 60 xvfb-run -a -s "-screen 0 1280x1024x24" ./session.sh "$sandfall" ||
+# Displays from :150, apart from e2e.sh's (from :99): a server of the test before may still
+# be shutting down when this one starts.
+timeout 60 xvfb-run -a -n 150 -s "-screen 0 1280x1024x24" ./session.sh "$sandfall" "$lib" ||
   fail "the session failed: $(cat play.err 2>/dev/null)"
 
 # The heat view's legend starts with the colour of -60 C (#2030c0): a flat band of it at the
