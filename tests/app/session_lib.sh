@@ -1,5 +1,9 @@
 # Shared steps of the end-to-end sessions (e2e.sh, e2e_heat.sh), sourced inside the X server.
 
+# A failing step names itself, so that a failed session says where it stopped.
+set -E
+trap 'echo "session: \"$BASH_COMMAND\" failed (status $?) at line $LINENO" >&2' ERR
+
 # Waits for the window of the `sandfall play` process $1 and focuses it; sets $win.
 wait_for_window() {
   local pid=$1
@@ -15,15 +19,19 @@ wait_for_window() {
   sleep 1
 }
 
-# Saves under the name the prompt offers (world-DATE-TIME.sand in the working folder).
+# Saves under the name the prompt offers (world-DATE-TIME.sand in the working folder). Each try
+# sends ctrl+s and Return: on a loaded machine a key can land before the window is ready for it,
+# and ctrl+s in an open prompt only types into its field. Fails, saying so, if nothing is saved.
 save_as_offered() {
-  xdotool key --window "$win" ctrl+s
-  for try in 1 2 3 4 5; do
+  for try in $(seq 1 10); do
+    xdotool key --window "$win" ctrl+s
     sleep 0.4
     xdotool key --window "$win" Return
     sleep 0.3
-    ls world-*.sand >/dev/null 2>&1 && break
+    if ls world-*.sand >/dev/null 2>&1; then return 0; fi
   done
+  echo "ctrl+s then Return saved nothing in 10 tries" >&2
+  return 1
 }
 
 # Quits with ctrl+q and waits for the process $1 to end; fails if it does not.
