@@ -81,7 +81,8 @@ int Materials(const MaterialsOptions& o) {
                              {"other_into", r.b_into},
                              {"chance", r.chance},
                              {"min_temperature", Degrees(r.min_temperature)},
-                             {"max_temperature", Degrees(r.max_temperature)}});
+                             {"max_temperature", Degrees(r.max_temperature)},
+                             {"at_rest", r.at_rest}});
       }
       j["reactions"] = reactions;
       out.push_back(j);

@@ -33,12 +33,10 @@ void Kindle(StepContext& c, int x, int y) {
   c.Changed(x, y, x, y);
 }
 
-bool UpdateReactions(StepContext& c, int x, int y) {
-  Cell& self = c.At(x, y);
-  const bool burning = self.Burning() && self.material != c.t.fire;
-  const uint8_t a = burning ? c.t.fire : self.material;
-  const std::vector<Reaction>& list = c.t.reactions[a];
-  if (list.empty()) return false;
+namespace {
+
+/// The first of `list` that a neighbour of (x, y) takes part in, if its roll succeeds.
+bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reaction>& list) {
   const int start = c.rng.Range(0, 3);
   for (int i = 0; i < 4; ++i) {
     const auto& d = kNeighbours[(start + i) & 3];
@@ -72,6 +70,21 @@ bool UpdateReactions(StepContext& c, int x, int y) {
     }
   }
   return false;
+}
+
+}  // namespace
+
+bool UpdateReactions(StepContext& c, int x, int y) {
+  const Cell& self = c.At(x, y);
+  const bool burning = self.Burning() && self.material != c.t.fire;
+  const std::vector<Reaction>& list = c.t.reactions[burning ? c.t.fire : self.material];
+  return !list.empty() && React(c, x, y, burning, list);
+}
+
+bool AtRest(StepContext& c, int x, int y) {
+  const Cell& self = c.At(x, y);
+  const std::vector<Reaction>& list = c.t.at_rest[self.material];
+  return !list.empty() && !self.Burning() && React(c, x, y, false, list);
 }
 
 /// Burning gives off heat: the cell is kept at least at its burning temperature.

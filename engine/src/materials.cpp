@@ -347,6 +347,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
   }
 
   t.reactions.assign(static_cast<size_t>(n), {});
+  t.at_rest.assign(static_cast<size_t>(n), {});
   for (int r = 0; r < static_cast<int>(reactions_.size()); ++r) {
     const ReactionDef& d = reactions_[static_cast<size_t>(r)];
     int a = product(Where::kReaction, r, "a", d.a);
@@ -356,11 +357,14 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (!(d.chance >= 0.0f && d.chance <= 1.0f))
       Fail(Where::kReaction, r, "chance", "chance must be between 0 and 1");
     if (a == 0) Fail(Where::kReaction, r, "a", "empty cannot react");
-    auto& list = t.reactions[static_cast<size_t>(a)];
-    for (const detail::Reaction& other : list)
-      if (other.b == b)
-        Fail(Where::kReaction, r, "b",
-             "a reaction of \"" + d.a + "\" with \"" + d.b + "\" is already defined");
+    if (d.at_rest && t.props[static_cast<size_t>(a)].kind != Kind::kPowder)
+      Fail(Where::kReaction, r, "at_rest", "an at_rest reaction needs a powder as a");
+    for (const auto* lists : {&t.reactions, &t.at_rest})
+      for (const detail::Reaction& other : (*lists)[static_cast<size_t>(a)])
+        if (other.b == b)
+          Fail(Where::kReaction, r, "b",
+               "a reaction of \"" + d.a + "\" with \"" + d.b + "\" is already defined");
+    auto& list = (d.at_rest ? t.at_rest : t.reactions)[static_cast<size_t>(a)];
     detail::Reaction rx;
     rx.b = static_cast<uint8_t>(b);
     rx.a_into = static_cast<int16_t>(product(Where::kReaction, r, "a_into", d.a_into));
@@ -372,6 +376,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     rx.min_t = d.min_temperature;
     rx.max_t = d.max_temperature;
     list.push_back(rx);
+    if (d.at_rest) continue;  // the powder still sinks, and reacts where it settles
     t.props[static_cast<size_t>(a)].reactive = true;
     // Materials that react meet at their contact; they never pass through each other.
     for (size_t i : {static_cast<size_t>(a * 256 + b), static_cast<size_t>(b * 256 + a)})

@@ -2,6 +2,8 @@
 // a share of them (1 - friction) is round and also slips two cells sideways and one down
 // (a knight's move), so it only rests on slopes under 26.6 degrees, while a rough grain rests on
 // anything up to 45. A pile of the mixture stands at an angle in between, set by the data.
+// A grain that cannot move takes part in its material's at-rest reactions (sand soaks where it
+// settles in water).
 #include "step.h"
 
 namespace sandfall::detail {
@@ -14,7 +16,10 @@ void UpdatePowder(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
   // Which grains are round is fixed per particle, by its shade.
-  if (((self.shade * 167u + 13u) & 0xFF) >= p.round_share) return;
+  if (((self.shade * 167u + 13u) & 0xFF) >= p.round_share) {
+    AtRest(c, x, y);
+    return;
+  }
   const int first = c.rng.Bit() ? 1 : -1;
   bool held = false;
   for (int dx : {first, -first}) {
@@ -27,6 +32,7 @@ void UpdatePowder(StepContext& c, int x, int y) {
     return;
   }
   if (held) c.Awake(x, y);
+  AtRest(c, x, y);
 }
 
 }  // namespace sandfall::detail

@@ -285,6 +285,8 @@ void Explode(StepContext& c, int x, int y);
 /// Burning, ignition and reactions, for any cell; returns true if the cell was replaced.
 bool UpdateBurning(StepContext& c, int x, int y);
 bool UpdateReactions(StepContext& c, int x, int y);
+/// The at-rest reactions of a powder at (x, y) that cannot move this step; true if replaced.
+bool AtRest(StepContext& c, int x, int y);
 
 /// Ages a gas or fire particle; returns true if it reached the end of its life and was replaced.
 bool AgeAndExpire(StepContext& c, int x, int y);

@@ -97,6 +97,7 @@ struct Tables {
   std::vector<Chance> sink;                      // [a * 256 + b]: a moving down takes b's place
   std::vector<Chance> rise;                      // [a * 256 + b]: a moving up takes b's place
   std::vector<std::vector<Reaction>> reactions;  // by id of `a`
+  std::vector<std::vector<Reaction>> at_rest;    // by id of `a`: when it cannot move
   uint8_t fire = 0;                              // id that burning cells count as in reactions
   // Heat exchange of a pair (a above or left of b), by a * 256 + b: the share of their
   // difference each one moves, so that capacity x change is equal and opposite.

@@ -131,7 +131,7 @@ const std::set<std::string_view> kMaterialKeys = {"name",
                                                   "ignites_at",
                                                   "burn_temperature"};
 const std::set<std::string_view> kReactionKeys = {
-    "a", "b", "a_into", "b_into", "chance", "min_temperature", "max_temperature"};
+    "a", "b", "a_into", "b_into", "chance", "min_temperature", "max_temperature", "at_rest"};
 
 /// Where each entry and each of its keys sits in the file.
 struct Lines {
@@ -381,6 +381,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.Number("chance", d.chance);
       r.Number("min_temperature", d.min_temperature);
       r.Number("max_temperature", d.max_temperature);
+      r.Bool("at_rest", d.at_rest);
       Record(reaction_lines, t, line);
       reactions.push_back(std::move(d));
     }

@@ -271,14 +271,41 @@ TEST(Materials, SaltDissolvesAndIsRecoveredWhenTheSaltwaterBoils) {
   EXPECT_GT(steam, 0);
 }
 
+TEST(Materials, SandSoaksUpTheWaterItSettlesBeside) {
+  // A dry heap on the left, a pool poured in on the right against it.
+  World w = Empty(60, 40);
+  Walls(w);
+  Fill(w, 1, 28, 20, 38, "sand");
+  Fill(w, 40, 20, 58, 38, "water");
+  const int64_t water = Count(w, "water");
+  w.Step(600);
+  const int64_t wet = Count(w, "wet_sand");
+  EXPECT_GT(wet, 5) << "the grains the water reached are wet";
+  EXPECT_EQ(Count(w, "sand") + wet, 20 * 11);
+  EXPECT_EQ(Count(w, "water") + wet, water) << "a cell of water for each wet grain";
+  // Water does not get into the heap: its far side stays dry.
+  for (int y = 28; y <= 38; ++y) EXPECT_EQ(w.At(1, y).material, Id("sand")) << "row " << y;
+  // Sand hotter than boiling does not soak (the water beside it boils instead).
+  World hot = Empty(30, 20);
+  Walls(hot);
+  Fill(hot, 1, 16, 28, 18, "sand");
+  Warm(hot, 1, 16, 28, 18, 400.0f);
+  Fill(hot, 1, 15, 28, 15, "water");
+  hot.Step(5);
+  EXPECT_EQ(Count(hot, "wet_sand"), 0);
+}
+
 TEST(Materials, WetSandDriesIntoSandAndSteam) {
   World w = Empty(20, 20);
   Walls(w);
   Fill(w, 5, 17, 14, 18, "wet_sand");
   Warm(w, 5, 17, 14, 18, 130.0f);
-  w.Step(200);
-  EXPECT_EQ(Count(w, "wet_sand"), 0);
+  // (In the closed box the steam condenses in the end, and the cooled sand soaks it up again.)
+  int steps = 0;
+  while (Count(w, "wet_sand") > 0 && steps < 200) w.Step(), ++steps;
+  EXPECT_EQ(Count(w, "wet_sand"), 0) << "after " << steps << " steps";
   EXPECT_EQ(Count(w, "sand"), 20);
+  EXPECT_GT(Count(w, "steam") + Count(w, "water"), 0);
 }
 
 TEST(Materials, GunpowderExplodesAndThrowsWhatLiesOnIt) {

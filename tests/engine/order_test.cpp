@@ -21,14 +21,19 @@ Position Find(const World& w, const std::string& material) {
   return {};
 }
 
+/// Whether cell `m` is of `material`, where "sand" counts wet sand too (sand soaks up water).
+bool Is(const World& w, int m, const std::string& material) {
+  if (material == "sand" && m == w.Materials().Find("wet_sand")) return true;
+  return m == w.Materials().Find(material);
+}
+
 /// Mean x of the cells of `material`.
 double CentreX(const World& w, const std::string& material) {
-  const int id = w.Materials().Find(material);
   double sum = 0;
   int64_t n = 0;
   for (int y = 0; y < w.Height(); ++y)
     for (int x = 0; x < w.Width(); ++x)
-      if (w.At(x, y).material == id) sum += x, ++n;
+      if (Is(w, w.At(x, y).material, material)) sum += x, ++n;
   return sum / static_cast<double>(n);
 }
 
@@ -124,17 +129,18 @@ TEST(Order, MirroredSceneGivesMirroredResult) {
     sand_offset += CentreX(a, "sand") - (199 - CentreX(b, "sand"));
     water_offset += CentreX(a, "water") - (199 - CentreX(b, "water"));
     // So do the column profiles of sand, cell for cell within a small tolerance.
-    const int sand = Id("sand");
     double diff = 0;
+    int64_t grains = 0;
     for (int x = 0; x < 200; ++x) {
       int ha = 0, hb = 0;
       for (int y = 0; y < 150; ++y) {
-        ha += a.At(x, y).material == sand;
-        hb += b.At(199 - x, y).material == sand;
+        ha += Is(a, a.At(x, y).material, "sand");
+        hb += Is(b, b.At(199 - x, y).material, "sand");
       }
       diff += std::abs(ha - hb);
+      grains += ha;
     }
-    EXPECT_LT(diff / Count(a, "sand"), 0.15) << "seed " << seed;
+    EXPECT_LT(diff / static_cast<double>(grains), 0.15) << "seed " << seed;
   }
   EXPECT_LT(std::abs(sand_offset / runs), 1.5);
   EXPECT_LT(std::abs(water_offset / runs), 3.0);

@@ -124,18 +124,22 @@ TEST(Powders, SandSinksThroughWater) {
   Fill(w, 1, 40, 38, 78, "water");
   Fill(w, 1, 20, 38, 25, "sand");
   w.Step(900);
-  // All sand ends on the floor (6 rows of it, 73..78), with no water left in its lower rows.
-  const int sand = Id("sand"), water = Id("water");
+  // All of it ends on the floor (6 rows, 73..78), with no water left in its lower rows. The
+  // grains that touch the water have soaked it up, a cell of water for each.
+  const int sand = Id("sand"), wet = Id("wet_sand"), water = Id("water");
   int lowest_water = 0, highest_sand = 1000;
   for (int y = 0; y < 80; ++y)
     for (int x = 1; x < 39; ++x) {
-      if (w.At(x, y).material == water) lowest_water = std::max(lowest_water, y);
-      if (w.At(x, y).material == sand) highest_sand = std::min(highest_sand, y);
+      const int m = w.At(x, y).material;
+      if (m == water) lowest_water = std::max(lowest_water, y);
+      if (m == sand || m == wet) highest_sand = std::min(highest_sand, y);
     }
   EXPECT_GE(highest_sand, 70);
   EXPECT_LE(lowest_water, 74);
-  EXPECT_EQ(Count(w, "sand"), 38 * 6);
-  EXPECT_EQ(Count(w, "water"), 38 * 39);
+  const int64_t soaked = Count(w, "wet_sand");
+  EXPECT_GE(soaked, 38) << "the top of the sand bed is wet";
+  EXPECT_EQ(Count(w, "sand") + soaked, 38 * 6);
+  EXPECT_EQ(Count(w, "water") + soaked, 38 * 39);
 }
 
 TEST(Powders, SinkingInWaterIsNotInstant) {

@@ -157,7 +157,8 @@ const Size kSizes[] = {{1, 1}, {1, 40},   {40, 1},   {2, 150},  {150, 2},
 class Soak : public ::testing::TestWithParam<Size> {};
 
 TEST_P(Soak, ConservedMaterialsKeepTheirCountsAndBothRunsAgree) {
-  RunSoak(GetParam(), {"empty", "wall", "sand", "stone", "water", "oil", "wood"}, 3000, 11, true);
+  RunSoak(GetParam(), {"empty", "wall", "wet_sand", "stone", "water", "oil", "wood"}, 3000, 11,
+          true);
 }
 
 TEST_P(Soak, EveryMaterialLeavesValidCellsAndBothRunsAgree) {

@@ -353,6 +353,27 @@ TEST(MaterialsFile, ReactionChanceOutOfRange) {
               {"chance", "between 0 and 1"});
 }
 
+TEST(MaterialsFile, AtRestNeedsAPowder) {
+  std::string text = std::string(kBase) +
+                     "\n"                     // 11
+                     "[[material]]\n"         // 12
+                     "name = \"water\"\n"     // 13
+                     "color = \"#3070e0\"\n"  // 14
+                     "kind = \"liquid\"\n"    // 15
+                     "\n"                     // 16
+                     "[[reaction]]\n"         // 17
+                     "a = \"water\"\n"        // 18
+                     "b = \"sand\"\n"         // 19
+                     "at_rest = true\n";      // 20
+  ExpectError(text, 20, {"at_rest", "needs a powder"});
+  std::string good = text;
+  const std::string pair = "a = \"water\"\nb = \"sand\"";
+  good.replace(good.find(pair), pair.size(), "a = \"sand\"\nb = \"water\"");
+  const auto table = ParseMaterials(good, "good.toml");
+  ASSERT_EQ(table->Reactions().size(), 1u);
+  EXPECT_TRUE(table->Reactions()[0].at_rest);
+}
+
 TEST(MaterialsFile, BadColourStringNamesTheKeyAndValue) {
   std::string text = kBase;
   text.replace(text.find("\"#e6c878\""), 9, "\"yellow\"");

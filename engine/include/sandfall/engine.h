@@ -132,13 +132,15 @@ struct MaterialDef {
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
 /// `a` becomes `a_into` and `b` becomes `b_into`. A burning cell counts as `fire`; if it
-/// would be replaced as fire, its flame goes out instead.
+/// would be replaced as fire, its flame goes out instead. An `at_rest` reaction happens only
+/// to a powder `a` that cannot move: sand sinks through water and soaks where it settles.
 struct ReactionDef {
   std::string a, b;                         ///< the two materials; checked by each cell of `a`
   std::string a_into, b_into;               ///< their products ("" = unchanged)
   float chance = 1.0f;                      ///< 0..1 per step per touching pair
   float min_temperature = -kNoTemperature;  ///< only when a's cell is at least this hot
   float max_temperature = kNoTemperature;   ///< ... and at most this hot
+  bool at_rest = false;  ///< only when `a`, a powder, comes to rest; the two still pass
 };
 
 /// A bad material list: which entry, which key, and what is wrong with it.
