@@ -73,10 +73,13 @@ void Busy(World& w) {
   Rect(w, 0, H - 1, W - 1, H - 1, drain);
 }
 
-/// A world at rest: a floor of sand, a pool of water over it, walls standing in both.
+/// A world at rest: a floor of sand, a pool of water over it, walls standing in both. Where
+/// the materials have wet sand, the floor's top row is wet: sand at rest beside water soaks.
 void Settled(World& w) {
   const int W = w.Width(), H = w.Height();
   Rect(w, 0, H * 3 / 4, W - 1, H - 1, Need(w, "sand"));
+  const int wet = w.Materials().Find("wet_sand");
+  if (wet >= 0) Rect(w, 0, H * 3 / 4, W - 1, H * 3 / 4, wet);
   const int water = Need(w, "water");
   std::mt19937 rng(7);
   for (int y = H * 5 / 8; y < H * 3 / 4; ++y)
@@ -92,7 +95,7 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"mix", 600, 600, 0, "top half 60 % filled with a random mix of sand and water"},
       {"sinking", 612, 384, 0, "top half sand, bottom quarter water: the sand sinks through"},
       {"busy", 600, 600, 600, "sources pour sand, water and oil onto slopes; the floor drains"},
-      {"settled", 600, 600, 10, "sand and water at rest"},
+      {"settled", 600, 600, 10, "a floor of sand under a pool of water, at rest"},
   };
   return scenes;
 }
