@@ -209,8 +209,12 @@ class StepContext {
     changed.Add(x0, y0, x1, y1);
     // Cells outside the band still to be updated in this step: above it, and in the stripes
     // to either side. (Below it, this stripe is done.) Inside, Bounds() widens to the change.
+    // They are gathered, one box above the band and one to either side, and marked when the
+    // band is done: nothing outside the band is updated before that.
     const int bx0 = x0 - reach_, by0 = y0 - reach_, bx1 = x1 + reach_, by1 = y1 + reach_;
-    if (by0 < band.y0 || bx0 < band.x0 || bx1 > band.x1) Later(bx0, by0, bx1, by1);
+    if (by0 < band.y0) above_.Add(bx0, by0, bx1, band.y0 - 1);
+    if (bx0 < band.x0) left_.Add(bx0, std::max(by0, band.y0), band.x0 - 1, by1);
+    if (bx1 > band.x1) right_.Add(band.x1 + 1, std::max(by0, band.y0), bx1, by1);
   }
   /// The cells of the band to update: what was marked, and all within reach of a change.
   Rect Bounds() const {
@@ -223,10 +227,14 @@ class StepContext {
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
   void Awake(int x, int y) { awake.Add(x, y, x, y); }
 
-  /// At the end of a band: marks what its changes reach, and the cells kept awake, for the
-  /// next step.
+  /// At the end of a band: marks what its changes reach outside it for the rest of this step,
+  /// and what they reach, with the cells kept awake, for the next step.
   void FinishBand() {
-    const int next = static_cast<int>(step & 1) ^ 1;
+    const int here = static_cast<int>(step & 1), next = here ^ 1;
+    for (Rect* r : {&above_, &left_, &right_}) {
+      if (!r->Empty()) Mark(here, r->x0, r->y0, r->x1, r->y1);
+      *r = Rect{};
+    }
     if (!changed.Empty())
       Mark(next, changed.x0 - reach_, changed.y0 - reach_, changed.x1 + reach_,
            changed.y1 + reach_);
@@ -234,14 +242,6 @@ class StepContext {
   }
 
  private:
-  void Later(int bx0, int by0, int bx1, int by1) {
-    const int here = static_cast<int>(step & 1);
-    if (by0 < band.y0) Mark(here, bx0, by0, bx1, band.y0 - 1);
-    const int y0 = std::max(by0, band.y0);
-    if (bx0 < band.x0) Mark(here, bx0, y0, band.x0 - 1, by1);
-    if (bx1 > band.x1) Mark(here, band.x1 + 1, y0, bx1, by1);
-  }
-
   /// Adds the box, clipped to the world, to the marks of every chunk it touches.
   void Mark(int parity, int bx0, int by0, int bx1, int by1) {
     bx0 = std::max(bx0, 0), by0 = std::max(by0, 0);
@@ -259,6 +259,7 @@ class StepContext {
   const uint64_t step_key_;
   const int slot_;
   const int reach_;
+  Rect above_, left_, right_;  // marks for this step outside the band, made when it is done
 };
 
 // Rules, one file per family. Each updates the particle at (x, y), which has not moved yet
