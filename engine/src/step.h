@@ -58,12 +58,14 @@ struct Chunk {
 struct Grid {
   int w = 0, h = 0, pad = 0, stride = 0;
   std::vector<Cell> storage;
-  Cell* origin = nullptr;      // cell (0, 0)
-  std::vector<float> heat;     // temperatures, degrees C, laid out as `storage`
-  float* temp = nullptr;       // temperature of cell (0, 0)
-  std::vector<uint8_t> moved;  // one bit per cell: it moved or was made this step
-  int moved_stride = 0;        // bytes per row of `moved`
-  int cw = 0, ch = 0;          // chunks across and down
+  Cell* origin = nullptr;   // cell (0, 0)
+  std::vector<float> heat;  // temperatures, degrees C, laid out as `storage`
+  float* temp = nullptr;    // temperature of cell (0, 0)
+  // One byte per cell: it moved or was made this step. (Not a bit: stripes updated at once
+  // would write to the same cache lines of a bitmap all the time.)
+  std::vector<uint8_t> moved;
+  int moved_stride = 0;  // bytes per row of `moved`
+  int cw = 0, ch = 0;    // chunks across and down
   std::vector<Chunk> chunks;
 
   Cell& At(int x, int y) { return origin[y * stride + x]; }
@@ -143,12 +145,9 @@ class StepContext {
   const Props& P(int x, int y) { return t.props[At(x, y).material]; }
 
   bool Moved(int x, int y) const {
-    return (grid_.moved[static_cast<size_t>(y * grid_.moved_stride + (x >> 3))] >> (x & 7)) & 1;
+    return grid_.moved[static_cast<size_t>(y * grid_.moved_stride + x)] != 0;
   }
-  void SetMoved(int x, int y) {
-    grid_.moved[static_cast<size_t>(y * grid_.moved_stride + (x >> 3))] |=
-        static_cast<uint8_t>(1u << (x & 7));
-  }
+  void SetMoved(int x, int y) { grid_.moved[static_cast<size_t>(y * grid_.moved_stride + x)] = 1; }
 
   /// Starts the update of cell (x, y): keys its random stream.
   void Begin(int x, int y) {

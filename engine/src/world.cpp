@@ -46,7 +46,7 @@ struct World::Impl {
     g.heat.assign(g.storage.size(), 0.0f);
     g.temp = g.heat.data() + (g.origin - g.storage.data());
     for (int y = 0; y < g.h; ++y) std::fill_n(&g.T(0, y), g.w, AirTemperature());
-    g.moved_stride = (g.w + 7) / 8;
+    g.moved_stride = g.w;
     g.moved.assign(static_cast<size_t>(g.moved_stride) * g.h, 0);
     g.cw = (g.w + kChunkSize - 1) / kChunkSize;
     g.ch = (g.h + kChunkSize - 1) / kChunkSize;
@@ -275,9 +275,9 @@ struct World::Impl {
     ++step;
   }
 
-  /// After both passes, for chunk row `cy`: forget who moved (every moved bit lies in a chunk
+  /// After both passes, for chunk row `cy`: forget who moved (every moved flag lies in a chunk
   /// that was updated or is marked), and drop this step's marks: whatever they still cover was
-  /// marked for the next step too. Rows of the moved bits that need clearing are cleared whole.
+  /// marked for the next step too. Rows of the moved flags that need clearing are cleared whole.
   void EndStep(int cy) {
     const int here = static_cast<int>(step & 1);
     int b0 = grid.moved_stride, b1 = -1;
@@ -289,7 +289,7 @@ struct World::Impl {
       k.pending[here][0] = k.pending[here][1] = Rect{};
       if (!k.updated && !marked) continue;
       k.updated = false;
-      b0 = std::min(b0, k.x0 >> 3), b1 = std::max(b1, k.x1 >> 3);
+      b0 = std::min(b0, k.x0), b1 = std::max(b1, k.x1);
     }
     if (b1 < b0) return;
     const int y1 = std::min(grid.h, (cy + 1) * kChunkSize);
