@@ -138,7 +138,8 @@ struct World::Impl {
     const int hi = std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1);
     const int slot = (j >> 1) & 1;
     StepContext c(grid, tables(), step, step_key, slot, lo, hi);
-    StepStats& st = stripe_stats[static_cast<size_t>(j)];
+    // Counted here and stored once: the stripes' counters share cache lines.
+    StepStats st;
     const int here = static_cast<int>(step & 1);
     const int c0 = lo / kChunkSize, c1 = hi / kChunkSize;
     for (int cy = grid.ch - 1; cy >= 0; --cy) {
@@ -165,6 +166,7 @@ struct World::Impl {
       }
     }
     c.band = Rect{};
+    stripe_stats[static_cast<size_t>(j)] = st;
   }
 
   /// Updates the band's cells: the bottom row first, each row in its direction for this step.
