@@ -84,7 +84,15 @@ bool UpdateReactions(StepContext& c, int x, int y) {
 bool AtRest(StepContext& c, int x, int y) {
   const Cell& self = c.At(x, y);
   const std::vector<Reaction>& list = c.t.at_rest[self.material];
-  return !list.empty() && !self.Burning() && React(c, x, y, false, list);
+  if (list.empty() || self.Burning()) return false;
+  // Most grains at rest lie among their own kind: look for a partner before drawing anything.
+  for (const auto& d : kNeighbours) {
+    const Cell& n = c.At(x + d[0], y + d[1]);
+    const uint8_t b = n.Burning() && n.material != c.t.fire ? c.t.fire : n.material;
+    for (const Reaction& r : list)
+      if (r.b == b) return React(c, x, y, false, list);
+  }
+  return false;
 }
 
 /// Burning gives off heat: the cell is kept at least at its burning temperature.
