@@ -172,7 +172,7 @@ class StepContext {
 
   // -- changes ------------------------------------------------------------------------------
   /// Exchanges cells (x, y) and (nx, ny), with their temperatures; both count as moved.
-  void Swap(int x, int y, int nx, int ny) {
+  [[gnu::always_inline]] void Swap(int x, int y, int nx, int ny) {
     std::swap(At(x, y), At(nx, ny));
     std::swap(T(x, y), T(nx, ny));
     SetMoved(x, y);
@@ -204,7 +204,7 @@ class StepContext {
   }
   /// Cells in the box changed what their neighbours read (material or burning): the cells
   /// within reach update for the rest of this step and the next.
-  void Changed(int x0, int y0, int x1, int y1) {
+  [[gnu::always_inline]] void Changed(int x0, int y0, int x1, int y1) {
     changed.Add(x0, y0, x1, y1);
     // Cells outside the band still to be updated in this step: above it, and in the stripes
     // to either side. (Below it, this stripe is done.) Inside, Bounds() widens to the change.
