@@ -29,7 +29,8 @@ Fall FallDown(StepContext& c, int& x, int& y) {
   const int phase = static_cast<int>(c.step & 3);
   const int distance = std::max(1, (((phase + 1) * s) >> 2) - ((phase * s) >> 2));
   int k = 1;
-  while (k < distance && c.At(x, y + k + 1).material == 0) ++k;
+  const std::ptrdiff_t stride = c.grid_.stride;
+  while (k < distance && (&below)[k * stride].material == 0) ++k;
   // A particle that lands stops; one still falling gains speed.
   self.SetSpeed(k == distance ? std::min(s + kGravity, static_cast<int>(c.P(self).terminal)) : 0);
   c.Swap(x, y, x, y + k);

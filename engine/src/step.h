@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -61,13 +62,15 @@ struct Grid {
   Cell* origin = nullptr;   // cell (0, 0)
   std::vector<float> heat;  // temperatures, degrees C, laid out as `storage`
   float* temp = nullptr;    // temperature of cell (0, 0)
-  // One byte per cell: it moved or was made this step. (Not a bit: stripes updated at once
-  // would write to the same cache lines of a bitmap all the time.)
+  // One byte per cell, laid out as `storage`: it moved or was made this step. (Not a bit:
+  // stripes updated at once would write to the same cache lines of a bitmap all the time.)
   std::vector<uint8_t> moved;
-  int moved_stride = 0;  // bytes per row of `moved`
-  int cw = 0, ch = 0;    // chunks across and down
+  uint8_t* moved0 = nullptr;  // the flag of cell (0, 0)
+  int cw = 0, ch = 0;         // chunks across and down
   std::vector<Chunk> chunks;
 
+  /// Where cell (x, y) is in each of the arrays, from cell (0, 0).
+  std::ptrdiff_t I(int x, int y) const { return static_cast<std::ptrdiff_t>(y) * stride + x; }
   Cell& At(int x, int y) { return origin[y * stride + x]; }
   const Cell& At(int x, int y) const { return origin[y * stride + x]; }
   float& T(int x, int y) { return temp[y * stride + x]; }
@@ -144,10 +147,8 @@ class StepContext {
   const Props& P(const Cell& c) const { return t.props[c.material]; }
   const Props& P(int x, int y) { return t.props[At(x, y).material]; }
 
-  bool Moved(int x, int y) const {
-    return grid_.moved[static_cast<size_t>(y * grid_.moved_stride + x)] != 0;
-  }
-  void SetMoved(int x, int y) { grid_.moved[static_cast<size_t>(y * grid_.moved_stride + x)] = 1; }
+  bool Moved(int x, int y) const { return grid_.moved0[grid_.I(x, y)] != 0; }
+  void SetMoved(int x, int y) { grid_.moved0[grid_.I(x, y)] = 1; }
 
   /// Starts the update of cell (x, y): keys its random stream.
   void Begin(int x, int y) {
@@ -173,10 +174,10 @@ class StepContext {
   // -- changes ------------------------------------------------------------------------------
   /// Exchanges cells (x, y) and (nx, ny), with their temperatures; both count as moved.
   [[gnu::always_inline]] void Swap(int x, int y, int nx, int ny) {
-    std::swap(At(x, y), At(nx, ny));
-    std::swap(T(x, y), T(nx, ny));
-    SetMoved(x, y);
-    SetMoved(nx, ny);
+    const std::ptrdiff_t i = grid_.I(x, y), j = grid_.I(nx, ny);
+    std::swap(grid_.origin[i], grid_.origin[j]);
+    std::swap(grid_.temp[i], grid_.temp[j]);
+    grid_.moved0[i] = grid_.moved0[j] = 1;
     Changed(std::min(x, nx), std::min(y, ny), std::max(x, nx), std::max(y, ny));
   }
   /// Puts a new particle of `material` at (x, y), at the material's own temperature (a

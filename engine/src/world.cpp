@@ -46,8 +46,8 @@ struct World::Impl {
     g.heat.assign(g.storage.size(), 0.0f);
     g.temp = g.heat.data() + (g.origin - g.storage.data());
     for (int y = 0; y < g.h; ++y) std::fill_n(&g.T(0, y), g.w, AirTemperature());
-    g.moved_stride = g.w;
-    g.moved.assign(static_cast<size_t>(g.moved_stride) * g.h, 0);
+    g.moved.assign(g.storage.size(), 0);
+    g.moved0 = g.moved.data() + (g.origin - g.storage.data());
     g.cw = (g.w + kChunkSize - 1) / kChunkSize;
     g.ch = (g.h + kChunkSize - 1) / kChunkSize;
     g.chunks.resize(static_cast<size_t>(g.cw) * g.ch);
@@ -177,16 +177,25 @@ struct World::Impl {
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
       const Cell* row = &grid.At(0, y);
-      // Empty cells are skipped here, without a call: most visited cells are empty.
+      // Empty cells are skipped here, without a call: most visited cells are empty. A change
+      // widens the row; only an update can make one, so the row's end is found again after it.
       if (rightward[static_cast<size_t>(y)]) {
         int x = b.x0;
-        for (; x <= std::max(b.x1, std::min(c.changed.x1 + reach, band_x1)); ++x)
-          if (row[x].material != 0) UpdateCell(c, x, y);
+        int end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+        for (; x <= end; ++x)
+          if (row[x].material != 0) {
+            UpdateCell(c, x, y);
+            end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+          }
         st.cells_visited += x - b.x0;
       } else {
         int x = b.x1;
-        for (; x >= std::min(b.x0, std::max(c.changed.x0 - reach, band_x0)); --x)
-          if (row[x].material != 0) UpdateCell(c, x, y);
+        int end = std::min(b.x0, std::max(c.changed.x0 - reach, band_x0));
+        for (; x >= end; --x)
+          if (row[x].material != 0) {
+            UpdateCell(c, x, y);
+            end = std::min(b.x0, std::max(c.changed.x0 - reach, band_x0));
+          }
         st.cells_visited += b.x1 - x;
       }
     }
@@ -207,12 +216,14 @@ struct World::Impl {
       const Cell* row = &grid.At(0, y);
       const float* temp = &grid.T(0, y);
       const float* below = &grid.T(0, y + 1);
-      for (int x = b.x0; x <= std::max(b.x1, std::min(c.changed.x1 + reach, band_x1)); ++x) {
+      int end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+      for (int x = b.x0; x <= end; ++x) {
         const float here = temp[x];
         if (here == temp[x + 1] && here == below[x] && here > t.heat_lo[row[x].material] &&
             here < t.heat_hi[row[x].material])
           continue;
         detail::UpdateHeat(c, x, y);
+        end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
       }
     }
   }
@@ -282,7 +293,7 @@ struct World::Impl {
   /// marked for the next step too. Rows of the moved flags that need clearing are cleared whole.
   void EndStep(int cy) {
     const int here = static_cast<int>(step & 1);
-    int b0 = grid.moved_stride, b1 = -1;
+    int b0 = grid.w, b1 = -1;
     for (int cx = 0; cx < grid.cw; ++cx) {
       Chunk& k = grid.ChunkAt(cx, cy);
       bool marked = false;
@@ -296,8 +307,7 @@ struct World::Impl {
     if (b1 < b0) return;
     const int y1 = std::min(grid.h, (cy + 1) * kChunkSize);
     for (int y = cy * kChunkSize; y < y1; ++y)
-      std::memset(&grid.moved[static_cast<size_t>(y * grid.moved_stride + b0)], 0,
-                  static_cast<size_t>(b1 - b0 + 1));
+      std::memset(&grid.moved0[grid.I(b0, y)], 0, static_cast<size_t>(b1 - b0 + 1));
   }
 
   /// Paints `material` on the cells of the box where `inside` holds, as the brush allows.
