@@ -460,6 +460,36 @@ double SegmentDistance2(double px, double py, double ax, double ay, double bx, d
   return ex * ex + ey * ey;
 }
 
+/// Pulls the ends of a segment that reach beyond +-kFar (far beyond any world) in along it,
+/// so that the painting's integer arithmetic cannot overflow. False if none of it is within.
+bool PullIn(int& x0, int& y0, int& x1, int& y1) {
+  constexpr double kFar = 1 << 20;
+  auto far = [&](int v) { return std::abs(static_cast<double>(v)) > kFar; };
+  if (!far(x0) && !far(y0) && !far(x1) && !far(y1)) return true;
+  const double ax = x0, ay = y0, dx = static_cast<double>(x1) - ax,
+               dy = static_cast<double>(y1) - ay;
+  double t0 = 0.0, t1 = 1.0;
+  // Liang-Barsky: the part of the segment inside each of the four half-planes.
+  const double p[4] = {-dx, dx, -dy, dy}, q[4] = {ax + kFar, kFar - ax, ay + kFar, kFar - ay};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+  }
+  if (t0 > t1) return false;
+  x0 = static_cast<int>(std::lround(ax + t0 * dx)),
+  y0 = static_cast<int>(std::lround(ay + t0 * dy));
+  x1 = static_cast<int>(std::lround(ax + t1 * dx)),
+  y1 = static_cast<int>(std::lround(ay + t1 * dy));
+  return true;
+}
+
 }  // namespace
 
 int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, const Brush& brush,
@@ -500,19 +530,33 @@ int64_t World::Paint(int cx, int cy, int material, const Brush& brush) {
 int64_t World::PaintLine(int x0, int y0, int x1, int y1, int material, const Brush& brush) {
   const int r = std::clamp(brush.radius, 0, kMaxWorldSide);
   const double reach2 = static_cast<double>(r) * r + r;  // a round edge, not a diamond
-  const int steps = std::max(std::abs(x1 - x0), std::abs(y1 - y0));
+  if (!PullIn(x0, y0, x1, y1)) return 0;
+  const int64_t dx = int64_t{x1} - x0, dy = int64_t{y1} - y0;
+  const int64_t steps = std::max(std::abs(dx), std::abs(dy));
+  const bool along_x = std::abs(dx) >= std::abs(dy);
   auto inside = [&](int x, int y) {
     if (!brush.square) return SegmentDistance2(x, y, x0, y0, x1, y1) <= reach2;
-    // A square swept along the line: within r of some point of it along both axes.
-    for (int i = 0; i <= steps; ++i) {
-      const int px = steps ? x0 + (x1 - x0) * i / steps : x0;
-      const int py = steps ? y0 + (y1 - y0) * i / steps : y0;
+    // A square swept along the line: within r of some point of it along both axes. Point i
+    // of the line moves one cell a step along its longer axis, so only the points within r
+    // of (x, y) along that axis can hold it.
+    const int64_t mid = along_x ? (dx < 0 ? int64_t{x0} - x : int64_t{x} - x0)
+                                : (dy < 0 ? int64_t{y0} - y : int64_t{y} - y0);
+    for (int64_t i = std::max<int64_t>(0, mid - r); i <= std::min(steps, mid + r); ++i) {
+      const int64_t px = steps ? x0 + dx * i / steps : x0;
+      const int64_t py = steps ? y0 + dy * i / steps : y0;
       if (std::abs(x - px) <= r && std::abs(y - py) <= r) return true;
     }
     return false;
   };
-  return impl_->PaintWhere(std::min(x0, x1) - r, std::min(y0, y1) - r, std::max(x0, x1) + r,
-                           std::max(y0, y1) + r, material, brush, inside);
+  // The box, clipped to just beyond the world (and so back into an int).
+  auto clip = [](int64_t v, int side) {
+    return static_cast<int>(std::clamp<int64_t>(v, -1, int64_t{side}));
+  };
+  const int w = impl_->grid.w, h = impl_->grid.h;
+  return impl_->PaintWhere(clip(int64_t{std::min(x0, x1)} - r, w),
+                           clip(int64_t{std::min(y0, y1)} - r, h),
+                           clip(int64_t{std::max(x0, x1)} + r, w),
+                           clip(int64_t{std::max(y0, y1)} + r, h), material, brush, inside);
 }
 
 int64_t World::PaintRect(int x0, int y0, int x1, int y1, int material, const Brush& brush) {

@@ -1,6 +1,8 @@
 // World: sizes, edges, painting, counts.
 #include <gtest/gtest.h>
 
+#include <climits>
+
 #include <random>
 
 #include "grid.h"
@@ -109,6 +111,23 @@ TEST(World, AFastStrokeIsAContinuousLine) {
     for (int y = 0; y < 50; ++y) any = any || w.At(x, y).material == Id("wall");
     ASSERT_TRUE(any) << "gap at x=" << x;
   }
+}
+
+TEST(World, LinesMayEndFarOutsideTheWorld) {
+  // Ends further out than any world (replays allow 100,000; the API any int), with both
+  // brushes: the part inside is painted, and nothing overflows.
+  World w = Empty(40, 30);
+  EXPECT_EQ(w.PaintLine(-100000, 5, 100000, 5, Id("wall"), Of(1, 1.0f, -1, true)), 40 * 3);
+  EXPECT_EQ(w.PaintLine(20, INT_MIN, 20, INT_MAX, Id("sand"), Of(0, 1.0f, -1, true)), 30);
+  // A round brush along the diagonal from one corner of the ints to the other erases what
+  // the same diagonal with near ends does.
+  World near = Empty(40, 30);
+  near.PaintLine(-100000, 5, 100000, 5, Id("wall"), Of(1, 1.0f, -1, true));
+  near.PaintLine(20, -50, 20, 50, Id("sand"), Of(0, 1.0f, -1, true));
+  const int64_t erased = w.PaintLine(INT_MAX, INT_MAX, INT_MIN, INT_MIN, 0, Of(2));
+  EXPECT_GT(erased, 0);
+  EXPECT_EQ(near.PaintLine(1000, 1000, -1000, -1000, 0, Of(2)), erased);
+  EXPECT_EQ(Show(ToGrid(w)), Show(ToGrid(near)));
 }
 
 TEST(World, RectangleAndFloodFill) {
