@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "commands.h"
 #include "sandfall/io.h"
@@ -100,10 +101,24 @@ int Materials(const MaterialsOptions& o) {
   }
   if (!table->Reactions().empty()) {
     std::printf("\nreactions (a next to b -> a', b' with a chance per step):\n");
-    for (const ReactionDef& r : table->Reactions())
-      std::printf("  %s + %s -> %s + %s  (%g)\n", r.a.c_str(), r.b.c_str(),
+    for (const ReactionDef& r : table->Reactions()) {
+      // When it happens, beyond touching: a's temperature range, and whether a must be at rest.
+      std::string when;
+      char buf[64];
+      if (r.min_temperature > -kNoTemperature) {
+        std::snprintf(buf, sizeof buf, ", from %g C", static_cast<double>(r.min_temperature));
+        when += buf;
+      }
+      if (r.max_temperature < kNoTemperature) {
+        std::snprintf(buf, sizeof buf, ", up to %g C", static_cast<double>(r.max_temperature));
+        when += buf;
+      }
+      if (r.at_rest) when += ", when a comes to rest";
+      std::printf("  %s + %s -> %s + %s  (%g%s)\n", r.a.c_str(), r.b.c_str(),
                   r.a_into.empty() ? r.a.c_str() : r.a_into.c_str(),
-                  r.b_into.empty() ? r.b.c_str() : r.b_into.c_str(), static_cast<double>(r.chance));
+                  r.b_into.empty() ? r.b.c_str() : r.b_into.c_str(), static_cast<double>(r.chance),
+                  when.c_str());
+    }
   }
   return 0;
 }

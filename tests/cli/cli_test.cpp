@@ -142,6 +142,12 @@ TEST(Cli, MaterialsListsTheNames) {
     EXPECT_NE(r.out.find(m.name), std::string::npos) << m.name;
     EXPECT_NE(r.out.find(io::ColorHex(m.color)), std::string::npos) << m.name;
   }
+  // Reactions say when they happen beyond touching.
+  EXPECT_NE(
+      r.out.find("sand + water -> wet_sand + empty  (0.25, up to 99 C, when a comes to rest)"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("fire + water -> empty + steam  (0.6)"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MaterialsJsonHasEveryMaterial) {
