@@ -35,6 +35,11 @@ void Kindle(StepContext& c, int x, int y) {
 
 namespace {
 
+/// Whether `cell` is a burning particle other than a flame: in reactions it counts as fire.
+bool Aflame(const StepContext& c, const Cell& cell) {
+  return cell.Burning() && cell.material != c.t.fire;
+}
+
 /// The first of `list` that a neighbour of (x, y) takes part in, if its roll succeeds.
 bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reaction>& list) {
   const int start = c.rng.Range(0, 3);
@@ -42,7 +47,7 @@ bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reactio
     const auto& d = kNeighbours[(start + i) & 3];
     const int nx = x + d[0], ny = y + d[1];
     Cell& n = c.At(nx, ny);
-    const bool n_burning = n.Burning() && n.material != c.t.fire;
+    const bool n_burning = Aflame(c, n);
     const uint8_t b = n_burning ? c.t.fire : n.material;
     for (const Reaction& r : list) {
       if (r.b != b) continue;
@@ -76,7 +81,7 @@ bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reactio
 
 bool UpdateReactions(StepContext& c, int x, int y) {
   const Cell& self = c.At(x, y);
-  const bool burning = self.Burning() && self.material != c.t.fire;
+  const bool burning = Aflame(c, self);
   const std::vector<Reaction>& list = c.t.reactions[burning ? c.t.fire : self.material];
   return !list.empty() && React(c, x, y, burning, list);
 }
@@ -88,7 +93,7 @@ bool AtRest(StepContext& c, int x, int y) {
   // Most grains at rest lie among their own kind: look for a partner before drawing anything.
   for (const auto& d : kNeighbours) {
     const Cell& n = c.At(x + d[0], y + d[1]);
-    const uint8_t b = n.Burning() && n.material != c.t.fire ? c.t.fire : n.material;
+    const uint8_t b = Aflame(c, n) ? c.t.fire : n.material;
     for (const Reaction& r : list)
       if (r.b == b) return React(c, x, y, false, list);
   }
