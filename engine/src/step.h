@@ -223,7 +223,10 @@ class StepContext {
           std::min(changed.x1 + reach_, band.x1), std::min(changed.y1 + reach_, band.y1));
     return r;
   }
-  int reach() const { return reach_; }
+  /// Where a row of the bounds ends on the right (from x1) or the left (from x0), once the
+  /// changes made so far in the band have widened it.
+  int RightEnd(int x1) const { return std::max(x1, std::min(changed.x1 + reach_, band.x1)); }
+  int LeftEnd(int x0) const { return std::min(x0, std::max(changed.x0 - reach_, band.x0)); }
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
   void Awake(int x, int y) { awake.Add(x, y, x, y); }
 

@@ -172,8 +172,6 @@ struct World::Impl {
   /// Updates the band's cells: the bottom row first, each row in its direction for this step.
   /// The bounds are read afresh: changes widen them. Leaves c.work at what was updated.
   void UpdateBand(StepContext& c, StepStats& st) {
-    const int reach = c.reach();
-    const int band_x0 = c.band.x0, band_x1 = c.band.x1;
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
       const Cell* row = &grid.At(0, y);
@@ -181,20 +179,20 @@ struct World::Impl {
       // widens the row; only an update can make one, so the row's end is found again after it.
       if (rightward[static_cast<size_t>(y)]) {
         int x = b.x0;
-        int end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+        int end = c.RightEnd(b.x1);
         for (; x <= end; ++x)
           if (row[x].material != 0) {
             UpdateCell(c, x, y);
-            end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+            end = c.RightEnd(b.x1);
           }
         st.cells_visited += x - b.x0;
       } else {
         int x = b.x1;
-        int end = std::min(b.x0, std::max(c.changed.x0 - reach, band_x0));
+        int end = c.LeftEnd(b.x0);
         for (; x >= end; --x)
           if (row[x].material != 0) {
             UpdateCell(c, x, y);
-            end = std::min(b.x0, std::max(c.changed.x0 - reach, band_x0));
+            end = c.LeftEnd(b.x0);
           }
         st.cells_visited += b.x1 - x;
       }
@@ -208,22 +206,20 @@ struct World::Impl {
   /// cells have the temperature of their right and lower neighbours and nothing to do about
   /// it: they are passed over here, without a call.
   void HeatBand(StepContext& c) {
-    const int reach = c.reach();
-    const int band_x1 = c.band.x1;
     const detail::Tables& t = tables();
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
       const Cell* row = &grid.At(0, y);
       const float* temp = &grid.T(0, y);
       const float* below = &grid.T(0, y + 1);
-      int end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+      int end = c.RightEnd(b.x1);
       for (int x = b.x0; x <= end; ++x) {
         const float here = temp[x];
         if (here == temp[x + 1] && here == below[x] && here > t.heat_lo[row[x].material] &&
             here < t.heat_hi[row[x].material])
           continue;
         detail::UpdateHeat(c, x, y);
-        end = std::max(b.x1, std::min(c.changed.x1 + reach, band_x1));
+        end = c.RightEnd(b.x1);
       }
     }
   }
@@ -483,9 +479,9 @@ bool PullIn(int& x0, int& y0, int& x1, int& y1) {
       t1 = std::min(t1, t);
   }
   if (t0 > t1) return false;
-  x0 = static_cast<int>(std::lround(ax + t0 * dx)),
+  x0 = static_cast<int>(std::lround(ax + t0 * dx));
   y0 = static_cast<int>(std::lround(ay + t0 * dy));
-  x1 = static_cast<int>(std::lround(ax + t1 * dx)),
+  x1 = static_cast<int>(std::lround(ax + t1 * dx));
   y1 = static_cast<int>(std::lround(ay + t1 * dy));
   return true;
 }
