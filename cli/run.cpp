@@ -33,9 +33,8 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--materials", o.materials, "materials file to use instead of the built-in one");
   cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
   cmd->add_option("--view", o.view,
-                  "what --out shows: materials, or heat (temperature from -60 C blue, 0 cyan, "
-                  "22 grey, 100 green, 300 yellow, 800 orange to 1500 C white; legend at the "
-                  "bottom)")
+                  "what --out shows: materials, or heat (temperature: " + render::HeatLegendText() +
+                      "; legend at the bottom)")
       ->check(CLI::IsMember({"materials", "heat"}));
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);

@@ -158,9 +158,7 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
     case SDLK_h:
       if (!ctrl) {
         v.heat = !v.heat;
-        g.Say(v.heat ? "heat view: blue -60 C, cyan 0, grey 22, green 100, yellow 300, "
-                       "orange 800, white 1500"
-                     : "materials view");
+        g.Say(v.heat ? "heat view: " + render::HeatLegendText() : "materials view");
       }
       break;
     case SDLK_LEFTBRACKET:

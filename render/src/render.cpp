@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,9 @@ std::pair<Rgb, float> Incandescence(float celsius) {
 }
 
 constexpr HeatStop kHeatStops[] = {
-    {-60.0f, 0x2030c0}, {0.0f, 0x40b0ff},   {22.0f, 0x283040},   {100.0f, 0x30c050},
-    {300.0f, 0xf0e040}, {800.0f, 0xff6020}, {1500.0f, 0xffffff},
+    {-60.0f, 0x2030c0, "blue"},   {0.0f, 0x40b0ff, "cyan"},     {22.0f, 0x283040, "grey"},
+    {100.0f, 0x30c050, "green"},  {300.0f, 0xf0e040, "yellow"}, {800.0f, 0xff6020, "orange"},
+    {1500.0f, 0xffffff, "white"},
 };
 
 uint32_t Hash32(uint32_t v) {
@@ -94,6 +96,17 @@ struct Palette {
 
 std::span<const HeatStop> HeatLegend() {
   return kHeatStops;
+}
+
+std::string HeatLegendText() {
+  std::string text;
+  for (const HeatStop& s : kHeatStops) {
+    if (!text.empty()) text += ", ";
+    char degrees[16];
+    std::snprintf(degrees, sizeof degrees, "%g", static_cast<double>(s.celsius));
+    text += std::string(s.name) + " " + degrees + " C";
+  }
+  return text;
 }
 
 uint32_t HeatColor(float celsius) {

@@ -128,6 +128,15 @@ TEST(Cli, HelpExitsZero) {
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
+TEST(Cli, RunHelpGivesTheHeatViewsColours) {
+  Result r = Sandfall("run --help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("blue -60 C, cyan 0 C, grey 22 C, green 100 C, yellow 300 C, orange 800 C, "
+                       "white 1500 C"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(Cli, VersionPrintsTheVersion) {
   Result r = Sandfall("--version");
   EXPECT_EQ(r.code, 0) << r.err;

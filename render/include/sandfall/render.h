@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include "sandfall/engine.h"
 
@@ -23,9 +24,12 @@ struct RenderOptions {
 struct HeatStop {
   float celsius;
   uint32_t rgb;
+  const char* name;  ///< what the colour is called, for the player
 };
 /// The heat view's stops, coldest first; colours between them are blended.
 std::span<const HeatStop> HeatLegend();
+/// The stops in words, for help and messages: "blue -60 C, cyan 0 C, ..., white 1500 C".
+std::string HeatLegendText();
 /// The heat view's colour for a temperature.
 uint32_t HeatColor(float celsius);
 
