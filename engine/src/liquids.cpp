@@ -17,19 +17,6 @@ void JustFell(Cell& self) {
   if (!self.Burning()) self.timer = 0;
 }
 
-/// A particle that moved leaves a gap: the same liquid beside and above it wanders again, with
-/// its calm counter lowered to `calm` (one more than the mover's). A plateau so erodes from its
-/// edge inwards; and since every wake hands on a higher count, waves of wakes die out.
-void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
-  const int spots[3][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}};
-  for (const auto& s : spots) {
-    Cell& n = c.At(s[0], s[1]);
-    if (n.material != material || n.Burning() || n.timer <= calm) continue;
-    n.timer = static_cast<uint8_t>(calm);
-    c.Awake(s[0], s[1]);
-  }
-}
-
 /// Spreads sideways; returns true if the particle moved or is held by its viscosity. It goes
 /// to the nearest drop (a free cell with a free cell below) within its dispersion, or, while
 /// it wanders, as far as it can in the direction it last took.

@@ -382,6 +382,14 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     for (size_t i : {static_cast<size_t>(a * 256 + b), static_cast<size_t>(b * 256 + a)})
       t.sink[i] = t.rise[i] = detail::kNever;
   }
+  t.falls.fill(Kind::kEmpty);
+  for (int i = 1; i < n; ++i) {
+    const Props& p = t.props[static_cast<size_t>(i)];
+    if ((p.kind == Kind::kPowder || p.kind == Kind::kLiquid) && !p.reactive &&
+        p.behavior == detail::Behavior::kNone &&
+        t.Sink(static_cast<uint8_t>(i), 0) == detail::kAlways)
+      t.falls[static_cast<size_t>(i)] = p.kind;
+  }
 }
 
 }  // namespace sandfall

@@ -22,19 +22,7 @@ Fall FallDown(StepContext& c, int& x, int& y) {
     ++y;
     return Fall::kMoved;
   }
-  // Free fall: speed in quarter cells per step, spent cell by cell so nothing is jumped over.
-  // The distance depends only on the speed and the step, so particles that fall together
-  // (a released block) move together.
-  const int s = self.Speed();
-  const int phase = static_cast<int>(c.step & 3);
-  const int distance = std::max(1, (((phase + 1) * s) >> 2) - ((phase * s) >> 2));
-  int k = 1;
-  const std::ptrdiff_t stride = c.grid_.stride;
-  while (k < distance && (&below)[k * stride].material == 0) ++k;
-  // A particle that lands stops; one still falling gains speed.
-  self.SetSpeed(k == distance ? std::min(s + kGravity, static_cast<int>(c.P(self).terminal)) : 0);
-  c.Swap(x, y, x, y + k);
-  y += k;
+  FreeFall(c, x, y);
   return Fall::kMoved;
 }
 

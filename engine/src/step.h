@@ -314,6 +314,38 @@ inline bool Grounded(StepContext& c, int x, int y) {
   return true;
 }
 
+/// Falls from (x, y) into the empty cell below, accelerating. Speed is in quarter cells per
+/// step, spent cell by cell so nothing is jumped over; the distance depends only on the speed
+/// and the step, so particles that fall together (a released block) move together. A particle
+/// that lands stops; one still falling gains speed. y is updated to where it is now.
+[[gnu::always_inline]] inline void FreeFall(StepContext& c, int x, int& y) {
+  Cell& self = c.At(x, y);
+  const int s = self.Speed();
+  const int phase = static_cast<int>(c.step & 3);
+  const int distance = std::max(1, (((phase + 1) * s) >> 2) - ((phase * s) >> 2));
+  const std::ptrdiff_t stride = c.grid_.stride;
+  const Cell* below = &self + stride;
+  int k = 1;
+  while (k < distance && below[k * stride].material == 0) ++k;
+  self.SetSpeed(k == distance ? std::min(s + kGravity, static_cast<int>(c.P(self).terminal)) : 0);
+  c.Swap(x, y, x, y + k);
+  y += k;
+}
+
+/// A liquid particle that moved from (x, y) leaves a gap: the same liquid beside and above it
+/// wanders again, with its calm counter lowered to `calm` (one more than the mover's). A
+/// plateau so erodes from its edge inwards; and since every wake hands on a higher count, waves
+/// of wakes die out.
+inline void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
+  const int spots[3][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}};
+  for (const auto& s : spots) {
+    Cell& n = c.At(s[0], s[1]);
+    if (n.material != material || n.Burning() || n.timer <= calm) continue;
+    n.timer = static_cast<uint8_t>(calm);
+    c.Awake(s[0], s[1]);
+  }
+}
+
 /// How a falling particle fared this step.
 enum class Fall { kBlocked, kHeld, kMoved };
 /// Falls straight down, accelerating, or sinks into a lighter fluid below. Shared by powders

@@ -83,6 +83,27 @@ struct World::Impl {
     }
   }
 
+  /// The commonest update, without the rules' dispatch: a powder or liquid with nothing below
+  /// it falls (as UpdateCell would have it do). True if the particle at (x, y) is done with:
+  /// it fell, or had moved already.
+  [[gnu::always_inline]] static bool FastFall(StepContext& c, int x, int y) {
+    detail::Grid& g = c.grid_;
+    const std::ptrdiff_t i = g.I(x, y);
+    if (g.moved0[i] != 0) return true;
+    Cell& self = g.origin[i];
+    const Kind falls = c.t.falls[self.material];
+    if (falls == Kind::kEmpty || self.Burning() || g.origin[i + g.stride].material != 0)
+      return false;
+    const uint8_t material = self.material;
+    int to = y;
+    detail::FreeFall(c, x, to);
+    if (falls == Kind::kLiquid) {
+      g.At(x, to).timer = 0;  // it just fell
+      detail::WakeAround(c, x, y, material, 1);
+    }
+    return true;
+  }
+
   /// Updates the particle at (x, y), which is not empty.
   static void UpdateCell(StepContext& c, int x, int y) {
     const Cell& self = c.At(x, y);
@@ -182,7 +203,7 @@ struct World::Impl {
         int end = c.RightEnd(b.x1);
         for (; x <= end; ++x)
           if (row[x].material != 0) {
-            UpdateCell(c, x, y);
+            if (!FastFall(c, x, y)) UpdateCell(c, x, y);
             end = c.RightEnd(b.x1);
           }
         st.cells_visited += x - b.x0;
@@ -191,7 +212,7 @@ struct World::Impl {
         int end = c.LeftEnd(b.x0);
         for (; x >= end; --x)
           if (row[x].material != 0) {
-            UpdateCell(c, x, y);
+            if (!FastFall(c, x, y)) UpdateCell(c, x, y);
             end = c.LeftEnd(b.x0);
           }
         st.cells_visited += b.x1 - x;
