@@ -22,6 +22,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -112,6 +113,21 @@ class CellRandom {
   int left_ = 0;
 };
 
+/// How far a particle falling at `speed` quarter cells per step goes on step `step`: at least
+/// one cell. The distance depends only on the speed and the step, so particles that fall
+/// together (a released block) move together.
+constexpr int FallDistance(int speed, uint64_t step) {
+  const int phase = static_cast<int>(step & 3);
+  return std::max(1, (((phase + 1) * speed) >> 2) - ((phase * speed) >> 2));
+}
+/// FallDistance() by step % 4 and speed.
+inline constexpr auto kFallDistance = [] {
+  std::array<std::array<uint8_t, 64>, 4> d{};
+  for (int phase = 0; phase < 4; ++phase)
+    for (int s = 0; s < 64; ++s) d[phase][s] = static_cast<uint8_t>(FallDistance(s, phase));
+  return d;
+}();
+
 /// Width of a stripe, cells. Stripes of one pass are this far apart, more than twice the
 /// furthest a stripe's writes and marks reach beyond its edges.
 inline constexpr int kStripeWidth = 128;
@@ -127,6 +143,7 @@ class StepContext {
         step(step),
         lo(lo),
         hi(hi),
+        fall_distance(kFallDistance[step & 3].data()),
         step_key_(step_key),
         slot_(slot),
         reach_(tables.reach) {}
@@ -136,6 +153,7 @@ class StepContext {
   const uint64_t step;
   const int lo, hi;  // the stripe's columns, inclusive
   CellRandom rng;
+  const uint8_t* const fall_distance;  // FallDistance() of each speed on this step
   // The band being updated: its bounds, the cells marked to update, and the cells changed and
   // kept awake in it (the first widen the update, both are marked for the next step). Empty
   // bounds outside a band.
@@ -207,10 +225,14 @@ class StepContext {
   /// within reach update for the rest of this step and the next.
   [[gnu::always_inline]] void Changed(int x0, int y0, int x1, int y1) {
     changed.Add(x0, y0, x1, y1);
-    // Cells outside the band still to be updated in this step: above it, and in the stripes
-    // to either side. (Below it, this stripe is done.) Inside, Bounds() widens to the change.
-    // They are gathered, one box above the band and one to either side, and marked when the
-    // band is done: nothing outside the band is updated before that.
+    MarkBeyondBand(x0, y0, x1, y1);
+  }
+  /// The part of Changed() outside the band. Cells outside the band still to be updated in
+  /// this step: above it, and in the stripes to either side. (Below it, this stripe is done.)
+  /// Inside, Bounds() widens to the change. They are gathered, one box above the band and one
+  /// to either side, and marked when the band is done: nothing outside the band is updated
+  /// before that.
+  [[gnu::always_inline]] void MarkBeyondBand(int x0, int y0, int x1, int y1) {
     const int bx0 = x0 - reach_, by0 = y0 - reach_, bx1 = x1 + reach_, by1 = y1 + reach_;
     if (by0 < band.y0) above_.Add(bx0, by0, bx1, band.y0 - 1);
     if (bx0 < band.x0) left_.Add(bx0, std::max(by0, band.y0), band.x0 - 1, by1);
@@ -227,6 +249,7 @@ class StepContext {
   /// changes made so far in the band have widened it.
   int RightEnd(int x1) const { return std::max(x1, std::min(changed.x1 + reach_, band.x1)); }
   int LeftEnd(int x0) const { return std::min(x0, std::max(changed.x0 - reach_, band.x0)); }
+  int Reach() const { return reach_; }
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
   void Awake(int x, int y) { awake.Add(x, y, x, y); }
 
@@ -314,36 +337,52 @@ inline bool Grounded(StepContext& c, int x, int y) {
   return true;
 }
 
-/// Falls from (x, y) into the empty cell below, accelerating. Speed is in quarter cells per
-/// step, spent cell by cell so nothing is jumped over; the distance depends only on the speed
-/// and the step, so particles that fall together (a released block) move together. A particle
-/// that lands stops; one still falling gains speed. y is updated to where it is now.
-[[gnu::always_inline]] inline void FreeFall(StepContext& c, int x, int& y) {
-  Cell& self = c.At(x, y);
-  const int s = self.Speed();
-  const int phase = static_cast<int>(c.step & 3);
-  const int distance = std::max(1, (((phase + 1) * s) >> 2) - ((phase * s) >> 2));
-  const std::ptrdiff_t stride = c.grid_.stride;
-  const Cell* below = &self + stride;
+/// Falls from the cell at `p` into the empty cell below it, accelerating: the particle goes
+/// cell by cell, so nothing is jumped over, up to `distance` cells; one that lands stops, one
+/// still falling gains speed, up to `terminal`. Moves its temperature (at `t`) with it and flags
+/// both cells as moved (at `m`); returns how far it fell. The caller marks the change.
+[[gnu::always_inline]] inline int FallInto(Cell* p, float* t, uint8_t* m, std::ptrdiff_t stride,
+                                           int distance, int terminal) {
   int k = 1;
-  while (k < distance && below[k * stride].material == 0) ++k;
-  self.SetSpeed(k == distance ? std::min(s + kGravity, static_cast<int>(c.P(self).terminal)) : 0);
-  c.Swap(x, y, x, y + k);
+  for (const Cell* q = p + 2 * stride; k < distance && q->material == 0; q += stride) ++k;
+  Cell self = *p;
+  const int s = self.Speed();
+  self.SetSpeed(k == distance ? std::min(s + kGravity, terminal) : 0);
+  const std::ptrdiff_t d = k * stride;
+  *p = p[d];
+  p[d] = self;
+  std::swap(t[0], t[d]);
+  m[0] = m[d] = 1;
+  return k;
+}
+
+/// Falls from (x, y) into the empty cell below (FallInto); y is updated to where it is now.
+[[gnu::always_inline]] inline void FreeFall(StepContext& c, int x, int& y) {
+  const std::ptrdiff_t i = c.grid_.I(x, y);
+  Cell* p = c.grid_.origin + i;
+  const int k = FallInto(p, c.grid_.temp + i, c.grid_.moved0 + i, c.grid_.stride,
+                         c.fall_distance[p->Speed()], c.P(*p).terminal);
+  c.Changed(x, y, x, y + k);
   y += k;
 }
 
-/// A liquid particle that moved from (x, y) leaves a gap: the same liquid beside and above it
-/// wanders again, with its calm counter lowered to `calm` (one more than the mover's). A
-/// plateau so erodes from its edge inwards; and since every wake hands on a higher count, waves
-/// of wakes die out.
-inline void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
-  const int spots[3][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}};
-  for (const auto& s : spots) {
-    Cell& n = c.At(s[0], s[1]);
-    if (n.material != material || n.Burning() || n.timer <= calm) continue;
+/// A liquid particle of `material` that moved from (x, y), the cell at `gap`, leaves a gap: the
+/// same liquid beside and above it wanders again, with its calm counter lowered to `calm` (one
+/// more than the mover's). A plateau so erodes from its edge inwards; and since every wake hands
+/// on a higher count, waves of wakes die out.
+[[gnu::always_inline]] inline void WakeAround(StepContext& c, Cell* gap, int x, int y,
+                                              uint8_t material, int calm) {
+  auto wake = [&](Cell& n, int nx, int ny) {
+    if (n.material != material || n.Burning() || n.timer <= calm) return;
     n.timer = static_cast<uint8_t>(calm);
-    c.Awake(s[0], s[1]);
-  }
+    c.Awake(nx, ny);
+  };
+  wake(gap[-1], x - 1, y);
+  wake(gap[1], x + 1, y);
+  wake(gap[-c.grid_.stride], x, y - 1);
+}
+inline void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
+  WakeAround(c, &c.At(x, y), x, y, material, calm);
 }
 
 /// How a falling particle fared this step.

@@ -1,8 +1,10 @@
 // World: storage, the step's order over stripes and chunks, painting, hashing and counts.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <thread>
 
 #include "step.h"
@@ -83,29 +85,9 @@ struct World::Impl {
     }
   }
 
-  /// The commonest update, without the rules' dispatch: a powder or liquid with nothing below
-  /// it falls (as UpdateCell would have it do). True if the particle at (x, y) is done with:
-  /// it fell, or had moved already.
-  [[gnu::always_inline]] static bool FastFall(StepContext& c, int x, int y) {
-    detail::Grid& g = c.grid_;
-    const std::ptrdiff_t i = g.I(x, y);
-    if (g.moved0[i] != 0) return true;
-    Cell& self = g.origin[i];
-    const Kind falls = c.t.falls[self.material];
-    if (falls == Kind::kEmpty || self.Burning() || g.origin[i + g.stride].material != 0)
-      return false;
-    const uint8_t material = self.material;
-    int to = y;
-    detail::FreeFall(c, x, to);
-    if (falls == Kind::kLiquid) {
-      g.At(x, to).timer = 0;  // it just fell
-      detail::WakeAround(c, x, y, material, 1);
-    }
-    return true;
-  }
-
-  /// Updates the particle at (x, y), which is not empty.
-  static void UpdateCell(StepContext& c, int x, int y) {
+  /// Updates the particle at (x, y), which is not empty. (Not inlined: the row loop keeps its
+  /// own state in registers around it.)
+  [[gnu::noinline]] static void UpdateCell(StepContext& c, int x, int y) {
     const Cell& self = c.At(x, y);
     if (c.Moved(x, y)) return;
     const detail::Props& p = c.P(self);
@@ -195,39 +177,92 @@ struct World::Impl {
   void UpdateBand(StepContext& c, StepStats& st) {
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
-      const Cell* row = &grid.At(0, y);
-      // Empty cells are skipped here, without a call: most visited cells are empty. A change
-      // widens the row; only an update can make one, so the row's end is found again after it.
-      if (rightward[static_cast<size_t>(y)]) {
-        int x = b.x0;
-        int end = c.RightEnd(b.x1);
-        for (; x <= end; ++x)
-          if (row[x].material != 0) {
-            if (!FastFall(c, x, y)) UpdateCell(c, x, y);
-            end = c.RightEnd(b.x1);
-          }
-        st.cells_visited += x - b.x0;
-      } else {
-        int x = b.x1;
-        int end = c.LeftEnd(b.x0);
-        for (; x >= end; --x)
-          if (row[x].material != 0) {
-            if (!FastFall(c, x, y)) UpdateCell(c, x, y);
-            end = c.LeftEnd(b.x0);
-          }
-        st.cells_visited += b.x1 - x;
-      }
+      st.cells_visited += rightward[static_cast<size_t>(y)] ? UpdateRow<1>(c, y, b.x0, b.x1)
+                                                            : UpdateRow<-1>(c, y, b.x0, b.x1);
     }
     HeatBand(c);
     c.work = c.Bounds();
   }
 
+  /// Updates row y of the band from bx0 to bx1, or further as changes widen it, rightward
+  /// (kDir 1) or leftward (-1); returns the cells visited. Most visited cells are empty and are
+  /// skipped here, and the commonest update, a powder or liquid with nothing below it falling
+  /// (as UpdateCell would have it do), is done here too, with the row's changes kept in
+  /// registers: the rules' dispatch costs more than the fall. Everything else goes to UpdateCell.
+  template <int kDir>
+  int UpdateRow(StepContext& c, int y, int bx0, int bx1) {
+    detail::Grid& g = grid;
+    const detail::Tables& t = c.t;
+    const std::ptrdiff_t stride = g.stride;
+    Cell* const row = &g.At(0, y);
+    float* const temp = &g.T(0, y);
+    uint8_t* const moved = &g.moved0[g.I(0, y)];
+    const int reach = c.Reach();
+    const Rect band = c.band;
+    // A fall from here reaches nothing outside the band.
+    const bool inner_row = y - reach >= band.y0;
+    const int inner_x0 = band.x0 + reach, inner_x1 = band.x1 - reach;
+    Rect changed = c.changed;
+    // Where the row ends, once the changes so far have widened it (StepContext::RightEnd).
+    auto row_end = [&] {
+      return kDir > 0 ? std::max(bx1, std::min(changed.x1 + reach, band.x1))
+                      : std::min(bx0, std::max(changed.x0 - reach, band.x0));
+    };
+    int x = kDir > 0 ? bx0 : bx1;
+    for (int end = row_end(); kDir > 0 ? x <= end : x >= end; x += kDir) {
+      Cell* const p = row + x;
+      const uint8_t m = p->material;
+      if (m == 0 || moved[x] != 0) continue;
+      const Kind falls = t.falls[m];
+      if (falls != Kind::kEmpty && !p->Burning() && p[stride].material == 0) {
+        const int k = detail::FallInto(p, temp + x, moved + x, stride, c.fall_distance[p->Speed()],
+                                       t.props[m].terminal);
+        changed.Add(x, y, x, y + k);
+        if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + k);
+        if (falls == Kind::kLiquid) {
+          p[k * stride].timer = 0;  // it just fell
+          detail::WakeAround(c, p, x, y, m, 1);
+        }
+      } else {
+        c.changed = changed;
+        UpdateCell(c, x, y);
+        changed = c.changed;
+      }
+      end = row_end();
+    }
+    c.changed = changed;
+    return kDir > 0 ? x - bx0 : bx1 - x;
+  }
+
   /// Heat, after the band's particles have moved: every cell of the bounds, empty or not,
   /// bottom row first and left to right, widening with the changes as the motion does. Most
   /// cells have the temperature of their right and lower neighbours and nothing to do about
-  /// it: they are passed over here, without a call.
+  /// it: they are passed over here, without a call, eight at a time where they can be.
+  static constexpr int kBlock = 8;
+  /// Whether the kBlock temperatures from `right` and from `lower` all have the bits of `here`.
+  /// (Bits, not values: -0 and +0 differ, and such a block is then looked at cell by cell.)
+  static bool EvenBlock(const float* right, const float* lower, float here) {
+    using Lanes = uint32_t __attribute__((vector_size(16)));
+    uint32_t bits;
+    std::memcpy(&bits, &here, sizeof bits);
+    const Lanes h = {bits, bits, bits, bits};
+    Lanes a, b, d, e;
+    std::memcpy(&a, right, sizeof a);
+    std::memcpy(&b, right + 4, sizeof b);
+    std::memcpy(&d, lower, sizeof d);
+    std::memcpy(&e, lower + 4, sizeof e);
+    const Lanes diff = (a ^ h) | (b ^ h) | (d ^ h) | (e ^ h);
+    uint64_t halves[2];
+    std::memcpy(halves, &diff, sizeof halves);
+    return (halves[0] | halves[1]) == 0;
+  }
+
   void HeatBand(StepContext& c) {
     const detail::Tables& t = tables();
+    // Which materials have nothing to do at temperature `calm_at` (the test of a single cell
+    // below), for the last temperature a block of cells had.
+    std::array<uint8_t, 256> calm{};
+    float calm_at = std::numeric_limits<float>::quiet_NaN();
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
       const Cell* row = &grid.At(0, y);
@@ -236,6 +271,21 @@ struct World::Impl {
       int end = c.RightEnd(b.x1);
       for (int x = b.x0; x <= end; ++x) {
         const float here = temp[x];
+        if (x + kBlock - 1 <= end) {
+          if (EvenBlock(temp + x + 1, below + x, here)) {
+            if (!(here == calm_at)) {
+              calm_at = here;
+              for (int m = 0; m < t.count; ++m)
+                calm[static_cast<size_t>(m)] = here > t.heat_lo[m] && here < t.heat_hi[m];
+            }
+            bool all_calm = true;
+            for (int k = 0; k < kBlock; ++k) all_calm &= calm[row[x + k].material] != 0;
+            if (all_calm) {
+              x += kBlock - 1;
+              continue;
+            }
+          }
+        }
         if (here == temp[x + 1] && here == below[x] && here > t.heat_lo[row[x].material] &&
             here < t.heat_hi[row[x].material])
           continue;
