@@ -260,8 +260,10 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.burn_temperature = m.burn_temperature;
     if (m.behavior == "explode") {
       p.behavior = detail::Behavior::kExplode;
+      // A blast reads and writes far, but whether it happens depends on the exploding
+      // particle alone (it burns), and it marks what it writes itself: it adds nothing to
+      // the reach.
       p.blast = static_cast<uint8_t>(m.blast_radius);
-      reach = std::max(reach, m.blast_radius + 4);
     }
   }
   // The edge of the world: never moves, never burns, never reacts, nothing enters it.
@@ -382,13 +384,13 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     for (size_t i : {static_cast<size_t>(a * 256 + b), static_cast<size_t>(b * 256 + a)})
       t.sink[i] = t.rise[i] = detail::kNever;
   }
-  t.falls.fill(Kind::kEmpty);
+  t.mover.fill(Kind::kEmpty);
   for (int i = 1; i < n; ++i) {
     const Props& p = t.props[static_cast<size_t>(i)];
     if ((p.kind == Kind::kPowder || p.kind == Kind::kLiquid) && !p.reactive &&
         p.behavior == detail::Behavior::kNone &&
         t.Sink(static_cast<uint8_t>(i), 0) == detail::kAlways)
-      t.falls[static_cast<size_t>(i)] = p.kind;
+      t.mover[static_cast<size_t>(i)] = p.kind;
   }
 }
 

@@ -39,7 +39,7 @@ struct Rect {
   static constexpr int kFar = 1 << 28;
   int x0 = kFar, y0 = kFar, x1 = -kFar, y1 = -kFar;
   bool Empty() const { return x0 > x1 || y0 > y1; }
-  void Add(int ax0, int ay0, int ax1, int ay1) {
+  [[gnu::always_inline]] void Add(int ax0, int ay0, int ax1, int ay1) {
     x0 = std::min(x0, ax0), y0 = std::min(y0, ay0);
     x1 = std::max(x1, ax1), y1 = std::max(y1, ay1);
   }

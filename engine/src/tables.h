@@ -107,11 +107,11 @@ struct Tables {
   std::array<float, 256> heat_lo, heat_hi;
   // The blast's cells, furthest first, by radius: offsets (dx, dy).
   std::vector<std::vector<std::pair<int8_t, int8_t>>> blasts;
-  // By id: kPowder or kLiquid for a particle whose whole update, when the cell below it is
-  // empty and it is not burning, is to fall (no behaviour, no reactions); else kEmpty. The
-  // step does these without the rules' dispatch.
-  std::array<Kind, 256> falls{};
-  int reach = 1;  // furthest cell any rule reads from the cell it updates
+  // By id: kPowder or kLiquid for a powder or liquid whose update, while it is not burning, is
+  // its kind's motion alone (no behaviour, no reactions, and it falls into empty cells without
+  // a roll); else kEmpty. The step updates these without the rules' dispatch.
+  std::array<Kind, 256> mover{};
+  int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
   Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
   Chance Rise(uint8_t a, uint8_t b) const { return rise[a * 256u + b]; }
 };

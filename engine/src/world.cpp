@@ -85,11 +85,10 @@ struct World::Impl {
     }
   }
 
-  /// Updates the particle at (x, y), which is not empty. (Not inlined: the row loop keeps its
-  /// own state in registers around it.)
+  /// Updates the particle at (x, y), which is not empty and has not moved this step. (Not
+  /// inlined, nor is UpdateMover: the row loop keeps its own state in registers around them.)
   [[gnu::noinline]] static void UpdateCell(StepContext& c, int x, int y) {
     const Cell& self = c.At(x, y);
-    if (c.Moved(x, y)) return;
     const detail::Props& p = c.P(self);
     if (p.kind == Kind::kStatic && !p.reactive && !self.Burning() &&
         p.behavior == detail::Behavior::kNone)
@@ -132,6 +131,16 @@ struct World::Impl {
       default:
         break;
     }
+  }
+
+  /// UpdateCell for a particle of a mover material (Tables::mover) that is not burning: its
+  /// kind's motion is all there is to do.
+  [[gnu::noinline]] static void UpdateMover(StepContext& c, int x, int y, Kind kind) {
+    c.Begin(x, y);
+    if (kind == Kind::kPowder)
+      detail::UpdatePowder(c, x, y);
+    else
+      detail::UpdateLiquid(c, x, y);
   }
 
   /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,
@@ -213,19 +222,23 @@ struct World::Impl {
       Cell* const p = row + x;
       const uint8_t m = p->material;
       if (m == 0 || moved[x] != 0) continue;
-      const Kind falls = t.falls[m];
-      if (falls != Kind::kEmpty && !p->Burning() && p[stride].material == 0) {
+      const Kind mover = t.mover[m];
+      const bool plain = mover != Kind::kEmpty && !p->Burning();
+      if (plain && p[stride].material == 0) {
         const int k = detail::FallInto(p, temp + x, moved + x, stride, c.fall_distance[p->Speed()],
                                        t.props[m].terminal);
         changed.Add(x, y, x, y + k);
         if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + k);
-        if (falls == Kind::kLiquid) {
+        if (mover == Kind::kLiquid) {
           p[k * stride].timer = 0;  // it just fell
           detail::WakeAround(c, p, x, y, m, 1);
         }
       } else {
         c.changed = changed;
-        UpdateCell(c, x, y);
+        if (plain)
+          UpdateMover(c, x, y, mover);
+        else
+          UpdateCell(c, x, y);
         changed = c.changed;
       }
       end = row_end();

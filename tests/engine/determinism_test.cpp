@@ -64,6 +64,32 @@ TEST(Determinism, SleepingChunksNeverChangeTheResult) {
   }
 }
 
+TEST(Determinism, SleepingChunksNeverChangeABlast) {
+  // A blast reads and writes further than any rule's reach; what it changes must still wake,
+  // here in a world that has gone to sleep around two charges.
+  auto build = [](bool sleep) {
+    World w = Empty(300, 160, 9, sleep, 1);
+    Walls(w);
+    Fill(w, 1, 130, 298, 158, "sand");
+    Fill(w, 40, 115, 99, 129, "gunpowder");
+    Fill(w, 103, 115, 160, 129, "gunpowder");
+    Fill(w, 170, 100, 290, 129, "water");
+    Fill(w, 100, 95, 160, 114, "sand");
+    w.Step(300);
+    return w;
+  };
+  World lazy = build(true), busy = build(false);
+  ASSERT_EQ(lazy.Hash(), busy.Hash());
+  const int64_t charge = Count(lazy, "gunpowder");
+  EXPECT_LT(lazy.LastStepStats().chunks_awake, 15) << "the world has mostly gone to sleep";
+  for (World* w : {&lazy, &busy}) w->SetTemperature(130, 124, 400.0f);
+  for (int i = 0; i < 400; ++i) {
+    lazy.Step(), busy.Step();
+    ASSERT_EQ(lazy.Hash(), busy.Hash()) << "step " << i;
+  }
+  EXPECT_LT(Count(lazy, "gunpowder"), charge / 2) << "the charges went off";
+}
+
 TEST(Determinism, SleepingChunksCostLittleOnceSettled) {
   World w = LoadDemo("oil_on_water.png", 1, 1, true);
   w.Step(1800);  // the water has sunk through the oil and both have come to rest
