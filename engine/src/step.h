@@ -327,8 +327,8 @@ inline bool Grounded(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Chance* sink = c.t.sink.data() + self.material * 256u;
   const Cell* below = &c.At(x, y + 1);
-  if (sink[below[0].material] != kNever || sink[below[-1].material] != kNever ||
-      sink[below[1].material] != kNever)
+  static_assert(kNever == 0);
+  if ((sink[below[0].material] | sink[below[-1].material] | sink[below[1].material]) != kNever)
     return false;
   if (self.Speed() != 0) {
     self.SetSpeed(0);
@@ -373,9 +373,12 @@ inline bool Grounded(StepContext& c, int x, int y) {
 [[gnu::always_inline]] inline void WakeAround(StepContext& c, Cell* gap, int x, int y,
                                               uint8_t material, int calm) {
   auto wake = [&](Cell& n, int nx, int ny) {
-    if (n.material != material || n.Burning() || n.timer <= calm) return;
-    n.timer = static_cast<uint8_t>(calm);
-    c.Awake(nx, ny);
+    // One branch, not three: the neighbours of a falling crowd are a random mix, and most are
+    // left alone.
+    if ((n.material == material) & !n.Burning() & (n.timer > calm)) {
+      n.timer = static_cast<uint8_t>(calm);
+      c.Awake(nx, ny);
+    }
   };
   wake(gap[-1], x - 1, y);
   wake(gap[1], x + 1, y);
