@@ -133,6 +133,14 @@ inline constexpr auto kFallDistance = [] {
 inline constexpr int kStripeWidth = 128;
 static_assert(kStripeWidth > 2 * (2 * kMaxReach + 2), "stripes of one pass must never meet");
 
+/// Where a row of a band's bounds ends, from `end` on the right (dir 1) or the left (dir -1),
+/// once the changes made so far in the band (`changed`, marking cells within `reach`) have
+/// widened it.
+inline int RowEnd(int dir, int end, const Rect& changed, const Rect& band, int reach) {
+  return dir > 0 ? std::max(end, std::min(changed.x1 + reach, band.x1))
+                 : std::min(end, std::max(changed.x0 - reach, band.x0));
+}
+
 /// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
@@ -245,10 +253,9 @@ class StepContext {
           std::min(changed.x1 + reach_, band.x1), std::min(changed.y1 + reach_, band.y1));
     return r;
   }
-  /// Where a row of the bounds ends on the right (from x1) or the left (from x0), once the
-  /// changes made so far in the band have widened it.
-  int RightEnd(int x1) const { return std::max(x1, std::min(changed.x1 + reach_, band.x1)); }
-  int LeftEnd(int x0) const { return std::min(x0, std::max(changed.x0 - reach_, band.x0)); }
+  /// Where a row of the bounds ends on the right (from x1), once the changes made so far in
+  /// the band have widened it.
+  int RightEnd(int x1) const { return RowEnd(1, x1, changed, band, reach_); }
   int Reach() const { return reach_; }
   /// Cell (x, y) changed only itself (a timer, its speed) or lost a roll: update it next step.
   void Awake(int x, int y) { awake.Add(x, y, x, y); }

@@ -212,11 +212,7 @@ struct World::Impl {
     const bool inner_row = y - reach >= band.y0;
     const int inner_x0 = band.x0 + reach, inner_x1 = band.x1 - reach;
     Rect changed = c.changed;
-    // Where the row ends, once the changes so far have widened it (StepContext::RightEnd).
-    auto row_end = [&] {
-      return kDir > 0 ? std::max(bx1, std::min(changed.x1 + reach, band.x1))
-                      : std::min(bx0, std::max(changed.x0 - reach, band.x0));
-    };
+    auto row_end = [&] { return detail::RowEnd(kDir, kDir > 0 ? bx1 : bx0, changed, band, reach); };
     int x = kDir > 0 ? bx0 : bx1;
     for (int end = row_end(); kDir > 0 ? x <= end : x >= end; x += kDir) {
       Cell* const p = row + x;
