@@ -80,7 +80,7 @@ bool HeatRules(StepContext& c, int x, int y) {
 void UpdateHeat(StepContext& c, int x, int y) {
   const uint8_t m = c.At(x, y).material;
   float& t = c.T(x, y);
-  if (t <= c.t.heat_lo[m] || t >= c.t.heat_hi[m]) {
+  if (!c.t.HeatCalm(m, t)) {
     const Props& p = c.t.props[m];
     if (p.holds) {
       t = p.temperature;

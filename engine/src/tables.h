@@ -112,6 +112,11 @@ struct Tables {
   // a roll); else kEmpty. The step updates these without the rules' dispatch.
   std::array<Kind, 256> mover{};
   int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
+  /// Whether a cell of material `m` at `celsius` has nothing to do about its temperature
+  /// (temperatures are never NaN).
+  bool HeatCalm(uint8_t m, float celsius) const {
+    return celsius > heat_lo[m] && celsius < heat_hi[m];
+  }
   Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
   Chance Rise(uint8_t a, uint8_t b) const { return rise[a * 256u + b]; }
 };

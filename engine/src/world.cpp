@@ -285,7 +285,7 @@ struct World::Impl {
             if (!(here == calm_at)) {
               calm_at = here;
               for (int m = 0; m < t.count; ++m)
-                calm[static_cast<size_t>(m)] = here > t.heat_lo[m] && here < t.heat_hi[m];
+                calm[static_cast<size_t>(m)] = t.HeatCalm(static_cast<uint8_t>(m), here);
             }
             bool all_calm = true;
             for (int k = 0; k < kBlock; ++k) all_calm &= calm[row[x + k].material] != 0;
@@ -295,9 +295,7 @@ struct World::Impl {
             }
           }
         }
-        if (here == temp[x + 1] && here == below[x] && here > t.heat_lo[row[x].material] &&
-            here < t.heat_hi[row[x].material])
-          continue;
+        if (here == temp[x + 1] && here == below[x] && t.HeatCalm(row[x].material, here)) continue;
         detail::UpdateHeat(c, x, y);
         end = c.RightEnd(b.x1);
       }
