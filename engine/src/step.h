@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "sandfall/engine.h"
@@ -141,6 +142,20 @@ inline int RowEnd(int dir, int end, const Rect& changed, const Rect& band, int r
                  : std::min(end, std::max(changed.x0 - reach, band.x0));
 }
 
+/// Exchanges two temperatures, writing nothing when they are the same bit for bit, as most are.
+/// A column is updated by one thread on one step and by another on the next (the stripes move),
+/// and each write takes its cache line over to the writer's core: with two threads, rewriting
+/// equal temperatures cost `mix` a tenth of its time.
+[[gnu::always_inline]] inline void SwapTemperatures(float* a, float* b) {
+  uint32_t x, y;
+  std::memcpy(&x, a, sizeof x);
+  std::memcpy(&y, b, sizeof y);
+  if (x != y) {
+    std::memcpy(a, &y, sizeof y);
+    std::memcpy(b, &x, sizeof x);
+  }
+}
+
 /// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
@@ -202,7 +217,7 @@ class StepContext {
   [[gnu::always_inline]] void Swap(int x, int y, int nx, int ny) {
     const std::ptrdiff_t i = grid_.I(x, y), j = grid_.I(nx, ny);
     std::swap(grid_.origin[i], grid_.origin[j]);
-    std::swap(grid_.temp[i], grid_.temp[j]);
+    SwapTemperatures(grid_.temp + i, grid_.temp + j);
     grid_.moved0[i] = grid_.moved0[j] = 1;
     Changed(std::min(x, nx), std::min(y, ny), std::max(x, nx), std::max(y, ny));
   }
@@ -358,7 +373,7 @@ inline bool Grounded(StepContext& c, int x, int y) {
   const std::ptrdiff_t d = k * stride;
   *p = p[d];
   p[d] = self;
-  std::swap(t[0], t[d]);
+  SwapTemperatures(t, t + d);
   m[0] = m[d] = 1;
   return k;
 }
