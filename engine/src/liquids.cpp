@@ -28,7 +28,7 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
     const int dx = i == 0 ? pref : -pref;
     for (int k = 1; k <= p.dispersion; ++k) {
       const Cell& side = c.At(x + dx * k, y);
-      if (side.material != 0 && c.P(side).kind != Kind::kGas) break;
+      if (c.t.stops_spread[side.material]) break;
       free[i] = k;
       if (c.At(x + dx * k, y + 1).material == 0) {
         drop[i] = k;

@@ -384,6 +384,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     for (size_t i : {static_cast<size_t>(a * 256 + b), static_cast<size_t>(b * 256 + a)})
       t.sink[i] = t.rise[i] = detail::kNever;
   }
+  for (int i = 0; i < 256; ++i)
+    t.stops_spread[static_cast<size_t>(i)] =
+        i != 0 && t.props[static_cast<size_t>(i)].kind != Kind::kGas;
   t.mover.fill(Kind::kEmpty);
   for (int i = 1; i < n; ++i) {
     const Props& p = t.props[static_cast<size_t>(i)];

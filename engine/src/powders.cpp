@@ -16,7 +16,7 @@ void UpdatePowder(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
   // Which grains are round is fixed per particle, by its shade.
-  if (((self.shade * 167u + 13u) & 0xFF) >= p.round_share) {
+  if (!RoundGrain(self, p)) {
     AtRest(c, x, y);
     return;
   }

@@ -359,6 +359,12 @@ inline bool Grounded(StepContext& c, int x, int y) {
   return true;
 }
 
+/// Whether a grain of a powder is round (slips down knight's moves) rather than rough: fixed per
+/// particle, by its shade, for a share of `p.round_share` / 256 of them.
+inline bool RoundGrain(const Cell& grain, const Props& p) {
+  return ((grain.shade * 167u + 13u) & 0xFF) < p.round_share;
+}
+
 /// Falls from the cell at `p` into the empty cell below it, accelerating: the particle goes
 /// cell by cell, so nothing is jumped over, up to `distance` cells; one that lands stops, one
 /// still falling gains speed, up to `terminal`. Moves its temperature (at `t`) with it and flags

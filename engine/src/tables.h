@@ -111,6 +111,8 @@ struct Tables {
   // its kind's motion alone (no behaviour, no reactions, and it falls into empty cells without
   // a roll); else kEmpty. The step updates these without the rules' dispatch.
   std::array<Kind, 256> mover{};
+  // By id: 1 for what a liquid spreading sideways stops at (anything but empty and gases).
+  std::array<uint8_t, 256> stops_spread{};
   int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
   /// Whether a cell of material `m` at `celsius` has nothing to do about its temperature
   /// (temperatures are never NaN).

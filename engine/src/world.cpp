@@ -143,6 +143,32 @@ struct World::Impl {
       detail::UpdateLiquid(c, x, y);
   }
 
+  /// The update of a plain mover at `p` = (x, y) that can neither fall, sink nor slide
+  /// (Grounded), where it is simple enough to do here; returns false, having changed nothing,
+  /// where it is not. A liquid with no cure time that is boxed in on both sides only stops
+  /// wandering (UpdateLiquid, Spread), and a rough grain of a powder with no at-rest reactions
+  /// only stops (UpdatePowder): neither draws a random number.
+  [[gnu::always_inline]] static bool QuietRest(StepContext& c, Cell* p, int x, int y, Kind mover) {
+    const detail::Props& props = c.t.props[p->material];
+    if (mover == Kind::kLiquid) {
+      if (props.cure_time != 0) return false;
+      if (props.dispersion != 0 &&
+          !(c.t.stops_spread[p[-1].material] & c.t.stops_spread[p[1].material]))
+        return false;
+    } else if (detail::RoundGrain(*p, props) || !c.t.at_rest[p->material].empty()) {
+      return false;
+    }
+    if (p->Speed() != 0) {
+      p->SetSpeed(0);
+      c.Awake(x, y);
+    }
+    if (mover == Kind::kLiquid && p->timer < props.settle_time) {
+      p->timer = props.settle_time;
+      c.Awake(x, y);
+    }
+    return true;
+  }
+
   /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,
   /// one band (the stripe's part of a chunk row) at a time, bottom band first.
   void UpdateStripe(int j, int offset, uint64_t step_key) {
@@ -220,7 +246,9 @@ struct World::Impl {
       if (m == 0 || moved[x] != 0) continue;
       const Kind mover = t.mover[m];
       const bool plain = mover != Kind::kEmpty && !p->Burning();
-      if (plain && p[stride].material == 0) {
+      const uint8_t below = p[stride].material;
+      const detail::Chance* sink = t.sink.data() + m * 256u;
+      if (plain && below == 0) {
         const int k = detail::FallInto(p, temp + x, moved + x, stride, c.fall_distance[p->Speed()],
                                        t.props[m].terminal);
         changed.Add(x, y, x, y + k);
@@ -229,7 +257,29 @@ struct World::Impl {
           p[k * stride].timer = 0;  // it just fell
           detail::WakeAround(c, p, x, y, m, 1);
         }
-      } else {
+      } else if (plain && sink[below] != detail::kNever) {
+        // Sinking into the fluid below, as FallDown has it: one cell, with a chance.
+        if (p->Speed() != 0) {
+          p->SetSpeed(0);
+          c.Awake(x, y);
+        }
+        c.Begin(x, y);
+        if (!c.rng.Roll(sink[below])) {
+          c.Awake(x, y);
+        } else {
+          std::swap(p[0], p[stride]);
+          detail::SwapTemperatures(temp + x, temp + x + stride);
+          moved[x] = moved[x + stride] = 1;
+          changed.Add(x, y, x, y + 1);
+          if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + 1);
+          if (mover == Kind::kLiquid) {
+            p[stride].timer = 0;  // it just fell
+            detail::WakeAround(c, p, x, y, m, 1);
+          }
+        }
+      } else if (!plain ||
+                 (sink[p[stride - 1].material] | sink[p[stride + 1].material]) != detail::kNever ||
+                 !QuietRest(c, p, x, y, mover)) {
         c.changed = changed;
         if (plain)
           UpdateMover(c, x, y, mover);
