@@ -397,23 +397,23 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
 /// A liquid particle of `material` that moved from (x, y), the cell at `gap`, leaves a gap: the
 /// same liquid beside and above it wanders again, with its calm counter lowered to `calm` (one
 /// more than the mover's). A plateau so erodes from its edge inwards; and since every wake hands
-/// on a higher count, waves of wakes die out.
-[[gnu::always_inline]] inline void WakeAround(StepContext& c, Cell* gap, int x, int y,
-                                              uint8_t material, int calm) {
-  auto wake = [&](Cell& n, int nx, int ny) {
-    // One branch, not three: the neighbours of a falling crowd are a random mix, and most are
-    // left alone.
-    if ((n.material == material) & !n.Burning() & (n.timer > calm)) {
-      n.timer = static_cast<uint8_t>(calm);
-      c.Awake(nx, ny);
-    }
+/// on a higher count, waves of wakes die out. The move marked the cells within reach of the gap
+/// for the next step, so the woken ones need no marks of their own; and with none to make, the
+/// wake takes no branch (the neighbours of a falling crowd are a random mix): every neighbour's
+/// timer is written back, lowered or not.
+[[gnu::always_inline]] inline void WakeAround(StepContext& c, Cell* gap, uint8_t material,
+                                              int calm) {
+  auto wake = [&](Cell& n) {
+    const int timer = n.timer;
+    const bool woken = (n.material == material) & !n.Burning() & (timer > calm);
+    n.timer = static_cast<uint8_t>(woken ? calm : timer);
   };
-  wake(gap[-1], x - 1, y);
-  wake(gap[1], x + 1, y);
-  wake(gap[-c.grid_.stride], x, y - 1);
+  wake(gap[-1]);
+  wake(gap[1]);
+  wake(gap[-c.grid_.stride]);
 }
 inline void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
-  WakeAround(c, &c.At(x, y), x, y, material, calm);
+  WakeAround(c, &c.At(x, y), material, calm);
 }
 
 /// How a falling particle fared this step.

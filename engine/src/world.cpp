@@ -255,7 +255,7 @@ struct World::Impl {
         if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + k);
         if (mover == Kind::kLiquid) {
           p[k * stride].timer = 0;  // it just fell
-          detail::WakeAround(c, p, x, y, m, 1);
+          detail::WakeAround(c, p, m, 1);
         }
       } else if (plain && sink[below] != detail::kNever) {
         // Sinking into the fluid below, as FallDown has it: one cell, with a chance.
@@ -274,7 +274,7 @@ struct World::Impl {
           if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + 1);
           if (mover == Kind::kLiquid) {
             p[stride].timer = 0;  // it just fell
-            detail::WakeAround(c, p, x, y, m, 1);
+            detail::WakeAround(c, p, m, 1);
           }
         }
       } else if (!plain ||
