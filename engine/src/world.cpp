@@ -221,9 +221,11 @@ struct World::Impl {
 
   /// Updates row y of the band from bx0 to bx1, or further as changes widen it, rightward
   /// (kDir 1) or leftward (-1); returns the cells visited. Most visited cells are empty and are
-  /// skipped here, and the commonest update, a powder or liquid with nothing below it falling
-  /// (as UpdateCell would have it do), is done here too, with the row's changes kept in
-  /// registers: the rules' dispatch costs more than the fall. Everything else goes to UpdateCell.
+  /// skipped here, and the commonest updates of a plain powder or liquid are done here too, as
+  /// its rule would do them, with the row's changes kept in registers (the rules' dispatch costs
+  /// more than these updates): falling with nothing below, sinking into a lighter fluid below,
+  /// and resting where it has nothing to do (QuietRest). Everything else goes to UpdateMover or
+  /// UpdateCell.
   template <int kDir>
   int UpdateRow(StepContext& c, int y, int bx0, int bx1) {
     detail::Grid& g = grid;
@@ -238,6 +240,18 @@ struct World::Impl {
     const bool inner_row = y - reach >= band.y0;
     const int inner_x0 = band.x0 + reach, inner_x1 = band.x1 - reach;
     Rect changed = c.changed;
+    // The particle of material `m` at `p` = (x, y) went down `k` cells: the change, and the wake
+    // of a liquid that fell (its timer goes back to 0, and its kind around the gap wanders).
+    // Inlined by force: left to the compiler, `mix` took 4 % longer.
+    auto went_down = [&](Cell * p, int x, int k, uint8_t m, Kind mover)
+        __attribute__((always_inline)) {
+      changed.Add(x, y, x, y + k);
+      if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + k);
+      if (mover == Kind::kLiquid) {
+        p[k * stride].timer = 0;
+        detail::WakeAround(c, p, m, 1);
+      }
+    };
     auto row_end = [&] { return detail::RowEnd(kDir, kDir > 0 ? bx1 : bx0, changed, band, reach); };
     int x = kDir > 0 ? bx0 : bx1;
     for (int end = row_end(); kDir > 0 ? x <= end : x >= end; x += kDir) {
@@ -251,12 +265,7 @@ struct World::Impl {
       if (plain && below == 0) {
         const int k = detail::FallInto(p, temp + x, moved + x, stride, c.fall_distance[p->Speed()],
                                        t.props[m].terminal);
-        changed.Add(x, y, x, y + k);
-        if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + k);
-        if (mover == Kind::kLiquid) {
-          p[k * stride].timer = 0;  // it just fell
-          detail::WakeAround(c, p, m, 1);
-        }
+        went_down(p, x, k, m, mover);
       } else if (plain && sink[below] != detail::kNever) {
         // Sinking into the fluid below, as FallDown has it: one cell, with a chance.
         if (p->Speed() != 0) {
@@ -270,12 +279,7 @@ struct World::Impl {
           std::swap(p[0], p[stride]);
           detail::SwapTemperatures(temp + x, temp + x + stride);
           moved[x] = moved[x + stride] = 1;
-          changed.Add(x, y, x, y + 1);
-          if (!inner_row || x < inner_x0 || x > inner_x1) c.MarkBeyondBand(x, y, x, y + 1);
-          if (mover == Kind::kLiquid) {
-            p[stride].timer = 0;  // it just fell
-            detail::WakeAround(c, p, m, 1);
-          }
+          went_down(p, x, 1, m, mover);
         }
       } else if (!plain ||
                  (sink[p[stride - 1].material] | sink[p[stride + 1].material]) != detail::kNever ||
