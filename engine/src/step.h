@@ -404,9 +404,11 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
 [[gnu::always_inline]] inline void WakeAround(StepContext& c, Cell* gap, uint8_t material,
                                               int calm) {
   auto wake = [&](Cell& n) {
-    const int timer = n.timer;
-    const bool woken = (n.material == material) & !n.Burning() & (timer > calm);
-    n.timer = static_cast<uint8_t>(woken ? calm : timer);
+    const uint32_t timer = n.timer;
+    const bool woken = (n.material == material) & !n.Burning() & (static_cast<int>(timer) > calm);
+    // A select by mask: written as `woken ? calm : timer`, the compiler makes it a branch.
+    const uint32_t mask = 0u - static_cast<uint32_t>(woken);
+    n.timer = static_cast<uint8_t>((static_cast<uint32_t>(calm) & mask) | (timer & ~mask));
   };
   wake(gap[-1]);
   wake(gap[1]);
