@@ -3,8 +3,9 @@
 //
 // Order and sleeping. A step updates vertical stripes 128 cells wide in two passes: every
 // other stripe in the first, the rest in the second, so the stripes of one pass lie a whole
-// stripe apart and run on threads at once. Where the stripes start, and which pass goes first,
-// are drawn at random each step: the two sides of a stripe's edge are not interleaved row by
+// stripe apart and run on threads at once; a stripe of the second pass waits only for the two
+// of the first beside it, the only ones it touches. Where the stripes start, and which pass goes
+// first, are drawn at random each step: the two sides of a stripe's edge are not interleaved row by
 // row within a step, and an edge that stayed put would show (a cliff of sand there stays
 // vertical). Inside a stripe, rows go bottom to top, each in a direction drawn at random for
 // the row and the step.

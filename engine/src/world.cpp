@@ -1,10 +1,12 @@
 // World: storage, the step's order over stripes and chunks, painting, hashing and counts.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <thread>
 
 #include "step.h"
@@ -28,7 +30,10 @@ struct World::Impl {
   uint64_t paints = 0;  // keys the random stream of painting
   std::unique_ptr<detail::ThreadPool> pool;
   std::vector<StepStats> stripe_stats;
-  std::vector<uint8_t> rightward;  // this step's direction of each row
+  // By stripe, during a step: 0 while a stripe of the first pass is still to be updated.
+  std::unique_ptr<std::atomic<uint8_t>[]> stripe_done;
+  std::unique_ptr<std::atomic<uint8_t>[]> stripe_claimed;  // by place in the step's list
+  std::vector<uint8_t> rightward;                          // this step's direction of each row
   StepStats stats;
 
   explicit Impl(const WorldDef& d) : def(d), materials(d.materials) {
@@ -65,6 +70,8 @@ struct World::Impl {
     threads = std::clamp(threads, 1, 64);
     pool = std::make_unique<detail::ThreadPool>(threads);
     stripe_stats.resize(static_cast<size_t>(g.w / detail::kStripeWidth + 2));
+    stripe_done = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
+    stripe_claimed = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
   }
 
   const detail::Tables& tables() const { return materials->tables(); }
@@ -372,37 +379,76 @@ struct World::Impl {
     const int first = static_cast<int>(draw & 1);
     const int offset = static_cast<int>((draw >> 1) % detail::kStripeWidth);
     const int count = (grid.w + offset + detail::kStripeWidth - 1) / detail::kStripeWidth;
-    // Only stripes with something marked take part (the first pass may mark the second's):
-    // a sleeping world wakes no thread.
+    // Only stripes with something marked take part, and in the second pass their neighbours
+    // (which the first pass may mark): a sleeping world wakes no thread.
     const int here = static_cast<int>(step & 1);
-    std::vector<int> marked(static_cast<size_t>(grid.cw));
-    std::vector<std::pair<int, int>> stripes;  // (marked chunks, stripe)
-    for (StepStats& s : stripe_stats) s = StepStats{};
-    for (int pass = 0; pass < 2; ++pass) {
-      std::fill(marked.begin(), marked.end(), def.sleep ? 0 : 1);
-      if (def.sleep)
-        for (int cy = 0; cy < grid.ch; ++cy)
-          for (int cx = 0; cx < grid.cw; ++cx) {
-            const Chunk& k = grid.ChunkAt(cx, cy);
-            if (!k.pending[here][0].Empty() || !k.pending[here][1].Empty())
-              ++marked[static_cast<size_t>(cx)];
-          }
-      stripes.clear();
-      for (int j = first ^ pass; j < count; j += 2) {
-        const int lo = std::max(0, j * detail::kStripeWidth - offset) / kChunkSize;
-        const int hi =
-            std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1) / kChunkSize;
-        int work = 0;
-        for (int cx = lo; cx <= hi; ++cx) work += marked[static_cast<size_t>(cx)];
-        if (work > 0) stripes.emplace_back(work, j);
-      }
-      // The busiest first, so that no thread is left with a big one at the end of the pass.
-      // (Stripes of a pass never touch each other: their order never changes the result.)
-      std::sort(stripes.begin(), stripes.end(), std::greater<>());
-      pool->Run(static_cast<int>(stripes.size()), [&](int i) {
-        UpdateStripe(stripes[static_cast<size_t>(i)].second, offset, step_key);
-      });
+    std::vector<int> marked(static_cast<size_t>(grid.cw), def.sleep ? 0 : 1);
+    if (def.sleep)
+      for (int cy = 0; cy < grid.ch; ++cy)
+        for (int cx = 0; cx < grid.cw; ++cx) {
+          const Chunk& k = grid.ChunkAt(cx, cy);
+          if (!k.pending[here][0].Empty() || !k.pending[here][1].Empty())
+            ++marked[static_cast<size_t>(cx)];
+        }
+    auto work_of = [&](int j) {
+      const int lo = std::max(0, j * detail::kStripeWidth - offset) / kChunkSize;
+      const int hi = std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1) / kChunkSize;
+      int work = 0;
+      for (int cx = lo; cx <= hi; ++cx) work += marked[static_cast<size_t>(cx)];
+      return work;
+    };
+    // Both passes go to the threads as one run, each pass busiest first, so that no thread is
+    // left with a big one at the end. A stripe of the second pass touches only the two of the
+    // first beside it, and waits for those alone: it may start while the first pass is still
+    // at work further along. (Stripes that do not touch can run in any order, or at once: it
+    // never changes the result.)
+    std::vector<std::pair<int, int>> stripes, second;  // (marked chunks, stripe)
+    for (int j = first; j < count; j += 2)
+      if (const int work = work_of(j); work > 0) stripes.emplace_back(work, j);
+    std::sort(stripes.begin(), stripes.end(), std::greater<>());
+    const size_t first_pass = stripes.size();
+    for (size_t j = 0; j < static_cast<size_t>(count); ++j) stripe_done[j].store(1);
+    for (const auto& [work, j] : stripes) stripe_done[static_cast<size_t>(j)].store(0);
+    for (int j = first ^ 1; j < count; j += 2) {
+      const int work = work_of(j);
+      const bool beside = (j > 0 && stripe_done[static_cast<size_t>(j - 1)].load() == 0) ||
+                          (j + 1 < count && stripe_done[static_cast<size_t>(j + 1)].load() == 0);
+      if (work > 0 || beside) second.emplace_back(work, j);
     }
+    std::sort(second.begin(), second.end(), std::greater<>());
+    stripes.insert(stripes.end(), second.begin(), second.end());
+    for (StepStats& st : stripe_stats) st = StepStats{};
+    for (size_t i = 0; i < stripes.size(); ++i) stripe_claimed[i].store(0);
+    std::atomic<size_t> next{0};
+    auto ready = [&](int j) {
+      return (j == 0 || stripe_done[static_cast<size_t>(j - 1)].load(std::memory_order_acquire)) &&
+             (j + 1 == count ||
+              stripe_done[static_cast<size_t>(j + 1)].load(std::memory_order_acquire));
+    };
+    // Each thread takes stripes of the first pass while there are any, then the busiest stripe
+    // of the second whose neighbours are done. No more threads than stripes: a sleeping world
+    // wakes none.
+    pool->Run(std::min(pool->Size(), static_cast<int>(stripes.size())), [&](int) {
+      for (size_t i = next.fetch_add(1); i < first_pass; i = next.fetch_add(1)) {
+        const int j = stripes[i].second;
+        UpdateStripe(j, offset, step_key);
+        stripe_done[static_cast<size_t>(j)].store(1, std::memory_order_release);
+      }
+      for (;;) {
+        bool left = false, ran = false;
+        for (size_t i = first_pass; i < stripes.size() && !ran; ++i) {
+          if (stripe_claimed[i].load() != 0) continue;
+          left = true;
+          const int j = stripes[i].second;
+          if (ready(j) && stripe_claimed[i].exchange(1) == 0) {
+            UpdateStripe(j, offset, step_key);
+            ran = true;
+          }
+        }
+        if (!left) return;
+        if (!ran) std::this_thread::yield();
+      }
+    });
     stats = StepStats{};
     for (const StepStats& s : stripe_stats) {
       stats.chunks_awake += s.chunks_awake;
@@ -794,7 +840,7 @@ size_t World::MemoryBytes() const {
   const detail::Grid& g = impl_->grid;
   return sizeof(Impl) + g.storage.capacity() * sizeof(Cell) + g.heat.capacity() * sizeof(float) +
          g.moved.capacity() + g.chunks.capacity() * sizeof(Chunk) + impl_->rightward.capacity() +
-         impl_->stripe_stats.capacity() * sizeof(StepStats);
+         impl_->stripe_stats.capacity() * (sizeof(StepStats) + 2);  // with stripe_done, _claimed
 }
 
 int64_t World::Particles() const {
