@@ -14,11 +14,12 @@ Fall FallDown(StepContext& c, int& x, int& y) {
     // Sinking into a lighter fluid: one cell, with a chance, and the fluid's drag stops it.
     Chance chance = c.t.Sink(self.material, below.material);
     if (chance == kNever) return Fall::kBlocked;
-    if (!c.rng.Roll(chance)) {
+    const std::ptrdiff_t i = c.grid_.I(x, y);
+    if (!SinkInto(c.rng, chance, &self, c.grid_.temp + i, c.grid_.moved0 + i, c.grid_.stride)) {
       c.Awake(x, y);
       return Fall::kHeld;
     }
-    c.Swap(x, y, x, y + 1);
+    c.Changed(x, y, x, y + 1);
     ++y;
     return Fall::kMoved;
   }

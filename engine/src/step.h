@@ -385,6 +385,19 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
   return k;
 }
 
+/// Sinks the particle at `p` one cell into the lighter fluid below it with `chance`, drawn from
+/// `rng`: if it goes, swaps the two cells with their temperatures (at `t`) and flags both as
+/// moved (at `m`). Returns whether it went; the caller marks the change, or keeps the particle
+/// awake (it lost the roll).
+[[gnu::always_inline]] inline bool SinkInto(CellRandom& rng, Chance chance, Cell* p, float* t,
+                                            uint8_t* m, std::ptrdiff_t stride) {
+  if (!rng.Roll(chance)) return false;
+  std::swap(p[0], p[stride]);
+  SwapTemperatures(t, t + stride);
+  m[0] = m[stride] = 1;
+  return true;
+}
+
 /// Falls from (x, y) into the empty cell below (FallInto); y is updated to where it is now.
 [[gnu::always_inline]] inline void FreeFall(StepContext& c, int x, int& y) {
   const std::ptrdiff_t i = c.grid_.I(x, y);

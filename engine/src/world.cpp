@@ -280,14 +280,10 @@ struct World::Impl {
           c.Awake(x, y);
         }
         c.Begin(x, y);
-        if (!c.rng.Roll(sink[below])) {
-          c.Awake(x, y);
-        } else {
-          std::swap(p[0], p[stride]);
-          detail::SwapTemperatures(temp + x, temp + x + stride);
-          moved[x] = moved[x + stride] = 1;
+        if (detail::SinkInto(c.rng, sink[below], p, temp + x, moved + x, stride))
           went_down(p, x, 1, m, mover);
-        }
+        else
+          c.Awake(x, y);
       } else if (!plain ||
                  (sink[p[stride - 1].material] | sink[p[stride + 1].material]) != detail::kNever ||
                  !QuietRest(c, p, x, y, mover)) {
@@ -402,7 +398,7 @@ struct World::Impl {
     // first beside it, and waits for those alone: it may start while the first pass is still
     // at work further along. (Stripes that do not touch can run in any order, or at once: it
     // never changes the result.)
-    std::vector<std::pair<int, int>> stripes, second;  // (marked chunks, stripe)
+    std::vector<std::pair<int, int>> stripes;  // (marked chunks, stripe)
     for (int j = first; j < count; j += 2)
       if (const int work = work_of(j); work > 0) stripes.emplace_back(work, j);
     std::sort(stripes.begin(), stripes.end(), std::greater<>());
@@ -413,10 +409,10 @@ struct World::Impl {
       const int work = work_of(j);
       const bool beside = (j > 0 && stripe_done[static_cast<size_t>(j - 1)].load() == 0) ||
                           (j + 1 < count && stripe_done[static_cast<size_t>(j + 1)].load() == 0);
-      if (work > 0 || beside) second.emplace_back(work, j);
+      if (work > 0 || beside) stripes.emplace_back(work, j);
     }
-    std::sort(second.begin(), second.end(), std::greater<>());
-    stripes.insert(stripes.end(), second.begin(), second.end());
+    std::sort(stripes.begin() + static_cast<std::ptrdiff_t>(first_pass), stripes.end(),
+              std::greater<>());
     for (StepStats& st : stripe_stats) st = StepStats{};
     for (size_t i = 0; i < stripes.size(); ++i) stripe_claimed[i].store(0);
     std::atomic<size_t> next{0};
