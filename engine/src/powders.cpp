@@ -2,16 +2,64 @@
 // a share of them (1 - friction) is round and also slips two cells sideways and one down
 // (a knight's move), so it only rests on slopes under 26.6 degrees, while a rough grain rests on
 // anything up to 45. A pile of the mixture stands at an angle in between, set by the data.
+// A grain that lands rolls on down the slope with the speed it hit with, so a pile poured from
+// a point spreads into a cone as it grows instead of rising as a spire.
 // A grain that cannot move takes part in its material's at-rest reactions (sand soaks where it
 // settles in water).
 #include "step.h"
 
 namespace sandfall::detail {
+namespace {
+
+/// Whether a rolling grain may pass from (x, y) to (x + dx, y + 1): the cell is empty, and it
+/// does not squeeze between two solids that meet at a corner.
+bool OpenDiagonal(StepContext& c, int x, int y, int dx) {
+  return c.At(x + dx, y + 1).material == 0 &&
+         !(c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + 1).kind == Kind::kStatic);
+}
+
+/// A grain that landed with `speed` (quarter cells per step) rolls on down the slope under it:
+/// diagonally, or by a knight's move where the slope is shallower, in the direction it took
+/// last (a new grain's is random), as far sideways as it would have fallen this step. It stops
+/// where the ground levels out or falls away, and each step of rolling halves its speed.
+/// Returns whether it moved; (x, y) is then where it is.
+bool Roll(StepContext& c, int& x, int& y, int speed) {
+  int left = c.fall_distance[speed];
+  int dir = c.At(x, y).Right() ? 1 : -1;
+  bool moved = false;
+  while (left > 0) {
+    int dx = 0;
+    for (const int d : {dir, -dir}) {
+      if (OpenDiagonal(c, x, y, d))
+        dx = d;
+      else if (left >= 2 && c.At(x + d, y).material == 0 && c.At(x + 2 * d, y + 1).material == 0)
+        dx = 2 * d;
+      if (dx != 0 || moved) break;  // once rolling, it keeps its direction
+    }
+    if (dx == 0) break;
+    c.Swap(x, y, x + dx, y + 1);
+    x += dx, ++y, left -= std::abs(dx), moved = true;
+    dir = dx > 0 ? 1 : -1;
+    if (c.At(x, y + 1).material == 0) break;  // over an edge: it falls from here
+  }
+  if (!moved) return false;
+  Cell& self = c.At(x, y);
+  self.state =
+      static_cast<uint8_t>(dir > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
+  self.SetSpeed(speed / 2);
+  return true;
+}
+
+}  // namespace
 
 void UpdatePowder(StepContext& c, int x, int y) {
+  // The speed it comes with: Grounded and FallDown stop it, but a grain that lands rolls on.
+  const int speed = c.At(x, y).Speed();
   if (!Grounded(c, x, y)) {
     if (FallDown(c, x, y) != Fall::kBlocked) return;
-    if (SlideDiagonal(c, x, y) != Fall::kBlocked) return;
+    if (speed > 0 ? Roll(c, x, y, speed) : SlideDiagonal(c, x, y) != Fall::kBlocked) return;
+  } else if (speed > 0 && Roll(c, x, y, speed)) {
+    return;
   }
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);

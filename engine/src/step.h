@@ -367,16 +367,22 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
 }
 
 /// Falls from the cell at `p` into the empty cell below it, accelerating: the particle goes
-/// cell by cell, so nothing is jumped over, up to `distance` cells; one that lands stops, one
-/// still falling gains speed, up to `terminal`. Moves its temperature (at `t`) with it and flags
+/// cell by cell, so nothing is jumped over, up to `distance` cells; one still falling gains
+/// speed, up to `terminal`, and one that catches up with a falling particle falls on behind it
+/// at its speed. Moves its temperature (at `t`) with it and flags
 /// both cells as moved (at `m`); returns how far it fell. The caller marks the change.
 [[gnu::always_inline]] inline int FallInto(Cell* p, float* t, uint8_t* m, std::ptrdiff_t stride,
                                            int distance, int terminal) {
   int k = 1;
-  for (const Cell* q = p + 2 * stride; k < distance && q->material == 0; q += stride) ++k;
+  const Cell* q = p + 2 * stride;
+  for (; k < distance && q->material == 0; q += stride) ++k;
   Cell self = *p;
-  const int s = self.Speed();
-  self.SetSpeed(k == distance ? std::min(s + kGravity, terminal) : 0);
+  const int faster = std::min(self.Speed() + kGravity, terminal);
+  // Stopped short by `q`: behind a particle that is falling too (the grain ahead in a stream) it
+  // keeps up with it, no faster; on what rests (speed 0, as the world's edge) it lands, and keeps
+  // the speed it hit with for one step: a grain rolls on with it (UpdatePowder).
+  const int ahead = q->Speed();
+  self.SetSpeed(k == distance || ahead == 0 ? faster : std::min(faster, ahead));
   const std::ptrdiff_t d = k * stride;
   *p = p[d];
   p[d] = self;

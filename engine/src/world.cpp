@@ -162,8 +162,9 @@ struct World::Impl {
       if (props.dispersion != 0 &&
           !(c.t.stops_spread[p[-1].material] & c.t.stops_spread[p[1].material]))
         return false;
-    } else if (detail::RoundGrain(*p, props) || !c.t.at_rest[p->material].empty()) {
-      return false;
+    } else if (detail::RoundGrain(*p, props) || !c.t.at_rest[p->material].empty() ||
+               p->Speed() != 0) {
+      return false;  // it may slip, soak, or roll on with the speed it landed with
     }
     if (p->Speed() != 0) {
       p->SetSpeed(0);

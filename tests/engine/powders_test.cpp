@@ -15,14 +15,24 @@ int Top(const World& w, int x, int id) {
   return 0;
 }
 
-/// Slope angle in degrees of one flank of a pile, fitted between 20 % and 80 % of its height.
-double FlankAngle(const World& w, int id, int peak_x, int side) {
-  const int peak = Top(w, peak_x, id);
+/// Height of the unbroken column of `id` that stands on the floor (row h - 2) in column x: a
+/// pile's surface, whatever falls above it.
+int Standing(const World& w, int x, int id) {
+  int y = w.Height() - 2;
+  while (y > 0 && w.At(x, y).material == id) --y;
+  return w.Height() - 2 - y;
+}
+
+/// Slope angle in degrees of one flank of a pile, fitted between `lo` and `hi` of its height
+/// (20 % and 80 % unless said).
+double FlankAngle(const World& w, int id, int peak_x, int side, double lo = 0.2, double hi = 0.8,
+                  int (*top)(const World&, int, int) = Top) {
+  const int peak = top(w, peak_x, id);
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (int x = peak_x; x > 0 && x < w.Width() - 1; x += side) {
-    const int h = Top(w, x, id);
-    if (h < 0.2 * peak || h > 0.8 * peak) continue;
+    const int h = top(w, x, id);
+    if (h < lo * peak || h > hi * peak) continue;
     const double d = std::abs(x - peak_x);
     sx += d, sy += h, sxx += d * d, sxy += d * h, ++n;
   }
@@ -102,6 +112,62 @@ TEST(Powders, SandPilesAtAPlausibleSymmetricAngle) {
   EXPECT_LE(right, 45.0);
   EXPECT_NEAR(left, right, 4.0);
   EXPECT_NEAR(peak_x, 150, 4);
+}
+
+TEST(Powders, PouredSandMakesAConeWhileItGrows) {
+  // Poured from one point high up, as a player holding the brush still: grains land on the top
+  // of the pile and roll down its flanks, so the pile is a cone at the angle of repose at every
+  // moment of the pour, steep nowhere, not a spire that slumps once the pour stops.
+  World w = Empty(301, 260);
+  Walls(w);
+  const int sand = Id("sand");
+  for (int s = 1; s <= 1800; ++s) {
+    w.Set(150, 5, sand);
+    w.Set(149, 5, sand);
+    w.Step();
+    if (s % 600 != 0) continue;
+    int peak_x = 1;
+    for (int x = 1; x < 300; ++x)
+      if (Standing(w, x, sand) > Standing(w, peak_x, sand)) peak_x = x;
+    for (int side : {-1, 1}) {
+      const double flank = FlankAngle(w, sand, peak_x, side, 0.2, 0.8, Standing);
+      const double top = FlankAngle(w, sand, peak_x, side, 0.5, 0.97, Standing);
+      EXPECT_GE(flank, 28.0) << "step " << s << ", side " << side;
+      EXPECT_LE(flank, 45.0) << "step " << s << ", side " << side;
+      EXPECT_LE(top, 46.0) << "the top is no spire: step " << s << ", side " << side;
+    }
+    EXPECT_NEAR(peak_x, 150, 4) << "step " << s;
+  }
+}
+
+TEST(Powders, APouredStreamFallsAtFreeFallSpeed) {
+  // Grains poured in a stream, as from a brush held still, fall on behind the grains ahead of
+  // them rather than stopping: once the pour stops, the last of the stream reaches the ground
+  // about as soon as a single grain dropped from there would, and no column of sand is left
+  // standing in the air.
+  auto last_landing = [](bool stream) {
+    World w = Empty(41, 300);
+    Walls(w);
+    const int sand = Id("sand");
+    Brush brush;
+    brush.radius = 2;
+    brush.density = 0.5f;
+    for (int s = 0; s < 400; ++s) {
+      if (stream && s < 200) w.Paint(20, 4, sand, brush);
+      if (!stream && s == 199) w.Set(20, 4, sand);
+      w.Step();
+      if (s < 200) continue;
+      bool airborne = false;
+      for (int y = 1; y < 298 && !airborne; ++y)
+        for (int x = 1; x < 40 && !airborne; ++x)
+          airborne = w.At(x, y).material == sand && w.At(x, y + 1).material == 0;
+      if (!airborne) return s - 199;
+    }
+    return 1000;
+  };
+  const int alone = last_landing(false);
+  EXPECT_GT(alone, 30);
+  EXPECT_LE(last_landing(true), alone + 10);
 }
 
 TEST(Powders, StonePilesSteeperThanSand) {
