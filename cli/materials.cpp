@@ -81,6 +81,7 @@ int Materials(const MaterialsOptions& o) {
                              {"into", r.a_into},
                              {"other_into", r.b_into},
                              {"chance", r.chance},
+                             {"other_into_chance", r.b_into_chance},
                              {"min_temperature", Degrees(r.min_temperature)},
                              {"max_temperature", Degrees(r.max_temperature)},
                              {"at_rest", r.at_rest}});
@@ -114,6 +115,11 @@ int Materials(const MaterialsOptions& o) {
         when += buf;
       }
       if (r.at_rest) when += ", when a comes to rest";
+      if (r.b_into_chance < 1.0f) {
+        std::snprintf(buf, sizeof buf, ", %g %% of them change b",
+                      static_cast<double>(r.b_into_chance) * 100.0);
+        when += buf;
+      }
       std::printf("  %s + %s -> %s + %s  (%g%s)\n", r.a.c_str(), r.b.c_str(),
                   r.a_into.empty() ? r.a.c_str() : r.a_into.c_str(),
                   r.b_into.empty() ? r.b.c_str() : r.b_into.c_str(), static_cast<double>(r.chance),

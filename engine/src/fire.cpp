@@ -57,7 +57,7 @@ bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reactio
         c.Awake(x, y);
         break;
       }
-      if (r.b_into >= 0) {
+      if (r.b_into >= 0 && c.rng.Roll(r.b_chance)) {
         if (n_burning)
           Extinguish(c, nx, ny);
         else

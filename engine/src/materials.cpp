@@ -372,6 +372,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     rx.a_into = static_cast<int16_t>(product(Where::kReaction, r, "a_into", d.a_into));
     rx.b_into = static_cast<int16_t>(product(Where::kReaction, r, "b_into", d.b_into));
     rx.chance = ToChance(d.chance);
+    if (!(d.b_into_chance >= 0.0f && d.b_into_chance <= 1.0f))
+      Fail(Where::kReaction, r, "b_into_chance", "b_into_chance must be between 0 and 1");
+    rx.b_chance = ToChance(d.b_into_chance);
     if (!(d.min_temperature <= d.max_temperature))
       Fail(Where::kReaction, r, "min_temperature",
            "min_temperature must not be above max_temperature");

@@ -88,6 +88,7 @@ struct Reaction {
   int16_t a_into = -1;  // -1 = unchanged
   int16_t b_into = -1;
   Chance chance = kNever;
+  Chance b_chance = kAlways;  // share of the reactions that change b
   float min_t = -kNoTemperature, max_t = kNoTemperature;
 };
 

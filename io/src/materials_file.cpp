@@ -130,8 +130,15 @@ const std::set<std::string_view> kMaterialKeys = {"name",
                                                   "cold_into",
                                                   "ignites_at",
                                                   "burn_temperature"};
-const std::set<std::string_view> kReactionKeys = {
-    "a", "b", "a_into", "b_into", "chance", "min_temperature", "max_temperature", "at_rest"};
+const std::set<std::string_view> kReactionKeys = {"a",
+                                                  "b",
+                                                  "a_into",
+                                                  "b_into",
+                                                  "chance",
+                                                  "b_into_chance",
+                                                  "min_temperature",
+                                                  "max_temperature",
+                                                  "at_rest"};
 
 /// Where each entry and each of its keys sits in the file.
 struct Lines {
@@ -379,6 +386,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.String("a_into", d.a_into);
       r.String("b_into", d.b_into);
       r.Number("chance", d.chance);
+      r.Number("b_into_chance", d.b_into_chance);
       r.Number("min_temperature", d.min_temperature);
       r.Number("max_temperature", d.max_temperature);
       r.Bool("at_rest", d.at_rest);

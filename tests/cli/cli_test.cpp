@@ -153,7 +153,9 @@ TEST(Cli, MaterialsListsTheNames) {
   }
   // Reactions say when they happen beyond touching.
   EXPECT_NE(
-      r.out.find("sand + water -> wet_sand + empty  (0.25, up to 99 C, when a comes to rest)"),
+      r.out.find(
+          "sand + water -> wet_sand + empty  (0.25, up to 99 C, when a comes to rest, 33 % of them "
+          "change b)"),
       std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("fire + water -> empty + steam  (0.6)"), std::string::npos) << r.out;

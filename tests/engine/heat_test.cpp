@@ -282,7 +282,8 @@ TEST(Materials, SandSoaksUpTheWaterItSettlesBeside) {
   const int64_t wet = Count(w, "wet_sand");
   EXPECT_GT(wet, 5) << "the grains the water reached are wet";
   EXPECT_EQ(Count(w, "sand") + wet, 20 * 11);
-  EXPECT_EQ(Count(w, "water") + wet, water) << "a cell of water for each wet grain";
+  const double used = static_cast<double>(water - Count(w, "water"));
+  EXPECT_NEAR(used, wet / 3.0, 3.0 + wet / 6.0) << "a cell of water for three wet grains";
   // Water does not get into the heap: its far side stays dry.
   for (int y = 28; y <= 38; ++y) EXPECT_EQ(w.At(1, y).material, Id("sand")) << "row " << y;
   // Sand hotter than boiling does not soak (the water beside it boils instead).

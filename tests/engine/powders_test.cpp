@@ -191,7 +191,7 @@ TEST(Powders, SandSinksThroughWater) {
   Fill(w, 1, 20, 38, 25, "sand");
   w.Step(900);
   // All of it ends on the floor (6 rows, 73..78), with no water left in its lower rows. The
-  // grains that touch the water have soaked it up, a cell of water for each.
+  // grains that touch the water have soaked it up, a third of a cell of water for each.
   const int sand = Id("sand"), wet = Id("wet_sand"), water = Id("water");
   int lowest_water = 0, highest_sand = 1000;
   for (int y = 0; y < 80; ++y)
@@ -205,7 +205,27 @@ TEST(Powders, SandSinksThroughWater) {
   const int64_t soaked = Count(w, "wet_sand");
   EXPECT_GE(soaked, 38) << "the top of the sand bed is wet";
   EXPECT_EQ(Count(w, "sand") + soaked, 38 * 6);
-  EXPECT_EQ(Count(w, "water") + soaked, 38 * 39);
+  const int64_t used = 38 * 39 - Count(w, "water");
+  EXPECT_GT(used, soaked / 5);
+  EXPECT_LT(used, soaked / 2);
+}
+
+TEST(Powders, SoakingKeepsMostOfALake) {
+  // A heap of sand tipped into a lake: the sand sinks, settles and soaks, and each cell of water
+  // wets about three grains, so the lake keeps most of its water and the cells add up to what a
+  // player would expect, sand and water packed together.
+  World w = Empty(300, 200);
+  Walls(w);
+  Fill(w, 1, 120, 298, 198, "water");
+  Fill(w, 100, 10, 199, 69, "sand");
+  const int64_t water = Count(w, "water"), sand = Count(w, "sand");
+  w.Step(600);
+  const int64_t wet = Count(w, "wet_sand");
+  EXPECT_EQ(Count(w, "sand") + wet, sand) << "every grain is still there";
+  EXPECT_GT(wet, sand / 2) << "most of it soaked";
+  const int64_t used = water - Count(w, "water");
+  EXPECT_NEAR(static_cast<double>(used), wet / 3.0, wet / 12.0) << "a cell of water, three grains";
+  EXPECT_GT(Count(w, "water"), water * 4 / 5) << "the lake keeps most of its water";
 }
 
 TEST(Powders, SinkingInWaterIsNotInstant) {

@@ -353,6 +353,12 @@ TEST(MaterialsFile, ReactionChanceOutOfRange) {
               {"chance", "between 0 and 1"});
 }
 
+TEST(MaterialsFile, ReactionShareOfBOutOfRange) {
+  ExpectError(
+      std::string(kBase) + "\n[[reaction]]\na = \"sand\"\nb = \"sand\"\nb_into_chance = -0.5\n", 15,
+      {"b_into_chance", "between 0 and 1"});
+}
+
 TEST(MaterialsFile, AtRestNeedsAPowder) {
   std::string text = std::string(kBase) +
                      "\n"                     // 11

@@ -135,9 +135,10 @@ struct MaterialDef {
 /// would be replaced as fire, its flame goes out instead. An `at_rest` reaction happens only
 /// to a powder `a` that cannot move: sand sinks through water and soaks where it settles.
 struct ReactionDef {
-  std::string a, b;                         ///< the two materials; checked by each cell of `a`
-  std::string a_into, b_into;               ///< their products ("" = unchanged)
-  float chance = 1.0f;                      ///< 0..1 per step per touching pair
+  std::string a, b;            ///< the two materials; checked by each cell of `a`
+  std::string a_into, b_into;  ///< their products ("" = unchanged)
+  float chance = 1.0f;         ///< 0..1 per step per touching pair
+  float b_into_chance = 1.0f;  ///< 0..1: share of the reactions that change b (3 grains a cell)
   float min_temperature = -kNoTemperature;  ///< only when a's cell is at least this hot
   float max_temperature = kNoTemperature;   ///< ... and at most this hot
   bool at_rest = false;  ///< only when `a`, a powder, comes to rest; the two still pass
