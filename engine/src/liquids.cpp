@@ -56,7 +56,8 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
     return false;
   }
   if (p.viscosity != kNever && c.rng.Roll(p.viscosity)) {
-    Calm(c, x, y, self, p);
+    // Held back by its viscosity, it is still flowing, only slower: the wait is no rest, and it
+    // does not count towards settling.
     c.Awake(x, y);
     return true;
   }

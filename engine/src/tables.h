@@ -21,8 +21,9 @@ inline Chance ToChance(float p) {
 
 /// Gravity: quarter cells per step added to a falling particle's speed each step.
 inline constexpr int kGravity = 1;
-/// Chance per step that a liquid at rest for its cure time sets.
-inline constexpr float kCureChance = 0.05f;
+/// Chance per step that a liquid at rest for its cure time sets: a puddle sets in patches over a
+/// second or two, not all at once.
+inline constexpr float kCureChance = 0.02f;
 /// Chance per step that a burning particle with no air beside it goes out.
 inline constexpr float kSmother = 0.2f;
 /// Chance per step that a grain with a free diagonal slides into it: grains leave a slope one

@@ -47,20 +47,74 @@ TEST(Cement, FlowsAsAThickLiquidAndSinksInWater) {
   EXPECT_EQ(Count(w, "cement"), 0) << "and set there";
 }
 
-TEST(Cement, SpreadsLessThanWater) {
-  auto width = [](const std::string& m) {
-    World w = Empty(200, 60);
+/// The puddle a lump of cement poured on a floor makes: its width at the floor and its
+/// height, over the columns holding at least two cells of cement or concrete (the body, not
+/// a lone splash).
+struct Puddle {
+  int width = 0, height = 0;
+};
+Puddle Measure(const World& w) {
+  Puddle p;
+  const int cement = Id("cement"), concrete = Id("concrete");
+  for (int x = 1; x < w.Width() - 1; ++x) {
+    int n = 0;
+    for (int y = 0; y < w.Height() - 1; ++y) {
+      const int m = w.At(x, y).material;
+      n += m == cement || m == concrete;
+    }
+    if (n < 2) continue;
+    ++p.width;
+    p.height = std::max(p.height, n);
+  }
+  return p;
+}
+
+TEST(Cement, CementSpreadsBeforeItSets) {
+  // A 40 x 40 lump poured on a floor slumps and spreads into a low puddle while it is wet, and
+  // sets only once it has lain still for a few seconds: not a dome with concrete inside.
+  World w = Empty(500, 100);
+  Walls(w);
+  Fill(w, 230, 20, 269, 59, "cement");
+  w.Step(180);  // 3 s
+  EXPECT_EQ(Count(w, "concrete"), 0) << "still wet after 3 s";
+  const Puddle wet = Measure(w);
+  EXPECT_GT(wet.width, 4 * wet.height) << wet.width << " x " << wet.height;
+  int steps = 180;
+  for (; steps < 6000 && Count(w, "cement") > 0; steps += 60) w.Step(60);
+  EXPECT_LE(steps, 1800) << "set within 30 s";
+  EXPECT_EQ(Count(w, "concrete"), 40 * 40);
+  const Puddle set = Measure(w);
+  EXPECT_GT(set.width, 8 * set.height) << set.width << " x " << set.height;
+  EXPECT_LT(set.width, 400) << "a puddle, not a film over the whole floor";
+}
+
+TEST(Cement, SpreadsSlowerAndStandsThickerThanWater) {
+  // The same column of each, let go on a floor: water runs out to the walls in a film, while
+  // cement, thick, spreads slower and comes to rest in a puddle several cells deep.
+  auto spread = [](const std::string& m) {
+    World w = Empty(300, 60);
     Walls(w);
-    Fill(w, 95, 20, 104, 50, m);
-    w.Step(200);
-    int lo = 200, hi = 0;
+    Fill(w, 145, 20, 154, 58, m);
+    w.Step(120);
+    int lo = 300, hi = 0;
     for (int y = 0; y < 60; ++y)
-      for (int x = 1; x < 199; ++x)
+      for (int x = 1; x < 299; ++x)
         if (w.At(x, y).material == Id(m) || w.At(x, y).material == Id("concrete"))
           lo = std::min(lo, x), hi = std::max(hi, x);
-    return hi - lo;
+    w.Step(1200);
+    int deepest = 0;
+    for (int x = 1; x < 299; ++x) {
+      int n = 0;
+      for (int y = 0; y < 59; ++y)
+        n += w.At(x, y).material == Id(m) || w.At(x, y).material == Id("concrete");
+      deepest = std::max(deepest, n);
+    }
+    return std::pair{hi - lo, deepest};
   };
-  EXPECT_LT(width("cement") * 2, width("water"));
+  const auto [cement_width, cement_depth] = spread("cement");
+  const auto [water_width, water_depth] = spread("water");
+  EXPECT_LT(cement_width * 4, water_width * 3) << "after 2 s";
+  EXPECT_GE(cement_depth, 2 * water_depth) << "at rest";
 }
 
 }  // namespace sandfall::test

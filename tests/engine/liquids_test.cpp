@@ -122,6 +122,26 @@ TEST(Liquids, WaterPouredOnOilSinksUnderIt) {
   EXPECT_LT(Inversions(w, "oil", "water"), Count(w, "water") / 50);
 }
 
+TEST(Liquids, OilLevelsWithinAFewSecondsALittleSlowerThanWater) {
+  // A column of oil let go at one end of a long tank runs out into a level pool within a few
+  // seconds, as water does, only a little slower.
+  auto slope = [](const std::string& liquid, int steps) {
+    World w = Empty(420, 120);
+    Walls(w);
+    Fill(w, 1, 30, 60, 118, liquid);
+    w.Step(steps);
+    auto surface = [&](int x) {
+      int y = 1;
+      while (y < 119 && w.At(x, y).material != Id(liquid)) ++y;
+      return 119 - y;
+    };
+    return std::abs(surface(10) - surface(410));
+  };
+  EXPECT_LE(slope("oil", 900), 3) << "level after 15 s";
+  EXPECT_LT(slope("water", 300), slope("oil", 300)) << "water is the quicker";
+  EXPECT_LT(slope("oil", 300), 40) << "but oil is well on its way after 5 s";
+}
+
 TEST(Liquids, SpreadNoFurtherThanTheirDispersionInOneStep) {
   // A single drop on a long floor: it may wander, but never jumps further than 6 cells.
   World w = Empty(200, 3);
