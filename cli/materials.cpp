@@ -53,6 +53,7 @@ int Materials(const MaterialsOptions& o) {
       j["burn_time"] = Range(m.burn_time_min, m.burn_time_max);
       j["flames"] = m.flames;
       j["burns_into"] = m.burns_into;
+      j["burn_yield"] = m.burn_yield;
       j["life"] = Range(m.life_min, m.life_max);
       j["decays_into"] = m.decays_into;
       j["decay_yield"] = m.decay_yield;
@@ -65,6 +66,7 @@ int Materials(const MaterialsOptions& o) {
       j["conductivity"] = m.conductivity;
       j["heat_capacity"] = m.heat_capacity;
       j["holds_temperature"] = m.holds_temperature;
+      j["ambient_rate"] = m.ambient_rate;
       j["hot_at"] = Degrees(m.hot_at);
       j["hot_latent"] = m.hot_latent;
       j["hot_into"] = m.hot_into;

@@ -123,7 +123,8 @@ bool UpdateBurning(StepContext& c, int x, int y) {
   }
   if (c.rng.Roll(p.burn_tick)) {
     if (self.timer <= 1) {
-      c.Become(x, y, p.burns_into);
+      // Burnt out: what is left, or a last flame where the rest went up as gas.
+      c.Become(x, y, c.rng.Roll(p.burn_yield) ? p.burns_into : c.t.fire);
       return true;
     }
     --self.timer;
@@ -143,12 +144,42 @@ bool UpdateBurning(StepContext& c, int x, int y) {
   return UpdateReactions(c, x, y);
 }
 
+namespace {
+
+/// A flame licks upward: hot gas rises fast, so it goes up to two cells a step, straight up but
+/// for a waver of a cell to one side one step in four (a flame that drifted as far sideways as
+/// it rose would be a glowing cloud, not a tongue). It passes only through air and gases, by
+/// the rise table's chance. Returns whether it moved; a flame held back stays awake.
+constexpr int kFlameRise = 1;
+bool Lick(StepContext& c, int x, int y) {
+  const uint32_t r = c.rng.Bits16();
+  const int waver = (r & 3) != 0 ? 0 : (r & 4) != 0 ? 1 : -1;
+  bool moved = false, held = false;
+  for (int s = 0; s < kFlameRise; ++s) {
+    const int dx = s == 0 ? waver : 0;
+    const Chance chance = c.t.Rise(c.At(x, y).material, c.At(x + dx, y - 1).material);
+    if (chance == kNever) break;
+    if (dx != 0 && c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y - 1).kind == Kind::kStatic)
+      break;
+    if (!c.rng.Roll(chance)) {
+      held = true;
+      break;
+    }
+    c.Swap(x, y, x + dx, y - 1);
+    x += dx, --y, moved = true;
+  }
+  if (!moved && held) c.Awake(x, y);
+  return moved;
+}
+
+}  // namespace
+
 void UpdateFire(StepContext& c, int x, int y) {
   if (AgeAndExpire(c, x, y)) return;
   KeepHot(c, x, y, c.P(x, y));
   Ignite(c, x, y);
   if (UpdateReactions(c, x, y)) return;
-  Buoyant(c, x, y);
+  if (!Lick(c, x, y)) Buoyant(c, x, y);  // blocked above: it flickers aside
 }
 
 }  // namespace sandfall::detail

@@ -85,6 +85,13 @@ void UpdateHeat(StepContext& c, int x, int y) {
     if (p.holds) {
       t = p.temperature;
       c.Changed(x, y, x, y);
+    } else if (p.ambient > 0.0f) {
+      // Back towards its own temperature, exactly there once the step would be too small to
+      // matter (the cell can then sleep).
+      const float d = p.temperature - t;
+      t = std::abs(d * p.ambient) < kHeatQuantum ? p.temperature : t + d * p.ambient;
+      c.Changed(x, y, x, y);
+      HeatRules(c, x, y);
     } else {
       HeatRules(c, x, y);
     }

@@ -112,6 +112,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     unit("flammability", m.flammability);
     unit("flames", m.flames);
     unit("decay_yield", m.decay_yield);
+    unit("burn_yield", m.burn_yield);
+    unit("ambient_rate", m.ambient_rate);
     if (!(m.terminal_speed >= 0.0f && m.terminal_speed <= kMaxReach - 0.25f))
       fail("terminal_speed", "terminal_speed must be between 0 and 15.75 cells per step");
     if (m.dispersion < 0 || m.dispersion > kMaxReach)
@@ -238,12 +240,14 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.decays_into = static_cast<uint8_t>(
         std::max(product(Where::kMaterial, i, "decays_into", m.decays_into), 0));
     p.decay_yield = ToChance(m.decay_yield);
+    p.burn_yield = ToChance(m.burn_yield);
     int fall_cells = (p.terminal + 3) / 4;
     reach = std::max({reach, fall_cells, static_cast<int>(p.dispersion)});
 
     p.temperature = m.temperature;
     p.capacity = m.heat_capacity;
     p.holds = m.holds_temperature;
+    p.ambient = m.ambient_rate;
     if (m.hot_at < kNoTemperature) {
       p.hot_at = m.hot_at + m.hot_latent;
       p.hot_latent = m.hot_latent;
@@ -299,7 +303,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     const Props& p = t.props[static_cast<size_t>(i)];
     float lo = p.cold_at, hi = p.hot_at;
     if (p.flammable || p.behavior == detail::Behavior::kExplode) hi = std::min(hi, p.ignites_at);
-    if (p.holds) {
+    if (p.holds || p.ambient > 0.0f) {
       lo = std::nextafter(p.temperature, -kNoTemperature);
       hi = std::nextafter(p.temperature, kNoTemperature);
     }

@@ -70,9 +70,11 @@ struct Props {
   Chance flammability = kNever;
   Chance flames = kNever;
   Chance decay_yield = kAlways;
+  Chance burn_yield = kAlways;  // share of burnt-out particles left as burns_into
   float density = 0.0f;
   // Heat.
   bool holds = false;                                  // holds_temperature
+  float ambient = 0.0f;                                // ambient_rate
   uint8_t hot_into = 0, hot_emits = 0, cold_into = 0;  // 0 with hot_at/cold_at = never: empty
   uint8_t blast = 0;                                   // explode: radius
   float temperature = 22.0f;

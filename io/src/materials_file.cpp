@@ -93,43 +93,20 @@ std::string ToAscii(std::string_view text, const std::string& file) {
   return out;
 }
 
-const std::set<std::string_view> kMaterialKeys = {"name",
-                                                  "description",
-                                                  "color",
-                                                  "kind",
-                                                  "density",
-                                                  "shade",
-                                                  "glow",
-                                                  "terminal_speed",
-                                                  "dispersion",
-                                                  "viscosity",
-                                                  "friction",
-                                                  "settle_time",
-                                                  "flammability",
-                                                  "burn_time",
-                                                  "flames",
-                                                  "burns_into",
-                                                  "life",
-                                                  "decays_into",
-                                                  "decay_yield",
-                                                  "cure_time",
-                                                  "cures_into",
-                                                  "behavior",
-                                                  "rate",
-                                                  "blast_radius",
-                                                  "temperature",
-                                                  "conductivity",
-                                                  "heat_capacity",
-                                                  "holds_temperature",
-                                                  "hot_at",
-                                                  "hot_latent",
-                                                  "hot_into",
-                                                  "hot_emits",
-                                                  "cold_at",
-                                                  "cold_latent",
-                                                  "cold_into",
-                                                  "ignites_at",
-                                                  "burn_temperature"};
+const std::set<std::string_view> kMaterialKeys = {
+    "name",          "description",       "color",
+    "kind",          "density",           "shade",
+    "glow",          "terminal_speed",    "dispersion",
+    "viscosity",     "friction",          "settle_time",
+    "flammability",  "burn_time",         "flames",
+    "burns_into",    "burn_yield",        "life",
+    "decays_into",   "decay_yield",       "cure_time",
+    "cures_into",    "behavior",          "rate",
+    "blast_radius",  "temperature",       "conductivity",
+    "heat_capacity", "holds_temperature", "ambient_rate",
+    "hot_at",        "hot_latent",        "hot_into",
+    "hot_emits",     "cold_at",           "cold_latent",
+    "cold_into",     "ignites_at",        "burn_temperature"};
 const std::set<std::string_view> kReactionKeys = {"a",
                                                   "b",
                                                   "a_into",
@@ -349,6 +326,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.Range("burn_time", m.burn_time_min, m.burn_time_max);
       r.Number("flames", m.flames);
       r.String("burns_into", m.burns_into);
+      r.Number("burn_yield", m.burn_yield);
       r.Range("life", m.life_min, m.life_max);
       r.String("decays_into", m.decays_into);
       r.Number("decay_yield", m.decay_yield);
@@ -361,6 +339,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.Number("conductivity", m.conductivity);
       r.Number("heat_capacity", m.heat_capacity);
       r.Bool("holds_temperature", m.holds_temperature);
+      r.Number("ambient_rate", m.ambient_rate);
       r.Number("hot_at", m.hot_at);
       r.Number("hot_latent", m.hot_latent);
       r.String("hot_into", m.hot_into);

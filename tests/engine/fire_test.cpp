@@ -112,4 +112,109 @@ TEST(Fire, SteamCondensesBackIntoWater) {
   EXPECT_EQ(Count(w, "water"), 40 * 11);
 }
 
+namespace {
+
+int64_t Burning(const World& w) {
+  int64_t n = 0;
+  CellView cells = w.Cells();
+  for (int y = 0; y < cells.height; ++y)
+    for (int x = 0; x < cells.width; ++x) n += cells.At(x, y).Burning() ? 1 : 0;
+  return n;
+}
+
+/// Cells of `material` hot enough to glow (480 C, where everything starts to glow dull red).
+int64_t Glowing(const World& w, const std::string& material) {
+  int64_t n = 0;
+  for (int y = 0; y < w.Height(); ++y)
+    for (int x = 0; x < w.Width(); ++x)
+      n += w.At(x, y).material == Id(material) && w.Temperature(x, y) >= 480.0f ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST(Fire, WoodBurnsAtAWatchableRate) {
+  // A plank on two stone posts, lit at one end: the fire takes hold and works along it, with
+  // embers, flames and smoke, for a player to watch, and the plank is gone within a minute.
+  World w = Empty(200, 80);
+  Walls(w);
+  Fill(w, 60, 50, 139, 57, "wood");
+  Fill(w, 60, 58, 61, 78, "wall");
+  Fill(w, 138, 58, 139, 78, "wall");
+  Fill(w, 62, 58, 62, 60, "fire");
+  const int64_t plank = Count(w, "wood");
+  int64_t most_burning = 0, most_flames = 0, most_smoke = 0;
+  for (int s = 1; s <= 3600; ++s) {
+    w.Step();
+    most_burning = std::max(most_burning, Burning(w));
+    if (s % 30 == 0) {
+      most_flames = std::max(most_flames, Count(w, "fire"));
+      most_smoke = std::max(most_smoke, Count(w, "smoke"));
+    }
+    if (s == 300) {
+      EXPECT_GT(Count(w, "wood"), plank / 2) << "not gone in a flash";
+    }
+  }
+  EXPECT_LT(Count(w, "wood"), plank / 10) << "mostly gone within a minute";
+  EXPECT_GT(most_burning, 40) << "embers";
+  EXPECT_GT(most_flames, 100) << "flames";
+  EXPECT_GT(most_smoke, 300) << "smoke";
+}
+
+TEST(Fire, ABlockOfWoodLitOnTopBurnsDownIntoIt) {
+  // Burnt-out wood leaves a little ash (most of it goes up as gas), so the fire is not buried
+  // under its own ash: it eats down into a big block, not only its edges.
+  World w = Empty(220, 120);
+  Walls(w);
+  Fill(w, 40, 60, 179, 109, "wood");
+  Fill(w, 40, 110, 179, 118, "wall");
+  Fill(w, 40, 58, 179, 59, "fire");
+  const int64_t block = Count(w, "wood");
+  w.Step(2400);  // 40 s
+  EXPECT_LT(Count(w, "wood"), block * 3 / 4);
+  int lowest_top = 0;  // the top of the wood in the middle of the block has come down
+  for (int y = 0; y < 120; ++y)
+    if (w.At(110, y).material == Id("wood")) {
+      lowest_top = y;
+      break;
+    }
+  EXPECT_GT(lowest_top, 65);
+}
+
+TEST(Fire, AshCoolsWithinSeconds) {
+  // What a fire leaves glows while it is hot, but stops glowing within seconds once the fire
+  // beside it is out.
+  World w = Empty(120, 60);
+  Walls(w);
+  Fill(w, 30, 40, 89, 47, "wood");
+  Fill(w, 30, 48, 89, 58, "wall");
+  Fill(w, 30, 38, 89, 39, "fire");
+  int s = 0;
+  for (; s < 6000 && (Count(w, "fire") > 0 || Burning(w) > 0); s += 10) w.Step(10);
+  ASSERT_LT(s, 6000) << "the fire went out";
+  EXPECT_GT(Count(w, "ash"), 0);
+  w.Step(300);  // 5 s
+  EXPECT_EQ(Glowing(w, "ash"), 0);
+}
+
+TEST(Fire, FlamesLickUpward) {
+  // Flames rise from what burns as tongues, mostly straight up: the flames over a burning strip
+  // stay over it rather than drifting off sideways as a cloud.
+  World w = Empty(200, 120);
+  Walls(w);
+  Fill(w, 90, 100, 109, 118, "wood");
+  Fill(w, 90, 99, 109, 99, "fire");
+  w.Step(300);
+  int64_t over = 0, beside = 0, high = 0;
+  for (int y = 1; y < 99; ++y)
+    for (int x = 1; x < 199; ++x) {
+      if (w.At(x, y).material != Id("fire")) continue;
+      (x >= 85 && x <= 114 ? over : beside) += 1;
+      high += y < 80 ? 1 : 0;
+    }
+  EXPECT_GT(over, 40);
+  EXPECT_GT(over, 4 * beside);
+  EXPECT_GT(high, 10) << "they reach up";
+}
+
 }  // namespace sandfall::test

@@ -44,8 +44,16 @@ TEST(Heat, NewParticlesTakeTheirMaterialsTemperature) {
 
 TEST(Heat, AClosedBoxKeepsItsTotalHeat) {
   // Stone, metal, water and air at uneven temperatures inside insulating walls, everything
-  // moving: heat flows and is carried, but none is made or lost.
-  World w = Empty(64, 64, 5);
+  // moving: heat flows and is carried, but none is made or lost. (With the air sealed in: the
+  // built-in air gives heat to the open air outside, its ambient_rate.)
+  std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());
+  defs[0].ambient_rate = 0.0f;
+  std::vector<ReactionDef> reactions(Materials()->Reactions().begin(),
+                                     Materials()->Reactions().end());
+  WorldDef def = DefaultWorldDef();
+  def.width = def.height = 64, def.seed = 5;
+  def.materials = std::make_shared<MaterialTable>(std::move(defs), std::move(reactions));
+  World w(def);
   Walls(w);
   Fill(w, 1, 40, 62, 62, "water");
   Fill(w, 1, 10, 30, 20, "stone");
@@ -60,6 +68,17 @@ TEST(Heat, AClosedBoxKeepsItsTotalHeat) {
   w.Step(2000);
   EXPECT_NEAR(w.TotalHeat(), before, std::abs(before) * 1e-4);
   EXPECT_EQ(Count(w, "steam") + Count(w, "ice"), 0) << "no phase changed";
+}
+
+TEST(Heat, TheOpenAirCarriesHeatAway) {
+  // Hot air left alone cools back to the air's 22 C within seconds, and then rests: the world
+  // goes back to sleep.
+  World w = Empty(64, 64);
+  Walls(w);
+  Warm(w, 20, 20, 43, 43, 400.0f);
+  w.Step(600);
+  EXPECT_EQ(w.Temperature(32, 32), 22.0f);
+  EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
 }
 
 TEST(Heat, AHotSpotSpreadsFasterInMetalThanInStone) {

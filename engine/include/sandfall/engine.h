@@ -100,15 +100,17 @@ struct MaterialDef {
   int burn_time_max = 0;        ///< ... and at most
   float flames = 0.5f;          ///< 0..1: chance per step a burning particle throws a flame
   std::string burns_into;       ///< what a burnt-out particle becomes ("" = empty)
-  int life_min = 0;             ///< steps a gas or fire particle lives (0 = forever)
-  int life_max = 0;             ///< ... at most
-  std::string decays_into;      ///< what it becomes at the end of its life ("" = empty)
-  float decay_yield = 1.0f;     ///< 0..1: share of expiring particles that become decays_into
-  int cure_time = 0;            ///< steps at rest before a liquid sets (0 = never)
-  std::string cures_into;       ///< what it sets into
-  std::string behavior;         ///< a named behaviour in code: "", "source", "drain", "explode"
-  float rate = 0.5f;            ///< 0..1: chance per step per free neighbour a source pours
-  int blast_radius = 0;         ///< explode: cells the blast reaches, 1..10
+  float burn_yield =
+      1.0f;          ///< 0..1: share of burnt-out particles left as burns_into; the rest flare
+  int life_min = 0;  ///< steps a gas or fire particle lives (0 = forever)
+  int life_max = 0;  ///< ... at most
+  std::string decays_into;   ///< what it becomes at the end of its life ("" = empty)
+  float decay_yield = 1.0f;  ///< 0..1: share of expiring particles that become decays_into
+  int cure_time = 0;         ///< steps at rest before a liquid sets (0 = never)
+  std::string cures_into;    ///< what it sets into
+  std::string behavior;      ///< a named behaviour in code: "", "source", "drain", "explode"
+  float rate = 0.5f;         ///< 0..1: chance per step per free neighbour a source pours
+  int blast_radius = 0;      ///< explode: cells the blast reaches, 1..10
 
   // Heat. A particle's heat is heat_capacity x temperature; neighbours exchange heat at a rate
   // set by both conductivities, so a closed world keeps its total heat.
@@ -116,6 +118,9 @@ struct MaterialDef {
   float conductivity = 0.2f;       ///< 0..1: share of a temperature difference evened out per step
   float heat_capacity = 1.0f;      ///< heat per degree, relative (water 4)
   bool holds_temperature = false;  ///< keeps `temperature` whatever touches it (heater, cooler)
+  /// 0..1: share of its difference from `temperature` lost to (or drawn from) the world outside
+  /// per step; the air's stands for the convection the grid does not model.
+  float ambient_rate = 0.0f;
   // Phase changes, with hysteresis and latent heat: at or above hot_at + hot_latent the
   // particle becomes hot_into, hot_latent degrees cooler (the heat it took to change); at or
   // below cold_at - cold_latent it becomes cold_into, cold_latent degrees warmer.
