@@ -481,8 +481,11 @@ struct World::Impl {
   }
 
   /// Paints `material` on the cells of the box where `inside` holds, as the brush allows.
+  /// `row`, if given, narrows row y to the cells from..to: it must keep every cell where
+  /// `inside` holds, and saves the time of testing the others.
   int64_t PaintWhere(int x0, int y0, int x1, int y1, int material, const Brush& brush,
-                     const std::function<bool(int, int)>& inside);
+                     const std::function<bool(int, int)>& inside,
+                     const std::function<void(int, int&, int&)>& row = {});
 
   /// The random stream for cells made outside the step (painting, loading).
   Cell FreshOutside(int x, int y, int material, uint64_t salt) {
@@ -663,7 +666,8 @@ bool PullIn(int& x0, int& y0, int& x1, int& y1) {
 }  // namespace
 
 int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, const Brush& brush,
-                                const std::function<bool(int, int)>& inside) {
+                                const std::function<bool(int, int)>& inside,
+                                const std::function<void(int, int&, int&)>& row) {
   if (material < 0 || material >= materials->Size()) return 0;
   x0 = std::max(x0, 0), y0 = std::max(y0, 0);
   x1 = std::min(x1, grid.w - 1), y1 = std::min(y1, grid.h - 1);
@@ -672,7 +676,12 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
   int64_t changed = 0;
   int bx0 = grid.w, by0 = grid.h, bx1 = -1, by1 = -1;
   for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
+    int from = x0, to = x1;
+    if (row) {
+      row(y, from, to);
+      from = std::max(from, x0), to = std::min(to, x1);
+    }
+    for (int x = from; x <= to; ++x) {
       Cell& cell = grid.At(x, y);
       if (cell.material == material) continue;
       if (brush.only_over >= 0 && cell.material != brush.only_over) continue;
@@ -697,6 +706,9 @@ int64_t World::Paint(int cx, int cy, int material, const Brush& brush) {
   return PaintLine(cx, cy, cx, cy, material, brush);
 }
 
+// A stroke costs time in proportion to the cells it covers: each row is narrowed to the cells
+// the brush can reach in it (a little wider, never narrower), and each cell there is tested in
+// O(1). The cells painted are exactly those of the test, whatever the narrowing.
 int64_t World::PaintLine(int x0, int y0, int x1, int y1, int material, const Brush& brush) {
   const int r = std::clamp(brush.radius, 0, kMaxWorldSide);
   const double reach2 = static_cast<double>(r) * r + r;  // a round edge, not a diamond
@@ -704,19 +716,58 @@ int64_t World::PaintLine(int x0, int y0, int x1, int y1, int material, const Bru
   const int64_t dx = int64_t{x1} - x0, dy = int64_t{y1} - y0;
   const int64_t steps = std::max(std::abs(dx), std::abs(dy));
   const bool along_x = std::abs(dx) >= std::abs(dy);
+  // Point i (0..steps) of the line moves one cell a step along its longer axis, and by 0 or 1
+  // cells along the other: so the points i in [a, b] pass through every cell of the shorter
+  // axis between those of points a and b.
+  auto point_x = [&](int64_t i) { return steps ? x0 + dx * i / steps : int64_t{x0}; };
+  auto point_y = [&](int64_t i) { return steps ? y0 + dy * i / steps : int64_t{y0}; };
   auto inside = [&](int x, int y) {
     if (!brush.square) return SegmentDistance2(x, y, x0, y0, x1, y1) <= reach2;
-    // A square swept along the line: within r of some point of it along both axes. Point i
-    // of the line moves one cell a step along its longer axis, so only the points within r
-    // of (x, y) along that axis can hold it.
+    // A square swept along the line: within r of some point of it along both axes. The
+    // points within r of (x, y) along the longer axis are those from a to b; along the other
+    // axis they cover the cells from point a's to point b's.
     const int64_t mid = along_x ? (dx < 0 ? int64_t{x0} - x : int64_t{x} - x0)
                                 : (dy < 0 ? int64_t{y0} - y : int64_t{y} - y0);
-    for (int64_t i = std::max<int64_t>(0, mid - r); i <= std::min(steps, mid + r); ++i) {
-      const int64_t px = steps ? x0 + dx * i / steps : x0;
-      const int64_t py = steps ? y0 + dy * i / steps : y0;
-      if (std::abs(x - px) <= r && std::abs(y - py) <= r) return true;
+    const int64_t a = std::max<int64_t>(0, mid - r), b = std::min(steps, mid + r);
+    if (a > b) return false;
+    const int64_t pa = along_x ? point_y(a) : point_x(a), pb = along_x ? point_y(b) : point_x(b);
+    const int64_t v = along_x ? y : x;
+    return v + r >= std::min(pa, pb) && v - r <= std::max(pa, pb);
+  };
+  // The cells of row y the brush can reach, a cell wider each side than it needs to be.
+  auto row = [&](int y, int& from, int& to) {
+    if (dy == 0) return;  // a row of the box, which is as tight as it gets
+    double lo, hi;
+    if (!brush.square) {
+      // Within reach of the segment, so within reach of its line: a slab across the row.
+      const double reach = std::sqrt(reach2) * std::sqrt(static_cast<double>(dx * dx + dy * dy));
+      const double c = static_cast<double>(dx) * (static_cast<double>(y) - y0);
+      const double e0 = (c - reach) / static_cast<double>(dy),
+                   e1 = (c + reach) / static_cast<double>(dy);
+      lo = x0 + std::min(e0, e1);
+      hi = x0 + std::max(e0, e1);
+    } else if (!along_x) {
+      // The points within r of the row, along the line's longer axis, and their reach.
+      const int64_t mid = dy < 0 ? int64_t{y0} - y : int64_t{y} - y0;
+      const int64_t a = std::max<int64_t>(0, mid - r), b = std::min(steps, mid + r);
+      if (a > b) return void(to = from - 1);
+      lo = static_cast<double>(std::min(point_x(a), point_x(b)) - r);
+      hi = static_cast<double>(std::max(point_x(a), point_x(b)) + r);
+    } else {
+      // A point's y is within a cell of the line's, so the points whose y can be within r of
+      // the row are within r + 1 of it along the line.
+      const double near0 = (static_cast<double>(y) - y0 - r - 1) * steps / dy;
+      const double near1 = (static_cast<double>(y) - y0 + r + 1) * steps / dy;
+      const double a = std::max(0.0, std::floor(std::min(near0, near1)) - 1);
+      const double b = std::min(static_cast<double>(steps), std::ceil(std::max(near0, near1)) + 1);
+      if (a > b) return void(to = from - 1);
+      const double xa = x0 + (dx < 0 ? -a : a), xb = x0 + (dx < 0 ? -b : b);
+      lo = std::min(xa, xb) - r;
+      hi = std::max(xa, xb) + r;
     }
-    return false;
+    lo = std::floor(lo) - 1, hi = std::ceil(hi) + 1;
+    if (lo > from) from = lo > to ? to + 1 : static_cast<int>(lo);
+    if (hi < to) to = hi < from ? from - 1 : static_cast<int>(hi);
   };
   // The box, clipped to just beyond the world (and so back into an int).
   auto clip = [](int64_t v, int side) {
@@ -726,7 +777,7 @@ int64_t World::PaintLine(int x0, int y0, int x1, int y1, int material, const Bru
   return impl_->PaintWhere(clip(int64_t{std::min(x0, x1)} - r, w),
                            clip(int64_t{std::min(y0, y1)} - r, h),
                            clip(int64_t{std::max(x0, x1)} + r, w),
-                           clip(int64_t{std::max(y0, y1)} + r, h), material, brush, inside);
+                           clip(int64_t{std::max(y0, y1)} + r, h), material, brush, inside, row);
 }
 
 int64_t World::PaintRect(int x0, int y0, int x1, int y1, int material, const Brush& brush) {
