@@ -25,18 +25,19 @@ void AddBench(CLI::App& app, BenchOptions& o) {
   cmd->add_option("--size", o.size, "world size WxH for a standard scene");
   cmd->add_option("--in", o.in,
                   "put the scene, walled in, in the corner of an otherwise empty world WxH");
-  cmd->add_option("--steps", o.steps, "steps to time")->check(CLI::Range(1, 10000000));
-  cmd->add_option("--threads", o.threads, "threads, 0 = one per core")->check(CLI::Range(0, 64));
+  cmd->add_option("--steps", o.steps, "steps to time")->transform(Decimal(1, 10000000));
+  cmd->add_option("--threads", o.threads, "threads, 0 = one per core")->transform(Decimal(0, 64));
   cmd->add_option("--warmup", o.warmup, "steps to run before timing (default: the scene's own)")
-      ->check(CLI::Range(0, 10000000));
-  cmd->add_option("--seed", o.seed, "random seed");
+      ->transform(Decimal(0, 10000000));
+  cmd->add_option("--seed", o.seed, "random seed")->transform(Decimal(0, UINT64_MAX));
   cmd->add_option("--materials", o.materials, "materials file instead of the built-in one");
   cmd->add_flag("--json", o.json, "print one JSON object");
   cmd->add_flag("--no-baseline", o.no_baseline, "do not time the naive algorithm");
   cmd->add_option("--app", o.app_frames,
                   "instead: open the game window on the scene and time the parts of N frames")
       ->expected(0, 1)
-      ->default_str("600");
+      ->default_str("600")
+      ->transform(Decimal(1, 1000000));
 }
 
 namespace {

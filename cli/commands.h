@@ -16,6 +16,13 @@ class UsageError : public std::runtime_error {
 
 /// Fails with a UsageError unless the folder that `path` would be written into exists.
 void CheckWritable(const std::string& path);
+/// Fails with an io::Error (bad input) unless `path` names a regular file that can be read.
+void CheckReadable(const std::string& path);
+
+/// A number option's rule: decimal digits only (see io::IsDecimal), from `lo` to `hi`. Use as
+/// `->transform(Decimal(lo, hi))`: it also hands CLI11 the number without leading zeros, which
+/// it would read as octal.
+CLI::Validator Decimal(uint64_t lo, uint64_t hi);
 
 struct RunOptions {
   std::string scene;

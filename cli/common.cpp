@@ -2,9 +2,35 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include "commands.h"
+#include "sandfall/io.h"
 
 namespace sandfall::cli {
+
+void CheckReadable(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw io::Error(io::Error::Kind::kInput, path + ": cannot open: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw io::Error(io::Error::Kind::kInput, path + ": not a regular file");
+  if (::access(path.c_str(), R_OK) != 0)
+    throw io::Error(io::Error::Kind::kInput, path + ": cannot open: " + std::strerror(errno));
+}
+
+CLI::Validator Decimal(uint64_t lo, uint64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        uint64_t v = 0;
+        if (!io::ParseDecimal(text, hi, v) || v < lo)
+          return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                 " in decimal digits, not \"" + text + "\"";
+        text = std::to_string(v);
+        return std::string();
+      },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
 
 void CheckWritable(const std::string& path) {
   if (path.empty()) throw UsageError("an output file name is empty");

@@ -1,7 +1,9 @@
 // sandfall: the command line. Parses the subcommand and turns every error into one line on
 // stderr and an exit code (2 for bad usage or input, 1 for anything else).
+#include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <vector>
 
 #include "commands.h"
 #include "sandfall/io.h"
@@ -15,15 +17,33 @@ namespace {
 int Fail(int code, const std::string& message) {
   std::string line = message;
   for (char& c : line)
-    if (c == '\n') c = ' ';
-  std::fprintf(stderr, "sandfall: %s\n", line.c_str());
+    if (c == '\n') c = ' ';  // CLI11 writes some messages on two lines
+  std::fprintf(stderr, "sandfall: %s\n", sandfall::io::Printable(line).c_str());
   return code;
+}
+
+/// `sandfall [play] [SCENE] [--size WxH] ...`: without a command, the arguments are play's.
+std::vector<char*> WithCommand(int argc, char** argv) {
+  std::vector<char*> args(argv, argv + argc);
+  static char play[] = "play";
+  if (argc > 1) {
+    const std::string first = argv[1];
+    const bool top = first == "run" || first == "materials" || first == "bench" ||
+                     first == "play" || first == "--help" || first == "-h" ||
+                     first == "--help-all" || first == "--version";
+    if (!top) args.insert(args.begin() + 1, play);
+  }
+  args.push_back(nullptr);
+  return args;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace sandfall;
+  std::vector<char*> args = WithCommand(argc, argv);
+  argc = static_cast<int>(args.size()) - 1;
+  argv = args.data();
   CLI::App app{
       "sandfall: a falling-sand world. Paint sand, water, oil, cement and fire, and "
       "watch them fall, flow, burn and set.",
@@ -52,6 +72,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return Fail(2, e.what());
   }
+
+  // A signal that ends the program also removes the temporary file it was writing. The
+  // window (play, bench --app) handles SIGINT and SIGTERM itself, as a request to close.
+  const bool window = app.got_subcommand("bench")
+                          ? bench.app_frames > 0
+                          : !app.got_subcommand("run") && !app.got_subcommand("materials");
+  if (window)
+    io::RemoveTemporariesOnSignals({SIGHUP});
+  else
+    io::RemoveTemporariesOnSignals({SIGINT, SIGTERM, SIGHUP});
 
   try {
     if (app.got_subcommand("run")) return cli::Run(run);

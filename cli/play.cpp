@@ -8,13 +8,13 @@ void AddPlay(CLI::App& app, PlayCliOptions& o) {
   CLI::App* cmd = app.add_subcommand("play", "Open the game window (what `sandfall` alone does)");
   cmd->add_option("SCENE", o.scene, "a scene PNG to open");
   cmd->add_option("--size", o.size, "size of an empty world, WxH (default 600x600)");
-  cmd->add_option("--seed", o.seed, "random seed");
-  cmd->add_option("--threads", o.threads, "threads, 0 = one per core")->check(CLI::Range(0, 64));
+  cmd->add_option("--seed", o.seed, "random seed")->transform(Decimal(0, UINT64_MAX));
+  cmd->add_option("--threads", o.threads, "threads, 0 = one per core")->transform(Decimal(0, 64));
   cmd->add_option("--materials", o.materials, "materials file instead of the built-in one");
   cmd->add_option("--replay", o.replay, "play a recording of input (from --record) in the window");
   cmd->add_option("--record", o.record, "write a recording of the input to this file on exit");
   cmd->add_option("--rate", o.rate, "steps per second, 1..240, or 0 for as fast as it goes")
-      ->check(CLI::Range(0, 240));
+      ->transform(Decimal(0, 240));
   cmd->add_flag("--stats", o.stats, "when a replay ends, print the world's figures as JSON");
   cmd->add_flag("--quit-at-end", o.quit_at_end, "close the window when the replay ends");
 }
@@ -29,6 +29,10 @@ int Play(const PlayCliOptions& o) {
   if (!o.replay.empty() && !o.scene.empty())
     throw UsageError("play: give a SCENE or --replay, not both (a replay names its scene)");
   if (!o.record.empty()) CheckWritable(o.record);
+  // Before the window opens: a file that is not there is bad input (exit 2), with or without
+  // a display.
+  for (const std::string* file : {&o.scene, &o.materials, &o.replay})
+    if (!file->empty()) CheckReadable(*file);
   p.seed = o.seed;
   p.threads = o.threads;
   p.materials = o.materials;

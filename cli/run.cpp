@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -24,12 +25,13 @@ void AddRun(CLI::App& app, RunOptions& o) {
                   "scene PNG (each pixel a material's exact colour) or a FILE.sand save");
   cmd->add_option("--steps", o.steps,
                   "steps to run (60 steps = 1 s of game time); with --replay, its end by default")
-      ->check(CLI::Range(0, 100000000));
+      ->transform(Decimal(0, io::kMaxSteps));
   cmd->add_option("--replay", o.replay,
                   "play a recording of the window's input (sandfall play --record) into its world");
-  cmd->add_option("--seed", o.seed, "random seed; the same seed gives the same world");
+  cmd->add_option("--seed", o.seed, "random seed; the same seed gives the same world")
+      ->transform(Decimal(0, UINT64_MAX));
   cmd->add_option("--threads", o.threads, "threads, 0 = one per core; never changes the result")
-      ->check(CLI::Range(0, 64));
+      ->transform(Decimal(0, 64));
   cmd->add_option("--materials", o.materials, "materials file to use instead of the built-in one");
   cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
   cmd->add_option("--view", o.view,
@@ -47,8 +49,19 @@ void AddRun(CLI::App& app, RunOptions& o) {
                 "loading a save: empty the cells of materials the table lacks, and say how many");
   cmd->add_option("--gif", o.gif, "write a GIF clip of the run to this file")->check(file_name);
   cmd->add_option("--every", o.every, "with --gif: one frame every K steps (default 4)")
-      ->check(CLI::Range(1, 1000000));
+      ->transform(Decimal(1, 1000000));
 }
+
+namespace {
+
+/// The most bytes a clip may hold; SANDFALL_TEST_CLIP_LIMIT=N lowers it, for the tests only.
+uint64_t ClipLimit() {
+  uint64_t limit = io::kMaxGifBytes;
+  if (const char* v = std::getenv("SANDFALL_TEST_CLIP_LIMIT")) io::ParseDecimal(v, limit, limit);
+  return limit;
+}
+
+}  // namespace
 
 int Run(const RunOptions& o) {
   if (!o.out.empty()) CheckWritable(o.out);
@@ -78,21 +91,27 @@ int Run(const RunOptions& o) {
     made = std::make_unique<World>(io::LoadAny(o.scene, def, load));
     if (dropped > 0)
       std::fprintf(stderr, "sandfall: %s: emptied %lld cells of materials the table lacks\n",
-                   o.scene.c_str(), static_cast<long long>(dropped));
+                   io::Printable(o.scene).c_str(), static_cast<long long>(dropped));
   }
   World& world = *made;
   const int steps = o.steps >= 0 ? o.steps : static_cast<int>(player->replay().end);
   // A clip: a frame every K steps, shown for K/60 s (GIF delays are in 1/100 s).
   std::unique_ptr<io::GifWriter> gif;
   io::Image frame;
+  const int frames = steps / o.every + 1;
   auto add_frame = [&] {
     render::Render(world, frame.rgba);
-    gif->Add(frame);
+    if (!gif->Add(frame))
+      throw io::Error(io::Error::Kind::kInput,
+                      o.gif + ": the clip is full at frame " + std::to_string(gif->Frames() + 1) +
+                          " of " + std::to_string(frames) + " (a clip holds at most " +
+                          std::to_string(ClipLimit() >> 20) +
+                          " MiB; a larger --every, fewer --steps or a smaller world make it fit)");
   };
   if (!o.gif.empty()) {
     frame = io::Image(world.Width(), world.Height());
     gif = std::make_unique<io::GifWriter>(o.gif, world.Width(), world.Height(),
-                                          std::max(2, o.every * 100 / 60));
+                                          std::max(2, o.every * 100 / 60), ClipLimit());
     add_frame();
   }
 

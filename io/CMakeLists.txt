@@ -13,6 +13,7 @@ configure_file(src/default_materials.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_
 add_library(sandfall_io
   src/materials_file.cpp
   src/files.cpp
+  src/messages.cpp
   src/png.cpp
   src/scene.cpp
   src/replay.cpp

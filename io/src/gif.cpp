@@ -1,16 +1,13 @@
-// GifWriter: giflib, a fixed colour-cube palette, and a temporary file renamed at the end.
+// GifWriter: giflib, a fixed colour-cube palette, and a temporary file renamed at the end. The
+// bytes go through a buffer of ours, so that the file's size is known to the byte.
 #include "sandfall/gif.h"
 
-#include <fcntl.h>
 #include <gif_lib.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <array>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <vector>
+
+#include "temp_file.h"
 
 namespace sandfall::io {
 namespace {
@@ -22,42 +19,70 @@ int Level(int v, int levels) {
   return (v * (levels - 1) + 127) / 255;
 }
 
+/// The most bytes one frame can take: LZW codes are at most 12 bits and each stands for at
+/// least one pixel (1.5 bytes a pixel, with a clear code every few thousand codes and a length
+/// byte every 255 bytes), and the frame's own blocks.
+uint64_t WorstFrameBytes(int width, int height) {
+  return 2 * static_cast<uint64_t>(width) * static_cast<uint64_t>(height) + 64;
+}
+
 }  // namespace
 
 struct GifWriter::State {
-  std::string path, tmp;
+  std::string path;
   int width, height, delay;
-  int fd = -1;
+  uint64_t max_bytes;
+  std::unique_ptr<detail::TempFile> file;
   GifFileType* gif = nullptr;
   ColorMapObject* palette = nullptr;
   std::array<uint8_t, 32 * 32 * 32> nearest{};
   std::vector<GifByteType> row;
+  std::vector<uint8_t> buffer;  // bytes giflib gave us, not yet in the file
+  std::string error;            // what went wrong inside giflib's call to Output
 
+  ~State() {
+    int error_code = 0;
+    // An unfinished clip: giflib writes its trailer through Output (which cannot throw), and
+    // the temporary goes with `file`.
+    if (gif) EGifCloseFile(gif, &error_code);
+    if (palette) GifFreeMapObject(palette);
+  }
   [[noreturn]] void Fail(const std::string& what) {
     throw Error(Error::Kind::kSystem, path + ": " + what);
   }
+  uint64_t Bytes() const { return file->Size() + buffer.size(); }
+  void Flush() {
+    file->Write(buffer);
+    buffer.clear();
+  }
+  /// giflib's writer: C code calls it, so it must not throw.
+  static int Output(GifFileType* gif, const GifByteType* bytes, int n) {
+    State& s = *static_cast<State*>(gif->UserData);
+    try {
+      s.buffer.insert(s.buffer.end(), bytes, bytes + n);
+      if (s.buffer.size() >= (1u << 16)) s.Flush();
+      return n;
+    } catch (const std::exception& e) {
+      if (s.error.empty()) s.error = e.what();
+      return 0;
+    }
+  }
+  /// Turns a failed giflib call into an error, with the write's own reason if it had one.
+  void Check(int result, const char* what) {
+    if (result != GIF_ERROR) return;
+    if (!error.empty()) throw Error(Error::Kind::kSystem, error);
+    Fail(what);
+  }
 };
 
-GifWriter::GifWriter(const std::string& path, int width, int height, int delay)
+GifWriter::GifWriter(const std::string& path, int width, int height, int delay, uint64_t max_bytes)
     : s_(std::make_unique<State>()) {
   State& s = *s_;
-  s.path = path, s.width = width, s.height = height, s.delay = delay;
-  const size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  std::string templ = (slash == std::string::npos ? "./." : dir + ".") + base + ".tmp.XXXXXX";
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  s.fd = ::mkstemp(buf.data());
-  if (s.fd < 0) s.Fail(std::string("cannot write: ") + std::strerror(errno));
-  s.tmp = buf.data();
+  s.path = path, s.width = width, s.height = height, s.delay = delay, s.max_bytes = max_bytes;
+  s.file = std::make_unique<detail::TempFile>(path);
   int error = 0;
-  s.gif = EGifOpenFileHandle(s.fd, &error);
-  if (!s.gif) {
-    ::close(s.fd);
-    ::unlink(s.tmp.c_str());
-    s.Fail(std::string("cannot start the GIF: ") + GifErrorString(error));
-  }
+  s.gif = EGifOpen(&s, &State::Output, &error);
+  if (!s.gif) s.Fail(std::string("cannot start the GIF: ") + GifErrorString(error));
   s.palette = GifMakeMapObject(256, nullptr);
   for (int r = 0; r < kR; ++r)
     for (int g = 0; g < kG; ++g)
@@ -73,67 +98,58 @@ GifWriter::GifWriter(const std::string& path, int width, int height, int delay)
         static_cast<uint8_t>((Level(r, kR) * kG + Level(g, kG)) * kB + Level(b, kB));
   }
   EGifSetGifVersion(s.gif, true);
-  if (EGifPutScreenDesc(s.gif, width, height, 8, 0, s.palette) == GIF_ERROR)
-    s.Fail("cannot write the GIF header");
+  s.Check(EGifPutScreenDesc(s.gif, width, height, 8, 0, s.palette), "cannot write the GIF header");
   // Loop forever (the NETSCAPE2.0 extension).
   const unsigned char loop[3] = {1, 0, 0};
-  if (EGifPutExtensionLeader(s.gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
-      EGifPutExtensionBlock(s.gif, 11, "NETSCAPE2.0") == GIF_ERROR ||
-      EGifPutExtensionBlock(s.gif, 3, loop) == GIF_ERROR ||
-      EGifPutExtensionTrailer(s.gif) == GIF_ERROR)
-    s.Fail("cannot write the GIF header");
+  s.Check(EGifPutExtensionLeader(s.gif, APPLICATION_EXT_FUNC_CODE), "cannot write the GIF header");
+  s.Check(EGifPutExtensionBlock(s.gif, 11, "NETSCAPE2.0"), "cannot write the GIF header");
+  s.Check(EGifPutExtensionBlock(s.gif, 3, loop), "cannot write the GIF header");
+  s.Check(EGifPutExtensionTrailer(s.gif), "cannot write the GIF header");
   s.row.resize(static_cast<size_t>(width));
 }
 
-GifWriter::~GifWriter() {
-  if (!s_) return;
-  if (s_->gif) {
-    int error = 0;
-    EGifCloseFile(s_->gif, &error);  // closes the file handle too
-    ::unlink(s_->tmp.c_str());
-  }
-  if (s_->palette) GifFreeMapObject(s_->palette);
-}
+GifWriter::~GifWriter() = default;
 
-void GifWriter::Add(const Image& frame) {
+bool GifWriter::Add(const Image& frame) {
   State& s = *s_;
   if (!s.gif) s.Fail("the GIF is finished");
   if (frame.width != s.width || frame.height != s.height) s.Fail("a frame of the wrong size");
+  // Room for the frame at its largest and for the trailer, or the clip is full.
+  if (full_ || s.Bytes() + WorstFrameBytes(s.width, s.height) + 1 > s.max_bytes) {
+    full_ = true;
+    return false;
+  }
   GraphicsControlBlock gcb{};
   gcb.DelayTime = s.delay;
   gcb.TransparentColor = NO_TRANSPARENT_COLOR;
   GifByteType ext[4];
   const size_t n = EGifGCBToExtension(&gcb, ext);
-  if (EGifPutExtension(s.gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(n), ext) == GIF_ERROR ||
-      EGifPutImageDesc(s.gif, 0, 0, s.width, s.height, false, nullptr) == GIF_ERROR)
-    s.Fail("write failed");
+  s.Check(EGifPutExtension(s.gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(n), ext),
+          "write failed");
+  s.Check(EGifPutImageDesc(s.gif, 0, 0, s.width, s.height, false, nullptr), "write failed");
   for (int y = 0; y < s.height; ++y) {
     const uint8_t* p = &frame.rgba[static_cast<size_t>(y) * s.width * 4];
     for (int x = 0; x < s.width; ++x, p += 4)
       s.row[static_cast<size_t>(x)] =
           s.nearest[static_cast<size_t>(((p[0] >> 3) << 10) | ((p[1] >> 3) << 5) | (p[2] >> 3))];
-    if (EGifPutLine(s.gif, s.row.data(), s.width) == GIF_ERROR) s.Fail("write failed");
+    s.Check(EGifPutLine(s.gif, s.row.data(), s.width), "write failed");
   }
   ++frames_;
+  return true;
 }
 
 void GifWriter::Finish() {
   State& s = *s_;
   if (!s.gif) return;
-  ::fsync(s.fd);
   int error = 0;
   const int closed = EGifCloseFile(s.gif, &error);
   s.gif = nullptr;
   if (closed == GIF_ERROR) {
-    ::unlink(s.tmp.c_str());
+    if (!s.error.empty()) throw Error(Error::Kind::kSystem, s.error);
     s.Fail(std::string("cannot finish the GIF: ") + GifErrorString(error));
   }
-  if (::rename(s.tmp.c_str(), s.path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(s.tmp.c_str());
-    s.Fail("cannot replace: " + why);
-  }
-  ::chmod(s.path.c_str(), 0644);
+  s.Flush();
+  s.file->Commit();
 }
 
 }  // namespace sandfall::io

@@ -19,6 +19,7 @@ extern const char kDefaultMaterialsToml[];
 namespace {
 
 constexpr size_t kMaxMaterialsFileBytes = 4 << 20;
+constexpr int kMaxNesting = 32;  // the materials file needs 2: [[material]], a key's [min, max]
 
 // toml++ 3.3 (Debian 12) reaches __builtin_unreachable() when it asks whether some characters
 // beyond ASCII are whitespace, which it does outside strings and also while it reads on past a
@@ -59,6 +60,24 @@ std::string ToAscii(std::string_view text, const std::string& file) {
     if (text[i] == '\n') ++line;
     out += text[i++];
   };
+  // toml++ 3.3 recurses once for each part of a dotted key (`a.b.c = 1`, `[[a.b.c]]`), with no
+  // limit: 40,000 parts overflow the stack. So nesting is counted here, where it is cheap: the
+  // tables and arrays open around a key and the dots in it (which go on across quoted parts and
+  // spaces, and end at anything else).
+  int open = 0, dots = 0;
+  auto nest = [&](char ch) {
+    const bool key = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                     (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' || ch == ' ' || ch == '\t';
+    if (ch == '.') {
+      ++dots;
+    } else if (!key) {
+      dots = 0;
+      if (ch == '[' || ch == '{') ++open;
+      if ((ch == ']' || ch == '}') && open > 0) --open;
+    }
+    if (open + dots > kMaxNesting)
+      fail("keys, tables and arrays nest more than " + std::to_string(kMaxNesting) + " deep");
+  };
   while (i < text.size()) {
     const char c = text[i];
     if (c == '#') {
@@ -87,6 +106,7 @@ std::string ToAscii(std::string_view text, const std::string& file) {
     } else if (high(i)) {
       fail("a character beyond ASCII outside a string or comment");
     } else {
+      nest(c);
       copy();
     }
   }
@@ -171,6 +191,11 @@ class Reader {
     if (!n) return false;
     if (!n->is_string()) Fail(*n, key, "must be a string");
     out = n->as_string()->get();
+    // Strings end up on a terminal (a description may run over lines), and a NUL would cut
+    // short a message that quotes one.
+    for (char c : out)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
+        Fail(*n, key, "\"" + out + "\" holds a control character");
     return true;
   }
   void Number(const char* key, float& out) const {

@@ -2,12 +2,30 @@
 // pixel memory is allocated.
 #include <png.h>
 
+#include <cstring>
+
 #include "sandfall/io.h"
 
 namespace sandfall::io {
 namespace {
 
 constexpr size_t kMaxPngFileBytes = 256u << 20;
+
+/// Whether the chunks after the signature, each inside the file, run to an IEND chunk. libpng
+/// reads the pixels without looking for it, so a file cut short after its last pixel chunk
+/// would pass.
+bool RunsToIend(std::span<const uint8_t> b) {
+  size_t pos = 8;
+  while (b.size() - pos >= 12) {
+    const uint32_t length = (uint32_t{b[pos]} << 24) | (uint32_t{b[pos + 1]} << 16) |
+                            (uint32_t{b[pos + 2]} << 8) | b[pos + 3];
+    if (length > b.size() - pos - 12) return false;
+    const bool iend = std::memcmp(&b[pos + 4], "IEND", 4) == 0;
+    pos += 12 + size_t{length};
+    if (iend) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -22,6 +40,10 @@ Image DecodePng(std::span<const uint8_t> bytes, const std::string& name) {
     png_image_free(&image);
     throw Error(Error::Kind::kInput,
                 name + ": image is " + size + ", at most 8192x8192 is allowed");
+  }
+  if (!RunsToIend(bytes)) {
+    png_image_free(&image);
+    throw Error(Error::Kind::kInput, name + ": broken PNG (it has no IEND chunk: cut short?)");
   }
   image.format = PNG_FORMAT_RGBA;
   Image out(static_cast<int>(image.width), static_cast<int>(image.height));

@@ -4,8 +4,11 @@
 #include <unistd.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <sstream>
 
 #include "sandfall/io.h"
@@ -13,13 +16,28 @@
 namespace sandfall::io {
 
 // [SECTION] History
+//
+// A snapshot is compressed as it is read from the world, row by row, and kept in a buffer of
+// its own size: no copy of the world and no buffer of zstd's worst case stay allocated, and
+// the bound counts the bytes the snapshots really hold.
+
+namespace {
+
+using CCtx = std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)>;
+using DCtx = std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)>;
+
+[[noreturn]] void UndoFailed(const char* what) {
+  throw Error(Error::Kind::kSystem, std::string("undo: ") + what);
+}
+
+}  // namespace
 
 History::History(int max_steps, size_t max_bytes) : max_steps_(max_steps), max_bytes_(max_bytes) {}
 
 size_t History::Bytes() const {
   size_t n = 0;
-  for (const auto& s : undo_) n += s.size();
-  for (const auto& s : redo_) n += s.size();
+  for (const auto& s : undo_) n += s.capacity();
+  for (const auto& s : redo_) n += s.capacity();
   return n;
 }
 
@@ -28,38 +46,69 @@ std::vector<uint8_t> History::Snapshot(const World& world) const {
   CellView view = world.Cells();
   TemperatureView heat = world.Temperatures();
   const size_t count = static_cast<size_t>(view.width) * view.height;
-  std::vector<uint8_t> raw(count * (sizeof(Cell) + sizeof(float)));
-  uint8_t* cells = raw.data();
-  uint8_t* temps = raw.data() + count * sizeof(Cell);
-  for (int y = 0; y < view.height; ++y) {
-    const size_t at = static_cast<size_t>(y) * view.width;
-    std::memcpy(cells + at * sizeof(Cell), view.Row(y).data(), view.Row(y).size_bytes());
-    std::memcpy(temps + at * sizeof(float), heat.Row(y).data(), heat.Row(y).size_bytes());
-  }
-  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
-  const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), 1);
-  if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "undo: compression failed");
-  out.resize(n);
-  return out;
+  CCtx cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 1)) ||
+      ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), count * (sizeof(Cell) + sizeof(float)))))
+    UndoFailed("compression failed");
+  std::vector<uint8_t> out(ZSTD_CStreamOutSize());
+  size_t used = 0;
+  auto feed = [&](const void* data, size_t size, ZSTD_EndDirective mode) {
+    ZSTD_inBuffer in{data, size, 0};
+    for (;;) {
+      if (out.size() - used < ZSTD_CStreamOutSize()) out.resize(out.size() * 2);
+      ZSTD_outBuffer o{out.data() + used, out.size() - used, 0};
+      const size_t left = ZSTD_compressStream2(cctx.get(), &o, &in, mode);
+      if (ZSTD_isError(left)) UndoFailed("compression failed");
+      used += o.pos;
+      if (mode == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
+    }
+  };
+  for (int y = 0; y < view.height; ++y)
+    feed(view.Row(y).data(), view.Row(y).size_bytes(), ZSTD_e_continue);
+  for (int y = 0; y < view.height; ++y)
+    feed(heat.Row(y).data(), heat.Row(y).size_bytes(), ZSTD_e_continue);
+  feed(nullptr, 0, ZSTD_e_end);
+  return std::vector<uint8_t>(out.begin(), out.begin() + static_cast<ptrdiff_t>(used));
 }
 
 void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
   const size_t count = static_cast<size_t>(world.Width()) * world.Height();
-  std::vector<uint8_t> raw(count * (sizeof(Cell) + sizeof(float)));
-  const size_t n = ZSTD_decompress(raw.data(), raw.size(), snapshot.data(), snapshot.size());
-  if (ZSTD_isError(n) || n != raw.size())
-    throw Error(Error::Kind::kSystem, "undo: a snapshot does not fit this world");
   std::vector<Cell> cells(count);
   std::vector<float> temps(count);
-  std::memcpy(cells.data(), raw.data(), count * sizeof(Cell));
-  std::memcpy(temps.data(), raw.data() + count * sizeof(Cell), count * sizeof(float));
+  DCtx dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
+  if (!dctx) UndoFailed("decompression failed");
+  ZSTD_inBuffer in{snapshot.data(), snapshot.size(), 0};
+  size_t left = 1;  // what zstd still expects of the frame; 0 once it is whole
+  auto fill = [&](void* data, size_t size) {
+    ZSTD_outBuffer o{data, size, 0};
+    while (o.pos < o.size) {
+      const size_t before = o.pos + in.pos;
+      left = ZSTD_decompressStream(dctx.get(), &o, &in);
+      if (ZSTD_isError(left) || (left == 0 && o.pos < o.size) || o.pos + in.pos == before)
+        UndoFailed("a snapshot does not fit this world");
+    }
+  };
+  fill(cells.data(), count * sizeof(Cell));
+  fill(temps.data(), count * sizeof(float));
+  // The frame may still have its end to read; it must give no more bytes.
+  while (left != 0) {
+    uint8_t spare = 0;
+    ZSTD_outBuffer o{&spare, 1, 0};
+    const size_t before = in.pos;
+    left = ZSTD_decompressStream(dctx.get(), &o, &in);
+    if (ZSTD_isError(left) || o.pos != 0 || (left != 0 && in.pos == before))
+      UndoFailed("a snapshot does not fit this world");
+  }
+  if (in.pos != in.size) UndoFailed("a snapshot does not fit this world");
   world.Restore(cells);
   world.RestoreTemperatures(temps);
 }
 
+// Over the bound, the oldest undo steps go first, then the redo steps furthest away.
 void History::Trim() {
-  while (!undo_.empty() && (static_cast<int>(undo_.size()) > max_steps_ || Bytes() > max_bytes_))
-    undo_.erase(undo_.begin());
+  auto over = [&] { return static_cast<int>(undo_.size()) > max_steps_ || Bytes() > max_bytes_; };
+  while (!undo_.empty() && over()) undo_.erase(undo_.begin());
+  while (!redo_.empty() && Bytes() > max_bytes_) redo_.erase(redo_.begin());
 }
 
 void History::Push(const World& world) {
@@ -70,17 +119,21 @@ void History::Push(const World& world) {
 
 bool History::Undo(World& world) {
   if (undo_.empty()) return false;
-  redo_.push_back(Snapshot(world));
+  std::vector<uint8_t> now = Snapshot(world);
   Load(world, undo_.back());
   undo_.pop_back();
+  redo_.push_back(std::move(now));
+  Trim();
   return true;
 }
 
 bool History::Redo(World& world) {
   if (redo_.empty()) return false;
-  undo_.push_back(Snapshot(world));
+  std::vector<uint8_t> now = Snapshot(world);
   Load(world, redo_.back());
   redo_.pop_back();
+  undo_.push_back(std::move(now));
+  Trim();
   return true;
 }
 
@@ -135,16 +188,25 @@ class LineReader {
   uint64_t Steps(size_t i, const char* what) const {
     const std::string& w = Word(i);
     uint64_t v = 0;
-    auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-    if (ec != std::errc() || end != w.data() + w.size() || v > 1000000000000ULL)
-      Fail(std::string(what) + " \"" + w + "\" is not a step count");
+    if (!IsDecimal(w)) Fail(std::string(what) + " \"" + w + "\" is not a step count");
+    if (!ParseDecimal(w, kMaxSteps, v))
+      Fail(std::string(what) + " " + w + " is more than " + std::to_string(kMaxSteps) +
+           " steps (the most a run takes)");
+    return v;
+  }
+  uint64_t Seed(size_t i) const {
+    const std::string& w = Word(i);
+    uint64_t v = 0;
+    if (!IsDecimal(w)) Fail("seed \"" + w + "\" is not a whole number");
+    if (!ParseDecimal(w, UINT64_MAX, v)) Fail("seed " + w + " is more than 2^64 - 1");
     return v;
   }
   float Unit(size_t i, const char* what) const {
     const std::string& w = Word(i);
-    char* end = nullptr;
-    const float v = std::strtof(w.c_str(), &end);
-    if (end != w.c_str() + w.size() || !(v >= 0.0f && v <= 1.0f))
+    // Decimal only (from_chars knows no hex floats here), and no sign.
+    float v = 0.0f;
+    auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v, std::chars_format::general);
+    if (ec != std::errc() || end != w.data() + w.size() || w[0] == '-' || !(v >= 0.0f && v <= 1.0f))
       Fail(std::string(what) + " \"" + w + "\" must be a number from 0 to 1");
     return v;
   }
@@ -196,13 +258,14 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
     if (ended) in.Fail("nothing may follow \"end\"");
     if (head == "scene") {
       r.scene = in.Word(1);
+      r.scene_line = number;
       in.End(2);
     } else if (head == "size") {
       r.width = static_cast<int>(in.Int(1, 1, kMaxWorldSide, "width"));
       r.height = static_cast<int>(in.Int(2, 1, kMaxWorldSide, "height"));
       in.End(3);
     } else if (head == "seed") {
-      r.seed = in.Steps(1, "seed");
+      r.seed = in.Seed(1);
       in.End(2);
     } else if (head == "end") {
       r.end = in.Steps(1, "end");
@@ -212,6 +275,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
       ended = true;
     } else {
       ReplayEvent e;
+      e.line = number;
       e.step = in.Steps(0, "step");
       if (!r.events.empty() && e.step < r.events.back().step)
         in.Fail("events must come in the order of their steps");
@@ -348,11 +412,58 @@ void ReplayPlayer::ApplyDue(World& world, History& history) {
     Apply(world, history, replay_.events[next_++]);
 }
 
+uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
+  const uint64_t cells = static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+  // The part of a box that lies in the world, in cells.
+  auto clipped = [&](int64_t x0, int64_t y0, int64_t x1, int64_t y1) -> uint64_t {
+    x0 = std::max<int64_t>(x0, 0), y0 = std::max<int64_t>(y0, 0);
+    x1 = std::min<int64_t>(x1, width - 1), y1 = std::min<int64_t>(y1, height - 1);
+    return x1 < x0 || y1 < y0 ? 0 : static_cast<uint64_t>((x1 - x0 + 1) * (y1 - y0 + 1));
+  };
+  switch (e.type) {
+    case ReplayEvent::Type::kBegin:
+      return cells;  // a snapshot
+    case ReplayEvent::Type::kLine: {
+      // The brush swept along the line covers at most its own square at one end and a band of
+      // its width along the rest; each row also costs a little to find.
+      const int64_t r = e.brush.radius, side = 2 * r + 1;
+      const int64_t dx = std::abs(int64_t{e.x1} - e.x0), dy = std::abs(int64_t{e.y1} - e.y0);
+      const uint64_t swept = static_cast<uint64_t>(side * side + (dx + dy) * side);
+      const int64_t x0 = std::min(e.x0, e.x1) - r, x1 = std::max(e.x0, e.x1) + r;
+      const int64_t y0 = std::min(e.y0, e.y1) - r, y1 = std::max(e.y0, e.y1) + r;
+      return std::min(swept, clipped(x0, y0, x1, y1)) + static_cast<uint64_t>(height);
+    }
+    case ReplayEvent::Type::kRect:
+      return cells + clipped(std::min(e.x0, e.x1), std::min(e.y0, e.y1), std::max(e.x0, e.x1),
+                             std::max(e.y0, e.y1));
+    case ReplayEvent::Type::kFill:
+    case ReplayEvent::Type::kClear:
+    case ReplayEvent::Type::kUndo:
+    case ReplayEvent::Type::kRedo:
+      return 2 * cells;  // a snapshot, and the world gone over or put back
+  }
+  return cells;
+}
+
+void CheckReplayWork(const Replay& replay, int width, int height, const std::string& name) {
+  uint64_t work = 0;
+  for (const ReplayEvent& e : replay.events) {
+    work += ReplayWork(e, width, height);
+    if (work > kMaxReplayWork)
+      throw Error(Error::Kind::kInput,
+                  name + ":" + std::to_string(e.line) + ": the replay asks for too much work: by " +
+                      "this line, more than " + std::to_string(kMaxReplayWork) +
+                      " cells painted, filled or kept for undo in its " + std::to_string(width) +
+                      "x" + std::to_string(height) + " world");
+  }
+}
+
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def) {
   def.seed = replay.seed;
   if (replay.scene.empty()) {
     def.width = replay.width;
     def.height = replay.height;
+    CheckReplayWork(replay, def.width, def.height, replay_path);
     return World(def);
   }
   std::string path = replay.scene;
@@ -360,7 +471,16 @@ World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef
     const size_t slash = replay_path.find_last_of('/');
     if (slash != std::string::npos) path = replay_path.substr(0, slash + 1) + path;
   }
-  return LoadScene(path, def);
+  World world = [&] {
+    try {
+      return LoadScene(path, def);
+    } catch (const Error& e) {
+      throw Error(e.kind,
+                  replay_path + ":" + std::to_string(replay.scene_line) + ": scene: " + e.what());
+    }
+  }();
+  CheckReplayWork(replay, world.Width(), world.Height(), replay_path);
+  return world;
 }
 
 }  // namespace sandfall::io

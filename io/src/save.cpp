@@ -4,6 +4,7 @@
 #include "sandfall/save.h"
 
 #include <zstd.h>
+#include <zstd_errors.h>
 
 #include <cstring>
 #include <memory>
@@ -17,6 +18,7 @@ namespace {
 constexpr size_t kMaxSaveBytes = size_t{1} << 30;  // a full 8192x8192 world packs far smaller
 constexpr int kMaxNames = 255;
 constexpr uint32_t kBytesPerCell = 8;  // material, shade, timer, state, temperature (float)
+constexpr uint64_t kMaxSavedCount = uint64_t{1} << 63;
 
 /// A 64-bit checksum of the bytes (FNV-1a over 8-byte words, then mixed).
 uint64_t Checksum(std::span<const uint8_t> bytes) {
@@ -141,8 +143,14 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
   w.U64(0);
   const size_t header = w.out.size();
   w.out.resize(header + ZSTD_compressBound(raw_size));
+  // With zstd's own checksum of the content at the end of the frame, which decompressing
+  // checks: a payload damaged under a recomputed outer checksum is refused, not loaded.
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 3)) ||
+      ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1)))
+    throw Error(Error::Kind::kSystem, "compressing the world failed");
   const size_t n =
-      ZSTD_compress(w.out.data() + header, w.out.size() - header, raw.get(), raw_size, 3);
+      ZSTD_compress2(cctx.get(), w.out.data() + header, w.out.size() - header, raw.get(), raw_size);
   if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
   w.out.resize(header + n);
   for (int b = 0; b < 8; ++b)
@@ -172,6 +180,12 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
            " is outside 1x1 .. 8192x8192");
   const uint64_t step = r.Le(8, "the header"), seed = r.Le(8, "the header");
   const uint64_t edits = r.Le(8, "the header");
+  // Counters that could wrap on the next step or edit: no world gets there (2^63 steps are
+  // 4.8 billion years at 60 a second), so they are damage.
+  if (step > kMaxSavedCount)
+    r.Fail("step count " + std::to_string(step) + " is beyond 2^63: the file is damaged");
+  if (edits > kMaxSavedCount)
+    r.Fail("edit count " + std::to_string(edits) + " is beyond 2^63: the file is damaged");
   const uint64_t count = r.Le(2, "the material names");
   if (count < 1 || count > kMaxNames) r.Fail("bad number of materials " + std::to_string(count));
   std::vector<std::string> names;
@@ -204,6 +218,8 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   auto raw = std::make_unique_for_overwrite<uint8_t[]>(static_cast<size_t>(raw_size));
   const size_t got =
       ZSTD_decompress(raw.get(), static_cast<size_t>(raw_size), packed.data(), packed.size());
+  if (ZSTD_isError(got) && ZSTD_getErrorCode(got) == ZSTD_error_checksum_wrong)
+    r.Fail("the payload's own checksum does not match: the file is damaged");
   if (ZSTD_isError(got) || got != raw_size) r.Fail("the payload does not decompress");
 
   // Materials by name: the saved ids become the current table's. What a cell's other fields

@@ -1,10 +1,27 @@
-// The figures of a world as one JSON object, the same from `sandfall run` and the window.
+// The figures of a world as one JSON object, the same from `sandfall run` and the window, and
+// how sandfall reads a whole number.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "sandfall/io.h"
 
 namespace sandfall::io {
+
+bool IsDecimal(std::string_view text) {
+  return !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+bool ParseDecimal(std::string_view text, uint64_t max, uint64_t& out) {
+  if (!IsDecimal(text)) return false;
+  uint64_t v = 0;
+  for (char c : text) {
+    const uint64_t digit = static_cast<uint64_t>(c - '0');
+    if (digit > max || v > (max - digit) / 10) return false;  // v * 10 + digit > max
+    v = v * 10 + digit;
+  }
+  out = v;
+  return true;
+}
 
 std::string HashHex(uint64_t hash) {
   char buf[17];

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -14,11 +15,18 @@
 
 namespace sandfall::io {
 
-/// A problem with a file or its contents. The message is one line that names the file.
+/// `text` with what a terminal would act on or hide spelled out: control characters as \n,
+/// \r, \t, \0 or \xHH, bytes that are not UTF-8 as \xHH, and C1 controls and
+/// bidirectional overrides as \uHHHH. For messages that quote input.
+std::string Printable(std::string_view text);
+
+/// A problem with a file or its contents. The message is one line that names the file; what
+/// it quotes of the input is made Printable.
 class Error : public std::runtime_error {
  public:
   enum class Kind { kInput, kSystem };  ///< bad input (exit 2) or a failure of the system (1)
-  Error(Kind kind, const std::string& message) : std::runtime_error(message), kind(kind) {}
+  Error(Kind kind, const std::string& message)
+      : std::runtime_error(Printable(message)), kind(kind) {}
   Kind kind;
 };
 
@@ -69,8 +77,13 @@ void WritePng(const std::string& path, const Image& image);
 /// Reads a whole file of at most `limit` bytes.
 std::vector<uint8_t> ReadFile(const std::string& path, size_t limit);
 /// Writes `bytes` to a temporary file beside `path`, flushes it to disk, and renames it over
-/// `path`: a reader sees the old file or the new one, never a part.
+/// `path`: a reader sees the old file or the new one, never a part. Stale temporaries of
+/// sandfall's own in that folder (see docs/save-format.md) are removed first.
 void WriteFileAtomic(const std::string& path, std::span<const uint8_t> bytes);
+/// Makes each of `signals` (SIGINT, SIGTERM, SIGHUP) whose action is still the default remove
+/// the temporary files being written before the process ends as the signal says. Signals a
+/// program already handles or ignores are left alone.
+void RemoveTemporariesOnSignals(std::initializer_list<int> signals);
 
 //-----------------------------------------------------------------------------
 // Scenes
@@ -88,6 +101,12 @@ Image SceneImage(const World& world);
 //-----------------------------------------------------------------------------
 // Figures
 //-----------------------------------------------------------------------------
+
+/// Whether `text` is a whole number as sandfall reads one: decimal digits alone, with no sign,
+/// 0x, exponent, space or separator (leading zeros mean nothing).
+bool IsDecimal(std::string_view text);
+/// Reads such a number of at most `max`; false if `text` is not one or is larger.
+bool ParseDecimal(std::string_view text, uint64_t max, uint64_t& out);
 
 /// "0123456789abcdef": a world hash as 16 hex digits.
 std::string HashHex(uint64_t hash);

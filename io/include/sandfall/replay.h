@@ -46,12 +46,14 @@ struct ReplayEvent {
   int material = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< cells: a stroke's ends, a rectangle's corners
   Brush brush;
+  int line = 0;  ///< where it stands in its replay file, for messages (not compared)
   bool operator==(const ReplayEvent&) const;
 };
 
 /// A recorded session: how its world began, and what was done to it when.
 struct Replay {
-  std::string scene;  ///< the scene file it began from, or "" for an empty world
+  std::string scene;   ///< the scene file it began from, or "" for an empty world
+  int scene_line = 0;  ///< the line of the file that names the scene
   int width = 600, height = 600;
   uint64_t seed = 1;
   uint64_t end = 0;  ///< the step count at the end of the recording
@@ -59,6 +61,11 @@ struct Replay {
 };
 
 inline constexpr size_t kMaxReplayBytes = 64u << 20;
+/// The most steps a run may take, and the latest step a replay's events and end may name.
+inline constexpr uint64_t kMaxSteps = 100000000;
+/// The most work a replay may ask for: cells painted, filled, cleared, and kept or put back by
+/// undo, summed over its events (about a minute of work; 128 undo steps of an 8192x8192 world).
+inline constexpr uint64_t kMaxReplayWork = uint64_t{1} << 33;
 
 /// Parses a replay; errors name `name`, the line and what is wrong.
 Replay ParseReplay(std::string_view text, const std::string& name, const MaterialTable& table);
@@ -86,8 +93,15 @@ class ReplayPlayer {
   size_t next_ = 0;
 };
 
+/// The work one event asks of a world of this size, in cells (see kMaxReplayWork).
+uint64_t ReplayWork(const ReplayEvent& event, int width, int height);
+/// Throws an Error naming `name` and the line by which a replay in a world of this size asks
+/// for more than kMaxReplayWork.
+void CheckReplayWork(const Replay& replay, int width, int height, const std::string& name);
+
 /// The world a replay begins from: its scene (a path relative to the replay's folder if it is
-/// not found as given) or an empty world of its size, with its seed.
+/// not found as given) or an empty world of its size, with its seed. Errors name the replay's
+/// file and line; a replay that asks for too much work in that world is refused.
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def);
 
 }  // namespace sandfall::io

@@ -1,0 +1,73 @@
+// Messages that quote input: nothing in them may move the cursor, change colours, hide text or
+// cut the message short.
+#include <cstdio>
+
+#include "sandfall/io.h"
+
+namespace sandfall::io {
+
+std::string Printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  auto hex = [&](const char* format, unsigned value) {
+    char buf[12];
+    std::snprintf(buf, sizeof buf, format, value);
+    out += buf;
+  };
+  size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    if (c < 0x80) {
+      switch (c) {
+        case '\n':
+          out += "\\n";
+          break;
+        case '\r':
+          out += "\\r";
+          break;
+        case '\t':
+          out += "\\t";
+          break;
+        case '\0':
+          out += "\\0";
+          break;
+        default:
+          hex("\\x%02x", c);
+          break;
+      }
+      ++i;
+      continue;
+    }
+    // A UTF-8 sequence: the shortest form of a code point that is not a surrogate.
+    const int n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+    uint32_t cp = c & (0x7Fu >> n);
+    bool ok = n > 0 && c < 0xF5 && i + static_cast<size_t>(n) <= text.size();
+    for (int k = 1; ok && k < n; ++k) {
+      const unsigned char b = static_cast<unsigned char>(text[i + static_cast<size_t>(k)]);
+      ok = (b & 0xC0) == 0x80;
+      cp = (cp << 6) | (b & 0x3Fu);
+    }
+    ok = ok && !(n == 3 && cp < 0x800) && !(n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) &&
+         !(cp >= 0xD800 && cp <= 0xDFFF);
+    if (!ok) {
+      hex("\\x%02x", c);
+      ++i;
+      continue;
+    }
+    const bool hidden = cp < 0xA0 || (cp >= 0x202A && cp <= 0x202E) ||
+                        (cp >= 0x2066 && cp <= 0x2069) || cp == 0x200E || cp == 0x200F;
+    if (hidden)
+      hex("\\u%04x", cp);
+    else
+      out.append(text.substr(i, static_cast<size_t>(n)));
+    i += static_cast<size_t>(n);
+  }
+  return out;
+}
+
+}  // namespace sandfall::io
