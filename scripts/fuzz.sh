@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, AddressSanitizer, UndefinedBehaviorSanitizer) and runs
 # each for SECONDS (default 60), starting from the seeds in fuzz/corpus/ plus what earlier runs
-# on this machine found (build/fuzz/corpus/). Fails on any finding, leaving the input that
-# caused it as build/fuzz/crash-*; fix it and keep that input in fuzz/corpus/TARGET/.
+# on this machine found (build/fuzz/corpus/), with the words of its format (fuzz/dict/). Fails
+# on any finding, leaving the input that caused it as build/fuzz/crash-*; fix it and keep that
+# input in fuzz/corpus/TARGET/.
 # A longer hunt: scripts/fuzz.sh 3600
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +21,8 @@ for target in scene_png sand materials replay; do
   cp fuzz/corpus/$target/* "$corpus"/
   log=build/fuzz/$target.log
   if ! (cd build/fuzz && ./fuzz/fuzz_$target -max_total_time="$seconds" -rss_limit_mb=3072 \
-          -max_len=262144 -timeout=30 -print_final_stats=1 "corpus/$target" >"$target.log" 2>&1); then
+          -max_len=262144 -timeout=30 -print_final_stats=1 -dict="../../fuzz/dict/$target.dict" \
+          "corpus/$target" >"$target.log" 2>&1); then
     grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" >&2 || tail -20 "$log" >&2
     echo "fuzz: $target found a problem (log: $log)" >&2
     exit 1

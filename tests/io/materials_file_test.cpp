@@ -437,3 +437,45 @@ TEST(MaterialsFile, EmptyFileHasNoMaterials) {
 
 }  // namespace
 }  // namespace sandfall::io
+
+namespace sandfall::io {
+
+// toml++ 3.3 recurses once per part of a dotted key, without limit: 40,000 parts overflowed
+// the stack (exit 139, nothing said). Nesting is counted before toml++ sees the file.
+TEST(MaterialsFile, NestingPastThirtyTwoIsRefusedBeforeTomlSeesIt) {
+  auto repeat = [](const std::string& s, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+  };
+  const std::string deep = "nest more than 32 deep";
+  ExpectError(repeat("a.", 40000) + "a = 1\n", 1, {deep});
+  ExpectError(std::string(kBase) + "[[" + repeat("a.", 50000) + "a]]\n", 11, {deep});
+  ExpectError(std::string(kBase) + repeat("'a' . ", 40) + "b = 1\n", 11, {deep});
+  ExpectError(std::string(kBase) + "x = " + repeat("[", 40) + repeat("]", 40) + "\n", 11, {deep});
+  ExpectError(std::string(kBase) + "x = " + repeat("{a=", 40) + "1" + repeat("}", 40) + "\n", 11,
+              {deep});
+  // Tables open around a key count with its dots.
+  ExpectError(std::string(kBase) + "x = " + repeat("{a=", 20) + repeat("b.", 13) + "c = 1" +
+                  repeat("}", 20) + "\n",
+              11, {deep});
+  // Up to the limit it is toml++'s file to read, and the key is not one of ours.
+  ExpectError(std::string(kBase) + repeat("a.", 31) + "a = 1\n", 11, {"unknown key"});
+  // Numbers with a point, dates and arrays of them are no keys.
+  ExpectError(std::string(kBase) + "shade = [1.5, 2.5e3, -0.5]\n", 11, {"shade"});
+}
+
+}  // namespace sandfall::io
+
+namespace sandfall::io {
+
+// A name that holds ESC or NUL would reach a terminal, or cut short the engine's message.
+TEST(MaterialsFile, AStringWithAControlCharacterIsRefusedAndShownWhole) {
+  ExpectError(std::string(kBase) + "description = \"red\\u001b[31m\\rX\\u0000tail\"\n", 11,
+              {"description: \"red\\x1b[31m\\rX\\0tail\" holds a control character"});
+  const std::string e = ErrorOf(std::string(kBase) + "burns_into = \"a\\u0007b\"\n");
+  EXPECT_EQ(e.find('\x07'), std::string::npos) << e;
+  EXPECT_NE(e.find("a\\x07b"), std::string::npos) << e;
+}
+
+}  // namespace sandfall::io

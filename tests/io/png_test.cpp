@@ -298,3 +298,26 @@ TEST(WriteFileAtomic, ATrailingSlashIsNotAFileName) {
 
 }  // namespace
 }  // namespace sandfall::io
+
+namespace sandfall::io {
+
+// libpng's simplified reader stops after the last pixel: a file cut short after it used to
+// load. A PNG must run, chunk by chunk, to its IEND.
+TEST(Png, AFileWithoutItsIendChunkIsRefused) {
+  const std::vector<uint8_t> whole = EncodePng(Pattern(9, 7));
+  ASSERT_EQ(std::string(whole.end() - 8, whole.end() - 4), "IEND");
+  EXPECT_EQ(DecodePng(whole, "whole.png").width, 9);
+  const std::vector<uint8_t> cut(whole.begin(), whole.end() - 12);
+  EXPECT_NE(DecodeError(cut, "cut.png").find("cut.png: broken PNG (it has no IEND chunk"),
+            std::string::npos);
+  // A chunk whose length runs past the end of the file is no way to the IEND either.
+  std::vector<uint8_t> lying = whole;
+  lying[33] = 0x7f;  // the length of the chunk after IHDR
+  EXPECT_NE(DecodeError(lying, "lying.png").find("lying.png:"), std::string::npos);
+  // Bytes after the IEND are left alone, as other readers leave them.
+  std::vector<uint8_t> trailing = whole;
+  trailing.insert(trailing.end(), {'j', 'u', 'n', 'k'});
+  EXPECT_EQ(DecodePng(trailing, "trailing.png").height, 7);
+}
+
+}  // namespace sandfall::io

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "grid.h"
 #include "sandfall/io.h"
 
@@ -150,6 +152,148 @@ TEST(Replay, PlayingItGivesTheSameWorldAsDoingItByHand) {
   EXPECT_EQ(played.StepCount(), 200u);
   EXPECT_EQ(Count(played, "water"), 0) << "the water stroke was undone";
   EXPECT_GT(Count(played, "sand"), 100);
+}
+
+}  // namespace sandfall::test
+
+namespace sandfall::test {
+namespace {
+
+/// A world no compressor can shrink: every cell a random material and shade.
+World Noise(int w, int h, uint32_t seed) {
+  World world = Empty(w, h);
+  std::mt19937 rng(seed);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      Cell c{static_cast<uint8_t>(1 + rng() % 3), static_cast<uint8_t>(rng()), 0, 0};
+      world.SetCell(x, y, c);
+    }
+  return world;
+}
+
+std::string ParseError(const std::string& text) {
+  try {
+    io::ParseReplay(text, "r.replay", *Materials());
+  } catch (const io::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(History, TheBoundCountsTheMemorySnapshotsHold) {
+  // 256x256 noise packs to about 2 bytes a cell: a 2 MiB bound holds a few snapshots, and what
+  // the history holds, counted as the memory its buffers take, stays within it.
+  World w = Noise(256, 256, 1);
+  io::History h(100, 2u << 20);
+  std::vector<uint64_t> hashes;
+  for (int i = 0; i < 30; ++i) {
+    hashes.push_back(w.Hash());
+    h.Push(w);
+    w = Noise(256, 256, static_cast<uint32_t>(i + 2));
+    ASSERT_LE(h.Bytes(), size_t{2} << 20) << "after " << i + 1 << " pushes";
+  }
+  ASSERT_GE(h.UndoSteps(), 1);
+  ASSERT_LT(h.UndoSteps(), 30) << "the bound let old steps go";
+  const int kept = h.UndoSteps();
+  for (int i = 0; i < kept; ++i) {
+    ASSERT_TRUE(h.Undo(w));
+    EXPECT_EQ(w.Hash(), hashes[hashes.size() - 1 - static_cast<size_t>(i)]) << i;
+    EXPECT_LE(h.Bytes(), size_t{2} << 20) << "redo steps count too";
+  }
+  EXPECT_FALSE(h.Undo(w));
+  while (h.Redo(w)) EXPECT_LE(h.Bytes(), size_t{2} << 20);
+}
+
+TEST(History, ASnapshotOfAnEmptyWorldIsSmall) {
+  // Each used to keep a buffer of zstd's worst case: 32 MiB for 2048x2048, whatever it held.
+  World w = Empty(2048, 2048);
+  io::History h;
+  for (int i = 0; i < 10; ++i) h.Push(w);
+  EXPECT_LT(h.Bytes(), size_t{10} << 20);
+  EXPECT_EQ(h.UndoSteps(), 10);
+  EXPECT_TRUE(h.Undo(w));
+  EXPECT_EQ(Count(w, "empty"), 2048 * 2048);
+}
+
+TEST(Replay, StepCountsAndSeedsAreDecimalAndWithinTheirLimits) {
+  EXPECT_EQ(ParseError("sandfall-replay 1\nend 100000000\n"), "");
+  EXPECT_EQ(io::ParseReplay("sandfall-replay 1\nseed 18446744073709551615\nend 0\n", "r.replay",
+                            *Materials())
+                .seed,
+            18446744073709551615ull);
+  const std::pair<const char*, const char*> cases[] = {
+      {"end 100000001\n", "r.replay:2: end 100000001 is more than 100000000 steps"},
+      {"end 4294967396\n", "r.replay:2: end 4294967396 is more than 100000000 steps"},
+      {"4294967396 clear\nend 4294967396\n", "r.replay:2: step 4294967396 is more than"},
+      {"end 0x10\n", "r.replay:2: end \"0x10\" is not a step count"},
+      {"seed -1\nend 0\n", "r.replay:2: seed \"-1\" is not a whole number"},
+      {"seed 18446744073709551616\nend 0\n", "r.replay:2: seed 18446744073709551616 is more"},
+      {"0 line sand 1 1 2 2 3 round 0x1p-1 any\nend 0\n", "r.replay:2: density \"0x1p-1\""},
+      {"0 line sand 1 1 2 2 3 round -0 any\nend 0\n", "r.replay:2: density \"-0\""},
+      {"0 line sand 1 1 2 2 0x3 round 1 any\nend 0\n", "r.replay:2: radius \"0x3\" is not"},
+  };
+  for (const auto& [body, message] : cases) {
+    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body);
+    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
+  }
+}
+
+TEST(Replay, EventsKnowTheirLines) {
+  const io::Replay r = io::ParseReplay(
+      "sandfall-replay 1\n# a comment\nscene a.png\n\n3 clear\n4 undo # again\nend 5\n", "r.replay",
+      *Materials());
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_EQ(r.scene_line, 3);
+  EXPECT_EQ(r.events[0].line, 5);
+  EXPECT_EQ(r.events[1].line, 6);
+}
+
+TEST(Replay, WorkIsCountedInCellsAndBounded) {
+  io::ReplayEvent line = Line(0, Id("sand"), 0, 0, 8191, 8191, 0);
+  // A thin diagonal across the largest world costs its length, not the box around it.
+  EXPECT_LT(io::ReplayWork(line, 8192, 8192), uint64_t{40000});
+  line.brush.radius = 1024;
+  EXPECT_LT(io::ReplayWork(line, 8192, 8192), uint64_t{40} << 20);
+  // Far outside the world: only the part inside counts.
+  io::ReplayEvent outside = Line(0, Id("sand"), -90000, -90000, -80000, 90000, 1024);
+  EXPECT_LE(io::ReplayWork(outside, 100, 100), uint64_t{200});
+  // 128 undoable steps of 2^26 cells are 2^33: allowed; one more is not.
+  io::Replay r;
+  r.width = r.height = 8192;
+  for (int i = 0; i < 129; ++i) {
+    io::ReplayEvent e = Of(0, io::ReplayEvent::Type::kBegin);
+    e.line = 10 + i;
+    r.events.push_back(e);
+  }
+  try {
+    io::CheckReplayWork(r, 8192, 8192, "big.replay");
+    ADD_FAILURE() << "129 snapshots of 8192x8192 were allowed";
+  } catch (const io::Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("big.replay:138: the replay asks for too much work", 0),
+              0u)
+        << e.what();
+  }
+  r.events.pop_back();
+  EXPECT_NO_THROW(io::CheckReplayWork(r, 8192, 8192, "big.replay"));
+}
+
+TEST(Replay, AMissingSceneNamesTheReplayAndItsLine) {
+  const io::Replay r = io::ParseReplay("sandfall-replay 1\n\nscene /no/such/scene.png\nend 0\n",
+                                       "r.replay", *Materials());
+  WorldDef def = DefaultWorldDef();
+  def.materials = Materials();
+  try {
+    io::ReplayWorld(r, "dir/r.replay", def);
+    ADD_FAILURE() << "no error";
+  } catch (const io::Error& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("dir/r.replay:3: scene: /no/such/scene.png: cannot open", 0),
+        0u)
+        << e.what();
+    EXPECT_EQ(e.kind, io::Error::Kind::kInput);
+  }
 }
 
 }  // namespace sandfall::test

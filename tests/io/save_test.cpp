@@ -310,3 +310,104 @@ TEST(Save, KillingASaveAtRandomMomentsNeverBreaksIt) {
 }
 
 }  // namespace sandfall::test
+
+namespace sandfall::test {
+namespace {
+
+/// Where the compressed cells of a save begin, and how many bytes they take.
+std::pair<size_t, size_t> Payload(const std::vector<uint8_t>& b) {
+  size_t p = 8 + 4 + 4 + 4 + 8 + 8 + 8;
+  const size_t count = b[p] | (b[p + 1] << 8);
+  p += 2;
+  for (size_t i = 0; i < count; ++i) p += 1 + b[p];
+  p += 4 + 8 + 8;
+  size_t size = 0;
+  for (int i = 0; i < 8; ++i)
+    size |= static_cast<size_t>(b[p - 8 + static_cast<size_t>(i)]) << (8 * i);
+  return {p, size};
+}
+
+/// Whether the zstd frame at `at` says it ends with a checksum of its content.
+bool FrameHasChecksum(const std::vector<uint8_t>& b, size_t at) {
+  EXPECT_EQ(b[at], 0x28);  // the frame's magic, 0xFD2FB528
+  return (b[at + 4] & 0x04) != 0;
+}
+
+}  // namespace
+
+TEST(Save, AnyDamageToTheCellsIsRefusedEvenUnderAGoodChecksum) {
+  // A small world, so every byte of its payload can be damaged in turn; the outer checksum is
+  // made good each time, so only zstd's own checksum stands in the way.
+  WorldDef def = Def();
+  def.width = 40, def.height = 30;
+  World w(def);
+  Fill(w, 5, 3, 30, 6, "sand");
+  Fill(w, 2, 20, 37, 26, "water");
+  Fill(w, 10, 10, 12, 12, "fire");
+  w.Step(5);
+  const std::vector<uint8_t> good = io::EncodeWorld(w);
+  const auto [at, size] = Payload(good);
+  EXPECT_TRUE(FrameHasChecksum(good, at)) << "new saves carry zstd's content checksum";
+  int refused = 0;
+  for (size_t i = at; i < at + size; ++i) {
+    for (uint8_t flip : {uint8_t{0x01}, uint8_t{0x80}}) {
+      std::vector<uint8_t> b = good;
+      b[i] ^= flip;
+      Reseal(b);
+      const std::string e = LoadError(b);
+      if (e.empty()) {
+        // Some bits of a frame mean nothing to its content (an unused code of an entropy
+        // table, say): such a file gives the very world that was saved.
+        EXPECT_EQ(io::DecodeWorld(b, "w.sand", Def()).Hash(), w.Hash()) << "byte " << i - at;
+      } else {
+        EXPECT_EQ(e.rfind("w.sand: ", 0), 0u) << e;
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(refused, static_cast<int>(2 * size * 9 / 10));
+  std::vector<uint8_t> b = good;
+  b[at + size - 2] ^= 0x10;  // inside the checksum itself
+  Reseal(b);
+  EXPECT_NE(LoadError(b).find("the payload's own checksum does not match"), std::string::npos)
+      << LoadError(b);
+}
+
+TEST(Save, AVersionThreeSaveWithoutAFrameChecksumStillLoads) {
+  // Written by sandfall before its frames carried a checksum (kept in the fuzz corpus too).
+  const std::vector<uint8_t> old = io::ReadFile(
+      std::string(SANDFALL_SOURCE_DIR) + "/fuzz/corpus/sand/v3-no-frame-checksum.sand", 1 << 20);
+  ASSERT_EQ(old[8], 3);
+  ASSERT_FALSE(FrameHasChecksum(old, Payload(old).first));
+  World w = io::DecodeWorld(old, "old.sand", Def());
+  EXPECT_EQ(w.StepCount(), 6u);
+  EXPECT_GT(Count(w, "sand"), 100);
+  EXPECT_GT(Count(w, "wall"), 100);
+  const std::vector<uint8_t> again = io::EncodeWorld(w);
+  EXPECT_EQ(again[8], io::kSaveVersion) << "the format did not change; only the frame's flag";
+  EXPECT_TRUE(FrameHasChecksum(again, Payload(again).first));
+  EXPECT_EQ(io::DecodeWorld(again, "w.sand", Def()).Hash(), w.Hash());
+}
+
+TEST(Save, CountersThatWouldWrapAreRefused) {
+  WorldDef def = Def();
+  def.width = def.height = 8;
+  const std::vector<uint8_t> good = io::EncodeWorld(World(def));
+  auto with = [&](size_t at, uint64_t value) {
+    std::vector<uint8_t> b = good;
+    for (int i = 0; i < 8; ++i)
+      b[at + static_cast<size_t>(i)] = static_cast<uint8_t>(value >> (8 * i));
+    Reseal(b);
+    return b;
+  };
+  const size_t step = 20, edits = 36;
+  EXPECT_NE(
+      LoadError(with(step, ~uint64_t{0})).find("step count 18446744073709551615 is beyond 2^63"),
+      std::string::npos);
+  EXPECT_NE(LoadError(with(edits, (uint64_t{1} << 63) + 1)).find("edit count"), std::string::npos);
+  World far = io::DecodeWorld(with(step, uint64_t{1} << 63), "w.sand", Def());
+  far.Step();
+  EXPECT_EQ(far.StepCount(), (uint64_t{1} << 63) + 1) << "2^63 is far from wrapping";
+}
+
+}  // namespace sandfall::test
