@@ -1,0 +1,213 @@
+/* sandfall C API: the engine for C callers and the web page (through WebAssembly).
+ *
+ * Worlds, materials tables, replays and byte buffers are opaque handles; every function that
+ * can fail returns an sf_status and leaves one line saying what went wrong in
+ * sf_last_error(). Nothing here throws, aborts or exits on bad input. The desktop app and
+ * the command line use the C++ API (sandfall/engine.h, sandfall/io.h) instead; both give the
+ * same worlds, to the hash.
+ *
+ * Units as in the engine: lengths in cells, time in steps (60 steps = 1 s of game time),
+ * chances in [0, 1]. Row 0 is the top.
+ *
+ * [SECTION] Errors
+ * [SECTION] Materials
+ * [SECTION] Worlds
+ * [SECTION] Painting and history
+ * [SECTION] Pixels and figures
+ * [SECTION] Save files
+ * [SECTION] Replays
+ */
+#ifndef SANDFALL_SANDFALL_H_
+#define SANDFALL_SANDFALL_H_
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Errors
+ *---------------------------------------------------------------------------*/
+
+/** What a call came to; the numbers are the command line's exit codes. */
+typedef enum sf_status {
+  SF_OK = 0,
+  SF_ERROR_SYSTEM = 1, /**< the system failed (memory, a missing feature of this build) */
+  SF_ERROR_INPUT = 2,  /**< bad input: a broken file, a bad size, an unknown material */
+} sf_status;
+
+/** One line on the last failure in this thread: "scene.png: colour #123456 at ...". */
+const char* sf_last_error(void);
+/** The engine's version, "0.1.0". */
+const char* sf_version(void);
+
+typedef struct sf_materials sf_materials;
+typedef struct sf_world sf_world;
+typedef struct sf_buffer sf_buffer;
+typedef struct sf_replay sf_replay;
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Materials
+ *---------------------------------------------------------------------------*/
+
+/** The built-in materials (data/materials.toml). Free with sf_materials_free. */
+sf_materials* sf_materials_default(void);
+/** Parses a materials file's text (`size` bytes); `name` is used in messages. */
+sf_status sf_materials_parse(const char* text, size_t size, const char* name, sf_materials** out);
+void sf_materials_free(sf_materials* materials);
+/** Number of materials; ids are 0 (empty) .. count - 1. */
+int sf_materials_count(const sf_materials* materials);
+/** A material's id by name, or -1. */
+int sf_materials_find(const sf_materials* materials, const char* name);
+/** A material's name, "" for a bad id. Valid as long as the table. */
+const char* sf_materials_name(const sf_materials* materials, int id);
+/** Its one-line description. */
+const char* sf_materials_description(const sf_materials* materials, int id);
+/** Its kind as the materials file spells it: "empty", "static", "powder", "liquid", "gas",
+ *  "fire"; "" for a bad id. */
+const char* sf_materials_kind(const sf_materials* materials, int id);
+/** Its scene colour, 0xRRGGBB. */
+uint32_t sf_materials_color(const sf_materials* materials, int id);
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Worlds
+ *---------------------------------------------------------------------------*/
+
+/** An empty world of width x height cells (1..8192 each). The world keeps its own reference
+ *  to the table: the caller may free `materials` at once. Free with sf_world_free. */
+sf_status sf_world_create(const sf_materials* materials, int width, int height, uint64_t seed,
+                          sf_world** out);
+/** A world from a scene PNG held in memory (each pixel a material's exact scene colour). */
+sf_status sf_world_from_png(const sf_materials* materials, const uint8_t* png, size_t size,
+                            const char* name, uint64_t seed, sf_world** out);
+/** A world from a scene already decoded to RGBA (width * height * 4 bytes, rows from the top):
+ *  the web page decodes PNGs with the browser. */
+sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba, int width,
+                             int height, const char* name, uint64_t seed, sf_world** out);
+/** The same world under another materials table (a reloaded materials file): materials are
+ *  matched by name, and cells of those the new table lacks become empty; `dropped` (if not
+ *  NULL) counts them. Size, seed, steps and every other cell go on exactly. */
+sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
+                                  int64_t* dropped, sf_world** out);
+void sf_world_free(sf_world* world);
+/** The world's materials table, valid as long as the world. */
+const sf_materials* sf_world_materials(const sf_world* world);
+int sf_world_width(const sf_world* world);  /**< cells */
+int sf_world_height(const sf_world* world); /**< cells */
+uint64_t sf_world_seed(const sf_world* world);
+uint64_t sf_world_steps(const sf_world* world); /**< steps taken since the world began */
+/** Advances the world by `steps` steps, doing first any replay events due before each. */
+void sf_world_step(sf_world* world, int steps);
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Painting and history
+ *---------------------------------------------------------------------------*/
+
+/** How painting lays a material down. */
+typedef struct sf_brush {
+  int radius;    /**< cells, 0..1024; 0 paints a single cell */
+  int square;    /**< non-zero: a square of side 2 * radius + 1 instead of a disc */
+  float density; /**< 0..1: share of the cells painted (powders and liquids pour) */
+  int only_over; /**< paint only over this material (0: only over empty); -1 over anything */
+} sf_brush;
+
+/** Starts one undoable stroke: the lines up to the next edit are undone together. */
+void sf_world_begin_stroke(sf_world* world);
+/** Paints the brush swept from (x0, y0) to (x1, y1) with `material` (0 erases); cells outside
+ *  are ignored. SF_ERROR_INPUT for a bad material or brush. */
+sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush);
+/** Fills the rectangle between two corners (inclusive) at the brush's density and filter;
+ *  one undo step. */
+sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush);
+/** Flood fill from (x, y): the 4-connected region of its material becomes `material`; one
+ *  undo step. */
+sf_status sf_world_fill(sf_world* world, int x, int y, int material);
+/** Empties the world; one undo step. */
+void sf_world_clear(sf_world* world);
+/** Puts the world back as it was before the last edit; 0 if there was none. */
+int sf_world_undo(sf_world* world);
+/** Does again what was undone; 0 if there is nothing to redo. */
+int sf_world_redo(sf_world* world);
+int sf_world_undo_steps(const sf_world* world); /**< edits that can be undone */
+int sf_world_redo_steps(const sf_world* world); /**< edits that can be redone */
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Pixels and figures
+ *---------------------------------------------------------------------------*/
+
+/** What sf_world_render draws. */
+typedef enum sf_view {
+  SF_VIEW_MATERIALS = 0, /**< the world as it looks: shades, flames, glow */
+  SF_VIEW_HEAT = 1,      /**< every cell's temperature as a colour */
+  SF_VIEW_SCENE = 2,     /**< every cell in its material's exact scene colour */
+} sf_view;
+
+/** Draws the world as RGBA (width * height * 4 bytes, rows from the top) into a buffer the
+ *  world owns, valid until the next call on this world; NULL for a bad view. */
+const uint8_t* sf_world_render(sf_world* world, int view);
+/** The material id at (x, y), or -1 outside the world. */
+int sf_world_material_at(const sf_world* world, int x, int y);
+/** One cell's temperature, degrees C (0 outside). */
+float sf_world_temperature_at(const sf_world* world, int x, int y);
+/** Cells of material `id`; 0 for a bad id. */
+int64_t sf_world_count(const sf_world* world, int id);
+/** Cells that are not empty. */
+int64_t sf_world_particles(const sf_world* world);
+/** 64-bit hash of every cell and the world size, as `sandfall run --stats` prints it. */
+uint64_t sf_world_hash(const sf_world* world);
+/** The same as 16 hex digits, valid until the next call on this world. */
+const char* sf_world_hash_hex(sf_world* world);
+/** `sandfall run --stats`'s JSON object, valid until the next call on this world. */
+const char* sf_world_stats_json(sf_world* world);
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Save files
+ *---------------------------------------------------------------------------*/
+
+/** Bytes made by the library (a save). Free with sf_buffer_free. */
+const uint8_t* sf_buffer_data(const sf_buffer* buffer);
+size_t sf_buffer_size(const sf_buffer* buffer);
+void sf_buffer_free(sf_buffer* buffer);
+
+/** The world as a .sand save (docs/save-format.md): loading it gives the same world. */
+sf_status sf_world_save(const sf_world* world, sf_buffer** out);
+/** A world from a .sand save's bytes, under `materials`; the whole save is checked first. */
+sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, size_t size,
+                        const char* name, sf_world** out);
+/** Whether bytes begin as a .sand save does (to tell a dropped save from a PNG). */
+int sf_is_save(const uint8_t* bytes, size_t size);
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Replays
+ *---------------------------------------------------------------------------*/
+
+/** Parses a replay's text (docs/replay-format.md); material names are looked up in
+ *  `materials`. Free with sf_replay_free. */
+sf_status sf_replay_parse(const sf_materials* materials, const char* text, size_t size,
+                          const char* name, sf_replay** out);
+void sf_replay_free(sf_replay* replay);
+/** The scene file the replay began from (relative to the replay), or "" for an empty world. */
+const char* sf_replay_scene(const sf_replay* replay);
+int sf_replay_width(const sf_replay* replay);  /**< of its empty world */
+int sf_replay_height(const sf_replay* replay); /**< of its empty world */
+uint64_t sf_replay_seed(const sf_replay* replay);
+uint64_t sf_replay_end(const sf_replay* replay); /**< the step count it was recorded to */
+/** The world a replay begins from, set to play the replay as it steps: an empty world of the
+ *  replay's size or, for a replay that names a scene, a copy of `scene`: a world the caller
+ *  made from that scene file with the replay's seed, not yet stepped. */
+sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out);
+/** Whether the world plays a replay that has reached its end (or plays none). */
+int sf_world_replay_done(const sf_world* world);
+/** Steps the world to the end of its replay and does the events due there, as
+ *  `sandfall run --replay FILE` does; returns the steps taken. */
+uint64_t sf_world_replay_finish(sf_world* world);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SANDFALL_SANDFALL_H_ */

@@ -1,0 +1,535 @@
+// The C API over the engine, render and io layers: handles, and every exception turned into a
+// status and a message at this edge.
+#include "sandfall/sandfall.h"
+
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "sandfall/engine.h"
+#include "sandfall/io.h"
+#include "sandfall/render.h"
+#include "sandfall/replay.h"
+#include "sandfall/save.h"
+
+struct sf_materials {
+  std::shared_ptr<const sandfall::MaterialTable> table;
+};
+
+struct sf_world {
+  explicit sf_world(sandfall::World w) : world(std::move(w)), materials{world.MaterialsPtr()} {}
+  sandfall::World world;
+  sf_materials materials;
+  sandfall::io::History history;
+  std::unique_ptr<sandfall::io::ReplayPlayer> player;
+  std::vector<uint8_t> pixels;
+  std::string text;  // the last string handed out
+};
+
+struct sf_buffer {
+  std::vector<uint8_t> bytes;
+};
+
+struct sf_replay {
+  sandfall::io::Replay replay;
+};
+
+namespace {
+
+using sandfall::io::Error;
+
+thread_local std::string last_error;
+
+sf_status Fail(sf_status status, std::string message) {
+  last_error = std::move(message);
+  return status;
+}
+
+// Runs `body`, turning whatever it throws into a status and a message: bad input from io and
+// the engine's checks is the caller's to fix; anything else is the system's.
+template <typename Body>
+sf_status Guard(Body&& body) {
+  try {
+    body();
+    return SF_OK;
+  } catch (const Error& e) {
+    return Fail(e.kind == Error::Kind::kInput ? SF_ERROR_INPUT : SF_ERROR_SYSTEM, e.what());
+  } catch (const sandfall::MaterialError& e) {
+    return Fail(SF_ERROR_INPUT, e.what());
+  } catch (const std::invalid_argument& e) {
+    return Fail(SF_ERROR_INPUT, e.what());
+  } catch (const std::bad_alloc&) {
+    return Fail(SF_ERROR_SYSTEM, "out of memory");
+  } catch (const std::exception& e) {
+    return Fail(SF_ERROR_SYSTEM, e.what());
+  }
+}
+
+sf_status NeedOut(const void* out, const char* what) {
+  if (out == nullptr) return Fail(SF_ERROR_INPUT, std::string(what) + ": no place for the result");
+  return SF_OK;
+}
+
+std::string NameOr(const char* name, const char* otherwise) {
+  return name != nullptr && name[0] != '\0' ? name : otherwise;
+}
+
+sandfall::WorldDef Def(const sf_materials* materials, uint64_t seed) {
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  def.seed = seed;
+  def.threads = 1;
+  def.materials = materials != nullptr ? materials->table : sandfall::io::DefaultMaterials();
+  return def;
+}
+
+bool ValidMaterial(const sf_world* w, int material) {
+  return material >= 0 && material < w->world.Materials().Size();
+}
+
+// The engine's Brush from the caller's; fails on one out of range.
+sf_status ToBrush(const sf_world* w, const sf_brush* in, sandfall::Brush& out) {
+  if (in == nullptr) return Fail(SF_ERROR_INPUT, "paint: no brush");
+  if (in->radius < 0 || in->radius > 1024)
+    return Fail(SF_ERROR_INPUT, "paint: brush radius " + std::to_string(in->radius) +
+                                    " is not within 0 to 1024 cells");
+  if (!(in->density >= 0.0f && in->density <= 1.0f))
+    return Fail(SF_ERROR_INPUT, "paint: brush density must be within 0 to 1");
+  if (in->only_over != -1 && !ValidMaterial(w, in->only_over))
+    return Fail(SF_ERROR_INPUT,
+                "paint: no material " + std::to_string(in->only_over) + " to paint over");
+  out.radius = in->radius;
+  out.square = in->square != 0;
+  out.density = in->density;
+  out.only_over = in->only_over;
+  return SF_OK;
+}
+
+sf_status CheckMaterial(const sf_world* w, int material) {
+  if (ValidMaterial(w, material)) return SF_OK;
+  return Fail(SF_ERROR_INPUT, "paint: no material " + std::to_string(material));
+}
+
+// One edit, done as the replay event it is, so that the page's edits undo and replay exactly
+// as the window's do.
+sf_status Edit(sf_world* w, const sandfall::io::ReplayEvent& e) {
+  return Guard([&] { sandfall::io::Apply(w->world, w->history, e); });
+}
+
+sandfall::io::ReplayEvent Event(sandfall::io::ReplayEvent::Type type) {
+  sandfall::io::ReplayEvent e;
+  e.type = type;
+  return e;
+}
+
+using Type = sandfall::io::ReplayEvent::Type;
+
+}  // namespace
+
+extern "C" {
+
+//-----------------------------------------------------------------------------
+// [SECTION] Errors
+//-----------------------------------------------------------------------------
+
+const char* sf_last_error(void) {
+  return last_error.c_str();
+}
+
+const char* sf_version(void) {
+  return "0.1.0";
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Materials
+//-----------------------------------------------------------------------------
+
+sf_materials* sf_materials_default(void) {
+  sf_materials* out = nullptr;
+  Guard([&] { out = new sf_materials{sandfall::io::DefaultMaterials()}; });
+  return out;
+}
+
+sf_status sf_materials_parse(const char* text, size_t size, const char* name, sf_materials** out) {
+  if (sf_status s = NeedOut(out, "materials"); s != SF_OK) return s;
+  *out = nullptr;
+  if (text == nullptr && size > 0) return Fail(SF_ERROR_INPUT, "materials: no text");
+  return Guard([&] {
+    auto table = sandfall::io::ParseMaterials(std::string_view(text == nullptr ? "" : text, size),
+                                              NameOr(name, "materials"));
+    *out = new sf_materials{std::move(table)};
+  });
+}
+
+void sf_materials_free(sf_materials* materials) {
+  delete materials;
+}
+
+int sf_materials_count(const sf_materials* materials) {
+  return materials != nullptr ? materials->table->Size() : 0;
+}
+
+int sf_materials_find(const sf_materials* materials, const char* name) {
+  if (materials == nullptr || name == nullptr) return -1;
+  return materials->table->Find(name);
+}
+
+namespace {
+const sandfall::MaterialDef* DefOf(const sf_materials* materials, int id) {
+  if (materials == nullptr || id < 0 || id >= materials->table->Size()) return nullptr;
+  return &materials->table->Def(id);
+}
+}  // namespace
+
+const char* sf_materials_name(const sf_materials* materials, int id) {
+  const sandfall::MaterialDef* d = DefOf(materials, id);
+  return d != nullptr ? d->name.c_str() : "";
+}
+
+const char* sf_materials_description(const sf_materials* materials, int id) {
+  const sandfall::MaterialDef* d = DefOf(materials, id);
+  return d != nullptr ? d->description.c_str() : "";
+}
+
+const char* sf_materials_kind(const sf_materials* materials, int id) {
+  const sandfall::MaterialDef* d = DefOf(materials, id);
+  // KindName's views point at string literals, so they end in a zero.
+  return d != nullptr ? sandfall::io::KindName(d->kind).data() : "";
+}
+
+uint32_t sf_materials_color(const sf_materials* materials, int id) {
+  const sandfall::MaterialDef* d = DefOf(materials, id);
+  return d != nullptr ? d->color : 0;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Worlds
+//-----------------------------------------------------------------------------
+
+sf_status sf_world_create(const sf_materials* materials, int width, int height, uint64_t seed,
+                          sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  if (width < 1 || height < 1 || width > sandfall::kMaxWorldSide ||
+      height > sandfall::kMaxWorldSide)
+    return Fail(SF_ERROR_INPUT, "world: " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " is no world size (1 to " +
+                                    std::to_string(sandfall::kMaxWorldSide) + " cells a side)");
+  return Guard([&] {
+    sandfall::WorldDef def = Def(materials, seed);
+    def.width = width;
+    def.height = height;
+    *out = new sf_world(sandfall::World(def));
+  });
+}
+
+sf_status sf_world_from_png(const sf_materials* materials, const uint8_t* png, size_t size,
+                            const char* name, uint64_t seed, sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  const std::string n = NameOr(name, "scene.png");
+  if (png == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
+  return Guard([&] {
+    sandfall::io::Image image = sandfall::io::DecodePng({png, size}, n);
+    *out = new sf_world(sandfall::io::SceneFromImage(image, Def(materials, seed), n));
+  });
+}
+
+sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba, int width,
+                             int height, const char* name, uint64_t seed, sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  const std::string n = NameOr(name, "scene");
+  if (width < 1 || height < 1 || width > sandfall::kMaxWorldSide ||
+      height > sandfall::kMaxWorldSide)
+    return Fail(SF_ERROR_INPUT, n + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " is no scene size (1 to " +
+                                    std::to_string(sandfall::kMaxWorldSide) + " pixels a side)");
+  if (rgba == nullptr) return Fail(SF_ERROR_INPUT, n + ": no pixels");
+  return Guard([&] {
+    sandfall::io::Image image(width, height);
+    std::memcpy(image.rgba.data(), rgba, image.rgba.size());
+    *out = new sf_world(sandfall::io::SceneFromImage(image, Def(materials, seed), n));
+  });
+}
+
+sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
+                                  int64_t* dropped, sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  if (materials == nullptr) return Fail(SF_ERROR_INPUT, "world: no materials table");
+  return Guard([&] {
+    int64_t n = 0;
+    *out = new sf_world(
+        sandfall::io::WithMaterials(world->world, Def(materials, world->world.Seed()), &n));
+    if (dropped != nullptr) *dropped = n;
+  });
+}
+
+void sf_world_free(sf_world* world) {
+  delete world;
+}
+
+const sf_materials* sf_world_materials(const sf_world* world) {
+  return &world->materials;
+}
+int sf_world_width(const sf_world* world) {
+  return world->world.Width();
+}
+int sf_world_height(const sf_world* world) {
+  return world->world.Height();
+}
+uint64_t sf_world_seed(const sf_world* world) {
+  return world->world.Seed();
+}
+uint64_t sf_world_steps(const sf_world* world) {
+  return world->world.StepCount();
+}
+
+void sf_world_step(sf_world* world, int steps) {
+  for (int i = 0; i < steps; ++i) {
+    if (world->player) world->player->ApplyDue(world->world, world->history);
+    world->world.Step();
+  }
+  // Events due at the step just reached show at once, as at the end of a replay.
+  if (world->player) world->player->ApplyDue(world->world, world->history);
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Painting and history
+//-----------------------------------------------------------------------------
+
+void sf_world_begin_stroke(sf_world* world) {
+  Edit(world, Event(Type::kBegin));
+}
+
+sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush) {
+  sandfall::io::ReplayEvent e = Event(Type::kLine);
+  if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
+  if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
+  e.material = material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  return Edit(world, e);
+}
+
+sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush) {
+  sandfall::io::ReplayEvent e = Event(Type::kRect);
+  if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
+  if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
+  e.material = material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  return Edit(world, e);
+}
+
+sf_status sf_world_fill(sf_world* world, int x, int y, int material) {
+  sandfall::io::ReplayEvent e = Event(Type::kFill);
+  if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
+  e.material = material;
+  e.x0 = x, e.y0 = y;
+  return Edit(world, e);
+}
+
+void sf_world_clear(sf_world* world) {
+  Edit(world, Event(Type::kClear));
+}
+
+int sf_world_undo(sf_world* world) {
+  const int before = world->history.UndoSteps();
+  Edit(world, Event(Type::kUndo));
+  return world->history.UndoSteps() < before ? 1 : 0;
+}
+
+int sf_world_redo(sf_world* world) {
+  const int before = world->history.RedoSteps();
+  Edit(world, Event(Type::kRedo));
+  return world->history.RedoSteps() < before ? 1 : 0;
+}
+
+int sf_world_undo_steps(const sf_world* world) {
+  return world->history.UndoSteps();
+}
+int sf_world_redo_steps(const sf_world* world) {
+  return world->history.RedoSteps();
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Pixels and figures
+//-----------------------------------------------------------------------------
+
+const uint8_t* sf_world_render(sf_world* world, int view) {
+  const sandfall::World& w = world->world;
+  world->pixels.resize(static_cast<size_t>(w.Width()) * w.Height() * 4);
+  switch (view) {
+    case SF_VIEW_MATERIALS:
+      sandfall::render::Render(w, world->pixels);
+      break;
+    case SF_VIEW_HEAT: {
+      sandfall::render::RenderOptions options;
+      options.view = sandfall::render::View::kHeat;
+      sandfall::render::Render(w, world->pixels, options);
+      break;
+    }
+    case SF_VIEW_SCENE:
+      world->pixels = sandfall::io::SceneImage(w).rgba;
+      break;
+    default:
+      Fail(SF_ERROR_INPUT, "render: " + std::to_string(view) + " is no view");
+      return nullptr;
+  }
+  return world->pixels.data();
+}
+
+int sf_world_material_at(const sf_world* world, int x, int y) {
+  return world->world.Inside(x, y) ? world->world.At(x, y).material : -1;
+}
+
+float sf_world_temperature_at(const sf_world* world, int x, int y) {
+  return world->world.Inside(x, y) ? world->world.Temperature(x, y) : 0.0f;
+}
+
+int64_t sf_world_count(const sf_world* world, int id) {
+  if (!ValidMaterial(world, id)) return 0;
+  return world->world.Counts()[static_cast<size_t>(id)];
+}
+
+int64_t sf_world_particles(const sf_world* world) {
+  return world->world.Particles();
+}
+
+uint64_t sf_world_hash(const sf_world* world) {
+  return world->world.Hash();
+}
+
+const char* sf_world_hash_hex(sf_world* world) {
+  world->text = sandfall::io::HashHex(world->world.Hash());
+  return world->text.c_str();
+}
+
+const char* sf_world_stats_json(sf_world* world) {
+  world->text = sandfall::io::StatsJson(world->world);
+  return world->text.c_str();
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Save files
+//-----------------------------------------------------------------------------
+
+const uint8_t* sf_buffer_data(const sf_buffer* buffer) {
+  return buffer->bytes.data();
+}
+size_t sf_buffer_size(const sf_buffer* buffer) {
+  return buffer->bytes.size();
+}
+void sf_buffer_free(sf_buffer* buffer) {
+  delete buffer;
+}
+
+sf_status sf_world_save(const sf_world* world, sf_buffer** out) {
+  if (sf_status s = NeedOut(out, "save"); s != SF_OK) return s;
+  *out = nullptr;
+  return Guard([&] { *out = new sf_buffer{sandfall::io::EncodeWorld(world->world)}; });
+}
+
+sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, size_t size,
+                        const char* name, sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  const std::string n = NameOr(name, "world.sand");
+  if (bytes == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
+  return Guard([&] {
+    *out = new sf_world(sandfall::io::DecodeWorld({bytes, size}, n, Def(materials, 1)));
+  });
+}
+
+int sf_is_save(const uint8_t* bytes, size_t size) {
+  return bytes != nullptr && size >= sizeof sandfall::io::kSaveMagic &&
+         std::memcmp(bytes, sandfall::io::kSaveMagic, sizeof sandfall::io::kSaveMagic) == 0;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Replays
+//-----------------------------------------------------------------------------
+
+sf_status sf_replay_parse(const sf_materials* materials, const char* text, size_t size,
+                          const char* name, sf_replay** out) {
+  if (sf_status s = NeedOut(out, "replay"); s != SF_OK) return s;
+  *out = nullptr;
+  const std::string n = NameOr(name, "replay");
+  if (text == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no text");
+  if (size > sandfall::io::kMaxReplayBytes)
+    return Fail(SF_ERROR_INPUT, n + ": larger than a replay can be (64 MiB)");
+  return Guard([&] {
+    auto table = materials != nullptr ? materials->table : sandfall::io::DefaultMaterials();
+    *out = new sf_replay{
+        sandfall::io::ParseReplay(std::string_view(text == nullptr ? "" : text, size), n, *table)};
+  });
+}
+
+void sf_replay_free(sf_replay* replay) {
+  delete replay;
+}
+const char* sf_replay_scene(const sf_replay* replay) {
+  return replay->replay.scene.c_str();
+}
+int sf_replay_width(const sf_replay* replay) {
+  return replay->replay.width;
+}
+int sf_replay_height(const sf_replay* replay) {
+  return replay->replay.height;
+}
+uint64_t sf_replay_seed(const sf_replay* replay) {
+  return replay->replay.seed;
+}
+uint64_t sf_replay_end(const sf_replay* replay) {
+  return replay->replay.end;
+}
+
+sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out) {
+  if (sf_status s = NeedOut(out, "replay"); s != SF_OK) return s;
+  *out = nullptr;
+  const sandfall::io::Replay& r = replay->replay;
+  if (!r.scene.empty()) {
+    if (scene == nullptr)
+      return Fail(SF_ERROR_INPUT, "the replay begins from the scene " + r.scene + ": open it too");
+    if (scene->world.Seed() != r.seed || scene->world.StepCount() != 0)
+      return Fail(SF_ERROR_INPUT, r.scene + ": the replay's scene must be made with its seed (" +
+                                      std::to_string(r.seed) + ") and not yet stepped");
+  }
+  return Guard([&] {
+    std::unique_ptr<sf_world> w;
+    if (r.scene.empty()) {
+      sandfall::WorldDef def = Def(nullptr, r.seed);
+      def.materials = scene != nullptr ? scene->world.MaterialsPtr() : def.materials;
+      def.width = r.width;
+      def.height = r.height;
+      w = std::make_unique<sf_world>(sandfall::World(def));
+    } else {
+      // A save and its load are exact: the copy goes on as the scene's world would.
+      sandfall::WorldDef def = Def(&scene->materials, r.seed);
+      w = std::make_unique<sf_world>(
+          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, def));
+    }
+    w->player = std::make_unique<sandfall::io::ReplayPlayer>(r);
+    w->player->ApplyDue(w->world, w->history);
+    *out = w.release();
+  });
+}
+
+int sf_world_replay_done(const sf_world* world) {
+  return world->player == nullptr || world->player->Done(world->world) ? 1 : 0;
+}
+
+uint64_t sf_world_replay_finish(sf_world* world) {
+  if (world->player == nullptr) return 0;
+  const uint64_t from = world->world.StepCount();
+  const uint64_t end = world->player->replay().end;
+  if (from < end) sf_world_step(world, static_cast<int>(end - from));
+  world->player->ApplyDue(world->world, world->history);
+  return world->world.StepCount() - from;
+}
+
+}  // extern "C"

@@ -1,0 +1,23 @@
+# The web build's tests: the C API's tests (tests/capi) built for WebAssembly and run under
+# node, the module against the desktop program, and the page in Debian's chromium.
+find_program(NODE node REQUIRED)
+# Emscripten's node needs this to read the wasm file from disk rather than fetch it.
+set(node_run ${NODE} --no-experimental-fetch)
+
+# GoogleTest from Debian's sources (libgtest-dev ships them), built for wasm.
+set(gtest_dir /usr/src/googletest/googletest)
+if(NOT EXISTS ${gtest_dir}/src/gtest-all.cc)
+  message(FATAL_ERROR "GoogleTest's sources are missing from ${gtest_dir}: run scripts/install-deps.sh")
+endif()
+add_library(sandfall_wasm_gtest STATIC ${gtest_dir}/src/gtest-all.cc ${gtest_dir}/src/gtest_main.cc)
+target_include_directories(sandfall_wasm_gtest SYSTEM PUBLIC ${gtest_dir}/include PRIVATE ${gtest_dir})
+target_compile_options(sandfall_wasm_gtest PRIVATE -w)
+
+file(GLOB capi_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/capi/*_test.cpp)
+add_executable(capi_tests_wasm ${capi_tests})
+target_link_libraries(capi_tests_wasm PRIVATE sandfall_capi sandfall_wasm_gtest)
+target_compile_definitions(capi_tests_wasm PRIVATE SANDFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tests read the repository's scenes and materials file through node.
+target_link_options(capi_tests_wasm PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node)
+set_target_properties(capi_tests_wasm PROPERTIES SUFFIX .js)
+add_test(NAME Web.CApiTestsUnderNode COMMAND ${node_run} $<TARGET_FILE:capi_tests_wasm>)
