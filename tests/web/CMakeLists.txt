@@ -21,3 +21,12 @@ target_compile_definitions(capi_tests_wasm PRIVATE SANDFALL_SOURCE_DIR="${PROJEC
 target_link_options(capi_tests_wasm PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node)
 set_target_properties(capi_tests_wasm PROPERTIES SUFFIX .js)
 add_test(NAME Web.CApiTestsUnderNode COMMAND ${node_run} $<TARGET_FILE:capi_tests_wasm>)
+
+# The page in chromium; the replay test compares with the desktop program of the ci preset
+# (scripts/test.sh builds it first).
+set(SANDFALL_DESKTOP_BINARY ${PROJECT_SOURCE_DIR}/build/release/cli/sandfall
+    CACHE FILEPATH "The desktop sandfall whose hashes the page must give")
+add_test(NAME Web.PageInChromium
+         COMMAND ${NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/page_test.mjs)
+set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+  ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY};SANDFALL_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")

@@ -1,0 +1,251 @@
+// The page as a player uses it, in Debian's chromium: a stroke of sand painted with the mouse
+// falls to the bottom under it, undo takes it back, a finger paints too, a save made with
+// ctrl+s opens again (and in the desktop program), and a bad file shows an error and keeps the
+// world. Screenshots go to $SANDFALL_SHOTS (default: a temporary folder).
+// Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test page_test.mjs
+import assert from 'node:assert/strict';
+import {execFileSync} from 'node:child_process';
+import {existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
+import {tmpdir} from 'node:os';
+import {join} from 'node:path';
+import {after, before, describe, test} from 'node:test';
+
+import {canvasPixels, cellToScreen, open, serve} from './browser.mjs';
+
+const site = process.env.SANDFALL_SITE;
+const desktop = process.env.SANDFALL_BINARY;
+assert.ok(site && existsSync(join(site, 'sandfall.wasm')), 'SANDFALL_SITE: the built site');
+const shots = process.env.SANDFALL_SHOTS || mkdtempSync(join(tmpdir(), 'sandfall-shots-'));
+mkdirSync(shots, {recursive: true});
+
+const W = 300, H = 200;
+let server, tmp;
+before(async () => {
+  server = await serve(site);
+  tmp = mkdtempSync(join(tmpdir(), 'sandfall-page-'));
+});
+after(() => {
+  server.stop();
+  rmSync(tmp, {recursive: true, force: true});
+});
+
+const hudStep = (page) => page.$eval('#hud', (e) => Number(/step (\d+)/.exec(e.textContent)[1]));
+const message = (page) => page.$eval('#message', (e) => ({text: e.textContent,
+                                                          error: e.classList.contains('error')}));
+
+/** Waits until the HUD shows at least `steps` steps taken. */
+async function waitForStep(page, steps) {
+  await page.waitForFunction((n) => {
+    const m = /step (\d+)/.exec(document.getElementById('hud').textContent);
+    return m && Number(m[1]) >= n;
+  }, {timeout: 60000, polling: 50}, steps);
+}
+
+/** The sand swatch's colour in the palette, [r, g, b]. */
+async function sandColour(page) {
+  const css = await page.$eval('#palette button[data-material] .swatch', (s) =>
+    getComputedStyle(s).backgroundColor);
+  return css.match(/\d+/g).slice(0, 3).map(Number);
+}
+
+/** Whether pixel (x, y) is drawn as sand (its colour varied by the particle's shade). */
+function isSand(px, x, y, sand) {
+  const i = (y * px.width + x) * 4;
+  return sand.every((c, k) => Math.abs(px.data[i + k] - c) <= 48);
+}
+
+function isDark(px, x, y) {
+  const i = (y * px.width + x) * 4;
+  return px.data[i] + px.data[i + 1] + px.data[i + 2] < 60;
+}
+
+/** Drags the mouse across row `y` of the world from x0 to x1 with `button`. */
+async function drag(page, x0, x1, y, button = 'left') {
+  const a = await cellToScreen(page, x0, y);
+  const b = await cellToScreen(page, x1, y);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down({button});
+  for (let i = 1; i <= 20; ++i) await page.mouse.move(a.x + (b.x - a.x) * i / 20, a.y);
+  await page.mouse.up({button});
+}
+
+describe('the page', () => {
+  let b;
+  before(async () => { b = await open(`${server.url}?size=${W}x${H}`); });
+  after(async () => { await b.close(); });
+
+  test('a stroke of sand painted with the mouse falls to the bottom under it', async () => {
+    const {page} = b;
+    await page.keyboard.press('Space');  // pause, to see the stroke where it was drawn
+    await page.keyboard.press('1');      // sand, the palette's first
+    const sand = await sandColour(page);
+    const y = Math.round(H * 0.3);
+    await drag(page, 90, 210, y);
+    let px = await canvasPixels(page);
+    assert.equal(px.width, W);
+    let onStroke = 0;
+    for (let x = 90; x <= 210; ++x) onStroke += isSand(px, x, y, sand);
+    assert.ok(onStroke > 40, `sand on the stroke's row: ${onStroke}`);
+    await page.screenshot({path: join(shots, 'web-stroke.png')});
+
+    const from = await hudStep(page);
+    await page.keyboard.press('Space');  // let it fall
+    await waitForStep(page, from + 360);
+    await page.keyboard.press('Space');
+    px = await canvasPixels(page);
+    await page.screenshot({path: join(shots, 'web-fallen.png')});
+    let row = 0;
+    for (let x = 90; x <= 210; ++x) row += isSand(px, x, y, sand);
+    assert.equal(row, 0, 'no sand is left where the stroke was');
+    for (let x = 100; x <= 200; x += 5)
+      assert.ok(isSand(px, x, H - 1, sand), `sand on the floor at x = ${x}`);
+    for (const x of [5, W - 6]) assert.ok(isDark(px, x, H - 1), `nothing on the floor at x = ${x}`);
+    assert.deepEqual(b.errors, []);
+  });
+
+  test('ctrl+z takes the stroke back and ctrl+y puts it back', async () => {
+    const {page} = b;
+    const fallen = await canvasPixels(page);
+    await page.keyboard.down('Control');
+    await page.keyboard.press('z');
+    await page.keyboard.up('Control');
+    const undone = await canvasPixels(page);
+    for (let x = 0; x < W; x += 3) assert.ok(isDark(undone, x, H - 1), `undone at x = ${x}`);
+    await page.keyboard.down('Control');
+    await page.keyboard.press('y');
+    await page.keyboard.up('Control');
+    const redone = await canvasPixels(page);
+    // The flicker of nothing: sand is drawn the same when the world is the same.
+    assert.deepEqual(redone.data, fallen.data);
+  });
+
+  test('a save made with ctrl+s opens again, in the page and in the desktop program', async () => {
+    const {page} = b;
+    const downloads = join(tmp, 'downloads');
+    mkdirSync(downloads);
+    const cdp = await page.createCDPSession();
+    await cdp.send('Browser.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads});
+    const saved = await canvasPixels(page);
+    await page.keyboard.down('Control');
+    await page.keyboard.press('s');
+    await page.keyboard.up('Control');
+    const file = join(downloads, 'world.sand');
+    await page.waitForFunction(() => /saved world\.sand/.test(
+      document.getElementById('message').textContent));
+    for (let i = 0; i < 100 && !existsSync(file); ++i) await new Promise((r) => setTimeout(r, 50));
+    assert.ok(existsSync(file), 'world.sand was downloaded');
+
+    await page.keyboard.press('c');  // clear
+    const cleared = await canvasPixels(page);
+    assert.ok(isDark(cleared, 150, H - 1));
+    await (await page.$('#file')).uploadFile(file);
+    await page.waitForFunction(() => /opened world\.sand/.test(
+      document.getElementById('message').textContent));
+    assert.deepEqual((await canvasPixels(page)).data, saved.data);
+
+    if (desktop) {
+      const stats = JSON.parse(execFileSync(desktop, ['run', file, '--steps', '0', '--stats']));
+      const pageHash = await page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
+      assert.equal(stats.hash, pageHash);
+    }
+  });
+
+  test('a bad file shows an error and keeps the world', async () => {
+    const {page} = b;
+    const before = await canvasPixels(page);
+    const step = await hudStep(page);
+    const bad = join(tmp, 'broken.sand');
+    writeFileSync(bad, Buffer.concat([Buffer.from('SANDFALL'), Buffer.alloc(40, 7)]));
+    await (await page.$('#file')).uploadFile(bad);
+    await page.waitForFunction(() => document.getElementById('message').classList.contains('error'));
+    const m = await message(page);
+    assert.match(m.text, /^sandfall: broken\.sand: /);
+    await page.screenshot({path: join(shots, 'web-error.png')});
+    assert.deepEqual((await canvasPixels(page)).data, before.data);
+    assert.equal(await hudStep(page), step);
+
+    const junk = join(tmp, 'notes.txt');
+    writeFileSync(junk, 'hello');
+    await (await page.$('#file')).uploadFile(junk);
+    await page.waitForFunction(() => /notes\.txt/.test(document.getElementById('message').textContent));
+    assert.match((await message(page)).text,
+                 /^sandfall: notes\.txt: neither a scene PNG, a \.sand save, a replay nor a materials file$/);
+    const png = join(tmp, 'odd.png');
+    writeFileSync(png, Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 1, 2, 3]));
+    await (await page.$('#file')).uploadFile(png);
+    await page.waitForFunction(() => /odd\.png/.test(document.getElementById('message').textContent));
+    assert.match((await message(page)).text, /^sandfall: odd\.png: not a PNG image/);
+    assert.deepEqual((await canvasPixels(page)).data, before.data);
+  });
+});
+
+describe('on a phone', () => {
+  test('a finger paints sand', async () => {
+    const b = await open(`${server.url}?size=120x160&paused`, {width: 412, height: 840, touch: true});
+    try {
+      const {page} = b;
+      const sand = await sandColour(b.page);
+      const a = await cellToScreen(page, 20, 40);
+      const z = await cellToScreen(page, 100, 40);
+      await page.touchscreen.touchStart(a.x, a.y);
+      for (let i = 1; i <= 10; ++i) await page.touchscreen.touchMove(a.x + (z.x - a.x) * i / 10, a.y);
+      await page.touchscreen.touchEnd();
+      const px = await canvasPixels(page);
+      let n = 0;
+      for (let x = 20; x <= 100; ++x) n += isSand(px, x, 40, sand);
+      assert.ok(n > 20, `sand along the finger's path: ${n}`);
+      await page.screenshot({path: join(shots, 'web-phone.png')});
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+});
+
+describe('the same world as the desktop', () => {
+  const replay = (scene) => [
+    'sandfall-replay 1', scene ? `scene ${scene}` : 'size 240 160', 'seed 7',
+    '0 begin', '0 line sand 40 20 200 20 5 round 0.6 any',
+    '30 line sand 200 20 200 60 5 round 0.6 any',
+    '60 rect wall 20 130 220 134 1 any', '90 fill water 120 100',
+    '120 begin', '120 line oil 60 40 180 40 4 square 0.6 any',
+    '150 begin', '150 line fire 100 120 140 120 3 round 1 any',
+    '200 undo', '201 redo', '260 clear', '261 undo', 'end 420', ''].join('\n');
+
+  async function playInPage(files) {
+    const b = await open(`${server.url}?size=60x40`);
+    try {
+      await b.page.select('#rate', '0');  // as fast as it goes
+      await (await b.page.$('#file')).uploadFile(...files);
+      await b.page.waitForFunction(() => /replay done/.test(
+        document.getElementById('message').textContent), {timeout: 120000});
+      const m = await message(b.page);
+      assert.deepEqual(b.errors, []);
+      return /replay done at step (\d+): hash ([0-9a-f]{16})/.exec(m.text).slice(1);
+    } finally {
+      await b.close();
+    }
+  }
+
+  test('a replay run in the page gives the hash of sandfall run --replay', async () => {
+    assert.ok(desktop && existsSync(desktop), 'SANDFALL_BINARY: the desktop sandfall');
+    const file = join(tmp, 'strokes.replay');
+    writeFileSync(file, replay(null));
+    const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--stats']));
+    const [steps, hash] = await playInPage([file]);
+    assert.equal(Number(steps), stats.steps);
+    assert.equal(hash, stats.hash);
+  });
+
+  test('a replay of a scene PNG, decoded by the browser, gives the desktop hash too', async () => {
+    const dir = join(tmp, 'scene');
+    mkdirSync(dir);
+    const scene = join(dir, 'sand_and_water.png');
+    writeFileSync(scene, readFileSync(new URL('../../scenes/sand_and_water.png', import.meta.url)));
+    const file = join(dir, 'scene.replay');
+    writeFileSync(file, replay('sand_and_water.png'));
+    const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--stats']));
+    const [, hash] = await playInPage([file, scene]);
+    assert.equal(hash, stats.hash);
+  });
+});

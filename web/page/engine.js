@@ -1,0 +1,228 @@
+// The engine for JavaScript: the C API (capi/include/sandfall/sandfall.h) of the WebAssembly
+// module wrapped in classes, with C strings, bytes and errors taken care of. Used by the page
+// and by the tests under node.
+
+const OK = 0;
+
+/** A refusal from the engine: one line naming the file and what is wrong. */
+export class SandfallError extends Error {
+  constructor(message, status) {
+    super(message);
+    this.name = 'SandfallError';
+    this.status = status;  // 1: the system failed; 2: bad input
+  }
+}
+
+/** Views of the module's memory; remade after the memory grows. */
+function heap(m) {
+  return {u8: m.HEAPU8, i32: m.HEAP32, f32: m.HEAPF32, u32: m.HEAPU32};
+}
+
+/** The loaded module and its built-in materials. */
+export class Engine {
+  /** createSandfall: the module factory that sandfall.js defines. */
+  static async load(createSandfall, options = {}) {
+    const m = await createSandfall(options);
+    return new Engine(m);
+  }
+
+  constructor(m) {
+    this.m = m;
+    this.defaultMaterials = new Materials(this, m._sf_materials_default(), true);
+    this._brush = m._malloc(16);
+    this._out = m._malloc(16);
+  }
+
+  version() { return this.m.UTF8ToString(this.m._sf_version()); }
+
+  /** Runs `body(pointer)` with `text` as a zero-ended C string in the module's memory. */
+  withString(text, body) {
+    const size = this.m.lengthBytesUTF8(text) + 1;
+    const p = this.m._malloc(size);
+    try {
+      this.m.stringToUTF8(text, p, size);
+      return body(p, size - 1);
+    } finally {
+      this.m._free(p);
+    }
+  }
+
+  /** Runs `body(pointer, size)` with a copy of `bytes` in the module's memory. */
+  withBytes(bytes, body) {
+    const p = this.m._malloc(Math.max(1, bytes.length));
+    try {
+      heap(this.m).u8.set(bytes, p);
+      return body(p, bytes.length);
+    } finally {
+      this.m._free(p);
+    }
+  }
+
+  /** Throws the engine's message unless `status` is OK; returns the out pointer's value. */
+  check(status) {
+    if (status !== OK) throw new SandfallError(this.m.UTF8ToString(this.m._sf_last_error()), status);
+    return heap(this.m).u32[this._out >> 2];
+  }
+
+  brush(b) {
+    const h = heap(this.m);
+    const i = this._brush >> 2;
+    h.i32[i] = b.radius;
+    h.i32[i + 1] = b.square ? 1 : 0;
+    h.f32[i + 2] = b.density;
+    h.i32[i + 3] = b.onlyOver;
+    return this._brush;
+  }
+
+  /** A materials table from a materials file's text. */
+  parseMaterials(text, name) {
+    const bytes = new TextEncoder().encode(text);
+    const p = this.withBytes(bytes, (t, n) => this.withString(name, (s) =>
+      this.check(this.m._sf_materials_parse(t, n, s, this._out))));
+    return new Materials(this, p, true);
+  }
+
+  /** An empty world. */
+  createWorld(materials, width, height, seed = 1n) {
+    return new World(this, this.check(this.m._sf_world_create(materials.p, width, height,
+                                                               BigInt(seed), this._out)));
+  }
+
+  /** A world from scene pixels (RGBA, rows from the top), as the browser decoded them. */
+  worldFromRgba(materials, rgba, width, height, name, seed = 1n) {
+    return new World(this, this.withBytes(rgba, (p) => this.withString(name, (s) =>
+      this.check(this.m._sf_world_from_rgba(materials.p, p, width, height, s, BigInt(seed),
+                                            this._out)))));
+  }
+
+  /** A world from a .sand save's bytes. */
+  loadWorld(materials, bytes, name) {
+    return new World(this, this.withBytes(bytes, (p, n) => this.withString(name, (s) =>
+      this.check(this.m._sf_world_load(materials.p, p, n, s, this._out)))));
+  }
+
+  isSave(bytes) {
+    return this.withBytes(bytes.subarray(0, 16), (p, n) => this.m._sf_is_save(p, n) !== 0);
+  }
+
+  /** A parsed replay: its scene, size, seed and end. */
+  parseReplay(materials, text, name) {
+    const bytes = new TextEncoder().encode(text);
+    const p = this.withBytes(bytes, (t, n) => this.withString(name, (s) =>
+      this.check(this.m._sf_replay_parse(materials.p, t, n, s, this._out))));
+    const m = this.m;
+    const replay = {
+      p,
+      scene: m.UTF8ToString(m._sf_replay_scene(p)),
+      width: m._sf_replay_width(p),
+      height: m._sf_replay_height(p),
+      seed: m._sf_replay_seed(p),
+      end: Number(m._sf_replay_end(p)),
+      free: () => m._sf_replay_free(p),
+    };
+    return replay;
+  }
+
+  /** The world a replay begins from (`scene`: its scene's world, made with its seed), set to
+   *  play the replay as it steps. */
+  startReplay(replay, scene = null) {
+    return new World(this, this.check(this.m._sf_replay_start(replay.p, scene ? scene.p : 0,
+                                                              this._out)));
+  }
+}
+
+/** A materials table: names, kinds and colours for the palette. */
+export class Materials {
+  constructor(engine, p, owned) {
+    this.engine = engine;
+    this.p = p;
+    this.owned = owned;
+    const m = engine.m;
+    this.list = [];
+    for (let id = 0; id < m._sf_materials_count(p); ++id) {
+      this.list.push({
+        id,
+        name: m.UTF8ToString(m._sf_materials_name(p, id)),
+        description: m.UTF8ToString(m._sf_materials_description(p, id)),
+        kind: m.UTF8ToString(m._sf_materials_kind(p, id)),
+        color: m._sf_materials_color(p, id) >>> 0,
+      });
+    }
+  }
+
+  find(name) { return this.list.findIndex((d) => d.name === name); }
+  free() { if (this.owned) this.engine.m._sf_materials_free(this.p); }
+}
+
+/** A world: stepped, painted, drawn, saved. */
+export class World {
+  constructor(engine, p) {
+    this.engine = engine;
+    this.m = engine.m;
+    this.p = p;
+    this.width = this.m._sf_world_width(p);
+    this.height = this.m._sf_world_height(p);
+    this.materials = new Materials(engine, this.m._sf_world_materials(p), false);
+  }
+
+  free() { this.m._sf_world_free(this.p); this.p = 0; }
+  get seed() { return this.m._sf_world_seed(this.p); }
+  get steps() { return Number(this.m._sf_world_steps(this.p)); }
+  get particles() { return Number(this.m._sf_world_particles(this.p)); }
+  get hash() { return this.m.UTF8ToString(this.m._sf_world_hash_hex(this.p)); }
+  get undoSteps() { return this.m._sf_world_undo_steps(this.p); }
+  get redoSteps() { return this.m._sf_world_redo_steps(this.p); }
+  get replayDone() { return this.m._sf_world_replay_done(this.p) !== 0; }
+  stats() { return JSON.parse(this.m.UTF8ToString(this.m._sf_world_stats_json(this.p))); }
+  count(id) { return Number(this.m._sf_world_count(this.p, id)); }
+
+  step(n = 1) { this.m._sf_world_step(this.p, n); }
+  finishReplay() { return Number(this.m._sf_world_replay_finish(this.p)); }
+
+  beginStroke() { this.m._sf_world_begin_stroke(this.p); }
+  line(x0, y0, x1, y1, material, brush) {
+    this.engine.check(this.m._sf_world_line(this.p, x0, y0, x1, y1, material,
+                                            this.engine.brush(brush)));
+  }
+  rect(x0, y0, x1, y1, material, brush) {
+    this.engine.check(this.m._sf_world_rect(this.p, x0, y0, x1, y1, material,
+                                            this.engine.brush(brush)));
+  }
+  fill(x, y, material) { this.engine.check(this.m._sf_world_fill(this.p, x, y, material)); }
+  clear() { this.m._sf_world_clear(this.p); }
+  undo() { return this.m._sf_world_undo(this.p) !== 0; }
+  redo() { return this.m._sf_world_redo(this.p) !== 0; }
+
+  materialAt(x, y) { return this.m._sf_world_material_at(this.p, x, y); }
+  temperatureAt(x, y) { return this.m._sf_world_temperature_at(this.p, x, y); }
+
+  /** The world drawn as RGBA, a view into the module's memory valid until the next call. */
+  render(view = 0) {
+    const p = this.m._sf_world_render(this.p, view);
+    if (!p) this.engine.check(1);
+    return this.m.HEAPU8.subarray(p, p + this.width * this.height * 4);
+  }
+
+  /** The world as .sand bytes. */
+  save() {
+    const b = this.engine.check(this.m._sf_world_save(this.p, this.engine._out));
+    try {
+      const p = this.m._sf_buffer_data(b);
+      return this.m.HEAPU8.slice(p, p + this.m._sf_buffer_size(b));
+    } finally {
+      this.m._sf_buffer_free(b);
+    }
+  }
+
+  /** The same world under another table; returns [world, cells dropped]. */
+  withMaterials(materials) {
+    const dropped = this.m._malloc(8);
+    try {
+      const w = this.engine.check(this.m._sf_world_with_materials(this.p, materials.p, dropped,
+                                                                  this.engine._out));
+      return [new World(this.engine, w), Number(this.m.HEAP64[dropped >> 3])];
+    } finally {
+      this.m._free(dropped);
+    }
+  }
+}
