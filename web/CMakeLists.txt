@@ -53,7 +53,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/capi/include/sandfall/sandfall.h)
 file(STRINGS ${PROJECT_SOURCE_DIR}/capi/include/sandfall/sandfall.h api_lines
      REGEX "^[a-z_0-9 *]+[ *](sf_[a-z_0-9]+)\\(")
-set(exported _malloc _free)
+set(exported _main _malloc _free)
 foreach(line IN LISTS api_lines)
   string(REGEX MATCH "(sf_[a-z_0-9]+)\\(" name "${line}")
   list(APPEND exported _${CMAKE_MATCH_1})

@@ -22,10 +22,18 @@ target_link_options(capi_tests_wasm PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=
 set_target_properties(capi_tests_wasm PROPERTIES SUFFIX .js)
 add_test(NAME Web.CApiTestsUnderNode COMMAND ${node_run} $<TARGET_FILE:capi_tests_wasm>)
 
-# The page in chromium; the replay test compares with the desktop program of the ci preset
-# (scripts/test.sh builds it first).
+# The desktop program of the ci preset, whose worlds the web's must equal (scripts/test.sh
+# builds it first).
 set(SANDFALL_DESKTOP_BINARY ${PROJECT_SOURCE_DIR}/build/release/cli/sandfall
     CACHE FILEPATH "The desktop sandfall whose hashes the page must give")
+
+# The module under node, through the page's engine.js, against the desktop program.
+add_test(NAME Web.ModuleUnderNodeMatchesTheDesktop
+         COMMAND ${node_run} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/engine_test.mjs)
+set_tests_properties(Web.ModuleUnderNodeMatchesTheDesktop PROPERTIES TIMEOUT 120
+  ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY}")
+
+# The page in chromium.
 add_test(NAME Web.PageInChromium
          COMMAND ${NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/page_test.mjs)
 set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE

@@ -1,7 +1,8 @@
 // The page as a player uses it, in Debian's chromium: a stroke of sand painted with the mouse
-// falls to the bottom under it, undo takes it back, a finger paints too, a save made with
-// ctrl+s opens again (and in the desktop program), and a bad file shows an error and keeps the
-// world. Screenshots go to $SANDFALL_SHOTS (default: a temporary folder).
+// falls to the bottom under it, undo takes it back, a finger paints too, a dropped scene
+// opens, a save made with ctrl+s opens again (and in the desktop program), a bad file shows an
+// error and keeps the world, and replays give the desktop program's hashes. Screenshots go
+// to $SANDFALL_SHOTS (default: a temporary folder).
 // Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test page_test.mjs
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
@@ -176,6 +177,38 @@ describe('the page', () => {
     await page.waitForFunction(() => /odd\.png/.test(document.getElementById('message').textContent));
     assert.match((await message(page)).text, /^sandfall: odd\.png: not a PNG image/);
     assert.deepEqual((await canvasPixels(page)).data, before.data);
+  });
+});
+
+describe('dropping files', () => {
+  /** Drops `files` ({name, url}: fetched from the site) on the page as a player would. */
+  async function drop(page, files) {
+    await page.evaluate(async (files) => {
+      const dt = new DataTransfer();
+      for (const f of files) dt.items.add(new File([await (await fetch(f.url)).blob()], f.name));
+      const stage = document.getElementById('stage');
+      stage.dispatchEvent(new DragEvent('dragover', {bubbles: true, dataTransfer: dt}));
+      stage.dispatchEvent(new DragEvent('drop', {bubbles: true, dataTransfer: dt}));
+    }, files);
+  }
+
+  test('a scene PNG dropped on the page becomes the world', async () => {
+    const b = await open(`${server.url}?size=${W}x${H}&paused`);
+    try {
+      const {page} = b;
+      await drop(page, [{name: 'demo.png', url: 'scenes/demo.png'}]);
+      await page.waitForFunction(() => /opened demo\.png/.test(
+        document.getElementById('message').textContent));
+      const px = await canvasPixels(page);
+      assert.equal(px.width, 600);
+      assert.equal(px.height, 600);
+      const particles = await page.$eval('#hud', (e) => Number(/(\d+) particles/.exec(e.textContent)[1]));
+      assert.ok(particles > 10000, `particles: ${particles}`);
+      assert.equal(await page.$eval('#drop', (d) => d.hidden), true);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
   });
 });
 

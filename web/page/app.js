@@ -185,10 +185,16 @@ for (const b of document.querySelectorAll('[data-tool]'))
   b.addEventListener('click', () => setTool(b.dataset.tool));
 $('size').addEventListener('input', (e) => setRadius(Number(e.target.value)));
 $('shape').addEventListener('click', () => setSquare(!game.square));
-$('over').addEventListener('change', (e) => { game.over = Number(e.target.value); });
+$('over').addEventListener('change', (e) => { game.over = Number(e.target.value); e.target.blur(); });
 $('pause').addEventListener('click', () => setPaused(!game.paused));
 $('step').addEventListener('click', () => { game.singleSteps++; });
-$('rate').addEventListener('change', (e) => { game.rate = Number(e.target.value); });
+$('rate').addEventListener('change', (e) => { game.rate = Number(e.target.value); e.target.blur(); });
+// A button clicked with the mouse gives the keyboard back to the world, so that space pauses
+// rather than pressing the button again.
+document.addEventListener('click', (e) => {
+  const b = e.target.closest('button');
+  if (b && e.detail > 0) b.blur();
+});
 $('undo').addEventListener('click', undo);
 $('redo').addEventListener('click', redo);
 $('clear').addEventListener('click', clearWorld);
@@ -251,6 +257,7 @@ function draw() {
   image.data.set(world.render(game.view));
   ctx.putImageData(image, 0, 0);
   drawOverlay();
+  frames++;
   if (firstFrame) {
     firstFrame = false;
     const ms = Math.round(performance.now());
@@ -325,8 +332,8 @@ function frame(now) {
     n += k;
   }
   if (game.replayEnd >= 0 && world.steps >= game.replayEnd) replayFinished();
-  draw();
-  frames++;
+  // A paused world is drawn again only when it changes (painting draws at once).
+  if (n > 0) draw();
   stepsThisSecond += n;
   if (now - secondAt >= 1000) {
     fps = Math.round(frames * 1000 / (now - secondAt));
@@ -443,6 +450,8 @@ canvas.addEventListener('pointerup', endDrag);
 canvas.addEventListener('pointercancel', endDrag);
 canvas.addEventListener('pointerleave', () => { if (!drag) { hover = null; drawOverlay(); } });
 canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+// The middle button pans the world, not the page.
+canvas.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefault(); });
 canvas.addEventListener('wheel', (e) => {
   e.preventDefault();
   setRadius(game.radius + (e.deltaY < 0 ? 1 : -1));
