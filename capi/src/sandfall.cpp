@@ -2,6 +2,8 @@
 // status and a message at this edge.
 #include "sandfall/sandfall.h"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -195,8 +197,15 @@ const char* sf_materials_description(const sf_materials* materials, int id) {
 
 const char* sf_materials_kind(const sf_materials* materials, int id) {
   const sandfall::MaterialDef* d = DefOf(materials, id);
-  // KindName's views point at string literals, so they end in a zero.
-  return d != nullptr ? sandfall::io::KindName(d->kind).data() : "";
+  if (d == nullptr) return "";
+  // Zero-ended copies of io's names, made once.
+  static const std::array<std::string, 6> names = [] {
+    std::array<std::string, 6> n;
+    for (size_t k = 0; k < n.size(); ++k)
+      n[k] = std::string(sandfall::io::KindName(static_cast<sandfall::Kind>(k)));
+    return n;
+  }();
+  return names[static_cast<size_t>(d->kind)].c_str();
 }
 
 uint32_t sf_materials_color(const sf_materials* materials, int id) {
@@ -257,6 +266,7 @@ sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba,
 
 sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
                                   int64_t* dropped, sf_world** out) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
   *out = nullptr;
   if (materials == nullptr) return Fail(SF_ERROR_INPUT, "world: no materials table");
@@ -273,22 +283,28 @@ void sf_world_free(sf_world* world) {
 }
 
 const sf_materials* sf_world_materials(const sf_world* world) {
+  if (world == nullptr) return nullptr;
   return &world->materials;
 }
 int sf_world_width(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->world.Width();
 }
 int sf_world_height(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->world.Height();
 }
 uint64_t sf_world_seed(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->world.Seed();
 }
 uint64_t sf_world_steps(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->world.StepCount();
 }
 
 void sf_world_step(sf_world* world, int steps) {
+  if (world == nullptr) return;
   for (int i = 0; i < steps; ++i) {
     if (world->player) world->player->ApplyDue(world->world, world->history);
     world->world.Step();
@@ -302,11 +318,13 @@ void sf_world_step(sf_world* world, int steps) {
 //-----------------------------------------------------------------------------
 
 void sf_world_begin_stroke(sf_world* world) {
+  if (world == nullptr) return;
   Edit(world, Event(Type::kBegin));
 }
 
 sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int material,
                         const sf_brush* brush) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   sandfall::io::ReplayEvent e = Event(Type::kLine);
   if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
   if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
@@ -317,6 +335,7 @@ sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int mat
 
 sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int material,
                         const sf_brush* brush) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   sandfall::io::ReplayEvent e = Event(Type::kRect);
   if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
   if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
@@ -326,6 +345,7 @@ sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int mat
 }
 
 sf_status sf_world_fill(sf_world* world, int x, int y, int material) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   sandfall::io::ReplayEvent e = Event(Type::kFill);
   if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
   e.material = material;
@@ -334,25 +354,30 @@ sf_status sf_world_fill(sf_world* world, int x, int y, int material) {
 }
 
 void sf_world_clear(sf_world* world) {
+  if (world == nullptr) return;
   Edit(world, Event(Type::kClear));
 }
 
 int sf_world_undo(sf_world* world) {
+  if (world == nullptr) return 0;
   const int before = world->history.UndoSteps();
   Edit(world, Event(Type::kUndo));
   return world->history.UndoSteps() < before ? 1 : 0;
 }
 
 int sf_world_redo(sf_world* world) {
+  if (world == nullptr) return 0;
   const int before = world->history.RedoSteps();
   Edit(world, Event(Type::kRedo));
   return world->history.RedoSteps() < before ? 1 : 0;
 }
 
 int sf_world_undo_steps(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->history.UndoSteps();
 }
 int sf_world_redo_steps(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->history.RedoSteps();
 }
 
@@ -361,6 +386,7 @@ int sf_world_redo_steps(const sf_world* world) {
 //-----------------------------------------------------------------------------
 
 const uint8_t* sf_world_render(sf_world* world, int view) {
+  if (world == nullptr) return nullptr;
   const sandfall::World& w = world->world;
   world->pixels.resize(static_cast<size_t>(w.Width()) * w.Height() * 4);
   switch (view) {
@@ -384,32 +410,39 @@ const uint8_t* sf_world_render(sf_world* world, int view) {
 }
 
 int sf_world_material_at(const sf_world* world, int x, int y) {
+  if (world == nullptr) return -1;
   return world->world.Inside(x, y) ? world->world.At(x, y).material : -1;
 }
 
 float sf_world_temperature_at(const sf_world* world, int x, int y) {
+  if (world == nullptr) return 0;
   return world->world.Inside(x, y) ? world->world.Temperature(x, y) : 0.0f;
 }
 
 int64_t sf_world_count(const sf_world* world, int id) {
+  if (world == nullptr) return 0;
   if (!ValidMaterial(world, id)) return 0;
   return world->world.Counts()[static_cast<size_t>(id)];
 }
 
 int64_t sf_world_particles(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->world.Particles();
 }
 
 uint64_t sf_world_hash(const sf_world* world) {
+  if (world == nullptr) return 0;
   return world->world.Hash();
 }
 
 const char* sf_world_hash_hex(sf_world* world) {
+  if (world == nullptr) return "";
   world->text = sandfall::io::HashHex(world->world.Hash());
   return world->text.c_str();
 }
 
 const char* sf_world_stats_json(sf_world* world) {
+  if (world == nullptr) return "";
   world->text = sandfall::io::StatsJson(world->world);
   return world->text.c_str();
 }
@@ -419,9 +452,11 @@ const char* sf_world_stats_json(sf_world* world) {
 //-----------------------------------------------------------------------------
 
 const uint8_t* sf_buffer_data(const sf_buffer* buffer) {
+  if (buffer == nullptr) return nullptr;
   return buffer->bytes.data();
 }
 size_t sf_buffer_size(const sf_buffer* buffer) {
+  if (buffer == nullptr) return 0;
   return buffer->bytes.size();
 }
 void sf_buffer_free(sf_buffer* buffer) {
@@ -429,6 +464,7 @@ void sf_buffer_free(sf_buffer* buffer) {
 }
 
 sf_status sf_world_save(const sf_world* world, sf_buffer** out) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   if (sf_status s = NeedOut(out, "save"); s != SF_OK) return s;
   *out = nullptr;
   return Guard([&] { *out = new sf_buffer{sandfall::io::EncodeWorld(world->world)}; });
@@ -473,22 +509,28 @@ void sf_replay_free(sf_replay* replay) {
   delete replay;
 }
 const char* sf_replay_scene(const sf_replay* replay) {
+  if (replay == nullptr) return "";
   return replay->replay.scene.c_str();
 }
 int sf_replay_width(const sf_replay* replay) {
+  if (replay == nullptr) return 0;
   return replay->replay.width;
 }
 int sf_replay_height(const sf_replay* replay) {
+  if (replay == nullptr) return 0;
   return replay->replay.height;
 }
 uint64_t sf_replay_seed(const sf_replay* replay) {
+  if (replay == nullptr) return 0;
   return replay->replay.seed;
 }
 uint64_t sf_replay_end(const sf_replay* replay) {
+  if (replay == nullptr) return 0;
   return replay->replay.end;
 }
 
 sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out) {
+  if (replay == nullptr) return Fail(SF_ERROR_INPUT, "no replay");
   if (sf_status s = NeedOut(out, "replay"); s != SF_OK) return s;
   *out = nullptr;
   const sandfall::io::Replay& r = replay->replay;
@@ -520,14 +562,19 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
 }
 
 int sf_world_replay_done(const sf_world* world) {
+  if (world == nullptr) return 1;
   return world->player == nullptr || world->player->Done(world->world) ? 1 : 0;
 }
 
 uint64_t sf_world_replay_finish(sf_world* world) {
+  if (world == nullptr) return 0;
   if (world->player == nullptr) return 0;
   const uint64_t from = world->world.StepCount();
   const uint64_t end = world->player->replay().end;
-  if (from < end) sf_world_step(world, static_cast<int>(end - from));
+  // In chunks an int can count.
+  while (world->world.StepCount() < end)
+    sf_world_step(world,
+                  static_cast<int>(std::min<uint64_t>(end - world->world.StepCount(), 1 << 20)));
   world->player->ApplyDue(world->world, world->history);
   return world->world.StepCount() - from;
 }

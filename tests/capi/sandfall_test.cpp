@@ -411,3 +411,25 @@ TEST(CApi, AWorldUnderANewMaterialsTableKeepsWhatItStillHasByName) {
   EXPECT_EQ(sf_world_count(moved.p, 1), 20);
   EXPECT_EQ(sf_world_particles(moved.p), 20);
 }
+
+TEST(CApi, NullHandlesAreRefusedRatherThanFollowed) {
+  const sf_brush brush = Round(1);
+  sf_world* out = nullptr;
+  EXPECT_EQ(sf_world_line(nullptr, 0, 0, 1, 1, 1, &brush), SF_ERROR_INPUT);
+  EXPECT_STREQ(sf_last_error(), "no world");
+  EXPECT_EQ(sf_world_save(nullptr, nullptr), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(nullptr, nullptr, &out), SF_ERROR_INPUT);
+  EXPECT_EQ(out, nullptr);
+  sf_world_step(nullptr, 10);
+  sf_world_clear(nullptr);
+  EXPECT_EQ(sf_world_undo(nullptr), 0);
+  EXPECT_EQ(sf_world_width(nullptr), 0);
+  EXPECT_EQ(sf_world_material_at(nullptr, 0, 0), -1);
+  EXPECT_EQ(sf_world_render(nullptr, SF_VIEW_MATERIALS), nullptr);
+  EXPECT_STREQ(sf_world_hash_hex(nullptr), "");
+  EXPECT_EQ(sf_buffer_size(nullptr), 0u);
+  EXPECT_STREQ(sf_replay_scene(nullptr), "");
+  EXPECT_EQ(sf_materials_count(nullptr), 0);
+  sf_world_free(nullptr);
+  sf_materials_free(nullptr);
+}

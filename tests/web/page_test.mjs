@@ -6,7 +6,7 @@
 // Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test page_test.mjs
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
-import {existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
+import {existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync} from 'node:fs';
 import {tmpdir} from 'node:os';
 import {join} from 'node:path';
 import {after, before, describe, test} from 'node:test';
@@ -75,8 +75,12 @@ describe('the page', () => {
   before(async () => { b = await open(`${server.url}?size=${W}x${H}`); });
   after(async () => { await b.close(); });
 
-  test('a stroke of sand painted with the mouse falls to the bottom under it', async () => {
+  test('a stroke of sand painted with the mouse falls to the bottom under it', async (t) => {
     const {page} = b;
+    // For the record, not a check: how soon the page showed its world, and what it loaded.
+    const first = await page.evaluate(() => document.documentElement.dataset.firstFrameMs);
+    t.diagnostic(`first frame ${first} ms after navigation; sandfall.wasm ` +
+                 `${statSync(join(site, 'sandfall.wasm')).size} bytes`);
     await page.keyboard.press('Space');  // pause, to see the stroke where it was drawn
     await page.keyboard.press('1');      // sand, the palette's first
     const sand = await sandColour(page);

@@ -2,9 +2,10 @@
  *
  * Worlds, materials tables, replays and byte buffers are opaque handles; every function that
  * can fail returns an sf_status and leaves one line saying what went wrong in
- * sf_last_error(). Nothing here throws, aborts or exits on bad input. The desktop app and
- * the command line use the C++ API (sandfall/engine.h, sandfall/io.h) instead; both give the
- * same worlds, to the hash.
+ * sf_last_error(). Nothing here throws, aborts or exits on bad input; a NULL handle is
+ * refused (SF_ERROR_INPUT, or 0, -1, NULL or "" from a function that gives a value). The desktop
+ * app and the command line use the C++ API (sandfall/engine.h, sandfall/io.h) instead; both give
+ * the same worlds, to the hash.
  *
  * Units as in the engine: lengths in cells, time in steps (60 steps = 1 s of game time),
  * chances in [0, 1]. Row 0 is the top.
