@@ -203,10 +203,14 @@ class LineReader {
   }
   float Unit(size_t i, const char* what) const {
     const std::string& w = Word(i);
-    // Decimal only (from_chars knows no hex floats here), and no sign.
-    float v = 0.0f;
-    auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v, std::chars_format::general);
-    if (ec != std::errc() || end != w.data() + w.size() || w[0] == '-' || !(v >= 0.0f && v <= 1.0f))
+    // Plain decimals only (digits with at most one point: no sign, exponent or hex), checked
+    // here, then read by strtof in the C locale the program runs in. (Not from_chars: the
+    // libc++ of the web build has no floating-point from_chars.)
+    const bool plain = !w.empty() && w != "." && std::all_of(w.begin(), w.end(), [](char ch) {
+      return (ch >= '0' && ch <= '9') || ch == '.';
+    }) && std::count(w.begin(), w.end(), '.') <= 1;
+    const float v = plain ? std::strtof(w.c_str(), nullptr) : -1.0f;
+    if (!(v >= 0.0f && v <= 1.0f))
       Fail(std::string(what) + " \"" + w + "\" must be a number from 0 to 1");
     return v;
   }
