@@ -28,6 +28,7 @@ void Extinguish(StepContext& c, int x, int y) {
 void Kindle(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.P(self);
+  if (p.kind == Kind::kPowder && Flying(self)) Ground(self, 0);  // the timer counts the burn now
   self.state |= Cell::kBurning;
   self.timer = static_cast<uint8_t>(c.rng.Range(p.burn_min, p.burn_max));
   c.Changed(x, y, x, y);

@@ -106,12 +106,73 @@ void UpdateHeat(StepContext& c, int x, int y) {
   }
 }
 
+namespace {
+
+/// How far from its centre a blast moves anything, cells: within the reach of a stripe's
+/// writes (kMaxReach), so two stripes of a pass never touch the same cell.
+constexpr int kBlastReach = kMaxReach - 2;
+
+/// Cells a blast's push moves the loose ground along a ray at most.
+constexpr int kBlastShove = 3;
+
+/// The push of a blast at (x, y) along the ray towards (dx, dy) (at distance `d`): the gas has to
+/// go somewhere, and it goes where the way out is shortest. If the ray reaches free cells (air,
+/// gas or flame) within kBlastReach over nothing but loose particles (powders and liquids), the
+/// column of them moves outward by up to kBlastShove cells, as far as the free cells let it, its
+/// grains thrown into flight along the ray (faster the shorter the way out), and the cells it
+/// leaves by the centre fill with flame. A charge under a shallow cover so blows it out in a
+/// crater of flying sand; one buried deeper only opens a cave that the ground then falls into.
+void Push(StepContext& c, int x, int y, int dx, int dy, float d, float heat) {
+  int path[kBlastReach][2];
+  int n = 0, first_free = -1, room = 0;
+  for (int k = 1; k <= kBlastReach && room < kBlastShove; ++k) {
+    const int px = x + static_cast<int>(std::lround(static_cast<float>(dx * k) / d));
+    const int py = y + static_cast<int>(std::lround(static_cast<float>(dy * k) / d));
+    if (n > 0 && path[n - 1][0] == px && path[n - 1][1] == py) continue;
+    const Cell& cell = c.At(px, py);
+    const Props& cp = c.P(cell);
+    if (first_free < 0) {
+      if (cell.material == kEdge || cp.kind == Kind::kStatic) return;
+      if (cp.airy) {
+        if (n == 0) return;  // open air beside the charge: the flash has it
+        first_free = n;
+      }
+    } else if (!cp.airy) {
+      break;
+    }
+    if (first_free >= 0) ++room;
+    path[n][0] = px, path[n][1] = py, ++n;
+  }
+  if (first_free < 0) return;
+  const int shove = room;
+  const float s = static_cast<float>(kMaxFlight) *
+                  (1.0f - 0.3f * static_cast<float>(first_free) / static_cast<float>(kBlastReach));
+  const int vx = static_cast<int>(std::lround(s * static_cast<float>(dx) / d));
+  const int vy = static_cast<int>(std::lround(s * static_cast<float>(dy) / d));
+  for (int i = first_free - 1; i >= 0; --i) {
+    c.Swap(path[i][0], path[i][1], path[i + shove][0], path[i + shove][1]);
+    Cell& moved = c.At(path[i + shove][0], path[i + shove][1]);
+    if (c.P(moved).kind == Kind::kPowder && !moved.Burning()) Launch(moved, vx, vy);
+  }
+  for (int i = 0; i < shove; ++i) {
+    const int fx = path[i][0], fy = path[i][1];
+    if (c.At(fx, fy).material != 0) continue;
+    c.Spawn(fx, fy, c.t.fire);
+    c.T(fx, fy) = std::max(c.T(fx, fy), heat);
+  }
+}
+
+}  // namespace
+
 void Explode(StepContext& c, int x, int y) {
   const Props& p = c.P(c.At(x, y));
   const int r = p.blast;
   const float heat = p.burn_temperature;
   c.Spawn(x, y, c.t.fire);
   c.T(x, y) = std::max(c.T(x, y), heat);
+  // The flash, furthest first: it sets off the charge around it, kindles what burns and fills
+  // the air with flame. It heats only the air: it is over before a grain or a wall beside it
+  // warms through (sand beside a charge does not turn to glass).
   for (const auto& [dx, dy] : c.t.blasts[static_cast<size_t>(r)]) {
     const int nx = x + dx, ny = y + dy;
     Cell& n = c.At(nx, ny);
@@ -119,12 +180,15 @@ void Explode(StepContext& c, int x, int y) {
     const Props& np = c.P(n);
     const float dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
     const float near = 1.0f - dist / static_cast<float>(r + 1);
-    float& t = c.T(nx, ny);
-    t = std::max(t, heat * near);
+    if (np.airy) c.T(nx, ny) = std::max(c.T(nx, ny), heat * near);
     if (np.behavior == Behavior::kExplode) {
       if (!n.Burning()) Kindle(c, nx, ny);  // sets off its neighbours next step
-    } else if ((np.kind == Kind::kPowder || np.kind == Kind::kLiquid || np.kind == Kind::kGas) &&
-               !c.Moved(nx, ny)) {
+    } else if (np.kind == Kind::kPowder && !n.Burning() && !c.Moved(nx, ny)) {
+      // In the open, thrown into flight outward and a little upward, the nearest fastest.
+      const float s = static_cast<float>(kMaxFlight) * (0.4f + 0.6f * near);
+      Launch(n, static_cast<int>(std::lround(s * static_cast<float>(dx) / dist)),
+             static_cast<int>(std::lround(s * static_cast<float>(dy) / dist - s / 3.0f)));
+    } else if ((np.kind == Kind::kLiquid || np.kind == Kind::kGas) && !c.Moved(nx, ny)) {
       // Thrown outward along its ray, as far as the free cells beyond it let it, up to three
       // cells past the blast's edge (the furthest cells go first and make room).
       const int push = std::max(1, r + 3 - static_cast<int>(dist) - c.rng.Range(0, 1));
@@ -144,7 +208,13 @@ void Explode(StepContext& c, int x, int y) {
       Kindle(c, nx, ny);
     }
   }
-  c.Changed(x - r - 3, y - r - 3, x + r + 3, y + r + 3);
+  // The push, along a ray to each cell of the blast's rim.
+  for (const auto& [dx, dy] : c.t.blasts[static_cast<size_t>(r)]) {
+    const int d2 = dx * dx + dy * dy;
+    if (d2 <= (r - 1) * (r - 1) + (r - 1)) break;  // the rim comes first: the furthest
+    Push(c, x, y, dx, dy, std::sqrt(static_cast<float>(d2)), heat);
+  }
+  c.Changed(x - kBlastReach, y - kBlastReach, x + kBlastReach, y + kBlastReach);
 }
 
 }  // namespace sandfall::detail

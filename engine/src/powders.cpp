@@ -5,7 +5,8 @@
 // A grain that lands rolls on down the slope with the speed it hit with, so a pile poured from
 // a point spreads into a cone as it grows instead of rising as a spire.
 // A grain that cannot move takes part in its material's at-rest reactions (sand soaks where it
-// settles in water).
+// settles in water). A grain thrown by a blast flies on its own velocity until it hits
+// something.
 #include "step.h"
 
 namespace sandfall::detail {
@@ -50,9 +51,67 @@ bool Roll(StepContext& c, int& x, int& y, int speed) {
   return true;
 }
 
+/// Cells a velocity of `v` quarter cells per step (signed) moves on step `step`: over four
+/// steps they add up to v, as FallDistance() spreads a fall.
+int FlightCells(int v, uint64_t step) {
+  const int phase = static_cast<int>(step & 3);
+  return (((phase + 1) * v) >> 2) - ((phase * v) >> 2);  // >> floors negatives too
+}
+
+/// A grain in flight: gravity pulls it down a little every step, and it moves cell by cell
+/// along its velocity, no further on either axis than the reach allows. Once it flies
+/// straight down it is an ordinary falling grain again. Behind a grain in flight it waits,
+/// sharing its sideways speed with it; on anything else it lands, and rolls on with its speed.
+void Fly(StepContext& c, int x, int y) {
+  Cell& self = c.At(x, y);
+  const Props& p = c.P(self);
+  const int vx = FlightVx(self), vy = std::min(FlightVy(self) + kGravity, kMaxFlight);
+  if (vx == 0 && vy >= 0) {
+    Ground(self, std::min<int>(vy, p.terminal));
+    c.Awake(x, y);
+    return;
+  }
+  const int limit = c.Reach() - 1;
+  const int mx = std::clamp(FlightCells(vx, c.step), -limit, limit);
+  const int my = std::clamp(FlightCells(vy, c.step), -limit, limit);
+  const int n = std::max(std::abs(mx), std::abs(my));
+  int cx = x, cy = y;
+  Cell* blocker = nullptr;
+  for (int i = 1; i <= n; ++i) {
+    // Along the line, rounded to the nearest cell.
+    const int tx = x + (2 * mx * i + (mx < 0 ? -n : n)) / (2 * n);
+    const int ty = y + (2 * my * i + (my < 0 ? -n : n)) / (2 * n);
+    Cell& to = c.At(tx, ty);
+    if (to.material != 0 || (tx != cx && ty != cy && c.P(tx, cy).kind == Kind::kStatic &&
+                             c.P(cx, ty).kind == Kind::kStatic)) {
+      blocker = &to;
+      break;
+    }
+    c.Swap(cx, cy, tx, ty);
+    cx = tx, cy = ty;
+  }
+  Cell& grain = c.At(cx, cy);
+  c.Awake(cx, cy);
+  if (blocker == nullptr) {
+    Launch(grain, vx, vy);
+    return;
+  }
+  if (c.P(*blocker).kind == Kind::kPowder && Flying(*blocker)) {
+    Launch(grain, vx / 2, vy);  // they share their sideways speed
+    return;
+  }
+  grain.state =
+      static_cast<uint8_t>(vx > 0 ? grain.state | Cell::kRight : grain.state & ~Cell::kRight);
+  Ground(grain, std::min<int>(std::max(std::abs(vx), std::abs(vy)), p.terminal));
+}
+
 }  // namespace
 
 void UpdatePowder(StepContext& c, int x, int y) {
+  if (Flying(c.At(x, y))) {
+    Fly(c, x, y);
+    return;
+  }
   // The speed it comes with: Grounded and FallDown stop it, but a grain that lands rolls on.
   const int speed = c.At(x, y).Speed();
   if (!Grounded(c, x, y)) {

@@ -267,7 +267,9 @@ struct World::Impl {
       const uint8_t m = p->material;
       if (m == 0 || moved[x] != 0) continue;
       const Kind mover = t.mover[m];
-      const bool plain = mover != Kind::kEmpty && !p->Burning();
+      // (A powder's timer is 0 but for a grain in flight.)
+      const bool plain =
+          mover != Kind::kEmpty && !p->Burning() && (p->timer == 0 || mover == Kind::kLiquid);
       const uint8_t below = p[stride].material;
       const detail::Chance* sink = t.sink.data() + m * 256u;
       if (plain && below == 0) {

@@ -344,6 +344,38 @@ TEST(Materials, GunpowderExplodesAndThrowsWhatLiesOnIt) {
   EXPECT_LT(highest, top - 2) << "sand was thrown up";
 }
 
+TEST(Materials, BuriedGunpowderThrowsSandUp) {
+  // A charge under ten cells of sand: the blast blows its cover out, sand flies up out of the
+  // ground, and once it has come down there is a crater over the charge. The flash is too short
+  // to melt the sand beside it into glass, and not a grain is lost.
+  World w = Empty(200, 150);
+  Walls(w);
+  Fill(w, 1, 60, 198, 148, "sand");
+  Fill(w, 90, 72, 109, 81, "gunpowder");
+  const int64_t sand = Count(w, "sand");
+  w.SetTemperature(100, 77, 400.0f);
+  int most_in_the_air = 0;
+  for (int i = 0; i < 60; ++i) {
+    w.Step();
+    int in_the_air = 0;
+    for (int y = 1; y < 59; ++y)
+      for (int x = 1; x < 199; ++x) in_the_air += w.At(x, y).material == Id("sand");
+    most_in_the_air = std::max(most_in_the_air, in_the_air);
+  }
+  EXPECT_GT(most_in_the_air, 100) << "sand thrown up";
+  w.Step(600);
+  EXPECT_EQ(Count(w, "gunpowder"), 0);
+  EXPECT_EQ(Count(w, "glass"), 0) << "no glass from the flash";
+  EXPECT_EQ(Count(w, "sand"), sand);
+  auto surface = [&](int x) {
+    int y = 1;
+    while (y < 148 && w.At(x, y).material != Id("sand")) ++y;
+    return y;
+  };
+  EXPECT_GE(surface(100), 60 + 4) << "a crater over the charge";
+  EXPECT_LE(surface(20), 61) << "the ground away from it as it was";
+}
+
 TEST(Materials, MethaneRisesAndBurnsInAFlash) {
   World w = Empty(40, 40);
   Walls(w);

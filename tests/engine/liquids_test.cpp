@@ -66,6 +66,41 @@ TEST(Liquids, WaterAtRestStopsChanging) {
   EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
 }
 
+TEST(Liquids, APartlyFullTopRowLiesInRunsNotAFringe) {
+  // A pool whose top row is not full, once at rest: its cells lie together in runs (of three or
+  // more, or against a wall), not a frozen fringe of single cells and pairs; and it sleeps.
+  World w = Empty(200, 100);
+  Walls(w);
+  Fill(w, 1, 40, 198, 98, "water");
+  Brush brush;
+  brush.radius = 8;
+  w.Paint(100, 20, Id("water"), brush);
+  w.Step(1800);
+  EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
+  const int water = Id("water");
+  int runs = 0;
+  for (int y = 1; y < 99; ++y) {
+    if (w.At(100, y + 1).material != water) continue;  // the row above the full ones
+    int full = 0;
+    for (int x = 1; x < 199; ++x) full += w.At(x, y + 1).material == water;
+    if (full < 198) continue;
+    for (int x = 1; x < 199;) {
+      if (w.At(x, y).material != water) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end + 1 < 199 && w.At(end + 1, y).material == water) ++end;
+      ++runs;
+      const bool at_wall = x == 1 || end == 198;
+      EXPECT_TRUE(end - x + 1 >= 3 || at_wall) << "a run of " << end - x + 1 << " at x " << x;
+      x = end + 1;
+    }
+    break;
+  }
+  EXPECT_GT(runs, 0) << "the top row is partly full";
+}
+
 }  // namespace sandfall::test
 
 namespace sandfall::test {

@@ -76,6 +76,9 @@ static_assert(sizeof(Cell) == 4, "the hot cell stays at 4 bytes");
 //  - gas, fire: life ticks left; at zero the particle becomes its decay product.
 //  - any burning particle: burn ticks left; at zero it becomes its burn product.
 //  - source: the id of the material it pours (0 until something touches it).
+//  - powder, not burning: 0, or a grain thrown into flight (by a blast): then `timer` is its
+//    vertical velocity + 128 and its speed bits its horizontal velocity + 32, both in quarter
+//    cells per step, up negative, left negative.
 
 //-----------------------------------------------------------------------------
 // [SECTION] Materials
