@@ -150,8 +150,11 @@ describe('the page', () => {
 
     if (desktop) {
       const stats = JSON.parse(execFileSync(desktop, ['run', file, '--steps', '0', '--stats']));
-      const pageHash = await page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
-      assert.equal(stats.hash, pageHash);
+      // The HUD is redrawn every 200 ms: wait for the line drawn after the file was opened.
+      const hashOf = () => page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
+      await page.waitForFunction((h) => document.getElementById('hud').textContent.includes(h),
+                                 {timeout: 2000}, stats.hash).catch(() => {});
+      assert.equal(await hashOf(), stats.hash);
     }
   });
 
