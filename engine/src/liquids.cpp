@@ -38,14 +38,14 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   // A particle alone on the surface, or one of two, never settles: it slides along until it
   // is one of a run of three or more, or meets a wall, so a pool's top row, if it is not full,
   // lies in runs and not a frozen fringe of single cells.
-  bool alone = false;
-  if (c.P(x, y - 1).airy && (free[0] > 0 || free[1] > 0)) {
-    alone = free[0] > 0 && free[1] > 0;
+  bool wandering = self.Burning() || self.timer < p.settle_time;
+  if (!wandering && (free[0] > 0 || free[1] > 0) && c.P(x, y - 1).airy) {
+    wandering = free[0] > 0 && free[1] > 0;
     for (const int dx : {-1, 1})
-      alone = alone || (free[dx == pref ? 1 : 0] > 0 && c.At(x + dx, y).material == self.material &&
+      wandering =
+          wandering || (free[dx == pref ? 1 : 0] > 0 && c.At(x + dx, y).material == self.material &&
                         !c.t.stops_spread[c.At(x + 2 * dx, y).material] && c.P(x + dx, y - 1).airy);
   }
-  const bool wandering = self.Burning() || self.timer < p.settle_time || alone;
   int side = -1, distance = 0;
   if (drop[0] > 0 && (drop[1] == 0 || drop[0] <= drop[1])) {
     side = 0, distance = drop[0];
