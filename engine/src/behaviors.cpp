@@ -20,14 +20,14 @@ void UpdateSource(StepContext& c, int x, int y) {
   if (self.timer == 0) {
     for (const auto& d : kAround) {
       const Cell& n = c.At(x + d[0], y + d[1]);
-      if (n.material == 0 || !Pourable(c.P(n))) continue;
+      if (n.material == 0 || !Pourable(c.PropsOf(n))) continue;
       self.timer = n.material;
       c.Awake(x, y);
       return;
     }
     return;
   }
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   const uint8_t pours = self.timer;
   bool free = false;
   for (const auto& d : kAround) {
@@ -43,7 +43,7 @@ void UpdateDrain(StepContext& c, int x, int y) {
   for (const auto& d : kAround) {
     const int nx = x + d[0], ny = y + d[1];
     const Cell& n = c.At(nx, ny);
-    if (n.material == 0 || !Pourable(c.P(n))) continue;
+    if (n.material == 0 || !Pourable(c.PropsOf(n))) continue;
     c.Replace(nx, ny, Cell{});
   }
 }

@@ -9,7 +9,7 @@ void Ignite(StepContext& c, int x, int y) {
   for (const auto& d : kNeighbours) {
     const int nx = x + d[0], ny = y + d[1];
     const Cell& n = c.At(nx, ny);
-    const Props& np = c.P(n);
+    const Props& np = c.PropsOf(n);
     if (!np.flammable || n.Burning()) continue;
     if (!c.rng.Roll(np.flammability)) continue;
     Kindle(c, nx, ny);
@@ -27,7 +27,7 @@ void Extinguish(StepContext& c, int x, int y) {
 
 void Kindle(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   if (p.kind == Kind::kPowder && Flying(self)) Ground(self, 0);  // the timer counts the burn now
   self.state |= Cell::kBurning;
   self.timer = static_cast<uint8_t>(c.rng.Range(p.burn_min, p.burn_max));
@@ -38,7 +38,7 @@ namespace {
 
 /// Whether `cell` is a burning particle other than a flame: in reactions it counts as fire.
 bool Aflame(const StepContext& c, const Cell& cell) {
-  return cell.Burning() && cell.material != c.t.fire;
+  return cell.Burning() && cell.material != c.tables.fire;
 }
 
 /// The first of `list` that a neighbour of (x, y) takes part in, if its roll succeeds.
@@ -49,10 +49,10 @@ bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reactio
     const int nx = x + d[0], ny = y + d[1];
     Cell& n = c.At(nx, ny);
     const bool n_burning = Aflame(c, n);
-    const uint8_t b = n_burning ? c.t.fire : n.material;
+    const uint8_t b = n_burning ? c.tables.fire : n.material;
     for (const Reaction& r : list) {
       if (r.b != b) continue;
-      const float t = c.T(x, y);
+      const float t = c.Temperature(x, y);
       if (t < r.min_t || t > r.max_t) break;
       if (!c.rng.Roll(r.chance)) {
         c.Awake(x, y);
@@ -83,18 +83,18 @@ bool React(StepContext& c, int x, int y, bool burning, const std::vector<Reactio
 bool UpdateReactions(StepContext& c, int x, int y) {
   const Cell& self = c.At(x, y);
   const bool burning = Aflame(c, self);
-  const std::vector<Reaction>& list = c.t.reactions[burning ? c.t.fire : self.material];
+  const std::vector<Reaction>& list = c.tables.reactions[burning ? c.tables.fire : self.material];
   return !list.empty() && React(c, x, y, burning, list);
 }
 
 bool AtRest(StepContext& c, int x, int y) {
   const Cell& self = c.At(x, y);
-  const std::vector<Reaction>& list = c.t.at_rest[self.material];
+  const std::vector<Reaction>& list = c.tables.at_rest[self.material];
   if (list.empty() || self.Burning()) return false;
   // Most grains at rest lie among their own kind: look for a partner before drawing anything.
   for (const auto& d : kNeighbours) {
     const Cell& n = c.At(x + d[0], y + d[1]);
-    const uint8_t b = Aflame(c, n) ? c.t.fire : n.material;
+    const uint8_t b = Aflame(c, n) ? c.tables.fire : n.material;
     for (const Reaction& r : list)
       if (r.b == b) return React(c, x, y, false, list);
   }
@@ -103,7 +103,7 @@ bool AtRest(StepContext& c, int x, int y) {
 
 /// Burning gives off heat: the cell is kept at least at its burning temperature.
 static void KeepHot(StepContext& c, int x, int y, const Props& p) {
-  float& t = c.T(x, y);
+  float& t = c.Temperature(x, y);
   if (t < p.burn_temperature) {
     t = p.burn_temperature;
     c.Changed(x, y, x, y);
@@ -112,12 +112,12 @@ static void KeepHot(StepContext& c, int x, int y, const Props& p) {
 
 bool UpdateBurning(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   c.Awake(x, y);
   KeepHot(c, x, y, p);
   // Fire needs air: a particle buried in others, or under water, is smothered.
   bool air = false;
-  for (const auto& d : kNeighbours) air = air || c.P(x + d[0], y + d[1]).airy;
+  for (const auto& d : kNeighbours) air = air || c.PropsAt(x + d[0], y + d[1]).airy;
   if (!air && c.rng.Roll(ToChance(kSmother))) {
     Extinguish(c, x, y);
     return false;
@@ -125,7 +125,7 @@ bool UpdateBurning(StepContext& c, int x, int y) {
   if (c.rng.Roll(p.burn_tick)) {
     if (self.timer <= 1) {
       // Burnt out: what is left, or a last flame where the rest went up as gas.
-      c.Become(x, y, c.rng.Roll(p.burn_yield) ? p.burns_into : c.t.fire);
+      c.Become(x, y, c.rng.Roll(p.burn_yield) ? p.burns_into : c.tables.fire);
       return true;
     }
     --self.timer;
@@ -138,7 +138,7 @@ bool UpdateBurning(StepContext& c, int x, int y) {
     const int spots[3][2] = {{x + dx, y - 1}, {x + side, y}, {x - side, y}};
     for (const auto& s : spots) {
       if (c.At(s[0], s[1]).material != 0) continue;
-      c.Spawn(s[0], s[1], c.t.fire);
+      c.Spawn(s[0], s[1], c.tables.fire);
       break;
     }
   }
@@ -158,9 +158,10 @@ bool Lick(StepContext& c, int x, int y) {
   bool moved = false, held = false;
   for (int s = 0; s < kFlameRise; ++s) {
     const int dx = s == 0 ? waver : 0;
-    const Chance chance = c.t.Rise(c.At(x, y).material, c.At(x + dx, y - 1).material);
+    const Chance chance = c.tables.Rise(c.At(x, y).material, c.At(x + dx, y - 1).material);
     if (chance == kNever) break;
-    if (dx != 0 && c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y - 1).kind == Kind::kStatic)
+    if (dx != 0 && c.PropsAt(x + dx, y).kind == Kind::kStatic &&
+        c.PropsAt(x, y - 1).kind == Kind::kStatic)
       break;
     if (!c.rng.Roll(chance)) {
       held = true;
@@ -177,7 +178,7 @@ bool Lick(StepContext& c, int x, int y) {
 
 void UpdateFire(StepContext& c, int x, int y) {
   if (AgeAndExpire(c, x, y)) return;
-  KeepHot(c, x, y, c.P(x, y));
+  KeepHot(c, x, y, c.PropsAt(x, y));
   Ignite(c, x, y);
   if (UpdateReactions(c, x, y)) return;
   if (!Lick(c, x, y)) Buoyant(c, x, y);  // blocked above: it flickers aside

@@ -6,7 +6,7 @@ namespace sandfall::detail {
 
 bool AgeAndExpire(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   if (p.life_max == 0) return false;
   c.Awake(x, y);
   if (!c.rng.Roll(p.life_tick)) return false;
@@ -25,10 +25,11 @@ bool Buoyant(StepContext& c, int x, int y) {
   const int dx = c.rng.Range(-1, 1);
   for (int dy : {-1, 1}) {
     const Cell& target = c.At(x + dx, y + dy);
-    const Chance chance = dy < 0 ? c.t.Rise(self.material, target.material)
-                                 : c.t.Sink(self.material, target.material);
+    const Chance chance = dy < 0 ? c.tables.Rise(self.material, target.material)
+                                 : c.tables.Sink(self.material, target.material);
     if (chance == kNever) continue;
-    if (dx != 0 && c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + dy).kind == Kind::kStatic)
+    if (dx != 0 && c.PropsAt(x + dx, y).kind == Kind::kStatic &&
+        c.PropsAt(x, y + dy).kind == Kind::kStatic)
       continue;
     if (!c.rng.Roll(chance)) {
       held = true;
@@ -45,7 +46,7 @@ void UpdateGas(StepContext& c, int x, int y) {
   if (AgeAndExpire(c, x, y)) return;
   if (Buoyant(c, x, y)) return;
   // Drift sideways into free cells.
-  const Props& p = c.P(c.At(x, y));
+  const Props& p = c.PropsAt(x, y);
   if (p.dispersion == 0) return;
   const int dx = c.rng.Bit() ? 1 : -1;
   const int want = c.rng.Range(1, p.dispersion);

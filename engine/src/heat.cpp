@@ -15,16 +15,16 @@ namespace {
 
 /// Evens out the temperatures of (ax, ay) and (bx, by) by their conductance; true if it did.
 inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
-  float& ta = c.T(ax, ay);
-  float& tb = c.T(bx, by);
+  float& ta = c.Temperature(ax, ay);
+  float& tb = c.Temperature(bx, by);
   const float d = ta - tb;
   if (d == 0.0f) return false;
   const size_t k = c.At(ax, ay).material * 256u + c.At(bx, by).material;
-  const float wa = c.t.heat_a[k], wb = c.t.heat_b[k];
+  const float wa = c.tables.heat_a[k], wb = c.tables.heat_b[k];
   if (std::abs(d) * (wa + wb) < kHeatQuantum) return false;
   // A heater or cooler holds its temperature whatever it gives or takes.
-  if (!c.t.props[c.At(ax, ay).material].holds) ta -= d * wa;
-  if (!c.t.props[c.At(bx, by).material].holds) tb += d * wb;
+  if (!c.tables.props[c.At(ax, ay).material].holds) ta -= d * wa;
+  if (!c.tables.props[c.At(bx, by).material].holds) tb += d * wb;
   c.Changed(ax, ay, bx, by);
   return true;
 }
@@ -33,8 +33,8 @@ inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
 
 bool HeatRules(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
-  float& t = c.T(x, y);
+  const Props& p = c.PropsOf(self);
+  float& t = c.Temperature(x, y);
   // Each change draws from the cell's own stream: it may happen while another cell is updated.
   if (t >= p.hot_at) {
     c.BeginHeat(x, y);
@@ -46,7 +46,7 @@ bool HeatRules(StepContext& c, int x, int y) {
         const auto& d = kNeighbours[(start + i) & 3];
         const int ex = x + d[0], ey = y + d[1];
         if (c.At(ex, ey).material != 0) continue;
-        c.T(ex, ey) = t - p.hot_latent;
+        c.Temperature(ex, ey) = t - p.hot_latent;
         c.Become(ex, ey, p.hot_emits);
         break;
       }
@@ -67,7 +67,7 @@ bool HeatRules(StepContext& c, int x, int y) {
     // What explodes carries what it burns with.
     bool air = p.kind == Kind::kGas || p.behavior == Behavior::kExplode;
     for (const auto& d : kNeighbours) {
-      const Props& n = c.P(x + d[0], y + d[1]);
+      const Props& n = c.PropsAt(x + d[0], y + d[1]);
       air = air || n.kind == Kind::kEmpty || n.kind == Kind::kFire;
     }
     if (!air) return false;
@@ -79,9 +79,9 @@ bool HeatRules(StepContext& c, int x, int y) {
 
 void UpdateHeat(StepContext& c, int x, int y) {
   const uint8_t m = c.At(x, y).material;
-  float& t = c.T(x, y);
-  if (!c.t.HeatCalm(m, t)) {
-    const Props& p = c.t.props[m];
+  float& t = c.Temperature(x, y);
+  if (!c.tables.HeatCalm(m, t)) {
+    const Props& p = c.tables.props[m];
     if (p.holds) {
       t = p.temperature;
       c.Changed(x, y, x, y);
@@ -130,7 +130,7 @@ void Push(StepContext& c, int x, int y, int dx, int dy, float d, float heat) {
     const int py = y + static_cast<int>(std::lround(static_cast<float>(dy * k) / d));
     if (n > 0 && path[n - 1][0] == px && path[n - 1][1] == py) continue;
     const Cell& cell = c.At(px, py);
-    const Props& cp = c.P(cell);
+    const Props& cp = c.PropsOf(cell);
     if (first_free < 0) {
       if (cell.material == kEdge || cp.kind == Kind::kStatic) return;
       if (cp.airy) {
@@ -152,35 +152,35 @@ void Push(StepContext& c, int x, int y, int dx, int dy, float d, float heat) {
   for (int i = first_free - 1; i >= 0; --i) {
     c.Swap(path[i][0], path[i][1], path[i + shove][0], path[i + shove][1]);
     Cell& moved = c.At(path[i + shove][0], path[i + shove][1]);
-    if (c.P(moved).kind == Kind::kPowder && !moved.Burning()) Launch(moved, vx, vy);
+    if (c.PropsOf(moved).kind == Kind::kPowder && !moved.Burning()) Launch(moved, vx, vy);
   }
   for (int i = 0; i < shove; ++i) {
     const int fx = path[i][0], fy = path[i][1];
     if (c.At(fx, fy).material != 0) continue;
-    c.Spawn(fx, fy, c.t.fire);
-    c.T(fx, fy) = std::max(c.T(fx, fy), heat);
+    c.Spawn(fx, fy, c.tables.fire);
+    c.Temperature(fx, fy) = std::max(c.Temperature(fx, fy), heat);
   }
 }
 
 }  // namespace
 
 void Explode(StepContext& c, int x, int y) {
-  const Props& p = c.P(c.At(x, y));
+  const Props& p = c.PropsAt(x, y);
   const int r = p.blast;
   const float heat = p.burn_temperature;
-  c.Spawn(x, y, c.t.fire);
-  c.T(x, y) = std::max(c.T(x, y), heat);
+  c.Spawn(x, y, c.tables.fire);
+  c.Temperature(x, y) = std::max(c.Temperature(x, y), heat);
   // The flash, furthest first: it sets off the charge around it, kindles what burns and fills
   // the air with flame. It heats only the air: it is over before a grain or a wall beside it
   // warms through (sand beside a charge does not turn to glass).
-  for (const auto& [dx, dy] : c.t.blasts[static_cast<size_t>(r)]) {
+  for (const auto& [dx, dy] : c.tables.blasts[static_cast<size_t>(r)]) {
     const int nx = x + dx, ny = y + dy;
     Cell& n = c.At(nx, ny);
     if (n.material == kEdge) continue;
-    const Props& np = c.P(n);
+    const Props& np = c.PropsOf(n);
     const float dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
     const float near = 1.0f - dist / static_cast<float>(r + 1);
-    if (np.airy) c.T(nx, ny) = std::max(c.T(nx, ny), heat * near);
+    if (np.airy) c.Temperature(nx, ny) = std::max(c.Temperature(nx, ny), heat * near);
     if (np.behavior == Behavior::kExplode) {
       if (!n.Burning()) Kindle(c, nx, ny);  // sets off its neighbours next step
     } else if (np.kind == Kind::kPowder && !n.Burning() && !c.Moved(nx, ny)) {
@@ -202,14 +202,14 @@ void Explode(StepContext& c, int x, int y) {
       }
       if (tx >= 0) c.Swap(nx, ny, tx, ty);
     } else if (n.material == 0 && dist < 0.7f * static_cast<float>(r) && c.rng.Bit()) {
-      c.Spawn(nx, ny, c.t.fire);
-      c.T(nx, ny) = std::max(c.T(nx, ny), heat * near);
+      c.Spawn(nx, ny, c.tables.fire);
+      c.Temperature(nx, ny) = std::max(c.Temperature(nx, ny), heat * near);
     } else if (np.flammable && !n.Burning()) {
       Kindle(c, nx, ny);
     }
   }
   // The push, along a ray to each cell of the blast's rim.
-  for (const auto& [dx, dy] : c.t.blasts[static_cast<size_t>(r)]) {
+  for (const auto& [dx, dy] : c.tables.blasts[static_cast<size_t>(r)]) {
     const int d2 = dx * dx + dy * dy;
     if (d2 <= (r - 1) * (r - 1) + (r - 1)) break;  // the rim comes first: the furthest
     Push(c, x, y, dx, dy, std::sqrt(static_cast<float>(d2)), heat);

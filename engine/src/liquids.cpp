@@ -27,7 +27,7 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
     const int dx = i == 0 ? pref : -pref;
     for (int k = 1; k <= p.dispersion; ++k) {
       const Cell& side = c.At(x + dx * k, y);
-      if (c.t.stops_spread[side.material]) break;
+      if (c.tables.stops_spread[side.material]) break;
       free[i] = k;
       if (c.At(x + dx * k, y + 1).material == 0) {
         drop[i] = k;
@@ -39,12 +39,13 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   // is one of a run of three or more, or meets a wall, so a pool's top row, if it is not full,
   // lies in runs and not a frozen fringe of single cells.
   bool wandering = self.Burning() || self.timer < p.settle_time;
-  if (!wandering && (free[0] > 0 || free[1] > 0) && c.P(x, y - 1).airy) {
+  if (!wandering && (free[0] > 0 || free[1] > 0) && c.PropsAt(x, y - 1).airy) {
     wandering = free[0] > 0 && free[1] > 0;
     for (const int dx : {-1, 1})
       wandering =
-          wandering || (free[dx == pref ? 1 : 0] > 0 && c.At(x + dx, y).material == self.material &&
-                        !c.t.stops_spread[c.At(x + 2 * dx, y).material] && c.P(x + dx, y - 1).airy);
+          wandering ||
+          (free[dx == pref ? 1 : 0] > 0 && c.At(x + dx, y).material == self.material &&
+           !c.tables.stops_spread[c.At(x + 2 * dx, y).material] && c.PropsAt(x + dx, y - 1).airy);
   }
   int side = -1, distance = 0;
   if (drop[0] > 0 && (drop[1] == 0 || drop[0] <= drop[1])) {
@@ -121,7 +122,7 @@ void UpdateLiquid(StepContext& c, int x, int y) {
     if (FallOrSlide(c, x, y)) return;
   }
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   if (Spread(c, x, y, self, p)) return;
   // At rest here.
   if (p.cure_time > 0 && !self.Burning() && self.timer >= p.cure_time) {

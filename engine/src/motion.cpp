@@ -12,10 +12,10 @@ Fall FallDown(StepContext& c, int& x, int& y) {
       c.Awake(x, y);
     }
     // Sinking into a lighter fluid: one cell, with a chance, and the fluid's drag stops it.
-    Chance chance = c.t.Sink(self.material, below.material);
+    Chance chance = c.tables.Sink(self.material, below.material);
     if (chance == kNever) return Fall::kBlocked;
-    const std::ptrdiff_t i = c.grid_.I(x, y);
-    if (!SinkInto(c.rng, chance, &self, c.grid_.temp + i, c.grid_.moved0 + i, c.grid_.stride)) {
+    const std::ptrdiff_t i = c.grid.Index(x, y);
+    if (!SinkInto(c.rng, chance, &self, c.grid.temp + i, c.grid.moved0 + i, c.grid.stride)) {
       c.Awake(x, y);
       return Fall::kHeld;
     }
@@ -31,13 +31,14 @@ Fall SlideDiagonal(StepContext& c, int& x, int& y) {
   Cell& self = c.At(x, y);
   const int first = c.rng.Bit() ? 1 : -1;
   bool held = false;
-  const Chance slide = c.P(self).slide;
+  const Chance slide = c.PropsOf(self).slide;
   for (int dx : {first, -first}) {
     const Cell& target = c.At(x + dx, y + 1);
-    Chance chance = c.t.Sink(self.material, target.material);
+    Chance chance = c.tables.Sink(self.material, target.material);
     if (chance == kNever) continue;
     // Never squeeze between two walls touching at a corner.
-    if (c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + 1).kind == Kind::kStatic) continue;
+    if (c.PropsAt(x + dx, y).kind == Kind::kStatic && c.PropsAt(x, y + 1).kind == Kind::kStatic)
+      continue;
     if (!c.rng.Roll(chance) || !c.rng.Roll(slide)) {
       held = true;
       continue;

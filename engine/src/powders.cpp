@@ -16,7 +16,7 @@ namespace {
 /// does not squeeze between two solids that meet at a corner.
 bool OpenDiagonal(StepContext& c, int x, int y, int dx) {
   return c.At(x + dx, y + 1).material == 0 &&
-         !(c.P(x + dx, y).kind == Kind::kStatic && c.P(x, y + 1).kind == Kind::kStatic);
+         !(c.PropsAt(x + dx, y).kind == Kind::kStatic && c.PropsAt(x, y + 1).kind == Kind::kStatic);
 }
 
 /// A grain that landed with `speed` (quarter cells per step) rolls on down the slope under it:
@@ -64,7 +64,7 @@ int FlightCells(int v, uint64_t step) {
 /// sharing its sideways speed with it; on anything else it lands, and rolls on with its speed.
 void Fly(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   const int vx = FlightVx(self), vy = std::min(FlightVy(self) + kGravity, kMaxFlight);
   if (vx == 0 && vy >= 0) {
     Ground(self, std::min<int>(vy, p.terminal));
@@ -82,8 +82,8 @@ void Fly(StepContext& c, int x, int y) {
     const int tx = x + (2 * mx * i + (mx < 0 ? -n : n)) / (2 * n);
     const int ty = y + (2 * my * i + (my < 0 ? -n : n)) / (2 * n);
     Cell& to = c.At(tx, ty);
-    if (to.material != 0 || (tx != cx && ty != cy && c.P(tx, cy).kind == Kind::kStatic &&
-                             c.P(cx, ty).kind == Kind::kStatic)) {
+    if (to.material != 0 || (tx != cx && ty != cy && c.PropsAt(tx, cy).kind == Kind::kStatic &&
+                             c.PropsAt(cx, ty).kind == Kind::kStatic)) {
       blocker = &to;
       break;
     }
@@ -96,7 +96,7 @@ void Fly(StepContext& c, int x, int y) {
     Launch(grain, vx, vy);
     return;
   }
-  if (c.P(*blocker).kind == Kind::kPowder && Flying(*blocker)) {
+  if (c.PropsOf(*blocker).kind == Kind::kPowder && Flying(*blocker)) {
     Launch(grain, vx / 2, vy);  // they share their sideways speed
     return;
   }
@@ -121,7 +121,7 @@ void UpdatePowder(StepContext& c, int x, int y) {
     return;
   }
   Cell& self = c.At(x, y);
-  const Props& p = c.P(self);
+  const Props& p = c.PropsOf(self);
   // Which grains are round is fixed per particle, by its shade.
   if (!RoundGrain(self, p)) {
     AtRest(c, x, y);

@@ -73,11 +73,11 @@ struct Grid {
   std::vector<Chunk> chunks;
 
   /// Where cell (x, y) is in each of the arrays, from cell (0, 0).
-  std::ptrdiff_t I(int x, int y) const { return static_cast<std::ptrdiff_t>(y) * stride + x; }
+  std::ptrdiff_t Index(int x, int y) const { return static_cast<std::ptrdiff_t>(y) * stride + x; }
   Cell& At(int x, int y) { return origin[y * stride + x]; }
   const Cell& At(int x, int y) const { return origin[y * stride + x]; }
-  float& T(int x, int y) { return temp[y * stride + x]; }
-  const float& T(int x, int y) const { return temp[y * stride + x]; }
+  float& Temperature(int x, int y) { return temp[y * stride + x]; }
+  const float& Temperature(int x, int y) const { return temp[y * stride + x]; }
   Chunk& ChunkAt(int cx, int cy) { return chunks[static_cast<size_t>(cy * cw + cx)]; }
 };
 
@@ -162,8 +162,8 @@ class StepContext {
  public:
   StepContext(Grid& grid, const Tables& tables, uint64_t step, uint64_t step_key, int slot, int lo,
               int hi)
-      : grid_(grid),
-        t(tables),
+      : grid(grid),
+        tables(tables),
         step(step),
         lo(lo),
         hi(hi),
@@ -172,8 +172,8 @@ class StepContext {
         slot_(slot),
         reach_(tables.reach) {}
 
-  Grid& grid_;
-  const Tables& t;
+  Grid& grid;
+  const Tables& tables;
   const uint64_t step;
   const int lo, hi;  // the stripe's columns, inclusive
   CellRandom rng;
@@ -184,27 +184,27 @@ class StepContext {
   Rect band, work, changed, awake;
 
   // -- cells --------------------------------------------------------------------------------
-  Cell& At(int x, int y) { return grid_.At(x, y); }
-  float& T(int x, int y) { return grid_.T(x, y); }
-  const Props& P(const Cell& c) const { return t.props[c.material]; }
-  const Props& P(int x, int y) { return t.props[At(x, y).material]; }
+  Cell& At(int x, int y) { return grid.At(x, y); }
+  float& Temperature(int x, int y) { return grid.Temperature(x, y); }
+  const Props& PropsOf(const Cell& c) const { return tables.props[c.material]; }
+  const Props& PropsAt(int x, int y) { return tables.props[At(x, y).material]; }
 
-  bool Moved(int x, int y) const { return grid_.moved0[grid_.I(x, y)] != 0; }
-  void SetMoved(int x, int y) { grid_.moved0[grid_.I(x, y)] = 1; }
+  bool Moved(int x, int y) const { return grid.moved0[grid.Index(x, y)] != 0; }
+  void SetMoved(int x, int y) { grid.moved0[grid.Index(x, y)] = 1; }
 
   /// Starts the update of cell (x, y): keys its random stream.
   void Begin(int x, int y) {
-    rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid_.w + x) * 0xd1b54a32d192ed03ULL));
+    rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid.w + x) * 0xd1b54a32d192ed03ULL));
   }
   /// Keys the random stream of what heat does to cell (x, y), apart from its motion's.
   void BeginHeat(int x, int y) {
-    rng.Reset(~step_key_ ^ (static_cast<uint64_t>(y * grid_.w + x) * 0x9e3779b97f4a7c15ULL));
+    rng.Reset(~step_key_ ^ (static_cast<uint64_t>(y * grid.w + x) * 0x9e3779b97f4a7c15ULL));
   }
 
   /// A new particle of `material` with a random shade, life and direction. Empty is all zero.
   Cell Fresh(int material) {
     if (material == 0) return Cell{};
-    const Props& p = t.props[static_cast<size_t>(material)];
+    const Props& p = tables.props[static_cast<size_t>(material)];
     Cell c;
     c.material = static_cast<uint8_t>(material);
     c.shade = static_cast<uint8_t>(rng.Bits16());
@@ -216,17 +216,17 @@ class StepContext {
   // -- changes ------------------------------------------------------------------------------
   /// Exchanges cells (x, y) and (nx, ny), with their temperatures; both count as moved.
   [[gnu::always_inline]] void Swap(int x, int y, int nx, int ny) {
-    const std::ptrdiff_t i = grid_.I(x, y), j = grid_.I(nx, ny);
-    std::swap(grid_.origin[i], grid_.origin[j]);
-    SwapTemperatures(grid_.temp + i, grid_.temp + j);
-    grid_.moved0[i] = grid_.moved0[j] = 1;
+    const std::ptrdiff_t i = grid.Index(x, y), j = grid.Index(nx, ny);
+    std::swap(grid.origin[i], grid.origin[j]);
+    SwapTemperatures(grid.temp + i, grid.temp + j);
+    grid.moved0[i] = grid.moved0[j] = 1;
     Changed(std::min(x, nx), std::min(y, ny), std::max(x, nx), std::max(y, ny));
   }
   /// Puts a new particle of `material` at (x, y), at the material's own temperature (a
   /// flame, a poured particle): it waits for the next step.
   void Spawn(int x, int y, int material) {
     Replace(x, y, Fresh(material));
-    T(x, y) = t.props[static_cast<size_t>(material)].temperature;
+    Temperature(x, y) = tables.props[static_cast<size_t>(material)].temperature;
   }
   /// Turns the particle at (x, y) into a new one of `material` (a change of phase, a reaction,
   /// burning out), keeping its temperature if the new material can have it, else taking the
@@ -234,8 +234,8 @@ class StepContext {
   /// changes back at once. It waits for the next step.
   void Become(int x, int y, int material) {
     Replace(x, y, Fresh(material));
-    const Props& p = t.props[static_cast<size_t>(material)];
-    float& temp = T(x, y);
+    const Props& p = tables.props[static_cast<size_t>(material)];
+    float& temp = Temperature(x, y);
     if (temp >= p.hot_at || temp <= p.cold_at || (p.flammable && temp >= p.ignites_at))
       temp = p.temperature;
   }
@@ -294,11 +294,11 @@ class StepContext {
   /// Adds the box, clipped to the world, to the marks of every chunk it touches.
   void Mark(int parity, int bx0, int by0, int bx1, int by1) {
     bx0 = std::max(bx0, 0), by0 = std::max(by0, 0);
-    bx1 = std::min(bx1, grid_.w - 1), by1 = std::min(by1, grid_.h - 1);
+    bx1 = std::min(bx1, grid.w - 1), by1 = std::min(by1, grid.h - 1);
     if (bx0 > bx1 || by0 > by1) return;
     for (int cy = by0 >> 6; cy <= (by1 >> 6); ++cy) {
       for (int cx = bx0 >> 6; cx <= (bx1 >> 6); ++cx) {
-        Chunk& k = grid_.ChunkAt(cx, cy);
+        Chunk& k = grid.ChunkAt(cx, cy);
         k.pending[parity][slot_].Add(std::max(bx0, k.x0), std::max(by0, k.y0), std::min(bx1, k.x1),
                                      std::min(by1, k.y1));
       }
@@ -348,7 +348,7 @@ bool Buoyant(StepContext& c, int x, int y);
 /// pile or a pool, and cheap: it draws no random numbers. Stops the particle if it was moving.
 inline bool Grounded(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
-  const Chance* sink = c.t.sink.data() + self.material * 256u;
+  const Chance* sink = c.tables.sink.data() + self.material * 256u;
   const Cell* below = &c.At(x, y + 1);
   static_assert(kNever == 0);
   if ((sink[below[0].material] | sink[below[-1].material] | sink[below[1].material]) != kNever)
@@ -430,10 +430,10 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
 
 /// Falls from (x, y) into the empty cell below (FallInto); y is updated to where it is now.
 [[gnu::always_inline]] inline void FreeFall(StepContext& c, int x, int& y) {
-  const std::ptrdiff_t i = c.grid_.I(x, y);
-  Cell* p = c.grid_.origin + i;
-  const int k = FallInto(p, c.grid_.temp + i, c.grid_.moved0 + i, c.grid_.stride,
-                         c.fall_distance[p->Speed()], c.P(*p).terminal);
+  const std::ptrdiff_t i = c.grid.Index(x, y);
+  Cell* p = c.grid.origin + i;
+  const int k = FallInto(p, c.grid.temp + i, c.grid.moved0 + i, c.grid.stride,
+                         c.fall_distance[p->Speed()], c.PropsOf(*p).terminal);
   c.Changed(x, y, x, y + k);
   y += k;
 }
@@ -456,7 +456,7 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
   };
   wake(gap[-1]);
   wake(gap[1]);
-  wake(gap[-c.grid_.stride]);
+  wake(gap[-c.grid.stride]);
 }
 inline void WakeAround(StepContext& c, int x, int y, uint8_t material, int calm) {
   WakeAround(c, &c.At(x, y), material, calm);

@@ -52,7 +52,7 @@ struct World::Impl {
     for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
     g.heat.assign(g.storage.size(), 0.0f);
     g.temp = g.heat.data() + (g.origin - g.storage.data());
-    for (int y = 0; y < g.h; ++y) std::fill_n(&g.T(0, y), g.w, AirTemperature());
+    for (int y = 0; y < g.h; ++y) std::fill_n(&g.Temperature(0, y), g.w, AirTemperature());
     g.moved.assign(g.storage.size(), 0);
     g.moved0 = g.moved.data() + (g.origin - g.storage.data());
     g.cw = (g.w + kChunkSize - 1) / kChunkSize;
@@ -96,7 +96,7 @@ struct World::Impl {
   /// inlined, nor is UpdateMover: the row loop keeps its own state in registers around them.)
   [[gnu::noinline]] static void UpdateCell(StepContext& c, int x, int y) {
     const Cell& self = c.At(x, y);
-    const detail::Props& p = c.P(self);
+    const detail::Props& p = c.PropsOf(self);
     if (p.kind == Kind::kStatic && !p.reactive && !self.Burning() &&
         p.behavior == detail::Behavior::kNone)
       return;
@@ -156,13 +156,13 @@ struct World::Impl {
   /// wandering (UpdateLiquid, Spread), and a rough grain of a powder with no at-rest reactions
   /// only stops (UpdatePowder): neither draws a random number.
   [[gnu::always_inline]] static bool QuietRest(StepContext& c, Cell* p, int x, int y, Kind mover) {
-    const detail::Props& props = c.t.props[p->material];
+    const detail::Props& props = c.tables.props[p->material];
     if (mover == Kind::kLiquid) {
       if (props.cure_time != 0) return false;
       if (props.dispersion != 0 &&
-          !(c.t.stops_spread[p[-1].material] & c.t.stops_spread[p[1].material]))
+          !(c.tables.stops_spread[p[-1].material] & c.tables.stops_spread[p[1].material]))
         return false;
-    } else if (detail::RoundGrain(*p, props) || !c.t.at_rest[p->material].empty() ||
+    } else if (detail::RoundGrain(*p, props) || !c.tables.at_rest[p->material].empty() ||
                p->Speed() != 0) {
       return false;  // it may slip, soak, or roll on with the speed it landed with
     }
@@ -237,11 +237,11 @@ struct World::Impl {
   template <int kDir>
   int UpdateRow(StepContext& c, int y, int bx0, int bx1) {
     detail::Grid& g = grid;
-    const detail::Tables& t = c.t;
+    const detail::Tables& t = c.tables;
     const std::ptrdiff_t stride = g.stride;
     Cell* const row = &g.At(0, y);
-    float* const temp = &g.T(0, y);
-    uint8_t* const moved = &g.moved0[g.I(0, y)];
+    float* const temp = &g.Temperature(0, y);
+    uint8_t* const moved = &g.moved0[g.Index(0, y)];
     const int reach = c.Reach();
     const Rect band = c.band;
     // A fall from here reaches nothing outside the band.
@@ -335,8 +335,8 @@ struct World::Impl {
     for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
       const Rect b = c.Bounds();
       const Cell* row = &grid.At(0, y);
-      const float* temp = &grid.T(0, y);
-      const float* below = &grid.T(0, y + 1);
+      const float* temp = &grid.Temperature(0, y);
+      const float* below = &grid.Temperature(0, y + 1);
       int end = c.RightEnd(b.x1);
       for (int x = b.x0; x <= end; ++x) {
         const float here = temp[x];
@@ -480,7 +480,7 @@ struct World::Impl {
     if (b1 < b0) return;
     const int y1 = std::min(grid.h, (cy + 1) * kChunkSize);
     for (int y = cy * kChunkSize; y < y1; ++y)
-      std::memset(&grid.moved0[grid.I(b0, y)], 0, static_cast<size_t>(b1 - b0 + 1));
+      std::memset(&grid.moved0[grid.Index(b0, y)], 0, static_cast<size_t>(b1 - b0 + 1));
   }
 
   /// Paints `material` on the cells of the box where `inside` holds, as the brush allows.
@@ -550,7 +550,7 @@ void World::Set(int x, int y, int material) {
   if (!Inside(x, y) || material < 0 || material >= Materials().Size()) return;
   // Keyed by position and a counter of edits, so the same edits give the same cells.
   SetCell(x, y, impl_->FreshOutside(x, y, material, ~impl_->paints));
-  impl_->grid.T(x, y) = impl_->tables().props[static_cast<size_t>(material)].temperature;
+  impl_->grid.Temperature(x, y) = impl_->tables().props[static_cast<size_t>(material)].temperature;
   ++impl_->paints;
 }
 
@@ -566,12 +566,12 @@ TemperatureView World::Temperatures() const {
 }
 
 float World::Temperature(int x, int y) const {
-  return impl_->grid.T(x, y);
+  return impl_->grid.Temperature(x, y);
 }
 
 void World::SetTemperature(int x, int y, float celsius) {
   if (!Inside(x, y) || std::isnan(celsius)) return;
-  impl_->grid.T(x, y) = std::clamp(celsius, kMinTemperature, kMaxTemperature);
+  impl_->grid.Temperature(x, y) = std::clamp(celsius, kMinTemperature, kMaxTemperature);
   impl_->MarkOutside(x, y, x, y);
 }
 
@@ -586,7 +586,7 @@ int64_t World::Heat(int cx, int cy, float degrees, const Brush& brush) {
     for (int x = x0; x <= x1; ++x) {
       const int dx = x - cx, dy = y - cy;
       if (!brush.square && dx * dx + dy * dy > r * r + r) continue;
-      float& t = g.T(x, y);
+      float& t = g.Temperature(x, y);
       const float to = std::clamp(t + degrees, kMinTemperature, kMaxTemperature);
       if (to == t) continue;
       t = to;
@@ -605,7 +605,7 @@ void World::RestoreTemperatures(std::span<const float> celsius) {
   for (int y = 0; y < g.h; ++y)
     for (int x = 0; x < g.w; ++x) {
       const float t = celsius[static_cast<size_t>(y) * g.w + x];
-      g.T(x, y) =
+      g.Temperature(x, y) =
           std::isnan(t) ? impl_->AirTemperature() : std::clamp(t, kMinTemperature, kMaxTemperature);
     }
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
@@ -617,7 +617,7 @@ double World::TotalHeat() const {
   double sum = 0.0;
   for (int y = 0; y < g.h; ++y) {
     const Cell* row = &g.At(0, y);
-    const float* temp = &g.T(0, y);
+    const float* temp = &g.Temperature(0, y);
     for (int x = 0; x < g.w; ++x)
       sum += static_cast<double>(t.props[row[x].material].capacity) * temp[x];
   }
@@ -695,7 +695,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
         if (!r.Roll(keep)) continue;
       }
       cell = FreshOutside(x, y, material, salt);
-      grid.T(x, y) = tables().props[static_cast<size_t>(material)].temperature;
+      grid.Temperature(x, y) = tables().props[static_cast<size_t>(material)].temperature;
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);
@@ -852,7 +852,7 @@ uint64_t World::Edits() const {
 void World::Clear() {
   detail::Grid& g = impl_->grid;
   for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
-  for (int y = 0; y < g.h; ++y) std::fill_n(&g.T(0, y), g.w, impl_->AirTemperature());
+  for (int y = 0; y < g.h; ++y) std::fill_n(&g.Temperature(0, y), g.w, impl_->AirTemperature());
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
 }
 
@@ -864,7 +864,7 @@ uint64_t World::Hash() const {
   mix(static_cast<uint64_t>(g.h));
   for (int y = 0; y < g.h; ++y) {
     const Cell* row = &g.At(0, y);
-    const float* temp = &g.T(0, y);
+    const float* temp = &g.Temperature(0, y);
     for (int x = 0; x < g.w; ++x) {
       const Cell& c = row[x];
       uint32_t bits;
