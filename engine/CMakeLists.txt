@@ -3,6 +3,9 @@ find_package(Threads REQUIRED)
 add_library(sandfall_engine
   src/materials.cpp
   src/world.cpp
+  src/schedule.cpp
+  src/sweep.cpp
+  src/paint.cpp
   src/motion.cpp
   src/powders.cpp
   src/liquids.cpp

@@ -1,0 +1,74 @@
+// World::Impl: what a World holds, shared by the files that each do one part of it: storage,
+// hashing and counts (world.cpp), the step's schedule over threads (schedule.cpp), the sweep of
+// a stripe's bands and rows (sweep.cpp), and painting (paint.cpp).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "step.h"
+#include "thread_pool.h"
+
+namespace sandfall {
+
+struct World::Impl {
+  WorldDef def;
+  std::shared_ptr<const MaterialTable> materials;
+  detail::Grid grid;
+  uint64_t step = 0;
+  uint64_t paints = 0;  // keys the random stream of painting
+  std::unique_ptr<detail::ThreadPool> pool;
+  std::vector<StepStats> stripe_stats;
+  // By stripe, during a step: 0 while a stripe of the first pass is still to be updated.
+  std::unique_ptr<std::atomic<uint8_t>[]> stripe_done;
+  std::unique_ptr<std::atomic<uint8_t>[]> stripe_claimed;  // by place in the step's list
+  std::vector<uint8_t> rightward;                          // this step's direction of each row
+  StepStats stats;
+
+  /// An empty world of `d`'s size (world.cpp); throws std::invalid_argument.
+  explicit Impl(const WorldDef& d);
+
+  const detail::Tables& tables() const { return materials->tables(); }
+  float AirTemperature() const { return tables().props[0].temperature; }
+
+  /// Marks a box that changed from outside the step (painting), for the next step.
+  void MarkOutside(int x0, int y0, int x1, int y1);
+
+  // [SECTION] The schedule (schedule.cpp)
+  /// One step: both passes of stripes on the threads, then EndStep on every chunk row.
+  void StepOnce();
+  /// After both passes, for chunk row `cy`: clears the moved flags and this step's marks.
+  void EndStep(int cy);
+
+  // [SECTION] The sweep (sweep.cpp)
+  /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,
+  /// one band (the stripe's part of a chunk row) at a time, bottom band first.
+  void UpdateStripe(int j, int offset, uint64_t step_key);
+  /// Updates the band's cells, bottom row first, then their heat.
+  void UpdateBand(detail::StepContext& c, StepStats& st);
+  /// Updates row y of the band, rightward (kDir 1) or leftward (-1); returns the cells visited.
+  template <int kDir>
+  int UpdateRow(detail::StepContext& c, int y, int bx0, int bx1);
+  /// Heat over the band's bounds, after its particles have moved.
+  void HeatBand(detail::StepContext& c);
+
+  // [SECTION] Painting (paint.cpp)
+  /// Paints `material` on the cells of the box where `inside` holds, as the brush allows.
+  /// `row`, if given, narrows row y to the cells from..to: it must keep every cell where
+  /// `inside` holds, and saves the time of testing the others.
+  int64_t PaintWhere(int x0, int y0, int x1, int y1, int material, const Brush& brush,
+                     const std::function<bool(int, int)>& inside,
+                     const std::function<void(int, int&, int&)>& row = {});
+
+  /// The random stream for cells made outside the step (painting, loading).
+  Cell FreshOutside(int x, int y, int material, uint64_t salt) {
+    detail::StepContext c(grid, tables(), step, detail::Mix64(def.seed ^ detail::Mix64(salt)), 0, 0,
+                          grid.w - 1);
+    c.Begin(x, y);
+    return c.Fresh(material);
+  }
+};
+
+}  // namespace sandfall
