@@ -6,6 +6,7 @@ add_library(sandfall_engine
   src/schedule.cpp
   src/sweep.cpp
   src/paint.cpp
+  src/layers.cpp
   src/motion.cpp
   src/powders.cpp
   src/liquids.cpp

@@ -14,8 +14,7 @@ Fall FallDown(StepContext& c, int& x, int& y) {
     // Sinking into a lighter fluid: one cell, with a chance, and the fluid's drag stops it.
     Chance chance = c.tables.Sink(self.material, below.material);
     if (chance == kNever) return Fall::kBlocked;
-    const std::ptrdiff_t i = c.grid.Index(x, y);
-    if (!SinkInto(c.rng, chance, &self, c.grid.temp + i, c.grid.moved0 + i, c.grid.stride)) {
+    if (!SinkInto(c.rng, chance, c.grid.Ref(x, y), c.grid.stride)) {
       c.Awake(x, y);
       return Fall::kHeld;
     }

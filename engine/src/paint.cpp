@@ -80,7 +80,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
         if (!r.Roll(keep)) continue;
       }
       cell = FreshOutside(x, y, material, salt);
-      grid.Temperature(x, y) = tables().props[static_cast<size_t>(material)].temperature;
+      FreshPlanes(grid.Index(x, y), static_cast<uint8_t>(material));
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);

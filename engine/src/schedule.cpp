@@ -132,7 +132,7 @@ void World::Impl::EndStep(int cy) {
   if (b1 < b0) return;
   const int y1 = std::min(grid.h, (cy + 1) * kChunkSize);
   for (int y = cy * kChunkSize; y < y1; ++y)
-    std::memset(&grid.moved0[grid.Index(b0, y)], 0, static_cast<size_t>(b1 - b0 + 1));
+    std::memset(&grid.moved.origin[grid.Index(b0, y)], 0, static_cast<size_t>(b1 - b0 + 1));
 }
 
 }  // namespace sandfall

@@ -30,6 +30,7 @@
 #include <cstring>
 #include <vector>
 
+#include "planes.h"
 #include "sandfall/engine.h"
 #include "tables.h"
 
@@ -58,27 +59,53 @@ struct Chunk {
   bool updated = false;  // updated during the current step
 };
 
-/// The cells, with a border of edge cells wide enough that no rule ever reads outside.
+/// The cells and their planes, with a border wide enough that no rule ever reads outside (its
+/// cells are edge cells).
 struct Grid {
   int w = 0, h = 0, pad = 0, stride = 0;
-  std::vector<Cell> storage;
-  Cell* origin = nullptr;   // cell (0, 0)
-  std::vector<float> heat;  // temperatures, degrees C, laid out as `storage`
-  float* temp = nullptr;    // temperature of cell (0, 0)
-  // One byte per cell, laid out as `storage`: it moved or was made this step. (Not a bit:
-  // stripes updated at once would write to the same cache lines of a bitmap all the time.)
-  std::vector<uint8_t> moved;
-  uint8_t* moved0 = nullptr;  // the flag of cell (0, 0)
-  int cw = 0, ch = 0;         // chunks across and down
+  PlaneStore<Cell> cells;
+#define SANDFALL_PLANE_STORE(Plane, member) PlaneStore<Plane::Value> member;
+  SANDFALL_PLANES(SANDFALL_PLANE_STORE)
+#undef SANDFALL_PLANE_STORE
+  // One byte per cell, laid out as the planes: it moved or was made this step. Scratch, not a
+  // plane: it is cleared at the end of every step. (Not a bit: stripes updated at once would
+  // write to the same cache lines of a bitmap all the time.)
+  PlaneStore<uint8_t> moved;
+  int cw = 0, ch = 0;  // chunks across and down
   std::vector<Chunk> chunks;
 
   /// Where cell (x, y) is in each of the arrays, from cell (0, 0).
-  std::ptrdiff_t Index(int x, int y) const { return static_cast<std::ptrdiff_t>(y) * stride + x; }
-  Cell& At(int x, int y) { return origin[y * stride + x]; }
-  const Cell& At(int x, int y) const { return origin[y * stride + x]; }
-  float& Temperature(int x, int y) { return temp[y * stride + x]; }
-  const float& Temperature(int x, int y) const { return temp[y * stride + x]; }
-  Chunk& ChunkAt(int cx, int cy) { return chunks[static_cast<size_t>(cy * cw + cx)]; }
+  std::ptrdiff_t Index(int x, int y) const {
+    return static_cast<std::ptrdiff_t>(y) * stride + x;
+  }
+  /// Cell (x, y) in every array.
+  CellRef Ref(std::ptrdiff_t i) const {
+    CellRef r;
+    r.cell = cells.origin + i;
+#define SANDFALL_PLANE_REF(Plane, member) r.member = member.origin + i;
+    SANDFALL_PLANES(SANDFALL_PLANE_REF)
+#undef SANDFALL_PLANE_REF
+    r.moved = moved.origin + i;
+    return r;
+  }
+  CellRef Ref(int x, int y) const {
+    return Ref(Index(x, y));
+  }
+  Cell& At(int x, int y) {
+    return cells.origin[y * stride + x];
+  }
+  const Cell& At(int x, int y) const {
+    return cells.origin[y * stride + x];
+  }
+  float& Temperature(int x, int y) {
+    return temperature.origin[y * stride + x];
+  }
+  const float& Temperature(int x, int y) const {
+    return temperature.origin[y * stride + x];
+  }
+  Chunk& ChunkAt(int cx, int cy) {
+    return chunks[static_cast<size_t>(cy * cw + cx)];
+  }
 };
 
 inline uint64_t Mix64(uint64_t z) {
@@ -143,20 +170,6 @@ inline int RowEnd(int dir, int end, const Rect& changed, const Rect& band, int r
                  : std::min(end, std::max(changed.x0 - reach, band.x0));
 }
 
-/// Exchanges two temperatures, writing nothing when they are the same bit for bit, as most are.
-/// A column is updated by one thread on one step and by another on the next (the stripes move),
-/// and each write takes its cache line over to the writer's core: with two threads, rewriting
-/// equal temperatures cost `mix` a tenth of its time.
-[[gnu::always_inline]] inline void SwapTemperatures(float* a, float* b) {
-  uint32_t x, y;
-  std::memcpy(&x, a, sizeof x);
-  std::memcpy(&y, b, sizeof y);
-  if (x != y) {
-    std::memcpy(a, &y, sizeof y);
-    std::memcpy(b, &x, sizeof x);
-  }
-}
-
 /// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
@@ -189,8 +202,8 @@ class StepContext {
   const Props& PropsOf(const Cell& c) const { return tables.props[c.material]; }
   const Props& PropsAt(int x, int y) { return tables.props[At(x, y).material]; }
 
-  bool Moved(int x, int y) const { return grid.moved0[grid.Index(x, y)] != 0; }
-  void SetMoved(int x, int y) { grid.moved0[grid.Index(x, y)] = 1; }
+  bool Moved(int x, int y) const { return grid.moved.origin[grid.Index(x, y)] != 0; }
+  void SetMoved(int x, int y) { grid.moved.origin[grid.Index(x, y)] = 1; }
 
   /// Starts the update of cell (x, y): keys its random stream.
   void Begin(int x, int y) {
@@ -214,12 +227,10 @@ class StepContext {
   }
 
   // -- changes ------------------------------------------------------------------------------
-  /// Exchanges cells (x, y) and (nx, ny), with their temperatures; both count as moved.
+  /// Exchanges cells (x, y) and (nx, ny), in every plane; both count as moved.
   [[gnu::always_inline]] void Swap(int x, int y, int nx, int ny) {
-    const std::ptrdiff_t i = grid.Index(x, y), j = grid.Index(nx, ny);
-    std::swap(grid.origin[i], grid.origin[j]);
-    SwapTemperatures(grid.temp + i, grid.temp + j);
-    grid.moved0[i] = grid.moved0[j] = 1;
+    const std::ptrdiff_t i = grid.Index(x, y);
+    grid.Ref(i).SwapWith(grid.Index(nx, ny) - i);
     Changed(std::min(x, nx), std::min(y, ny), std::max(x, nx), std::max(y, ny));
   }
   /// Puts a new particle of `material` at (x, y), at the material's own temperature (a
@@ -393,47 +404,39 @@ inline bool RoundGrain(const Cell& grain, const Props& p) {
 /// Falls from the cell at `p` into the empty cell below it, accelerating: the particle goes
 /// cell by cell, so nothing is jumped over, up to `distance` cells; one still falling gains
 /// speed, up to `terminal`, and one that catches up with a falling particle falls on behind it
-/// at its speed. Moves its temperature (at `t`) with it and flags
-/// both cells as moved (at `m`); returns how far it fell. The caller marks the change.
-[[gnu::always_inline]] inline int FallInto(Cell* p, float* t, uint8_t* m, std::ptrdiff_t stride,
-                                           int distance, int terminal) {
+/// at its speed. Moves with all its planes and flags both cells as moved; returns how far it
+/// fell. The caller marks the change.
+[[gnu::always_inline]] inline int FallInto(CellRef p, std::ptrdiff_t stride, int distance,
+                                           int terminal) {
   int k = 1;
-  const Cell* q = p + 2 * stride;
+  const Cell* q = p.cell + 2 * stride;
   for (; k < distance && q->material == 0; q += stride) ++k;
-  Cell self = *p;
+  Cell& self = *p.cell;
   const int faster = std::min(self.Speed() + kGravity, terminal);
   // Stopped short by `q`: behind a particle that is falling too (the grain ahead in a stream) it
   // keeps up with it, no faster; on what rests (speed 0, as the world's edge) it lands, and keeps
   // the speed it hit with for one step: a grain rolls on with it (UpdatePowder).
   const int ahead = q->Speed();
   self.SetSpeed(k == distance || ahead == 0 ? faster : std::min(faster, ahead));
-  const std::ptrdiff_t d = k * stride;
-  *p = p[d];
-  p[d] = self;
-  SwapTemperatures(t, t + d);
-  m[0] = m[d] = 1;
+  p.SwapWith(k * stride);
   return k;
 }
 
 /// Sinks the particle at `p` one cell into the lighter fluid below it with `chance`, drawn from
-/// `rng`: if it goes, swaps the two cells with their temperatures (at `t`) and flags both as
-/// moved (at `m`). Returns whether it went; the caller marks the change, or keeps the particle
-/// awake (it lost the roll).
-[[gnu::always_inline]] inline bool SinkInto(CellRandom& rng, Chance chance, Cell* p, float* t,
-                                            uint8_t* m, std::ptrdiff_t stride) {
+/// `rng`: if it goes, swaps the two cells in every plane and flags both as moved. Returns
+/// whether it went; the caller marks the change, or keeps the particle awake (it lost the roll).
+[[gnu::always_inline]] inline bool SinkInto(CellRandom& rng, Chance chance, CellRef p,
+                                            std::ptrdiff_t stride) {
   if (!rng.Roll(chance)) return false;
-  std::swap(p[0], p[stride]);
-  SwapTemperatures(t, t + stride);
-  m[0] = m[stride] = 1;
+  p.SwapWith(stride);
   return true;
 }
 
 /// Falls from (x, y) into the empty cell below (FallInto); y is updated to where it is now.
 [[gnu::always_inline]] inline void FreeFall(StepContext& c, int x, int& y) {
-  const std::ptrdiff_t i = c.grid.Index(x, y);
-  Cell* p = c.grid.origin + i;
-  const int k = FallInto(p, c.grid.temp + i, c.grid.moved0 + i, c.grid.stride,
-                         c.fall_distance[p->Speed()], c.PropsOf(*p).terminal);
+  const CellRef p = c.grid.Ref(x, y);
+  const int k =
+      FallInto(p, c.grid.stride, c.fall_distance[p.cell->Speed()], c.PropsOf(*p.cell).terminal);
   c.Changed(x, y, x, y + k);
   y += k;
 }

@@ -165,9 +165,10 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
   detail::Grid& g = grid;
   const detail::Tables& t = c.tables;
   const std::ptrdiff_t stride = g.stride;
-  Cell* const row = &g.At(0, y);
-  float* const temp = &g.Temperature(0, y);
-  uint8_t* const moved = &g.moved0[g.Index(0, y)];
+  // The row in every plane; a cell's own place in them is made only where it moves.
+  const detail::CellRef row = g.Ref(0, y);
+  Cell* const cells = row.cell;
+  const uint8_t* const moved = row.moved;
   const int reach = c.Reach();
   const Rect band = c.band;
   // A fall from here reaches nothing outside the band.
@@ -189,7 +190,7 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
   auto row_end = [&] { return detail::RowEnd(kDir, kDir > 0 ? bx1 : bx0, changed, band, reach); };
   int x = kDir > 0 ? bx0 : bx1;
   for (int end = row_end(); kDir > 0 ? x <= end : x >= end; x += kDir) {
-    Cell* const p = row + x;
+    Cell* const p = cells + x;
     const uint8_t m = p->material;
     if (m == 0 || moved[x] != 0) continue;
     const Kind mover = t.mover[m];
@@ -199,8 +200,8 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
     const uint8_t below = p[stride].material;
     const detail::Chance* sink = t.sink.data() + m * 256u;
     if (plain && below == 0) {
-      const int k = detail::FallInto(p, temp + x, moved + x, stride, c.fall_distance[p->Speed()],
-                                     t.props[m].terminal);
+      const int k =
+          detail::FallInto(row + x, stride, c.fall_distance[p->Speed()], t.props[m].terminal);
       went_down(p, x, k, m, mover);
     } else if (plain && sink[below] != detail::kNever) {
       // Sinking into the fluid below, as FallDown has it: one cell, with a chance.
@@ -209,7 +210,7 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
         c.Awake(x, y);
       }
       c.Begin(x, y);
-      if (detail::SinkInto(c.rng, sink[below], p, temp + x, moved + x, stride))
+      if (detail::SinkInto(c.rng, sink[below], row + x, stride))
         went_down(p, x, 1, m, mover);
       else
         c.Awake(x, y);

@@ -24,16 +24,17 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
   g.w = d.width, g.h = d.height;
   g.pad = kMaxReach + 2;
   g.stride = g.w + 2 * g.pad;
+  const size_t size = static_cast<size_t>(g.stride) * static_cast<size_t>(g.h + 2 * g.pad);
+  const std::ptrdiff_t origin = g.Index(g.pad, g.pad);
   Cell edge;
   edge.material = kEdge;
-  g.storage.assign(static_cast<size_t>(g.stride) * static_cast<size_t>(g.h + 2 * g.pad), edge);
-  g.origin = g.storage.data() + static_cast<size_t>(g.pad) * g.stride + g.pad;
-  for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
-  g.heat.assign(g.storage.size(), 0.0f);
-  g.temp = g.heat.data() + (g.origin - g.storage.data());
-  for (int y = 0; y < g.h; ++y) std::fill_n(&g.Temperature(0, y), g.w, AirTemperature());
-  g.moved.assign(g.storage.size(), 0);
-  g.moved0 = g.moved.data() + (g.origin - g.storage.data());
+  g.cells.Make(size, origin, edge);
+#define SANDFALL_PLANE_MAKE(Plane, member) g.member.Make(size, origin, Plane::kBorder);
+  SANDFALL_PLANES(SANDFALL_PLANE_MAKE)
+#undef SANDFALL_PLANE_MAKE
+  g.moved.Make(size, origin, 0);
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x) Empty(g.Index(x, y));
   g.cw = (g.w + kChunkSize - 1) / kChunkSize;
   g.ch = (g.h + kChunkSize - 1) / kChunkSize;
   g.chunks.resize(static_cast<size_t>(g.cw) * g.ch);
@@ -104,7 +105,7 @@ void World::Step(int steps) {
 
 CellView World::Cells() const {
   const detail::Grid& g = impl_->grid;
-  return CellView{g.origin, g.w, g.h, g.stride};
+  return CellView{g.cells.origin, g.w, g.h, g.stride};
 }
 
 bool World::Inside(int x, int y) const {
@@ -119,7 +120,7 @@ void World::Set(int x, int y, int material) {
   if (!Inside(x, y) || material < 0 || material >= Materials().Size()) return;
   // Keyed by position and a counter of edits, so the same edits give the same cells.
   SetCell(x, y, impl_->FreshOutside(x, y, material, ~impl_->paints));
-  impl_->grid.Temperature(x, y) = impl_->tables().props[static_cast<size_t>(material)].temperature;
+  impl_->FreshPlanes(impl_->grid.Index(x, y), static_cast<uint8_t>(material));
   ++impl_->paints;
 }
 
@@ -131,7 +132,7 @@ void World::SetCell(int x, int y, Cell cell) {
 
 TemperatureView World::Temperatures() const {
   const detail::Grid& g = impl_->grid;
-  return TemperatureView{g.temp, g.w, g.h, g.stride};
+  return TemperatureView{g.temperature.origin, g.w, g.h, g.stride};
 }
 
 float World::Temperature(int x, int y) const {
@@ -225,29 +226,9 @@ uint64_t World::Edits() const {
 
 void World::Clear() {
   detail::Grid& g = impl_->grid;
-  for (int y = 0; y < g.h; ++y) std::fill_n(&g.At(0, y), g.w, Cell{});
-  for (int y = 0; y < g.h; ++y) std::fill_n(&g.Temperature(0, y), g.w, impl_->AirTemperature());
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x) impl_->Empty(g.Index(x, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
-}
-
-uint64_t World::Hash() const {
-  const detail::Grid& g = impl_->grid;
-  uint64_t h = 0xcbf29ce484222325ULL;
-  auto mix = [&h](uint64_t v) { h = (h ^ v) * 0x100000001b3ULL; };
-  mix(static_cast<uint64_t>(g.w));
-  mix(static_cast<uint64_t>(g.h));
-  for (int y = 0; y < g.h; ++y) {
-    const Cell* row = &g.At(0, y);
-    const float* temp = &g.Temperature(0, y);
-    for (int x = 0; x < g.w; ++x) {
-      const Cell& c = row[x];
-      uint32_t bits;
-      std::memcpy(&bits, &temp[x], 4);
-      mix(c.material | (c.shade << 8) | (c.timer << 16) | (static_cast<uint64_t>(c.state) << 24) |
-          (static_cast<uint64_t>(bits) << 32));
-    }
-  }
-  return detail::Mix64(h);
 }
 
 std::vector<int64_t> World::Counts() const {
@@ -262,8 +243,12 @@ std::vector<int64_t> World::Counts() const {
 
 size_t World::MemoryBytes() const {
   const detail::Grid& g = impl_->grid;
-  return sizeof(Impl) + g.storage.capacity() * sizeof(Cell) + g.heat.capacity() * sizeof(float) +
-         g.moved.capacity() + g.chunks.capacity() * sizeof(Chunk) + impl_->rightward.capacity() +
+  size_t planes = g.cells.storage.capacity() * sizeof(Cell) + g.moved.storage.capacity();
+#define SANDFALL_PLANE_BYTES(Plane, member) \
+  planes += g.member.storage.capacity() * sizeof(Plane::Value);
+  SANDFALL_PLANES(SANDFALL_PLANE_BYTES)
+#undef SANDFALL_PLANE_BYTES
+  return sizeof(Impl) + planes + g.chunks.capacity() * sizeof(Chunk) + impl_->rightward.capacity() +
          impl_->stripe_stats.capacity() * (sizeof(StepStats) + 2);  // with stripe_done, _claimed
 }
 

@@ -33,6 +33,19 @@ struct World::Impl {
   const detail::Tables& tables() const { return materials->tables(); }
   float AirTemperature() const { return tables().props[0].temperature; }
 
+  /// Every plane of the cell at `i` as a new particle of `material` has it (its temperature).
+  void FreshPlanes(std::ptrdiff_t i, uint8_t material) {
+#define SANDFALL_PLANE_FRESH(Plane, member) \
+  grid.member.origin[i] = Plane::Fresh(tables(), material);
+    SANDFALL_PLANES(SANDFALL_PLANE_FRESH)
+#undef SANDFALL_PLANE_FRESH
+  }
+  /// The cell at `i` emptied: air, in every plane.
+  void Empty(std::ptrdiff_t i) {
+    grid.cells.origin[i] = Cell{};
+    FreshPlanes(i, 0);
+  }
+
   /// Marks a box that changed from outside the step (painting), for the next step.
   void MarkOutside(int x0, int y0, int x1, int y1);
 

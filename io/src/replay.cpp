@@ -41,14 +41,14 @@ size_t History::Bytes() const {
   return n;
 }
 
-// A snapshot: the cells, then the temperatures, compressed together.
+// A snapshot: every layer of the world (the cells, the temperatures, ...), compressed together.
 std::vector<uint8_t> History::Snapshot(const World& world) const {
-  CellView view = world.Cells();
-  TemperatureView heat = world.Temperatures();
-  const size_t count = static_cast<size_t>(view.width) * view.height;
+  const std::vector<LayerView> layers = world.Layers();
+  size_t total = 0;
+  for (const LayerView& l : layers) total += l.Row(0).size() * static_cast<size_t>(l.height);
   CCtx cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
   if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 1)) ||
-      ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), count * (sizeof(Cell) + sizeof(float)))))
+      ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), total)))
     UndoFailed("compression failed");
   std::vector<uint8_t> out(ZSTD_CStreamOutSize());
   size_t used = 0;
@@ -63,18 +63,15 @@ std::vector<uint8_t> History::Snapshot(const World& world) const {
       if (mode == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
     }
   };
-  for (int y = 0; y < view.height; ++y)
-    feed(view.Row(y).data(), view.Row(y).size_bytes(), ZSTD_e_continue);
-  for (int y = 0; y < view.height; ++y)
-    feed(heat.Row(y).data(), heat.Row(y).size_bytes(), ZSTD_e_continue);
+  for (const LayerView& l : layers)
+    for (int y = 0; y < l.height; ++y) feed(l.Row(y).data(), l.Row(y).size(), ZSTD_e_continue);
   feed(nullptr, 0, ZSTD_e_end);
   return std::vector<uint8_t>(out.begin(), out.begin() + static_cast<ptrdiff_t>(used));
 }
 
 void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
-  const size_t count = static_cast<size_t>(world.Width()) * world.Height();
-  std::vector<Cell> cells(count);
-  std::vector<float> temps(count);
+  const std::vector<LayerView> layers = world.Layers();
+  std::vector<std::vector<uint8_t>> contents;
   DCtx dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
   if (!dctx) UndoFailed("decompression failed");
   ZSTD_inBuffer in{snapshot.data(), snapshot.size(), 0};
@@ -88,8 +85,10 @@ void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
         UndoFailed("a snapshot does not fit this world");
     }
   };
-  fill(cells.data(), count * sizeof(Cell));
-  fill(temps.data(), count * sizeof(float));
+  for (const LayerView& l : layers) {
+    contents.emplace_back(l.Row(0).size() * static_cast<size_t>(l.height));
+    fill(contents.back().data(), contents.back().size());
+  }
   // The frame may still have its end to read; it must give no more bytes.
   while (left != 0) {
     uint8_t spare = 0;
@@ -100,8 +99,7 @@ void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
       UndoFailed("a snapshot does not fit this world");
   }
   if (in.pos != in.size) UndoFailed("a snapshot does not fit this world");
-  world.Restore(cells);
-  world.RestoreTemperatures(temps);
+  for (size_t i = 0; i < layers.size(); ++i) world.RestoreLayer(layers[i].name, contents[i]);
 }
 
 // Over the bound, the oldest undo steps go first, then the redo steps furthest away.

@@ -6,6 +6,7 @@
 #include <zstd.h>
 #include <zstd_errors.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <unordered_map>
@@ -17,7 +18,6 @@ namespace {
 
 constexpr size_t kMaxSaveBytes = size_t{1} << 30;  // a full 8192x8192 world packs far smaller
 constexpr int kMaxNames = 255;
-constexpr uint32_t kBytesPerCell = 8;  // material, shade, timer, state, temperature (float)
 constexpr uint64_t kMaxSavedCount = uint64_t{1} << 63;
 
 /// A 64-bit checksum of the bytes (FNV-1a over 8-byte words, then mixed).
@@ -94,32 +94,40 @@ bool IsSaveFile(const std::string& path) {
   return path.size() >= 5 && path.compare(path.size() - 5, 5, ".sand") == 0;
 }
 
+/// The bytes of a layer as a save keeps them: byte 0 of every element, then byte 1 of every
+/// element, and so on, row by row. Materials come in long runs and most timers, states and the
+/// high bytes of temperatures repeat, so each byte plane packs far better than the elements
+/// interleaved would.
+void SplitBytes(const LayerView& layer, uint8_t* out) {
+  const size_t n = static_cast<size_t>(layer.width) * layer.height;
+  const size_t e = static_cast<size_t>(layer.element_bytes);
+  size_t i = 0;
+  for (int y = 0; y < layer.height; ++y) {
+    const std::span<const uint8_t> row = layer.Row(y);
+    for (size_t x = 0; x < static_cast<size_t>(layer.width); ++x, ++i)
+      for (size_t b = 0; b < e; ++b) out[b * n + i] = row[x * e + b];
+  }
+}
+
+/// The elements of a layer from its byte planes (SplitBytes), packed row after row.
+std::vector<uint8_t> JoinBytes(const uint8_t* planes, size_t n, size_t e) {
+  std::vector<uint8_t> out(n * e);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t b = 0; b < e; ++b) out[i * e + b] = planes[b * n + i];
+  return out;
+}
+
 std::vector<uint8_t> EncodeWorld(const World& world) {
   const MaterialTable& table = world.Materials();
-  const size_t cells = static_cast<size_t>(world.Width()) * world.Height();
-  // Planes: every cell's material, then every shade, timer and state. Materials come in long
-  // runs and most timers and states are zero, so each plane packs far better than the cells
-  // interleaved would.
-  // Then every temperature, as a little-endian IEEE float.
-  const size_t raw_size = cells * kBytesPerCell;
-  auto raw = std::make_unique_for_overwrite<uint8_t[]>(raw_size);
-  uint8_t* plane[4] = {raw.get(), raw.get() + cells, raw.get() + 2 * cells, raw.get() + 3 * cells};
-  uint8_t* temps = raw.get() + 4 * cells;
-  CellView view = world.Cells();
-  TemperatureView heat = world.Temperatures();
-  size_t i = 0;
-  for (int y = 0; y < view.height; ++y) {
-    std::span<const float> trow = heat.Row(y);
-    size_t x = 0;
-    for (const Cell& c : view.Row(y)) {
-      plane[0][i] = c.material, plane[1][i] = c.shade, plane[2][i] = c.timer;
-      plane[3][i] = c.state;
-      uint32_t bits;
-      std::memcpy(&bits, &trow[x++], 4);
-      for (int b = 0; b < 4; ++b)
-        temps[i * 4 + static_cast<size_t>(b)] = static_cast<uint8_t>(bits >> (8 * b));
-      ++i;
-    }
+  const std::vector<LayerView> layers = world.Layers();
+  size_t raw_size = 0;
+  for (const LayerView& l : layers)
+    raw_size += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
+  auto raw = std::make_unique<uint8_t[]>(raw_size);
+  size_t at = 0;
+  for (const LayerView& l : layers) {
+    SplitBytes(l, raw.get() + at);
+    at += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
   }
 
   Writer w;
@@ -136,7 +144,13 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
     w.U8(static_cast<uint8_t>(name.size()));
     w.Bytes(name.data(), name.size());
   }
-  w.U32(kBytesPerCell);  // material, shade, timer, state, temperature
+  w.U16(static_cast<uint16_t>(layers.size()));
+  for (const LayerView& l : layers) {
+    w.U8(static_cast<uint8_t>(l.name.size()));
+    w.Bytes(l.name.data(), l.name.size());
+    w.U8(static_cast<uint8_t>(l.element_bytes));
+    w.U8(static_cast<uint8_t>(l.scale));
+  }
   w.U64(raw_size);
   // The compressed size goes here once it is known; the frame is written in place after it.
   const size_t size_at = w.out.size();
@@ -194,14 +208,54 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     std::span<const uint8_t> s = r.Take(len, "the material names");
     names.emplace_back(s.begin(), s.end());
   }
-  const uint64_t per_cell = r.Le(4, "the header");
-  // Versions 1 and 2 had no temperatures.
-  const uint64_t want_per_cell = version < 3 ? 4 : kBytesPerCell;
-  if (per_cell != want_per_cell) r.Fail("bad cell size " + std::to_string(per_cell));
+  // The layers the payload holds, in order, each checked against this sandfall's before anything
+  // is allocated. Versions 1 to 3 name none: theirs were the cells and (from 3) temperatures.
+  struct Layer {
+    std::string name;
+    uint64_t element_bytes, scale, count, at;  // count: elements; at: where its bytes begin
+  };
+  const uint64_t cells_count = width * height;
+  std::vector<Layer> layers;
+  uint64_t want_size = 0;
+  if (version < 4) {
+    const uint64_t per_cell = r.Le(4, "the header");
+    // Versions 1 and 2 had no temperatures.
+    const uint64_t want_per_cell = version < 3 ? 4 : 8;
+    if (per_cell != want_per_cell) r.Fail("bad cell size " + std::to_string(per_cell));
+    layers.push_back({"cells", 4, 1, cells_count, 0});
+    if (version == 3) layers.push_back({"temperature", 4, 1, cells_count, 4 * cells_count});
+    want_size = cells_count * per_cell;
+  } else {
+    WorldDef shape = def;
+    shape.width = static_cast<int>(width), shape.height = static_cast<int>(height);
+    const std::vector<LayerInfo> known = WorldLayers(shape);
+    const uint64_t n = r.Le(2, "the layers");
+    for (uint64_t i = 0; i < n; ++i) {
+      const size_t len = r.Le(1, "the layers");
+      std::span<const uint8_t> s = r.Take(len, "the layers");
+      Layer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0, 0};
+      auto it = std::find_if(known.begin(), known.end(),
+                             [&](const LayerInfo& k) { return k.name == l.name; });
+      if (it == known.end())
+        r.Fail("layer \"" + l.name + "\" is not one this sandfall knows (saved by a newer one?)");
+      if (l.element_bytes != static_cast<uint64_t>(it->element_bytes) ||
+          l.scale != static_cast<uint64_t>(it->scale))
+        r.Fail("layer \"" + l.name + "\" has " + std::to_string(l.element_bytes) +
+               "-byte elements of " + std::to_string(l.scale) + " cells, not " +
+               std::to_string(it->element_bytes) + " of " + std::to_string(it->scale));
+      for (const Layer& other : layers)
+        if (other.name == l.name) r.Fail("layer \"" + l.name + "\" is saved twice");
+      l.count = ((width + l.scale - 1) / l.scale) * ((height + l.scale - 1) / l.scale);
+      l.at = want_size;
+      want_size += l.count * l.element_bytes;
+      layers.push_back(std::move(l));
+    }
+    if (layers.empty() || layers[0].name != "cells") r.Fail("the first layer is not the cells");
+  }
   const uint64_t raw_size = r.Le(8, "the header"), packed_size = r.Le(8, "the header");
-  if (raw_size != width * height * per_cell)
+  if (raw_size != want_size)
     r.Fail("the payload holds " + std::to_string(raw_size) + " bytes, not the " +
-           std::to_string(width * height * per_cell) + " a " + std::to_string(width) + "x" +
+           std::to_string(want_size) + " a " + std::to_string(width) + "x" +
            std::to_string(height) + " world needs");
   if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
   if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
@@ -242,7 +296,7 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     saved[i].still = d.kind == Kind::kEmpty || d.kind == Kind::kStatic;
   }
   if (saved[0].id != 0) r.Fail("the first saved material is not empty");
-  // Version 1 kept each cell's four bytes together; version 2 keeps four planes.
+  // Version 1 kept each cell's four bytes together; later versions keep four byte planes.
   const size_t stride = version == 1 ? 4 : 1, plane = version == 1 ? 1 : cell_count;
   std::vector<Cell> cells(cell_count);
   int64_t dropped = 0;
@@ -278,25 +332,28 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   def.width = static_cast<int>(width);
   def.height = static_cast<int>(height);
   def.seed = seed;
-  // Temperatures: as saved, each checked; before version 3, each material's own.
-  std::vector<float> temps(cell_count);
-  for (size_t i = 0; i < cell_count; ++i) {
-    if (version < 3) {
-      temps[i] = table.Def(cells[i].material).temperature;
-      continue;
-    }
-    const uint8_t* b = &raw[4 * cell_count + i * 4];
-    const uint32_t bits = b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<uint32_t>(b[3]) << 24);
-    float t;
-    std::memcpy(&t, &bits, 4);
-    if (!(t >= kMinTemperature && t <= kMaxTemperature))
-      r.Fail("cell " + std::to_string(i) + " has temperature " + std::to_string(t) +
-             ", outside -273 .. 9999 C");
-    temps[i] = t;
-  }
   World world(def);
   world.Restore(cells, step, edits);
-  world.RestoreTemperatures(temps);
+  // The other layers, each checked by the engine; one the save lacks is as in a new world under
+  // these cells (before version 3, every temperature its material's own).
+  for (const LayerView& have : world.Layers()) {
+    if (have.name == "cells") continue;
+    auto it = std::find_if(layers.begin(), layers.end(),
+                           [&](const Layer& l) { return l.name == have.name; });
+    if (it == layers.end()) {
+      world.ResetLayer(have.name);
+      continue;
+    }
+    try {
+      if (version < 4) {
+        world.RestoreLayer(it->name, std::span(&raw[it->at], it->count * it->element_bytes));
+      } else {
+        world.RestoreLayer(it->name, JoinBytes(&raw[it->at], it->count, it->element_bytes));
+      }
+    } catch (const std::invalid_argument& e) {
+      r.Fail(e.what());
+    }
+  }
   return world;
 }
 

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <random>
 #include <thread>
 
@@ -320,7 +321,14 @@ std::pair<size_t, size_t> Payload(const std::vector<uint8_t>& b) {
   const size_t count = b[p] | (b[p + 1] << 8);
   p += 2;
   for (size_t i = 0; i < count; ++i) p += 1 + b[p];
-  p += 4 + 8 + 8;
+  if (b[8] < 4) {
+    p += 4;  // bytes per cell
+  } else {
+    const size_t layers = b[p] | (b[p + 1] << 8);
+    p += 2;
+    for (size_t i = 0; i < layers; ++i) p += 1 + b[p] + 2;  // name, element bytes, scale
+  }
+  p += 8 + 8;
   size_t size = 0;
   for (int i = 0; i < 8; ++i)
     size |= static_cast<size_t>(b[p - 8 + static_cast<size_t>(i)]) << (8 * i);
@@ -408,6 +416,26 @@ TEST(Save, CountersThatWouldWrapAreRefused) {
   World far = io::DecodeWorld(with(step, uint64_t{1} << 63), "w.sand", Def());
   far.Step();
   EXPECT_EQ(far.StepCount(), (uint64_t{1} << 63) + 1) << "2^63 is far from wrapping";
+}
+
+}  // namespace sandfall::test
+
+namespace sandfall::test {
+
+TEST(Save, ALayerThisSandfallDoesNotKnowIsRefusedByName) {
+  WorldDef def = Def();
+  def.width = 20, def.height = 10;
+  World w(def);
+  Fill(w, 2, 2, 8, 5, "sand");
+  std::vector<uint8_t> b = io::EncodeWorld(w);
+  const std::string plane = "temperature";
+  auto at = std::search(b.begin(), b.end(), plane.begin(), plane.end());
+  ASSERT_NE(at, b.end());
+  *(at + static_cast<std::ptrdiff_t>(plane.size()) - 1) = 'x';
+  Reseal(b);
+  EXPECT_NE(LoadError(b).find("layer \"temperaturx\" is not one this sandfall knows"),
+            std::string::npos)
+      << LoadError(b);
 }
 
 }  // namespace sandfall::test

@@ -10,11 +10,13 @@
 // [SECTION] World
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sandfall {
@@ -208,6 +210,16 @@ struct WorldDef {
 /// The defaults: a 600x600 world, seed 1, one thread, sleeping chunks, no materials set.
 WorldDef DefaultWorldDef();
 
+/// What a layer is, without its contents.
+struct LayerInfo {
+  std::string_view name;
+  int element_bytes;  ///< as LayerView's
+  int scale;          ///< as LayerView's
+};
+
+/// The layers a World made with `def` has, in the order World::Layers() gives them.
+std::vector<LayerInfo> WorldLayers(const WorldDef& def);
+
 /// A read-only view of the temperatures, laid out as the cells.
 struct TemperatureView {
   const float* origin;
@@ -226,6 +238,21 @@ struct CellView {
   const Cell& At(int x, int y) const { return origin[y * stride + x]; }
   std::span<const Cell> Row(int y) const {
     return {origin + y * stride, static_cast<size_t>(width)};
+  }
+};
+
+/// One layer of a world's state, as bytes: its cells, a per-cell plane (temperature) or a
+/// coarse field. Saves, undo and the hash go over every layer, so what the engine adds to a cell
+/// is saved, undone and hashed with it.
+struct LayerView {
+  std::string_view name;  ///< "cells", "temperature"
+  int element_bytes;  ///< bytes of one element: a Cell's four in order, or a little-endian value
+  int scale;          ///< cells along each side of one element: 1 for a per-cell plane
+  int width, height;  ///< elements across and down
+  const uint8_t* origin;  ///< element (0, 0)
+  std::ptrdiff_t stride;  ///< bytes from one row to the next
+  std::span<const uint8_t> Row(int y) const {
+    return {origin + y * stride, static_cast<size_t>(width) * static_cast<size_t>(element_bytes)};
   }
 };
 
@@ -302,10 +329,19 @@ class World {
   void Restore(std::span<const Cell> cells);
   /// The same, and the counters a saved world continues from: its step count and its edits.
   void Restore(std::span<const Cell> cells, uint64_t step, uint64_t edits);
+  /// Every layer of the world's state, the cells first.
+  std::vector<LayerView> Layers() const;
+  /// Replaces the layer `name` with `bytes`, its rows one after another as LayerView::Row gives
+  /// them; throws std::invalid_argument on an unknown name, a wrong size or a value the layer
+  /// cannot hold (an unknown material, a temperature out of range), naming the element.
+  void RestoreLayer(std::string_view name, std::span<const uint8_t> bytes);
+  /// Gives layer `name` the values a new world would have under its cells: each cell's plane
+  /// as a new particle of its material has it (its own temperature). For saves that lack it.
+  void ResetLayer(std::string_view name);
   /// Edits made so far (painting, setting cells): they key the edits' random numbers.
   uint64_t Edits() const;
 
-  /// 64-bit hash of every cell's state and the world size; equal worlds hash equal.
+  /// 64-bit hash of every layer and the world size; equal worlds hash equal.
   uint64_t Hash() const;
   /// Cells of each material, indexed by id.
   std::vector<int64_t> Counts() const;
