@@ -33,6 +33,8 @@ void AddBench(CLI::App& app, BenchOptions& o) {
   cmd->add_option("--materials", o.materials, "materials file instead of the built-in one");
   cmd->add_flag("--json", o.json, "print one JSON object");
   cmd->add_flag("--no-baseline", o.no_baseline, "do not time the naive algorithm");
+  cmd->add_flag("--no-fast-paths", o.no_fast_paths,
+                "update every particle through its rule: what the row loops' fast paths save");
   cmd->add_option("--app", o.app_frames,
                   "instead: open the game window on the scene and time the parts of N frames")
       ->expected(0, 1)
@@ -59,6 +61,7 @@ int Bench(const BenchOptions& o) {
   WorldDef def = DefaultWorldDef();
   def.seed = o.seed;
   def.threads = o.threads;
+  def.fast_paths = !o.no_fast_paths;
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   const bench::SceneInfo* info = bench::FindScene(o.scene);
   std::unique_ptr<World> world;

@@ -31,6 +31,7 @@ struct RunOptions {
   uint64_t seed = 1;
   int threads = 0;
   bool no_sleep = false;
+  bool no_fast_paths = false;
   std::string materials;
   std::string out, out_scene, gif, save;
   std::string view = "materials";  // or "heat", for --out
@@ -51,6 +52,7 @@ struct BenchOptions {
   uint64_t seed = 1;
   bool json = false;
   bool no_baseline = false;
+  bool no_fast_paths = false;
   int app_frames = 0;
   std::string materials;
 };

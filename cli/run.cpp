@@ -43,6 +43,8 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--stats", o.stats,
                 "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
+  cmd->add_flag("--no-fast-paths", o.no_fast_paths,
+                "update every particle through its rule (a check: same result)");
   cmd->add_option("--save", o.save, "save the world at the end to this FILE.sand")
       ->check(file_name);
   cmd->add_flag("--drop-unknown", o.drop_unknown,
@@ -72,6 +74,7 @@ int Run(const RunOptions& o) {
   def.seed = o.seed;
   def.threads = o.threads;
   def.sleep = !o.no_sleep;
+  def.fast_paths = !o.no_fast_paths;
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   if (o.replay.empty() && o.scene.empty()) throw UsageError("run: a SCENE or --replay is needed");
   if (!o.replay.empty() && !o.scene.empty())

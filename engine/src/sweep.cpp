@@ -144,12 +144,20 @@ void World::Impl::UpdateStripe(int j, int offset, uint64_t step_key) {
 /// Updates the band's cells: the bottom row first, each row in its direction for this step.
 /// The bounds are read afresh: changes widen them. Leaves c.work at what was updated.
 void World::Impl::UpdateBand(StepContext& c, StepStats& st) {
+  const bool fast = def.fast_paths;
   for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
     const Rect b = c.Bounds();
-    st.cells_visited += rightward[static_cast<size_t>(y)] ? UpdateRow<1>(c, y, b.x0, b.x1)
-                                                          : UpdateRow<-1>(c, y, b.x0, b.x1);
+    const bool right = rightward[static_cast<size_t>(y)] != 0;
+    if (fast)
+      st.cells_visited += right ? UpdateRow<1>(c, y, b.x0, b.x1) : UpdateRow<-1>(c, y, b.x0, b.x1);
+    else
+      st.cells_visited +=
+          right ? UpdateRowByRule<1>(c, y, b.x0, b.x1) : UpdateRowByRule<-1>(c, y, b.x0, b.x1);
   }
-  HeatBand(c);
+  if (fast)
+    HeatBand<true>(c);
+  else
+    HeatBand<false>(c);
   c.work = c.Bounds();
 }
 
@@ -230,6 +238,19 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
   return kDir > 0 ? x - bx0 : bx1 - x;
 }
 
+template <int kDir>
+int World::Impl::UpdateRowByRule(StepContext& c, int y, int bx0, int bx1) {
+  auto row_end = [&] {
+    return detail::RowEnd(kDir, kDir > 0 ? bx1 : bx0, c.changed, c.band, c.Reach());
+  };
+  int x = kDir > 0 ? bx0 : bx1;
+  for (int end = row_end(); kDir > 0 ? x <= end : x >= end; x += kDir) {
+    if (c.At(x, y).material != 0 && !c.Moved(x, y)) UpdateCell(c, x, y);
+    end = row_end();
+  }
+  return kDir > 0 ? x - bx0 : bx1 - x;
+}
+
 /// Heat, after the band's particles have moved: every cell of the bounds, empty or not,
 /// bottom row first and left to right, widening with the changes as the motion does. Most
 /// cells have the temperature of their right and lower neighbours and nothing to do about
@@ -253,6 +274,7 @@ bool EvenBlock(const float* right, const float* lower, float here) {
   return (halves[0] | halves[1]) == 0;
 }
 
+template <bool kFast>
 void World::Impl::HeatBand(StepContext& c) {
   const detail::Tables& t = tables();
   // Which materials have nothing to do at temperature `calm_at` (the test of a single cell
@@ -267,6 +289,11 @@ void World::Impl::HeatBand(StepContext& c) {
     int end = c.RightEnd(b.x1);
     for (int x = b.x0; x <= end; ++x) {
       const float here = temp[x];
+      if (!kFast) {
+        detail::UpdateHeat(c, x, y);
+        end = c.RightEnd(b.x1);
+        continue;
+      }
       if (x + kBlock - 1 <= end) {
         if (EvenBlock(temp + x + 1, below + x, here)) {
           if (!(here == calm_at)) {

@@ -64,7 +64,11 @@ struct World::Impl {
   /// Updates row y of the band, rightward (kDir 1) or leftward (-1); returns the cells visited.
   template <int kDir>
   int UpdateRow(detail::StepContext& c, int y, int bx0, int bx1);
+  /// The same with no fast path: every particle through its rule (WorldDef::fast_paths off).
+  template <int kDir>
+  int UpdateRowByRule(detail::StepContext& c, int y, int bx0, int bx1);
   /// Heat over the band's bounds, after its particles have moved.
+  template <bool kFast>
   void HeatBand(detail::StepContext& c);
 
   // [SECTION] Painting (paint.cpp)

@@ -261,6 +261,13 @@ TEST(Cli, ThreadCountNeverChangesTheHash) {
   EXPECT_EQ(one["hash"], all["hash"]);
 }
 
+TEST(Cli, NoFastPathsNeverChangesTheHash) {
+  for (const char* scene : {"demo", "hourglass"}) {
+    std::string args = Quote(Scene(scene)) + " --steps 40 --threads 2";
+    EXPECT_EQ(Stats(args)["hash"], Stats(args + " --no-fast-paths")["hash"]) << scene;
+  }
+}
+
 TEST(Cli, NoSleepNeverChangesTheHash) {
   for (const char* scene : {"demo", "hourglass"}) {
     std::string args = Quote(Scene(scene)) + " --steps 40 --threads 2";

@@ -1,5 +1,5 @@
 // Determinism: the same scene, seed and steps give the same world, whatever the thread count
-// and whether chunks sleep.
+// whether chunks sleep and whether the sweep takes its fast paths.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,9 +10,11 @@
 namespace sandfall::test {
 namespace {
 
-World LoadDemo(const std::string& name, uint64_t seed, int threads, bool sleep) {
+World LoadDemo(const std::string& name, uint64_t seed, int threads, bool sleep,
+               bool fast_paths = true) {
   WorldDef def = DefaultWorldDef();
-  def.seed = seed, def.threads = threads, def.sleep = sleep, def.materials = Materials();
+  def.seed = seed, def.threads = threads, def.sleep = sleep, def.fast_paths = fast_paths;
+  def.materials = Materials();
   return io::LoadScene(std::string(SANDFALL_SOURCE_DIR) + "/scenes/" + name, def);
 }
 
@@ -60,6 +62,17 @@ TEST(Determinism, SleepingChunksNeverChangeTheResult) {
     for (int i = 0; i < 1200; ++i) {
       lazy.Step(), busy.Step();
       ASSERT_EQ(lazy.Hash(), busy.Hash()) << name << " step " << i;
+    }
+  }
+}
+
+TEST(Determinism, TheRowLoopsFastPathsNeverChangeTheResult) {
+  // Every scene, stepped with the sweep's fast paths and with every particle through its rule.
+  for (const std::string& name : SceneNames()) {
+    World fast = LoadDemo(name, 5, 1, true, true), ruled = LoadDemo(name, 5, 1, true, false);
+    for (int i = 0; i < 1200; ++i) {
+      fast.Step(), ruled.Step();
+      ASSERT_EQ(fast.Hash(), ruled.Hash()) << name << " step " << i;
     }
   }
 }

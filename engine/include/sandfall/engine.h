@@ -204,10 +204,16 @@ struct WorldDef {
   uint64_t seed = 1;  ///< the same seed, scene and step count give the same world
   int threads = 1;    ///< threads that share a step; 0 = one per core. Never changes results
   bool sleep = true;  ///< skip chunks where nothing can change. Never changes results
+  /// Do the commonest updates (a plain grain or drop falling, sinking or at rest, a block of
+  /// cells whose heat is even) in the sweep's row loops rather than through each cell's rule.
+  /// Never changes results: off, every particle goes through its rule (a check, and a way to
+  /// see what the fast paths save).
+  bool fast_paths = true;
   std::shared_ptr<const MaterialTable> materials;  ///< required
 };
 
-/// The defaults: a 600x600 world, seed 1, one thread, sleeping chunks, no materials set.
+/// The defaults: a 600x600 world, seed 1, one thread, sleeping chunks, fast paths, no materials
+/// set.
 WorldDef DefaultWorldDef();
 
 /// What a layer is, without its contents.
