@@ -1,5 +1,5 @@
-// Named behaviours that data cannot express: sources that pour out what touched them first,
-// and drains that swallow what touches them.
+// Named behaviours that data cannot express (registered in behaviors.h): sources that pour out
+// what touched them first, and drains that swallow what touches them.
 #include "step.h"
 
 namespace sandfall::detail {
@@ -15,7 +15,13 @@ bool Pourable(const Props& p) {
 
 }  // namespace
 
-void UpdateSource(StepContext& c, int x, int y) {
+BehaviorProblem CheckPourer(const MaterialDef& m) {
+  if (m.kind != Kind::kStatic) return {"behavior", "sources and drains must be static"};
+  if (m.flammability > 0.0f) return {"behavior", "sources and drains cannot burn"};
+  return {};
+}
+
+bool UpdateSource(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   if (self.timer == 0) {
     for (const auto& d : kAround) {
@@ -23,9 +29,9 @@ void UpdateSource(StepContext& c, int x, int y) {
       if (n.material == 0 || !Pourable(c.PropsOf(n))) continue;
       self.timer = n.material;
       c.Awake(x, y);
-      return;
+      return true;
     }
-    return;
+    return true;
   }
   const Props& p = c.PropsOf(self);
   const uint8_t pours = self.timer;
@@ -37,15 +43,17 @@ void UpdateSource(StepContext& c, int x, int y) {
     if (c.rng.Roll(p.rate)) c.Spawn(nx, ny, pours);
   }
   if (free) c.Awake(x, y);
+  return true;
 }
 
-void UpdateDrain(StepContext& c, int x, int y) {
+bool UpdateDrain(StepContext& c, int x, int y) {
   for (const auto& d : kAround) {
     const int nx = x + d[0], ny = y + d[1];
     const Cell& n = c.At(nx, ny);
     if (n.material == 0 || !Pourable(c.PropsOf(n))) continue;
     c.Replace(nx, ny, Cell{});
   }
+  return true;
 }
 
 }  // namespace sandfall::detail

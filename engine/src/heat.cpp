@@ -164,6 +164,20 @@ void Push(StepContext& c, int x, int y, int dx, int dy, float d, float heat) {
 
 }  // namespace
 
+BehaviorProblem CheckExplosive(const MaterialDef& m) {
+  if (m.flammability <= 0.0f && m.ignites_at >= kNoTemperature)
+    return {"behavior", "explode needs flammability or ignites_at: it goes off on catching fire"};
+  if (m.blast_radius < 1 || m.blast_radius > 10)
+    return {"blast_radius", "explode needs a blast_radius between 1 and 10 cells"};
+  return {};
+}
+
+bool UpdateExplosive(StepContext& c, int x, int y) {
+  if (!c.At(x, y).Burning()) return false;  // until it catches fire it is what its kind is
+  Explode(c, x, y);
+  return true;
+}
+
 void Explode(StepContext& c, int x, int y) {
   const Props& p = c.PropsAt(x, y);
   const int r = p.blast;

@@ -2,6 +2,7 @@
 // dense tables the step reads.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unordered_map>
 
 #include "sandfall/engine.h"
@@ -10,6 +11,7 @@
 namespace sandfall {
 namespace {
 
+using detail::Behavior;
 using detail::Chance;
 using detail::Props;
 using detail::ToChance;
@@ -84,6 +86,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
 
   std::unordered_map<std::string, int> by_name;
   std::unordered_map<uint32_t, int> by_color;
+  std::vector<Behavior> behaviors(static_cast<size_t>(n), Behavior::kNone);
   for (int i = 0; i < n; ++i) {
     const MaterialDef& m = defs_[static_cast<size_t>(i)];
     auto fail = [&](const char* key, const std::string& what) {
@@ -132,15 +135,14 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (m.cure_time > 0 && m.cures_into.empty()) fail("cures_into", "cure_time needs cures_into");
     if (m.flammability > 0.0f && (m.kind == Kind::kEmpty || m.kind == Kind::kFire))
       fail("flammability", "empty and fire cannot burn");
-    const bool pours = m.behavior == "source" || m.behavior == "drain";
-    if (!m.behavior.empty() && !pours && m.behavior != "explode")
-      fail("behavior", "unknown behavior \"" + m.behavior + "\" (source, drain or explode)");
-    if (pours && m.kind != Kind::kStatic) fail("behavior", "sources and drains must be static");
-    if (pours && m.flammability > 0.0f) fail("behavior", "sources and drains cannot burn");
-    if (m.behavior == "explode" && m.flammability <= 0.0f && m.ignites_at >= kNoTemperature)
-      fail("behavior", "explode needs flammability or ignites_at: it goes off on catching fire");
-    if (m.behavior == "explode" && (m.blast_radius < 1 || m.blast_radius > 10))
-      fail("blast_radius", "explode needs a blast_radius between 1 and 10 cells");
+    // The behaviour's name, parsed once here; its own checks are in its rule file.
+    const std::optional<Behavior> parsed = detail::ParseBehavior(m.behavior);
+    if (!parsed)
+      fail("behavior", "unknown behavior \"" + m.behavior + "\" (" + detail::BehaviorNames() + ")");
+    behaviors[static_cast<size_t>(i)] = *parsed;
+    if (*parsed != Behavior::kNone)
+      if (const detail::BehaviorProblem bad = detail::RuleOf(*parsed).check(m); !bad.what.empty())
+        fail(bad.key, bad.what);
     unit("rate", m.rate);
 
     auto degrees = [&](const char* key, float v) {
@@ -171,7 +173,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       fail("temperature", "a new particle would change at once: temperature reaches cold_at");
     if (m.ignites_at < kNoTemperature) {
       degrees("ignites_at", m.ignites_at);
-      if (m.flammability <= 0.0f && m.behavior != "explode")
+      if (m.flammability <= 0.0f && *parsed != Behavior::kExplode)
         fail("ignites_at", "only what burns has an ignition point (flammability above 0)");
       if (!(m.temperature < m.ignites_at))
         fail("temperature",
@@ -217,9 +219,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     int cures = product(Where::kMaterial, i, "cures_into", m.cures_into);
     p.cures_into = static_cast<uint8_t>(std::max(cures, 0));
     p.flammable = m.flammability > 0.0f;
-    p.behavior = m.behavior == "source"  ? detail::Behavior::kSource
-                 : m.behavior == "drain" ? detail::Behavior::kDrain
-                                         : detail::Behavior::kNone;
+    p.behavior = behaviors[static_cast<size_t>(i)];
     p.rate = ToChance(m.rate);
     p.flammability = ToChance(m.flammability);
     p.flames = ToChance(m.flames);
@@ -262,8 +262,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     }
     p.ignites_at = m.ignites_at;
     p.burn_temperature = m.burn_temperature;
-    if (m.behavior == "explode") {
-      p.behavior = detail::Behavior::kExplode;
+    if (p.behavior == Behavior::kExplode) {
       // A blast reads and writes far, but whether it happens depends on the exploding
       // particle alone (it burns), and it marks what it writes itself: it adds nothing to
       // the reach.

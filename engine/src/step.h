@@ -328,9 +328,6 @@ void UpdatePowder(StepContext& c, int x, int y);
 void UpdateLiquid(StepContext& c, int x, int y);
 void UpdateGas(StepContext& c, int x, int y);
 void UpdateFire(StepContext& c, int x, int y);
-/// Named behaviours (behaviors.cpp).
-void UpdateSource(StepContext& c, int x, int y);
-void UpdateDrain(StepContext& c, int x, int y);
 /// The four neighbours, clockwise from the one above.
 inline constexpr int kNeighbours[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
 

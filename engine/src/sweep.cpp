@@ -25,22 +25,9 @@ namespace {
       p.behavior == detail::Behavior::kNone)
     return;
   c.Begin(x, y);
-  switch (p.behavior) {
-    case detail::Behavior::kExplode:
-      if (self.Burning()) {
-        detail::Explode(c, x, y);
-        return;
-      }
-      break;
-    case detail::Behavior::kSource:
-      detail::UpdateSource(c, x, y);
-      return;
-    case detail::Behavior::kDrain:
-      detail::UpdateDrain(c, x, y);
-      return;
-    case detail::Behavior::kNone:
-      break;
-  }
+  if (p.behavior != detail::Behavior::kNone &&
+      detail::RuleOf(p.behavior).update(c, x, y))  // the registry, behaviors.h
+    return;
   if (self.Burning()) {
     if (detail::UpdateBurning(c, x, y)) return;
   } else if (p.reactive && p.kind != Kind::kFire) {

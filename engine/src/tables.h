@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "behaviors.h"
 #include "sandfall/engine.h"
 
 namespace sandfall::detail {
@@ -29,14 +30,6 @@ inline constexpr float kSmother = 0.2f;
 /// Chance per step that a grain with a free diagonal slides into it: grains leave a slope one
 /// by one rather than in rows.
 inline constexpr float kPowderSlide = 0.7f;
-
-/// Behaviours that data cannot express, named in the materials file.
-enum class Behavior : uint8_t {
-  kNone,
-  kSource,   // static; takes on the first material that touches it and pours it out
-  kDrain,    // static; swallows every particle that touches it
-  kExplode,  // on catching fire: a blast that throws particles outward and sets off its kind
-};
 
 /// The least heat flow a pair of cells exchanges, degrees C: below it their temperatures count
 /// as even, so a world whose temperatures have settled sleeps.
