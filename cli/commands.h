@@ -73,6 +73,7 @@ int Play(const PlayCliOptions& o);
 void ParseSize(const std::string& text, int& width, int& height);
 
 struct MaterialsOptions {
+  bool keys = false;
   bool json = false;
   std::string materials;
 };

@@ -7,12 +7,14 @@
 
 #include "commands.h"
 #include "sandfall/io.h"
+#include "sandfall/material_keys.h"
 
 namespace sandfall::cli {
 
 void AddMaterials(CLI::App& app, MaterialsOptions& o) {
   CLI::App* cmd = app.add_subcommand("materials", "List the materials and reactions");
   cmd->add_flag("--json", o.json, "print a JSON array with every field of every material");
+  cmd->add_flag("--keys", o.keys, "print the table of material keys as docs/materials.md has it");
   cmd->add_option("--materials", o.materials, "materials file to list instead of the built-in one");
 }
 
@@ -27,9 +29,38 @@ nlohmann::ordered_json Degrees(float t) {
   return std::abs(t) >= kNoTemperature ? nlohmann::ordered_json() : nlohmann::ordered_json(t);
 }
 
+/// The value of key `k` of `m`, as the materials file would write it.
+nlohmann::ordered_json Value(const MaterialKey& k, const MaterialDef& m) {
+  switch (k.type) {
+    case KeyType::kText:
+    case KeyType::kMaterial:
+    case KeyType::kBehavior:
+      return m.*k.text;
+    case KeyType::kColor:
+      return io::ColorHex(m.*k.color);
+    case KeyType::kKind:
+      return io::KindName(m.*k.kind);
+    case KeyType::kNumber:
+      return m.*k.number;
+    case KeyType::kDegrees:
+      return Degrees(m.*k.number);
+    case KeyType::kWhole:
+      return m.*k.whole;
+    case KeyType::kRange:
+      return Range(m.*k.whole, m.*k.whole_max);
+    case KeyType::kFlag:
+      return m.*k.flag;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 int Materials(const MaterialsOptions& o) {
+  if (o.keys) {
+    std::cout << MaterialKeysMarkdown();
+    return 0;
+  }
   auto table = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   if (o.json) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
@@ -37,45 +68,7 @@ int Materials(const MaterialsOptions& o) {
       const MaterialDef& m = table->Def(id);
       nlohmann::ordered_json j;
       j["id"] = id;
-      j["name"] = m.name;
-      j["color"] = io::ColorHex(m.color);
-      j["kind"] = io::KindName(m.kind);
-      j["density"] = m.density;
-      j["description"] = m.description;
-      j["shade"] = m.shade;
-      j["glow"] = m.glow;
-      j["terminal_speed"] = m.terminal_speed;
-      j["dispersion"] = m.dispersion;
-      j["viscosity"] = m.viscosity;
-      j["friction"] = m.friction;
-      j["settle_time"] = m.settle_time;
-      j["flammability"] = m.flammability;
-      j["burn_time"] = Range(m.burn_time_min, m.burn_time_max);
-      j["flames"] = m.flames;
-      j["burns_into"] = m.burns_into;
-      j["burn_yield"] = m.burn_yield;
-      j["life"] = Range(m.life_min, m.life_max);
-      j["decays_into"] = m.decays_into;
-      j["decay_yield"] = m.decay_yield;
-      j["cure_time"] = m.cure_time;
-      j["cures_into"] = m.cures_into;
-      j["behavior"] = m.behavior;
-      j["rate"] = m.rate;
-      j["blast_radius"] = m.blast_radius;
-      j["temperature"] = m.temperature;
-      j["conductivity"] = m.conductivity;
-      j["heat_capacity"] = m.heat_capacity;
-      j["holds_temperature"] = m.holds_temperature;
-      j["ambient_rate"] = m.ambient_rate;
-      j["hot_at"] = Degrees(m.hot_at);
-      j["hot_latent"] = m.hot_latent;
-      j["hot_into"] = m.hot_into;
-      j["hot_emits"] = m.hot_emits;
-      j["cold_at"] = Degrees(m.cold_at);
-      j["cold_latent"] = m.cold_latent;
-      j["cold_into"] = m.cold_into;
-      j["ignites_at"] = Degrees(m.ignites_at);
-      j["burn_temperature"] = m.burn_temperature;
+      for (const MaterialKey& k : MaterialKeys()) j[std::string(k.name)] = Value(k, m);
       nlohmann::ordered_json reactions = nlohmann::ordered_json::array();
       for (const ReactionDef& r : table->Reactions()) {
         if (r.a != m.name) continue;

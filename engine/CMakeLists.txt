@@ -2,6 +2,7 @@
 find_package(Threads REQUIRED)
 add_library(sandfall_engine
   src/materials.cpp
+  src/material_keys.cpp
   src/world.cpp
   src/schedule.cpp
   src/sweep.cpp

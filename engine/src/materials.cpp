@@ -2,10 +2,12 @@
 // dense tables the step reads.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <unordered_map>
 
 #include "sandfall/engine.h"
+#include "sandfall/material_keys.h"
 #include "tables.h"
 
 namespace sandfall {
@@ -28,6 +30,13 @@ bool ValidName(const std::string& name) {
   return std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
   });
+}
+
+/// A bound as a message shows it: 0, 1, 15.75.
+std::string Decimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 std::string Hex(uint32_t rgb) {
@@ -105,26 +114,14 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (i > 0 && m.kind == Kind::kEmpty) fail("kind", "only the first material may be empty");
     if (!(m.density > 0.0f) || !std::isfinite(m.density) || m.density > 1e6f)
       fail("density", "density must be above 0 and at most 1000000 kg/m^3");
-    auto unit = [&](const char* key, float v) {
-      if (!(v >= 0.0f && v <= 1.0f)) fail(key, std::string(key) + " must be between 0 and 1");
-    };
-    unit("shade", m.shade);
-    unit("glow", m.glow);
-    unit("viscosity", m.viscosity);
-    unit("friction", m.friction);
-    unit("flammability", m.flammability);
-    unit("flames", m.flames);
-    unit("decay_yield", m.decay_yield);
-    unit("burn_yield", m.burn_yield);
-    unit("ambient_rate", m.ambient_rate);
-    if (!(m.terminal_speed >= 0.0f && m.terminal_speed <= kMaxReach - 0.25f))
-      fail("terminal_speed", "terminal_speed must be between 0 and 15.75 cells per step");
-    if (m.dispersion < 0 || m.dispersion > kMaxReach)
-      fail("dispersion", "dispersion must be between 0 and 16 cells per step");
-    if (m.settle_time < 0 || m.settle_time > 255)
-      fail("settle_time", "settle_time must be between 0 and 255 steps");
-    if (m.cure_time < 0 || m.cure_time > 255)
-      fail("cure_time", "cure_time must be between 0 and 255 steps");
+    // The bounds of the key list (sandfall/material_keys.h).
+    for (const MaterialKey& k : MaterialKeys()) {
+      if (!k.bounded) continue;
+      const double v = k.number ? static_cast<double>(m.*k.number) : m.*k.whole;
+      if (!(v >= k.lo && v <= k.hi))
+        fail(k.name.data(), std::string(k.name) + " must be between " + Decimal(k.lo) + " and " +
+                                Decimal(k.hi) + std::string(k.unit));
+    }
     if (m.burn_time_min < 0 || m.burn_time_max < m.burn_time_min || m.burn_time_max > 60000)
       fail("burn_time", "burn_time must be 0 <= min <= max <= 60000 steps");
     if (m.life_min < 0 || m.life_max < m.life_min || m.life_max > 60000)
@@ -143,14 +140,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (*parsed != Behavior::kNone)
       if (const detail::BehaviorProblem bad = detail::RuleOf(*parsed).check(m); !bad.what.empty())
         fail(bad.key, bad.what);
-    unit("rate", m.rate);
 
     auto degrees = [&](const char* key, float v) {
       if (!(v >= kMinTemperature && v <= kMaxTemperature))
         fail(key, std::string(key) + " must be between -273 and 9999 degrees C");
     };
     degrees("temperature", m.temperature);
-    unit("conductivity", m.conductivity);
     if (!(m.heat_capacity > 0.0f && m.heat_capacity <= 100.0f))
       fail("heat_capacity", "heat_capacity must be above 0 and at most 100");
     if (m.holds_temperature && m.kind != Kind::kStatic)

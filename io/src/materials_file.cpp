@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "sandfall/io.h"
+#include "sandfall/material_keys.h"
 
 namespace sandfall::io {
 
@@ -113,20 +114,6 @@ std::string ToAscii(std::string_view text, const std::string& file) {
   return out;
 }
 
-const std::set<std::string_view> kMaterialKeys = {
-    "name",          "description",       "color",
-    "kind",          "density",           "shade",
-    "glow",          "terminal_speed",    "dispersion",
-    "viscosity",     "friction",          "settle_time",
-    "flammability",  "burn_time",         "flames",
-    "burns_into",    "burn_yield",        "life",
-    "decays_into",   "decay_yield",       "cure_time",
-    "cures_into",    "behavior",          "rate",
-    "blast_radius",  "temperature",       "conductivity",
-    "heat_capacity", "holds_temperature", "ambient_rate",
-    "hot_at",        "hot_latent",        "hot_into",
-    "hot_emits",     "cold_at",           "cold_latent",
-    "cold_into",     "ignites_at",        "burn_temperature"};
 const std::set<std::string_view> kReactionKeys = {"a",
                                                   "b",
                                                   "a_into",
@@ -164,6 +151,13 @@ class Reader {
   void CheckKeys(const std::set<std::string_view>& known) const {
     for (auto&& [k, v] : t_) {
       if (!known.count(k.str()))
+        Fail(v, std::string(k.str()), "unknown key (known keys are listed in docs/materials.md)");
+    }
+  }
+  void CheckKeys(std::span<const MaterialKey> known) const {
+    for (auto&& [k, v] : t_) {
+      if (std::none_of(known.begin(), known.end(),
+                       [&](const MaterialKey& key) { return key.name == k.str(); }))
         Fail(v, std::string(k.str()), "unknown key (known keys are listed in docs/materials.md)");
     }
   }
@@ -260,6 +254,39 @@ Kind ParseKind(const Reader& r) {
          "unknown kind \"" + s + "\" (empty, static, powder, liquid, gas or fire)");
 }
 
+/// Reads key `k` of a [[material]] into `m`, as its type says.
+void ReadKey(const Reader& r, const MaterialKey& k, MaterialDef& m, int line,
+             const std::string& label) {
+  const std::string key(k.name);
+  switch (k.type) {
+    case KeyType::kText:
+    case KeyType::kMaterial:
+    case KeyType::kBehavior:
+      if (!r.String(key.c_str(), m.*k.text) && k.required)
+        r.Fail(line, label + ": missing key " + key);
+      break;
+    case KeyType::kColor:
+      m.*k.color = ParseColor(r, key.c_str());
+      break;
+    case KeyType::kKind:
+      m.*k.kind = ParseKind(r);
+      break;
+    case KeyType::kNumber:
+    case KeyType::kDegrees:
+      r.Number(key.c_str(), m.*k.number);
+      break;
+    case KeyType::kWhole:
+      r.Int(key.c_str(), m.*k.whole);
+      break;
+    case KeyType::kRange:
+      r.Range(key.c_str(), m.*k.whole, m.*k.whole_max);
+      break;
+    case KeyType::kFlag:
+      r.Bool(key.c_str(), m.*k.flag);
+      break;
+  }
+}
+
 void Record(Lines& lines, const toml::table& t, int line) {
   lines.entry.push_back(line);
   std::map<std::string, int> keys;
@@ -333,47 +360,9 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       if (const toml::node* n = t.get("name"); n && n->is_string())
         label = "material \"" + n->as_string()->get() + "\"";
       Reader r(file, t, label, line);
-      r.CheckKeys(kMaterialKeys);
+      r.CheckKeys(MaterialKeys());
       MaterialDef m;
-      if (!r.String("name", m.name)) r.Fail(line, label + ": missing key name");
-      r.String("description", m.description);
-      m.color = ParseColor(r, "color");
-      m.kind = ParseKind(r);
-      r.Number("density", m.density);
-      r.Number("shade", m.shade);
-      r.Number("glow", m.glow);
-      r.Number("terminal_speed", m.terminal_speed);
-      r.Int("dispersion", m.dispersion);
-      r.Number("viscosity", m.viscosity);
-      r.Number("friction", m.friction);
-      r.Int("settle_time", m.settle_time);
-      r.Number("flammability", m.flammability);
-      r.Range("burn_time", m.burn_time_min, m.burn_time_max);
-      r.Number("flames", m.flames);
-      r.String("burns_into", m.burns_into);
-      r.Number("burn_yield", m.burn_yield);
-      r.Range("life", m.life_min, m.life_max);
-      r.String("decays_into", m.decays_into);
-      r.Number("decay_yield", m.decay_yield);
-      r.Int("cure_time", m.cure_time);
-      r.String("cures_into", m.cures_into);
-      r.String("behavior", m.behavior);
-      r.Number("rate", m.rate);
-      r.Int("blast_radius", m.blast_radius);
-      r.Number("temperature", m.temperature);
-      r.Number("conductivity", m.conductivity);
-      r.Number("heat_capacity", m.heat_capacity);
-      r.Bool("holds_temperature", m.holds_temperature);
-      r.Number("ambient_rate", m.ambient_rate);
-      r.Number("hot_at", m.hot_at);
-      r.Number("hot_latent", m.hot_latent);
-      r.String("hot_into", m.hot_into);
-      r.String("hot_emits", m.hot_emits);
-      r.Number("cold_at", m.cold_at);
-      r.Number("cold_latent", m.cold_latent);
-      r.String("cold_into", m.cold_into);
-      r.Number("ignites_at", m.ignites_at);
-      r.Number("burn_temperature", m.burn_temperature);
+      for (const MaterialKey& k : MaterialKeys()) ReadKey(r, k, m, line, label);
       Record(material_lines, t, line);
       materials.push_back(std::move(m));
     }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sandfall/io.h"
+#include "sandfall/material_keys.h"
 #include "temp_dir.h"
 
 namespace sandfall {
@@ -161,6 +162,15 @@ TEST(Cli, MaterialsListsTheNames) {
   EXPECT_NE(r.out.find("fire + water -> empty + steam  (0.6)"), std::string::npos) << r.out;
 }
 
+TEST(Cli, MaterialsKeysPrintsTheTableOfTheDocs) {
+  Result r = Sandfall("materials --keys");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, MaterialKeysMarkdown());
+  EXPECT_NE(r.out.find("| `hot_at`, `hot_latent`, `hot_into` | degrees, degrees, material |"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(Cli, MaterialsJsonHasEveryMaterial) {
   Result r = Sandfall("materials --json");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -174,8 +184,9 @@ TEST(Cli, MaterialsJsonHasEveryMaterial) {
   std::set<std::string> colors;
   for (size_t i = 0; i < j.size(); ++i) {
     const json& m = j[i];
-    for (const char* key : {"id", "name", "color", "kind", "density"})
-      ASSERT_TRUE(m.contains(key)) << key << " in " << m.dump();
+    ASSERT_TRUE(m.contains("id")) << m.dump();
+    for (const MaterialKey& key : MaterialKeys())
+      ASSERT_TRUE(m.contains(std::string(key.name))) << key.name << " in " << m.dump();
     EXPECT_EQ(m["id"].get<int>(), static_cast<int>(i));
     EXPECT_EQ(m["name"].get<std::string>(), table->Def(static_cast<int>(i)).name);
     std::string color = m["color"].get<std::string>();
