@@ -168,6 +168,62 @@ void Demo(const std::string& dir) {
   c.Save(dir + "/demo.png");
 }
 
+// The play-feel scenes: one behaviour each, as a player first meets it (docs/images/play-feel.png,
+// made by scripts/feel-strip.sh, shows them before and after the rules that fixed them).
+void Feel(const std::string& dir) {
+  {  // Sand poured from one point high up, as from a brush held still: nine sources under the
+    // lid, a grain resting on each.
+    Canvas c(240, 260);
+    c.Box(3);
+    c.Rect(116, 8, 124, 8, "source");
+    c.Rect(116, 7, 124, 7, "sand");
+    c.Save(dir + "/feel_pour.png");
+  }
+  {  // A lump of wet cement let go on a floor.
+    Canvas c(400, 110);
+    c.Box(3);
+    c.Rect(180, 30, 219, 69, "cement");
+    c.Save(dir + "/feel_cement.png");
+  }
+  {  // A column of oil let go at one end of a long tank.
+    Canvas c(420, 120);
+    c.Box(3);
+    c.Rect(3, 30, 62, 116, "oil");
+    c.Save(dir + "/feel_oil.png");
+  }
+  {  // A heap of sand tipped into a lake.
+    Canvas c(300, 200);
+    c.Box(3);
+    c.Rect(3, 120, 296, 196, "water");
+    c.Rect(100, 10, 199, 69, "sand");
+    c.Save(dir + "/feel_lake.png");
+  }
+  {  // A block of wood on a stone floor, lit along its top.
+    Canvas c(220, 130);
+    c.Box(3);
+    c.Rect(3, 112, 216, 126, "stone");
+    c.Rect(40, 62, 179, 111, "wood");
+    c.Rect(40, 60, 179, 61, "fire");
+    c.Save(dir + "/feel_fire.png");
+  }
+  {  // A charge of gunpowder under ten cells of sand, a flame inside it.
+    Canvas c(200, 150);
+    c.Box(3);
+    c.Rect(3, 60, 196, 146, "sand");
+    c.Rect(90, 72, 109, 81, "gunpowder");
+    c.Set(100, 77, "fire");
+    c.Save(dir + "/feel_blast.png");
+  }
+  {  // A splash of water dropped into a pool: one row and a half of it, so that the pool's top
+    // row comes to rest half full.
+    Canvas c(200, 100);
+    c.Box(3);
+    c.Rect(3, 40, 196, 96, "water");
+    c.Rect(95, 6, 104, 34, "water");
+    c.Save(dir + "/feel_surface.png");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,5 +238,6 @@ int main(int argc, char** argv) {
   CementPour(dir);
   SandAndWater(dir);
   Demo(dir);
+  Feel(dir);
   return 0;
 }
