@@ -1,6 +1,7 @@
-// Google Benchmark timings: a step of each standard scene against the seed's naive step on the
-// same scene, and the renderer. One iteration is one step (or one frame); the world keeps
-// evolving across iterations, as it would in the game.
+// Google Benchmark timings: a step of each standard scene, the renderer, saving and loading. One
+// iteration is one step (or one frame); the world keeps evolving across iterations, as it would
+// in the game, for as many as the library chooses: so these give time per step only. Particle
+// updates per second, over a fixed number of steps from the start, are `sandfall bench`'s.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -29,19 +30,15 @@ std::unique_ptr<World> Scene(const std::string& name, int threads) {
 
 void Step(benchmark::State& state, const std::string& name, int threads) {
   auto world = Scene(name, threads);
-  const double particles = static_cast<double>(sandfall::bench::MovingParticles(*world));
   for (auto _ : state) world->Step();
-  state.counters["particle_updates/s"] =
-      benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void NaiveStep(benchmark::State& state, const std::string& name) {
+/// The seed's naive step, a historical reference and no peer: its bug settles the world in the
+/// first iteration, and every later one scans a world at rest.
+void SeedReferenceStep(benchmark::State& state, const std::string& name) {
   auto world = Scene(name, 1);
   sandfall::bench::NaiveWorld naive(*world);
-  const double particles = static_cast<double>(naive.Particles());
   for (auto _ : state) naive.Step();
-  state.counters["particle_updates/s"] =
-      benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void Render(benchmark::State& state) {
@@ -100,16 +97,17 @@ void Load(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK_CAPTURE(Step, mix, "mix", 1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(NaiveStep, mix, "mix")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, sinking, "sinking", 1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(NaiveStep, sinking, "sinking")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, busy, "busy", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, busy_2_threads, "busy", 2)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(NaiveStep, busy, "busy")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, settled, "settled", 1)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(NaiveStep, settled, "settled")->Unit(benchmark::kMillisecond);
 BENCHMARK(Render)->Unit(benchmark::kMillisecond);
 BENCHMARK(Save)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
 BENCHMARK(Load)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
+// Last and apart: the seed's step is a historical reference, not a figure to set beside Step's.
+BENCHMARK_CAPTURE(SeedReferenceStep, mix, "mix")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SeedReferenceStep, sinking, "sinking")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SeedReferenceStep, busy, "busy")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SeedReferenceStep, settled, "settled")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

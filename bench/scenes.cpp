@@ -1,6 +1,8 @@
-// The standard benchmark scenes and the naive baseline.
+// The standard benchmark scenes, the count of particle updates, and the seed's algorithm.
 #include "scenes.h"
 
+#include <array>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -124,14 +126,68 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
   return w;
 }
 
-int64_t MovingParticles(const World& world) {
-  std::vector<int64_t> counts = world.Counts();
-  int64_t n = 0;
+namespace {
+
+/// One chunk's state in one word, and its moving particles.
+struct ChunkSurvey {
+  uint64_t hash = 0;
+  int64_t moving = 0;
+};
+
+/// Surveys every chunk. Each cell and its temperature are folded in as one word by an xor and
+/// a multiply by an odd number, a bijection: a chunk in which one cell changed always hashes
+/// differently.
+void Survey(const World& world, const std::array<bool, 256>& moving,
+            std::vector<ChunkSurvey>& out) {
+  const int cw = (world.Width() + kChunkSize - 1) / kChunkSize;
+  const int ch = (world.Height() + kChunkSize - 1) / kChunkSize;
+  out.assign(static_cast<size_t>(cw) * ch, ChunkSurvey{0xcbf29ce484222325ULL, 0});
+  const CellView cells = world.Cells();
+  const TemperatureView temps = world.Temperatures();
+  for (int y = 0; y < world.Height(); ++y) {
+    const std::span<const Cell> row = cells.Row(y);
+    const std::span<const float> heat = temps.Row(y);
+    ChunkSurvey* chunks = &out[static_cast<size_t>(y / kChunkSize) * cw];
+    for (int x = 0; x < world.Width(); ++x) {
+      uint32_t c = 0, t = 0;
+      std::memcpy(&c, &row[static_cast<size_t>(x)], sizeof c);
+      std::memcpy(&t, &heat[static_cast<size_t>(x)], sizeof t);
+      ChunkSurvey& k = chunks[x / kChunkSize];
+      k.hash = (k.hash ^ (uint64_t{c} << 32 | t)) * 0x100000001b3ULL;
+      k.moving += moving[row[static_cast<size_t>(x)].material];
+    }
+  }
+}
+
+}  // namespace
+
+ParticleUpdates StepCounted(World& world, int steps) {
+  std::array<bool, 256> moving{};
   for (int id = 0; id < world.Materials().Size(); ++id) {
     const Kind k = world.Materials().Def(id).kind;
-    if (k != Kind::kEmpty && k != Kind::kStatic) n += counts[static_cast<size_t>(id)];
+    moving[static_cast<size_t>(id)] = k != Kind::kEmpty && k != Kind::kStatic;
   }
-  return n;
+  std::vector<ChunkSurvey> before, after;
+  Survey(world, moving, before);
+  int64_t now = 0;
+  for (const ChunkSurvey& k : before) now += k.moving;
+  ParticleUpdates r;
+  double moving_sum = 0;
+  for (int i = 0; i < steps; ++i) {
+    moving_sum += static_cast<double>(now);
+    world.Step();
+    // A step that updated no chunk changed nothing: the survey still holds.
+    if (world.LastStepStats().chunks_awake == 0) continue;
+    Survey(world, moving, after);
+    now = 0;
+    for (size_t k = 0; k < after.size(); ++k) {
+      if (after[k].hash != before[k].hash) r.updates += before[k].moving;
+      now += after[k].moving;
+    }
+    std::swap(before, after);
+  }
+  r.particles = steps > 0 ? moving_sum / steps : static_cast<double>(now);
+  return r;
 }
 
 NaiveWorld::NaiveWorld(const World& world)
@@ -196,12 +252,6 @@ void NaiveWorld::Step() {
       else if (c == kLiquid)
         UpdateLiquid(x, y);
     }
-}
-
-int64_t NaiveWorld::Particles() const {
-  int64_t n = 0;
-  for (uint8_t c : cells_) n += c == kSolid || c == kLiquid;
-  return n;
 }
 
 }  // namespace sandfall::bench

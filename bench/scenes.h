@@ -1,5 +1,6 @@
-// The standard benchmark scenes, made in code at any size, and the seed's naive algorithm that
-// every figure is compared with. Shared by bench/ (Google Benchmark) and `sandfall bench`.
+// The standard benchmark scenes, made in code at any size, the count of particle updates, and
+// the seed's naive algorithm as a historical reference. Shared by bench/ (Google Benchmark) and
+// `sandfall bench`.
 #pragma once
 
 #include <cstdint>
@@ -25,19 +26,30 @@ const SceneInfo* FindScene(const std::string& name);
 /// materials must include sand, water, oil and wall (and source and drain for busy).
 World MakeScene(const std::string& name, int width, int height, const WorldDef& def);
 
-/// Cells that hold a particle that can move (not empty, not static).
-int64_t MovingParticles(const World& world);
+/// What StepCounted() counted.
+struct ParticleUpdates {
+  int64_t updates = 0;     ///< particle updates over all the steps (see StepCounted)
+  double particles = 0.0;  ///< moving particles (not empty, not static) at the start of a step,
+                           ///< averaged over the steps
+};
+
+/// Steps `world` `steps` times and counts particle updates as The Powder Toy means them (every
+/// particle it updates in a frame is one), less the particles asleep: in each step, the moving
+/// particles (powder, liquid, gas, fire) of every chunk whose cells or temperatures that step
+/// changed. A chunk where nothing changed was asleep, or found nothing to do and sleeps from
+/// the next step. Reads every cell after each step that woke a chunk: not for timed loops.
+ParticleUpdates StepCounted(World& world, int steps);
 
 /// The seed's program: one byte per cell, one top-to-bottom scan a step, a rule for solids
-/// and a rule for liquids. It shows the seed's bug (a falling particle can move many times in
-/// one step) and is the baseline speed.
+/// and a rule for liquids. Kept as a historical reference only, never as a speed peer: its
+/// bug (a falling particle can move many times in one step) settles a world in its first step,
+/// after which it scans a world at rest.
 class NaiveWorld {
  public:
   /// The same materials in the same cells, by kind: static -> wall, powder -> solid,
   /// liquid -> liquid, anything else -> empty.
   explicit NaiveWorld(const World& world);
   void Step();
-  int64_t Particles() const;  ///< solids and liquids
 
  private:
   enum : uint8_t { kEmpty, kWall, kSolid, kLiquid };

@@ -1,10 +1,12 @@
-// `sandfall bench`: times a whole scene, and the seed's naive algorithm on the same scene.
+// `sandfall bench`: times a whole scene and counts its particle updates; on request, times the
+// seed's naive algorithm on the same start as a historical reference, with no ratio.
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <thread>
 
 #include "commands.h"
@@ -20,7 +22,10 @@ void AddBench(CLI::App& app, BenchOptions& o) {
     names += "\n    " + s.name + ": " + s.description + " (" + std::to_string(s.width) + "x" +
              std::to_string(s.height) + ")";
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Time a scene, and the seed's naive algorithm on the same scene. Scenes:" + names);
+      "bench",
+      "Time a scene: steps per second, ms per step, and particle updates per second (the moving "
+      "particles of the chunks each step changed, summed over the steps timed). Scenes:" +
+          names);
   cmd->add_option("--scene", o.scene, "a standard scene's name, or a scene PNG");
   cmd->add_option("--size", o.size, "world size WxH for a standard scene");
   cmd->add_option("--in", o.in,
@@ -32,7 +37,11 @@ void AddBench(CLI::App& app, BenchOptions& o) {
   cmd->add_option("--seed", o.seed, "random seed")->transform(Decimal(0, UINT64_MAX));
   cmd->add_option("--materials", o.materials, "materials file instead of the built-in one");
   cmd->add_flag("--json", o.json, "print one JSON object");
-  cmd->add_flag("--no-baseline", o.no_baseline, "do not time the naive algorithm");
+  cmd->add_flag("--seed-reference", o.seed_reference,
+                "also time the seed's naive algorithm on the same start, as a historical "
+                "reference: no ratio, for its bug settles a world in its first step");
+  // The seed's algorithm used to run unless told not to; old commands still work.
+  cmd->add_flag("--no-baseline", o.no_baseline)->group("");
   cmd->add_option("--app", o.app_frames,
                   "instead: open the game window on the scene and time the parts of N frames")
       ->expected(0, 1)
@@ -53,16 +62,12 @@ int64_t PeakRss() {
   return static_cast<int64_t>(u.ru_maxrss) * 1024;
 }
 
-}  // namespace
-
-int Bench(const BenchOptions& o) {
-  WorldDef def = DefaultWorldDef();
-  def.seed = o.seed;
-  def.threads = o.threads;
-  def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
+/// The world the figures start from: the scene (walled into a larger world with --in) after
+/// its warm-up, whose length is stored in `warmup`.
+std::unique_ptr<World> StartWorld(const BenchOptions& o, const WorldDef& def, int& warmup) {
   const bench::SceneInfo* info = bench::FindScene(o.scene);
   std::unique_ptr<World> world;
-  int warmup = o.warmup;
+  warmup = o.warmup;
   if (info) {
     int w = info->width, h = info->height;
     if (!o.size.empty()) ParseSize(o.size, w, h);
@@ -91,6 +96,18 @@ int Bench(const BenchOptions& o) {
   }
   warmup = std::max(warmup, 0);
   world->Step(warmup);
+  return world;
+}
+
+}  // namespace
+
+int Bench(const BenchOptions& o) {
+  WorldDef def = DefaultWorldDef();
+  def.seed = o.seed;
+  def.threads = o.threads;
+  def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
+  int warmup = 0;
+  std::unique_ptr<World> world = StartWorld(o, def, warmup);
   if (o.app_frames > 0) {
     app::PlayOptions p;
     p.threads = o.threads;
@@ -99,9 +116,6 @@ int Bench(const BenchOptions& o) {
     return app::Play(p, std::move(world));
   }
 
-  const int64_t before = bench::MovingParticles(*world);
-  std::unique_ptr<bench::NaiveWorld> naive;
-  if (!o.no_baseline) naive = std::make_unique<bench::NaiveWorld>(*world);
   int64_t awake = 0, visited = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < o.steps; ++i) {
@@ -110,20 +124,30 @@ int Bench(const BenchOptions& o) {
     visited += world->LastStepStats().cells_visited;
   }
   const double seconds = Seconds(std::chrono::steady_clock::now() - t0);
-  const int64_t after = bench::MovingParticles(*world);
-  const double particles = (static_cast<double>(before) + static_cast<double>(after)) / 2.0;
+  const int64_t peak_rss = PeakRss();  // before anything but the timed world is made
   const int threads =
       def.threads > 0 ? def.threads : static_cast<int>(std::thread::hardware_concurrency());
 
-  double base_seconds = 0, base_particles = 0;
+  // Counting reads every cell after each step, so it is done apart from the timing: the same
+  // steps from the same start once more. The step is deterministic: it ends in the same world.
+  std::unique_ptr<World> counted = StartWorld(o, def, warmup);
+  std::unique_ptr<bench::NaiveWorld> naive;
+  if (o.seed_reference) naive = std::make_unique<bench::NaiveWorld>(*counted);
+  const bench::ParticleUpdates count = bench::StepCounted(*counted, o.steps);
+  if (counted->Hash() != world->Hash())
+    throw std::runtime_error("bench: the steps counted ended in another world (hash " +
+                             io::HashHex(counted->Hash()) + ") than the steps timed (" +
+                             io::HashHex(world->Hash()) + ")");
+  counted.reset();
+
+  double seed_seconds = 0;
   if (naive) {
-    const int64_t b0 = naive->Particles();
     const auto t1 = std::chrono::steady_clock::now();
     for (int i = 0; i < o.steps; ++i) naive->Step();
-    base_seconds = Seconds(std::chrono::steady_clock::now() - t1);
-    base_particles = static_cast<double>(b0 + naive->Particles()) / 2.0;
+    seed_seconds = Seconds(std::chrono::steady_clock::now() - t1);
   }
   const double cells = static_cast<double>(world->Width()) * world->Height();
+  const double updates_per_s = static_cast<double>(count.updates) / seconds;
 
   nlohmann::ordered_json j;
   j["scene"] = o.scene;
@@ -133,38 +157,40 @@ int Bench(const BenchOptions& o) {
   j["warmup"] = warmup;
   j["threads"] = threads;
   j["seconds"] = seconds;
-  j["particles"] = particles;
-  j["particle_updates_per_s"] = particles * o.steps / seconds;
+  j["particles"] = count.particles;
+  j["particle_updates"] = count.updates;
+  j["particle_updates_per_s"] = updates_per_s;
   j["steps_per_s"] = o.steps / seconds;
   j["ms_per_step"] = 1000.0 * seconds / o.steps;
   j["chunks_awake_per_step"] = static_cast<double>(awake) / o.steps;
   j["cells_visited_per_step"] = static_cast<double>(visited) / o.steps;
   j["hash"] = io::HashHex(world->Hash());
   j["world_bytes_per_cell"] = static_cast<double>(world->MemoryBytes()) / cells;
-  j["peak_rss_bytes_per_cell"] = static_cast<double>(PeakRss()) / cells;
+  j["peak_rss_bytes_per_cell"] = static_cast<double>(peak_rss) / cells;
   if (naive) {
-    nlohmann::ordered_json b;
-    b["seconds"] = base_seconds;
-    b["particles"] = base_particles;
-    b["particle_updates_per_s"] = base_particles * o.steps / base_seconds;
-    b["steps_per_s"] = o.steps / base_seconds;
-    j["baseline"] = b;
-    j["speedup"] = base_seconds / seconds;
+    nlohmann::ordered_json r;
+    r["seconds"] = seed_seconds;
+    r["steps_per_s"] = o.steps / seed_seconds;
+    r["ms_per_step"] = 1000.0 * seed_seconds / o.steps;
+    j["seed_reference"] = r;
   }
   if (o.json) {
     std::cout << j.dump() << "\n";
     return 0;
   }
-  std::printf("%s %dx%d, %d steps after %d, %d threads\n", o.scene.c_str(), world->Width(),
-              world->Height(), o.steps, warmup, threads);
-  std::printf("  sandfall: %.3f s, %.1f steps/s, %.2f ms/step, %.1f M particle updates/s\n",
-              seconds, o.steps / seconds, 1000.0 * seconds / o.steps,
-              particles * o.steps / seconds / 1e6);
+  std::printf("%s %dx%d, %d steps after %d of warm-up, %d thread%s\n", o.scene.c_str(),
+              world->Width(), world->Height(), o.steps, warmup, threads, threads == 1 ? "" : "s");
+  std::printf("  sandfall: %.3f s, %.1f steps/s, %.3f ms/step, %.1f M particle updates/s\n",
+              seconds, o.steps / seconds, 1000.0 * seconds / o.steps, updates_per_s / 1e6);
+  std::printf(
+      "  particle updates: %lld in %d steps, of %.0f moving particles on average "
+      "(those asleep not counted)\n",
+      static_cast<long long>(count.updates), o.steps, count.particles);
   if (naive)
     std::printf(
-        "  seed:     %.3f s, %.1f steps/s, %.2f ms/step, %.1f M particle updates/s  (%.1fx)\n",
-        base_seconds, o.steps / base_seconds, 1000.0 * base_seconds / o.steps,
-        base_particles * o.steps / base_seconds / 1e6, base_seconds / seconds);
+        "  seed's naive algorithm, a historical reference and no peer (its bug settles a world "
+        "in its first step): %.3f s, %.1f steps/s, %.3f ms/step\n",
+        seed_seconds, o.steps / seed_seconds, 1000.0 * seed_seconds / o.steps);
   return 0;
 }
 

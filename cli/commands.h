@@ -50,7 +50,8 @@ struct BenchOptions {
   int warmup = -1;
   uint64_t seed = 1;
   bool json = false;
-  bool no_baseline = false;
+  bool seed_reference = false;
+  bool no_baseline = false;  // accepted and ignored
   int app_frames = 0;
   std::string materials;
 };

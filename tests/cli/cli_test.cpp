@@ -320,6 +320,142 @@ TEST(Cli, CustomMaterialsRunAScene) {
   EXPECT_FALSE(j["counts"].contains("sand"));
 }
 
+// --- bench: rates that tell the truth (docs/performance.md) ---
+
+json BenchJson(const std::string& args) {
+  Result r = Sandfall("bench " + args + " --json");
+  EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+  EXPECT_EQ(r.err, "") << args;
+  json j = json::parse(r.out, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << r.out;
+  return j;
+}
+
+/// Paints `material` into a scene image at the cells where `where(x, y)` holds.
+template <typename Where>
+void PaintScene(io::Image& img, const std::string& material, Where where) {
+  const uint32_t rgb = io::DefaultMaterials()->Def(io::DefaultMaterials()->Find(material)).color;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (where(x, y)) {
+        uint8_t* p = &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
+        p[0] = static_cast<uint8_t>(rgb >> 16), p[1] = static_cast<uint8_t>(rgb >> 8);
+        p[2] = static_cast<uint8_t>(rgb), p[3] = 255;
+      }
+}
+
+/// A 10x10 block of sand high in a 64x64 world: 100 particles that fall, land and sleep.
+std::string SandBlock(TempDir& dir) {
+  io::Image img(64, 64);
+  PaintScene(img, "sand", [](int x, int y) { return x >= 27 && x < 37 && y >= 2 && y < 12; });
+  io::WritePng(dir / "block.png", img);
+  return dir / "block.png";
+}
+
+/// A ratio printed anywhere: a number followed by "x" and no digit ("1.2x", "(3x)").
+bool PrintsARatio(const std::string& text) {
+  return std::regex_search(text, std::regex("[0-9]x([^0-9]|$)")) ||
+         text.find("speedup") != std::string::npos;
+}
+
+TEST(CliBench, JsonGivesEveryFigureConsistentlyAndNoRatio) {
+  json j = BenchJson("--scene mix --size 48x48 --steps 20 --threads 1");
+  for (const char* key : {"scene", "width", "height", "steps", "warmup", "threads", "seconds",
+                          "particles", "particle_updates", "particle_updates_per_s", "steps_per_s",
+                          "ms_per_step", "chunks_awake_per_step", "cells_visited_per_step", "hash",
+                          "world_bytes_per_cell", "peak_rss_bytes_per_cell"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"speedup", "baseline", "seed_reference"})
+    EXPECT_FALSE(j.contains(key)) << key << " is printed only with --seed-reference, or never";
+  EXPECT_EQ(j["scene"], "mix");
+  EXPECT_EQ(j["width"], 48);
+  EXPECT_EQ(j["height"], 48);
+  EXPECT_EQ(j["steps"], 20);
+  EXPECT_EQ(j["warmup"], 0);
+  EXPECT_EQ(j["threads"], 1);
+  const double seconds = j["seconds"];
+  ASSERT_GT(seconds, 0.0);
+  EXPECT_NEAR(j["steps_per_s"].get<double>() * seconds, 20.0, 1e-9);
+  EXPECT_NEAR(j["ms_per_step"].get<double>() * 20.0, 1000.0 * seconds, 1e-9);
+  const double updates = j["particle_updates"];
+  EXPECT_GT(updates, 0.0);
+  EXPECT_NEAR(j["particle_updates_per_s"].get<double>() * seconds, updates, 1e-6 * updates);
+  // At most every moving particle in every step.
+  EXPECT_LE(updates, j["particles"].get<double>() * 20.0 * (1 + 1e-12));
+  EXPECT_GT(j["world_bytes_per_cell"].get<double>(), 4.0);
+  EXPECT_EQ(j["hash"].get<std::string>().size(), 16u);
+}
+
+TEST(CliBench, AFallingBlockCountsEachOfItsGrainsInEveryStep) {
+  TempDir dir;
+  const std::string scene = SandBlock(dir);
+  json j = BenchJson("--scene " + Quote(scene) + " --steps 10 --threads 2");
+  EXPECT_EQ(j["particles"], 100.0);
+  EXPECT_EQ(j["particle_updates"], 1000);
+  // The world timed and counted is the scene run for those steps.
+  EXPECT_EQ(j["hash"], Stats(Quote(scene) + " --steps 10")["hash"]);
+}
+
+TEST(CliBench, SleepingGrainsAreNotCounted) {
+  TempDir dir;
+  json j = BenchJson("--scene " + Quote(SandBlock(dir)) + " --steps 300 --threads 1");
+  EXPECT_EQ(j["particles"], 100.0);
+  const int64_t updates = j["particle_updates"];
+  EXPECT_GT(updates, 1000) << "counted while it fell";
+  EXPECT_LT(updates, 100 * 300 / 2) << "not counted once it lay asleep on the floor";
+
+  json settled = BenchJson("--scene settled --size 128x128 --steps 50 --threads 1");
+  EXPECT_GT(settled["particles"].get<double>(), 1000.0);
+  EXPECT_EQ(settled["particle_updates"], 0) << "a world at rest updates nothing";
+  EXPECT_EQ(settled["particle_updates_per_s"], 0.0);
+  EXPECT_GT(settled["steps_per_s"].get<double>(), 0.0);
+}
+
+TEST(CliBench, AWorldOfStaticCellsHasNoParticleUpdates) {
+  TempDir dir;
+  io::Image img(64, 64);
+  PaintScene(img, "wall", [](int, int) { return true; });
+  PaintScene(img, "wood", [](int x, int) { return x < 8; });
+  PaintScene(img, "metal", [](int, int y) { return y > 56; });
+  PaintScene(img, "heater", [](int x, int y) { return x >= 30 && x < 34 && y >= 30 && y < 34; });
+  io::WritePng(dir / "walls.png", img);
+  json j = BenchJson("--scene " + Quote(dir / "walls.png") + " --steps 30 --threads 1");
+  EXPECT_EQ(j["particles"], 0.0);
+  EXPECT_EQ(j["particle_updates"], 0);
+  EXPECT_EQ(j["particle_updates_per_s"], 0.0);
+}
+
+TEST(CliBench, TextGivesTheRatesAndNoRatio) {
+  Result r = Sandfall("bench --scene mix --size 48x48 --steps 5 --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("steps/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ms/step"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("particle updates/s"), std::string::npos) << r.out;
+  EXPECT_FALSE(PrintsARatio(r.out)) << r.out;
+  EXPECT_EQ(r.out.find("seed"), std::string::npos) << "the seed's algorithm only on request";
+}
+
+TEST(CliBench, TheSeedsAlgorithmIsAHistoricalReferenceWithNoRatio) {
+  json j = BenchJson("--scene mix --size 48x48 --steps 5 --threads 1 --seed-reference");
+  ASSERT_TRUE(j.contains("seed_reference"));
+  const json& seed = j["seed_reference"];
+  EXPECT_EQ(seed.size(), 3u) << seed.dump();
+  EXPECT_GT(seed["seconds"].get<double>(), 0.0);
+  EXPECT_NEAR(seed["steps_per_s"].get<double>() * seed["seconds"].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(seed["ms_per_step"].get<double>() * 5.0, 1000.0 * seed["seconds"].get<double>(),
+              1e-9);
+  EXPECT_FALSE(j.contains("speedup"));
+
+  Result r = Sandfall("bench --scene mix --size 48x48 --steps 5 --threads 1 --seed-reference");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("historical reference"), std::string::npos) << r.out;
+  EXPECT_FALSE(PrintsARatio(r.out)) << r.out;
+
+  // The old way to leave it out still runs, and leaves it out.
+  EXPECT_FALSE(
+      BenchJson("--scene mix --size 48x48 --steps 2 --no-baseline").contains("seed_reference"));
+}
+
 // --- Errors: exit 2, one line "sandfall: ..." naming the file, no output file. ---
 
 TEST(CliErrors, MissingSceneFile) {

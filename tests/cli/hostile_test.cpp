@@ -387,11 +387,11 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
        {{{"materials"}, Want::kOk},
         {{"materials", "--json", "--materials", materials}, Want::kOk}}},
       {"sandfall bench [--scene NAME|FILE] [--size WxH] [--in WxH] [--steps N] [--warmup N] "
-       "[--threads T] [--seed S] [--json] [--no-baseline]",
+       "[--threads T] [--seed S] [--json] [--seed-reference]",
        {{{"bench", "--scene", "mix", "--size", "48x48", "--steps", "2", "--warmup", "0"},
          Want::kOk},
         {{"bench", "--scene", Scene("hourglass"), "--in", "300x400", "--steps", "2", "--warmup",
-          "1", "--threads", "1", "--seed", "4", "--json", "--no-baseline"},
+          "1", "--threads", "1", "--seed", "4", "--json", "--seed-reference"},
          Want::kOk}}},
   };
   const std::vector<std::string> forms = UsageForms();
