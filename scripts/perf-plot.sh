@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Measures step time against world size and against active particles with `sandfall bench
 # --json`, writes the figures to docs/perf/results.jsonl and plots docs/images/performance.png.
-# Takes a few minutes. Needs a release build (scripts/play.sh makes one).
+# Takes a few minutes; run it on an idle machine. Needs a release build (scripts/play.sh makes
+# one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,13 +18,13 @@ for size in 256 512 1024 2048; do
   for scene in busy settled mix; do
     for threads in 1 2; do
       "$bin" bench --scene "$scene" --size ${size}x${size} --threads "$threads" --steps 200 \
-        --no-baseline --json >> "$out"
+        --json >> "$out"
     done
   done
 done
 # The same activity (the 600x600 mix, walled in) in ever larger empty worlds.
 for world in 601 1200 2400 4800; do
-  "$bin" bench --scene mix --in ${world}x${world} --threads 1 --steps 400 --no-baseline --json >> "$out"
+  "$bin" bench --scene mix --in ${world}x${world} --threads 1 --steps 400 --json >> "$out"
 done
 /usr/bin/python3 scripts/perf-plot.py "$out" docs/images/performance.png
 echo "sandfall: wrote $out and docs/images/performance.png" >&2
