@@ -2,6 +2,7 @@
 // Saves, undo and the hash go over these, so a plane declared in planes.h is carried by all of
 // them without a change here.
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include "world_impl.h"

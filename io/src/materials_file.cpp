@@ -156,8 +156,9 @@ class Reader {
   }
   void CheckKeys(std::span<const MaterialKey> known) const {
     for (auto&& [k, v] : t_) {
+      const std::string_view name = k.str();  // (clang 14 captures no structured binding)
       if (std::none_of(known.begin(), known.end(),
-                       [&](const MaterialKey& key) { return key.name == k.str(); }))
+                       [&](const MaterialKey& key) { return key.name == name; }))
         Fail(v, std::string(k.str()), "unknown key (known keys are listed in docs/materials.md)");
     }
   }
