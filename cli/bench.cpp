@@ -42,6 +42,8 @@ void AddBench(CLI::App& app, BenchOptions& o) {
                 "reference: no ratio, for its bug settles a world in its first step");
   // The seed's algorithm used to run unless told not to; old commands still work.
   cmd->add_flag("--no-baseline", o.no_baseline)->group("");
+  cmd->add_flag("--no-fast-paths", o.no_fast_paths,
+                "update every particle through its rule: what the row loops' fast paths save");
   cmd->add_option("--app", o.app_frames,
                   "instead: open the game window on the scene and time the parts of N frames")
       ->expected(0, 1)
@@ -105,6 +107,7 @@ int Bench(const BenchOptions& o) {
   WorldDef def = DefaultWorldDef();
   def.seed = o.seed;
   def.threads = o.threads;
+  def.fast_paths = !o.no_fast_paths;
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   int warmup = 0;
   std::unique_ptr<World> world = StartWorld(o, def, warmup);

@@ -31,6 +31,7 @@ struct RunOptions {
   uint64_t seed = 1;
   int threads = 0;
   bool no_sleep = false;
+  bool no_fast_paths = false;
   std::string materials;
   std::string out, out_scene, gif, save;
   std::string view = "materials";  // or "heat", for --out
@@ -52,6 +53,7 @@ struct BenchOptions {
   bool json = false;
   bool seed_reference = false;
   bool no_baseline = false;  // accepted and ignored
+  bool no_fast_paths = false;
   int app_frames = 0;
   std::string materials;
 };
@@ -72,6 +74,7 @@ int Play(const PlayCliOptions& o);
 void ParseSize(const std::string& text, int& width, int& height);
 
 struct MaterialsOptions {
+  bool keys = false;
   bool json = false;
   std::string materials;
 };
