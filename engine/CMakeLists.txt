@@ -14,6 +14,7 @@ add_library(sandfall_engine
   src/gases.cpp
   src/fire.cpp
   src/heat.cpp
+  src/air.cpp
   src/behaviors.cpp
   src/thread_pool.cpp
 )

@@ -20,6 +20,10 @@ endfunction()
 
 file(GLOB engine_tests CONFIGURE_DEPENDS engine/*_test.cpp)
 sandfall_test(engine_tests ${engine_tests})
+if(TARGET engine_tests)
+  # The engine's units that have no public face of their own (the air field) are tested directly.
+  target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+endif()
 file(GLOB io_tests CONFIGURE_DEPENDS io/*_test.cpp)
 sandfall_test(io_tests ${io_tests})
 file(GLOB capi_tests CONFIGURE_DEPENDS capi/*_test.cpp)
