@@ -40,6 +40,80 @@ Air::Air(int world_width, int world_height)
     for (int ax = 0; ax < w_; ++ax) blocked_[Index(ax, ay)] = 0;
   live_.assign(static_cast<size_t>(cw_ * ch_), 0);
   awake_ = live_;
+  chunk_wind_.assign(live_.size(), 0.0f);
+  chunk_pressure_.assign(live_.size(), 0.0f);
+  drive_x_.assign(size, 0.0f), drive_y_.assign(size, 0.0f);
+  drives_.assign(live_.size(), 0);
+  gain_ = std::vector<std::atomic<int32_t>>(3 * size);
+  gained_ = std::vector<std::atomic<uint8_t>>(live_.size());
+}
+
+float Air::PressureAround(int ax, int ay) const {
+  const size_t i = Index(ax, ay), s = static_cast<size_t>(stride_);
+  return std::max({std::abs(p_[i]), std::abs(p_[i - 1]), std::abs(p_[i + 1]), std::abs(p_[i - s]),
+                   std::abs(p_[i + s])});
+}
+
+void Air::SetDrive(int ax, int ay, float wx, float wy) {
+  const size_t i = Index(ax, ay);
+  const bool was = drive_x_[i] != 0.0f || drive_y_[i] != 0.0f;
+  drive_x_[i] = Clamp(wx, kAirMaxWind), drive_y_[i] = Clamp(wy, kAirMaxWind);
+  const bool is = drive_x_[i] != 0.0f || drive_y_[i] != 0.0f;
+  const int change = (is ? 1 : 0) - (was ? 1 : 0);
+  drives_[static_cast<size_t>((ay / kAirChunkSize) * cw_ + ax / kAirChunkSize)] += change;
+  drive_count_ += change;
+}
+
+void Air::Gain(int ax, int ay, float pressure, float wx, float wy) {
+  const size_t i = Index(ax, ay);
+  auto add = [&](size_t at, float amount) {
+    const float scaled = Clamp(amount, kAirMaxPressure) * kAirGainScale;
+    gain_[at].fetch_add(static_cast<int32_t>(scaled), std::memory_order_relaxed);
+  };
+  add(3 * i, pressure);
+  add(3 * i + 1, wx);
+  add(3 * i + 2, wy);
+  gained_[static_cast<size_t>((ay / kAirChunkSize) * cw_ + ax / kAirChunkSize)].store(
+      1, std::memory_order_relaxed);
+  any_gain_.store(1, std::memory_order_relaxed);
+}
+
+// The fans' drives pull the wind of their faces towards their own; the step's gains are added.
+void Air::ApplyDrivesAndGains() {
+  const size_t s = static_cast<size_t>(stride_);
+  auto pull = [](float& face, float to) { face += kAirDriveGrip * (to - face); };
+  for (int cy = 0; cy < ch_; ++cy) {
+    for (int cx = 0; cx < cw_; ++cx) {
+      const size_t k = static_cast<size_t>(cy * cw_ + cx);
+      const bool driven = drives_[k] != 0;
+      const bool gained = gained_[k].load(std::memory_order_relaxed) != 0;
+      if (!driven && !gained) continue;
+      gained_[k].store(0, std::memory_order_relaxed);
+      const int x1 = std::min(w_, (cx + 1) * kAirChunkSize);
+      const int y1 = std::min(h_, (cy + 1) * kAirChunkSize);
+      for (int ay = cy * kAirChunkSize; ay < y1; ++ay) {
+        for (int ax = cx * kAirChunkSize; ax < x1; ++ax) {
+          const size_t i = Index(ax, ay);
+          if (driven && (drive_x_[i] != 0.0f || drive_y_[i] != 0.0f)) {
+            // A fan blows through the faces on both sides of its cell.
+            if (FaceOpenX(i - 1)) pull(u_[i - 1], drive_x_[i]);
+            if (FaceOpenX(i)) pull(u_[i], drive_x_[i]);
+            if (FaceOpenY(i - s)) pull(v_[i - s], drive_y_[i]);
+            if (FaceOpenY(i)) pull(v_[i], drive_y_[i]);
+            Wake(ax - 1, ay), Wake(ax, ay - 1), Wake(ax, ay);
+          }
+          if (!gained) continue;
+          const int32_t gp = gain_[3 * i].exchange(0, std::memory_order_relaxed);
+          const int32_t gx = gain_[3 * i + 1].exchange(0, std::memory_order_relaxed);
+          const int32_t gy = gain_[3 * i + 2].exchange(0, std::memory_order_relaxed);
+          if (gp != 0) AddPressure(ax, ay, static_cast<float>(gp) / kAirGainScale);
+          if (gx != 0 || gy != 0)
+            AddWind(ax, ay, static_cast<float>(gx) / kAirGainScale,
+                    static_cast<float>(gy) / kAirGainScale);
+        }
+      }
+    }
+  }
 }
 
 float Air::WindX(int ax, int ay) const {
@@ -96,6 +170,10 @@ void Air::Clear() {
   std::fill(u_.begin(), u_.end(), 0.0f);
   std::fill(v_.begin(), v_.end(), 0.0f);
   std::fill(live_.begin(), live_.end(), 0);
+  std::fill(chunk_wind_.begin(), chunk_wind_.end(), 0.0f);
+  std::fill(chunk_pressure_.begin(), chunk_pressure_.end(), 0.0f);
+  for (auto& g : gain_) g.store(0, std::memory_order_relaxed);
+  for (auto& g : gained_) g.store(0, std::memory_order_relaxed);
   live_count_ = 0;
 }
 
@@ -204,6 +282,8 @@ bool Air::Settle(int cx, int cy) {
 
 void Air::Step(bool sleep) {
   updated_ = 0;
+  if (drive_count_ != 0 || any_gain_.exchange(0, std::memory_order_relaxed) != 0)
+    ApplyDrivesAndGains();
   if (sleep && live_count_ == 0) return;
   // The chunks to update: the live ones and their neighbours (into which a live chunk's air may
   // spread this step).
@@ -243,6 +323,20 @@ void Air::Step(bool sleep) {
       const size_t k = static_cast<size_t>(cy * cw_ + cx);
       if (awake_[k] != 0) live_[k] = Settle(cx, cy) ? 1 : 0;
       live_count_ += live_[k];
+      if (awake_[k] == 0 || live_[k] == 0) {
+        chunk_wind_[k] = chunk_pressure_[k] = 0.0f;
+        continue;
+      }
+      float wind = 0.0f, pressure = 0.0f;
+      const int x0 = cx * kAirChunkSize, x1 = std::min(w_, x0 + kAirChunkSize);
+      for (int ay = cy * kAirChunkSize; ay < std::min(h_, (cy + 1) * kAirChunkSize); ++ay) {
+        for (int ax = x0; ax < x1; ++ax) {
+          const size_t i = Index(ax, ay);
+          wind = std::max({wind, std::abs(u_[i]), std::abs(v_[i])});
+          pressure = std::max(pressure, std::abs(p_[i]));
+        }
+      }
+      chunk_wind_[k] = wind, chunk_pressure_[k] = pressure;
     }
   }
 }

@@ -22,6 +22,7 @@
 // whatever the world's thread count, and whether chunks sleep or not.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -69,6 +70,13 @@ inline constexpr float kAirStillWind = 0.005f;
 inline constexpr float kAirMaxPressure = 256.0f;
 inline constexpr float kAirMaxWind = 16.0f;
 
+/// Gains from the step's particles (Gain()) are added up as integers of this many per air unit
+/// (or per world cell per step of wind): integer sums do not depend on the order of the adds,
+/// so the threads' interleaving changes nothing.
+inline constexpr float kAirGainScale = 1024.0f;
+/// Share of the gap to its own wind a driven face (a fan's) closes per step.
+inline constexpr float kAirDriveGrip = 0.5f;
+
 /// The coarse air field of a world.
 class Air {
  public:
@@ -97,7 +105,15 @@ class Air {
   /// half of it to each face along each axis, only to open faces.
   void AddWind(int ax, int ay, float wx, float wy);
 
-  /// Advances the field one step. With `sleep` false every chunk is updated: the same result.
+  /// Has air cell (ax, ay) blow a wind of (wx, wy) world cells per step every step, from the next
+  /// step on, until driven by (0, 0) (a fan's: set with the blocking, from the cells).
+  void SetDrive(int ax, int ay, float wx, float wy);
+  /// Adds pressure and wind to air cell (ax, ay) at the start of the next step: what the step's
+  /// particles do to the air (blasts, hot gas). Safe from several threads at once.
+  void Gain(int ax, int ay, float pressure, float wx, float wy);
+
+  /// Advances the field one step: applies the drives and gains, then the scheme above. With
+  /// `sleep` false every chunk is updated: the same result.
   void Step(bool sleep = true);
   /// Empties the field: still air everywhere (blocked cells stay blocked).
   void Clear();
@@ -106,6 +122,17 @@ class Air {
   bool Still() const { return live_count_ == 0; }
   /// Air chunks the last Step() updated.
   int ChunksUpdated() const { return updated_; }
+  int ChunksAcross() const { return cw_; }
+  int ChunksDown() const { return ch_; }
+  /// The strongest wind (along either axis) and |pressure| in air chunk (cx, cy) after the last
+  /// Step(); 0 in a chunk that slept.
+  float ChunkWind(int cx, int cy) const { return chunk_wind_[static_cast<size_t>(cy * cw_ + cx)]; }
+  float ChunkPressure(int cx, int cy) const {
+    return chunk_pressure_[static_cast<size_t>(cy * cw_ + cx)];
+  }
+  /// The largest |pressure| of air cell (ax, ay) and its four neighbours: what a blocked cell
+  /// (which holds no air) is pressed by.
+  float PressureAround(int ax, int ay) const;
 
   /// The state, for saves, snapshots and the hash: pressure, then wind x, then wind y, each
   /// Width() * Height() values row by row. Blocking is not state: it follows the cells.
@@ -125,6 +152,7 @@ class Air {
   void SmoothAndCarryWind(int cx, int cy);
   void MovePressure(int cx, int cy);
   bool Settle(int cx, int cy);
+  void ApplyDrivesAndGains();
 
   int w_ = 0, h_ = 0, stride_ = 0;   // air cells; the arrays have a ring of blocked cells
   int cw_ = 0, ch_ = 0;              // air chunks
@@ -132,7 +160,16 @@ class Air {
   std::vector<float> p2_, u2_, v2_;  // the next values, where a pass reads its neighbours
   std::vector<uint8_t> blocked_;
   std::vector<uint8_t> live_, awake_;  // per chunk: has a value not zero; updated this step
+  std::vector<float> chunk_wind_, chunk_pressure_;  // per chunk, after the last step
   int live_count_ = 0, updated_ = 0;
+  // Fans' drives by cell, and how many cells of each chunk are driven.
+  std::vector<float> drive_x_, drive_y_;
+  std::vector<int> drives_;
+  int drive_count_ = 0;
+  // Gains by cell (pressure, wind x, wind y), in 1 / kAirGainScale; per chunk: any gain.
+  std::vector<std::atomic<int32_t>> gain_;
+  std::vector<std::atomic<uint8_t>> gained_;
+  std::atomic<uint8_t> any_gain_{0};
 };
 
 }  // namespace sandfall::detail

@@ -203,6 +203,28 @@ TEST(Air, StateRoundTripsAndGoesOnTheSame) {
   EXPECT_FALSE(b.Restore(bad)) << "so is a value that is not a number";
 }
 
+TEST(Air, ADrivenCellBlowsTheAirDownstream) {
+  Air air = Field(64, 32);
+  air.SetDrive(10, 16, 2.0f, 0.0f);
+  for (int i = 0; i < 200; ++i) air.Step();
+  EXPECT_GT(air.WindX(10, 16), 1.0f) << "at the fan";
+  EXPECT_GT(air.WindX(20, 16), 0.1f) << "downstream";
+  EXPECT_GT(air.WindX(20, 16), std::abs(air.WindY(20, 16)));
+  air.SetDrive(10, 16, 0.0f, 0.0f);
+  for (int i = 0; i < 3000 && !air.Still(); ++i) air.Step();
+  EXPECT_TRUE(air.Still()) << "switched off, the air comes to rest";
+}
+
+TEST(Air, GainsAddUpTheSameInAnyOrder) {
+  Air a = Field(16, 16), b = Field(16, 16);
+  const float amounts[] = {0.3f, 1.7f, -0.25f, 12.5f, 0.001f};
+  for (float g : amounts) a.Gain(5, 5, g, g, -g);
+  for (int i = 4; i >= 0; --i) b.Gain(5, 5, amounts[i], amounts[i], -amounts[i]);
+  a.Step(), b.Step();
+  EXPECT_EQ(a.State(), b.State());
+  EXPECT_GT(Total(a, 0, 0, 15, 15), 10.0) << "the gains arrived";
+}
+
 TEST(Air, PressureAndWindStayWithinTheirLimits) {
   Air air = Field(16, 16);
   for (int i = 0; i < 20; ++i) air.AddPressure(8, 8, 100.0f);
