@@ -15,6 +15,7 @@ add_library(sandfall_engine
   src/fire.cpp
   src/heat.cpp
   src/air.cpp
+  src/air_pass.cpp
   src/behaviors.cpp
   src/thread_pool.cpp
 )

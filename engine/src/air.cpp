@@ -24,12 +24,14 @@ float Settled(float value, float still) {
 
 }  // namespace
 
-Air::Air(int world_width, int world_height)
-    : w_((world_width + kAirCellSize - 1) / kAirCellSize),
-      h_((world_height + kAirCellSize - 1) / kAirCellSize),
-      stride_(w_ + 2),
-      cw_((w_ + kAirChunkSize - 1) / kAirChunkSize),
-      ch_((h_ + kAirChunkSize - 1) / kAirChunkSize) {
+void Air::Resize(int world_width, int world_height) {
+  w_ = (std::max(world_width, 1) + kAirCellSize - 1) / kAirCellSize;
+  h_ = (std::max(world_height, 1) + kAirCellSize - 1) / kAirCellSize;
+  stride_ = w_ + 2;
+  cw_ = (w_ + kAirChunkSize - 1) / kAirChunkSize;
+  ch_ = (h_ + kAirChunkSize - 1) / kAirChunkSize;
+  live_count_ = updated_ = drive_count_ = 0;
+  any_gain_.store(0);
   const size_t size = static_cast<size_t>(stride_) * static_cast<size_t>(h_ + 2);
   p_.assign(size, 0.0f), u_.assign(size, 0.0f), v_.assign(size, 0.0f);
   p2_ = p_, u2_ = u_, v2_ = v_;

@@ -82,7 +82,9 @@ class Air {
  public:
   Air() = default;
   /// A still field for a world of `world_width` x `world_height` cells, nothing blocked.
-  Air(int world_width, int world_height);
+  Air(int world_width, int world_height) { Resize(world_width, world_height); }
+  /// Makes this such a field (sizes under 1 count as 1).
+  void Resize(int world_width, int world_height);
 
   int Width() const { return w_; }   ///< air cells across
   int Height() const { return h_; }  ///< air cells down

@@ -25,7 +25,8 @@ class StepContext;
 #define SANDFALL_BEHAVIORS(X)                                                 \
   X(kSource, "source", UpdateSource, CheckPourer)         /* behaviors.cpp */ \
   X(kDrain, "drain", UpdateDrain, CheckPourer)            /* behaviors.cpp */ \
-  X(kExplode, "explode", UpdateExplosive, CheckExplosive) /* heat.cpp */
+  X(kExplode, "explode", UpdateExplosive, CheckExplosive) /* heat.cpp */      \
+  X(kFan, "fan", UpdateFan, CheckFan)                     /* air_pass.cpp */
 
 /// Behaviours that data cannot express, named in the materials file; kNone for none.
 enum class Behavior : uint8_t {

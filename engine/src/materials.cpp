@@ -140,6 +140,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (*parsed != Behavior::kNone)
       if (const detail::BehaviorProblem bad = detail::RuleOf(*parsed).check(m); !bad.what.empty())
         fail(bad.key, bad.what);
+    if (m.breaks_above < kNoPressure && m.kind != Kind::kStatic)
+      fail("breaks_above", "only static materials break under pressure");
 
     auto degrees = [&](const char* key, float v) {
       if (!(v >= kMinTemperature && v <= kMaxTemperature))
@@ -263,6 +265,19 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       // the reach.
       p.blast = static_cast<uint8_t>(m.blast_radius);
     }
+    p.air = p.behavior == Behavior::kFan ? detail::AirRole::kFan
+            : m.kind == Kind::kStatic    ? detail::AirRole::kBlocks
+                                         : detail::AirRole::kPasses;
+    p.drift = m.wind_drift;
+    if (m.breaks_above < kNoPressure) {
+      p.breaks_above = m.breaks_above;
+      p.breaks_into = static_cast<uint8_t>(
+          std::max(product(Where::kMaterial, i, "breaks_into", m.breaks_into), 0));
+      t.least_break = std::min(t.least_break, m.breaks_above);
+    }
+    p.fan_speed = m.fan_speed;
+    p.hot_pressure = m.hot_pressure / 100.0f;
+    p.blast_pressure = m.blast_pressure;
   }
   // The edge of the world: never moves, never burns, never reacts, nothing enters it.
   Props& edge = t.props[kEdge];

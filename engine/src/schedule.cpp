@@ -15,6 +15,7 @@ using detail::Rect;
 using detail::StepContext;
 
 void World::Impl::StepOnce() {
+  AirPass();
   const uint64_t step_key = detail::Mix64(def.seed ^ detail::Mix64(step + 0x5eedULL));
   // The direction of each row and which stripes go first are drawn anew each step: a fixed
   // alternation would meet events that repeat with the step's parity (particles falling in
@@ -101,6 +102,7 @@ void World::Impl::StepOnce() {
     }
   });
   stats = StepStats{};
+  stats.air_chunks_awake = air.ChunksUpdated();
   for (const StepStats& s : stripe_stats) {
     stats.chunks_awake += s.chunks_awake;
     stats.cells_visited += s.cells_visited;

@@ -24,12 +24,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
+#include "air.h"
 #include "planes.h"
 #include "sandfall/engine.h"
 #include "tables.h"
@@ -195,6 +197,11 @@ class StepContext {
   // kept awake in it (the first widen the update, both are marked for the next step). Empty
   // bounds outside a band.
   Rect band, work, changed, awake;
+  // The world's air, for what the particles give it (Gain), and its chunks' flags: set where a
+  // cell changed what it does to the air (blocks it, drives it), so the air's blocking is
+  // rebuilt there before the next step.
+  Air* air = nullptr;
+  std::atomic<uint8_t>* air_dirty = nullptr;
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
@@ -252,6 +259,8 @@ class StepContext {
   }
   /// Replaces cell (x, y) with `c`, keeping its temperature; it waits for the next step.
   void Replace(int x, int y, Cell c) {
+    if (tables.props[At(x, y).material].air != tables.props[c.material].air && air_dirty)
+      air_dirty[(y >> 6) * grid.cw + (x >> 6)].store(1, std::memory_order_relaxed);
     At(x, y) = c;
     SetMoved(x, y);
     Changed(x, y, x, y);

@@ -31,6 +31,13 @@ inline constexpr float kSmother = 0.2f;
 /// by one rather than in rows.
 inline constexpr float kPowderSlide = 0.7f;
 
+/// What a material does to the air field's cells it lies in.
+enum class AirRole : uint8_t {
+  kPasses,  // lets the air through (everything loose)
+  kBlocks,  // static: an air cell with any of it passes no air
+  kFan,     // static, but lets the air through and drives it
+};
+
 /// The least heat flow a pair of cells exchanges, degrees C: below it their temperatures count
 /// as even, so a world whose temperatures have settled sleeps.
 inline constexpr float kHeatQuantum = 0.01f;
@@ -76,6 +83,14 @@ struct Props {
   float cold_at = -kNoTemperature, cold_latent = 0.0f;
   float ignites_at = kNoTemperature;
   float burn_temperature = 0.0f;
+  // Air.
+  AirRole air = AirRole::kPasses;
+  float drift = 0.0f;                // wind_drift
+  float breaks_above = kNoPressure;  // air units
+  uint8_t breaks_into = 0;
+  float fan_speed = 0.0f;       // cells per step
+  float hot_pressure = 0.0f;    // air units per step per degree C above the air's
+  float blast_pressure = 0.0f;  // air units
 };
 
 /// One reaction as the step applies it: partner, products and chance.
@@ -110,6 +125,7 @@ struct Tables {
   std::array<Kind, 256> mover{};
   // By id: 1 for what a liquid spreading sideways stops at (anything but empty and gases).
   std::array<uint8_t, 256> stops_spread{};
+  float least_break = kNoPressure;  // the lowest breaks_above of any material
   int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
   /// Whether a cell of material `m` at `celsius` has nothing to do about its temperature
   /// (temperatures are never NaN).

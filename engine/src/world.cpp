@@ -52,10 +52,13 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
   stripe_stats.resize(static_cast<size_t>(g.w / detail::kStripeWidth + 2));
   stripe_done = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
   stripe_claimed = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
+  air.Resize(g.w, g.h);
+  air_dirty = std::make_unique<std::atomic<uint8_t>[]>(g.chunks.size());
 }
 
 /// Marks a box that changed from outside the step (painting), for the next step.
-void World::Impl::MarkOutside(int x0, int y0, int x1, int y1) {
+void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too) {
+  if (air_too) DirtyAir(x0, y0, x1, y1);
   const int r = tables().reach;
   x0 = std::max(x0 - r, 0), y0 = std::max(y0 - r, 0);
   x1 = std::min(x1 + r, grid.w - 1), y1 = std::min(y1 + r, grid.h - 1);
@@ -229,6 +232,7 @@ void World::Clear() {
   for (int y = 0; y < g.h; ++y)
     for (int x = 0; x < g.w; ++x) impl_->Empty(g.Index(x, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
+  impl_->air.Clear();
 }
 
 std::vector<int64_t> World::Counts() const {

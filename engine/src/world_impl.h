@@ -26,6 +26,10 @@ struct World::Impl {
   std::unique_ptr<std::atomic<uint8_t>[]> stripe_claimed;  // by place in the step's list
   std::vector<uint8_t> rightward;                          // this step's direction of each row
   StepStats stats;
+  // The air (air.h), and by chunk whether its cells may have changed what they do to the air
+  // since its blocking was last read from them.
+  detail::Air air;
+  std::unique_ptr<std::atomic<uint8_t>[]> air_dirty;
 
   /// An empty world of `d`'s size (world.cpp); throws std::invalid_argument.
   explicit Impl(const WorldDef& d);
@@ -46,14 +50,22 @@ struct World::Impl {
     FreshPlanes(i, 0);
   }
 
-  /// Marks a box that changed from outside the step (painting), for the next step.
-  void MarkOutside(int x0, int y0, int x1, int y1);
+  /// Marks a box that changed from outside the step (painting), for the next step; and, unless
+  /// only particles moved in it, for a new read of the air's blocking.
+  void MarkOutside(int x0, int y0, int x1, int y1, bool air_too = true);
 
   // [SECTION] The schedule (schedule.cpp)
   /// One step: both passes of stripes on the threads, then EndStep on every chunk row.
   void StepOnce();
   /// After both passes, for chunk row `cy`: clears the moved flags and this step's marks.
   void EndStep(int cy);
+
+  // [SECTION] The air (air_pass.cpp)
+  /// At the start of each step: the air's blocking and fans read anew where cells changed, the
+  /// air stepped, and what its wind and pressure do to the particles.
+  void AirPass();
+  /// Marks the chunks of a box (world cells, inclusive) for a new read of the air's blocking.
+  void DirtyAir(int x0, int y0, int x1, int y1);
 
   // [SECTION] The sweep (sweep.cpp)
   /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,

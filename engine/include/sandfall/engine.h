@@ -33,6 +33,8 @@ inline constexpr uint8_t kEdge = 255;              ///< material id read beyond 
 inline constexpr float kMinTemperature = -273.0f;  ///< coldest a cell can be, degrees C
 inline constexpr float kMaxTemperature = 9999.0f;  ///< hottest a cell can be, degrees C
 inline constexpr float kNoTemperature = 1e9f;      ///< "never" for the temperature thresholds
+inline constexpr float kNoPressure = 1e9f;         ///< "never" for breaks_above, air units
+inline constexpr int kAirCell = 4;                 ///< world cells along each side of an air cell
 
 //-----------------------------------------------------------------------------
 // [SECTION] Cells
@@ -138,6 +140,15 @@ struct MaterialDef {
   std::string cold_into;
   float ignites_at = kNoTemperature;  ///< a flammable particle this hot catches fire by itself
   float burn_temperature = 0.0f;      ///< burning (or fire) stays at least this hot
+
+  // Air (docs/air.md). Pressure is in air units (0 the open air; a blast makes tens), wind in
+  // cells per step. Static materials block the air, but for fans.
+  float wind_drift = 0.0f;  ///< 0..1: share of the wind a loose particle takes (smoke 1, sand 0.05)
+  float breaks_above = kNoPressure;  ///< a static particle pressed this hard becomes breaks_into
+  std::string breaks_into;           ///< what it breaks into ("" = empty)
+  float fan_speed = 0.0f;       ///< fan: wind it blows in the direction painted, cells per step
+  float hot_pressure = 0.0f;    ///< gas or fire: pressure given per step per 100 C above the air's
+  float blast_pressure = 0.0f;  ///< explode: pressure each exploding particle gives its air
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -274,6 +285,7 @@ struct Brush {
 struct StepStats {
   int chunks_awake = 0;       ///< chunks that were updated
   int64_t cells_visited = 0;  ///< cells inside the updated rectangles
+  int air_chunks_awake = 0;   ///< chunks of the air field that were updated (64x64 cells each)
 };
 
 /// A rectangular grid of cells and the rules that move them. Edges behave as walls.

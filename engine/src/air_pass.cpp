@@ -1,0 +1,159 @@
+// The air pass, at the start of each step, on one thread: reads the air's blocking and fans from
+// the cells where they changed, steps the air, and lets its wind carry what is loose and its
+// pressure break what is brittle.
+//
+// Everything here runs in a fixed order before the stripes, reading and writing the cells alone,
+// so no thread count changes it; it visits only chunks whose air is moving or pressed (air.h
+// keeps each chunk's strongest wind and pressure), whether the world's chunks sleep or not. With
+// the air still everywhere it costs a look at each chunk's flag.
+#include <algorithm>
+#include <cmath>
+
+#include "world_impl.h"
+
+namespace sandfall {
+
+using detail::Air;
+using detail::AirRole;
+using detail::Props;
+using detail::Rect;
+
+namespace {
+
+/// Below this wind (cells per step) in a whole chunk, nothing in it is carried: the chunk is not
+/// visited.
+constexpr float kStirWind = 0.05f;
+/// Wind x drift (cells per step) at which a grain of powder on the surface is lifted into
+/// flight; below it, powders lie still (a little sand drifts only in a strong wind).
+constexpr float kLiftWind = 0.3f;
+/// Furthest a particle is carried in one step, cells.
+constexpr int kMaxCarry = 4;
+/// The direction a fan was painted with, eighths of a turn clockwise from up (Cell::timer).
+constexpr float kFanDirections[8][2] = {
+    {0, -1}, {0.7071f, -0.7071f}, {1, 0},  {0.7071f, 0.7071f},
+    {0, 1},  {-0.7071f, 0.7071f}, {-1, 0}, {-0.7071f, -0.7071f}};
+
+}  // namespace
+
+namespace detail {
+
+BehaviorProblem CheckFan(const MaterialDef& m) {
+  if (m.kind != Kind::kStatic) return {"behavior", "fans must be static"};
+  if (m.fan_speed <= 0.0f) return {"fan_speed", "a fan needs a fan_speed above 0"};
+  return {};
+}
+
+bool UpdateFan(StepContext&, int, int) {
+  return true;  // it blows through the air pass, which reads it from the cells
+}
+
+}  // namespace detail
+
+void World::Impl::DirtyAir(int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, grid.w - 1), y1 = std::min(y1, grid.h - 1);
+  for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy)
+    for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx)
+      air_dirty[static_cast<size_t>(cy * grid.cw + cx)].store(1, std::memory_order_relaxed);
+}
+
+void World::Impl::AirPass() {
+  const detail::Tables& t = tables();
+  // The blocking and the fans, read from the cells of the chunks that changed: an air cell is
+  // blocked if any of its cells blocks, and driven by the mean of its fans.
+  for (int cy = 0; cy < grid.ch; ++cy) {
+    for (int cx = 0; cx < grid.cw; ++cx) {
+      if (air_dirty[static_cast<size_t>(cy * grid.cw + cx)].exchange(0) == 0) continue;
+      const int ax1 = std::min(air.Width(), (cx + 1) * detail::kAirChunkSize);
+      const int ay1 = std::min(air.Height(), (cy + 1) * detail::kAirChunkSize);
+      for (int ay = cy * detail::kAirChunkSize; ay < ay1; ++ay) {
+        for (int ax = cx * detail::kAirChunkSize; ax < ax1; ++ax) {
+          bool blocked = false;
+          float fx = 0.0f, fy = 0.0f;
+          int fans = 0;
+          for (int y = ay * kAirCell; y < std::min(grid.h, (ay + 1) * kAirCell); ++y) {
+            for (int x = ax * kAirCell; x < std::min(grid.w, (ax + 1) * kAirCell); ++x) {
+              const Cell& cell = grid.At(x, y);
+              const Props& p = t.props[cell.material];
+              if (p.air == AirRole::kBlocks) blocked = true;
+              if (p.air != AirRole::kFan) continue;
+              const auto& d = kFanDirections[cell.timer & 7];
+              fx += d[0] * p.fan_speed, fy += d[1] * p.fan_speed, ++fans;
+            }
+          }
+          if (blocked != air.Blocked(ax, ay)) air.SetBlocked(ax, ay, blocked);
+          const float n = static_cast<float>(std::max(fans, 1));
+          air.SetDrive(ax, ay, blocked ? 0.0f : fx / n, blocked ? 0.0f : fy / n);
+        }
+      }
+    }
+  }
+  air.Step(def.sleep);
+  if (air.Still()) return;
+
+  // What the air does to the particles, chunk by chunk, bottom row first.
+  const uint64_t key = detail::Mix64(def.seed ^ detail::Mix64(step + 0xa1e5ULL));
+  detail::StepContext c(grid, t, step, key, 0, 0, grid.w - 1);
+  for (int cy = grid.ch - 1; cy >= 0; --cy) {
+    for (int cx = 0; cx < grid.cw; ++cx) {
+      const bool windy = air.ChunkWind(cx, cy) >= kStirWind;
+      const bool pressed = air.ChunkPressure(cx, cy) >= t.least_break;
+      if (!windy && !pressed) continue;
+      const detail::Chunk& k = grid.ChunkAt(cx, cy);
+      Rect changed;
+      bool broke = false;
+      for (int y = k.y1; y >= k.y0; --y) {
+        for (int x = k.x0; x <= k.x1; ++x) {
+          const Cell& cell = grid.At(x, y);
+          const Props& p = t.props[cell.material];
+          const int ax = x / kAirCell, ay = y / kAirCell;
+          if (pressed && p.breaks_above < kNoPressure &&
+              air.PressureAround(ax, ay) >= p.breaks_above) {
+            // Pressed past what it takes: it breaks, keeping its temperature.
+            c.Begin(x, y);
+            grid.At(x, y) = c.Fresh(p.breaks_into);
+            grid.moved0[grid.Index(x, y)] = 1;
+            changed.Add(x, y, x, y);
+            broke = true;
+            continue;
+          }
+          if (!windy || p.drift == 0.0f || grid.moved0[grid.Index(x, y)] != 0) continue;
+          const float wx = air.WindX(ax, ay) * p.drift, wy = air.WindY(ax, ay) * p.drift;
+          const float speed = std::abs(wx) + std::abs(wy);
+          if (p.kind == Kind::kPowder) {
+            // A grain with open air downwind (or above) is lifted into flight along the wind.
+            if (speed < kLiftWind || cell.Burning() || detail::Flying(cell)) continue;
+            const int dx = wx > 0.0f ? 1 : -1;
+            if (grid.At(x + dx, y).material != 0 && grid.At(x, y - 1).material != 0) continue;
+            detail::Launch(grid.At(x, y), static_cast<int>(std::lround(wx * 4.0f)),
+                           static_cast<int>(std::lround(wy * 4.0f)) - 1);
+            changed.Add(x, y, x, y);
+            continue;
+          }
+          if (p.kind != Kind::kGas && p.kind != Kind::kFire) continue;
+          // A gas or a flame goes with the wind, cell by cell into free cells: a share of a cell
+          // per step as the wind blows, along each axis by its share of the wind.
+          c.Begin(x, y);
+          int go = std::min(kMaxCarry, static_cast<int>(speed));
+          if (c.rng.Bits16() < static_cast<uint32_t>((speed - std::floor(speed)) * 65536.0f)) ++go;
+          int px = x, py = y;
+          for (int i = 0; i < go; ++i) {
+            const bool along_x =
+                c.rng.Bits16() < static_cast<uint32_t>(std::abs(wx) / speed * 65536.0f);
+            const int nx = px + (along_x ? (wx > 0.0f ? 1 : -1) : 0);
+            const int ny = py + (along_x ? 0 : (wy > 0.0f ? 1 : -1));
+            if (grid.At(nx, ny).material != 0) break;
+            std::swap(grid.At(px, py), grid.At(nx, ny));
+            std::swap(grid.Temperature(px, py), grid.Temperature(nx, ny));
+            grid.moved0[grid.Index(nx, ny)] = 1;
+            changed.Add(std::min(px, nx), std::min(py, ny), std::max(px, nx), std::max(py, ny));
+            px = nx, py = ny;
+          }
+        }
+      }
+      if (!changed.Empty()) MarkOutside(changed.x0, changed.y0, changed.x1, changed.y1, broke);
+    }
+  }
+}
+
+}  // namespace sandfall
