@@ -35,9 +35,10 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--materials", o.materials, "materials file to use instead of the built-in one");
   cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
   cmd->add_option("--view", o.view,
-                  "what --out shows: materials, or heat (temperature: " + render::HeatLegendText() +
-                      "; legend at the bottom)")
-      ->check(CLI::IsMember({"materials", "heat"}));
+                  "what --out shows: materials, heat (temperature: " + render::HeatLegendText() +
+                      "; legend at the bottom), or air (pressure red above the open air's, blue "
+                      "below, full at +-20; wind as short lines, brightest at their far end)")
+      ->check(CLI::IsMember({"materials", "heat", "air"}));
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);
   cmd->add_flag("--stats", o.stats,
@@ -145,6 +146,7 @@ int Run(const RunOptions& o) {
     io::Image image(world.Width(), world.Height());
     render::RenderOptions view;
     if (o.view == "heat") view.view = render::View::kHeat;
+    if (o.view == "air") view.view = render::View::kAir;
     render::Render(world, image.rgba, view);
     io::WritePng(o.out, image);
   }

@@ -377,3 +377,42 @@ bool Air::Restore(std::span<const float> state) {
 }
 
 }  // namespace sandfall::detail
+
+namespace sandfall::detail {
+
+void Air::WakeAll() {
+  for (int ay = 0; ay < h_; ++ay)
+    for (int ax = 0; ax < w_; ++ax) {
+      const size_t i = Index(ax, ay);
+      if (p_[i] != 0.0f || u_[i] != 0.0f || v_[i] != 0.0f) Wake(ax, ay);
+    }
+}
+
+std::string Air::RestoreField(int field, std::span<const float> values) {
+  if (values.size() != static_cast<size_t>(w_) * static_cast<size_t>(h_))
+    return std::to_string(values.size()) + " values do not fit an air field of " +
+           std::to_string(w_) + "x" + std::to_string(h_);
+  for (size_t k = 0; k < values.size(); ++k)
+    if (!std::isfinite(values[k])) return "air cell " + std::to_string(k) + " is not a number";
+  std::vector<float>& f = Field(field);
+  const float limit = field == 0 ? kAirMaxPressure : kAirMaxWind;
+  const float still = field == 0 ? kAirStillPressure : kAirStillWind;
+  for (int ay = 0; ay < h_; ++ay) {
+    for (int ax = 0; ax < w_; ++ax) {
+      const size_t i = Index(ax, ay);
+      const bool open = field == 0 ? blocked_[i] == 0 : field == 1 ? FaceOpenX(i) : FaceOpenY(i);
+      const float v =
+          values[static_cast<size_t>(ay) * static_cast<size_t>(w_) + static_cast<size_t>(ax)];
+      f[i] = open ? Settled(Clamp(v, limit), still) : 0.0f;
+    }
+  }
+  WakeAll();
+  return "";
+}
+
+void Air::ResetField(int field) {
+  std::vector<float>& f = Field(field);
+  std::fill(f.begin(), f.end(), 0.0f);
+}
+
+}  // namespace sandfall::detail

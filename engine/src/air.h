@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace sandfall::detail {
@@ -136,6 +137,17 @@ class Air {
   /// (which holds no air) is pressed by.
   float PressureAround(int ax, int ay) const;
 
+  /// The three fields of the state, each a layer of the world (saves, undo): their names, and
+  /// where their values lie (cell (0, 0); rows Stride() values apart).
+  static constexpr const char* kFieldNames[3] = {"air_pressure", "air_wind_x", "air_wind_y"};
+  const float* FieldOrigin(int field) const { return Field(field).data() + Index(0, 0); }
+  int Stride() const { return stride_; }
+  /// Replaces field `field` with Width() * Height() values row by row; "" if it could, else what
+  /// is wrong with them (and nothing changed). Values are clamped and settled as Restore() does.
+  std::string RestoreField(int field, std::span<const float> values);
+  /// Stills one field: every value 0.
+  void ResetField(int field);
+
   /// The state, for saves, snapshots and the hash: pressure, then wind x, then wind y, each
   /// Width() * Height() values row by row. Blocking is not state: it follows the cells.
   std::vector<float> State() const;
@@ -147,6 +159,9 @@ class Air {
   size_t Index(int ax, int ay) const {
     return static_cast<size_t>(ay + 1) * static_cast<size_t>(stride_) + static_cast<size_t>(ax + 1);
   }
+  const std::vector<float>& Field(int f) const { return f == 0 ? p_ : f == 1 ? u_ : v_; }
+  std::vector<float>& Field(int f) { return f == 0 ? p_ : f == 1 ? u_ : v_; }
+  void WakeAll();
   bool FaceOpenX(size_t i) const { return (blocked_[i] | blocked_[i + 1]) == 0; }
   bool FaceOpenY(size_t i) const { return (blocked_[i] | blocked_[i + stride_]) == 0; }
   void Wake(int ax, int ay);

@@ -8,6 +8,7 @@
 // the air still everywhere it costs a look at each chunk's flag.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "world_impl.h"
 
@@ -55,6 +56,16 @@ void World::Impl::DirtyAir(int x0, int y0, int x1, int y1) {
   for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy)
     for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx)
       air_dirty[static_cast<size_t>(cy * grid.cw + cx)].store(1, std::memory_order_relaxed);
+}
+
+uint64_t World::Impl::HashAir(uint64_t h) const {
+  if (air.Still()) return h;
+  for (float v : air.State()) {
+    uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = (h ^ bits) * 0x100000001b3ULL;
+  }
+  return h;
 }
 
 void World::Impl::AirPass() {
@@ -112,12 +123,12 @@ void World::Impl::AirPass() {
             // Pressed past what it takes: it breaks, keeping its temperature.
             c.Begin(x, y);
             grid.At(x, y) = c.Fresh(p.breaks_into);
-            grid.moved0[grid.Index(x, y)] = 1;
+            grid.moved.origin[grid.Index(x, y)] = 1;
             changed.Add(x, y, x, y);
             broke = true;
             continue;
           }
-          if (!windy || p.drift == 0.0f || grid.moved0[grid.Index(x, y)] != 0) continue;
+          if (!windy || p.drift == 0.0f || grid.moved.origin[grid.Index(x, y)] != 0) continue;
           const float wx = air.WindX(ax, ay) * p.drift, wy = air.WindY(ax, ay) * p.drift;
           const float speed = std::abs(wx) + std::abs(wy);
           if (p.kind == Kind::kPowder) {
@@ -143,9 +154,8 @@ void World::Impl::AirPass() {
             const int nx = px + (along_x ? (wx > 0.0f ? 1 : -1) : 0);
             const int ny = py + (along_x ? 0 : (wy > 0.0f ? 1 : -1));
             if (grid.At(nx, ny).material != 0) break;
-            std::swap(grid.At(px, py), grid.At(nx, ny));
-            std::swap(grid.Temperature(px, py), grid.Temperature(nx, ny));
-            grid.moved0[grid.Index(nx, ny)] = 1;
+            // Every plane goes with it; both cells count as moved.
+            grid.Ref(px, py).SwapWith(grid.Index(nx, ny) - grid.Index(px, py));
             changed.Add(std::min(px, nx), std::min(py, ny), std::max(px, nx), std::max(py, ny));
             px = nx, py = ny;
           }

@@ -179,6 +179,7 @@ bool Lick(StepContext& c, int x, int y) {
 void UpdateFire(StepContext& c, int x, int y) {
   if (AgeAndExpire(c, x, y)) return;
   KeepHot(c, x, y, c.PropsAt(x, y));
+  c.HotGasPressure(x, y, c.PropsAt(x, y));
   Ignite(c, x, y);
   if (UpdateReactions(c, x, y)) return;
   if (!Lick(c, x, y)) Buoyant(c, x, y);  // blocked above: it flickers aside

@@ -44,6 +44,7 @@ bool Buoyant(StepContext& c, int x, int y) {
 
 void UpdateGas(StepContext& c, int x, int y) {
   if (AgeAndExpire(c, x, y)) return;
+  c.HotGasPressure(x, y, c.PropsAt(x, y));
   if (Buoyant(c, x, y)) return;
   // Drift sideways into free cells.
   const Props& p = c.PropsAt(x, y);

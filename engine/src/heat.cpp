@@ -182,6 +182,7 @@ void Explode(StepContext& c, int x, int y) {
   const Props& p = c.PropsAt(x, y);
   const int r = p.blast;
   const float heat = p.burn_temperature;
+  c.GiveAir(x, y, p.blast_pressure);  // the gas it burns into wants room: a pressure wave
   c.Spawn(x, y, c.tables.fire);
   c.Temperature(x, y) = std::max(c.Temperature(x, y), heat);
   // The flash, furthest first: it sets off the charge around it, kindles what burns and fills

@@ -89,6 +89,7 @@ std::vector<LayerInfo> WorldLayers(const WorldDef&) {
   layers.push_back({Plane::kName, static_cast<int>(sizeof(Plane::Value)), 1});
   SANDFALL_PLANES(SANDFALL_PLANE_INFO)
 #undef SANDFALL_PLANE_INFO
+  for (const char* name : detail::Air::kFieldNames) layers.push_back({name, 4, kAirCell});
   return layers;
 }
 
@@ -99,6 +100,11 @@ std::vector<LayerView> World::Layers() const {
   layers.push_back(ViewOf(Plane::kName, g, g.member.origin));
   SANDFALL_PLANES(SANDFALL_PLANE_VIEW)
 #undef SANDFALL_PLANE_VIEW
+  const detail::Air& air = impl_->air;
+  for (int f = 0; f < 3; ++f)
+    layers.push_back(LayerView{detail::Air::kFieldNames[f], 4, kAirCell, air.Width(), air.Height(),
+                               reinterpret_cast<const uint8_t*>(air.FieldOrigin(f)),
+                               static_cast<std::ptrdiff_t>(air.Stride() * sizeof(float))});
   return layers;
 }
 
@@ -119,6 +125,18 @@ void World::RestoreLayer(std::string_view name, std::span<const uint8_t> bytes) 
   }
   SANDFALL_PLANES(SANDFALL_PLANE_RESTORE)
 #undef SANDFALL_PLANE_RESTORE
+  detail::Air& air = impl_->air;
+  for (int f = 0; f < 3; ++f) {
+    if (name != detail::Air::kFieldNames[f]) continue;
+    std::vector<float> values(bytes.size() / sizeof(float));
+    if (values.size() * sizeof(float) != bytes.size())
+      Refuse("a layer " + std::string(name) + " of " + std::to_string(bytes.size()) +
+             " bytes is not of 4-byte values");
+    std::memcpy(values.data(), bytes.data(), bytes.size());
+    if (const std::string bad = air.RestoreField(f, values); !bad.empty())
+      Refuse("layer " + std::string(name) + ": " + bad);
+    return;
+  }
   Refuse("no layer is called \"" + std::string(name) + "\"");
 }
 
@@ -140,6 +158,11 @@ void World::ResetLayer(std::string_view name) {
   }
   SANDFALL_PLANES(SANDFALL_PLANE_RESET)
 #undef SANDFALL_PLANE_RESET
+  for (int f = 0; f < 3; ++f) {
+    if (name != detail::Air::kFieldNames[f]) continue;
+    impl_->air.ResetField(f);
+    return;
+  }
   Refuse("no layer is called \"" + std::string(name) + "\"");
 }
 
@@ -162,7 +185,7 @@ uint64_t World::Hash() const {
       words.Flush();
     }
   }
-  return detail::Mix64(h);
+  return detail::Mix64(impl_->HashAir(h));
 }
 
 }  // namespace sandfall

@@ -63,6 +63,9 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
   const uint32_t keep = detail::ToChance(brush.density);
   int64_t changed = 0;
   int bx0 = grid.w, by0 = grid.h, bx1 = -1, by1 = -1;
+  // A fan keeps the way it was painted to blow in its timer; painting fans over fans turns them.
+  const bool fan = tables().props[static_cast<size_t>(material)].behavior == detail::Behavior::kFan;
+  const uint8_t direction = static_cast<uint8_t>(brush.direction & 7);
   for (int y = y0; y <= y1; ++y) {
     int from = x0, to = x1;
     if (row) {
@@ -71,7 +74,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
     }
     for (int x = from; x <= to; ++x) {
       Cell& cell = grid.At(x, y);
-      if (cell.material == material) continue;
+      if (cell.material == material && (!fan || cell.timer == direction)) continue;
       if (brush.only_over >= 0 && cell.material != brush.only_over) continue;
       if (!inside(x, y)) continue;
       if (keep < detail::kAlways) {
@@ -81,6 +84,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
       }
       cell = FreshOutside(x, y, material, salt);
       FreshPlanes(grid.Index(x, y), static_cast<uint8_t>(material));
+      if (fan) cell.timer = direction;
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);

@@ -203,6 +203,18 @@ class StepContext {
   Air* air = nullptr;
   std::atomic<uint8_t>* air_dirty = nullptr;
 
+  /// Gives the air over (x, y) `pressure` air units at the start of the next step.
+  void GiveAir(int x, int y, float pressure) {
+    if (air != nullptr) air->Gain(x / kAirCell, y / kAirCell, pressure, 0.0f, 0.0f);
+  }
+  /// A hot gas or flame at (x, y) warms the air it fills, which then wants more room: it gives
+  /// the air pressure as its material's hot_pressure says.
+  void HotGasPressure(int x, int y, const Props& p) {
+    if (p.hot_pressure == 0.0f) return;
+    const float above = Temperature(x, y) - tables.props[0].temperature;
+    if (above > 0.0f) GiveAir(x, y, above * p.hot_pressure);
+  }
+
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
   float& Temperature(int x, int y) { return grid.Temperature(x, y); }

@@ -235,6 +235,33 @@ void World::Clear() {
   impl_->air.Clear();
 }
 
+AirSample World::AirAt(int x, int y) const {
+  const detail::Air& a = impl_->air;
+  const int ax = std::clamp(x, 0, impl_->grid.w - 1) / kAirCell;
+  const int ay = std::clamp(y, 0, impl_->grid.h - 1) / kAirCell;
+  return AirSample{a.Pressure(ax, ay), a.WindX(ax, ay), a.WindY(ax, ay), a.Blocked(ax, ay)};
+}
+
+bool World::AirStill() const {
+  return impl_->air.Still();
+}
+
+int World::Blow(int cx, int cy, float wind_x, float wind_y, int radius) {
+  if (!std::isfinite(wind_x) || !std::isfinite(wind_y)) return 0;
+  detail::Air& a = impl_->air;
+  const int r = std::clamp(radius, 0, kMaxWorldSide) / kAirCell;
+  const int acx = cx / kAirCell, acy = cy / kAirCell;
+  int blown = 0;
+  for (int ay = std::max(0, acy - r); ay <= std::min(a.Height() - 1, acy + r); ++ay)
+    for (int ax = std::max(0, acx - r); ax <= std::min(a.Width() - 1, acx + r); ++ax) {
+      const int dx = ax - acx, dy = ay - acy;
+      if (dx * dx + dy * dy > r * r + r || a.Blocked(ax, ay)) continue;
+      a.AddWind(ax, ay, wind_x, wind_y);
+      ++blown;
+    }
+  return blown;
+}
+
 std::vector<int64_t> World::Counts() const {
   std::vector<int64_t> counts(static_cast<size_t>(Materials().Size()), 0);
   const detail::Grid& g = impl_->grid;

@@ -64,6 +64,9 @@ struct World::Impl {
   /// At the start of each step: the air's blocking and fans read anew where cells changed, the
   /// air stepped, and what its wind and pressure do to the particles.
   void AirPass();
+  /// Mixes the air into a hash `h` of the cells (FNV-1a), if it moves anywhere: a world whose air
+  /// is still hashes as the cells alone.
+  uint64_t HashAir(uint64_t h) const;
   /// Marks the chunks of a box (world cells, inclusive) for a new read of the air's blocking.
   void DirtyAir(int x0, int y0, int x1, int y1);
 

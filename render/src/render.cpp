@@ -196,11 +196,93 @@ void RenderHeat(const World& world, std::span<uint8_t> rgba) {
 
 }  // namespace
 
+std::pair<uint32_t, float> AirColor(float pressure) {
+  const float share = std::min(1.0f, std::abs(pressure) / kAirViewFull);
+  // A square root: a faint wave far from a blast still shows.
+  return {pressure >= 0.0f ? 0xff5a28u : 0x3c78ffu, std::sqrt(share)};
+}
+
+namespace {
+
+/// The air view: the world as drawn, dimmed; over it each air cell's pressure as a colour, and
+/// every other air cell's wind as a short line from its centre, longer and brighter the
+/// stronger, its far end brightest (the way the wind blows); a legend bar along the bottom
+/// from -kAirViewFull (left) to +kAirViewFull.
+void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
+  const int w = world.Width(), h = world.Height();
+  RenderOptions plain = options;
+  plain.view = View::kMaterials;
+  Render(world, rgba, plain);
+  for (int y = 0; y < h; ++y) {
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    for (int x = 0; x < w; ++x) {
+      const AirSample a = world.AirAt(x, y);
+      Rgb c = Lerp({0, 0, 0},
+                   Rgb{static_cast<float>(out[x * 4]), static_cast<float>(out[x * 4 + 1]),
+                       static_cast<float>(out[x * 4 + 2])},
+                   a.blocked ? 0.6f : 0.3f);
+      const auto [rgb, cover] = AirColor(a.pressure);
+      c = Lerp(c, Unpack(rgb), 0.85f * cover);
+      out[x * 4 + 0] = Byte(c.r), out[x * 4 + 1] = Byte(c.g), out[x * 4 + 2] = Byte(c.b);
+    }
+  }
+  auto plot = [&](int x, int y, float bright) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    uint8_t* o = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+    const Rgb c =
+        Lerp({static_cast<float>(o[0]), static_cast<float>(o[1]), static_cast<float>(o[2])},
+             {255, 255, 255}, bright);
+    o[0] = Byte(c.r), o[1] = Byte(c.g), o[2] = Byte(c.b);
+  };
+  constexpr int kSpacing = 2 * kAirCell;
+  for (int cy = kSpacing / 2; cy < h; cy += kSpacing) {
+    for (int cx = kSpacing / 2; cx < w; cx += kSpacing) {
+      const AirSample a = world.AirAt(cx, cy);
+      const float speed = std::sqrt(a.wind_x * a.wind_x + a.wind_y * a.wind_y);
+      if (speed < 0.02f || a.blocked) continue;
+      const float len = std::min(static_cast<float>(kSpacing - 1), 1.5f + 6.0f * speed);
+      const float bright = std::min(1.0f, 0.35f + speed);
+      const int n = static_cast<int>(std::ceil(len));
+      for (int i = 0; i <= n; ++i) {
+        const float t = static_cast<float>(i) / static_cast<float>(n);
+        plot(cx + static_cast<int>(std::lround(a.wind_x / speed * len * t)),
+             cy + static_cast<int>(std::lround(a.wind_y / speed * len * t)),
+             bright * (0.4f + 0.6f * t));
+      }
+    }
+  }
+  const int bar = std::min(6, h / 8);
+  if (bar < 2 || w < 16) return;
+  for (int x = 0; x < w; ++x) {
+    const float p =
+        kAirViewFull * (2.0f * static_cast<float>(x) / static_cast<float>(w - 1) - 1.0f);
+    const auto [rgb, cover] = AirColor(p);
+    const Rgb c = Lerp({0, 0, 0}, Unpack(rgb), cover);
+    const bool tick = x == 0 || x == w - 1 || x == (w - 1) / 2;
+    for (int y = h - bar; y < h; ++y) {
+      uint8_t* out = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+      const Rgb v = tick || y == h - bar ? Rgb{255, 255, 255} : c;
+      out[0] = Byte(v.r), out[1] = Byte(v.g), out[2] = Byte(v.b), out[3] = 255;
+    }
+  }
+  if (h < 24 || w < 48) return;
+  const std::string full = std::to_string(static_cast<int>(kAirViewFull));
+  Label(rgba, w, h, 1, h - bar - 7, "-" + full);
+  Label(rgba, w, h, (w - 1) / 2 - 1, h - bar - 7, "0");
+  Label(rgba, w, h, w - 1 - 4 * static_cast<int>(full.size()), h - bar - 7, full);
+}
+
+}  // namespace
+
 void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
   const int w = world.Width(), h = world.Height();
   if (rgba.size() < static_cast<size_t>(w) * h * 4) return;
   if (options.view == View::kHeat) {
     RenderHeat(world, rgba);
+    return;
+  }
+  if (options.view == View::kAir) {
+    RenderAir(world, rgba, options);
     return;
   }
   const MaterialTable& table = world.Materials();

@@ -80,6 +80,7 @@ static_assert(sizeof(Cell) == 4, "the hot cell stays at 4 bytes");
 //  - gas, fire: life ticks left; at zero the particle becomes its decay product.
 //  - any burning particle: burn ticks left; at zero it becomes its burn product.
 //  - source: the id of the material it pours (0 until something touches it).
+//  - fan: the way it blows, eighths of a turn clockwise from up (0..7), set when painted.
 //  - powder, not burning: 0, or a grain thrown into flight (by a blast): then `timer` is its
 //    vertical velocity + 128 and its speed bits its horizontal velocity + 32, both in quarter
 //    cells per step, up negative, left negative.
@@ -273,12 +274,21 @@ struct LayerView {
   }
 };
 
+/// The air over one place: the coarse air field has one air cell per kAirCell x kAirCell cells.
+struct AirSample {
+  float pressure = 0.0f;  ///< air units: 0 is the open air, a blast makes tens, -256..256
+  float wind_x = 0.0f;    ///< cells per step, rightward positive
+  float wind_y = 0.0f;    ///< cells per step, downward positive
+  bool blocked = false;   ///< a wall or other static solid there passes no air
+};
+
 /// How painting lays a material down.
 struct Brush {
   int radius = 4;        ///< cells; 0 paints a single cell
   bool square = false;   ///< a square of side 2 * radius + 1 instead of a disc
   float density = 1.0f;  ///< 0..1: share of the cells painted, so a stroke of sand is poured
   int only_over = -1;    ///< paint only over cells of this material (0: only over empty); -1 any
+  int direction = 0;     ///< a fan's: the way it blows, eighths of a turn clockwise from up (0..7)
 };
 
 /// What the last Step() did, for HUDs and benchmarks.
@@ -358,6 +368,14 @@ class World {
   void ResetLayer(std::string_view name);
   /// Edits made so far (painting, setting cells): they key the edits' random numbers.
   uint64_t Edits() const;
+
+  /// The air over cell (x, y); (x, y) must be inside.
+  AirSample AirAt(int x, int y) const;
+  /// Whether the air is still everywhere (it then costs nothing per step).
+  bool AirStill() const;
+  /// Blows a wind of (wind_x, wind_y) cells per step into the air over the cells within
+  /// `radius` of (cx, cy) (a wind brush); walls take none. Returns the air cells blown.
+  int Blow(int cx, int cy, float wind_x, float wind_y, int radius);
 
   /// 64-bit hash of every layer and the world size; equal worlds hash equal.
   uint64_t Hash() const;

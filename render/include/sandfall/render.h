@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "sandfall/engine.h"
 
@@ -13,6 +14,7 @@ namespace sandfall::render {
 enum class View {
   kMaterials,  ///< the world as it looks: colours, flames, glow and incandescence
   kHeat,       ///< every cell's temperature as a colour (HeatColor), with a legend bar
+  kAir,        ///< the air over the dimmed world: pressure as colour (AirColor), wind as lines
 };
 
 struct RenderOptions {
@@ -32,6 +34,12 @@ std::span<const HeatStop> HeatLegend();
 std::string HeatLegendText();
 /// The heat view's colour for a temperature.
 uint32_t HeatColor(float celsius);
+
+/// Pressure at which the air view's colour is full: air units (a blast makes tens).
+inline constexpr float kAirViewFull = 20.0f;
+/// The air view's colour for a pressure, 0xRRGGBB, and how much of it covers the world (0..1):
+/// red-orange above the open air's, blue below, none at 0, full at +-kAirViewFull.
+std::pair<uint32_t, float> AirColor(float pressure);
 
 /// Draws `world` into `rgba`: width * height * 4 bytes, row by row from the top. Each particle
 /// gets its material's colour varied by its shade; fire flickers with the step.
