@@ -82,7 +82,7 @@ TEST(MaterialKeys, AnUnknownBehaviourIsRefusedNamingTheKnownOnes) {
   } catch (const MaterialError& e) {
     EXPECT_EQ(e.key, "behavior");
     EXPECT_NE(
-        std::string(e.what()).find("unknown behavior \"teleport\" (source, drain or explode)"),
+        std::string(e.what()).find("unknown behavior \"teleport\" (source, drain, explode or fan)"),
         std::string::npos)
         << e.what();
   }
