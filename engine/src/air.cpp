@@ -81,16 +81,20 @@ void Air::Gain(int ax, int ay, float pressure, float wx, float wy) {
 }
 
 // The fans' drives pull the wind of their faces towards their own; the step's gains are added.
-void Air::ApplyDrivesAndGains() {
+void Air::TakeGains() {
+  if (any_gain_.exchange(0, std::memory_order_relaxed) != 0) ApplyDrivesAndGains(false, true);
+}
+
+void Air::ApplyDrivesAndGains(bool drives, bool gains) {
   const size_t s = static_cast<size_t>(stride_);
   auto pull = [](float& face, float to) { face += kAirDriveGrip * (to - face); };
   for (int cy = 0; cy < ch_; ++cy) {
     for (int cx = 0; cx < cw_; ++cx) {
       const size_t k = static_cast<size_t>(cy * cw_ + cx);
-      const bool driven = drives_[k] != 0;
-      const bool gained = gained_[k].load(std::memory_order_relaxed) != 0;
+      const bool driven = drives && drives_[k] != 0;
+      const bool gained = gains && gained_[k].load(std::memory_order_relaxed) != 0;
       if (!driven && !gained) continue;
-      gained_[k].store(0, std::memory_order_relaxed);
+      if (gained) gained_[k].store(0, std::memory_order_relaxed);
       const int x1 = std::min(w_, (cx + 1) * kAirChunkSize);
       const int y1 = std::min(h_, (cy + 1) * kAirChunkSize);
       for (int ay = cy * kAirChunkSize; ay < y1; ++ay) {
@@ -284,8 +288,8 @@ bool Air::Settle(int cx, int cy) {
 
 void Air::Step(bool sleep) {
   updated_ = 0;
-  if (drive_count_ != 0 || any_gain_.exchange(0, std::memory_order_relaxed) != 0)
-    ApplyDrivesAndGains();
+  const bool gains = any_gain_.exchange(0, std::memory_order_relaxed) != 0;
+  if (drive_count_ != 0 || gains) ApplyDrivesAndGains(drive_count_ != 0, gains);
   if (sleep && live_count_ == 0) return;
   // The chunks to update: the live ones and their neighbours (into which a live chunk's air may
   // spread this step).

@@ -115,6 +115,9 @@ class Air {
   /// particles do to the air (blasts, hot gas). Safe from several threads at once.
   void Gain(int ax, int ay, float pressure, float wx, float wy);
 
+  /// Adds the gains made since the last Step() or TakeGains() to the field now (the world does so
+  /// at the end of its step, so that none wait between steps, unseen by saves and the hash).
+  void TakeGains();
   /// Advances the field one step: applies the drives and gains, then the scheme above. With
   /// `sleep` false every chunk is updated: the same result.
   void Step(bool sleep = true);
@@ -169,7 +172,7 @@ class Air {
   void SmoothAndCarryWind(int cx, int cy);
   void MovePressure(int cx, int cy);
   bool Settle(int cx, int cy);
-  void ApplyDrivesAndGains();
+  void ApplyDrivesAndGains(bool drives, bool gains);
 
   int w_ = 0, h_ = 0, stride_ = 0;   // air cells; the arrays have a ring of blocked cells
   int cw_ = 0, ch_ = 0;              // air chunks

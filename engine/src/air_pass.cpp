@@ -60,7 +60,11 @@ void World::Impl::DirtyAir(int x0, int y0, int x1, int y1) {
 
 uint64_t World::Impl::HashAir(uint64_t h) const {
   if (air.Still()) return h;
-  for (float v : air.State()) {
+  // A chunk may count as live with nothing in it (a gain too small to stay): equal air must hash
+  // equal, and all of it still as none.
+  const std::vector<float> state = air.State();
+  if (std::all_of(state.begin(), state.end(), [](float v) { return v == 0.0f; })) return h;
+  for (float v : state) {
     uint32_t bits;
     std::memcpy(&bits, &v, sizeof bits);
     h = (h ^ bits) * 0x100000001b3ULL;

@@ -101,6 +101,7 @@ void World::Impl::StepOnce() {
       if (!ran) std::this_thread::yield();
     }
   });
+  air.TakeGains();  // what the particles gave the air, in it before the step ends
   stats = StepStats{};
   stats.air_chunks_awake = air.ChunksUpdated();
   for (const StepStats& s : stripe_stats) {
