@@ -224,6 +224,21 @@ void Feel(const std::string& dir) {
   }
 }
 
+// The air (docs/air.md): a charge of gunpowder, a flame in it, beside a pane of glass with another
+// far off; and a row of fans (a scene's fans blow up) under a heap of ash. Open at the sides and
+// the top: the air leaves there.
+void AirBlast(const std::string& dir) {
+  Canvas c(256, 160);
+  c.Rect(0, 140, 255, 159, "stone");
+  c.Rect(40, 132, 59, 139, "gunpowder");
+  c.Set(50, 136, "fire");
+  c.Rect(80, 80, 81, 139, "glass");
+  c.Rect(236, 80, 237, 139, "glass");
+  c.Rect(150, 139, 199, 139, "fan");
+  c.Rect(160, 126, 189, 138, "ash");
+  c.Save(dir + "/air_blast.png");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -238,6 +253,7 @@ int main(int argc, char** argv) {
   CementPour(dir);
   SandAndWater(dir);
   Demo(dir);
+  AirBlast(dir);
   Feel(dir);
   return 0;
 }

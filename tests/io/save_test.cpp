@@ -53,6 +53,24 @@ void Reseal(std::vector<uint8_t>& b) {
 
 }  // namespace
 
+TEST(Save, TheAirIsSavedAndGoesOnTheSame) {
+  World w = Busy(5);
+  w.Blow(60, 40, 3.0f, -1.0f, 12);  // a gust over the scene
+  Brush right;
+  right.radius = 2, right.direction = 2;
+  w.Paint(20, 20, Id("fan"), right);
+  w.Step(20);
+  ASSERT_FALSE(w.AirStill());
+  World loaded = io::DecodeWorld(io::EncodeWorld(w), "w.sand", Def());
+  EXPECT_EQ(loaded.Hash(), w.Hash());
+  EXPECT_EQ(loaded.AirAt(60, 40).wind_x, w.AirAt(60, 40).wind_x);
+  EXPECT_EQ(loaded.AirAt(60, 40).pressure, w.AirAt(60, 40).pressure);
+  for (int i = 0; i < 100; ++i) {
+    w.Step(), loaded.Step();
+    ASSERT_EQ(w.Hash(), loaded.Hash()) << "step " << i;
+  }
+}
+
 TEST(Save, SaveLoadSaveGivesTheSameBytes) {
   World w = Busy();
   const std::vector<uint8_t> a = io::EncodeWorld(w);

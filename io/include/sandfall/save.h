@@ -12,7 +12,7 @@
 namespace sandfall::io {
 
 inline constexpr char kSaveMagic[8] = {'S', 'A', 'N', 'D', 'F', 'A', 'L', 'L'};
-inline constexpr uint32_t kSaveVersion = 4;
+inline constexpr uint32_t kSaveVersion = 5;
 
 /// The bytes of a save of `world`: the same world always gives the same bytes.
 std::vector<uint8_t> EncodeWorld(const World& world);
