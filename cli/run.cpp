@@ -87,7 +87,7 @@ int Run(const RunOptions& o) {
   io::Image frame;
   auto add_frame = [&] {
     render::Render(world, frame.rgba);
-    gif->Add(frame);
+    gif->Add(frame, o.every / 60.0);
   };
   if (!o.gif.empty()) {
     frame = io::Image(world.Width(), world.Height());

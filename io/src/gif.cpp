@@ -6,8 +6,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -27,6 +29,8 @@ int Level(int v, int levels) {
 struct GifWriter::State {
   std::string path, tmp;
   int width, height, delay;
+  double shown = 0;  // seconds the frames so far should last
+  long written = 0;  // hundredths their delays add up to
   int fd = -1;
   GifFileType* gif = nullptr;
   ColorMapObject* palette = nullptr;
@@ -96,11 +100,19 @@ GifWriter::~GifWriter() {
 }
 
 void GifWriter::Add(const Image& frame) {
+  Add(frame, s_->delay / 100.0);
+}
+
+void GifWriter::Add(const Image& frame, double seconds) {
   State& s = *s_;
   if (!s.gif) s.Fail("the GIF is finished");
   if (frame.width != s.width || frame.height != s.height) s.Fail("a frame of the wrong size");
+  s.shown += std::max(seconds, 0.0);
+  const long due = std::lround(s.shown * 100) - s.written;
+  const int delay = static_cast<int>(std::clamp(due, 2L, 65535L));
+  s.written += delay;
   GraphicsControlBlock gcb{};
-  gcb.DelayTime = s.delay;
+  gcb.DelayTime = delay;
   gcb.TransparentColor = NO_TRANSPARENT_COLOR;
   GifByteType ext[4];
   const size_t n = EGifGCBToExtension(&gcb, ext);

@@ -19,6 +19,10 @@ class GifWriter {
   GifWriter& operator=(const GifWriter&) = delete;
   /// Adds a frame of the writer's size, quantised to a fixed 252-colour palette.
   void Add(const Image& frame);
+  /// The same, shown for `seconds`. GIF delays are whole hundredths (at least 2, as viewers
+  /// play shorter ones slowly): what each frame's rounding loses is carried to the next, so a
+  /// clip lasts as long as its frames' times add up to.
+  void Add(const Image& frame, double seconds);
   /// Closes the clip and puts it in place.
   void Finish();
   int Frames() const { return frames_; }
