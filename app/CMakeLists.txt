@@ -14,7 +14,13 @@ target_include_directories(sandfall_imgui_backends PUBLIC ${IMGUI_INCLUDE} ${IMG
 target_link_libraries(sandfall_imgui_backends PUBLIC PkgConfig::IMGUI SDL2::SDL2)
 target_compile_options(sandfall_imgui_backends PRIVATE -w)  # not our code
 
-add_library(sandfall_app STATIC src/app.cpp src/game.cpp src/panels.cpp)
+# The game's logic without SDL (tested on its own in tests/app), and the window on top of it.
+add_library(sandfall_game STATIC src/game.cpp src/view.cpp src/settings.cpp src/files.cpp
+                                 src/listen.cpp)
+target_include_directories(sandfall_game PUBLIC include src)
+target_link_libraries(sandfall_game PUBLIC sandfall_engine sandfall_io sandfall_audio)
+
+add_library(sandfall_app STATIC src/app.cpp src/panels.cpp src/sound.cpp)
 target_include_directories(sandfall_app PUBLIC include PRIVATE src)
-target_link_libraries(sandfall_app PUBLIC sandfall_engine PRIVATE sandfall_render sandfall_io
-                      sandfall_imgui_backends)
+target_link_libraries(sandfall_app PUBLIC sandfall_engine PRIVATE sandfall_game sandfall_render
+                      sandfall_io sandfall_imgui_backends)

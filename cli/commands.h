@@ -54,8 +54,8 @@ struct PlayCliOptions {
   std::string scene, size, materials, replay, record;
   uint64_t seed = 1;
   int threads = 0;
-  int rate = 60;
-  bool stats = false, quit_at_end = false;
+  int rate = -1;  // not given: the player's setting
+  bool stats = false, quit_at_end = false, mute = false;
 };
 void AddPlay(CLI::App& app, PlayCliOptions& o);
 int Play(const PlayCliOptions& o);

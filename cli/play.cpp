@@ -17,6 +17,7 @@ void AddPlay(CLI::App& app, PlayCliOptions& o) {
       ->check(CLI::Range(0, 240));
   cmd->add_flag("--stats", o.stats, "when a replay ends, print the world's figures as JSON");
   cmd->add_flag("--quit-at-end", o.quit_at_end, "close the window when the replay ends");
+  cmd->add_flag("--mute", o.mute, "no sound this time (m turns it on)");
 }
 
 int Play(const PlayCliOptions& o) {
@@ -37,6 +38,9 @@ int Play(const PlayCliOptions& o) {
   p.rate = o.rate;
   p.stats = o.stats;
   p.quit_at_end = o.quit_at_end;
+  p.mute = o.mute;
+  // A replay plays as it was recorded, whatever the player's settings, and leaves them alone.
+  p.settings = o.replay.empty();
   return app::Play(p);
 }
 

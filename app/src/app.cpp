@@ -1,9 +1,12 @@
-// The window: SDL2 with its accelerated renderer, Dear ImGui panels, and the frame loop.
+// The window: SDL2 with its accelerated renderer, Dear ImGui panels, the sound, and the frame
+// loop.
 //
-// [SECTION] Window and view
+// [SECTION] Window and settings
 // [SECTION] Input
 // [SECTION] Frame loop
 #include <SDL.h>
+#include <limits.h>
+#include <stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,46 +19,59 @@
 #include "imgui.h"
 #include "imgui_impl_sdl.h"
 #include "imgui_impl_sdlrenderer.h"
+#include "listen.h"
 #include "panels.h"
 #include "sandfall/io.h"
 #include "sandfall/render.h"
+#include "settings.h"
+#include "sound.h"
+#include "view.h"
 
 namespace sandfall::app {
 namespace {
 
 //-----------------------------------------------------------------------------
-// [SECTION] Window and view
+// [SECTION] Window and settings
 //-----------------------------------------------------------------------------
 
-/// Where the world is drawn: integer scale (base fit times zoom), centred, panned.
-struct View {
-  int base = 1, zoom = 1;
-  float pan_x = 0, pan_y = 0;
-  bool heat = false;  // the heat view instead of the materials
-  SDL_Rect rect{};
+/// Room the HUD takes under the world, pixels (until the first frame measures it).
+constexpr int kHudGuess = 84;
 
-  /// Centres the world in the window right of the sidebar.
-  void Layout(int window_w, int window_h, int world_w, int world_h) {
-    const int s = base * zoom;
-    rect.w = world_w * s, rect.h = world_h * s;
-    rect.x = kSidebar + (window_w - kSidebar - rect.w) / 2 + static_cast<int>(pan_x);
-    rect.y = (window_h - kHudHeight - rect.h) / 2 + static_cast<int>(pan_y);
-  }
-  /// The cell under a window position (may be outside the world).
-  void CellAt(int mx, int my, int& x, int& y) const {
-    const int s = base * zoom;
-    x = static_cast<int>(std::floor(static_cast<double>(mx - rect.x) / s));
-    y = static_cast<int>(std::floor(static_cast<double>(my - rect.y) / s));
-  }
-};
-
-/// The largest integer scale at which the world fits the display beside the sidebar.
-int FitScale(int world_w, int world_h) {
+/// The window's first size: the player's last one, or the world at a whole scale beside the
+/// panels; never larger than the part of the screen windows may use.
+void FirstWindowSize(const Settings& s, int world_w, int world_h, int& w, int& h) {
   SDL_Rect usable{0, 0, 1280, 800};
-  SDL_GetDisplayUsableBounds(0, &usable);
-  const int s =
-      std::min((usable.w - kSidebar - 40) / world_w, (usable.h - kHudHeight - 60) / world_h);
-  return std::clamp(s, 1, 16);
+  if (SDL_GetDisplayUsableBounds(0, &usable) != 0) SDL_GetDisplayBounds(0, &usable);
+  if (s.window_w > 0) {
+    w = s.window_w, h = s.window_h;
+  } else {
+    float scale = FitScale(static_cast<float>(usable.w - kSidebar - 40),
+                           static_cast<float>(usable.h - kHudGuess - 60), world_w, world_h);
+    if (scale > 1) scale = std::min(std::floor(scale), 4.0f);
+    w = std::max(kSidebar + static_cast<int>(std::ceil(world_w * scale)) + 40, 960);
+    h = std::max(static_cast<int>(std::ceil(world_h * scale)) + kHudGuess + 40, 720);
+  }
+  w = std::clamp(w, std::min(640, usable.w), usable.w);
+  h = std::clamp(h, std::min(480, usable.h), usable.h);
+}
+
+/// Keeps the window and its frame on the screen (a window manager adds borders to the size
+/// asked for).
+void KeepOnScreen(SDL_Window* window) {
+  const int display = std::max(0, SDL_GetWindowDisplayIndex(window));
+  SDL_Rect usable;
+  if (SDL_GetDisplayUsableBounds(display, &usable) != 0) return;
+  int top = 0, left = 0, bottom = 0, right = 0;
+  SDL_GetWindowBordersSize(window, &top, &left, &bottom, &right);
+  int w, h;
+  SDL_GetWindowSize(window, &w, &h);
+  const int fit_w = std::min(w, usable.w - left - right),
+            fit_h = std::min(h, usable.h - top - bottom);
+  if (fit_w != w || fit_h != h) {
+    SDL_SetWindowSize(window, std::max(fit_w, 320), std::max(fit_h, 240));
+    SDL_SetWindowPosition(window, SDL_WINDOWPOS_CENTERED_DISPLAY(display),
+                          SDL_WINDOWPOS_CENTERED_DISPLAY(display));
+  }
 }
 
 std::string TimestampedName(const char* prefix, const char* ext) {
@@ -63,6 +79,20 @@ std::string TimestampedName(const char* prefix, const char* ext) {
   const std::time_t t = std::time(nullptr);
   std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
   return std::string(prefix) + buf + ext;
+}
+
+std::string Absolute(const std::string& path) {
+  char buf[PATH_MAX];
+  return ::realpath(path.c_str(), buf) ? std::string(buf) : path;
+}
+
+/// Writes `text` to `path` through a temporary file, so a reader never sees half of it.
+void WriteLog(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  if (FILE* f = std::fopen(tmp.c_str(), "w")) {
+    std::fwrite(text.data(), 1, text.size(), f);
+    if (std::fclose(f) == 0) std::rename(tmp.c_str(), path.c_str());
+  }
 }
 
 //-----------------------------------------------------------------------------
@@ -109,7 +139,8 @@ void ReleaseCanvas(Game& g, Pointer& p, int x, int y) {
   p.down = false;
 }
 
-void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, bool& quit) {
+void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, const Cursor& cursor,
+               bool& quit) {
   const bool ctrl = (k.keysym.mod & KMOD_CTRL) != 0;
   const bool shift = (k.keysym.mod & KMOD_SHIFT) != 0;
   switch (k.keysym.sym) {
@@ -129,19 +160,34 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
       if (ctrl) g.Redo();
       break;
     case SDLK_s:
-      if (ctrl) panels.AskPath(PathPrompt::kSave);
+      if (ctrl) panels.Ask(Dialog::kSave, g);
       break;
     case SDLK_o:
-      if (ctrl) panels.AskPath(PathPrompt::kOpen);
+      if (ctrl) panels.Ask(Dialog::kOpen, g);
+      break;
+    case SDLK_n:
+      if (ctrl) panels.Ask(Dialog::kNew, g);
       break;
     case SDLK_q:
       if (ctrl) quit = true;
+      break;
+    case SDLK_e:
+      if (!ctrl) g.Pick(cursor.cx, cursor.cy);
+      break;
+    case SDLK_m:
+      if (!ctrl) {
+        g.muted = !g.muted;
+        g.Say(g.muted ? "sound off (m turns it on)" : "sound on");
+      }
       break;
     case SDLK_F1:
       panels.show_help = !panels.show_help;
       break;
     case SDLK_SLASH:
-      if (shift) panels.show_help = !panels.show_help;
+      if (shift)
+        panels.show_help = !panels.show_help;
+      else
+        panels.FocusSearch();
       break;
     case SDLK_QUESTION:
       panels.show_help = !panels.show_help;
@@ -170,14 +216,15 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
     case SDLK_PLUS:
     case SDLK_EQUALS:
     case SDLK_KP_PLUS:
-      v.zoom = std::min(8, v.zoom + 1);
+      v.ZoomIn();
       break;
     case SDLK_MINUS:
     case SDLK_KP_MINUS:
-      v.zoom = std::max(1, v.zoom - 1);
+      v.ZoomOut();
       break;
     case SDLK_0:
-      v.zoom = 1, v.pan_x = v.pan_y = 0;
+    case SDLK_KP_0:
+      v.FitToCanvas();
       break;
     case SDLK_b:
       g.tool = Tool::kBrush;
@@ -195,9 +242,8 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, boo
       g.brush.square = !g.brush.square;
       break;
     default:
-      if (k.keysym.sym >= SDLK_1 && k.keysym.sym <= SDLK_9) {
-        panels.SelectNth(g, static_cast<int>(k.keysym.sym - SDLK_1));
-      }
+      if (k.keysym.sym >= SDLK_1 && k.keysym.sym <= SDLK_9)
+        g.SelectSlot(static_cast<int>(k.keysym.sym - SDLK_1));
       break;
   }
 }
@@ -215,6 +261,24 @@ int Play(const PlayOptions& options) {
 int Play(const PlayOptions& options, std::unique_ptr<World> start) {
   Game game(options, std::move(start));  // reads the files first: a bad file is an error
                                          // before any window
+  Settings settings;
+  const std::string settings_path = options.settings ? SettingsPath() : "";
+  if (!settings_path.empty()) {
+    std::vector<std::string> warnings;
+    settings = LoadSettings(settings_path, &warnings);
+    for (const std::string& w : warnings)
+      std::fprintf(stderr, "sandfall: %s (left as it was)\n", w.c_str());
+    game.brush.radius = settings.brush_radius;
+    game.brush.square = settings.brush_square;
+    game.density = settings.density;
+    if (options.rate < 0) game.rate = settings.rate;
+    if (!options.mute) game.muted = !settings.sound;
+    if (!settings.hotbar.empty()) {
+      game.SetHotbar(settings.hotbar);
+      game.material = game.hotbar[0];
+    }
+  }
+
   const char* no_display =
       "no display to open a window on (is DISPLAY set?); `sandfall run` works without one";
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("SDL_VIDEODRIVER"))
@@ -230,17 +294,21 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     throw std::runtime_error(no_display);
   }
   SDL_SetHint(SDL_HINT_RENDER_SCALE_QUALITY, "0");  // nearest: sharp cells
-  View view;
-  view.base = FitScale(game.world->Width(), game.world->Height());
-  const int ww = std::max(kSidebar + game.world->Width() * view.base + 40, 960);
-  const int wh = std::max(game.world->Height() * view.base + kHudHeight + 40, 720);
+  int ww, wh;
+  FirstWindowSize(settings, game.world->Width(), game.world->Height(), ww, wh);
   SDL_Window* window = SDL_CreateWindow("sandfall", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                        ww, wh, SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+                                        ww, wh, SDL_WINDOW_RESIZABLE);
   if (!window) {
     const std::string why = SDL_GetError();
     SDL_Quit();
     throw std::runtime_error("cannot open a window: " + why);
   }
+  {
+    SDL_Rect usable{0, 0, 640, 480};
+    SDL_GetDisplayUsableBounds(0, &usable);
+    SDL_SetWindowMinimumSize(window, std::min(640, usable.w), std::min(480, usable.h));
+  }
+  KeepOnScreen(window);
   SDL_Renderer* renderer =
       SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC);
   if (!renderer) renderer = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
@@ -251,10 +319,12 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     throw std::runtime_error("cannot draw in the window: " + why);
   }
   SDL_Texture* texture = nullptr;
+  float texture_scale = 0;  // the view scale the texture's filter was chosen for
   auto make_texture = [&] {
     if (texture) SDL_DestroyTexture(texture);
     texture = SDL_CreateTexture(renderer, SDL_PIXELFORMAT_RGBA32, SDL_TEXTUREACCESS_STREAMING,
                                 game.world->Width(), game.world->Height());
+    texture_scale = 0;
   };
   make_texture();
 
@@ -265,11 +335,34 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
   ImGui_ImplSDL2_InitForSDLRenderer(window);
   ImGui_ImplSDLRenderer_Init(renderer);
   Panels panels;
+  if (!settings.folder.empty() && IsFolder(settings.folder)) panels.folder = settings.folder;
 
+  // Sound: silent (and saying why once) if there is no audio device.
+  Sound sound;
+  if (options.measure_frames == 0) {
+    std::string why;
+    if (!sound.Open(why)) game.Say("no sound: " + why, 6.0);
+  }
+  Listener listener;
+  int blasts = 0;
+  audio::Scene heard;
+
+  const char* log_env = std::getenv("SANDFALL_HUD_LOG");
+  const std::string log_path = log_env ? log_env : "";
+  std::string logged;
+
+  View view;
+  const World* shown_world = game.world.get();
   io::Image pixels(game.world->Width(), game.world->Height());
   Pointer pointer;
+  Cursor cursor;
+  std::vector<SDL_Event> held_back;  // key events for the next frame
+  int64_t frame_number = 0;
   bool quit = false;
   using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point t) {
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
+  };
   auto last = Clock::now();
   auto fps_mark = last;
   int frames = 0, steps = 0;
@@ -289,11 +382,42 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
 
   while (!quit) {
     lap = Clock::now();
-    // Events.
-    SDL_Event ev;
-    while (SDL_PollEvent(&ev)) {
+    // Layout first, so that the mouse maps to cells as the player sees them.
+    int win_w, win_h;
+    SDL_GetWindowSize(window, &win_w, &win_h);
+    if (game.world.get() != shown_world) {
+      view.fit = true;  // a world opened or made: fit it
+      shown_world = game.world.get();
+    }
+    view.Layout(panels.Canvas(win_w, win_h), game.world->Width(), game.world->Height());
+
+    // Events. This ImGui sees a key only as up or down at each frame, so a key pressed and
+    // released in one frame (a quick tap, or a script's keys) would never reach a dialog's
+    // field: a second change of one key in a frame, and every key event after it, waits for
+    // the next frame. Keys reach the panels in the order they were typed.
+    std::vector<SDL_Event> events;
+    events.swap(held_back);
+    for (SDL_Event e; SDL_PollEvent(&e);) events.push_back(e);
+    std::vector<SDL_Scancode> changed;
+    for (const SDL_Event& ev : events) {
+      const bool key = ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP;
+      if (key || ev.type == SDL_TEXTINPUT) {
+        const bool again = key && std::find(changed.begin(), changed.end(),
+                                            ev.key.keysym.scancode) != changed.end();
+        if (again || !held_back.empty()) {
+          held_back.push_back(ev);
+          continue;
+        }
+        if (key) changed.push_back(ev.key.keysym.scancode);
+      }
       ImGui_ImplSDL2_ProcessEvent(&ev);
-      const ImGuiIO& io = ImGui::GetIO();
+      ImGuiIO& io = ImGui::GetIO();
+      if (ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP) {
+        // The modifiers as they were with this key, not as they are when it is handled.
+        const Uint16 mod = ev.key.keysym.mod;
+        io.KeyCtrl = (mod & KMOD_CTRL) != 0, io.KeyShift = (mod & KMOD_SHIFT) != 0;
+        io.KeyAlt = (mod & KMOD_ALT) != 0, io.KeySuper = (mod & KMOD_GUI) != 0;
+      }
       switch (ev.type) {
         case SDL_QUIT:
           quit = true;
@@ -302,18 +426,18 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           // ctrl+q quits whatever has the keyboard; other keys go to the panels first.
           if (ev.key.keysym.sym == SDLK_q && (ev.key.keysym.mod & KMOD_CTRL))
             quit = true;
-          else if (!io.WantCaptureKeyboard)
-            HandleKey(game, view, panels, ev.key, quit);
+          else if (!io.WantCaptureKeyboard && !panels.Modal())
+            HandleKey(game, view, panels, ev.key, cursor, quit);
           break;
         case SDL_MOUSEBUTTONDOWN: {
-          if (io.WantCaptureMouse) break;  // the mouse belongs to the panels
+          if (io.WantCaptureMouse || panels.Modal()) break;  // the mouse belongs to the panels
           if (ev.button.button == SDL_BUTTON_MIDDLE) {
             pointer.panning = true;
             pointer.pan_mx = ev.button.x, pointer.pan_my = ev.button.y;
             break;
           }
           int x, y;
-          view.CellAt(ev.button.x, ev.button.y, x, y);
+          view.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
           const bool shift = (SDL_GetModState() & KMOD_SHIFT) != 0;
           PressCanvas(game, pointer, x, y, ev.button.button == SDL_BUTTON_RIGHT, shift);
           break;
@@ -324,7 +448,7 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
             break;
           }
           int x, y;
-          view.CellAt(ev.button.x, ev.button.y, x, y);
+          view.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
           ReleaseCanvas(game, pointer, x, y);
           break;
         }
@@ -332,11 +456,13 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           if (pointer.panning) {
             view.pan_x += static_cast<float>(ev.motion.x - pointer.pan_mx);
             view.pan_y += static_cast<float>(ev.motion.y - pointer.pan_my);
+            view.fit = false;
             pointer.pan_mx = ev.motion.x, pointer.pan_my = ev.motion.y;
+            view.Layout(view.canvas, game.world->Width(), game.world->Height());
           } else if (pointer.down && pointer.tool == Tool::kBrush) {
             // Every motion event extends the stroke: a fast drag is a continuous line.
             int x, y;
-            view.CellAt(ev.motion.x, ev.motion.y, x, y);
+            view.CellAt(static_cast<float>(ev.motion.x), static_cast<float>(ev.motion.y), x, y);
             if (x != pointer.last_x || y != pointer.last_y) {
               game.StrokeTo(pointer.last_x, pointer.last_y, x, y, pointer.erase);
               pointer.last_x = x, pointer.last_y = y;
@@ -345,12 +471,18 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           break;
         }
         case SDL_MOUSEWHEEL:
-          if (!io.WantCaptureMouse)
+          if (io.WantCaptureMouse || panels.Modal()) break;
+          if (SDL_GetModState() & KMOD_CTRL) {
+            int mx, my;
+            SDL_GetMouseState(&mx, &my);
+            view.ZoomAt(ev.wheel.y, static_cast<float>(mx), static_cast<float>(my));
+          } else {
             game.brush.radius = std::clamp(game.brush.radius + ev.wheel.y, 0, 64);
+          }
           break;
         case SDL_DROPFILE:
           if (ev.drop.file) {
-            game.Open(ev.drop.file);
+            if (game.Open(ev.drop.file)) panels.folder = FolderOf(ev.drop.file);
             SDL_free(ev.drop.file);
           }
           break;
@@ -365,16 +497,17 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     take(parts.events);
     const int steps_before = steps;
 
-    // Simulation at its own rate, decoupled from the display.
+    // Simulation at its own rate, decoupled from the display. A dialog holds it still.
     const auto now = Clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
     int due = 0;
-    if (!game.paused) {
+    const bool held = panels.Modal();
+    if (!game.paused && !held) {
       if (game.rate <= 0) {
         due = 1;
         for (auto t0 = Clock::now(); Clock::now() - t0 < std::chrono::milliseconds(14);) {
-          if (game.player && game.player->Done(*game.world)) break;
+          if (game.ReplayDone()) break;
           game.Step();
           ++steps;
         }
@@ -384,15 +517,17 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
         game.owed -= due;
       }
     }
-    due += game.single_steps;
-    game.single_steps = 0;
+    if (!held) {
+      due += game.single_steps;
+      game.single_steps = 0;
+    }
     for (int i = 0; i < due && game.rate > 0; ++i) {
-      if (game.player && game.player->Done(*game.world)) break;
+      if (game.ReplayDone()) break;
       game.Step();
       ++steps;
     }
-    if (game.player && game.player->Done(*game.world) && !game.replay_reported) {
-      game.player->ApplyDue(*game.world, game.history);
+    if (game.ReplayDone() && !game.replay_reported) {
+      game.ApplyDueReplay();
       game.replay_reported = true;
       if (options.stats) std::printf("%s\n", game.StatsJson().c_str());
       std::fflush(stdout);
@@ -411,29 +546,47 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     take(parts.render);
     SDL_UpdateTexture(texture, nullptr, pixels.rgba.data(), pixels.width * 4);
     take(parts.upload);
-    game.render_ms = std::chrono::duration<double, std::milli>(Clock::now() - r0).count();
+    const auto r1 = Clock::now();
+    game.render_ms.Add(std::chrono::duration<double, std::milli>(r1 - r0).count(), seconds(r1));
 
     ++frames;
     if (now - fps_mark > std::chrono::milliseconds(500)) {
       const double s = std::chrono::duration<double>(now - fps_mark).count();
       game.fps = frames / s, game.steps_per_s = steps / s;
-      game.particles = game.world->Particles();
+      game.census = CountCells(*game.world);
       frames = steps = 0;
       fps_mark = now;
     }
 
-    int win_w, win_h;
-    SDL_GetRendererOutputSize(renderer, &win_w, &win_h);
-    view.Layout(win_w, win_h, game.world->Width(), game.world->Height());
+    // The sound hears what is in view, and nothing while the world holds still.
+    {
+      const Box& c = view.canvas;
+      const int x0 = static_cast<int>(std::floor((c.x - view.world.x) / view.scale));
+      const int y0 = static_cast<int>(std::floor((c.y - view.world.y) / view.scale));
+      const int x1 = static_cast<int>(std::ceil((c.Right() - view.world.x) / view.scale));
+      const int y1 = static_cast<int>(std::ceil((c.Bottom() - view.world.y) / view.scale));
+      heard = listener.Listen(*game.world, x0, y0, x1, y1, game.changes);
+      if (listener.blast() > 0) ++blasts;
+      if (game.paused || held) heard = audio::Scene{};
+      sound.Update(heard, game.paused || held ? 0.0 : listener.blast(), game.muted);
+    }
+
     int mx, my;
     SDL_GetMouseState(&mx, &my);
-    int cx, cy;
-    view.CellAt(mx, my, cx, cy);
+    cursor.mx = static_cast<float>(mx), cursor.my = static_cast<float>(my);
+    view.CellAt(cursor.mx, cursor.my, cursor.cx, cursor.cy);
+    cursor.on_canvas = view.canvas.Contains(cursor.mx, cursor.my) &&
+                       !ImGui::GetIO().WantCaptureMouse && !panels.Modal() &&
+                       (SDL_GetMouseFocus() == window);
+    cursor.dragging = pointer.down && (pointer.tool == Tool::kLine || pointer.tool == Tool::kRect);
+    cursor.drag_tool = pointer.tool;
+    cursor.start_x = pointer.start_x, cursor.start_y = pointer.start_y;
 
     ImGui_ImplSDLRenderer_NewFrame();
     ImGui_ImplSDL2_NewFrame();
     ImGui::NewFrame();
-    panels.Draw(game, cx, cy, quit);
+    panels.Draw(game, view, cursor);
+    panels.DrawBrush(game, view, cursor);
     if (panels.screenshot) {
       panels.screenshot = false;
       const std::string name = TimestampedName("sandfall-", ".png");
@@ -444,15 +597,31 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
         game.Say(e.what(), 8.0);
       }
     }
-    panels.FrameGif(game, pixels);
+    panels.FrameGif(game, pixels, seconds(Clock::now()));
     ImGui::Render();
     take(parts.ui);
 
+    // Below 1:1 the cells are blended rather than dropped, so thin lines stay in view.
+    if (view.scale != texture_scale) {
+      SDL_SetTextureScaleMode(texture, view.scale < 1 ? SDL_ScaleModeLinear : SDL_ScaleModeNearest);
+      texture_scale = view.scale;
+    }
     SDL_SetRenderDrawColor(renderer, 12, 12, 16, 255);
     SDL_RenderClear(renderer);
-    SDL_RenderCopy(renderer, texture, nullptr, &view.rect);
+    const SDL_FRect dest{view.world.x, view.world.y, view.world.w, view.world.h};
+    SDL_RenderCopyF(renderer, texture, nullptr, &dest);
     ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
     SDL_RenderPresent(renderer);
+
+    if (!log_path.empty()) {
+      char audio[160];
+      std::snprintf(audio, sizeof audio,
+                    "sound=%s\nheard=%.0f %.0f %.0f %.0f\nblasts=%d\nframe=%lld\n",
+                    sound.open() ? "open" : "none", heard.burning, heard.flowing, heard.splashing,
+                    heard.sizzling, blasts, static_cast<long long>(++frame_number));
+      std::string text = panels.Log(game, view, cursor) + audio;
+      if (text != logged) WriteLog(log_path, text), logged = std::move(text);
+    }
     // At most about 60 frames a second, whatever the display does: the simulation keeps its
     // own rate, and an idle window does not spin a core.
     if (game.rate > 0) {
@@ -461,15 +630,15 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     }
     take(parts.present);
     if (options.measure_frames > 0 && ++parts.frames >= options.measure_frames) {
-      const double seconds = std::chrono::duration<double>(Clock::now() - measure_start).count();
+      const double secs = std::chrono::duration<double>(Clock::now() - measure_start).count();
       const double n = parts.frames;
       std::printf(
           "{\"frames\":%d,\"seconds\":%.3f,\"fps\":%.1f,\"steps_per_s\":%.1f,\"width\":%d,"
           "\"height\":%d,\"threads\":%d,\"ms_per_frame\":{\"events\":%.3f,\"step\":%.3f,"
           "\"render\":%.3f,\"upload\":%.3f,\"ui\":%.3f,\"present\":%.3f,\"total\":%.3f}}\n",
-          parts.frames, seconds, n / seconds, parts.steps / seconds, game.world->Width(),
+          parts.frames, secs, n / secs, parts.steps / secs, game.world->Width(),
           game.world->Height(), options.threads, parts.events / n, parts.step / n, parts.render / n,
-          parts.upload / n, parts.ui / n, parts.present / n, 1000.0 * seconds / n);
+          parts.upload / n, parts.ui / n, parts.present / n, 1000.0 * secs / n);
       std::fflush(stdout);
       quit = true;
     }
@@ -482,6 +651,22 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     exit_code = 1;
   }
   panels.StopGif(game);
+  if (!settings_path.empty()) {
+    SDL_GetWindowSize(window, &settings.window_w, &settings.window_h);
+    settings.brush_radius = game.brush.radius;
+    settings.brush_square = game.brush.square;
+    settings.density = game.density;
+    if (options.rate < 0) settings.rate = game.rate;
+    if (!options.mute || !game.muted) settings.sound = !game.muted;
+    settings.folder = Absolute(panels.folder);
+    settings.hotbar = game.HotbarNames();
+    try {
+      SaveSettings(settings_path, settings);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sandfall: %s\n", e.what());  // the game itself went well
+    }
+  }
+  sound.Close();
   ImGui_ImplSDLRenderer_Shutdown();
   ImGui_ImplSDL2_Shutdown();
   ImGui::DestroyContext();

@@ -9,7 +9,84 @@
 
 namespace sandfall::app {
 
-Game::Game(const PlayOptions& o, std::unique_ptr<World> start) : options(o), rate(o.rate) {
+const char* ToolName(Tool t) {
+  switch (t) {
+    case Tool::kBrush:
+      return "brush";
+    case Tool::kLine:
+      return "line";
+    case Tool::kRect:
+      return "rect";
+    case Tool::kFill:
+      return "fill";
+  }
+  return "brush";
+}
+
+const char* StateName(Kind kind) {
+  switch (kind) {
+    case Kind::kEmpty:
+      return "empty";
+    case Kind::kStatic:
+      return "solid";
+    case Kind::kPowder:
+      return "powder";
+    case Kind::kLiquid:
+      return "liquid";
+    case Kind::kGas:
+      return "gas";
+    case Kind::kFire:
+      return "fire";
+  }
+  return "";
+}
+
+Census CountCells(const World& world) {
+  Census c;
+  const std::vector<int64_t> counts = world.Counts();
+  const MaterialTable& t = world.Materials();
+  for (int id = 1; id < t.Size() && id < static_cast<int>(counts.size()); ++id) {
+    const Kind k = t.Def(id).kind;
+    if (k == Kind::kStatic)
+      c.fixed += counts[static_cast<size_t>(id)];
+    else if (k != Kind::kEmpty)
+      c.moving += counts[static_cast<size_t>(id)];
+  }
+  return c;
+}
+
+void Average::Add(double value, double now) {
+  if (start_ < 0) start_ = now;
+  sum_ += value;
+  ++count_;
+  if (now - start_ >= span_ || !published_) {
+    value_ = sum_ / count_;
+    if (now - start_ >= span_) {
+      published_ = true;
+      start_ = now, sum_ = 0, count_ = 0;
+    }
+  }
+}
+
+std::vector<int> PaletteOrder(const MaterialTable& t) {
+  std::vector<int> ids;
+  for (Kind k : {Kind::kPowder, Kind::kLiquid, Kind::kGas, Kind::kFire, Kind::kStatic})
+    for (int id = 1; id < t.Size(); ++id)
+      if (t.Def(id).kind == k) ids.push_back(id);
+  return ids;
+}
+
+namespace {
+
+// What keys 1..9 hold on a first run: a bit of everything. Names the table lacks are skipped
+// and the palette's first materials take their places.
+constexpr const char* kFirstHotbar[9] = {"sand", "water", "wall",   "fire",     "oil",
+                                         "wood", "lava",  "cement", "gunpowder"};
+
+}  // namespace
+
+Game::Game(const PlayOptions& o, std::unique_ptr<World> start)
+    : options(o), rate(o.rate < 0 ? 60 : o.rate), muted(o.mute) {
   table = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   WorldDef def = DefaultWorldDef();
   def.threads = o.threads;
@@ -19,9 +96,10 @@ Game::Game(const PlayOptions& o, std::unique_ptr<World> start) : options(o), rat
     world = std::move(start);
     table = world->MaterialsPtr();
   } else if (!o.replay.empty()) {
-    player = std::make_unique<io::ReplayPlayer>(io::LoadReplay(o.replay, *table));
-    world = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
-    recording = player->replay();
+    replay = io::LoadReplay(o.replay, *table);
+    replaying = true;
+    world = std::make_unique<World>(io::ReplayWorld(replay, o.replay, def));
+    recording = replay;
     recording.events.clear();
   } else if (!o.scene.empty()) {
     world = std::make_unique<World>(io::LoadAny(o.scene, def));
@@ -34,8 +112,33 @@ Game::Game(const PlayOptions& o, std::unique_ptr<World> start) : options(o), rat
   recording.width = world->Width();
   recording.height = world->Height();
   recording.seed = world->Seed();
-  material = std::max(0, table->Find("sand"));
+  std::vector<std::string> first(std::begin(kFirstHotbar), std::end(kFirstHotbar));
+  SetHotbar(first);
+  material = hotbar[0];
   brush.radius = 6;
+}
+
+void Game::SetHotbar(const std::vector<std::string>& names) {
+  std::vector<int> ids;
+  for (const std::string& n : names) {
+    const int id = table->Find(n);
+    if (id > 0 && std::find(ids.begin(), ids.end(), id) == ids.end() && ids.size() < 9)
+      ids.push_back(id);
+  }
+  for (int id : PaletteOrder(*table))
+    if (ids.size() < 9 && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  hotbar.fill(0);
+  // As if used in the order of the keys, 1 last: a new material takes key 9's place first.
+  for (size_t i = 0; i < hotbar.size(); ++i) hotbar_used[i] = hotbar.size() - i;
+  selections = hotbar.size();
+  for (size_t i = 0; i < ids.size(); ++i) hotbar[i] = ids[i];
+}
+
+std::vector<std::string> Game::HotbarNames() const {
+  std::vector<std::string> names;
+  for (int id : hotbar)
+    if (id > 0) names.push_back(table->Def(id).name);
+  return names;
 }
 
 void Game::Say(const std::string& text, double seconds) {
@@ -56,10 +159,86 @@ Brush Game::StrokeBrush(int painted) const {
   return b;
 }
 
+void Game::Select(int id) {
+  if (id <= 0 || id >= table->Size()) return;
+  material = id;
+  ++selections;
+  for (size_t i = 0; i < hotbar.size(); ++i)
+    if (hotbar[i] == id) {
+      hotbar_used[i] = selections;
+      return;
+    }
+  size_t oldest = 0;
+  for (size_t i = 1; i < hotbar.size(); ++i)
+    if (hotbar_used[i] < hotbar_used[oldest]) oldest = i;
+  hotbar[oldest] = id;
+  hotbar_used[oldest] = selections;
+}
+
+void Game::SelectSlot(int slot) {
+  if (slot < 0 || slot >= static_cast<int>(hotbar.size())) return;
+  const size_t i = static_cast<size_t>(slot);
+  if (hotbar[i] <= 0) return;
+  material = hotbar[i];
+  hotbar_used[i] = ++selections;
+}
+
+void Game::Pick(int x, int y) {
+  if (!world->Inside(x, y)) return Say("the eyedropper (e) takes the material under the mouse");
+  const int id = world->At(x, y).material;
+  if (id == 0) return Say("nothing to pick up here: it is empty");
+  Select(id);
+  Say("picked " + table->Def(id).name);
+}
+
+void Game::Apply(const io::ReplayEvent& e) {
+  const size_t undo_before = static_cast<size_t>(history.UndoSteps());
+  const size_t redo_before = static_cast<size_t>(history.RedoSteps());
+  const uint64_t shown = ShownStep();
+  io::Apply(*world, history, e);
+  ++changes;
+  const size_t undo_after = static_cast<size_t>(history.UndoSteps());
+  const size_t redo_after = static_cast<size_t>(history.RedoSteps());
+  auto show = [&](uint64_t step) {
+    step_shift = static_cast<int64_t>(world->StepCount()) - static_cast<int64_t>(step);
+  };
+  switch (e.type) {
+    case io::ReplayEvent::Type::kLine:
+      break;
+    case io::ReplayEvent::Type::kUndo:
+      if (undo_after < undo_before && !undo_steps_.empty()) {
+        redo_steps_.push_back(shown);
+        show(undo_steps_.back());
+        undo_steps_.pop_back();
+      }
+      break;
+    case io::ReplayEvent::Type::kRedo:
+      if (redo_after < redo_before && !redo_steps_.empty()) {
+        undo_steps_.push_back(shown);
+        show(redo_steps_.back());
+        redo_steps_.pop_back();
+      }
+      break;
+    default:  // the history took a snapshot and forgot what could be redone
+      if (redo_after == 0) redo_steps_.clear();
+      undo_steps_.push_back(shown);
+      break;
+  }
+  // The history drops its oldest snapshots past its bounds: drop their steps too.
+  while (undo_steps_.size() > undo_after) undo_steps_.erase(undo_steps_.begin());
+  while (redo_steps_.size() > redo_after) redo_steps_.erase(redo_steps_.begin());
+}
+
+void Game::ResetHistory() {
+  history = io::History();
+  undo_steps_.clear();
+  redo_steps_.clear();
+}
+
 void Game::Record(io::ReplayEvent e) {
   e.step = world->StepCount();
   recording.events.push_back(e);
-  io::Apply(*world, history, e);
+  Apply(e);
 }
 
 void Game::Edit(io::ReplayEvent::Type type, bool erase, int x0, int y0, int x1, int y1) {
@@ -102,34 +281,86 @@ void Game::Redo() {
   Edit(io::ReplayEvent::Type::kRedo);
 }
 
-void Game::Step() {
-  if (player) player->ApplyDue(*world, history);
-  const auto t0 = std::chrono::steady_clock::now();
-  world->Step();
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  step_ms = step_ms == 0 ? ms : 0.9 * step_ms + 0.1 * ms;
+void Game::ApplyDueReplay() {
+  if (!replaying) return;
+  while (replay_next < replay.events.size() &&
+         replay.events[replay_next].step <= world->StepCount())
+    Apply(replay.events[replay_next++]);
 }
 
-void Game::Open(const std::string& path) {
+void Game::Step() {
+  ApplyDueReplay();
+  const auto t0 = std::chrono::steady_clock::now();
+  world->Step();
+  const auto t1 = std::chrono::steady_clock::now();
+  step_ms.Add(std::chrono::duration<double, std::milli>(t1 - t0).count(),
+              std::chrono::duration<double>(t1.time_since_epoch()).count());
+}
+
+void Game::Started() {
+  step_shift = 0;
+  recording = io::Replay();
+  recording.width = world->Width(), recording.height = world->Height();
+  recording.seed = world->Seed();
+  ++changes;
+}
+
+bool Game::Open(const std::string& path) {
   try {
     WorldDef def = DefaultWorldDef();
     def.threads = options.threads;
     def.materials = table;
     def.seed = world->Seed();
     auto opened = std::make_unique<World>(io::LoadAny(path, def));
-    history.Push(*world);  // the old world can be had back only if it had the same size
-    if (opened->Width() != world->Width() || opened->Height() != world->Height())
-      history = io::History();
+    // The old world can be had back with ctrl+z if it had the same size; not while recording,
+    // since a recording begins with the world it opens.
+    if (opened->Width() != world->Width() || opened->Height() != world->Height() ||
+        !options.record.empty()) {
+      ResetHistory();
+    } else {
+      undo_steps_.push_back(ShownStep());
+      history.Push(*world);
+      redo_steps_.clear();
+      while (undo_steps_.size() > static_cast<size_t>(history.UndoSteps()))
+        undo_steps_.erase(undo_steps_.begin());
+    }
     world = std::move(opened);
-    recording = io::Replay();
+    Started();
     recording.scene = path;
-    recording.width = world->Width(), recording.height = world->Height();
-    recording.seed = world->Seed();
     Say("opened " + path);
+    return true;
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);  // the world stays as it was
+    return false;
   }
+}
+
+void Game::NewWorld(int width, int height) {
+  if (width < 1 || height < 1 || width > kMaxWorldSide || height > kMaxWorldSide)
+    return Say("a world is 1 to " + std::to_string(kMaxWorldSide) + " cells each way", 8.0);
+  WorldDef def = DefaultWorldDef();
+  def.threads = options.threads;
+  def.materials = table;
+  def.seed = world->Seed();
+  def.width = width, def.height = height;
+  std::unique_ptr<World> made;
+  try {
+    made = std::make_unique<World>(def);
+  } catch (const std::exception& e) {
+    return Say(e.what(), 8.0);
+  }
+  if (width != world->Width() || height != world->Height() || !options.record.empty()) {
+    ResetHistory();
+  } else {
+    undo_steps_.push_back(ShownStep());
+    history.Push(*world);
+    redo_steps_.clear();
+    while (undo_steps_.size() > static_cast<size_t>(history.UndoSteps()))
+      undo_steps_.erase(undo_steps_.begin());
+  }
+  world = std::move(made);
+  Started();
+  Say("new world, " + std::to_string(width) + "x" + std::to_string(height));
 }
 
 void Game::ReloadMaterials() {
@@ -145,11 +376,15 @@ void Game::ReloadMaterials() {
     auto changed = std::make_unique<World>(io::WithMaterials(*world, def, &dropped));
     const std::string selected = table->Def(material).name;
     const std::string over_name = table->Def(over_material).name;
+    const std::vector<std::string> keys = HotbarNames();
     world = std::move(changed);
     table = world->MaterialsPtr();
+    SetHotbar(keys);
     material = std::max(0, table->Find(selected));
+    if (material == 0) material = hotbar[0];
     over_material = std::max(0, table->Find(over_name));
-    history = io::History();  // its snapshots hold the old table's ids
+    ResetHistory();  // its snapshots hold the old table's ids
+    ++changes;
     std::string said =
         "reloaded " + options.materials + ": " + std::to_string(table->Size()) + " materials";
     if (dropped > 0)
@@ -161,15 +396,40 @@ void Game::ReloadMaterials() {
   }
 }
 
-void Game::Save(const std::string& path) {
+bool Game::Save(const std::string& path) {
   try {
-    if (io::IsSaveFile(path))
-      io::SaveWorld(path, *world);
-    else
+    if (io::IsSaveFile(path)) {
+      if (step_shift == 0) {
+        io::SaveWorld(path, *world);
+      } else {
+        // After an undo the world is saved at the step the player sees.
+        WorldDef def = DefaultWorldDef();
+        def.width = world->Width(), def.height = world->Height();
+        def.seed = world->Seed();
+        def.materials = table;
+        World copy(def);
+        const CellView view = world->Cells();
+        const TemperatureView heat = world->Temperatures();
+        std::vector<Cell> cells;
+        std::vector<float> temps;
+        cells.reserve(static_cast<size_t>(view.width) * view.height);
+        temps.reserve(cells.capacity());
+        for (int y = 0; y < view.height; ++y) {
+          cells.insert(cells.end(), view.Row(y).begin(), view.Row(y).end());
+          temps.insert(temps.end(), heat.Row(y).begin(), heat.Row(y).end());
+        }
+        copy.Restore(cells, ShownStep(), world->Edits());
+        copy.RestoreTemperatures(temps);
+        io::SaveWorld(path, copy);
+      }
+    } else {
       io::WritePng(path, io::SceneImage(*world));
+    }
     Say("saved " + path);
+    return true;
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);
+    return false;
   }
 }
 

@@ -2,6 +2,7 @@
 // here knows SDL: the loop turns SDL events into calls on Game.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -14,9 +15,36 @@
 namespace sandfall::app {
 
 enum class Tool { kBrush, kLine, kRect, kFill };
+const char* ToolName(Tool t);
 
 /// What painting may paint over.
 enum class Over { kAnything, kEmpty, kMaterial };
+
+/// Cells that move (powders, liquids, gases, fire) and cells that stay (solids).
+struct Census {
+  int64_t moving = 0, fixed = 0;
+};
+Census CountCells(const World& world);
+
+/// A figure averaged over a span of time (the HUD's timings): samples are summed, and the mean
+/// is published once the span is over, so the number holds still long enough to be read.
+class Average {
+ public:
+  explicit Average(double span_seconds = 0.5) : span_(span_seconds) {}
+  /// Adds a sample taken at `now` (seconds, any origin).
+  void Add(double value, double now);
+  double value() const { return value_; }
+
+ private:
+  double span_, start_ = -1, sum_ = 0, value_ = 0;
+  int count_ = 0;
+  bool published_ = false;  // until the first span is over, the running mean
+};
+
+/// The player's word for how a material behaves: solid, powder, liquid, gas, fire (or empty).
+const char* StateName(Kind kind);
+/// Materials in palette order: by kind, then as in the file; empty (the eraser) is left out.
+std::vector<int> PaletteOrder(const MaterialTable& t);
 
 struct Game {
   explicit Game(const PlayOptions& options, std::unique_ptr<World> start = nullptr);
@@ -26,9 +54,20 @@ struct Game {
   std::shared_ptr<const MaterialTable> table;
   std::unique_ptr<World> world;
   io::History history;
-  io::Replay recording;                      // what the player did, for --record
-  std::unique_ptr<io::ReplayPlayer> player;  // --replay
+  io::Replay recording;  // what the player did, for --record
+  io::Replay replay;     // --replay: what is played into the world
+  bool replaying = false;
+  size_t replay_next = 0;
   bool replay_reported = false;
+  uint64_t changes = 0;  // counts every change the player makes to the world (not steps)
+  bool ReplayDone() const { return replaying && world->StepCount() >= replay.end; }
+  void ApplyDueReplay();  // the replay's events due at this step
+
+  // [SECTION] The step counter the player sees: the world's step when each undo snapshot was
+  // taken is kept beside it, so that undo and redo take the counter back with the world. The
+  // world's own count (which keys the random numbers and times a recording) runs on.
+  int64_t step_shift = 0;
+  uint64_t ShownStep() const { return world->StepCount() - static_cast<uint64_t>(step_shift); }
 
   // [SECTION] Brush
   int material = 0;  // selected
@@ -38,16 +77,30 @@ struct Game {
   Over over = Over::kAnything;
   int over_material = 0;
   Brush StrokeBrush(int painted) const;
+  /// Keys 1..9: materials used recently. A material not on it takes the place of the one used
+  /// longest ago, so the others keep their keys.
+  std::array<int, 9> hotbar{};
+  std::array<uint64_t, 9> hotbar_used{};
+  uint64_t selections = 0;
+  void Select(int id);
+  /// Fills keys 1..9 with these materials (names the table lacks are skipped), then the palette's.
+  void SetHotbar(const std::vector<std::string>& names);
+  std::vector<std::string> HotbarNames() const;
+  void SelectSlot(int slot);
+  /// The eyedropper: selects the material of the cell (x, y).
+  void Pick(int x, int y);
 
   // [SECTION] Simulation
   bool paused = false;
   int rate = 60;         // steps per second; 0 = as fast as it goes
   double owed = 0.0;     // steps owed to the clock
   int single_steps = 0;  // '.' presses waiting
+  bool muted = false;
 
   // [SECTION] Figures for the HUD
-  double fps = 0, steps_per_s = 0, step_ms = 0, render_ms = 0;
-  int64_t particles = 0;
+  double fps = 0, steps_per_s = 0;
+  Average step_ms, render_ms;
+  Census census;
 
   // [SECTION] Messages
   std::string message;  // shown for a few seconds: errors and confirmations
@@ -68,12 +121,22 @@ struct Game {
   void Redo();
   void Step();  // one simulation step, with any replay events due
   /// Opens a scene PNG (or a world file): the world stays as it was on an error.
-  void Open(const std::string& path);
-  void Save(const std::string& path);
+  bool Open(const std::string& path);
+  bool Save(const std::string& path);
+  /// A new empty world of this size (the recording starts again with it).
+  void NewWorld(int width, int height);
   /// Re-reads the materials file (F5) and carries the world over to it by material name.
   void ReloadMaterials();
   void SaveRecording() const;
   std::string StatsJson() const;
+
+ private:
+  /// Does one event to the world and the history, and keeps the shown steps of the history's
+  /// snapshots beside it.
+  void Apply(const io::ReplayEvent& e);
+  void ResetHistory();
+  void Started();  // a world was made or opened: its recording begins
+  std::vector<uint64_t> undo_steps_, redo_steps_;  // shown step of each snapshot
 };
 
 }  // namespace sandfall::app

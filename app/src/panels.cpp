@@ -1,17 +1,34 @@
-// The panels. The palette lists every material of the table, grouped by kind; the HUD shows
-// the frame's figures and the cell under the mouse; the help lists every key.
+// The panels. The tools sit above the palette so that they are always in view; the palette
+// lists every material of the table, grouped by kind; the HUD under the world says what the
+// brush holds, what is under the mouse and how the world goes; help lists every key.
+//
+// [SECTION] Helpers
+// [SECTION] Tools and palette
+// [SECTION] HUD, brush outline and messages
+// [SECTION] Dialogs
+// [SECTION] GIF clips
+// [SECTION] Log
 #include "panels.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <ctime>
+#include <sstream>
 
 #include "imgui.h"
 #include "sandfall/gif.h"
+#include "sandfall/save.h"
 
 namespace sandfall::app {
 namespace {
+
+//-----------------------------------------------------------------------------
+// [SECTION] Helpers
+//-----------------------------------------------------------------------------
 
 ImVec4 Color(uint32_t rgb) {
   return ImVec4(((rgb >> 16) & 0xFF) / 255.0f, ((rgb >> 8) & 0xFF) / 255.0f, (rgb & 0xFF) / 255.0f,
@@ -41,13 +58,18 @@ bool Matches(const std::string& name, const char* search) {
   return s.empty() || name.find(s) != std::string::npos;
 }
 
-/// Materials in palette order: by kind, then as in the file; empty is the eraser, not listed.
-std::vector<int> PaletteOrder(const MaterialTable& t) {
-  std::vector<int> ids;
-  for (Kind k : {Kind::kPowder, Kind::kLiquid, Kind::kGas, Kind::kFire, Kind::kStatic})
-    for (int id = 1; id < t.Size(); ++id)
-      if (t.Def(id).kind == k) ids.push_back(id);
-  return ids;
+Box BoxOfWindow() {
+  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+  return Box{p.x, p.y, s.x, s.y};
+}
+
+/// Sizes a player is likely to want: small and quick, the default, and a screen's worth.
+constexpr const char* kPresets[] = {"200x150", "320x240",  "400x300",  "600x600",
+                                    "800x600", "1280x720", "1920x1080"};
+
+bool ParseWxH(const char* text, int& w, int& h) {
+  char x = 0, rest = 0;
+  return std::sscanf(text, "%d %c %d %c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X');
 }
 
 struct Key {
@@ -61,57 +83,198 @@ constexpr Key kKeys[] = {
     {"B / L / R / F", "brush, line, rectangle, flood fill"},
     {"wheel, [ ]", "brush size (0 to 64)"},
     {"tab", "round or square brush"},
-    {"1 .. 9", "select the n-th material of the palette"},
+    {"1 .. 9", "the materials on the keys (the last nine used)"},
+    {"e", "eyedropper: take the material under the mouse"},
+    {"/", "search the materials (Enter takes the first)"},
     {"space", "pause or go on"},
     {".", "one step"},
-    {"c", "clear the world"},
-    {"ctrl+z / ctrl+y", "undo / redo"},
-    {"ctrl+s / ctrl+o", "save / open a scene PNG (or drop one on the window)"},
+    {"c", "clear the world (keeps its size)"},
+    {"ctrl+n", "a new world, of any size"},
+    {"ctrl+z / ctrl+y", "undo / redo (the step counter goes with them)"},
+    {"ctrl+s / ctrl+o", "save / open a world or scene (or drop one on the window)"},
     {"h", "heat view: temperatures as colours, legend along the bottom"},
+    {"m", "sound on or off"},
     {"F5", "reload the materials file (--materials), keeping the world"},
     {"F12", "screenshot (PNG)"},
     {"F9", "start or stop recording a GIF clip"},
-    {"+ / - / 0", "zoom in, out, reset"},
+    {"+ / - / 0", "zoom in, out, back to fit the window"},
+    {"ctrl + wheel", "zoom at the mouse"},
     {"middle drag", "pan"},
     {"F1 or ?", "this help"},
     {"ctrl+q", "quit"},
 };
+
+std::string Fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Fmt(const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  return buf;
+}
+
+std::string Grouped(int64_t n) {
+  std::string digits = std::to_string(n), out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
 
 }  // namespace
 
 Panels::Panels() = default;
 Panels::~Panels() = default;
 
-void Panels::AskPath(PathPrompt kind) {
-  prompt_ = kind;
-  focus_path_ = true;
-  if (kind == PathPrompt::kSave) {
-    // A fresh name by default, so saving never overwrites an earlier world by accident.
-    const std::time_t t = std::time(nullptr);
-    std::strftime(path_, sizeof path_, "world-%Y%m%d-%H%M%S.sand", std::localtime(&t));
-  }
+Box Panels::Canvas(int window_w, int window_h) const {
+  return Box{static_cast<float>(kSidebar), 0, static_cast<float>(window_w - kSidebar),
+             std::max(1.0f, static_cast<float>(window_h) - hud_reserve_)};
 }
 
-void Panels::SelectNth(Game& g, int n) {
-  std::vector<int> ids = PaletteOrder(*g.table);
-  if (n >= 0 && n < static_cast<int>(ids.size())) g.material = ids[static_cast<size_t>(n)];
+bool Panels::Choice(const char* label, bool selected, float width) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  if (ImGui::CalcTextSize(label).x + 2 * style.FramePadding.x > width + 0.5f) clipped_ = true;
+  if (selected) ImGui::PushStyleColor(ImGuiCol_Button, style.Colors[ImGuiCol_ButtonActive]);
+  const bool pressed = ImGui::Button(label, ImVec2(width, 0));
+  if (selected) ImGui::PopStyleColor();
+  return pressed;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Tools and palette
+//-----------------------------------------------------------------------------
+
+void Panels::Tools(Game& g) {
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kSidebar, 0), ImVec2(kSidebar, FLT_MAX));
+  ImGui::Begin("Tools", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+  clipped_ = false;
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  const float full = ImGui::GetContentRegionAvail().x;
+  auto split = [&](int n) { return std::floor((full - gap * static_cast<float>(n - 1)) / n); };
+  auto row = [&](int i) {
+    if (i > 0) ImGui::SameLine();
+  };
+
+  const Tool tools[] = {Tool::kBrush, Tool::kLine, Tool::kRect, Tool::kFill};
+  for (int i = 0; i < 4; ++i) {
+    row(i);
+    if (Choice(ToolName(tools[i]), g.tool == tools[i], split(4))) g.tool = tools[i];
+  }
+  ImGui::SetNextItemWidth(full);
+  ImGui::SliderInt("##size", &g.brush.radius, 0, 64, "size %d");
+  if (Choice("round", !g.brush.square, split(2))) g.brush.square = false;
+  row(1);
+  if (Choice("square", g.brush.square, split(2))) g.brush.square = true;
+  ImGui::SetNextItemWidth(full);
+  ImGui::SliderFloat("##density", &g.density, 0.05f, 1.0f, "density %.2f");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("share of cells a stroke of powder, liquid or gas fills");
+  ImGui::TextDisabled("paint over");
+  const char* overs[] = {"anything", "empty", "only"};
+  for (int i = 0; i < 3; ++i) {
+    row(i);
+    if (Choice(overs[i], static_cast<int>(g.over) == i, split(3))) g.over = static_cast<Over>(i);
+  }
+  const MaterialTable& t = *g.table;
+  if (g.over == Over::kMaterial) {
+    ImGui::SetNextItemWidth(full);
+    if (ImGui::BeginCombo("##over", t.Def(g.over_material).name.c_str())) {
+      for (int id = 0; id < t.Size(); ++id)
+        if (ImGui::Selectable(t.Def(id).name.c_str(), g.over_material == id)) g.over_material = id;
+      ImGui::EndCombo();
+    }
+  }
+
+  ImGui::Separator();
+  const float w3 = split(3);
+  if (Choice(g.paused ? "go" : "pause", g.paused, w3)) g.paused = !g.paused;
+  row(1);
+  if (Choice("step", false, w3)) g.single_steps++;
+  row(2);
+  ImGui::SetNextItemWidth(w3);
+  int rate = g.rate <= 0 ? 241 : g.rate;
+  if (ImGui::SliderInt("##rate", &rate, 1, 241, g.rate <= 0 ? "max" : "%d/s"))
+    g.rate = rate > 240 ? 0 : rate;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("steps a second (60 is real time); far right: max");
+  const float w4 = split(4);
+  if (Choice("undo", false, w4)) g.Undo();
+  row(1);
+  if (Choice("redo", false, w4)) g.Redo();
+  row(2);
+  if (Choice("clear", false, w4)) g.Clear();
+  row(3);
+  if (Choice("new", false, w4)) Ask(Dialog::kNew, g);
+  if (Choice("open", false, w4)) Ask(Dialog::kOpen, g);
+  row(1);
+  if (Choice("save", false, w4)) Ask(Dialog::kSave, g);
+  row(2);
+  if (Choice("sound", !g.muted, w4)) g.muted = !g.muted;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("sound on or off (m)");
+  row(3);
+  if (Choice("help", show_help, w4)) show_help = !show_help;
+
+  // The hotbar: keys 1..9.
+  ImGui::Separator();
+  const float cell = std::floor((full - gap * 8) / 9);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (int i = 0; i < 9; ++i) {
+    row(i);
+    const int id = g.hotbar[static_cast<size_t>(i)];
+    ImGui::PushID(i);
+    const uint32_t rgb = id > 0 ? t.Def(id).color : 0x202020;
+    if (ImGui::ColorButton("##key", Color(rgb), ImGuiColorEditFlags_NoTooltip, ImVec2(cell, cell)))
+      g.SelectSlot(i);
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const int lum =
+        static_cast<int>(((rgb >> 16) & 255) * 3 + ((rgb >> 8) & 255) * 6 + (rgb & 255));
+    const ImU32 ink = lum > 1400 ? IM_COL32(0, 0, 0, 230) : IM_COL32(255, 255, 255, 230);
+    char digit[2] = {static_cast<char>('1' + i), 0};
+    draw->AddText(ImVec2(a.x + 3, a.y + 2), ink, digit);
+    if (id > 0 && id == g.material) draw->AddRect(a, b, IM_COL32(255, 255, 255, 255), 0, 0, 2.0f);
+    if (ImGui::IsItemHovered() && id > 0)
+      ImGui::SetTooltip("%d: %s", i + 1, t.Def(id).name.c_str());
+    ImGui::PopID();
+  }
+  tools_scroll_ = ImGui::GetScrollMaxY();
+  tools_ = BoxOfWindow();
+  ImGui::End();
 }
 
 void Panels::Palette(Game& g) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(kSidebar, vp->Size.y), ImGuiCond_Always);
-  ImGui::Begin("sandfall", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  ImGui::SetNextItemWidth(200);
-  ImGui::InputTextWithHint("##search", "search", search_, sizeof search_);
+  const float top = tools_.Bottom();
+  ImGui::SetNextWindowPos(ImVec2(0, top), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kSidebar, std::max(60.0f, vp->Size.y - top)), ImGuiCond_Always);
+  ImGui::Begin("Materials", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoScrollbar);
   const MaterialTable& t = *g.table;
   const std::vector<int> ids = PaletteOrder(t);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  if (focus_search_) ImGui::SetKeyboardFocusHere(), focus_search_ = false;
+  // Tab is the brush's shape, not a way into the search field: it is reached with /.
+  ImGui::PushAllowKeyboardFocus(false);
+  const bool searched = ImGui::InputTextWithHint("##search", "search (/)", search_, sizeof search_,
+                                                 ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::PopAllowKeyboardFocus();
+  if (searched) {
+    for (int id : ids)
+      if (Matches(t.Def(id).name, search_)) {
+        g.Select(id);
+        break;
+      }
+    search_[0] = 0;
+  }
+  typing_ |= ImGui::IsItemActive();
+  ImGui::BeginChild("list");
   Kind group = Kind::kEmpty;
-  int n = 0;
   for (int id : ids) {
     const MaterialDef& m = t.Def(id);
-    ++n;
     if (!Matches(m.name, search_)) continue;
     if (m.kind != group) {
       group = m.kind;
@@ -122,165 +285,376 @@ void Panels::Palette(Game& g) {
                        ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoBorder,
                        ImVec2(18, 18));
     ImGui::SameLine();
-    char label[64];
-    if (n <= 9)
-      std::snprintf(label, sizeof label, "%d  %s", n, m.name.c_str());
+    int key = 0;
+    for (size_t i = 0; i < g.hotbar.size(); ++i)
+      if (g.hotbar[i] == id) key = static_cast<int>(i) + 1;
+    char label[96];
+    if (key > 0)
+      std::snprintf(label, sizeof label, "%d  %s", key, m.name.c_str());
     else
       std::snprintf(label, sizeof label, "   %s", m.name.c_str());
-    if (ImGui::Selectable(label, g.material == id, 0, ImVec2(170, 18))) g.material = id;
+    if (ImGui::Selectable(label, g.material == id, 0, ImVec2(0, 18))) g.Select(id);
     if (ImGui::IsItemHovered() && !m.description.empty())
       ImGui::SetTooltip("%s", m.description.c_str());
     ImGui::PopID();
   }
-
-  ImGui::Separator();
-  ImGui::TextDisabled("Brush");
-  int tool = static_cast<int>(g.tool);
-  ImGui::RadioButton("brush", &tool, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("line", &tool, 1);
-  ImGui::SameLine();
-  ImGui::RadioButton("rect", &tool, 2);
-  ImGui::SameLine();
-  ImGui::RadioButton("fill", &tool, 3);
-  g.tool = static_cast<Tool>(tool);
-  ImGui::SetNextItemWidth(140);
-  ImGui::SliderInt("size", &g.brush.radius, 0, 64);
-  ImGui::Checkbox("square", &g.brush.square);
-  ImGui::SetNextItemWidth(140);
-  ImGui::SliderFloat("density", &g.density, 0.05f, 1.0f, "%.2f");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("share of cells a stroke of powder or liquid fills");
-  int over = static_cast<int>(g.over);
-  ImGui::TextUnformatted("paint over");
-  ImGui::RadioButton("anything", &over, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("empty", &over, 1);
-  ImGui::SameLine();
-  ImGui::RadioButton("only", &over, 2);
-  g.over = static_cast<Over>(over);
-  if (g.over == Over::kMaterial) {
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::BeginCombo("##over", t.Def(g.over_material).name.c_str())) {
-      for (int id = 0; id < t.Size(); ++id)
-        if (ImGui::Selectable(t.Def(id).name.c_str(), g.over_material == id)) g.over_material = id;
-      ImGui::EndCombo();
-    }
-  }
-
-  ImGui::Separator();
-  ImGui::TextDisabled("Simulation");
-  if (ImGui::Button(g.paused ? "  go  " : "pause")) g.paused = !g.paused;
-  ImGui::SameLine();
-  if (ImGui::Button("step")) g.single_steps++;
-  ImGui::SameLine();
-  bool max = g.rate <= 0;
-  if (ImGui::Checkbox("max", &max)) g.rate = max ? 0 : 60;
-  if (!max) {
-    ImGui::SetNextItemWidth(140);
-    ImGui::SliderInt("steps/s", &g.rate, 1, 240);
-  }
-  if (ImGui::Button("undo")) g.Undo();
-  ImGui::SameLine();
-  if (ImGui::Button("redo")) g.Redo();
-  ImGui::SameLine();
-  if (ImGui::Button("clear")) g.Clear();
-  if (ImGui::Button("open")) AskPath(PathPrompt::kOpen);
-  ImGui::SameLine();
-  if (ImGui::Button("save")) AskPath(PathPrompt::kSave);
-  ImGui::SameLine();
-  if (ImGui::Button("help")) show_help = !show_help;
+  ImGui::EndChild();
+  materials_ = BoxOfWindow();
   ImGui::End();
 }
 
-void Panels::Hud(Game& g, int cx, int cy) {
+//-----------------------------------------------------------------------------
+// [SECTION] HUD, brush outline and messages
+//-----------------------------------------------------------------------------
+
+std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const Cursor& c) const {
+  const MaterialTable& t = *g.table;
+  std::vector<std::string> lines;
+  std::string brush = Fmt("%s   %s   size %d %s", t.Def(g.material).name.c_str(), ToolName(g.tool),
+                          g.brush.radius, g.brush.square ? "square" : "round");
+  if (g.over == Over::kEmpty) brush += "   over empty";
+  if (g.over == Over::kMaterial) brush += "   over " + t.Def(g.over_material).name;
+  lines.push_back(brush);
+  if (g.world->Inside(c.cx, c.cy)) {
+    const Cell& cell = g.world->At(c.cx, c.cy);
+    const MaterialDef& m = t.Def(cell.material);
+    const std::string state = m.kind == Kind::kEmpty ? "" : std::string(", ") + StateName(m.kind);
+    lines.push_back(
+        Fmt("(%d, %d)  %s%s%s, %.0f \xc2\xb0"
+            "C",
+            c.cx, c.cy, m.name.c_str(), state.c_str(), cell.Burning() ? ", burning" : "",
+            static_cast<double>(g.world->Temperature(c.cx, c.cy))));
+  } else {
+    lines.push_back("the mouse is outside the world");
+  }
+  lines.push_back(Fmt("moving %s   static %s   step %llu%s", Grouped(g.census.moving).c_str(),
+                      Grouped(g.census.fixed).c_str(),
+                      static_cast<unsigned long long>(g.ShownStep()),
+                      g.paused || Modal() ? "   PAUSED" : ""));
+  std::string figures = Fmt("%.0f fps   %.0f steps/s   step %.2f ms   draw %.1f ms", g.fps,
+                            g.steps_per_s, g.step_ms.value(), g.render_ms.value());
+  std::string flags;
+  if (view.heat) flags += "   heat view";
+  if (gif_) flags += "   recording GIF";
+  if (g.muted) flags += "   muted";
+  if (g.replaying && !g.replay_reported) flags += "   replaying";
+  lines.push_back(figures + flags);
+  return lines;
+}
+
+void Panels::Hud(Game& g, const View& view, const Cursor& cursor) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(kSidebar + (vp->Size.x - kSidebar) / 2, vp->Size.y - 4),
-                          ImGuiCond_Always, ImVec2(0.5f, 1));
-  ImGui::SetNextWindowBgAlpha(0.6f);
+  const float w = std::max(40.0f, vp->Size.x - kSidebar);
+  ImGui::SetNextWindowPos(ImVec2(kSidebar, vp->Size.y), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(w, 0), ImVec2(w, FLT_MAX));
   ImGui::Begin("##hud", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
-                   ImGuiWindowFlags_NoNav);
-  std::string under = "outside";
-  if (g.world->Inside(cx, cy)) {
-    const Cell& c = g.world->At(cx, cy);
-    under = g.table->Def(c.material).name + (c.Burning() ? " (burning)" : "");
+                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PushTextWrapPos(0.0f);  // wrap at the window's edge
+  for (const std::string& line : HudLines(g, view, cursor)) ImGui::TextUnformatted(line.c_str());
+  ImGui::PopTextWrapPos();
+  hud_ = BoxOfWindow();
+  ImGui::End();
+  // The world is fitted above the HUD; it only grows (until the window is resized), so that
+  // the world does not jump when a line wraps.
+  hud_reserve_ = std::max(hud_reserve_, hud_.h);
+}
+
+void Panels::DrawBrush(const Game& g, const View& view, const Cursor& c) {
+  if (!c.on_canvas && !c.dragging) return;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImU32 ink = IM_COL32(255, 255, 255, 230), shadow = IM_COL32(0, 0, 0, 170);
+  const float s = view.scale;
+  const float r = static_cast<float>(g.brush.radius);
+  // The outline of one dab centred on the cell (x, y): every cell it paints lies inside.
+  auto dab = [&](int x, int y) {
+    const float cx = view.ScreenX(static_cast<float>(x) + 0.5f);
+    const float cy = view.ScreenY(static_cast<float>(y) + 0.5f);
+    const float half = std::max((r + 0.5f) * s, 3.0f);
+    if (g.brush.square) {
+      draw->AddRect(ImVec2(cx - half - 1, cy - half - 1), ImVec2(cx + half + 1, cy + half + 1),
+                    shadow, 0, 0, 1.0f);
+      draw->AddRect(ImVec2(cx - half, cy - half), ImVec2(cx + half, cy + half), ink, 0, 0, 1.0f);
+    } else {
+      draw->AddCircle(ImVec2(cx, cy), half + 1, shadow, 0, 1.0f);
+      draw->AddCircle(ImVec2(cx, cy), half, ink, 0, 1.0f);
+    }
+  };
+  if (c.dragging && c.drag_tool == Tool::kRect) {
+    const float x0 = view.ScreenX(static_cast<float>(std::min(c.start_x, c.cx)));
+    const float y0 = view.ScreenY(static_cast<float>(std::min(c.start_y, c.cy)));
+    const float x1 = view.ScreenX(static_cast<float>(std::max(c.start_x, c.cx) + 1));
+    const float y1 = view.ScreenY(static_cast<float>(std::max(c.start_y, c.cy) + 1));
+    draw->AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y1), IM_COL32(255, 255, 255, 40));
+    draw->AddRect(ImVec2(x0 - 1, y0 - 1), ImVec2(x1 + 1, y1 + 1), shadow, 0, 0, 1.0f);
+    draw->AddRect(ImVec2(x0, y0), ImVec2(x1, y1), ink, 0, 0, 1.0f);
+    return;
   }
-  ImGui::Text("%5.0f fps  %5.0f steps/s  step %5.2f ms  draw %4.1f ms  %lld particles  %dx%d%s",
-              g.fps, g.steps_per_s, g.step_ms, g.render_ms, static_cast<long long>(g.particles),
-              g.world->Width(), g.world->Height(), g.paused ? "  PAUSED" : "");
-  ImGui::Text("(%d, %d) %s   step %llu   %s%s", cx, cy, under.c_str(),
-              static_cast<unsigned long long>(g.world->StepCount()), gif_ ? "recording GIF  " : "",
-              g.player && !g.replay_reported ? "replaying" : "");
+  if (c.dragging && c.drag_tool == Tool::kLine) {
+    const ImVec2 a(view.ScreenX(static_cast<float>(c.start_x) + 0.5f),
+                   view.ScreenY(static_cast<float>(c.start_y) + 0.5f));
+    const ImVec2 b(view.ScreenX(static_cast<float>(c.cx) + 0.5f),
+                   view.ScreenY(static_cast<float>(c.cy) + 0.5f));
+    draw->AddLine(a, b, IM_COL32(255, 255, 255, 60), std::max((2 * r + 1) * s, 1.0f));
+    draw->AddLine(a, b, ink, 1.0f);
+    dab(c.start_x, c.start_y);
+  }
+  if (g.tool == Tool::kFill && !c.dragging) {
+    const float cx = view.ScreenX(static_cast<float>(c.cx) + 0.5f);
+    const float cy = view.ScreenY(static_cast<float>(c.cy) + 0.5f);
+    draw->AddLine(ImVec2(cx - 8, cy), ImVec2(cx + 8, cy), ink, 1.0f);
+    draw->AddLine(ImVec2(cx, cy - 8), ImVec2(cx, cy + 8), ink, 1.0f);
+    return;
+  }
+  dab(c.cx, c.cy);
+}
+
+void Panels::Message(Game& g) {
+  message_ = Box{};
+  message_shown_.clear();
+  if (g.message.empty() || std::chrono::steady_clock::now() >= g.message_until) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float canvas_w = std::max(60.0f, vp->Size.x - kSidebar);
+  const float pad = ImGui::GetStyle().WindowPadding.x;
+  const float max_text = canvas_w - 16 - 2 * pad;
+  const float text_w = std::min(ImGui::CalcTextSize(g.message.c_str()).x, max_text);
+  ImGui::SetNextWindowPos(ImVec2(kSidebar + canvas_w / 2, 8), ImGuiCond_Always, ImVec2(0.5f, 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("##message", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + text_w + 1);
+  ImGui::TextUnformatted(g.message.c_str());
+  ImGui::PopTextWrapPos();
+  message_ = BoxOfWindow();
+  message_shown_ = g.message;
   ImGui::End();
 }
 
 void Panels::Help() {
-  ImGui::SetNextWindowPos(ImVec2(260, 40), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Keys", &show_help, ImGuiWindowFlags_AlwaysAutoResize);
+  // As wide as the canvas allows, the descriptions wrapped, and scrolling if the window is too
+  // short for them all: nothing is cut off.
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float w = std::min(620.0f, std::max(200.0f, vp->Size.x - kSidebar - 20));
+  const float h = std::min(560.0f, std::max(100.0f, vp->Size.y - 50 - hud_reserve_));
+  ImGui::SetNextWindowPos(ImVec2(kSidebar + 10, 40), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+  ImGui::Begin("Keys", &show_help, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
   if (ImGui::BeginTable("keys", 2)) {
+    ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed,
+                            ImGui::CalcTextSize("ctrl+z / ctrl+y").x);
+    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
     for (const Key& k : kKeys) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(k.keys);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(k.what);
+      ImGui::TextWrapped("%s", k.what);
     }
     ImGui::EndTable();
   }
+  help_ = BoxOfWindow();
   ImGui::End();
 }
 
-void Panels::Prompt(Game& g) {
-  if (prompt_ == PathPrompt::kNone) return;
-  const char* title = prompt_ == PathPrompt::kOpen ? "Open a scene" : "Save the world";
+void Panels::Draw(Game& g, View& view, const Cursor& cursor) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  if (vp->Size.x != window_.w || vp->Size.y != window_.h) {
+    hud_reserve_ = hud_.h > 0 ? std::min(hud_reserve_, hud_.h) : hud_reserve_;
+    window_ = Box{0, 0, vp->Size.x, vp->Size.y};
+  }
+  typing_ = false;
+  Tools(g);
+  Palette(g);
+  Hud(g, view, cursor);
+  if (show_help) Help();
+  Dialogs(g);
+  Message(g);
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Dialogs
+//-----------------------------------------------------------------------------
+
+void Panels::Ask(Dialog kind, const Game& g) {
+  dialog_ = kind;
+  focus_path_ = true;
+  const std::string prefix = folder.empty() || folder == "." ? "" : folder + "/";
+  if (kind == Dialog::kSave) {
+    // A fresh name by default, so saving never overwrites an earlier world by accident.
+    char name[64];
+    const std::time_t t = std::time(nullptr);
+    std::strftime(name, sizeof name, "world-%Y%m%d-%H%M%S.sand", std::localtime(&t));
+    std::snprintf(path_, sizeof path_, "%s%s", prefix.c_str(), name);
+  } else if (kind == Dialog::kOpen) {
+    std::snprintf(path_, sizeof path_, "%s", prefix.c_str());
+    ListFolder();
+  } else if (kind == Dialog::kNew) {
+    std::snprintf(size_, sizeof size_, "%dx%d", g.world->Width(), g.world->Height());
+  }
+}
+
+void Panels::ListFolder() {
+  listed_ = folder.empty() ? "." : folder;
+  files_ = ListWorlds(listed_);
+  file_choice_ = -1;
+}
+
+int Panels::PathCallback(ImGuiInputTextCallbackData* data) {
+  // Up and down in the path field walk the file list, so the keyboard alone can pick a file.
+  auto* self = static_cast<Panels*>(data->UserData);
+  if (data->EventFlag != ImGuiInputTextFlags_CallbackHistory || self->files_.empty()) return 0;
+  const int n = static_cast<int>(self->files_.size());
+  int& i = self->file_choice_;
+  if (data->EventKey == ImGuiKey_UpArrow) i = i <= 0 ? 0 : i - 1;
+  if (data->EventKey == ImGuiKey_DownArrow) i = std::min(i + 1, n - 1);
+  data->DeleteChars(0, data->BufTextLen);
+  data->InsertChars(0, self->files_[static_cast<size_t>(i)].path.c_str());
+  return 0;
+}
+
+void Panels::OpenDialog(Game& g) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float w = std::min(560.0f, vp->Size.x - 40);
+  ImGui::TextUnformatted("a world (.sand: everything) or a scene PNG (materials only)");
+  if (focus_path_) ImGui::SetKeyboardFocusHere(), focus_path_ = false;
+  ImGui::SetNextItemWidth(w);
+  const bool enter =
+      ImGui::InputText("##path", path_, sizeof path_,
+                       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackHistory,
+                       &Panels::PathCallback, this);
+  typing_ |= ImGui::IsItemActive();
+  bool go = enter;
+  ImGui::TextDisabled("%s: %zu scenes and saves, newest first (up/down to pick)", listed_.c_str(),
+                      files_.size());
+  const float list_h = std::clamp(vp->Size.y - 220, 60.0f, 300.0f);
+  if (ImGui::BeginTable(
+          "files", 3,
+          ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersOuter,
+          ImVec2(w, list_h))) {
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("size", ImGuiTableColumnFlags_WidthFixed, 80);
+    ImGui::TableSetupColumn("saved", ImGuiTableColumnFlags_WidthFixed, 110);
+    for (size_t i = 0; i < files_.size(); ++i) {
+      const WorldFile& f = files_[i];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::PushID(static_cast<int>(i));
+      const bool chosen = file_choice_ == static_cast<int>(i);
+      if (ImGui::Selectable(
+              f.name.c_str(), chosen,
+              ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick)) {
+        file_choice_ = static_cast<int>(i);
+        std::snprintf(path_, sizeof path_, "%s", f.path.c_str());
+        if (ImGui::IsMouseDoubleClicked(0)) go = true;
+      }
+      if (chosen && enter) ImGui::SetScrollHereY();
+      ImGui::PopID();
+      ImGui::TableNextColumn();
+      if (f.width > 0)
+        ImGui::Text("%dx%d", f.width, f.height);
+      else
+        ImGui::TextDisabled("?");
+      ImGui::TableNextColumn();
+      char when[32];
+      const std::time_t t = static_cast<std::time_t>(f.modified);
+      std::strftime(when, sizeof when, "%Y-%m-%d %H:%M", std::localtime(&t));
+      ImGui::TextUnformatted(when);
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::Button("open")) go = true;
+  if (go) {
+    const std::string path = path_;
+    if (IsFolder(path)) {
+      folder = path;  // a folder typed in: list it
+      ListFolder();
+      std::snprintf(path_, sizeof path_, "%s/", path.c_str());
+      focus_path_ = true;
+    } else {
+      if (g.Open(path)) folder = FolderOf(path);
+      dialog_ = Dialog::kNone;
+      ImGui::CloseCurrentPopup();
+    }
+  }
+}
+
+void Panels::NewDialog(Game& g) {
+  ImGui::TextUnformatted("a new, empty world: pick a size or type one (width x height)");
+  int chosen_w = 0, chosen_h = 0;
+  for (size_t i = 0; i < std::size(kPresets); ++i) {
+    if (i % 4 != 0) ImGui::SameLine();
+    if (ImGui::Button(kPresets[i], ImVec2(100, 0))) ParseWxH(kPresets[i], chosen_w, chosen_h);
+  }
+  if (focus_path_) ImGui::SetKeyboardFocusHere(), focus_path_ = false;
+  ImGui::SetNextItemWidth(160);
+  bool enter =
+      ImGui::InputText("##size", size_, sizeof size_,
+                       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+  typing_ |= ImGui::IsItemActive();
+  ImGui::SameLine();
+  enter |= ImGui::Button("make");
+  if (enter) {
+    int w = 0, h = 0;
+    if (ParseWxH(size_, w, h)) {
+      chosen_w = w, chosen_h = h;
+    } else {
+      g.Say(std::string("a size is width x height, e.g. 800x600, not \"") + size_ + "\"", 8.0);
+    }
+  }
+  if (chosen_w > 0) {
+    g.NewWorld(chosen_w, chosen_h);
+    dialog_ = Dialog::kNone;
+    ImGui::CloseCurrentPopup();
+  }
+}
+
+void Panels::Dialogs(Game& g) {
+  if (dialog_ == Dialog::kNone) return;
+  const char* title = dialog_ == Dialog::kOpen   ? "Open a world"
+                      : dialog_ == Dialog::kSave ? "Save the world (the game waits)"
+                                                 : "New world";
   ImGui::OpenPopup(title);
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x / 2, vp->Size.y / 2), ImGuiCond_Always,
                           ImVec2(0.5f, 0.5f));
-  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(vp->Size.x - 10, vp->Size.y - 10));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (dialog_ == Dialog::kOpen) {
+    OpenDialog(g);
+  } else if (dialog_ == Dialog::kNew) {
+    NewDialog(g);
+  } else {
     ImGui::TextUnformatted("file: a world (.sand, everything) or a scene PNG (materials only)");
     if (focus_path_) ImGui::SetKeyboardFocusHere(), focus_path_ = false;
-    ImGui::SetNextItemWidth(420);
+    ImGui::SetNextItemWidth(std::min(420.0f, vp->Size.x - 40));
     const bool enter =
         ImGui::InputText("##path", path_, sizeof path_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (enter || ImGui::Button(prompt_ == PathPrompt::kOpen ? "open" : "save")) {
-      if (prompt_ == PathPrompt::kOpen)
-        g.Open(path_);
-      else
-        g.Save(path_);
-      prompt_ = PathPrompt::kNone;
+    typing_ |= ImGui::IsItemActive();
+    if (enter || ImGui::Button("save")) {
+      if (g.Save(path_)) folder = FolderOf(path_);
+      dialog_ = Dialog::kNone;
       ImGui::CloseCurrentPopup();
     }
+  }
+  if (dialog_ != Dialog::kNone) {
     ImGui::SameLine();
     if (ImGui::Button("cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-      prompt_ = PathPrompt::kNone;
+      dialog_ = Dialog::kNone;
       ImGui::CloseCurrentPopup();
     }
-    ImGui::EndPopup();
   }
+  ImGui::EndPopup();
 }
 
-void Panels::Draw(Game& g, int cx, int cy, bool& quit) {
-  (void)quit;
-  Palette(g);
-  Hud(g, cx, cy);
-  if (show_help) Help();
-  Prompt(g);
-  if (!g.message.empty() && std::chrono::steady_clock::now() < g.message_until) {
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->Size.x / 2, 12), ImGuiCond_Always, ImVec2(0.5f, 0));
-    ImGui::SetNextWindowBgAlpha(0.8f);
-    ImGui::Begin("##message", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                     ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing);
-    ImGui::TextUnformatted(g.message.c_str());
-    ImGui::End();
-  }
-}
+//-----------------------------------------------------------------------------
+// [SECTION] GIF clips
+//-----------------------------------------------------------------------------
 
-void Panels::FrameGif(Game& g, const io::Image& pixels) {
+void Panels::FrameGif(Game& g, const io::Image& pixels, double now) {
+  if (gif_ && (pixels.width != gif_w_ || pixels.height != gif_h_)) StopGif(g);  // a new world
   if (toggle_gif) {
     toggle_gif = false;
     if (gif_) {
@@ -291,18 +665,24 @@ void Panels::FrameGif(Game& g, const io::Image& pixels) {
       std::strftime(buf, sizeof buf, "sandfall-%Y%m%d-%H%M%S.gif", std::localtime(&t));
       gif_name_ = buf;
       try {
-        gif_ = std::make_unique<io::GifWriter>(gif_name_, pixels.width, pixels.height, 4);
-        gif_frame_ = 0;
+        gif_ = std::make_unique<io::GifWriter>(gif_name_, pixels.width, pixels.height, 3);
+        gif_w_ = pixels.width, gif_h_ = pixels.height;
+        gif_->Add(pixels, kGifInterval);
+        gif_last_ = now;
         g.Say("recording " + gif_name_ + " (F9 stops)");
       } catch (const std::exception& e) {
+        gif_.reset();
         g.Say(e.what(), 8.0);
       }
     }
+    return;
   }
-  // One frame in two: 30 frames per second of the window.
-  if (gif_ && (gif_frame_++ & 1) == 0) {
+  // About 30 frames a second of the window, each shown for as long as it was on screen, so
+  // the clip plays at the speed it was recorded whatever the window's frame rate.
+  if (gif_ && now - gif_last_ >= kGifInterval - 0.004) {
     try {
-      gif_->Add(pixels);
+      gif_->Add(pixels, now - gif_last_);
+      gif_last_ = now;
     } catch (const std::exception& e) {
       gif_.reset();
       g.Say(e.what(), 8.0);
@@ -319,6 +699,58 @@ void Panels::StopGif(Game& g) {
     g.Say(e.what(), 8.0);
   }
   gif_.reset();
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Log
+//-----------------------------------------------------------------------------
+
+std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const {
+  std::ostringstream o;
+  auto box = [&](const char* key, const Box& b) {
+    o << key << "=" << std::lround(b.x) << " " << std::lround(b.y) << " " << std::lround(b.w) << " "
+      << std::lround(b.h) << "\n";
+  };
+  const MaterialTable& t = *g.table;
+  o << "world=" << g.world->Width() << " " << g.world->Height() << "\n";
+  o << "step=" << g.ShownStep() << "\n";
+  o << "paused=" << (g.paused || Modal() ? 1 : 0) << "\n";
+  o << "material=" << t.Def(g.material).name << "\n";
+  o << "tool=" << ToolName(g.tool) << "\n";
+  o << "size=" << g.brush.radius << "\n";
+  o << "shape=" << (g.brush.square ? "square" : "round") << "\n";
+  o << "hotbar=";
+  for (int id : g.hotbar) o << (id > 0 ? t.Def(id).name : "-") << " ";
+  o << "\n";
+  o << "cursor=" << c.cx << " " << c.cy << " " << (c.on_canvas ? 1 : 0) << "\n";
+  o << "moving=" << g.census.moving << "\nstatic=" << g.census.fixed << "\n";
+  o << "muted=" << (g.muted ? 1 : 0) << "\n";
+  o << "gif=" << (gif_ ? 1 : 0) << "\n";
+  o << "scale=" << view.scale << "\nfit=" << (view.fit ? 1 : 0) << "\nfitted=" << view.Fitted()
+    << "\n";
+  box("window", window_);
+  box("canvas", view.canvas);
+  box("world_rect", view.world);
+  box("tools", tools_);
+  o << "tools_scroll=" << tools_scroll_ << "\ntools_clipped=" << (clipped_ ? 1 : 0) << "\n";
+  box("materials", materials_);
+  box("hud", hud_);
+  const std::vector<std::string> lines = HudLines(g, view, c);
+  for (size_t i = 0; i < lines.size(); ++i) o << "hud" << i + 1 << "=" << lines[i] << "\n";
+  box("message", message_);
+  box("help", show_help ? help_ : Box{});
+  o << "message_text=" << message_shown_ << "\n";
+  o << "dialog="
+    << (dialog_ == Dialog::kOpen   ? "open"
+        : dialog_ == Dialog::kSave ? "save"
+        : dialog_ == Dialog::kNew  ? "new"
+                                   : "none")
+    << "\n";
+  o << "typing=" << (typing_ ? 1 : 0) << "\n";
+  o << "files=";
+  for (const WorldFile& f : files_) o << f.name << ":" << f.width << "x" << f.height << " ";
+  o << "\nfolder=" << folder << "\n";
+  return o.str();
 }
 
 }  // namespace sandfall::app

@@ -1,11 +1,17 @@
-// The ImGui panels: palette, tools, HUD, help, the path prompt and messages.
+// The ImGui panels: tools, hotbar and palette on the left, the HUD under the world, the
+// brush's outline over it, help, the open/save/new-world dialogs and messages.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "files.h"
 #include "game.h"
 #include "sandfall/io.h"
+#include "view.h"
+
+struct ImGuiInputTextCallbackData;
 
 namespace sandfall::io {
 class GifWriter;
@@ -13,42 +19,81 @@ class GifWriter;
 
 namespace sandfall::app {
 
-enum class PathPrompt { kNone, kOpen, kSave };
+enum class Dialog { kNone, kOpen, kSave, kNew };
 
-/// Width of the panel on the left, and height of the HUD line at the bottom, pixels.
+/// Width of the panels on the left, pixels.
 inline constexpr int kSidebar = 250;
-inline constexpr int kHudHeight = 44;
+
+/// Where the mouse is and what it is dragging, for the brush's outline and the HUD.
+struct Cursor {
+  float mx = 0, my = 0;    // window pixels
+  int cx = 0, cy = 0;      // the cell under it
+  bool on_canvas = false;  // over the world's part of the window, not a panel
+  bool dragging = false;   // a line or rectangle is being dragged
+  Tool drag_tool = Tool::kBrush;
+  int start_x = 0, start_y = 0;  // where it began, cells
+};
 
 class Panels {
  public:
   Panels();
   ~Panels();
-  /// Builds this frame's panels; (cx, cy) is the cell under the mouse.
-  void Draw(Game& g, int cx, int cy, bool& quit);
-  void AskPath(PathPrompt kind);
-  /// Selects the n-th material of the palette (number keys).
-  void SelectNth(Game& g, int n);
-  /// Adds a frame to the GIF clip being recorded, and starts or stops it on request.
-  void FrameGif(Game& g, const io::Image& pixels);
+  /// The part of a window of this size the world is drawn in: right of the panels, above the
+  /// HUD.
+  Box Canvas(int window_w, int window_h) const;
+  /// Builds this frame's panels.
+  void Draw(Game& g, View& view, const Cursor& cursor);
+  /// The brush's outline at the cursor, or the line or rectangle being dragged.
+  void DrawBrush(const Game& g, const View& view, const Cursor& cursor);
+  void Ask(Dialog kind, const Game& g);
+  /// A dialog is open: the simulation holds still, so a save holds the world as it was asked.
+  bool Modal() const { return dialog_ != Dialog::kNone; }
+  void FocusSearch() { focus_search_ = true; }
+  /// Adds a frame to the GIF clip being recorded, and starts or stops it on request; `now` in
+  /// seconds.
+  void FrameGif(Game& g, const io::Image& pixels, double now);
   void StopGif(Game& g);
+  /// What the panels show, as "key=value" lines (SANDFALL_HUD_LOG, for the end-to-end tests).
+  std::string Log(const Game& g, const View& view, const Cursor& cursor) const;
 
   bool show_help = false;
   bool screenshot = false;
   bool toggle_gif = false;
+  std::string folder = ".";  // where the open dialog lists files and saves go
 
  private:
+  void Tools(Game& g);
   void Palette(Game& g);
-  void Hud(Game& g, int cx, int cy);
+  void Hud(Game& g, const View& view, const Cursor& cursor);
   void Help();
-  void Prompt(Game& g);
+  void Dialogs(Game& g);
+  void OpenDialog(Game& g);
+  void NewDialog(Game& g);
+  void Message(Game& g);
+  void ListFolder();
+  std::vector<std::string> HudLines(const Game& g, const View& view, const Cursor& c) const;
+  bool Choice(const char* label, bool selected, float width);
+  static int PathCallback(ImGuiInputTextCallbackData* data);
 
-  PathPrompt prompt_ = PathPrompt::kNone;
-  char path_[512] = "world.png";
+  Dialog dialog_ = Dialog::kNone;
+  char path_[1024] = "";
+  char size_[32] = "";
   char search_[64] = "";
-  bool focus_path_ = false;
+  bool focus_path_ = false, focus_search_ = false;
+  std::vector<WorldFile> files_;
+  int file_choice_ = -1;
+  std::string listed_;  // the folder files_ came from
   std::unique_ptr<io::GifWriter> gif_;
   std::string gif_name_;
-  int gif_frame_ = 0;
+  int gif_w_ = 0, gif_h_ = 0;
+  double gif_last_ = 0;  // when the last frame was added, seconds
+  static constexpr double kGifInterval = 1.0 / 30;
+  // The last frame's layout, for Canvas() and the log.
+  Box window_, tools_, materials_, hud_, message_, help_;
+  float hud_reserve_ = 84, tools_scroll_ = 0;
+  bool clipped_ = false;  // a label did not fit its button
+  bool typing_ = false;   // a text field has the keyboard
+  std::string message_shown_;
 };
 
 }  // namespace sandfall::app

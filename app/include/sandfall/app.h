@@ -20,8 +20,12 @@ struct PlayOptions {
   std::string record;        ///< write a recording of the input here on exit
   bool stats = false;        ///< print the world's figures as JSON on stdout when done
   bool quit_at_end = false;  ///< close the window when the replay ends
-  int rate = 60;             ///< steps per second, 1..240; 0 = as fast as it goes
-  int measure_frames = 0;    ///< time this many frames, print their parts as JSON, and close
+  int rate = -1;  ///< steps per second, 1..240; 0 = as fast as it goes; -1 = the setting (60)
+  int measure_frames = 0;  ///< time this many frames, print their parts as JSON, and close
+  bool mute = false;       ///< no sound this time (the setting stays as it was)
+  /// Read the player's settings (window size, brush, rate, folder, sound) from the XDG config
+  /// folder, and write them back on closing.
+  bool settings = false;
 };
 
 /// Opens the window and runs the game until it is closed. Returns the exit code; throws

@@ -1,0 +1,51 @@
+// Where the world is drawn in the window: the canvas beside the panels, the zoom (fitted to the
+// canvas unless the player zoomed), the pan, and window pixels to cells. No SDL.
+#pragma once
+
+namespace sandfall::app {
+
+/// A rectangle in window pixels.
+struct Box {
+  float x = 0, y = 0, w = 0, h = 0;
+  float Right() const { return x + w; }
+  float Bottom() const { return y + h; }
+  bool Contains(float px, float py) const { return px >= x && py >= y && px < x + w && py < y + h; }
+};
+
+/// The scale at which a world of `world_w` x `world_h` cells fits `avail` as large as it can:
+/// a whole number of pixels a cell when the world is smaller than the space (sharp cells) unless
+/// that would leave a quarter of it unused, and a fraction of a pixel when it is larger.
+float FitScale(float avail_w, float avail_h, int world_w, int world_h);
+
+struct View {
+  float scale = 1.0f;  // window pixels a cell
+  bool fit = true;     // the scale follows the canvas (on opening and resizing) until zoomed
+  float pan_x = 0, pan_y = 0;  // window pixels the world is moved from the centre of the canvas
+  bool heat = false;           // the heat view instead of the materials
+  Box canvas;                  // where the world may be drawn
+  Box world;                   // where it is drawn (may reach past the canvas when zoomed in)
+
+  /// Places the world in `canvas`: fitted when `fit`, centred, then panned.
+  void Layout(const Box& canvas_box, int world_w, int world_h);
+  /// One zoom level in or out about the canvas's centre; the level below 1:1 goes down to a
+  /// sixteenth of a pixel a cell (or the fit, if that is smaller).
+  void ZoomIn();
+  void ZoomOut();
+  /// Zooms by `levels` (positive: in) keeping the point under the window position (mx, my).
+  void ZoomAt(int levels, float mx, float my);
+  /// Back to fitting the canvas, centred (key 0).
+  void FitToCanvas();
+  /// The cell under a window position (may be outside the world).
+  void CellAt(float mx, float my, int& x, int& y) const;
+  /// The scale that fits the canvas, as of the last layout.
+  float Fitted() const { return fitted_; }
+  /// The window position of a cell's top-left corner.
+  float ScreenX(float cell_x) const { return world.x + cell_x * scale; }
+  float ScreenY(float cell_y) const { return world.y + cell_y * scale; }
+
+ private:
+  float fitted_ = 1.0f;  // the fit scale of the last layout
+  int world_w_ = 1, world_h_ = 1;
+};
+
+}  // namespace sandfall::app
