@@ -46,21 +46,23 @@ endif()
 
 # End to end: the real window under Xvfb, driven by xdotool.
 add_executable(shotcheck app/shotcheck.cpp)
-target_link_libraries(shotcheck PRIVATE sandfall_io)
-find_program(XVFB_RUN xvfb-run)
+target_link_libraries(shotcheck PRIVATE sandfall_io gif)
+# Each script starts its own X server (Xvfb -displayfd: a free display, named once it accepts
+# connections), its own settings folder and SDL's dummy or disk audio driver.
+find_program(XVFB Xvfb)
 find_program(XDOTOOL xdotool)
-if(XVFB_RUN AND XDOTOOL)
-  add_test(NAME App.EndToEndStrokeFallsSavesAndReplays
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e.sh $<TARGET_FILE:sandfall> $<TARGET_FILE:shotcheck>)
-  set_tests_properties(App.EndToEndStrokeFallsSavesAndReplays PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
-    # Under the asan preset: the system's D-Bus library, loaded by SDL, keeps memory until exit
-    # that LeakSanitizer cannot attribute; the headless tests check sandfall's own leaks.
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  add_test(NAME App.HeatViewAndReloadingTheMaterials
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_heat.sh $<TARGET_FILE:sandfall>
-                   $<TARGET_FILE:shotcheck> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(App.HeatViewAndReloadingTheMaterials PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+find_program(IMPORT import)
+if(XVFB AND XDOTOOL AND IMPORT)
+  function(sandfall_e2e name script)
+    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/${script}
+             $<TARGET_FILE:sandfall> $<TARGET_FILE:shotcheck> ${ARGN})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+      # Under the asan preset: the system's D-Bus library, loaded by SDL, keeps memory until
+      # exit that LeakSanitizer cannot attribute; the headless tests check sandfall's own leaks.
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endfunction()
+  sandfall_e2e(App.EndToEndStrokeFallsSavesAndReplays e2e.sh)
+  sandfall_e2e(App.HeatViewAndReloadingTheMaterials e2e_heat.sh ${PROJECT_SOURCE_DIR})
 else()
-  message(WARNING "xvfb-run or xdotool missing: the end-to-end test of the window is left out")
+  message(WARNING "Xvfb, xdotool or import (imagemagick) missing: the end-to-end tests of the window are left out")
 endif()

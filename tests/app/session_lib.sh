@@ -1,47 +1,210 @@
-# Shared steps of the end-to-end sessions (e2e.sh, e2e_heat.sh), sourced inside the X server.
+# Shared steps of the end-to-end tests of the window (sourced by tests/app/e2e*.sh).
+#
+# Each test starts its own X server (Xvfb picks a free display and says which once it accepts
+# connections), so no test waits on or races another's server. Nothing here sleeps for a
+# guessed time: each step waits, up to a generous timeout, for what the window reports in its
+# log (SANDFALL_HUD_LOG: what the panels show, written after each frame that changed it).
 
-# A failing step names itself, so that a failed session says where it stopped.
 set -E
 trap 'echo "session: \"$BASH_COMMAND\" failed (status $?) at line $LINENO" >&2' ERR
 
-# Waits for the window of the `sandfall play` process $1 and focuses it; sets $win.
-wait_for_window() {
-  local pid=$1
-  win=""
-  for i in $(seq 1 100); do
-    win=$(xdotool search --onlyvisible --name '^sandfall$' 2>/dev/null | head -1 || true)
-    [ -n "$win" ] && break
-    kill -0 "$pid" 2>/dev/null || { echo "the window did not open: $(cat play.err)" >&2; exit 1; }
+# How long any one wait may take, seconds: far longer than it should on a loaded machine.
+: "${E2E_TIMEOUT:=60}"
+# The folder of these scripts (the scenes are in ../../scenes).
+e2e_dir=$(dirname "$(realpath "${BASH_SOURCE[0]}")")
+
+# Prints its arguments and the end of the window's log and stderr, and fails the test.
+die() {
+  echo "$E2E_NAME: $*" >&2
+  if [ -n "${hud_log:-}" ] && [ -f "$hud_log" ]; then
+    echo "--- the window's last log:" >&2
+    cat "$hud_log" >&2
+  fi
+  if [ -f "$work/play.err" ]; then
+    echo "--- its stderr:" >&2
+    tail -20 "$work/play.err" >&2
+  fi
+  exit 1
+}
+
+# A fresh folder for the test, removed at the end, with the window's settings kept in it
+# (XDG_CONFIG_HOME) rather than in the user's; sets $work and cds into it.
+make_work() {
+  E2E_NAME=${E2E_NAME:-$(basename "$0" .sh)}
+  work=$(mktemp -d)
+  export XDG_CONFIG_HOME="$work/config"
+  export SDL_AUDIODRIVER="${SDL_AUDIODRIVER:-dummy}"
+  hud_log="$work/hud.log"
+  export SANDFALL_HUD_LOG="$hud_log"
+  trap 'cleanup' EXIT
+  cd "$work"
+}
+
+game_pid=""
+x_pid=""
+cleanup() {
+  if [ -n "$game_pid" ] && kill -0 "$game_pid" 2>/dev/null; then kill "$game_pid" 2>/dev/null || true; fi
+  if [ -n "$game_pid" ]; then wait "$game_pid" 2>/dev/null || true; fi
+  if [ -n "$x_pid" ]; then
+    kill "$x_pid" 2>/dev/null || true
+    wait "$x_pid" 2>/dev/null || true
+  fi
+  cd /
+  if [ -n "${E2E_KEEP:-}" ]; then echo "$E2E_NAME: kept $work" >&2; else rm -rf "$work"; fi
+}
+
+# Starts an X server with a screen of $1 (WxH) and waits until it accepts connections; sets
+# DISPLAY.
+start_x() {
+  local geometry=$1 fd_file="$work/display"
+  : > "$fd_file"
+  Xvfb -displayfd 3 -screen 0 "${geometry}x24" -nolisten tcp -noreset 3> "$fd_file" \
+    2> "$work/xvfb.err" &
+  x_pid=$!
+  local i
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    [ -s "$fd_file" ] && break
+    kill -0 "$x_pid" 2>/dev/null || die "Xvfb did not start: $(cat "$work/xvfb.err")"
     sleep 0.1
   done
-  [ -n "$win" ] || { echo "no window after 10 s" >&2; kill "$pid"; exit 1; }
-  xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
-  sleep 1
+  [ -s "$fd_file" ] || die "Xvfb named no display in $E2E_TIMEOUT s"
+  export DISPLAY=":$(head -1 "$fd_file")"
+  # It said it is ready; check that a client gets in before the game is started.
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    xdotool getdisplaygeometry > /dev/null 2>&1 && return 0
+    sleep 0.1
+  done
+  die "X server $DISPLAY accepts no connections after $E2E_TIMEOUT s"
 }
 
-# Saves under the name the prompt offers (world-DATE-TIME.sand in the working folder). Each try
-# sends ctrl+s and Return: on a loaded machine a key can land before the window is ready for it,
-# and ctrl+s in an open prompt only types into its field. Fails, saying so, if nothing is saved.
-save_as_offered() {
-  for try in $(seq 1 10); do
-    xdotool key --window "$win" ctrl+s
-    sleep 0.4
-    xdotool key --window "$win" Return
-    sleep 0.3
-    if ls world-*.sand >/dev/null 2>&1; then return 0; fi
+# Starts `sandfall play ARGS...` and waits until its window is up and has drawn a frame; sets
+# $win and $game_pid, and X Y WIDTH HEIGHT to the window's geometry.
+start_game() {
+  rm -f "$hud_log"
+  "$sandfall" play "$@" > "$work/play.out" 2> "$work/play.err" &
+  game_pid=$!
+  win=""
+  local i
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    kill -0 "$game_pid" 2>/dev/null || die "the window did not open: $(cat "$work/play.err")"
+    if [ -z "$win" ]; then
+      win=$(xdotool search --onlyvisible --name '^sandfall$' 2>/dev/null | head -1 || true)
+    fi
+    [ -n "$win" ] && [ -s "$hud_log" ] && break
+    sleep 0.1
   done
-  echo "ctrl+s then Return saved nothing in 10 tries" >&2
-  return 1
+  [ -n "$win" ] && [ -s "$hud_log" ] || die "no window drawn after $E2E_TIMEOUT s"
+  timeout 10 xdotool windowfocus --sync "$win" 2>/dev/null || true
+  geometry
 }
 
-# Quits with ctrl+q and waits for the process $1 to end; fails if it does not.
-quit_window() {
-  local pid=$1
-  for try in 1 2 3; do
-    xdotool key --window "$win" ctrl+q 2>/dev/null || true
-    for i in $(seq 1 30); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -0 "$pid" 2>/dev/null || break
+# X Y WIDTH HEIGHT of the window, on the screen.
+geometry() {
+  eval "$(xdotool getwindowgeometry --shell "$win")"
+}
+
+# The value of KEY in the window's log.
+hud() {
+  sed -n "s/^$1=//p" "$hud_log" 2>/dev/null | head -1
+}
+
+# Waits until KEY's value in the log matches the extended regex $2 (whole value).
+wait_hud() {
+  local key=$1 want=$2 i
+  for i in $(seq 1 $((E2E_TIMEOUT * 20))); do
+    [[ "$(hud "$key")" =~ ^($want)$ ]] && return 0
+    kill -0 "$game_pid" 2>/dev/null || die "the window closed while waiting for $key=$want"
+    sleep 0.05
   done
-  if kill -0 "$pid" 2>/dev/null; then kill "$pid"; echo "ctrl+q did not close the window" >&2; exit 1; fi
-  wait "$pid"
+  die "waited $E2E_TIMEOUT s for $key=$want; it is \"$(hud "$key")\""
+}
+
+# Waits until a command succeeds, e.g. until_true '[ "$(hud step)" -ge 100 ]'.
+until_true() {
+  local i
+  for i in $(seq 1 $((E2E_TIMEOUT * 20))); do
+    eval "$1" && return 0
+    kill -0 "$game_pid" 2>/dev/null || die "the window closed while waiting for: $1"
+    sleep 0.05
+  done
+  die "waited $E2E_TIMEOUT s for: $1"
+}
+
+# Keys to the window (xdotool names: space, ctrl+s, Return, bracketright, ...).
+press() {
+  xdotool key --window "$win" "$@"
+}
+
+# Opens a dialog with $1 (e.g. ctrl+s) and waits until its text field has the keyboard.
+open_dialog() {
+  press "$1"
+  wait_hud dialog "$2"
+  wait_hud typing 1
+}
+
+# Types text into the field that has the keyboard.
+type_text() {
+  xdotool type --window "$win" --delay 20 "$1"
+}
+
+# A screenshot of the whole screen, after the window has drawn a frame since this was called
+# (the log is written after each frame that changed it, and the frame count is in it).
+shot() {
+  local frame
+  frame=$(hud frame)
+  until_true "[ \"\$(hud frame)\" != \"$frame\" ]"
+  import -window root "$1"
+}
+
+# Quits with ctrl+q and waits for the game to end; fails if it does not.
+quit_game() {
+  press ctrl+q 2>/dev/null || true
+  local i
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    kill -0 "$game_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$game_pid" 2>/dev/null; then
+    kill "$game_pid"
+    die "ctrl+q did not close the window"
+  fi
+  wait "$game_pid" || die "the game exited with status $?: $(cat "$work/play.err")"
+  game_pid=""
+}
+
+# The screen position of the middle of cell ($1, $2), as the window draws the world now: sets
+# sx and sy.
+cell_to_screen() {
+  geometry
+  read -r wx wy _ _ <<< "$(hud world_rect)"
+  local scale
+  scale=$(hud scale)
+  sx=$(awk -v o="$X" -v w="$wx" -v s="$scale" -v c="$1" 'BEGIN { printf "%d", o + w + (c + 0.5) * s }')
+  sy=$(awk -v o="$Y" -v w="$wy" -v s="$scale" -v c="$2" 'BEGIN { printf "%d", o + w + (c + 0.5) * s }')
+}
+
+# The world's rectangle on the screen: "left top right bottom", for shotcheck.
+world_on_screen() {
+  geometry
+  local wx wy ww wh
+  read -r wx wy ww wh <<< "$(hud world_rect)"
+  echo "$((X + wx)) $((Y + wy)) $((X + wx + ww - 1)) $((Y + wy + wh - 1))"
+}
+
+# Drags with button $1 through the cells given as "x,y" pairs, moving in small steps.
+drag_cells() {
+  local button=$1
+  shift
+  local first=1 p
+  for p in "$@"; do
+    cell_to_screen "${p%,*}" "${p#*,}"
+    if [ "$first" = 1 ]; then
+      xdotool mousemove "$sx" "$sy" mousedown "$button"
+      first=0
+    else
+      xdotool mousemove "$sx" "$sy"
+    fi
+    sleep 0.02
+  done
+  xdotool mouseup "$button"
 }
