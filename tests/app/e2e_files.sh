@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# End to end, as a player: files and settings. ctrl+o lists the folder's scenes and saves,
+# newest first, with their sizes; the arrow keys and Return open one, a typed path still works
+# and a typed folder is listed. The brush, the window's size, the rate, the folder and the
+# sound are kept in the XDG config folder between runs; a broken settings line is named on
+# stderr and costs only itself.
+# Usage: e2e_files.sh SANDFALL SHOTCHECK
+set -euo pipefail
+sandfall=$(realpath "$1")
+source "$(dirname "$(realpath "$0")")/session_lib.sh"
+make_work
+start_x 1280x1024
+
+mkdir worlds
+world() {  # NAME W H MINUTES_OLD: a world with some sand, saved or as a scene
+  printf 'sandfall-replay 1\nsize %d %d\n0 rect sand 2 2 10 10 1 any\nend 1\n' "$2" "$3" > w.replay
+  case "$1" in
+    *.sand) "$sandfall" run --replay w.replay --save "worlds/$1" > /dev/null ;;
+    *.png) "$sandfall" run --replay w.replay --out-scene "worlds/$1" > /dev/null ;;
+  esac
+  touch -d "$4 minutes ago" "worlds/$1"
+}
+world old.sand 200 100 30
+world scene.png 120 90 20
+world newest.sand 80 60 10
+echo "not a world" > worlds/notes.txt
+
+start_game
+open_dialog ctrl+o open
+type_text "$work/worlds"
+press Return                   # a folder: it is listed
+wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 '
+wait_hud typing 1
+press Down Return              # the first, newest
+wait_hud world '80 60'
+wait_hud dialog none
+open_dialog ctrl+o open        # the folder it came from
+wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 '
+press Down Down Return
+wait_hud world '120 90'
+open_dialog ctrl+o open
+press ctrl+a BackSpace
+type_text "$work/worlds/old.sand"
+press Return
+wait_hud world '200 100'
+wait_hud message_text "opened .*old.sand"
+
+# Settings to keep: a bigger square brush, a slower rate, sound off, a smaller window.
+press bracketright bracketright bracketright Tab m
+wait_hud size 9
+wait_hud shape square
+wait_hud muted 1
+xdotool windowsize "$win" 1000 700
+wait_hud window '0 0 1000 700'
+quit_game
+settings="$XDG_CONFIG_HOME/sandfall/settings.ini"
+[ -f "$settings" ] || die "no settings written in $XDG_CONFIG_HOME"
+grep -qx 'window = 1000 700' "$settings" || die "the window's size is not kept: $(cat "$settings")"
+grep -qx 'brush = 9 square 0.60' "$settings" || die "the brush is not kept: $(cat "$settings")"
+grep -qx "folder = $(realpath "$work/worlds")" "$settings" || die "the folder is not kept: $(cat "$settings")"
+grep -qx 'sound = off' "$settings" || die "the sound is not kept: $(cat "$settings")"
+
+start_game
+geometry
+[ "$WIDTH" = 1000 ] && [ "$HEIGHT" = 700 ] || die "the window opened at ${WIDTH}x$HEIGHT, not 1000x700"
+wait_hud size 9
+wait_hud shape square
+wait_hud muted 1
+wait_hud folder "$(realpath "$work/worlds")"
+press m                        # sound on again
+wait_hud muted 0
+quit_game
+grep -qx 'sound = on' "$settings" || die "sound on is not kept: $(cat "$settings")"
+
+# --mute is for this time only; a broken line is named and the rest is read.
+sed -i 's/^rate = .*/rate = fast/' "$settings"
+start_game --mute
+wait_hud muted 1
+wait_hud size 9
+grep -q "sandfall: $settings:[0-9]*: rate: " play.err || die "the broken line is not named: $(cat play.err)"
+quit_game
+grep -qx 'sound = on' "$settings" || die "--mute changed the setting: $(cat "$settings")"
+grep -qx 'rate = 60' "$settings" || die "the broken rate was not set right: $(cat "$settings")"
+echo "e2e_files: ok"
