@@ -36,7 +36,7 @@ const char* StateName(Kind kind) {
     case Kind::kGas:
       return "gas";
     case Kind::kFire:
-      return "fire";
+      return "flame";
   }
   return "";
 }

@@ -41,7 +41,7 @@ class Average {
   bool published_ = false;  // until the first span is over, the running mean
 };
 
-/// The player's word for how a material behaves: solid, powder, liquid, gas, fire (or empty).
+/// The player's word for how a material behaves: solid, powder, liquid, gas, flame (or empty).
 const char* StateName(Kind kind);
 /// Materials in palette order: by kind, then as in the file; empty (the eraser) is left out.
 std::vector<int> PaletteOrder(const MaterialTable& t);

@@ -440,7 +440,9 @@ void Panels::Help() {
   const float w = std::min(620.0f, std::max(200.0f, vp->Size.x - kSidebar - 20));
   const float h = std::min(560.0f, std::max(100.0f, vp->Size.y - 50 - hud_reserve_));
   ImGui::SetNextWindowPos(ImVec2(kSidebar + 10, 40), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+  // As tall as the keys need (measured last frame), or as the window allows, then scrolling.
+  const float need = help_content_ > 0 ? help_content_ : h;
+  ImGui::SetNextWindowSize(ImVec2(w, std::min(need, h)), ImGuiCond_Always);
   ImGui::Begin("Keys", &show_help, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
   if (ImGui::BeginTable("keys", 2)) {
     ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed,
@@ -455,6 +457,7 @@ void Panels::Help() {
     }
     ImGui::EndTable();
   }
+  help_content_ = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y;
   help_ = BoxOfWindow();
   ImGui::End();
 }

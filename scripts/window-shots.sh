@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Takes the README's pictures of the window (docs/images/window.png, window-help.png) from the
+# real game under Xvfb, driven as in the end-to-end tests. Usage: scripts/window-shots.sh
+# (after a build with `cmake --preset ci && cmake --build --preset ci`).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+sandfall="$root/build/release/cli/sandfall"
+E2E_NAME=window-shots
+source tests/app/session_lib.sh
+make_work
+start_x 1280x1024
+
+# Crops a screenshot of the screen to the window.
+window_shot() {
+  geometry
+  shot "$work/screen.png"
+  convert "$work/screen.png" -crop "${WIDTH}x${HEIGHT}+${X}+${Y}" +repage "$1"
+}
+
+start_game "$root/scenes/demo.png" --mute
+until_true '[ "$(hud step)" -ge 150 ]'
+press 2                                    # water, poured on the hut's roof
+points=()
+for i in $(seq 0 12); do points+=("$((440 + 6 * i)),150"); done
+drag_cells 1 "${points[@]}"
+until_true '[ "$(hud step)" -ge 260 ]'
+press space
+wait_hud paused 1
+cell_to_screen 475 245                     # the campfire, under the mouse
+xdotool mousemove "$sx" "$sy"
+wait_hud cursor '475 245 1'
+window_shot "$root/docs/images/window.png"
+press F1
+wait_hud help '[0-9]+ [0-9]+ [1-9][0-9]* [1-9][0-9]*'
+window_shot "$root/docs/images/window-help.png"
+quit_game
+echo "window-shots: docs/images/window.png and window-help.png"
