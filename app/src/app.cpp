@@ -393,23 +393,21 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
 
     // Events. This ImGui sees a key only as up or down at each frame, so a key pressed and
     // released in one frame (a quick tap, or a script's keys) would never reach a dialog's
-    // field: a second change of one key in a frame, and every key event after it, waits for
-    // the next frame. Keys reach the panels in the order they were typed.
+    // field: a second change of one key in a frame, and every event after it, waits for the
+    // next frame. Keys and clicks are handled in the order they came.
     std::vector<SDL_Event> events;
     events.swap(held_back);
     for (SDL_Event e; SDL_PollEvent(&e);) events.push_back(e);
     std::vector<SDL_Scancode> changed;
     for (const SDL_Event& ev : events) {
       const bool key = ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP;
-      if (key || ev.type == SDL_TEXTINPUT) {
-        const bool again = key && std::find(changed.begin(), changed.end(),
-                                            ev.key.keysym.scancode) != changed.end();
-        if (again || !held_back.empty()) {
-          held_back.push_back(ev);
-          continue;
-        }
-        if (key) changed.push_back(ev.key.keysym.scancode);
+      const bool again =
+          key && std::find(changed.begin(), changed.end(), ev.key.keysym.scancode) != changed.end();
+      if ((again || !held_back.empty()) && ev.type != SDL_QUIT) {
+        held_back.push_back(ev);
+        continue;
       }
+      if (key) changed.push_back(ev.key.keysym.scancode);
       ImGui_ImplSDL2_ProcessEvent(&ev);
       ImGuiIO& io = ImGui::GetIO();
       if (ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP) {

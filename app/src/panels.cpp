@@ -270,7 +270,7 @@ void Panels::Palette(Game& g) {
       }
     search_[0] = 0;
   }
-  typing_ |= ImGui::IsItemActive();
+  Typed();
   ImGui::BeginChild("list");
   Kind group = Kind::kEmpty;
   for (int id : ids) {
@@ -413,7 +413,14 @@ void Panels::DrawBrush(const Game& g, const View& view, const Cursor& c) {
 void Panels::Message(Game& g) {
   message_ = Box{};
   message_shown_.clear();
-  if (g.message.empty() || std::chrono::steady_clock::now() >= g.message_until) return;
+  if (g.message.empty() || std::chrono::steady_clock::now() >= g.message_until) {
+    message_frames_ = 0;
+    return;
+  }
+  // A window that fits its text takes its size from the frame before: the log reports a
+  // message from its second frame, when it is drawn at its own size.
+  message_frames_ = g.message == message_last_ && message_frames_ > 0 ? message_frames_ + 1 : 1;
+  message_last_ = g.message;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float canvas_w = std::max(60.0f, vp->Size.x - kSidebar);
   const float pad = ImGui::GetStyle().WindowPadding.x;
@@ -428,8 +435,7 @@ void Panels::Message(Game& g) {
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + text_w + 1);
   ImGui::TextUnformatted(g.message.c_str());
   ImGui::PopTextWrapPos();
-  message_ = BoxOfWindow();
-  message_shown_ = g.message;
+  if (message_frames_ >= 2) message_ = BoxOfWindow(), message_shown_ = g.message;
   ImGui::End();
 }
 
@@ -484,19 +490,30 @@ void Panels::Draw(Game& g, View& view, const Cursor& cursor) {
 void Panels::Ask(Dialog kind, const Game& g) {
   dialog_ = kind;
   focus_path_ = true;
-  const std::string prefix = folder.empty() || folder == "." ? "" : folder + "/";
+  ++field_serial_;  // fresh fields: nothing typed in an earlier dialog comes back
   if (kind == Dialog::kSave) {
     // A fresh name by default, so saving never overwrites an earlier world by accident.
+    const std::string prefix = folder.empty() || folder == "." ? "" : folder + "/";
     char name[64];
     const std::time_t t = std::time(nullptr);
     std::strftime(name, sizeof name, "world-%Y%m%d-%H%M%S.sand", std::localtime(&t));
     std::snprintf(path_, sizeof path_, "%s%s", prefix.c_str(), name);
   } else if (kind == Dialog::kOpen) {
-    std::snprintf(path_, sizeof path_, "%s", prefix.c_str());
+    path_[0] = 0;
     ListFolder();
   } else if (kind == Dialog::kNew) {
     std::snprintf(size_, sizeof size_, "%dx%d", g.world->Width(), g.world->Height());
   }
+}
+
+void Panels::Typed() {
+  typing_ |= ImGui::IsItemActive();
+  if (ImGui::IsItemActivated()) ++focused_;
+}
+
+std::string Panels::InFolder(const std::string& path) const {
+  if (path.empty() || path[0] == '/' || listed_.empty() || listed_ == ".") return path;
+  return listed_ + "/" + path;
 }
 
 void Panels::ListFolder() {
@@ -514,7 +531,7 @@ int Panels::PathCallback(ImGuiInputTextCallbackData* data) {
   if (data->EventKey == ImGuiKey_UpArrow) i = i <= 0 ? 0 : i - 1;
   if (data->EventKey == ImGuiKey_DownArrow) i = std::min(i + 1, n - 1);
   data->DeleteChars(0, data->BufTextLen);
-  data->InsertChars(0, self->files_[static_cast<size_t>(i)].path.c_str());
+  data->InsertChars(0, self->files_[static_cast<size_t>(i)].name.c_str());
   return 0;
 }
 
@@ -524,11 +541,11 @@ void Panels::OpenDialog(Game& g) {
   ImGui::TextUnformatted("a world (.sand: everything) or a scene PNG (materials only)");
   if (focus_path_) ImGui::SetKeyboardFocusHere(), focus_path_ = false;
   ImGui::SetNextItemWidth(w);
-  const bool enter =
-      ImGui::InputText("##path", path_, sizeof path_,
-                       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackHistory,
-                       &Panels::PathCallback, this);
-  typing_ |= ImGui::IsItemActive();
+  const bool enter = ImGui::InputTextWithHint(
+      "##path", "a name in this folder, or any path", path_, sizeof path_,
+      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackHistory,
+      &Panels::PathCallback, this);
+  Typed();
   bool go = enter;
   ImGui::TextDisabled("%s: %zu scenes and saves, newest first (up/down to pick)", listed_.c_str(),
                       files_.size());
@@ -550,7 +567,7 @@ void Panels::OpenDialog(Game& g) {
               f.name.c_str(), chosen,
               ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick)) {
         file_choice_ = static_cast<int>(i);
-        std::snprintf(path_, sizeof path_, "%s", f.path.c_str());
+        std::snprintf(path_, sizeof path_, "%s", f.name.c_str());
         if (ImGui::IsMouseDoubleClicked(0)) go = true;
       }
       if (chosen && enter) ImGui::SetScrollHereY();
@@ -569,12 +586,13 @@ void Panels::OpenDialog(Game& g) {
     ImGui::EndTable();
   }
   if (ImGui::Button("open")) go = true;
-  if (go) {
-    const std::string path = path_;
+  if (go && path_[0] != 0) {
+    const std::string path = InFolder(path_);
     if (IsFolder(path)) {
       folder = path;  // a folder typed in: list it
       ListFolder();
-      std::snprintf(path_, sizeof path_, "%s/", path.c_str());
+      path_[0] = 0;
+      ++field_serial_;
       focus_path_ = true;
     } else {
       if (g.Open(path)) folder = FolderOf(path);
@@ -596,7 +614,7 @@ void Panels::NewDialog(Game& g) {
   bool enter =
       ImGui::InputText("##size", size_, sizeof size_,
                        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
-  typing_ |= ImGui::IsItemActive();
+  Typed();
   ImGui::SameLine();
   enter |= ImGui::Button("make");
   if (enter) {
@@ -625,6 +643,7 @@ void Panels::Dialogs(Game& g) {
                           ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(vp->Size.x - 10, vp->Size.y - 10));
   if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::PushID(field_serial_);
   if (dialog_ == Dialog::kOpen) {
     OpenDialog(g);
   } else if (dialog_ == Dialog::kNew) {
@@ -635,7 +654,7 @@ void Panels::Dialogs(Game& g) {
     ImGui::SetNextItemWidth(std::min(420.0f, vp->Size.x - 40));
     const bool enter =
         ImGui::InputText("##path", path_, sizeof path_, ImGuiInputTextFlags_EnterReturnsTrue);
-    typing_ |= ImGui::IsItemActive();
+    Typed();
     if (enter || ImGui::Button("save")) {
       if (g.Save(path_)) folder = FolderOf(path_);
       dialog_ = Dialog::kNone;
@@ -649,6 +668,7 @@ void Panels::Dialogs(Game& g) {
       ImGui::CloseCurrentPopup();
     }
   }
+  ImGui::PopID();
   ImGui::EndPopup();
 }
 
@@ -749,7 +769,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
         : dialog_ == Dialog::kNew  ? "new"
                                    : "none")
     << "\n";
-  o << "typing=" << (typing_ ? 1 : 0) << "\n";
+  o << "typing=" << (typing_ ? 1 : 0) << "\nfocus=" << focused_ << "\n";
   o << "files=";
   for (const WorldFile& f : files_) o << f.name << ":" << f.width << "x" << f.height << " ";
   o << "\nfolder=" << folder << "\n";

@@ -74,6 +74,9 @@ class Panels {
   std::vector<std::string> HudLines(const Game& g, const View& view, const Cursor& c) const;
   bool Choice(const char* label, bool selected, float width);
   static int PathCallback(ImGuiInputTextCallbackData* data);
+  void Typed();  // after a text field: whether it has the keyboard, and since when
+  /// A path typed in the open dialog: relative to the folder listed.
+  std::string InFolder(const std::string& path) const;
 
   Dialog dialog_ = Dialog::kNone;
   char path_[1024] = "";
@@ -93,6 +96,10 @@ class Panels {
   float hud_reserve_ = 84, tools_scroll_ = 0, help_content_ = 0;
   bool clipped_ = false;  // a label did not fit its button
   bool typing_ = false;   // a text field has the keyboard
+  int focused_ = 0;       // times a text field took the keyboard (for the log)
+  int field_serial_ = 0;  // the dialog's fields' ID: new for each dialog
+  std::string message_last_;
+  int message_frames_ = 0;  // frames the message has been shown
   std::string message_shown_;
 };
 

@@ -85,8 +85,9 @@ until_true '[ "$(hud static)" = $((81 * 61)) ]'
 
 # The materials: the search takes the first match, keys 1..9 the hotbar, e the one under the
 # mouse (and puts it on a key).
+focus=$(hud focus)
 press slash
-wait_hud typing 1
+took_keyboard "$focus"
 type_text acid
 press Return
 wait_hud material acid

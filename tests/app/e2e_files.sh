@@ -28,9 +28,10 @@ echo "not a world" > worlds/notes.txt
 start_game
 open_dialog ctrl+o open
 type_text "$work/worlds"
-press Return                   # a folder: it is listed
+focus=$(hud focus)
+press Return                   # a folder: it is listed, and the field is ready for a name
 wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 '
-wait_hud typing 1
+took_keyboard "$focus"
 press Down Return              # the first, newest
 wait_hud world '80 60'
 wait_hud dialog none
@@ -38,12 +39,15 @@ open_dialog ctrl+o open        # the folder it came from
 wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 '
 press Down Down Return
 wait_hud world '120 90'
-open_dialog ctrl+o open
-press ctrl+a BackSpace
-type_text "$work/worlds/old.sand"
+open_dialog ctrl+o open        # a name typed: in the folder listed
+type_text old.sand
 press Return
 wait_hud world '200 100'
-wait_hud message_text "opened .*old.sand"
+wait_hud message_text "opened .*/worlds/old.sand"
+open_dialog ctrl+o open        # a whole path typed
+type_text "$work/worlds/newest.sand"
+press Return
+wait_hud world '80 60'
 
 # Settings to keep: a bigger square brush, a slower rate, sound off, a smaller window.
 press bracketright bracketright bracketright Tab m

@@ -64,8 +64,10 @@ wait_hud fit 1
 # The smallest window: the HUD and the messages beside the panels, inside the window.
 xdotool windowsize "$win" 640 480
 wait_hud window '0 0 640 480'
-inside() {  # KEY: its box lies right of the panels and within the window
-  local bx by bw bh
+inside() {  # KEY: its box lies right of the panels and within the window, from this frame on
+  local bx by bw bh frame
+  frame=$(hud frame)
+  until_true "[ \"\$(hud frame)\" -gt $((frame + 2)) ]"
   read -r bx by bw bh <<< "$(hud "$1")"
   [ "$bw" -gt 0 ] || die "$1 is not shown"
   [ "$bx" -ge 250 ] && [ "$by" -ge 0 ] && [ $((bx + bw)) -le 640 ] && [ $((by + bh)) -le 480 ] ||

@@ -135,11 +135,19 @@ press() {
   xdotool key --window "$win" "$@"
 }
 
-# Opens a dialog with $1 (e.g. ctrl+s) and waits until its text field has the keyboard.
+# Opens a dialog with $1 (e.g. ctrl+s) and waits until it is $2 and its text field has taken
+# the keyboard.
 open_dialog() {
+  local focus
+  focus=$(hud focus)
   press "$1"
   wait_hud dialog "$2"
-  wait_hud typing 1
+  took_keyboard "$focus"
+}
+
+# Waits until a text field has taken the keyboard since the log said focus=$1.
+took_keyboard() {
+  until_true "[ \"\$(hud focus)\" -gt $1 ] && [ \"\$(hud typing)\" = 1 ]"
 }
 
 # Types text into the field that has the keyboard.
