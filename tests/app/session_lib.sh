@@ -88,7 +88,9 @@ start_game() {
   for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
     kill -0 "$game_pid" 2>/dev/null || die "the window did not open: $(cat "$work/play.err")"
     if [ -z "$win" ]; then
-      win=$(xdotool search --onlyvisible --name '^sandfall$' 2>/dev/null | head -1 || true)
+      # This game's window (SDL sets _NET_WM_PID), not one of a game that has just quit.
+      win=$(xdotool search --all --onlyvisible --pid "$game_pid" --name '^sandfall$' 2>/dev/null |
+        head -1 || true)
     fi
     [ -n "$win" ] && [ -s "$hud_log" ] && break
     sleep 0.1
@@ -100,7 +102,9 @@ start_game() {
 
 # X Y WIDTH HEIGHT of the window, on the screen.
 geometry() {
-  eval "$(xdotool getwindowgeometry --shell "$win")"
+  local g
+  g=$(xdotool getwindowgeometry --shell "$win") || die "window $win is gone"
+  eval "$g"
 }
 
 # The value of KEY in the window's log.
@@ -178,6 +182,12 @@ quit_game() {
   fi
   wait "$game_pid" || die "the game exited with status $?: $(cat "$work/play.err")"
   game_pid=""
+  # The server takes the window down once it sees the client gone: wait for that too.
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    xdotool search --name '^sandfall$' > /dev/null 2>&1 || return 0
+    sleep 0.1
+  done
+  die "the window of the game that quit is still there"
 }
 
 # The screen position of the middle of cell ($1, $2), as the window draws the world now: sets
