@@ -87,15 +87,18 @@ start_game() {
   local i
   for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
     kill -0 "$game_pid" 2>/dev/null || die "the window did not open: $(cat "$work/play.err")"
-    if [ -z "$win" ]; then
-      # This game's window (SDL sets _NET_WM_PID), not one of a game that has just quit.
+    # Only once a frame is drawn: SDL may replace the window it first made when it sets up
+    # its renderer. Then this game's window (SDL sets _NET_WM_PID), not one of a game that has
+    # just quit.
+    if [ -s "$hud_log" ]; then
       win=$(xdotool search --all --onlyvisible --pid "$game_pid" --name '^sandfall$' 2>/dev/null |
-        head -1 || true)
+        tail -1 || true)
+      [ -n "$win" ] && xdotool getwindowgeometry "$win" > /dev/null 2>&1 && break
+      win=""
     fi
-    [ -n "$win" ] && [ -s "$hud_log" ] && break
     sleep 0.1
   done
-  [ -n "$win" ] && [ -s "$hud_log" ] || die "no window drawn after $E2E_TIMEOUT s"
+  [ -n "$win" ] || die "no window drawn after $E2E_TIMEOUT s"
   timeout 10 xdotool windowfocus --sync "$win" 2>/dev/null || true
   geometry
 }
