@@ -344,6 +344,7 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     if (!sound.Open(why)) game.Say("no sound: " + why, 6.0);
   }
   Listener listener;
+  uint64_t changes_heard = 0;
   int blasts = 0;
   audio::Scene heard;
 
@@ -352,6 +353,14 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
   std::string logged;
 
   View view;
+  // The cells in view (inclusive; the listener clips them to the world).
+  auto in_view = [&](int& x0, int& y0, int& x1, int& y1) {
+    const Box& c = view.canvas;
+    x0 = static_cast<int>(std::floor((c.x - view.world.x) / view.scale));
+    y0 = static_cast<int>(std::floor((c.y - view.world.y) / view.scale));
+    x1 = static_cast<int>(std::ceil((c.Right() - view.world.x) / view.scale));
+    y1 = static_cast<int>(std::ceil((c.Bottom() - view.world.y) / view.scale));
+  };
   const World* shown_world = game.world.get();
   io::Image pixels(game.world->Width(), game.world->Height());
   Pointer pointer;
@@ -492,6 +501,13 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
       pixels = io::Image(game.world->Width(), game.world->Height());
       make_texture();
     }
+    if (game.changes != changes_heard) {
+      // The player changed the world: what was there is no blast, what goes off from here is.
+      int x0, y0, x1, y1;
+      in_view(x0, y0, x1, y1);
+      listener.Rebase(*game.world, x0, y0, x1, y1, game.changes);
+      changes_heard = game.changes;
+    }
     take(parts.events);
     const int steps_before = steps;
 
@@ -558,11 +574,8 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
 
     // The sound hears what is in view, and nothing while the world holds still.
     {
-      const Box& c = view.canvas;
-      const int x0 = static_cast<int>(std::floor((c.x - view.world.x) / view.scale));
-      const int y0 = static_cast<int>(std::floor((c.y - view.world.y) / view.scale));
-      const int x1 = static_cast<int>(std::ceil((c.Right() - view.world.x) / view.scale));
-      const int y1 = static_cast<int>(std::ceil((c.Bottom() - view.world.y) / view.scale));
+      int x0, y0, x1, y1;
+      in_view(x0, y0, x1, y1);
       heard = listener.Listen(*game.world, x0, y0, x1, y1, game.changes);
       if (listener.blast() > 0) ++blasts;
       if (game.paused || held) heard = audio::Scene{};

@@ -19,11 +19,17 @@ class Listener {
   /// times.
   audio::Scene Listen(const World& world, int x0, int y0, int x1, int y1, uint64_t edits,
                       int64_t budget = 160000);
-  /// Cells of explosives that went off since the previous Listen (0 if none, or if the view
-  /// or the world changed in between).
+  /// Takes the explosives in view as they are now, after the player changed the world and
+  /// before it steps on: the next Listen's blast counts only what went off since.
+  void Rebase(const World& world, int x0, int y0, int x1, int y1, uint64_t edits,
+              int64_t budget = 160000);
+  /// Cells of explosives that went off since the previous Listen or Rebase (0 if none, or if
+  /// the view or the world was changed in between).
   double blast() const { return blast_; }
 
  private:
+  void Tables(const World& world);
+  static bool Clip(const World& world, int& x0, int& y0, int& x1, int& y1);
   const MaterialTable* table_ = nullptr;
   std::vector<uint8_t> flags_;  // per material id: what it counts as
   int64_t explosive_ = -1;      // in view at the last look

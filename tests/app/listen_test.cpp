@@ -70,6 +70,19 @@ TEST(Listener, AnExplosionIsABlastButErasingGunpowderIsNot) {
   EXPECT_GT(heard, 200) << "the pile went off";
 }
 
+TEST(Listener, ABlastSetOffByThePlayerIsHeardEvenIfItIsOverBeforeTheNextLook) {
+  World w = test::Empty(100, 100);
+  test::Fill(w, 0, 90, 99, 99, "wall");
+  test::Fill(w, 30, 70, 70, 89, "gunpowder");
+  Listener l;
+  l.Listen(w, 0, 0, 99, 99, 0);
+  test::Fill(w, 50, 69, 52, 69, "fire");  // the player's edit ...
+  l.Rebase(w, 0, 0, 99, 99, 1);           // ... taken in before the world steps on
+  w.Step(60);                             // a slow frame: the pile goes off in it
+  l.Listen(w, 0, 0, 99, 99, 1);
+  EXPECT_GT(l.blast(), 200);
+}
+
 TEST(Listener, ALargeViewIsSampledWithinItsBudget) {
   World w = test::Empty(1000, 1000);
   test::Fill(w, 0, 500, 999, 999, "fire");

@@ -99,7 +99,7 @@ start_game() {
     sleep 0.1
   done
   [ -n "$win" ] || die "no window drawn after $E2E_TIMEOUT s"
-  timeout 10 xdotool windowfocus --sync "$win" 2>/dev/null || true
+  focus_game
   geometry
 }
 
@@ -137,9 +137,23 @@ until_true() {
   die "waited $E2E_TIMEOUT s for: $1"
 }
 
-# Keys to the window (xdotool names: space, ctrl+s, Return, bracketright, ...).
+# Gives the window the keyboard's focus and waits until the server says it has it.
+focus_game() {
+  local i
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    [ "$(xdotool getwindowfocus 2>/dev/null || true)" = "$win" ] && return 0
+    xdotool windowfocus "$win" 2>/dev/null || true
+    sleep 0.1
+  done
+  die "the window did not get the keyboard's focus in $E2E_TIMEOUT s"
+}
+
+# Keys to the window (xdotool names: space, ctrl+s, Return, bracketright, ...), typed on the
+# (virtual) keyboard with the window focused: keys sent to a window as events of their own
+# lose their modifiers, since SDL checks them against the keyboard's state.
 press() {
-  xdotool key --window "$win" "$@"
+  focus_game
+  xdotool key "$@"
 }
 
 # Opens a dialog with $1 (e.g. ctrl+s) and waits until it is $2 and its text field has taken
@@ -159,7 +173,8 @@ took_keyboard() {
 
 # Types text into the field that has the keyboard.
 type_text() {
-  xdotool type --window "$win" --delay 20 "$1"
+  focus_game
+  xdotool type --delay 20 "$1"
 }
 
 # A screenshot of the whole screen, after the window has drawn a frame since this was called
@@ -173,7 +188,7 @@ shot() {
 
 # Quits with ctrl+q and waits for the game to end; fails if it does not.
 quit_game() {
-  press ctrl+q 2>/dev/null || true
+  press ctrl+q
   local i
   for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
     kill -0 "$game_pid" 2>/dev/null || break
