@@ -204,7 +204,7 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
     case SDLK_h:
       if (!ctrl) {
         v.heat = !v.heat;
-        g.Say(v.heat ? "heat view: " + render::HeatLegendText() : "materials view");
+        g.Say(v.heat ? "heat view: " + render::HeatLegendText() : "materials view", 8.0);
       }
       break;
     case SDLK_LEFTBRACKET:

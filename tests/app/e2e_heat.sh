@@ -22,9 +22,9 @@ read -r cl ct cr cb <<< "$(world_on_screen)"
 shot materials.png
 press h
 wait_hud message_text 'heat view: .*'
-shot heat.png
 # The legend's long message is wrapped inside the canvas, not cut off at the window's edges.
 read -r mx my mw mh <<< "$(hud message)"
+shot heat.png
 geometry
 [ "$mx" -ge 250 ] && [ $((mx + mw)) -le "$WIDTH" ] ||
   die "the heat view's message reaches past the canvas: $mx..$((mx + mw)) of 250..$WIDTH"

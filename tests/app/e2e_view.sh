@@ -66,8 +66,10 @@ xdotool windowsize "$win" 640 480
 wait_hud window '0 0 640 480'
 inside() {  # KEY: its box lies right of the panels and within the window, from this frame on
   local bx by bw bh frame
-  frame=$(hud frame)
-  until_true "[ \"\$(hud frame)\" -gt $((frame + 2)) ]"
+  if [ "$1" != message ]; then  # (a message is logged from its second frame, at its size)
+    frame=$(hud frame)
+    until_true "[ \"\$(hud frame)\" -gt $((frame + 2)) ]"
+  fi
   read -r bx by bw bh <<< "$(hud "$1")"
   [ "$bw" -gt 0 ] || die "$1 is not shown"
   [ "$bx" -ge 250 ] && [ "$by" -ge 0 ] && [ $((bx + bw)) -le 640 ] && [ $((by + bh)) -le 480 ] ||
