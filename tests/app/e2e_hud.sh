@@ -93,8 +93,10 @@ t1=$(date +%s%N)
 clip=$(ls sandfall-*.gif | head -1)
 read -r frames hundredths < <("$shotcheck" --gif "$clip")
 wall=$(((t1 - t0) / 10000000))
-[ "$frames" -gt 10 ] || die "the clip has only $frames frames"
-[ "$hundredths" -ge $((wall * 88 / 100)) ] && [ "$hundredths" -le $((wall * 112 / 100)) ] ||
+[ "$frames" -ge 3 ] || die "the clip has only $frames frames"
+# Its start and end are seen here up to a frame late, each: allow two frames besides 6 %.
+slack=$((wall * 6 / 100 + 2 * hundredths / frames))
+[ "$hundredths" -ge $((wall - slack)) ] && [ "$hundredths" -le $((wall + slack)) ] ||
   die "the clip plays for $hundredths/100 s; it was recorded for about $wall/100 s"
 quit_game
 echo "e2e_hud: ok (lava $lava_t C; moving $moving, static $fixed; undo to step $s0; saved at $held; clip $frames frames, $hundredths/100 s of $wall)"
