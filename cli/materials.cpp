@@ -53,6 +53,7 @@ int Materials(const MaterialsOptions& o) {
       j["burn_time"] = Range(m.burn_time_min, m.burn_time_max);
       j["flames"] = m.flames;
       j["burns_into"] = m.burns_into;
+      j["burn_yield"] = m.burn_yield;
       j["life"] = Range(m.life_min, m.life_max);
       j["decays_into"] = m.decays_into;
       j["decay_yield"] = m.decay_yield;
@@ -65,6 +66,7 @@ int Materials(const MaterialsOptions& o) {
       j["conductivity"] = m.conductivity;
       j["heat_capacity"] = m.heat_capacity;
       j["holds_temperature"] = m.holds_temperature;
+      j["ambient_rate"] = m.ambient_rate;
       j["hot_at"] = Degrees(m.hot_at);
       j["hot_latent"] = m.hot_latent;
       j["hot_into"] = m.hot_into;
@@ -81,6 +83,7 @@ int Materials(const MaterialsOptions& o) {
                              {"into", r.a_into},
                              {"other_into", r.b_into},
                              {"chance", r.chance},
+                             {"other_into_chance", r.b_into_chance},
                              {"min_temperature", Degrees(r.min_temperature)},
                              {"max_temperature", Degrees(r.max_temperature)},
                              {"at_rest", r.at_rest}});
@@ -114,6 +117,11 @@ int Materials(const MaterialsOptions& o) {
         when += buf;
       }
       if (r.at_rest) when += ", when a comes to rest";
+      if (r.b_into_chance < 1.0f) {
+        std::snprintf(buf, sizeof buf, ", %g %% of them change b",
+                      static_cast<double>(r.b_into_chance) * 100.0);
+        when += buf;
+      }
       std::printf("  %s + %s -> %s + %s  (%g%s)\n", r.a.c_str(), r.b.c_str(),
                   r.a_into.empty() ? r.a.c_str() : r.a_into.c_str(),
                   r.b_into.empty() ? r.b.c_str() : r.b_into.c_str(), static_cast<double>(r.chance),

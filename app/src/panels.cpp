@@ -704,7 +704,11 @@ void Panels::FrameGif(Game& g, const io::Image& pixels, double now) {
   // the clip plays at the speed it was recorded whatever the window's frame rate.
   if (gif_ && now - gif_last_ >= kGifInterval - 0.004) {
     try {
-      gif_->Add(pixels, now - gif_last_);
+      if (!gif_->Add(pixels, now - gif_last_)) {  // at its bound: keep what it holds
+        StopGif(g);
+        g.Say("the clip is full: saved " + gif_name_, 8.0);
+        return;
+      }
       gif_last_ = now;
     } catch (const std::exception& e) {
       gif_.reset();

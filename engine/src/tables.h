@@ -21,8 +21,9 @@ inline Chance ToChance(float p) {
 
 /// Gravity: quarter cells per step added to a falling particle's speed each step.
 inline constexpr int kGravity = 1;
-/// Chance per step that a liquid at rest for its cure time sets.
-inline constexpr float kCureChance = 0.05f;
+/// Chance per step that a liquid at rest for its cure time sets: a puddle sets in patches over a
+/// second or two, not all at once.
+inline constexpr float kCureChance = 0.02f;
 /// Chance per step that a burning particle with no air beside it goes out.
 inline constexpr float kSmother = 0.2f;
 /// Chance per step that a grain with a free diagonal slides into it: grains leave a slope one
@@ -69,9 +70,11 @@ struct Props {
   Chance flammability = kNever;
   Chance flames = kNever;
   Chance decay_yield = kAlways;
+  Chance burn_yield = kAlways;  // share of burnt-out particles left as burns_into
   float density = 0.0f;
   // Heat.
   bool holds = false;                                  // holds_temperature
+  float ambient = 0.0f;                                // ambient_rate
   uint8_t hot_into = 0, hot_emits = 0, cold_into = 0;  // 0 with hot_at/cold_at = never: empty
   uint8_t blast = 0;                                   // explode: radius
   float temperature = 22.0f;
@@ -88,6 +91,7 @@ struct Reaction {
   int16_t a_into = -1;  // -1 = unchanged
   int16_t b_into = -1;
   Chance chance = kNever;
+  Chance b_chance = kAlways;  // share of the reactions that change b
   float min_t = -kNoTemperature, max_t = kNoTemperature;
 };
 

@@ -19,6 +19,7 @@ extern const char kDefaultMaterialsToml[];
 namespace {
 
 constexpr size_t kMaxMaterialsFileBytes = 4 << 20;
+constexpr int kMaxNesting = 32;  // the materials file needs 2: [[material]], a key's [min, max]
 
 // toml++ 3.3 (Debian 12) reaches __builtin_unreachable() when it asks whether some characters
 // beyond ASCII are whitespace, which it does outside strings and also while it reads on past a
@@ -59,6 +60,24 @@ std::string ToAscii(std::string_view text, const std::string& file) {
     if (text[i] == '\n') ++line;
     out += text[i++];
   };
+  // toml++ 3.3 recurses once for each part of a dotted key (`a.b.c = 1`, `[[a.b.c]]`), with no
+  // limit: 40,000 parts overflow the stack. So nesting is counted here, where it is cheap: the
+  // tables and arrays open around a key and the dots in it (which go on across quoted parts and
+  // spaces, and end at anything else).
+  int open = 0, dots = 0;
+  auto nest = [&](char ch) {
+    const bool key = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                     (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' || ch == ' ' || ch == '\t';
+    if (ch == '.') {
+      ++dots;
+    } else if (!key) {
+      dots = 0;
+      if (ch == '[' || ch == '{') ++open;
+      if ((ch == ']' || ch == '}') && open > 0) --open;
+    }
+    if (open + dots > kMaxNesting)
+      fail("keys, tables and arrays nest more than " + std::to_string(kMaxNesting) + " deep");
+  };
   while (i < text.size()) {
     const char c = text[i];
     if (c == '#') {
@@ -87,51 +106,36 @@ std::string ToAscii(std::string_view text, const std::string& file) {
     } else if (high(i)) {
       fail("a character beyond ASCII outside a string or comment");
     } else {
+      nest(c);
       copy();
     }
   }
   return out;
 }
 
-const std::set<std::string_view> kMaterialKeys = {"name",
-                                                  "description",
-                                                  "color",
-                                                  "kind",
-                                                  "density",
-                                                  "shade",
-                                                  "glow",
-                                                  "terminal_speed",
-                                                  "dispersion",
-                                                  "viscosity",
-                                                  "friction",
-                                                  "settle_time",
-                                                  "flammability",
-                                                  "burn_time",
-                                                  "flames",
-                                                  "burns_into",
-                                                  "life",
-                                                  "decays_into",
-                                                  "decay_yield",
-                                                  "cure_time",
-                                                  "cures_into",
-                                                  "behavior",
-                                                  "rate",
-                                                  "blast_radius",
-                                                  "temperature",
-                                                  "conductivity",
-                                                  "heat_capacity",
-                                                  "holds_temperature",
-                                                  "hot_at",
-                                                  "hot_latent",
-                                                  "hot_into",
-                                                  "hot_emits",
-                                                  "cold_at",
-                                                  "cold_latent",
-                                                  "cold_into",
-                                                  "ignites_at",
-                                                  "burn_temperature"};
-const std::set<std::string_view> kReactionKeys = {
-    "a", "b", "a_into", "b_into", "chance", "min_temperature", "max_temperature", "at_rest"};
+const std::set<std::string_view> kMaterialKeys = {
+    "name",          "description",       "color",
+    "kind",          "density",           "shade",
+    "glow",          "terminal_speed",    "dispersion",
+    "viscosity",     "friction",          "settle_time",
+    "flammability",  "burn_time",         "flames",
+    "burns_into",    "burn_yield",        "life",
+    "decays_into",   "decay_yield",       "cure_time",
+    "cures_into",    "behavior",          "rate",
+    "blast_radius",  "temperature",       "conductivity",
+    "heat_capacity", "holds_temperature", "ambient_rate",
+    "hot_at",        "hot_latent",        "hot_into",
+    "hot_emits",     "cold_at",           "cold_latent",
+    "cold_into",     "ignites_at",        "burn_temperature"};
+const std::set<std::string_view> kReactionKeys = {"a",
+                                                  "b",
+                                                  "a_into",
+                                                  "b_into",
+                                                  "chance",
+                                                  "b_into_chance",
+                                                  "min_temperature",
+                                                  "max_temperature",
+                                                  "at_rest"};
 
 /// Where each entry and each of its keys sits in the file.
 struct Lines {
@@ -171,6 +175,11 @@ class Reader {
     if (!n) return false;
     if (!n->is_string()) Fail(*n, key, "must be a string");
     out = n->as_string()->get();
+    // Strings end up on a terminal (a description may run over lines), and a NUL would cut
+    // short a message that quotes one.
+    for (char c : out)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
+        Fail(*n, key, "\"" + out + "\" holds a control character");
     return true;
   }
   void Number(const char* key, float& out) const {
@@ -342,6 +351,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.Range("burn_time", m.burn_time_min, m.burn_time_max);
       r.Number("flames", m.flames);
       r.String("burns_into", m.burns_into);
+      r.Number("burn_yield", m.burn_yield);
       r.Range("life", m.life_min, m.life_max);
       r.String("decays_into", m.decays_into);
       r.Number("decay_yield", m.decay_yield);
@@ -354,6 +364,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.Number("conductivity", m.conductivity);
       r.Number("heat_capacity", m.heat_capacity);
       r.Bool("holds_temperature", m.holds_temperature);
+      r.Number("ambient_rate", m.ambient_rate);
       r.Number("hot_at", m.hot_at);
       r.Number("hot_latent", m.hot_latent);
       r.String("hot_into", m.hot_into);
@@ -379,6 +390,7 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       r.String("a_into", d.a_into);
       r.String("b_into", d.b_into);
       r.Number("chance", d.chance);
+      r.Number("b_into_chance", d.b_into_chance);
       r.Number("min_temperature", d.min_temperature);
       r.Number("max_temperature", d.max_temperature);
       r.Bool("at_rest", d.at_rest);

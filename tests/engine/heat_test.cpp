@@ -44,8 +44,16 @@ TEST(Heat, NewParticlesTakeTheirMaterialsTemperature) {
 
 TEST(Heat, AClosedBoxKeepsItsTotalHeat) {
   // Stone, metal, water and air at uneven temperatures inside insulating walls, everything
-  // moving: heat flows and is carried, but none is made or lost.
-  World w = Empty(64, 64, 5);
+  // moving: heat flows and is carried, but none is made or lost. (With the air sealed in: the
+  // built-in air gives heat to the open air outside, its ambient_rate.)
+  std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());
+  defs[0].ambient_rate = 0.0f;
+  std::vector<ReactionDef> reactions(Materials()->Reactions().begin(),
+                                     Materials()->Reactions().end());
+  WorldDef def = DefaultWorldDef();
+  def.width = def.height = 64, def.seed = 5;
+  def.materials = std::make_shared<MaterialTable>(std::move(defs), std::move(reactions));
+  World w(def);
   Walls(w);
   Fill(w, 1, 40, 62, 62, "water");
   Fill(w, 1, 10, 30, 20, "stone");
@@ -60,6 +68,17 @@ TEST(Heat, AClosedBoxKeepsItsTotalHeat) {
   w.Step(2000);
   EXPECT_NEAR(w.TotalHeat(), before, std::abs(before) * 1e-4);
   EXPECT_EQ(Count(w, "steam") + Count(w, "ice"), 0) << "no phase changed";
+}
+
+TEST(Heat, TheOpenAirCarriesHeatAway) {
+  // Hot air left alone cools back to the air's 22 C within seconds, and then rests: the world
+  // goes back to sleep.
+  World w = Empty(64, 64);
+  Walls(w);
+  Warm(w, 20, 20, 43, 43, 400.0f);
+  w.Step(600);
+  EXPECT_EQ(w.Temperature(32, 32), 22.0f);
+  EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
 }
 
 TEST(Heat, AHotSpotSpreadsFasterInMetalThanInStone) {
@@ -282,7 +301,8 @@ TEST(Materials, SandSoaksUpTheWaterItSettlesBeside) {
   const int64_t wet = Count(w, "wet_sand");
   EXPECT_GT(wet, 5) << "the grains the water reached are wet";
   EXPECT_EQ(Count(w, "sand") + wet, 20 * 11);
-  EXPECT_EQ(Count(w, "water") + wet, water) << "a cell of water for each wet grain";
+  const double used = static_cast<double>(water - Count(w, "water"));
+  EXPECT_NEAR(used, wet / 3.0, 3.0 + wet / 6.0) << "a cell of water for three wet grains";
   // Water does not get into the heap: its far side stays dry.
   for (int y = 28; y <= 38; ++y) EXPECT_EQ(w.At(1, y).material, Id("sand")) << "row " << y;
   // Sand hotter than boiling does not soak (the water beside it boils instead).
@@ -322,6 +342,38 @@ TEST(Materials, GunpowderExplodesAndThrowsWhatLiesOnIt) {
   }
   EXPECT_LT(Count(w, "gunpowder"), 20);
   EXPECT_LT(highest, top - 2) << "sand was thrown up";
+}
+
+TEST(Materials, BuriedGunpowderThrowsSandUp) {
+  // A charge under ten cells of sand: the blast blows its cover out, sand flies up out of the
+  // ground, and once it has come down there is a crater over the charge. The flash is too short
+  // to melt the sand beside it into glass, and not a grain is lost.
+  World w = Empty(200, 150);
+  Walls(w);
+  Fill(w, 1, 60, 198, 148, "sand");
+  Fill(w, 90, 72, 109, 81, "gunpowder");
+  const int64_t sand = Count(w, "sand");
+  w.SetTemperature(100, 77, 400.0f);
+  int most_in_the_air = 0;
+  for (int i = 0; i < 60; ++i) {
+    w.Step();
+    int in_the_air = 0;
+    for (int y = 1; y < 59; ++y)
+      for (int x = 1; x < 199; ++x) in_the_air += w.At(x, y).material == Id("sand");
+    most_in_the_air = std::max(most_in_the_air, in_the_air);
+  }
+  EXPECT_GT(most_in_the_air, 100) << "sand thrown up";
+  w.Step(600);
+  EXPECT_EQ(Count(w, "gunpowder"), 0);
+  EXPECT_EQ(Count(w, "glass"), 0) << "no glass from the flash";
+  EXPECT_EQ(Count(w, "sand"), sand);
+  auto surface = [&](int x) {
+    int y = 1;
+    while (y < 148 && w.At(x, y).material != Id("sand")) ++y;
+    return y;
+  };
+  EXPECT_GE(surface(100), 60 + 4) << "a crater over the charge";
+  EXPECT_LE(surface(20), 61) << "the ground away from it as it was";
 }
 
 TEST(Materials, MethaneRisesAndBurnsInAFlash) {

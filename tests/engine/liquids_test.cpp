@@ -66,6 +66,41 @@ TEST(Liquids, WaterAtRestStopsChanging) {
   EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
 }
 
+TEST(Liquids, APartlyFullTopRowLiesInRunsNotAFringe) {
+  // A pool whose top row is not full, once at rest: its cells lie together in runs (of three or
+  // more, or against a wall), not a frozen fringe of single cells and pairs; and it sleeps.
+  World w = Empty(200, 100);
+  Walls(w);
+  Fill(w, 1, 40, 198, 98, "water");
+  Brush brush;
+  brush.radius = 8;
+  w.Paint(100, 20, Id("water"), brush);
+  w.Step(1800);
+  EXPECT_EQ(w.LastStepStats().chunks_awake, 0);
+  const int water = Id("water");
+  int runs = 0;
+  for (int y = 1; y < 99; ++y) {
+    if (w.At(100, y + 1).material != water) continue;  // the row above the full ones
+    int full = 0;
+    for (int x = 1; x < 199; ++x) full += w.At(x, y + 1).material == water;
+    if (full < 198) continue;
+    for (int x = 1; x < 199;) {
+      if (w.At(x, y).material != water) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end + 1 < 199 && w.At(end + 1, y).material == water) ++end;
+      ++runs;
+      const bool at_wall = x == 1 || end == 198;
+      EXPECT_TRUE(end - x + 1 >= 3 || at_wall) << "a run of " << end - x + 1 << " at x " << x;
+      x = end + 1;
+    }
+    break;
+  }
+  EXPECT_GT(runs, 0) << "the top row is partly full";
+}
+
 }  // namespace sandfall::test
 
 namespace sandfall::test {
@@ -120,6 +155,26 @@ TEST(Liquids, WaterPouredOnOilSinksUnderIt) {
   w.Step(2000);
   EXPECT_GT(MeanRow(w, "water"), MeanRow(w, "oil"));
   EXPECT_LT(Inversions(w, "oil", "water"), Count(w, "water") / 50);
+}
+
+TEST(Liquids, OilLevelsWithinAFewSecondsALittleSlowerThanWater) {
+  // A column of oil let go at one end of a long tank runs out into a level pool within a few
+  // seconds, as water does, only a little slower.
+  auto slope = [](const std::string& liquid, int steps) {
+    World w = Empty(420, 120);
+    Walls(w);
+    Fill(w, 1, 30, 60, 118, liquid);
+    w.Step(steps);
+    auto surface = [&](int x) {
+      int y = 1;
+      while (y < 119 && w.At(x, y).material != Id(liquid)) ++y;
+      return 119 - y;
+    };
+    return std::abs(surface(10) - surface(410));
+  };
+  EXPECT_LE(slope("oil", 900), 3) << "level after 15 s";
+  EXPECT_LT(slope("water", 300), slope("oil", 300)) << "water is the quicker";
+  EXPECT_LT(slope("oil", 300), 40) << "but oil is well on its way after 5 s";
 }
 
 TEST(Liquids, SpreadNoFurtherThanTheirDispersionInOneStep) {

@@ -76,6 +76,9 @@ static_assert(sizeof(Cell) == 4, "the hot cell stays at 4 bytes");
 //  - gas, fire: life ticks left; at zero the particle becomes its decay product.
 //  - any burning particle: burn ticks left; at zero it becomes its burn product.
 //  - source: the id of the material it pours (0 until something touches it).
+//  - powder, not burning: 0, or a grain thrown into flight (by a blast): then `timer` is its
+//    vertical velocity + 128 and its speed bits its horizontal velocity + 32, both in quarter
+//    cells per step, up negative, left negative.
 
 //-----------------------------------------------------------------------------
 // [SECTION] Materials
@@ -100,15 +103,17 @@ struct MaterialDef {
   int burn_time_max = 0;        ///< ... and at most
   float flames = 0.5f;          ///< 0..1: chance per step a burning particle throws a flame
   std::string burns_into;       ///< what a burnt-out particle becomes ("" = empty)
-  int life_min = 0;             ///< steps a gas or fire particle lives (0 = forever)
-  int life_max = 0;             ///< ... at most
-  std::string decays_into;      ///< what it becomes at the end of its life ("" = empty)
-  float decay_yield = 1.0f;     ///< 0..1: share of expiring particles that become decays_into
-  int cure_time = 0;            ///< steps at rest before a liquid sets (0 = never)
-  std::string cures_into;       ///< what it sets into
-  std::string behavior;         ///< a named behaviour in code: "", "source", "drain", "explode"
-  float rate = 0.5f;            ///< 0..1: chance per step per free neighbour a source pours
-  int blast_radius = 0;         ///< explode: cells the blast reaches, 1..10
+  float burn_yield =
+      1.0f;          ///< 0..1: share of burnt-out particles left as burns_into; the rest flare
+  int life_min = 0;  ///< steps a gas or fire particle lives (0 = forever)
+  int life_max = 0;  ///< ... at most
+  std::string decays_into;   ///< what it becomes at the end of its life ("" = empty)
+  float decay_yield = 1.0f;  ///< 0..1: share of expiring particles that become decays_into
+  int cure_time = 0;         ///< steps at rest before a liquid sets (0 = never)
+  std::string cures_into;    ///< what it sets into
+  std::string behavior;      ///< a named behaviour in code: "", "source", "drain", "explode"
+  float rate = 0.5f;         ///< 0..1: chance per step per free neighbour a source pours
+  int blast_radius = 0;      ///< explode: cells the blast reaches, 1..10
 
   // Heat. A particle's heat is heat_capacity x temperature; neighbours exchange heat at a rate
   // set by both conductivities, so a closed world keeps its total heat.
@@ -116,6 +121,9 @@ struct MaterialDef {
   float conductivity = 0.2f;       ///< 0..1: share of a temperature difference evened out per step
   float heat_capacity = 1.0f;      ///< heat per degree, relative (water 4)
   bool holds_temperature = false;  ///< keeps `temperature` whatever touches it (heater, cooler)
+  /// 0..1: share of its difference from `temperature` lost to (or drawn from) the world outside
+  /// per step; the air's stands for the convection the grid does not model.
+  float ambient_rate = 0.0f;
   // Phase changes, with hysteresis and latent heat: at or above hot_at + hot_latent the
   // particle becomes hot_into, hot_latent degrees cooler (the heat it took to change); at or
   // below cold_at - cold_latent it becomes cold_into, cold_latent degrees warmer.
@@ -135,9 +143,10 @@ struct MaterialDef {
 /// would be replaced as fire, its flame goes out instead. An `at_rest` reaction happens only
 /// to a powder `a` that cannot move: sand sinks through water and soaks where it settles.
 struct ReactionDef {
-  std::string a, b;                         ///< the two materials; checked by each cell of `a`
-  std::string a_into, b_into;               ///< their products ("" = unchanged)
-  float chance = 1.0f;                      ///< 0..1 per step per touching pair
+  std::string a, b;            ///< the two materials; checked by each cell of `a`
+  std::string a_into, b_into;  ///< their products ("" = unchanged)
+  float chance = 1.0f;         ///< 0..1 per step per touching pair
+  float b_into_chance = 1.0f;  ///< 0..1: share of the reactions that change b (3 grains a cell)
   float min_temperature = -kNoTemperature;  ///< only when a's cell is at least this hot
   float max_temperature = kNoTemperature;   ///< ... and at most this hot
   bool at_rest = false;  ///< only when `a`, a powder, comes to rest; the two still pass
