@@ -200,6 +200,10 @@ void Panels::Tools(Game& g) {
   int rate = g.rate <= 0 ? 241 : g.rate;
   if (ImGui::SliderInt("##rate", &rate, 1, 241, g.rate <= 0 ? "max" : "%d/s"))
     g.rate = rate > 240 ? 0 : rate;
+  {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    rate_slider_ = Box{a.x, a.y, b.x - a.x, b.y - a.y};
+  }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("steps a second (60 is real time); far right: max");
   const float w4 = split(4);
   if (Choice("undo", false, w4)) g.Undo();
@@ -752,6 +756,8 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "cursor=" << c.cx << " " << c.cy << " " << (c.on_canvas ? 1 : 0) << "\n";
   o << "moving=" << g.census.moving << "\nstatic=" << g.census.fixed << "\n";
   o << "muted=" << (g.muted ? 1 : 0) << "\n";
+  o << "rate=" << g.rate << "\n";
+  box("rate_slider", rate_slider_);
   o << "gif=" << (gif_ ? 1 : 0) << "\n";
   o << "scale=" << view.scale << "\nfit=" << (view.fit ? 1 : 0) << "\nfitted=" << view.Fitted()
     << "\n";

@@ -49,11 +49,16 @@ type_text "$work/worlds/newest.sand"
 press Return
 wait_hud world '80 60'
 
-# Settings to keep: a bigger square brush, a slower rate, sound off, a smaller window.
+# Settings to keep: a bigger square brush, sound off, a slower rate, a smaller window.
 press bracketright bracketright bracketright Tab m
 wait_hud size 9
 wait_hud shape square
 wait_hud muted 1
+geometry                       # the rate: a click a quarter of the way along its slider
+read -r rx ry rw rh <<< "$(hud rate_slider)"
+xdotool mousemove $((X + rx + rw / 4)) $((Y + ry + rh / 2)) click 1
+until_true '[ "$(hud rate)" -gt 0 ] && [ "$(hud rate)" -lt 60 ]'
+rate=$(hud rate)
 xdotool windowsize "$win" 1000 700
 wait_hud window '0 0 1000 700'
 quit_game
@@ -63,6 +68,7 @@ grep -qx 'window = 1000 700' "$settings" || die "the window's size is not kept: 
 grep -qx 'brush = 9 square 0.60' "$settings" || die "the brush is not kept: $(cat "$settings")"
 grep -qx "folder = $(realpath "$work/worlds")" "$settings" || die "the folder is not kept: $(cat "$settings")"
 grep -qx 'sound = off' "$settings" || die "the sound is not kept: $(cat "$settings")"
+grep -qx "rate = $rate" "$settings" || die "the rate ($rate) is not kept: $(cat "$settings")"
 
 start_game
 geometry
@@ -70,6 +76,7 @@ geometry
 wait_hud size 9
 wait_hud shape square
 wait_hud muted 1
+wait_hud rate "$rate"
 wait_hud folder "$(realpath "$work/worlds")"
 press m                        # sound on again
 wait_hud muted 0

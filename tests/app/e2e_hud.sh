@@ -74,7 +74,11 @@ rm -f world-*.sand
 open_dialog ctrl+s save
 wait_hud paused 1
 held=$(hud step)
-sleep 1                                # (the world must not move meanwhile)
+# A second and 30 frames of the window later (at 30 steps a second, 30 steps if it ran on),
+# the world has not moved.
+frame=$(hud frame)
+t0=$(date +%s%N)
+until_true "[ \"\$(hud frame)\" -ge $((frame + 30)) ] && [ \$(( \$(date +%s%N) - $t0 )) -ge 1000000000 ]"
 [ "$(hud step)" = "$held" ] || die "the world went on while the save dialog was open"
 press Return
 wait_hud dialog none
