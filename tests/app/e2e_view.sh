@@ -13,6 +13,13 @@ source "$(dirname "$(realpath "$0")")/session_lib.sh"
 make_work
 start_x 1600x1000
 
+# --size 1500x1000 on a 1600x1000 screen: the window stays on the screen.
+start_game --size 1500x1000
+[ "$X" -ge 0 ] && [ "$Y" -ge 0 ] && [ $((X + WIDTH)) -le 1600 ] && [ $((Y + HEIGHT)) -le 1000 ] ||
+  die "--size 1500x1000 opened a window off the screen ($X,$Y ${WIDTH}x$HEIGHT)"
+wait_hud world '1500 1000'
+quit_game
+
 # A 1500x1000 world walled round on a 1600x1000 screen.
 printf 'sandfall-replay 1\nsize 1500 1000\n0 rect wall 0 0 1499 3 1 any\n0 rect wall 0 996 1499 999 1 any\n0 rect wall 0 0 3 999 1 any\n0 rect wall 1496 0 1499 999 1 any\nend 1\n' > big.replay
 "$sandfall" run --replay big.replay --save big.sand > /dev/null
