@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # End to end, as a player: files and settings. ctrl+o lists the folder's scenes and saves,
 # newest first, with their sizes; the arrow keys and Return open one, a typed path still works
-# and a typed folder is listed. The brush, the window's size, the rate, the folder and the
-# sound are kept in the XDG config folder between runs; a broken settings line is named on
-# stderr and costs only itself.
+# and a typed folder is listed. The brush, the window's size, the rate, the folder, the hotbar
+# and the sound are kept in the XDG config folder between runs; a broken settings line is
+# named on stderr and costs only itself.
 # Usage: e2e_files.sh SANDFALL SHOTCHECK
 set -euo pipefail
 sandfall=$(realpath "$1")
@@ -49,7 +49,8 @@ type_text "$work/worlds/newest.sand"
 press Return
 wait_hud world '80 60'
 
-# Settings to keep: a bigger square brush, sound off, a slower rate, a smaller window.
+# Settings to keep: a bigger square brush, sound off, a slower rate, the hotbar, a smaller
+# window.
 press bracketright bracketright bracketright Tab m
 wait_hud size 9
 wait_hud shape square
@@ -59,6 +60,14 @@ read -r rx ry rw rh <<< "$(hud rate_slider)"
 xdotool mousemove $((X + rx + rw / 4)) $((Y + ry + rh / 2)) click 1
 until_true '[ "$(hud rate)" -gt 0 ] && [ "$(hud rate)" -lt 60 ]'
 rate=$(hud rate)
+focus=$(hud focus)             # acid onto the hotbar, through the search
+press slash
+took_keyboard "$focus"
+type_text acid
+press Return
+wait_hud material acid
+wait_hud typing 0
+hotbar=$(hud hotbar)
 xdotool windowsize "$win" 1000 700
 wait_hud window '0 0 1000 700'
 quit_game
@@ -77,6 +86,7 @@ wait_hud size 9
 wait_hud shape square
 wait_hud muted 1
 wait_hud rate "$rate"
+[ "$(hud hotbar)" = "$hotbar" ] || die "the hotbar is not kept: \"$(hud hotbar)\", was \"$hotbar\""
 wait_hud folder "$(realpath "$work/worlds")"
 press m                        # sound on again
 wait_hud muted 0
