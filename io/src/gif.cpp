@@ -4,7 +4,9 @@
 
 #include <gif_lib.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "temp_file.h"
@@ -31,6 +33,8 @@ uint64_t WorstFrameBytes(int width, int height) {
 struct GifWriter::State {
   std::string path;
   int width, height, delay;
+  double shown = 0;  // seconds the frames so far should last
+  long written = 0;  // hundredths their delays add up to
   uint64_t max_bytes;
   std::unique_ptr<detail::TempFile> file;
   GifFileType* gif = nullptr;
@@ -111,6 +115,10 @@ GifWriter::GifWriter(const std::string& path, int width, int height, int delay, 
 GifWriter::~GifWriter() = default;
 
 bool GifWriter::Add(const Image& frame) {
+  return Add(frame, s_->delay / 100.0);
+}
+
+bool GifWriter::Add(const Image& frame, double seconds) {
   State& s = *s_;
   if (!s.gif) s.Fail("the GIF is finished");
   if (frame.width != s.width || frame.height != s.height) s.Fail("a frame of the wrong size");
@@ -119,8 +127,12 @@ bool GifWriter::Add(const Image& frame) {
     full_ = true;
     return false;
   }
+  s.shown += std::max(seconds, 0.0);
+  const long due = std::lround(s.shown * 100) - s.written;
+  const int delay = static_cast<int>(std::clamp(due, 2L, 65535L));
+  s.written += delay;
   GraphicsControlBlock gcb{};
-  gcb.DelayTime = s.delay;
+  gcb.DelayTime = delay;
   gcb.TransparentColor = NO_TRANSPARENT_COLOR;
   GifByteType ext[4];
   const size_t n = EGifGCBToExtension(&gcb, ext);
