@@ -23,10 +23,14 @@ class GifWriter {
   ~GifWriter();
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
-  /// Adds a frame of the writer's size, quantised to a fixed 252-colour palette. False, and
-  /// nothing added, once the clip is full (the frame could take it past its bound); the clip
-  /// made so far can still be finished.
+  /// Adds a frame of the writer's size, quantised to a fixed 252-colour palette, shown for the
+  /// writer's delay. False, and nothing added, once the clip is full (the frame could take it
+  /// past its bound); the clip made so far can still be finished.
   bool Add(const Image& frame);
+  /// The same, shown for `seconds`. GIF delays are whole hundredths (at least 2, as viewers
+  /// play shorter ones slowly): what each frame's rounding loses is carried to the next, so a
+  /// clip lasts as long as its frames' times add up to.
+  bool Add(const Image& frame, double seconds);
   /// Closes the clip and puts it in place.
   void Finish();
   int Frames() const { return frames_; }
