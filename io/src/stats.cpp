@@ -1,5 +1,7 @@
 // The figures of a world as one JSON object, the same from `sandfall run` and the window, and
 // how sandfall reads a whole number.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -41,6 +43,18 @@ std::string StatsJson(const World& world) {
   for (int id = 0; id < world.Materials().Size(); ++id)
     counts[world.Materials().Def(id).name] = n[static_cast<size_t>(id)];
   j["counts"] = counts;
+  // The air (docs/air.md): the chunks its last step updated, and its strongest pressure and
+  // wind, read at each air cell (a sixteenth of the cells).
+  float pressure = 0.0f, wind = 0.0f;
+  for (int y = 0; y < world.Height(); y += kAirCell)
+    for (int x = 0; x < world.Width(); x += kAirCell) {
+      const AirSample a = world.AirAt(x, y);
+      pressure = std::max(pressure, std::abs(a.pressure));
+      wind = std::max(wind, std::sqrt(a.wind_x * a.wind_x + a.wind_y * a.wind_y));
+    }
+  j["air"] = {{"chunks_awake", world.LastStepStats().air_chunks_awake},
+              {"max_pressure", pressure},
+              {"max_wind", wind}};
   return j.dump();
 }
 
