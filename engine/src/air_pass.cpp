@@ -165,7 +165,8 @@ void World::Impl::AirPass() {
           }
         }
       }
-      if (!changed.Empty()) MarkOutside(changed.x0, changed.y0, changed.x1, changed.y1, broke);
+      if (!changed.Empty())
+        MarkOutside(changed.x0, changed.y0, changed.x1, changed.y1, broke, /*and_next=*/true);
     }
   }
 }

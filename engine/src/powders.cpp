@@ -66,6 +66,7 @@ void Fly(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.PropsOf(self);
   const int vx = FlightVx(self), vy = std::min(FlightVy(self) + kGravity, kMaxFlight);
+  c.DragAir(x, y, 0.25f * static_cast<float>(vx), 0.25f * static_cast<float>(vy));
   if (vx == 0 && vy >= 0) {
     Ground(self, std::min<int>(vy, p.terminal));
     c.Awake(x, y);

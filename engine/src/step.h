@@ -172,6 +172,11 @@ inline int RowEnd(int dir, int end, const Rect& changed, const Rect& band, int r
                  : std::min(end, std::max(changed.x0 - reach, band.x0));
 }
 
+/// Share of its velocity a grain in flight gives the air over it as wind, per step: a spray of
+/// grains thrown by a blast pulls the air along behind it (a grain flying at 6 cells per step
+/// adds a wind of 0.06 cells per step each step).
+inline constexpr float kDragShare = 0.01f;
+
 /// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
@@ -206,6 +211,12 @@ class StepContext {
   /// Gives the air over (x, y) `pressure` air units at the start of the next step.
   void GiveAir(int x, int y, float pressure) {
     if (air != nullptr) air->Gain(x / kAirCell, y / kAirCell, pressure, 0.0f, 0.0f);
+  }
+  /// A particle at (x, y) moving at (vx, vy) cells per step drags the air over it along: it gives
+  /// the air kDragShare of its velocity as wind.
+  void DragAir(int x, int y, float vx, float vy) {
+    if (air != nullptr)
+      air->Gain(x / kAirCell, y / kAirCell, 0.0f, vx * kDragShare, vy * kDragShare);
   }
   /// A hot gas or flame at (x, y) warms the air it fills, which then wants more room: it gives
   /// the air pressure as its material's hot_pressure says.

@@ -57,7 +57,7 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
 }
 
 /// Marks a box that changed from outside the step (painting), for the next step.
-void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too) {
+void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too, bool and_next) {
   if (air_too) DirtyAir(x0, y0, x1, y1);
   const int r = tables().reach;
   x0 = std::max(x0 - r, 0), y0 = std::max(y0 - r, 0);
@@ -66,8 +66,9 @@ void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too) {
   for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy) {
     for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx) {
       Chunk& k = grid.ChunkAt(cx, cy);
-      k.pending[step & 1][0].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
-                                 std::min(y1, k.y1));
+      for (uint64_t s = step; s <= step + (and_next ? 1 : 0); ++s)
+        k.pending[s & 1][0].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
+                                std::min(y1, k.y1));
     }
   }
 }

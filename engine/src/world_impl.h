@@ -51,8 +51,10 @@ struct World::Impl {
   }
 
   /// Marks a box that changed from outside the step (painting), for the next step; and, unless
-  /// only particles moved in it, for a new read of the air's blocking.
-  void MarkOutside(int x0, int y0, int x1, int y1, bool air_too = true);
+  /// only particles moved in it, for a new read of the air's blocking. With `and_next`, for the
+  /// step after it too (the air pass moves particles at the start of a step, and a particle it
+  /// moved is not updated in that step, so it has to be in the next).
+  void MarkOutside(int x0, int y0, int x1, int y1, bool air_too = true, bool and_next = false);
 
   // [SECTION] The schedule (schedule.cpp)
   /// One step: both passes of stripes on the threads, then EndStep on every chunk row.

@@ -138,6 +138,21 @@ TEST(AirPass, SleepingAndThreadCountChangeNothing) {
   EXPECT_FALSE(reference.AirStill()) << "the air was stirred";
 }
 
+TEST(AirPass, GrainsInFlightDragTheAirAlong) {
+  World w = Empty(128, 64);
+  // A row of grains thrown rightward (a flight's velocity is kept in the cell: see Cell::timer).
+  for (int x = 10; x < 20; ++x) {
+    Cell grain = w.At(x, 30);
+    grain.material = static_cast<uint8_t>(Id("sand"));
+    grain.timer = 128 - 4;    // a little upward
+    grain.SetSpeed(32 + 20);  // 5 cells per step to the right
+    w.SetCell(x, 30, grain);
+  }
+  w.Step(4);
+  EXPECT_GT(w.AirAt(24, 30).wind_x, 0.01f) << "the air they flew through moves their way";
+  EXPECT_EQ(w.AirAt(100, 10).wind_x, 0.0f) << "and the air far off is still";
+}
+
 TEST(AirPass, AWindBrushBlowsTheAir) {
   World w = Empty(128, 128);
   EXPECT_GT(w.Blow(64, 64, 3.0f, 0.0f, 8), 0);

@@ -114,7 +114,7 @@ TEST(Heat, WaterOverAFireBoilsAwayAsSteamButNotAtOnce) {
     w.Step(100);
     steam = std::max(steam, Count(w, "steam"));
   }
-  EXPECT_LT(Count(w, "water"), water / 2);
+  EXPECT_LE(Count(w, "water"), water / 2) << "the loop above stops once half is gone";
   EXPECT_GT(steam, 0);
 }
 
