@@ -14,6 +14,8 @@ add_library(sandfall_engine
   src/gases.cpp
   src/fire.cpp
   src/heat.cpp
+  src/air.cpp
+  src/air_pass.cpp
   src/behaviors.cpp
   src/thread_pool.cpp
 )

@@ -24,12 +24,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
+#include "air.h"
 #include "planes.h"
 #include "sandfall/engine.h"
 #include "tables.h"
@@ -170,6 +172,11 @@ inline int RowEnd(int dir, int end, const Rect& changed, const Rect& band, int r
                  : std::min(end, std::max(changed.x0 - reach, band.x0));
 }
 
+/// Share of its velocity a grain in flight gives the air over it as wind, per step: a spray of
+/// grains thrown by a blast pulls the air along behind it (a grain flying at 6 cells per step
+/// adds a wind of 0.06 cells per step each step).
+inline constexpr float kDragShare = 0.01f;
+
 /// What one task (a stripe) needs to update cells.
 class StepContext {
  public:
@@ -195,6 +202,29 @@ class StepContext {
   // kept awake in it (the first widen the update, both are marked for the next step). Empty
   // bounds outside a band.
   Rect band, work, changed, awake;
+  // The world's air, for what the particles give it (Gain), and its chunks' flags: set where a
+  // cell changed what it does to the air (blocks it, drives it), so the air's blocking is
+  // rebuilt there before the next step.
+  Air* air = nullptr;
+  std::atomic<uint8_t>* air_dirty = nullptr;
+
+  /// Gives the air over (x, y) `pressure` air units at the start of the next step.
+  void GiveAir(int x, int y, float pressure) {
+    if (air != nullptr) air->Gain(x / kAirCell, y / kAirCell, pressure, 0.0f, 0.0f);
+  }
+  /// A particle at (x, y) moving at (vx, vy) cells per step drags the air over it along: it gives
+  /// the air kDragShare of its velocity as wind.
+  void DragAir(int x, int y, float vx, float vy) {
+    if (air != nullptr)
+      air->Gain(x / kAirCell, y / kAirCell, 0.0f, vx * kDragShare, vy * kDragShare);
+  }
+  /// A hot gas or flame at (x, y) warms the air it fills, which then wants more room: it gives
+  /// the air pressure as its material's hot_pressure says.
+  void HotGasPressure(int x, int y, const Props& p) {
+    if (p.hot_pressure == 0.0f) return;
+    const float above = Temperature(x, y) - tables.props[0].temperature;
+    if (above > 0.0f) GiveAir(x, y, above * p.hot_pressure);
+  }
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
@@ -252,6 +282,8 @@ class StepContext {
   }
   /// Replaces cell (x, y) with `c`, keeping its temperature; it waits for the next step.
   void Replace(int x, int y, Cell c) {
+    if (tables.props[At(x, y).material].air != tables.props[c.material].air && air_dirty)
+      air_dirty[(y >> 6) * grid.cw + (x >> 6)].store(1, std::memory_order_relaxed);
     At(x, y) = c;
     SetMoved(x, y);
     Changed(x, y, x, y);

@@ -52,10 +52,13 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
   stripe_stats.resize(static_cast<size_t>(g.w / detail::kStripeWidth + 2));
   stripe_done = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
   stripe_claimed = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
+  air.Resize(g.w, g.h);
+  air_dirty = std::make_unique<std::atomic<uint8_t>[]>(g.chunks.size());
 }
 
 /// Marks a box that changed from outside the step (painting), for the next step.
-void World::Impl::MarkOutside(int x0, int y0, int x1, int y1) {
+void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too, bool and_next) {
+  if (air_too) DirtyAir(x0, y0, x1, y1);
   const int r = tables().reach;
   x0 = std::max(x0 - r, 0), y0 = std::max(y0 - r, 0);
   x1 = std::min(x1 + r, grid.w - 1), y1 = std::min(y1 + r, grid.h - 1);
@@ -63,8 +66,9 @@ void World::Impl::MarkOutside(int x0, int y0, int x1, int y1) {
   for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy) {
     for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx) {
       Chunk& k = grid.ChunkAt(cx, cy);
-      k.pending[step & 1][0].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
-                                 std::min(y1, k.y1));
+      for (uint64_t s = step; s <= step + (and_next ? 1 : 0); ++s)
+        k.pending[s & 1][0].Add(std::max(x0, k.x0), std::max(y0, k.y0), std::min(x1, k.x1),
+                                std::min(y1, k.y1));
     }
   }
 }
@@ -229,6 +233,34 @@ void World::Clear() {
   for (int y = 0; y < g.h; ++y)
     for (int x = 0; x < g.w; ++x) impl_->Empty(g.Index(x, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
+  impl_->air.Clear();
+}
+
+AirSample World::AirAt(int x, int y) const {
+  const detail::Air& a = impl_->air;
+  const int ax = std::clamp(x, 0, impl_->grid.w - 1) / kAirCell;
+  const int ay = std::clamp(y, 0, impl_->grid.h - 1) / kAirCell;
+  return AirSample{a.Pressure(ax, ay), a.WindX(ax, ay), a.WindY(ax, ay), a.Blocked(ax, ay)};
+}
+
+bool World::AirStill() const {
+  return impl_->air.Still();
+}
+
+int World::Blow(int cx, int cy, float wind_x, float wind_y, int radius) {
+  if (!std::isfinite(wind_x) || !std::isfinite(wind_y)) return 0;
+  detail::Air& a = impl_->air;
+  const int r = std::clamp(radius, 0, kMaxWorldSide) / kAirCell;
+  const int acx = cx / kAirCell, acy = cy / kAirCell;
+  int blown = 0;
+  for (int ay = std::max(0, acy - r); ay <= std::min(a.Height() - 1, acy + r); ++ay)
+    for (int ax = std::max(0, acx - r); ax <= std::min(a.Width() - 1, acx + r); ++ax) {
+      const int dx = ax - acx, dy = ay - acy;
+      if (dx * dx + dy * dy > r * r + r || a.Blocked(ax, ay)) continue;
+      a.AddWind(ax, ay, wind_x, wind_y);
+      ++blown;
+    }
+  return blown;
 }
 
 std::vector<int64_t> World::Counts() const {

@@ -33,6 +33,8 @@ inline constexpr uint8_t kEdge = 255;              ///< material id read beyond 
 inline constexpr float kMinTemperature = -273.0f;  ///< coldest a cell can be, degrees C
 inline constexpr float kMaxTemperature = 9999.0f;  ///< hottest a cell can be, degrees C
 inline constexpr float kNoTemperature = 1e9f;      ///< "never" for the temperature thresholds
+inline constexpr float kNoPressure = 1e9f;         ///< "never" for breaks_above, air units
+inline constexpr int kAirCell = 4;                 ///< world cells along each side of an air cell
 
 //-----------------------------------------------------------------------------
 // [SECTION] Cells
@@ -78,6 +80,7 @@ static_assert(sizeof(Cell) == 4, "the hot cell stays at 4 bytes");
 //  - gas, fire: life ticks left; at zero the particle becomes its decay product.
 //  - any burning particle: burn ticks left; at zero it becomes its burn product.
 //  - source: the id of the material it pours (0 until something touches it).
+//  - fan: the way it blows, eighths of a turn clockwise from up (0..7), set when painted.
 //  - powder, not burning: 0, or a grain thrown into flight (by a blast): then `timer` is its
 //    vertical velocity + 128 and its speed bits its horizontal velocity + 32, both in quarter
 //    cells per step, up negative, left negative.
@@ -138,6 +141,15 @@ struct MaterialDef {
   std::string cold_into;
   float ignites_at = kNoTemperature;  ///< a flammable particle this hot catches fire by itself
   float burn_temperature = 0.0f;      ///< burning (or fire) stays at least this hot
+
+  // Air (docs/air.md). Pressure is in air units (0 the open air; a blast makes tens), wind in
+  // cells per step. Static materials block the air, but for fans.
+  float wind_drift = 0.0f;  ///< 0..1: share of the wind a loose particle takes (smoke 1, sand 0.05)
+  float breaks_above = kNoPressure;  ///< a static particle pressed this hard becomes breaks_into
+  std::string breaks_into;           ///< what it breaks into ("" = empty)
+  float fan_speed = 0.0f;       ///< fan: wind it blows in the direction painted, cells per step
+  float hot_pressure = 0.0f;    ///< gas or fire: pressure given per step per 100 C above the air's
+  float blast_pressure = 0.0f;  ///< explode: pressure each exploding particle gives its air
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -262,18 +274,28 @@ struct LayerView {
   }
 };
 
+/// The air over one place: the coarse air field has one air cell per kAirCell x kAirCell cells.
+struct AirSample {
+  float pressure = 0.0f;  ///< air units: 0 is the open air, a blast makes tens, -256..256
+  float wind_x = 0.0f;    ///< cells per step, rightward positive
+  float wind_y = 0.0f;    ///< cells per step, downward positive
+  bool blocked = false;   ///< a wall or other static solid there passes no air
+};
+
 /// How painting lays a material down.
 struct Brush {
   int radius = 4;        ///< cells; 0 paints a single cell
   bool square = false;   ///< a square of side 2 * radius + 1 instead of a disc
   float density = 1.0f;  ///< 0..1: share of the cells painted, so a stroke of sand is poured
   int only_over = -1;    ///< paint only over cells of this material (0: only over empty); -1 any
+  int direction = 0;     ///< a fan's: the way it blows, eighths of a turn clockwise from up (0..7)
 };
 
 /// What the last Step() did, for HUDs and benchmarks.
 struct StepStats {
   int chunks_awake = 0;       ///< chunks that were updated
   int64_t cells_visited = 0;  ///< cells inside the updated rectangles
+  int air_chunks_awake = 0;   ///< chunks of the air field that were updated (64x64 cells each)
 };
 
 /// A rectangular grid of cells and the rules that move them. Edges behave as walls.
@@ -346,6 +368,14 @@ class World {
   void ResetLayer(std::string_view name);
   /// Edits made so far (painting, setting cells): they key the edits' random numbers.
   uint64_t Edits() const;
+
+  /// The air over cell (x, y); (x, y) must be inside.
+  AirSample AirAt(int x, int y) const;
+  /// Whether the air is still everywhere (it then costs nothing per step).
+  bool AirStill() const;
+  /// Blows a wind of (wind_x, wind_y) cells per step into the air over the cells within
+  /// `radius` of (cx, cy) (a wind brush); walls take none. Returns the air cells blown.
+  int Blow(int cx, int cy, float wind_x, float wind_y, int radius);
 
   /// 64-bit hash of every layer and the world size; equal worlds hash equal.
   uint64_t Hash() const;
