@@ -20,6 +20,8 @@ endfunction()
 
 file(GLOB engine_tests CONFIGURE_DEPENDS engine/*_test.cpp)
 sandfall_test(engine_tests ${engine_tests})
+# The rigid-body module is engine-internal until the step uses it; its tests reach in.
+target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 file(GLOB io_tests CONFIGURE_DEPENDS io/*_test.cpp)
 sandfall_test(io_tests ${io_tests})
 file(GLOB capi_tests CONFIGURE_DEPENDS capi/*_test.cpp)
