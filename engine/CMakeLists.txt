@@ -19,12 +19,13 @@ target_compile_features(sandfall_engine PUBLIC cxx_std_20)
 # same heat flow, bit for bit.
 target_compile_options(sandfall_engine PRIVATE -ffp-contract=off)
 
-# Rigid bodies (issue 17): pieces and their shapes, engine-internal until the step uses them,
-# and out of the web build until then. Built like the rest of the engine: -ffp-contract=off, no
+# Rigid bodies (issue 17): pieces, their shapes and where their cells land, engine-internal until
+# the step uses them, and out of the web build until then. Built like the rest of the engine: -ffp-contract=off, no
 # -march=native.
 if(NOT EMSCRIPTEN)
   target_sources(sandfall_engine PRIVATE
     src/bodies/pieces.cpp
     src/bodies/shapes.cpp
+    src/bodies/placement.cpp
   )
 endif()
