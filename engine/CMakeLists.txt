@@ -1,4 +1,4 @@
-# sandfall_engine: the world and its rules. Links only the standard library and threads.
+# sandfall_engine: the world and its rules. Links only the standard library, threads and Box2D.
 find_package(Threads REQUIRED)
 add_library(sandfall_engine
   src/materials.cpp
@@ -19,13 +19,17 @@ target_compile_features(sandfall_engine PUBLIC cxx_std_20)
 # same heat flow, bit for bit.
 target_compile_options(sandfall_engine PRIVATE -ffp-contract=off)
 
-# Rigid bodies (issue 17): pieces, their shapes and where their cells land, engine-internal until
-# the step uses them, and out of the web build until then. Built like the rest of the engine: -ffp-contract=off, no
-# -march=native.
+# Rigid bodies (issue 17): pieces, their shapes, placement and the Box2D world, engine-internal
+# for now. Box2D 2.4 from Debian (libbox2d-dev; v3 is another, C API). The web build has no
+# Box2D (there is no offline Emscripten port of it), so the module stays out of it until the
+# step uses it. Built like the rest of the engine: -ffp-contract=off, no -march=native.
 if(NOT EMSCRIPTEN)
+  find_package(box2d 2.4...<3.0 REQUIRED)
   target_sources(sandfall_engine PRIVATE
     src/bodies/pieces.cpp
     src/bodies/shapes.cpp
     src/bodies/placement.cpp
+    src/bodies/physics.cpp
   )
+  target_link_libraries(sandfall_engine PRIVATE box2d::box2d)
 endif()

@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libpng-dev libzstd-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgif-dev
   libsdl2-dev libimgui-dev
+  libbox2d-dev
   xvfb xdotool imagemagick
 )
 

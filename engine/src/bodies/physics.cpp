@@ -1,0 +1,221 @@
+// Physics: the Box2D 2.4 world behind bodies/physics.h, and the unit conversions at its edge.
+#include "bodies/physics.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace sandfall::bodies {
+
+static_assert(kMaxPolygonVertices == b2_maxPolygonVertices,
+              "the shapes module cuts polygons to Box2D's vertex limit");
+
+namespace {
+
+/// Wakes the dynamic bodies whose boxes overlap a query box: Box2D lets a sleeping body sleep
+/// on when the ground under it is destroyed.
+class Waker : public b2QueryCallback {
+ public:
+  bool ReportFixture(b2Fixture* fixture) override {
+    b2Body* body = fixture->GetBody();
+    if (body->GetType() == b2_dynamicBody) body->SetAwake(true);
+    return true;
+  }
+};
+
+}  // namespace
+
+struct Physics::Impl {
+  explicit Impl(const PhysicsDef& d, int w, int h)
+      : def(d),
+        width(w),
+        height(h),
+        meter(1.0f / d.cells_per_meter),
+        world(b2Vec2(0.0f, d.gravity * d.steps_per_second * d.steps_per_second * meter)) {
+    world.SetAllowSleeping(def.sleep);
+    chunks_x = (width + def.chunk_size - 1) / def.chunk_size;
+    chunks_y = (height + def.chunk_size - 1) / def.chunk_size;
+    chunk_bodies.assign(static_cast<size_t>(chunks_x) * chunks_y, nullptr);
+    chunk_chains.resize(chunk_bodies.size());
+    AddWalls();
+  }
+
+  b2Vec2 Meters(float x, float y) const { return {x * meter, y * meter}; }
+  b2Vec2 Meters(Point p) const { return Meters(static_cast<float>(p.x), static_cast<float>(p.y)); }
+
+  /// Boxes just outside the four sides, as thick as a chunk: the edge is a wall.
+  void AddWalls() {
+    b2BodyDef def_walls;
+    b2Body* walls = world.CreateBody(&def_walls);
+    const float t = static_cast<float>(def.chunk_size), w = static_cast<float>(width),
+                h = static_cast<float>(height);
+    const float boxes[4][4] = {
+        {-t, -t, 0.0f, h + t}, {w, -t, w + t, h + t}, {0.0f, -t, w, 0.0f}, {0.0f, h, w, h + t}};
+    for (const auto& b : boxes) {
+      b2PolygonShape shape;
+      const b2Vec2 lo = Meters(b[0], b[1]), hi = Meters(b[2], b[3]);
+      shape.SetAsBox(0.5f * (hi.x - lo.x), 0.5f * (hi.y - lo.y), 0.5f * (lo + hi), 0.0f);
+      b2FixtureDef fixture;
+      fixture.shape = &shape;
+      fixture.friction = def.friction;
+      walls->CreateFixture(&fixture);
+    }
+  }
+
+  void Rebuild(int cx, int cy, std::vector<Chain> chains) {
+    const size_t at = static_cast<size_t>(cy) * chunks_x + cx;
+    if (chunk_bodies[at] != nullptr) world.DestroyBody(chunk_bodies[at]);
+    chunk_bodies[at] = nullptr;
+    if (!chains.empty()) {
+      b2BodyDef body;
+      chunk_bodies[at] = world.CreateBody(&body);
+      std::vector<b2Vec2> v;
+      for (const Chain& c : chains) {
+        v.clear();
+        for (Point p : c.points) v.push_back(Meters(p));
+        b2ChainShape shape;
+        if (c.closed) {
+          if (v.size() < 3) continue;
+          shape.CreateLoop(v.data(), static_cast<int32>(v.size()));
+        } else {
+          if (v.size() < 2) continue;
+          shape.CreateChain(v.data(), static_cast<int32>(v.size()), Meters(c.prev), Meters(c.next));
+        }
+        b2FixtureDef fixture;
+        fixture.shape = &shape;
+        fixture.friction = def.friction;
+        fixture.restitution = def.restitution;
+        chunk_bodies[at]->CreateFixture(&fixture);
+      }
+    }
+    chunk_chains[at] = std::move(chains);
+    // Bodies asleep on the old outline must notice it is gone.
+    const float margin = 1.0f;
+    const float x0 = static_cast<float>(cx * def.chunk_size) - margin;
+    const float y0 = static_cast<float>(cy * def.chunk_size) - margin;
+    const float size = static_cast<float>(def.chunk_size) + 2.0f * margin;
+    b2AABB box;
+    box.lowerBound = Meters(x0, y0);
+    box.upperBound = Meters(x0 + size, y0 + size);
+    Waker waker;
+    world.QueryAABB(&waker, box);
+  }
+
+  PhysicsDef def;
+  int width, height;
+  float meter;  // metres per cell
+  int chunks_x = 0, chunks_y = 0;
+  b2World world;
+  std::vector<b2Body*> bodies;
+  std::vector<b2Body*> chunk_bodies;
+  std::vector<std::vector<Chain>> chunk_chains;
+};
+
+Physics::Physics(const PhysicsDef& def, int width, int height)
+    : impl_(std::make_unique<Impl>(def, width, height)) {}
+
+Physics::~Physics() = default;
+
+int Physics::AddBody(std::span<const ConvexPolygon> polygons, float density, const Pose& pose,
+                     float vx, float vy, float spin) {
+  Impl& m = *impl_;
+  const float sps = m.def.steps_per_second;
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = m.Meters(pose.x, pose.y);
+  def.angle = pose.angle;
+  def.linearVelocity = m.Meters(vx * sps, vy * sps);
+  def.angularVelocity = spin * sps;
+  b2Body* body = m.world.CreateBody(&def);
+  for (const ConvexPolygon& p : polygons) {
+    if (!IsValidPolygon(p)) continue;
+    b2Vec2 v[b2_maxPolygonVertices];
+    for (int i = 0; i < p.count; ++i) v[i] = m.Meters(p.v[static_cast<size_t>(i)]);
+    b2PolygonShape shape;
+    shape.Set(v, p.count);
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    // Box2D's density is per area; a cell is a column of the same depth for every material, so
+    // only the ratios matter: kg/m^3 over 1000 keeps masses near 1, where its solver is tuned.
+    fixture.density = density / 1000.0f;
+    fixture.friction = m.def.friction;
+    fixture.restitution = m.def.restitution;
+    body->CreateFixture(&fixture);
+  }
+  m.bodies.push_back(body);
+  return static_cast<int>(m.bodies.size()) - 1;
+}
+
+void Physics::RemoveBody(int id) {
+  Impl& m = *impl_;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return;
+  m.world.DestroyBody(m.bodies[static_cast<size_t>(id)]);
+  m.bodies[static_cast<size_t>(id)] = nullptr;
+}
+
+BodyState Physics::State(int id) const {
+  const Impl& m = *impl_;
+  BodyState s;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return s;
+  const b2Body* body = m.bodies[static_cast<size_t>(id)];
+  const float cells = m.def.cells_per_meter, sps = m.def.steps_per_second;
+  const b2Vec2 p = body->GetPosition(), v = body->GetLinearVelocity();
+  s.pose = {p.x * cells, p.y * cells, body->GetAngle()};
+  s.vx = v.x * cells / sps;
+  s.vy = v.y * cells / sps;
+  s.spin = body->GetAngularVelocity() / sps;
+  s.awake = body->IsAwake();
+  return s;
+}
+
+int Physics::Bodies() const {
+  return static_cast<int>(impl_->bodies.size());
+}
+
+float Physics::Mass(int id) const {
+  if (id < 0 || id >= Bodies() || impl_->bodies[static_cast<size_t>(id)] == nullptr) return 0.0f;
+  return impl_->bodies[static_cast<size_t>(id)]->GetMass();
+}
+
+int Physics::UpdateStatic(const MaskView& solid, std::span<const uint8_t> changed) {
+  Impl& m = *impl_;
+  const int cw = m.chunks_x, ch = m.chunks_y;
+  std::vector<uint8_t> look(static_cast<size_t>(cw) * ch, 0);
+  for (int cy = 0; cy < ch; ++cy) {
+    for (int cx = 0; cx < cw; ++cx) {
+      const size_t at = static_cast<size_t>(cy) * cw + cx;
+      if (at >= changed.size() || !changed[at]) continue;
+      for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ch - 1); ++y) {
+        for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, cw - 1); ++x) {
+          look[static_cast<size_t>(y) * cw + x] = 1;
+        }
+      }
+    }
+  }
+  int replaced = 0;
+  for (int cy = 0; cy < ch; ++cy) {
+    for (int cx = 0; cx < cw; ++cx) {
+      const size_t at = static_cast<size_t>(cy) * cw + cx;
+      if (!look[at]) continue;
+      auto chains = ChunkChains(solid, kSolid, cx, cy, m.def.chunk_size, m.def.tolerance);
+      if (chains == m.chunk_chains[at]) continue;
+      m.Rebuild(cx, cy, std::move(chains));
+      ++replaced;
+    }
+  }
+  return replaced;
+}
+
+int Physics::StaticChains(int cx, int cy) const {
+  const Impl& m = *impl_;
+  if (cx < 0 || cy < 0 || cx >= m.chunks_x || cy >= m.chunks_y) return 0;
+  return static_cast<int>(m.chunk_chains[static_cast<size_t>(cy) * m.chunks_x + cx].size());
+}
+
+void Physics::Step() {
+  Impl& m = *impl_;
+  m.world.Step(1.0f / m.def.steps_per_second, m.def.velocity_iterations, m.def.position_iterations);
+}
+
+}  // namespace sandfall::bodies
