@@ -2,7 +2,12 @@
 find_package(Threads REQUIRED)
 add_library(sandfall_engine
   src/materials.cpp
+  src/material_keys.cpp
   src/world.cpp
+  src/schedule.cpp
+  src/sweep.cpp
+  src/paint.cpp
+  src/layers.cpp
   src/motion.cpp
   src/powders.cpp
   src/liquids.cpp

@@ -2,14 +2,18 @@
 // dense tables the step reads.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <unordered_map>
 
 #include "sandfall/engine.h"
+#include "sandfall/material_keys.h"
 #include "tables.h"
 
 namespace sandfall {
 namespace {
 
+using detail::Behavior;
 using detail::Chance;
 using detail::Props;
 using detail::ToChance;
@@ -26,6 +30,13 @@ bool ValidName(const std::string& name) {
   return std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
   });
+}
+
+/// A bound as a message shows it: 0, 1, 15.75.
+std::string Decimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 std::string Hex(uint32_t rgb) {
@@ -84,6 +95,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
 
   std::unordered_map<std::string, int> by_name;
   std::unordered_map<uint32_t, int> by_color;
+  std::vector<Behavior> behaviors(static_cast<size_t>(n), Behavior::kNone);
   for (int i = 0; i < n; ++i) {
     const MaterialDef& m = defs_[static_cast<size_t>(i)];
     auto fail = [&](const char* key, const std::string& what) {
@@ -102,26 +114,14 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (i > 0 && m.kind == Kind::kEmpty) fail("kind", "only the first material may be empty");
     if (!(m.density > 0.0f) || !std::isfinite(m.density) || m.density > 1e6f)
       fail("density", "density must be above 0 and at most 1000000 kg/m^3");
-    auto unit = [&](const char* key, float v) {
-      if (!(v >= 0.0f && v <= 1.0f)) fail(key, std::string(key) + " must be between 0 and 1");
-    };
-    unit("shade", m.shade);
-    unit("glow", m.glow);
-    unit("viscosity", m.viscosity);
-    unit("friction", m.friction);
-    unit("flammability", m.flammability);
-    unit("flames", m.flames);
-    unit("decay_yield", m.decay_yield);
-    unit("burn_yield", m.burn_yield);
-    unit("ambient_rate", m.ambient_rate);
-    if (!(m.terminal_speed >= 0.0f && m.terminal_speed <= kMaxReach - 0.25f))
-      fail("terminal_speed", "terminal_speed must be between 0 and 15.75 cells per step");
-    if (m.dispersion < 0 || m.dispersion > kMaxReach)
-      fail("dispersion", "dispersion must be between 0 and 16 cells per step");
-    if (m.settle_time < 0 || m.settle_time > 255)
-      fail("settle_time", "settle_time must be between 0 and 255 steps");
-    if (m.cure_time < 0 || m.cure_time > 255)
-      fail("cure_time", "cure_time must be between 0 and 255 steps");
+    // The bounds of the key list (sandfall/material_keys.h).
+    for (const MaterialKey& k : MaterialKeys()) {
+      if (!k.bounded) continue;
+      const double v = k.number ? static_cast<double>(m.*k.number) : m.*k.whole;
+      if (!(v >= k.lo && v <= k.hi))
+        fail(k.name.data(), std::string(k.name) + " must be between " + Decimal(k.lo) + " and " +
+                                Decimal(k.hi) + std::string(k.unit));
+    }
     if (m.burn_time_min < 0 || m.burn_time_max < m.burn_time_min || m.burn_time_max > 60000)
       fail("burn_time", "burn_time must be 0 <= min <= max <= 60000 steps");
     if (m.life_min < 0 || m.life_max < m.life_min || m.life_max > 60000)
@@ -132,23 +132,20 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (m.cure_time > 0 && m.cures_into.empty()) fail("cures_into", "cure_time needs cures_into");
     if (m.flammability > 0.0f && (m.kind == Kind::kEmpty || m.kind == Kind::kFire))
       fail("flammability", "empty and fire cannot burn");
-    const bool pours = m.behavior == "source" || m.behavior == "drain";
-    if (!m.behavior.empty() && !pours && m.behavior != "explode")
-      fail("behavior", "unknown behavior \"" + m.behavior + "\" (source, drain or explode)");
-    if (pours && m.kind != Kind::kStatic) fail("behavior", "sources and drains must be static");
-    if (pours && m.flammability > 0.0f) fail("behavior", "sources and drains cannot burn");
-    if (m.behavior == "explode" && m.flammability <= 0.0f && m.ignites_at >= kNoTemperature)
-      fail("behavior", "explode needs flammability or ignites_at: it goes off on catching fire");
-    if (m.behavior == "explode" && (m.blast_radius < 1 || m.blast_radius > 10))
-      fail("blast_radius", "explode needs a blast_radius between 1 and 10 cells");
-    unit("rate", m.rate);
+    // The behaviour's name, parsed once here; its own checks are in its rule file.
+    const std::optional<Behavior> parsed = detail::ParseBehavior(m.behavior);
+    if (!parsed)
+      fail("behavior", "unknown behavior \"" + m.behavior + "\" (" + detail::BehaviorNames() + ")");
+    behaviors[static_cast<size_t>(i)] = *parsed;
+    if (*parsed != Behavior::kNone)
+      if (const detail::BehaviorProblem bad = detail::RuleOf(*parsed).check(m); !bad.what.empty())
+        fail(bad.key, bad.what);
 
     auto degrees = [&](const char* key, float v) {
       if (!(v >= kMinTemperature && v <= kMaxTemperature))
         fail(key, std::string(key) + " must be between -273 and 9999 degrees C");
     };
     degrees("temperature", m.temperature);
-    unit("conductivity", m.conductivity);
     if (!(m.heat_capacity > 0.0f && m.heat_capacity <= 100.0f))
       fail("heat_capacity", "heat_capacity must be above 0 and at most 100");
     if (m.holds_temperature && m.kind != Kind::kStatic)
@@ -171,7 +168,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       fail("temperature", "a new particle would change at once: temperature reaches cold_at");
     if (m.ignites_at < kNoTemperature) {
       degrees("ignites_at", m.ignites_at);
-      if (m.flammability <= 0.0f && m.behavior != "explode")
+      if (m.flammability <= 0.0f && *parsed != Behavior::kExplode)
         fail("ignites_at", "only what burns has an ignition point (flammability above 0)");
       if (!(m.temperature < m.ignites_at))
         fail("temperature",
@@ -217,9 +214,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     int cures = product(Where::kMaterial, i, "cures_into", m.cures_into);
     p.cures_into = static_cast<uint8_t>(std::max(cures, 0));
     p.flammable = m.flammability > 0.0f;
-    p.behavior = m.behavior == "source"  ? detail::Behavior::kSource
-                 : m.behavior == "drain" ? detail::Behavior::kDrain
-                                         : detail::Behavior::kNone;
+    p.behavior = behaviors[static_cast<size_t>(i)];
     p.rate = ToChance(m.rate);
     p.flammability = ToChance(m.flammability);
     p.flames = ToChance(m.flames);
@@ -262,8 +257,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     }
     p.ignites_at = m.ignites_at;
     p.burn_temperature = m.burn_temperature;
-    if (m.behavior == "explode") {
-      p.behavior = detail::Behavior::kExplode;
+    if (p.behavior == Behavior::kExplode) {
       // A blast reads and writes far, but whether it happens depends on the exploding
       // particle alone (it burns), and it marks what it writes itself: it adds nothing to
       // the reach.
