@@ -35,6 +35,9 @@ if(NOT EMSCRIPTEN)
     src/bodies/shapes.cpp
     src/bodies/placement.cpp
     src/bodies/physics.cpp
+    src/bodies.cpp
   )
   target_link_libraries(sandfall_engine PRIVATE box2d::box2d)
+else()
+  target_sources(sandfall_engine PRIVATE src/bodies_off.cpp)
 endif()

@@ -242,6 +242,8 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.temperature = m.temperature;
     p.capacity = m.heat_capacity;
     p.holds = m.holds_temperature;
+    p.rigid = m.rigid && m.kind == Kind::kStatic;
+    p.anchored = m.anchored;
     p.ambient = m.ambient_rate;
     if (m.hot_at < kNoTemperature) {
       p.hot_at = m.hot_at + m.hot_latent;

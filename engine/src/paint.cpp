@@ -79,6 +79,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
         r.Reset(detail::Mix64(salt * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(y) * 65537 + x));
         if (!r.Roll(keep)) continue;
       }
+      NoteLost(x, y, static_cast<uint8_t>(material));
       cell = FreshOutside(x, y, material, salt);
       FreshPlanes(grid.Index(x, y), static_cast<uint8_t>(material));
       ++changed;

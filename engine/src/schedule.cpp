@@ -15,6 +15,7 @@ using detail::Rect;
 using detail::StepContext;
 
 void World::Impl::StepOnce() {
+  StepBodies();
   const uint64_t step_key = detail::Mix64(def.seed ^ detail::Mix64(step + 0x5eedULL));
   // The direction of each row and which stripes go first are drawn anew each step: a fixed
   // alternation would meet events that repeat with the step's parity (particles falling in

@@ -195,6 +195,9 @@ class StepContext {
   // kept awake in it (the first widen the update, both are marked for the next step). Empty
   // bounds outside a band.
   Rect band, work, changed, awake;
+  // Where a rigid cell stopped being one this step (grid indices), for the rigid bodies to look
+  // at before the next (bodies.cpp); null when the world has no bodies.
+  std::vector<std::ptrdiff_t>* lost = nullptr;
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
@@ -252,6 +255,8 @@ class StepContext {
   }
   /// Replaces cell (x, y) with `c`, keeping its temperature; it waits for the next step.
   void Replace(int x, int y, Cell c) {
+    if (lost != nullptr && tables.props[At(x, y).material].rigid && !tables.props[c.material].rigid)
+      lost->push_back(grid.Index(x, y));
     At(x, y) = c;
     SetMoved(x, y);
     Changed(x, y, x, y);

@@ -50,6 +50,8 @@ struct Props {
   bool airy = false;      // empty, gas or fire: what a burning particle needs beside it
   bool reactive = false;  // has reactions of its own (as `a`)
   bool flammable = false;
+  bool rigid = false;     // falls as a rigid body once loose (static only)
+  bool anchored = false;  // holds up rigid pieces
   Behavior behavior = Behavior::kNone;
   Chance rate = kNever;  // a source's chance per step per free neighbour
   uint8_t burns_into = 0;

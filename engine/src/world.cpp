@@ -52,6 +52,7 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
   stripe_stats.resize(static_cast<size_t>(g.w / detail::kStripeWidth + 2));
   stripe_done = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
   stripe_claimed = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
+  lost.resize(stripe_stats.size());
 }
 
 /// Marks a box that changed from outside the step (painting), for the next step.
@@ -126,6 +127,7 @@ void World::Set(int x, int y, int material) {
 
 void World::SetCell(int x, int y, Cell cell) {
   if (!Inside(x, y) || cell.material >= Materials().Size()) return;
+  impl_->NoteLost(x, y, cell.material);
   impl_->grid.At(x, y) = cell;
   impl_->MarkOutside(x, y, x, y);
 }
@@ -204,6 +206,7 @@ void World::Restore(std::span<const Cell> cells) {
     if (c.material >= Materials().Size())
       throw std::invalid_argument("a snapshot holds unknown material " +
                                   std::to_string(c.material));
+  impl_->ForgetBodies();
   for (int y = 0; y < g.h; ++y)
     std::copy_n(cells.data() + static_cast<size_t>(y) * g.w, g.w, &g.At(0, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
@@ -226,6 +229,7 @@ uint64_t World::Edits() const {
 
 void World::Clear() {
   detail::Grid& g = impl_->grid;
+  impl_->ForgetBodies();
   for (int y = 0; y < g.h; ++y)
     for (int x = 0; x < g.w; ++x) impl_->Empty(g.Index(x, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);

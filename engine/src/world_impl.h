@@ -12,6 +12,9 @@
 #include "thread_pool.h"
 
 namespace sandfall {
+namespace detail {
+struct BodyWorld;
+}
 
 struct World::Impl {
   WorldDef def;
@@ -26,6 +29,28 @@ struct World::Impl {
   std::unique_ptr<std::atomic<uint8_t>[]> stripe_claimed;  // by place in the step's list
   std::vector<uint8_t> rightward;                          // this step's direction of each row
   StepStats stats;
+  // [SECTION] Rigid bodies (bodies.cpp; bodies_off.cpp in the web build)
+  /// By stripe: where rigid cells stopped being rigid during the step (StepContext::lost).
+  std::vector<std::vector<std::ptrdiff_t>> lost;
+  /// ... and outside it (painting over them), in grid indices.
+  std::vector<std::ptrdiff_t> lost_outside;
+  struct BodiesDeleter {
+    void operator()(detail::BodyWorld* b) const;
+  };
+  /// The bodies and their Box2D world; null until the first loose piece.
+  std::unique_ptr<detail::BodyWorld, BodiesDeleter> bodies;
+  /// The fixed point at the start of the step, on the calling thread: pieces that came loose
+  /// become bodies, awake bodies are lifted out of the grid, Box2D steps, and they are put back.
+  void StepBodies();
+  /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid cell,
+  /// the bodies look at what it held up.
+  void NoteLost(int x, int y, uint8_t material) {
+    const auto& props = tables().props;
+    if (def.bodies && props[grid.At(x, y).material].rigid && !props[material].rigid)
+      lost_outside.push_back(grid.Index(x, y));
+  }
+  /// Drops every body (a snapshot replaced the cells): their cells stay, as static cells.
+  void ForgetBodies() { bodies.reset(); }
 
   /// An empty world of `d`'s size (world.cpp); throws std::invalid_argument.
   explicit Impl(const WorldDef& d);

@@ -138,6 +138,9 @@ struct MaterialDef {
   std::string cold_into;
   float ignites_at = kNoTemperature;  ///< a flammable particle this hot catches fire by itself
   float burn_temperature = 0.0f;      ///< burning (or fire) stays at least this hot
+  // Rigid bodies (issue 17).
+  bool rigid = false;     ///< a static solid whose loose pieces fall as rigid bodies
+  bool anchored = false;  ///< holds up the rigid pieces it touches (a wall)
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -209,6 +212,10 @@ struct WorldDef {
   /// Never changes results: off, every particle goes through its rule (a check, and a way to
   /// see what the fast paths save).
   bool fast_paths = true;
+  /// Loose pieces of rigid materials fall as rigid bodies (desktop builds; the web build has no
+  /// Box2D and ignores it). Off (for now the default: issue 17's phase 2 is under way), rigid
+  /// solids stay where they are, as any static cell.
+  bool bodies = false;
   std::shared_ptr<const MaterialTable> materials;  ///< required
 };
 
