@@ -24,6 +24,20 @@ sandfall_test(engine_tests ${engine_tests})
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 file(GLOB io_tests CONFIGURE_DEPENDS io/*_test.cpp)
 sandfall_test(io_tests ${io_tests})
+if(TARGET io_tests)
+  target_link_libraries(io_tests PRIVATE gif)  # to read back the GIFs written
+endif()
+file(GLOB audio_tests CONFIGURE_DEPENDS audio/*_test.cpp)
+sandfall_test(audio_tests ${audio_tests})
+if(TARGET audio_tests)
+  target_link_libraries(audio_tests PRIVATE sandfall_audio)
+endif()
+# The game's logic without its window (app/src, no SDL).
+file(GLOB app_tests CONFIGURE_DEPENDS app/*_test.cpp)
+sandfall_test(app_tests ${app_tests})
+if(TARGET app_tests)
+  target_link_libraries(app_tests PRIVATE sandfall_game)
+endif()
 file(GLOB capi_tests CONFIGURE_DEPENDS capi/*_test.cpp)
 sandfall_test(capi_tests ${capi_tests})
 if(TARGET capi_tests)
@@ -45,21 +59,28 @@ endif()
 
 # End to end: the real window under Xvfb, driven by xdotool.
 add_executable(shotcheck app/shotcheck.cpp)
-target_link_libraries(shotcheck PRIVATE sandfall_io)
-find_program(XVFB_RUN xvfb-run)
+target_link_libraries(shotcheck PRIVATE sandfall_io gif)
+# Each script starts its own X server (Xvfb -displayfd: a free display, named once it accepts
+# connections), its own settings folder and SDL's dummy or disk audio driver.
+find_program(XVFB Xvfb)
 find_program(XDOTOOL xdotool)
-if(XVFB_RUN AND XDOTOOL)
-  add_test(NAME App.EndToEndStrokeFallsSavesAndReplays
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e.sh $<TARGET_FILE:sandfall> $<TARGET_FILE:shotcheck>)
-  set_tests_properties(App.EndToEndStrokeFallsSavesAndReplays PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
-    # Under the asan preset: the system's D-Bus library, loaded by SDL, keeps memory until exit
-    # that LeakSanitizer cannot attribute; the headless tests check sandfall's own leaks.
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  add_test(NAME App.HeatViewAndReloadingTheMaterials
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_heat.sh $<TARGET_FILE:sandfall>
-                   $<TARGET_FILE:shotcheck> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(App.HeatViewAndReloadingTheMaterials PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+find_program(IMPORT import)
+if(XVFB AND XDOTOOL AND IMPORT)
+  function(sandfall_e2e name script)
+    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/${script}
+             $<TARGET_FILE:sandfall> $<TARGET_FILE:shotcheck> ${ARGN})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+      # Under the asan preset: the system's D-Bus library, loaded by SDL, keeps memory until
+      # exit that LeakSanitizer cannot attribute; the headless tests check sandfall's own leaks.
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endfunction()
+  sandfall_e2e(App.EndToEndStrokeFallsSavesAndReplays e2e.sh)
+  sandfall_e2e(App.HeatViewAndReloadingTheMaterials e2e_heat.sh ${PROJECT_SOURCE_DIR})
+  sandfall_e2e(App.TheBrushIsSeenAndTheToolsAndMaterialsAreAtHand e2e_brush.sh)
+  sandfall_e2e(App.TheWorldFitsTheWindowAndTheLayoutAnySize e2e_view.sh)
+  sandfall_e2e(App.TheHudTellsTheTruth e2e_hud.sh)
+  sandfall_e2e(App.OpenListsTheFolderAndSettingsAreKept e2e_files.sh)
+  sandfall_e2e(App.SoundFollowsTheFireAndMutes e2e_sound.sh)
 else()
-  message(WARNING "xvfb-run or xdotool missing: the end-to-end test of the window is left out")
+  message(WARNING "Xvfb, xdotool or import (imagemagick) missing: the end-to-end tests of the window are left out")
 endif()
