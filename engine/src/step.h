@@ -225,6 +225,9 @@ class StepContext {
     const float above = Temperature(x, y) - tables.props[0].temperature;
     if (above > 0.0f) GiveAir(x, y, above * p.hot_pressure);
   }
+  // Where a rigid cell stopped being one this step (grid indices), for the rigid bodies to look
+  // at before the next (bodies.cpp); null when the world has no bodies.
+  std::vector<std::ptrdiff_t>* lost = nullptr;
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
@@ -284,6 +287,8 @@ class StepContext {
   void Replace(int x, int y, Cell c) {
     if (tables.props[At(x, y).material].air != tables.props[c.material].air && air_dirty)
       air_dirty[(y >> 6) * grid.cw + (x >> 6)].store(1, std::memory_order_relaxed);
+    if (lost != nullptr && tables.props[At(x, y).material].rigid && !tables.props[c.material].rigid)
+      lost->push_back(grid.Index(x, y));
     At(x, y) = c;
     SetMoved(x, y);
     Changed(x, y, x, y);

@@ -99,6 +99,7 @@ void World::Impl::UpdateStripe(int j, int offset, uint64_t step_key) {
   StepContext c(grid, tables(), step, step_key, slot, lo, hi);
   c.air = &air;
   c.air_dirty = air_dirty.get();
+  if (def.bodies) c.lost = &lost[static_cast<size_t>(j)];
   // Counted here and stored once: the stripes' counters share cache lines.
   StepStats st;
   const int here = static_cast<int>(step & 1);

@@ -150,6 +150,9 @@ struct MaterialDef {
   float fan_speed = 0.0f;       ///< fan: wind it blows in the direction painted, cells per step
   float hot_pressure = 0.0f;    ///< gas or fire: pressure given per step per 100 C above the air's
   float blast_pressure = 0.0f;  ///< explode: pressure each exploding particle gives its air
+  // Rigid bodies (issue 17).
+  bool rigid = false;     ///< a static solid whose loose pieces fall as rigid bodies
+  bool anchored = false;  ///< holds up the rigid pieces it touches (a wall)
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -221,6 +224,10 @@ struct WorldDef {
   /// Never changes results: off, every particle goes through its rule (a check, and a way to
   /// see what the fast paths save).
   bool fast_paths = true;
+  /// Loose pieces of rigid materials fall as rigid bodies (desktop builds; the web build has no
+  /// Box2D and ignores it). Off (for now the default: issue 17's phase 2 is under way), rigid
+  /// solids stay where they are, as any static cell.
+  bool bodies = false;
   std::shared_ptr<const MaterialTable> materials;  ///< required
 };
 
