@@ -37,7 +37,7 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--view", o.view,
                   "what --out shows: materials, or heat (temperature: " + render::HeatLegendText() +
                       "; legend at the bottom)")
-      ->check(CLI::IsMember({"materials", "heat"}));
+      ->check(CLI::IsMember({"materials", "heat", "electric"}));
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);
   cmd->add_flag("--stats", o.stats,
@@ -145,6 +145,7 @@ int Run(const RunOptions& o) {
     io::Image image(world.Width(), world.Height());
     render::RenderOptions view;
     if (o.view == "heat") view.view = render::View::kHeat;
+    if (o.view == "electric") view.view = render::View::kElectric;
     render::Render(world, image.rgba, view);
     io::WritePng(o.out, image);
   }

@@ -15,6 +15,7 @@ add_library(sandfall_engine
   src/fire.cpp
   src/heat.cpp
   src/behaviors.cpp
+  src/electricity.cpp
   src/thread_pool.cpp
 )
 target_include_directories(sandfall_engine PUBLIC include PRIVATE src)

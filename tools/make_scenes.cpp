@@ -224,6 +224,38 @@ void Feel(const std::string& dir) {
   }
 }
 
+/// Electricity (docs/electricity.md): a battery lighting a lamp, a spark running down a long
+/// wire into a cup of gunpowder, and a clock (a loop of wire with a diode, so one pulse goes
+/// round and round) flashing a lamp once a lap.
+void Electric(const std::string& dir) {
+  Canvas c(240, 160);
+  c.Box(2);
+  // A battery lights a lamp.
+  c.Rect(10, 14, 17, 25, "battery");
+  c.Rect(18, 19, 99, 20, "copper");
+  c.Rect(100, 12, 111, 27, "lamp");
+  // A spark at the near end of a wire sets off gunpowder 170 cells away.
+  c.Rect(10, 71, 181, 72, "insulator");
+  c.Rect(10, 70, 179, 70, "copper");
+  c.Set(9, 70, "spark");
+  c.Rect(180, 60, 181, 72, "wall");
+  c.Rect(180, 73, 225, 74, "wall");
+  c.Rect(224, 55, 225, 72, "wall");
+  c.Rect(182, 58, 223, 72, "gunpowder");
+  c.Rect(178, 70, 182, 70, "copper");
+  // A clock: a loop of wire with a diode in it and a spark just past the diode.
+  c.Rect(20, 110, 90, 110, "copper");
+  c.Rect(20, 140, 90, 140, "copper");
+  c.Rect(20, 110, 20, 140, "copper");
+  c.Rect(90, 110, 90, 140, "copper");
+  c.Set(40, 110, "pscn");
+  c.Set(41, 110, "nscn");
+  c.Set(42, 109, "spark");
+  c.Rect(91, 125, 139, 125, "copper");
+  c.Rect(140, 119, 151, 131, "lamp");
+  c.Save(dir + "/electric.png");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -239,5 +271,6 @@ int main(int argc, char** argv) {
   SandAndWater(dir);
   Demo(dir);
   Feel(dir);
+  Electric(dir);
   return 0;
 }

@@ -22,10 +22,12 @@ class StepContext;
 ///     that has not moved this step; true if that is all its update (no burning, reactions or
 ///     motion of its kind after it);
 ///   BehaviorProblem check(const MaterialDef&): why a material cannot have it, or nothing.
-#define SANDFALL_BEHAVIORS(X)                                                 \
-  X(kSource, "source", UpdateSource, CheckPourer)         /* behaviors.cpp */ \
-  X(kDrain, "drain", UpdateDrain, CheckPourer)            /* behaviors.cpp */ \
-  X(kExplode, "explode", UpdateExplosive, CheckExplosive) /* heat.cpp */
+#define SANDFALL_BEHAVIORS(X)                                                   \
+  X(kSource, "source", UpdateSource, CheckPourer)         /* behaviors.cpp */   \
+  X(kDrain, "drain", UpdateDrain, CheckPourer)            /* behaviors.cpp */   \
+  X(kExplode, "explode", UpdateExplosive, CheckExplosive) /* heat.cpp */        \
+  X(kBattery, "battery", UpdateBattery, CheckElectric)    /* electricity.cpp */ \
+  X(kSpark, "spark", UpdateSpark, CheckElectric)          /* electricity.cpp */
 
 /// Behaviours that data cannot express, named in the materials file; kNone for none.
 enum class Behavior : uint8_t {

@@ -27,10 +27,19 @@ bool Buoyant(StepContext& c, int x, int y) {
     const Cell& target = c.At(x + dx, y + dy);
     const Chance chance = dy < 0 ? c.tables.Rise(self.material, target.material)
                                  : c.tables.Sink(self.material, target.material);
-    if (chance == kNever) continue;
-    if (dx != 0 && c.PropsAt(x + dx, y).kind == Kind::kStatic &&
-        c.PropsAt(x, y + dy).kind == Kind::kStatic)
+    const bool blocked =
+        chance == kNever || (dx != 0 && c.PropsAt(x + dx, y).kind == Kind::kStatic &&
+                             c.PropsAt(x, y + dy).kind == Kind::kStatic);
+    if (blocked) {
+      // A flicker into a blocked diagonal: another step's draw may go straight, if that is
+      // open, so the particle stays awake (asleep, it would wait beside a wall for ever).
+      if (dx != 0) {
+        const uint8_t straight = c.At(x, y + dy).material;
+        held = held || (dy < 0 ? c.tables.Rise(self.material, straight)
+                               : c.tables.Sink(self.material, straight)) != kNever;
+      }
       continue;
+    }
     if (!c.rng.Roll(chance)) {
       held = true;
       continue;

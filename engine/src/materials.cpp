@@ -175,6 +175,11 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
              "a new particle would catch fire at once: temperature reaches ignites_at");
     }
     if (m.burn_temperature != 0.0f) degrees("burn_temperature", m.burn_temperature);
+    if (m.conducts > 0.0f &&
+        (m.kind == Kind::kEmpty || m.kind == Kind::kGas || m.kind == Kind::kFire))
+      fail("conducts", "only static materials, powders and liquids conduct");
+    if (m.toggled_by.empty() != m.toggles_into.empty())
+      fail("toggles_into", "toggled_by and toggles_into go together");
   }
 
   auto product = [&](Where where, int index, const char* key, const std::string& name) -> int {
@@ -257,6 +262,15 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     }
     p.ignites_at = m.ignites_at;
     p.burn_temperature = m.burn_temperature;
+    p.conducts = ToChance(m.conducts);
+    p.spark_heat = m.spark_heat;
+    if (const int from = product(Where::kMaterial, i, "no_spark_from", m.no_spark_from); from >= 0)
+      p.no_spark_from = static_cast<uint8_t>(from);
+    if (const int by = product(Where::kMaterial, i, "toggled_by", m.toggled_by); by >= 0) {
+      p.toggled_by = static_cast<uint8_t>(by);
+      p.toggles_into =
+          static_cast<uint8_t>(product(Where::kMaterial, i, "toggles_into", m.toggles_into));
+    }
     if (p.behavior == Behavior::kExplode) {
       // A blast reads and writes far, but whether it happens depends on the exploding
       // particle alone (it burns), and it marks what it writes itself: it adds nothing to

@@ -34,8 +34,24 @@ struct TemperaturePlane {
   }
 };
 
+/// Electric charge: 0 for a cell carrying no pulse, else the steps since it was sparked, as of
+/// the step whose parity it is stamped with (electricity.h). A charged particle takes its
+/// pulse with it as it moves (a drop of salt water).
+struct ChargePlane {
+  using Value = uint32_t;
+  static constexpr const char* kName = "charge";
+  static constexpr Value kBorder = 0;
+  static Value Fresh(const Tables&, uint8_t) { return 0; }
+  static std::string Invalid(Value v) {
+    if (v == 0 || (v >> 9) == 1) return "";
+    return "charge " + std::to_string(v) + ", not a pulse";
+  }
+};
+
 /// Every per-cell plane: X(descriptor, member of Grid and CellRef).
-#define SANDFALL_PLANES(X) X(::sandfall::detail::TemperaturePlane, temperature)
+#define SANDFALL_PLANES(X)                             \
+  X(::sandfall::detail::TemperaturePlane, temperature) \
+  X(::sandfall::detail::ChargePlane, charge)
 
 /// One array laid out as the grid: `origin` is cell (0, 0), rows are the grid's stride apart.
 template <class T>

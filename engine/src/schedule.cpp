@@ -104,7 +104,9 @@ void World::Impl::StepOnce() {
   for (const StepStats& s : stripe_stats) {
     stats.chunks_awake += s.chunks_awake;
     stats.cells_visited += s.cells_visited;
+    stats.charges += s.charges;
   }
+  electric = stats.charges > 0;
   if (stats.chunks_awake > 64) {
     pool->Run(grid.ch, [&](int cy) { EndStep(cy); });
   } else {

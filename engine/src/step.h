@@ -195,6 +195,7 @@ class StepContext {
   // kept awake in it (the first widen the update, both are marked for the next step). Empty
   // bounds outside a band.
   Rect band, work, changed, awake;
+  int64_t charges = 0;  // cells that held charge, and sparks made (StepStats::charges)
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
@@ -208,6 +209,11 @@ class StepContext {
   /// Starts the update of cell (x, y): keys its random stream.
   void Begin(int x, int y) {
     rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid.w + x) * 0xd1b54a32d192ed03ULL));
+  }
+  /// Keys the random stream of what a pulse in cell (x, y) does, apart from its motion's.
+  void BeginCharge(int x, int y) {
+    rng.Reset(step_key_ ^ 0x6a09e667f3bcc909ULL ^
+              (static_cast<uint64_t>(y * grid.w + x) * 0xbf58476d1ce4e5b9ULL));
   }
   /// Keys the random stream of what heat does to cell (x, y), apart from its motion's.
   void BeginHeat(int x, int y) {

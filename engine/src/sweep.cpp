@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 
+#include "electricity.h"
 #include "world_impl.h"
 
 namespace sandfall {
@@ -125,6 +126,7 @@ void World::Impl::UpdateStripe(int j, int offset, uint64_t step_key) {
     }
   }
   c.band = Rect{};
+  st.charges = c.charges;
   stripe_stats[static_cast<size_t>(j)] = st;
 }
 
@@ -141,6 +143,7 @@ void World::Impl::UpdateBand(StepContext& c, StepStats& st) {
       st.cells_visited +=
           right ? UpdateRowByRule<1>(c, y, b.x0, b.x1) : UpdateRowByRule<-1>(c, y, b.x0, b.x1);
   }
+  if (electric) ChargeBand(c);
   if (fast)
     HeatBand<true>(c);
   else
@@ -236,6 +239,22 @@ int World::Impl::UpdateRowByRule(StepContext& c, int y, int bx0, int bx1) {
     end = row_end();
   }
   return kDir > 0 ? x - bx0 : bx1 - x;
+}
+
+/// Charge, after the band's particles have moved: every charged cell of the bounds, which
+/// keeps itself awake, ages and passes its pulse on. Cells it sparks are stamped with this
+/// step, so the order they are met in changes nothing.
+void World::Impl::ChargeBand(StepContext& c) {
+  for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
+    const Rect b = c.Bounds();
+    const uint32_t* row = grid.charge.origin + grid.Index(0, y);
+    int end = c.RightEnd(b.x1);
+    for (int x = b.x0; x <= end; ++x) {
+      if (row[x] == 0) continue;
+      c.charges += detail::UpdateCharge(c, x, y);
+      end = c.RightEnd(b.x1);
+    }
+  }
 }
 
 /// Heat, after the band's particles have moved: every cell of the bounds, empty or not,

@@ -76,6 +76,12 @@ struct Props {
   float cold_at = -kNoTemperature, cold_latent = 0.0f;
   float ignites_at = kNoTemperature;
   float burn_temperature = 0.0f;
+  // Electricity.
+  Chance conducts = kNever;
+  float spark_heat = 0.0f;
+  uint8_t no_spark_from = kEdge;  // kEdge = none: nothing beyond the world sparks
+  uint8_t toggled_by = kEdge;
+  uint8_t toggles_into = 0;
 };
 
 /// One reaction as the step applies it: partner, products and chance.

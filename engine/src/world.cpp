@@ -56,6 +56,7 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
 
 /// Marks a box that changed from outside the step (painting), for the next step.
 void World::Impl::MarkOutside(int x0, int y0, int x1, int y1) {
+  electric = true;  // what changed may hold charge: the next step looks
   const int r = tables().reach;
   x0 = std::max(x0 - r, 0), y0 = std::max(y0 - r, 0);
   x1 = std::min(x1 + r, grid.w - 1), y1 = std::min(y1 + r, grid.h - 1);

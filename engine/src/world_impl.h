@@ -1,6 +1,6 @@
 // World::Impl: what a World holds, shared by the files that each do one part of it: storage,
 // hashing and counts (world.cpp), the step's schedule over threads (schedule.cpp), the sweep of
-// a stripe's bands and rows (sweep.cpp), and painting (paint.cpp).
+// a stripe's bands and rows (sweep.cpp), painting (paint.cpp) and charge (electricity.cpp).
 #pragma once
 
 #include <atomic>
@@ -26,6 +26,10 @@ struct World::Impl {
   std::unique_ptr<std::atomic<uint8_t>[]> stripe_claimed;  // by place in the step's list
   std::vector<uint8_t> rightward;                          // this step's direction of each row
   StepStats stats;
+  // Whether any cell may hold charge: the last step found some, or the world was changed from
+  // outside. Without, the step does not look for charge (a world with no electricity pays
+  // nothing for it).
+  bool electric = true;
 
   /// An empty world of `d`'s size (world.cpp); throws std::invalid_argument.
   explicit Impl(const WorldDef& d);
@@ -67,6 +71,8 @@ struct World::Impl {
   /// The same with no fast path: every particle through its rule (WorldDef::fast_paths off).
   template <int kDir>
   int UpdateRowByRule(detail::StepContext& c, int y, int bx0, int bx1);
+  /// Electric charge over the band's bounds, after its particles have moved (electricity.h).
+  void ChargeBand(detail::StepContext& c);
   /// Heat over the band's bounds, after its particles have moved.
   template <bool kFast>
   void HeatBand(detail::StepContext& c);

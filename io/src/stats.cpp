@@ -41,6 +41,15 @@ std::string StatsJson(const World& world) {
   for (int id = 0; id < world.Materials().Size(); ++id)
     counts[world.Materials().Def(id).name] = n[static_cast<size_t>(id)];
   j["counts"] = counts;
+  // Cells carrying a pulse, and cells resting after one (docs/electricity.md).
+  int64_t pulse = 0, resting = 0;
+  for (int y = 0; y < world.Height(); ++y)
+    for (int x = 0; x < world.Width(); ++x) {
+      const Charge q = world.ChargeAt(x, y);
+      pulse += q == Charge::kPulse;
+      resting += q == Charge::kResting;
+    }
+  j["charge"] = {{"pulse", pulse}, {"resting", resting}};
   return j.dump();
 }
 

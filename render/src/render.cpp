@@ -76,9 +76,13 @@ float LifeLeft(const MaterialDef& m, uint8_t timer) {
 struct Palette {
   std::vector<std::array<Rgb, kShades>> colors;
   std::vector<float> glow;
+  std::vector<float> powered_glow;
+  std::vector<uint8_t> conducts;
   explicit Palette(const MaterialTable& table) {
     colors.resize(256);
     glow.assign(256, 0.0f);
+    powered_glow.assign(256, 0.0f);
+    conducts.assign(256, 0);
     for (int id = 0; id < table.Size(); ++id) {
       const MaterialDef& m = table.Def(id);
       Rgb base = Unpack(m.color);
@@ -88,6 +92,8 @@ struct Palette {
             base.r * (1.0f + t * 1.05f), base.g * (1.0f + t), base.b * (1.0f + t * 0.95f)};
       }
       glow[static_cast<size_t>(id)] = m.glow;
+      powered_glow[static_cast<size_t>(id)] = m.powered_glow;
+      conducts[static_cast<size_t>(id)] = m.conducts > 0.0f || !m.toggled_by.empty();
     }
   }
 };
@@ -194,6 +200,39 @@ void RenderHeat(const World& world, std::span<uint8_t> rgba) {
   }
 }
 
+/// The electric view: the world dimmed to a fifth, what conducts (and a battery, a spark) in its
+/// own colour at half, a pulse bright yellow, a cell resting after one blue.
+void RenderElectric(const World& world, const Palette& palette, std::span<uint8_t> rgba) {
+  const int w = world.Width(), h = world.Height();
+  const CellView cells = world.Cells();
+  const MaterialTable& table = world.Materials();
+  for (int y = 0; y < h; ++y) {
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    for (int x = 0; x < w; ++x) {
+      const Cell& cell = cells.At(x, y);
+      Rgb c{6, 7, 10};
+      if (cell.material != 0) {
+        const Rgb base = palette.colors[cell.material][static_cast<size_t>(cell.shade >> 4)];
+        const bool electric =
+            palette.conducts[cell.material] != 0 || !table.Def(cell.material).behavior.empty();
+        c = Lerp({0, 0, 0}, base, electric ? 0.55f : 0.18f);
+        switch (world.ChargeAt(x, y)) {
+          case Charge::kPulse:
+            c = {255, 236, 96};
+            break;
+          case Charge::kResting:
+            c = {60, 110, 255};
+            break;
+          case Charge::kNone:
+            break;
+        }
+      }
+      out[x * 4 + 0] = Byte(c.r), out[x * 4 + 1] = Byte(c.g), out[x * 4 + 2] = Byte(c.b);
+      out[x * 4 + 3] = 255;
+    }
+  }
+}
+
 }  // namespace
 
 void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
@@ -210,6 +249,10 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
   if (cached != &table) {
     palette = std::make_unique<Palette>(table);
     cached = &table;
+  }
+  if (options.view == View::kElectric) {
+    RenderElectric(world, *palette, rgba);
+    return;
   }
   const uint32_t frame = static_cast<uint32_t>(world.StepCount());
   const CellView cells = world.Cells();
@@ -248,6 +291,19 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
           emit = 0.6f;
         } else if (palette->glow[c.material] > 0.0f) {
           emit = palette->glow[c.material];
+        }
+        // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
+        if (palette->conducts[c.material] != 0) {
+          const Charge q = world.ChargeAt(x, y);
+          if (q == Charge::kPulse) {
+            color = Lerp(color, {255, 240, 130}, 0.85f);
+            emit = std::max(emit, 0.5f);
+          }
+          if (q != Charge::kNone && palette->powered_glow[c.material] > 0.0f) {
+            const float lit = palette->powered_glow[c.material];
+            color = Lerp(color, {255, 236, 170}, lit);
+            emit = std::max(emit, lit);
+          }
         }
         // Hot particles glow by their temperature, whatever they are.
         if (m.kind != Kind::kFire) {

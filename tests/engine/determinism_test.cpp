@@ -115,7 +115,7 @@ TEST(Determinism, SleepingChunksCostLittleOnceSettled) {
 TEST(Determinism, KnownHashOfTheHourglass) {
   World w = LoadDemo("hourglass.png", 1, 2, true);
   w.Step(300);
-  EXPECT_EQ(w.Hash(), 0xc2d7ee7c15acc149ULL) << std::hex << w.Hash();
+  EXPECT_EQ(w.Hash(), 0x547b51796d40ccbcULL) << std::hex << w.Hash();
 }
 
 }  // namespace sandfall::test

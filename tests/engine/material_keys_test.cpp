@@ -81,9 +81,9 @@ TEST(MaterialKeys, AnUnknownBehaviourIsRefusedNamingTheKnownOnes) {
     ADD_FAILURE() << "accepted";
   } catch (const MaterialError& e) {
     EXPECT_EQ(e.key, "behavior");
-    EXPECT_NE(
-        std::string(e.what()).find("unknown behavior \"teleport\" (source, drain or explode)"),
-        std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(
+                  "unknown behavior \"teleport\" (source, drain, explode, battery or spark)"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -138,6 +138,14 @@ struct MaterialDef {
   std::string cold_into;
   float ignites_at = kNoTemperature;  ///< a flammable particle this hot catches fire by itself
   float burn_temperature = 0.0f;      ///< burning (or fire) stays at least this hot
+
+  // Electricity (docs/electricity.md): a pulse beside a conductor passes into it.
+  float conducts = 0.0f;      ///< 0..1: chance a pulse beside it passes into it (copper 1)
+  float spark_heat = 0.0f;    ///< degrees C each pulse it carries adds to it
+  float powered_glow = 0.0f;  ///< 0..1: light given off in renders while it holds charge (lamp)
+  std::string no_spark_from;  ///< takes no pulse from this material (one half of a diode)
+  std::string toggled_by;     ///< a pulse from this material turns it into toggles_into
+  std::string toggles_into;   ///< (a switch: off into on, or on into off)
 };
 
 /// A pairwise reaction: when a cell of `a` touches a cell of `b`, each step, with `chance`,
@@ -274,6 +282,14 @@ struct Brush {
 struct StepStats {
   int chunks_awake = 0;       ///< chunks that were updated
   int64_t cells_visited = 0;  ///< cells inside the updated rectangles
+  int64_t charges = 0;        ///< cells that held electric charge, and sparks made
+};
+
+/// What a cell's electric charge is doing (docs/electricity.md).
+enum class Charge : uint8_t {
+  kNone,     ///< carries nothing: a conductor here takes the next pulse that comes by
+  kPulse,    ///< carries a pulse (the first steps after it was sparked)
+  kResting,  ///< rests after a pulse: takes none until it is ready again
 };
 
 /// A rectangular grid of cells and the rules that move them. Edges behave as walls.
@@ -318,6 +334,12 @@ class World {
   int64_t Fill(int x, int y, int material);
   /// Empties every cell (the air at its initial temperature).
   void Clear();
+
+  /// The electric charge of cell (x, y); (x, y) must be inside.
+  Charge ChargeAt(int x, int y) const;
+  /// Sparks every conductor in one dab of `brush` around (cx, cy) that is ready for a pulse (a
+  /// spark brush). Returns the number of cells sparked.
+  int64_t Spark(int cx, int cy, const Brush& brush);
 
   TemperatureView Temperatures() const;   ///< all temperatures, degrees C
   float Temperature(int x, int y) const;  ///< one cell's; (x, y) must be inside

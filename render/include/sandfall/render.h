@@ -13,6 +13,9 @@ namespace sandfall::render {
 enum class View {
   kMaterials,  ///< the world as it looks: colours, flames, glow and incandescence
   kHeat,       ///< every cell's temperature as a colour (HeatColor), with a legend bar
+  /// Electricity: the world dimmed, what conducts drawn plain, pulses bright yellow and the
+  /// cells resting after one blue (docs/electricity.md)
+  kElectric,
 };
 
 struct RenderOptions {
