@@ -104,7 +104,7 @@ int Run(const RunOptions& o) {
   const int frames = steps / o.every + 1;
   auto add_frame = [&] {
     render::Render(world, frame.rgba);
-    if (!gif->Add(frame))
+    if (!gif->Add(frame, o.every / 60.0))
       throw io::Error(io::Error::Kind::kInput,
                       o.gif + ": the clip is full at frame " + std::to_string(gif->Frames() + 1) +
                           " of " + std::to_string(frames) + " (a clip holds at most " +

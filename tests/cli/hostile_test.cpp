@@ -360,7 +360,7 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
   };
   const std::map<std::string, std::vector<Example>> examples = {
       {"sandfall [play] [SCENE] [--size WxH] [--seed S] [--threads T] [--materials FILE] "
-       "[--record FILE] [--replay FILE] [--rate N] [--stats] [--quit-at-end]",
+       "[--record FILE] [--replay FILE] [--rate N] [--stats] [--quit-at-end] [--mute]",
        {{{}, Want::kNoDisplay},
         {{"play"}, Want::kNoDisplay},
         {{Scene("demo")}, Want::kNoDisplay},
@@ -369,7 +369,7 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
         {{"play", "--size", "64x48", "--seed", "3", "--threads", "2", "--materials", materials,
           "--record", rec, "--rate", "0"},
          Want::kNoDisplay},
-        {{"--size", "64x48", "--threads", "1", "--rate", "240"}, Want::kNoDisplay},
+        {{"--size", "64x48", "--threads", "1", "--rate", "240", "--mute"}, Want::kNoDisplay},
         {{"--replay", replay, "--stats", "--quit-at-end", "--rate", "30"}, Want::kNoDisplay},
         {{"play", "--replay", replay, "--materials", materials, "--stats"}, Want::kNoDisplay}}},
       {"sandfall --help | --version", {{{"--help"}, Want::kOk}, {{"--version"}, Want::kOk}}},
