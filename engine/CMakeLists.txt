@@ -17,6 +17,7 @@ add_library(sandfall_engine
   src/air.cpp
   src/air_pass.cpp
   src/behaviors.cpp
+  src/electricity.cpp
   src/thread_pool.cpp
 )
 target_include_directories(sandfall_engine PUBLIC include PRIVATE src)

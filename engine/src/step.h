@@ -228,6 +228,7 @@ class StepContext {
   // Where a rigid cell stopped being one this step (grid indices), for the rigid bodies to look
   // at before the next (bodies.cpp); null when the world has no bodies.
   std::vector<std::ptrdiff_t>* lost = nullptr;
+  int64_t charges = 0;  // cells that held charge, and sparks made (StepStats::charges)
 
   // -- cells --------------------------------------------------------------------------------
   Cell& At(int x, int y) { return grid.At(x, y); }
@@ -241,6 +242,11 @@ class StepContext {
   /// Starts the update of cell (x, y): keys its random stream.
   void Begin(int x, int y) {
     rng.Reset(step_key_ ^ (static_cast<uint64_t>(y * grid.w + x) * 0xd1b54a32d192ed03ULL));
+  }
+  /// Keys the random stream of what a pulse in cell (x, y) does, apart from its motion's.
+  void BeginCharge(int x, int y) {
+    rng.Reset(step_key_ ^ 0x6a09e667f3bcc909ULL ^
+              (static_cast<uint64_t>(y * grid.w + x) * 0xbf58476d1ce4e5b9ULL));
   }
   /// Keys the random stream of what heat does to cell (x, y), apart from its motion's.
   void BeginHeat(int x, int y) {

@@ -93,6 +93,12 @@ struct Props {
   float fan_speed = 0.0f;       // cells per step
   float hot_pressure = 0.0f;    // air units per step per degree C above the air's
   float blast_pressure = 0.0f;  // air units
+  // Electricity.
+  Chance conducts = kNever;
+  float spark_heat = 0.0f;
+  uint8_t no_spark_from = kEdge;  // kEdge = none: nothing beyond the world sparks
+  uint8_t toggled_by = kEdge;
+  uint8_t toggles_into = 0;
 };
 
 /// One reaction as the step applies it: partner, products and chance.

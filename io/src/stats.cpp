@@ -55,6 +55,15 @@ std::string StatsJson(const World& world) {
   j["air"] = {{"chunks_awake", world.LastStepStats().air_chunks_awake},
               {"max_pressure", pressure},
               {"max_wind", wind}};
+  // Cells carrying a pulse, and cells resting after one (docs/electricity.md).
+  int64_t pulse = 0, resting = 0;
+  for (int y = 0; y < world.Height(); ++y)
+    for (int x = 0; x < world.Width(); ++x) {
+      const Charge q = world.ChargeAt(x, y);
+      pulse += q == Charge::kPulse;
+      resting += q == Charge::kResting;
+    }
+  j["charge"] = {{"pulse", pulse}, {"resting", resting}};
   return j.dump();
 }
 

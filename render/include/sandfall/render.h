@@ -15,6 +15,9 @@ enum class View {
   kMaterials,  ///< the world as it looks: colours, flames, glow and incandescence
   kHeat,       ///< every cell's temperature as a colour (HeatColor), with a legend bar
   kAir,        ///< the air over the dimmed world: pressure as colour (AirColor), wind as lines
+  /// Electricity: the world dimmed, what conducts drawn plain, pulses bright yellow and the
+  /// cells resting after one blue (docs/electricity.md)
+  kElectric,
 };
 
 struct RenderOptions {
