@@ -25,8 +25,8 @@ float Settled(float value, float still) {
 }  // namespace
 
 void Air::Resize(int world_width, int world_height) {
-  w_ = (std::max(world_width, 1) + kAirCellSize - 1) / kAirCellSize;
-  h_ = (std::max(world_height, 1) + kAirCellSize - 1) / kAirCellSize;
+  w_ = (std::max(world_width, 1) + kAirCell - 1) / kAirCell;
+  h_ = (std::max(world_height, 1) + kAirCell - 1) / kAirCell;
   stride_ = w_ + 2;
   cw_ = (w_ + kAirChunkSize - 1) / kAirChunkSize;
   ch_ = (h_ + kAirChunkSize - 1) / kAirChunkSize;

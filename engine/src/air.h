@@ -29,10 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "sandfall/engine.h"
+
 namespace sandfall::detail {
 
-/// World cells along each side of an air cell.
-inline constexpr int kAirCellSize = 4;
 /// Air cells along each side of an air chunk (one world chunk, 64 cells).
 inline constexpr int kAirChunkSize = 16;
 
@@ -50,7 +50,7 @@ inline constexpr float kAirWindSmooth = 0.1f;
 inline constexpr float kAirPressureSmooth = 0.1f;
 /// Air cells a wind of one world cell per step carries pressure and wind per step: a world cell
 /// is a quarter of an air cell.
-inline constexpr float kAirCarry = 1.0f / static_cast<float>(kAirCellSize);
+inline constexpr float kAirCarry = 1.0f / static_cast<float>(kAirCell);
 /// Furthest the wind carries itself in one step, air cells: under one, so a step reads only
 /// neighbouring cells (what sleeping relies on).
 inline constexpr float kAirMaxCarry = 0.5f;

@@ -12,7 +12,7 @@ namespace {
 
 /// A field for a world of (air cells x 4) cells a side.
 Air Field(int air_w, int air_h) {
-  return Air(air_w * kAirCellSize, air_h * kAirCellSize);
+  return Air(air_w * kAirCell, air_h * kAirCell);
 }
 
 /// Blocks the outline of the rectangle (inclusive), one air cell thick.
