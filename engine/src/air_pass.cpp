@@ -127,6 +127,7 @@ void World::Impl::AirPass() {
             // Pressed past what it takes: it breaks, keeping its temperature.
             c.Begin(x, y);
             grid.At(x, y) = c.Fresh(p.breaks_into);
+            if (t.props[p.breaks_into].makes_charge) grid.charged = true;
             grid.moved.origin[grid.Index(x, y)] = 1;
             changed.Add(x, y, x, y);
             broke = true;
@@ -165,8 +166,11 @@ void World::Impl::AirPass() {
           }
         }
       }
-      if (!changed.Empty())
-        MarkOutside(changed.x0, changed.y0, changed.x1, changed.y1, broke, /*and_next=*/true);
+      if (changed.Empty()) continue;
+      // Moving or breaking a cell makes no charge: any there is was counted by the last step,
+      // which then looks for it in this one.
+      if (broke) DirtyAir(changed.x0, changed.y0, changed.x1, changed.y1);
+      MarkCells(changed.x0, changed.y0, changed.x1, changed.y1, /*and_next=*/true);
     }
   }
 }

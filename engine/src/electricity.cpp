@@ -90,8 +90,10 @@ BehaviorProblem CheckElectric(const MaterialDef& m) {
 
 bool UpdateBattery(StepContext& c, int x, int y) {
   // Every step: each conductor beside it takes a pulse as soon as it is ready, a steady current.
+  // It counts as holding charge, so that every step looks for charge (Grid::charged): one that
+  // did not would let a cell it sparks move without its charge in the same step.
   c.BeginCharge(x, y);
-  c.charges += SparkFrom(c, x, y, c.At(x, y).material, false);
+  c.charges += 1 + SparkFrom(c, x, y, c.At(x, y).material, false);
   c.Awake(x, y);
   return true;
 }

@@ -23,6 +23,7 @@ namespace sandfall::detail {
 struct TemperaturePlane {
   using Value = float;
   static constexpr const char* kName = "temperature";
+  static constexpr bool kSparse = false;
   /// Beyond the world's edge (never read as heat: the edge conducts nothing).
   static constexpr Value kBorder = 0.0f;
   /// A new particle's (painted, poured, or loaded from a save without this plane).
@@ -40,6 +41,9 @@ struct TemperaturePlane {
 struct ChargePlane {
   using Value = uint32_t;
   static constexpr const char* kName = "charge";
+  /// Zero in every cell of most worlds: a CellRef holds it only while Grid::charged says a cell
+  /// may hold some, so a world with no electricity does not move it with every particle.
+  static constexpr bool kSparse = true;
   static constexpr Value kBorder = 0;
   static Value Fresh(const Tables&, uint8_t) { return 0; }
   static std::string Invalid(Value v) {
@@ -81,8 +85,8 @@ template <class T>
   }
 }
 
-/// Where one cell is in every array laid out as the grid: its Cell, each plane, and its moved
-/// flag. Cheap to copy, so the row loop keeps one in registers.
+/// Where one cell is in every array laid out as the grid: its Cell, each plane (null for a
+/// sparse plane the world has none of), and its moved flag.
 struct CellRef {
   Cell* cell;
 #define SANDFALL_PLANE_POINTER(Plane, member) Plane::Value* member;
@@ -94,17 +98,19 @@ struct CellRef {
   [[gnu::always_inline]] CellRef operator+(std::ptrdiff_t d) const {
     CellRef r = *this;
     r.cell += d;
-#define SANDFALL_PLANE_ADVANCE(Plane, member) r.member += d;
+#define SANDFALL_PLANE_ADVANCE(Plane, member) \
+  if (!Plane::kSparse || r.member != nullptr) r.member += d;
     SANDFALL_PLANES(SANDFALL_PLANE_ADVANCE)
 #undef SANDFALL_PLANE_ADVANCE
     r.moved += d;
     return r;
   }
-  /// The one move of the step: exchanges this cell with the one `d` cells on, in every plane,
-  /// and flags both as moved.
+  /// The one move of the step: exchanges this cell with the one `d` cells on, in every plane
+  /// it holds (a sparse plane it does not hold is zero in both), and flags both as moved.
   [[gnu::always_inline]] void SwapWith(std::ptrdiff_t d) const {
     std::swap(cell[0], cell[d]);
-#define SANDFALL_PLANE_SWAP(Plane, member) SwapValues(member, member + d);
+#define SANDFALL_PLANE_SWAP(Plane, member) \
+  if (!Plane::kSparse || member != nullptr) SwapValues(member, member + d);
     SANDFALL_PLANES(SANDFALL_PLANE_SWAP)
 #undef SANDFALL_PLANE_SWAP
     moved[0] = moved[d] = 1;

@@ -110,7 +110,7 @@ void World::Impl::StepOnce() {
     stats.cells_visited += s.cells_visited;
     stats.charges += s.charges;
   }
-  electric = stats.charges > 0;
+  grid.charged = stats.charges > 0;
   if (stats.chunks_awake > 64) {
     pool->Run(grid.ch, [&](int cy) { EndStep(cy); });
   } else {

@@ -73,6 +73,11 @@ struct Grid {
   // plane: it is cleared at the end of every step. (Not a bit: stripes updated at once would
   // write to the same cache lines of a bitmap all the time.)
   PlaneStore<uint8_t> moved;
+  // Whether any cell may hold charge in this step, or a battery or spark make some: false only
+  // when the last step found none, made no battery or spark, and nothing changed from outside
+  // since. Without, the sweep does not look for charge and moves carry none (ChargePlane), so a
+  // world with no electricity pays almost nothing for it.
+  bool charged = true;
   int cw = 0, ch = 0;  // chunks across and down
   std::vector<Chunk> chunks;
 
@@ -84,7 +89,8 @@ struct Grid {
   CellRef Ref(std::ptrdiff_t i) const {
     CellRef r;
     r.cell = cells.origin + i;
-#define SANDFALL_PLANE_REF(Plane, member) r.member = member.origin + i;
+#define SANDFALL_PLANE_REF(Plane, member) \
+  r.member = !Plane::kSparse || charged ? member.origin + i : nullptr;
     SANDFALL_PLANES(SANDFALL_PLANE_REF)
 #undef SANDFALL_PLANE_REF
     r.moved = moved.origin + i;
@@ -295,6 +301,7 @@ class StepContext {
       air_dirty[(y >> 6) * grid.cw + (x >> 6)].store(1, std::memory_order_relaxed);
     if (lost != nullptr && tables.props[At(x, y).material].rigid && !tables.props[c.material].rigid)
       lost->push_back(grid.Index(x, y));
+    if (tables.props[c.material].makes_charge) ++charges;  // the next step looks for charge
     At(x, y) = c;
     SetMoved(x, y);
     Changed(x, y, x, y);

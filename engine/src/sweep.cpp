@@ -140,13 +140,17 @@ void World::Impl::UpdateBand(StepContext& c, StepStats& st) {
   for (int y = c.Bounds().y1; y >= c.Bounds().y0; --y) {
     const Rect b = c.Bounds();
     const bool right = rightward[static_cast<size_t>(y)] != 0;
-    if (fast)
-      st.cells_visited += right ? UpdateRow<1>(c, y, b.x0, b.x1) : UpdateRow<-1>(c, y, b.x0, b.x1);
+    if (fast && grid.charged)
+      st.cells_visited +=
+          right ? UpdateRow<1, true>(c, y, b.x0, b.x1) : UpdateRow<-1, true>(c, y, b.x0, b.x1);
+    else if (fast)
+      st.cells_visited +=
+          right ? UpdateRow<1, false>(c, y, b.x0, b.x1) : UpdateRow<-1, false>(c, y, b.x0, b.x1);
     else
       st.cells_visited +=
           right ? UpdateRowByRule<1>(c, y, b.x0, b.x1) : UpdateRowByRule<-1>(c, y, b.x0, b.x1);
   }
-  if (electric) ChargeBand(c);
+  if (grid.charged) ChargeBand(c);
   if (fast)
     HeatBand<true>(c);
   else
@@ -160,14 +164,23 @@ void World::Impl::UpdateBand(StepContext& c, StepStats& st) {
 /// its rule would do them, with the row's changes kept in registers (the rules' dispatch costs
 /// more than these updates): falling with nothing below, sinking into a lighter fluid below,
 /// and resting where it has nothing to do (QuietRest). Everything else goes to UpdateMover or
-/// UpdateCell.
-template <int kDir>
+/// UpdateCell. With kCharged false (Grid::charged), no cell holds charge and the moves here
+/// carry none.
+template <int kDir, bool kCharged>
 int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
   detail::Grid& g = grid;
   const detail::Tables& t = c.tables;
   const std::ptrdiff_t stride = g.stride;
-  // The row in every plane; a cell's own place in them is made only where it moves.
-  const detail::CellRef row = g.Ref(0, y);
+  // The row in every plane but charge; a cell's own place in them is made only where it moves,
+  // and its charge's, if any cell has some, is read from the grid there: one more pointer
+  // held through the loop spilled, and cost every visited cell (`busy` 2 %).
+  detail::CellRef row = g.Ref(0, y);
+  row.charge = nullptr;
+  auto here = [&](int x) __attribute__((always_inline)) {
+    detail::CellRef r = row + x;
+    if constexpr (kCharged) r.charge = g.charge.origin + (r.cell - g.cells.origin);
+    return r;
+  };
   Cell* const cells = row.cell;
   const uint8_t* const moved = row.moved;
   const int reach = c.Reach();
@@ -202,7 +215,7 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
     const detail::Chance* sink = t.sink.data() + m * 256u;
     if (plain && below == 0) {
       const int k =
-          detail::FallInto(row + x, stride, c.fall_distance[p->Speed()], t.props[m].terminal);
+          detail::FallInto(here(x), stride, c.fall_distance[p->Speed()], t.props[m].terminal);
       went_down(p, x, k, m, mover);
     } else if (plain && sink[below] != detail::kNever) {
       // Sinking into the fluid below, as FallDown has it: one cell, with a chance.
@@ -211,7 +224,7 @@ int World::Impl::UpdateRow(StepContext& c, int y, int bx0, int bx1) {
         c.Awake(x, y);
       }
       c.Begin(x, y);
-      if (detail::SinkInto(c.rng, sink[below], row + x, stride))
+      if (detail::SinkInto(c.rng, sink[below], here(x), stride))
         went_down(p, x, 1, m, mover);
       else
         c.Awake(x, y);

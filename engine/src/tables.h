@@ -99,6 +99,7 @@ struct Props {
   uint8_t no_spark_from = kEdge;  // kEdge = none: nothing beyond the world sparks
   uint8_t toggled_by = kEdge;
   uint8_t toggles_into = 0;
+  bool makes_charge = false;  // a battery or a spark: where one is, the step looks for charge
 };
 
 /// One reaction as the step applies it: partner, products and chance.

@@ -60,7 +60,11 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
 /// Marks a box that changed from outside the step (painting), for the next step.
 void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too, bool and_next) {
   if (air_too) DirtyAir(x0, y0, x1, y1);
-  electric = true;  // what changed may hold charge: the next step looks
+  grid.charged = true;  // what changed may hold charge, or make it: the next step looks
+  MarkCells(x0, y0, x1, y1, and_next);
+}
+
+void World::Impl::MarkCells(int x0, int y0, int x1, int y1, bool and_next) {
   const int r = tables().reach;
   x0 = std::max(x0 - r, 0), y0 = std::max(y0 - r, 0);
   x1 = std::min(x1 + r, grid.w - 1), y1 = std::min(y1 + r, grid.h - 1);

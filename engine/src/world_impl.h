@@ -55,10 +55,6 @@ struct World::Impl {
   }
   /// Drops every body (a snapshot replaced the cells): their cells stay, as static cells.
   void ForgetBodies() { bodies.reset(); }
-  // Whether any cell may hold charge: the last step found some, or the world was changed from
-  // outside. Without, the step does not look for charge (a world with no electricity pays
-  // nothing for it).
-  bool electric = true;
 
   /// An empty world of `d`'s size (world.cpp); throws std::invalid_argument.
   explicit Impl(const WorldDef& d);
@@ -84,6 +80,9 @@ struct World::Impl {
   /// step after it too (the air pass moves particles at the start of a step, and a particle it
   /// moved is not updated in that step, so it has to be in the next).
   void MarkOutside(int x0, int y0, int x1, int y1, bool air_too = true, bool and_next = false);
+  /// The chunk marks alone of MarkOutside, for a change that brings no charge and blocks no
+  /// air (the wind moving particles): the next step need not look for charge because of it.
+  void MarkCells(int x0, int y0, int x1, int y1, bool and_next);
 
   // [SECTION] The schedule (schedule.cpp)
   /// One step: both passes of stripes on the threads, then EndStep on every chunk row.
@@ -108,7 +107,7 @@ struct World::Impl {
   /// Updates the band's cells, bottom row first, then their heat.
   void UpdateBand(detail::StepContext& c, StepStats& st);
   /// Updates row y of the band, rightward (kDir 1) or leftward (-1); returns the cells visited.
-  template <int kDir>
+  template <int kDir, bool kCharged>
   int UpdateRow(detail::StepContext& c, int y, int bx0, int bx1);
   /// The same with no fast path: every particle through its rule (WorldDef::fast_paths off).
   template <int kDir>

@@ -310,7 +310,7 @@ struct StepStats {
   int chunks_awake = 0;       ///< chunks that were updated
   int64_t cells_visited = 0;  ///< cells inside the updated rectangles
   int air_chunks_awake = 0;   ///< chunks of the air field that were updated (64x64 cells each)
-  int64_t charges = 0;        ///< cells that held electric charge, and sparks made
+  int64_t charges = 0;        ///< cells that held electric charge (batteries too), and sparks made
 };
 
 /// What a cell's electric charge is doing (docs/electricity.md).
