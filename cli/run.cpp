@@ -1,6 +1,7 @@
 // `sandfall run`: loads a scene, steps it, and writes a render, the scene, and figures.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -99,7 +100,12 @@ int Run(const RunOptions& o) {
                    io::Printable(o.scene).c_str(), static_cast<long long>(dropped));
   }
   World& world = *made;
-  const int steps = o.steps >= 0 ? o.steps : static_cast<int>(player->replay().end);
+  // A replay ends at its step count, counted from the world's own: a save it began from may
+  // already have taken steps.
+  const int steps = o.steps >= 0
+                        ? o.steps
+                        : static_cast<int>(player->replay().end -
+                                           std::min(player->replay().end, world.StepCount()));
   // A clip: a frame every K steps, shown for K/60 s (GIF delays are in 1/100 s).
   std::unique_ptr<io::GifWriter> gif;
   io::Image frame;

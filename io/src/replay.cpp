@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <sstream>
 
 #include "sandfall/io.h"
+#include "sandfall/save.h"
 
 namespace sandfall::io {
 
@@ -141,7 +143,7 @@ bool ReplayEvent::operator==(const ReplayEvent& o) const {
   return step == o.step && type == o.type && material == o.material && x0 == o.x0 && y0 == o.y0 &&
          x1 == o.x1 && y1 == o.y1 && brush.radius == o.brush.radius &&
          brush.square == o.brush.square && brush.density == o.brush.density &&
-         brush.only_over == o.brush.only_over;
+         brush.only_over == o.brush.only_over && wind_x == o.wind_x && wind_y == o.wind_y;
 }
 
 namespace {
@@ -156,7 +158,28 @@ struct Kind {
 constexpr Kind kKinds[] = {{ReplayEvent::Type::kBegin, "begin"}, {ReplayEvent::Type::kLine, "line"},
                            {ReplayEvent::Type::kRect, "rect"},   {ReplayEvent::Type::kFill, "fill"},
                            {ReplayEvent::Type::kClear, "clear"}, {ReplayEvent::Type::kUndo, "undo"},
-                           {ReplayEvent::Type::kRedo, "redo"}};
+                           {ReplayEvent::Type::kRedo, "redo"},   {ReplayEvent::Type::kBlow, "blow"},
+                           {ReplayEvent::Type::kSpark, "spark"}};
+
+/// Whether `w` is a plain decimal: digits with at most one point, and with `sign`, a leading
+/// minus allowed (no plus, exponent or hex).
+bool PlainDecimal(const std::string& w, bool sign) {
+  const size_t from = sign && !w.empty() && w[0] == '-' ? 1 : 0;
+  const std::string_view digits = std::string_view(w).substr(from);
+  return !digits.empty() && digits != "." && std::all_of(digits.begin(), digits.end(), [](char ch) {
+    return (ch >= '0' && ch <= '9') || ch == '.';
+  }) && std::count(digits.begin(), digits.end(), '.') <= 1;
+}
+
+/// The shortest plain decimal that reads back as exactly `v` (a wind, written for replays).
+std::string ExactDecimal(float v) {
+  char buf[96];
+  for (int digits = 0; digits <= 60; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*f", digits, static_cast<double>(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return std::string(buf[0] == '-' && std::strtof(buf, nullptr) == 0.0f ? buf + 1 : buf);
+}
 
 class LineReader {
  public:
@@ -204,13 +227,22 @@ class LineReader {
     // Plain decimals only (digits with at most one point: no sign, exponent or hex), checked
     // here, then read by strtof in the C locale the program runs in. (Not from_chars: the
     // libc++ of the web build has no floating-point from_chars.)
-    const bool plain = !w.empty() && w != "." && std::all_of(w.begin(), w.end(), [](char ch) {
-      return (ch >= '0' && ch <= '9') || ch == '.';
-    }) && std::count(w.begin(), w.end(), '.') <= 1;
-    const float v = plain ? std::strtof(w.c_str(), nullptr) : -1.0f;
+    const float v = PlainDecimal(w, false) ? std::strtof(w.c_str(), nullptr) : -1.0f;
     if (!(v >= 0.0f && v <= 1.0f))
       Fail(std::string(what) + " \"" + w + "\" must be a number from 0 to 1");
     return v;
+  }
+  /// A wind, cells per step: a plain decimal that may be negative, within +-kMaxReplayWind.
+  float Wind(size_t i, const char* what) const {
+    const std::string& w = Word(i);
+    const float v = PlainDecimal(w, true) ? std::strtof(w.c_str(), nullptr) : 2 * kMaxReplayWind;
+    if (!(v >= -kMaxReplayWind && v <= kMaxReplayWind))
+      Fail(std::string(what) + " \"" + w + "\" must be a number from -16 to 16 (cells per step)");
+    return v;
+  }
+  bool Square(size_t i) const {
+    if (Word(i) != "round" && Word(i) != "square") Fail("the shape must be round or square");
+    return Word(i) == "square";
   }
   int Material(size_t i) const {
     const int id = t_.Find(Word(i));
@@ -296,9 +328,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
           coords(3, e.x0, e.y0);
           coords(5, e.x1, e.y1);
           e.brush.radius = static_cast<int>(in.Int(7, 0, kMaxRadius, "radius"));
-          if (in.Word(8) != "round" && in.Word(8) != "square")
-            in.Fail("the shape must be round or square");
-          e.brush.square = in.Word(8) == "square";
+          e.brush.square = in.Square(8);
           e.brush.density = in.Unit(9, "density");
           e.brush.only_over = in.Over(10);
           in.End(11);
@@ -315,6 +345,21 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
           e.material = in.Material(2);
           coords(3, e.x0, e.y0);
           in.End(5);
+          break;
+        case ReplayEvent::Type::kBlow:
+          coords(2, e.x0, e.y0);
+          coords(4, e.x1, e.y1);
+          e.wind_x = in.Wind(6, "wind_x");
+          e.wind_y = in.Wind(7, "wind_y");
+          e.brush.radius = static_cast<int>(in.Int(8, 0, kMaxRadius, "radius"));
+          in.End(9);
+          break;
+        case ReplayEvent::Type::kSpark:
+          coords(2, e.x0, e.y0);
+          coords(4, e.x1, e.y1);
+          e.brush.radius = static_cast<int>(in.Int(6, 0, kMaxRadius, "radius"));
+          e.brush.square = in.Square(7);
+          in.End(8);
           break;
         default:
           in.End(2);
@@ -356,6 +401,14 @@ std::string FormatReplay(const Replay& r, const MaterialTable& table) {
       case ReplayEvent::Type::kFill:
         out << " " << table.Def(e.material).name << " " << e.x0 << " " << e.y0;
         break;
+      case ReplayEvent::Type::kBlow:
+        out << " " << e.x0 << " " << e.y0 << " " << e.x1 << " " << e.y1 << " "
+            << ExactDecimal(e.wind_x) << " " << ExactDecimal(e.wind_y) << " " << e.brush.radius;
+        break;
+      case ReplayEvent::Type::kSpark:
+        out << " " << e.x0 << " " << e.y0 << " " << e.x1 << " " << e.y1 << " " << e.brush.radius
+            << " " << (e.brush.square ? "square" : "round");
+        break;
       default:
         break;
     }
@@ -375,6 +428,47 @@ void SaveReplay(const std::string& path, const Replay& replay, const MaterialTab
   const std::string text = FormatReplay(replay, table);
   WriteFileAtomic(path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
+
+namespace {
+
+/// Sparks along a stroke: dabs of the brush from (x0, y0) to (x1, y1), half a radius apart,
+/// so that the band the brush sweeps is covered.
+void SparkAlong(World& world, const ReplayEvent& e) {
+  const int64_t dx = int64_t{e.x1} - e.x0, dy = int64_t{e.y1} - e.y0;
+  const int64_t gap = std::max(1, e.brush.radius / 2);
+  const int64_t dabs = (std::max(std::abs(dx), std::abs(dy)) + gap - 1) / gap;
+  for (int64_t i = 0; i <= dabs; ++i) {
+    const int64_t x = dabs == 0 ? e.x0 : e.x0 + (dx * i + (dx >= 0 ? dabs : -dabs) / 2) / dabs;
+    const int64_t y = dabs == 0 ? e.y0 : e.y0 + (dy * i + (dy >= 0 ? dabs : -dabs) / 2) / dabs;
+    world.Spark(static_cast<int>(x), static_cast<int>(y), e.brush);
+  }
+}
+
+/// Blows the event's wind into each air cell whose middle lies within its radius (and half an
+/// air cell) of the stroke, once: a long fast drag gives no more wind to a place than a short one.
+void BlowAlong(World& world, const ReplayEvent& e) {
+  const int64_t r = e.brush.radius;
+  const int64_t x0 = std::max<int64_t>(0, std::min(e.x0, e.x1) - r);
+  const int64_t x1 = std::min<int64_t>(world.Width() - 1, std::max(e.x0, e.x1) + r);
+  const int64_t y0 = std::max<int64_t>(0, std::min(e.y0, e.y1) - r);
+  const int64_t y1 = std::min<int64_t>(world.Height() - 1, std::max(e.y0, e.y1) + r);
+  if (x1 < x0 || y1 < y0) return;
+  const double ax = e.x0 + 0.5, ay = e.y0 + 0.5;  // cells' middles
+  const double sx = static_cast<double>(e.x1) - e.x0, sy = static_cast<double>(e.y1) - e.y0;
+  const double length2 = sx * sx + sy * sy;
+  const double reach = static_cast<double>(r) + kAirCell / 2.0;
+  for (int64_t cy = y0 / kAirCell * kAirCell; cy <= y1; cy += kAirCell)
+    for (int64_t cx = x0 / kAirCell * kAirCell; cx <= x1; cx += kAirCell) {
+      const double px = static_cast<double>(cx) + kAirCell / 2.0 - ax;
+      const double py = static_cast<double>(cy) + kAirCell / 2.0 - ay;
+      const double t = length2 > 0 ? std::clamp((px * sx + py * sy) / length2, 0.0, 1.0) : 0.0;
+      const double ex = px - t * sx, ey = py - t * sy;
+      if (ex * ex + ey * ey > reach * reach) continue;
+      world.Blow(static_cast<int>(cx), static_cast<int>(cy), e.wind_x, e.wind_y, 0);
+    }
+}
+
+}  // namespace
 
 void Apply(World& world, History& history, const ReplayEvent& e) {
   switch (e.type) {
@@ -401,6 +495,12 @@ void Apply(World& world, History& history, const ReplayEvent& e) {
       break;
     case ReplayEvent::Type::kRedo:
       history.Redo(world);
+      break;
+    case ReplayEvent::Type::kBlow:
+      BlowAlong(world, e);
+      break;
+    case ReplayEvent::Type::kSpark:
+      SparkAlong(world, e);
       break;
   }
 }
@@ -434,6 +534,22 @@ uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
       const int64_t x0 = std::min(e.x0, e.x1) - r, x1 = std::max(e.x0, e.x1) + r;
       const int64_t y0 = std::min(e.y0, e.y1) - r, y1 = std::max(e.y0, e.y1) + r;
       return std::min(swept, clipped(x0, y0, x1, y1)) + static_cast<uint64_t>(height);
+    }
+    case ReplayEvent::Type::kBlow: {
+      // One look at each air cell of the box around the stroke.
+      const int64_t r = e.brush.radius;
+      const uint64_t box = clipped(std::min(e.x0, e.x1) - r, std::min(e.y0, e.y1) - r,
+                                   std::max(e.x0, e.x1) + r, std::max(e.y0, e.y1) + r);
+      return box / (kAirCell * kAirCell) + 1;
+    }
+    case ReplayEvent::Type::kSpark: {
+      // Dabs half a radius apart, each at most its square (or the part of the world near it).
+      const int64_t r = e.brush.radius, side = 2 * r + 1, gap = std::max<int64_t>(1, r / 2);
+      const int64_t dx = std::abs(int64_t{e.x1} - e.x0), dy = std::abs(int64_t{e.y1} - e.y0);
+      const uint64_t dabs = static_cast<uint64_t>((std::max(dx, dy) + gap - 1) / gap + 1);
+      const uint64_t box = clipped(std::min(e.x0, e.x1) - r, std::min(e.y0, e.y1) - r,
+                                   std::max(e.x0, e.x1) + r, std::max(e.y0, e.y1) + r);
+      return dabs * std::min(static_cast<uint64_t>(side * side), box) + dabs;
     }
     case ReplayEvent::Type::kRect:
       return cells + clipped(std::min(e.x0, e.x1), std::min(e.y0, e.y1), std::max(e.x0, e.x1),
@@ -475,7 +591,7 @@ World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef
   }
   World world = [&] {
     try {
-      return LoadScene(path, def);
+      return LoadAny(path, def);  // a scene PNG, or a save the window began from
     } catch (const Error& e) {
       throw Error(e.kind,
                   replay_path + ":" + std::to_string(replay.scene_line) + ": scene: " + e.what());

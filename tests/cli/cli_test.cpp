@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -688,6 +689,36 @@ TEST(CliClips, ReplayRunsToItsEndAndNamesBadLines) {
       << Slurp(err);
   std::remove(replay.c_str());
   std::remove(err.c_str());
+}
+
+TEST(CliClips, AReplayBegunFromASaveEndsAtItsStepAndBlowsAndSparksAsRecorded) {
+  // The window records a world opened from a save by naming the save; the save has already
+  // taken 30 steps, so the replay's end (step 90) is 60 steps on, as in the window.
+  const std::string dir = "/tmp/sandfall_cli_save_replay";
+  std::filesystem::create_directories(dir);
+  const std::string save = dir + "/start.sand", replay = dir + "/r.replay";
+  const std::string bin = std::string(SANDFALL_BINARY);
+  ASSERT_EQ(std::system((bin + " run " + SANDFALL_SOURCE_DIR +
+                         "/scenes/electric.png --steps 30 --save " + save + " >/dev/null")
+                            .c_str()),
+            0);
+  {
+    std::ofstream out(replay);
+    out << "sandfall-replay 1\nscene start.sand\nseed 1\n40 begin\n"
+           "40 blow 20 20 60 20 1.5 -0.25 12\n50 begin\n50 spark 10 10 30 10 3 square\nend 90\n";
+  }
+  auto stats = [](const std::string& cmd) {
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[8192] = {};
+    const size_t n = p ? fread(buf, 1, sizeof buf - 1, p) : 0;
+    if (p) pclose(p);
+    return std::string(buf, n);
+  };
+  const std::string once = stats(bin + " run --replay " + replay + " --stats");
+  EXPECT_NE(once.find("\"steps\":90,"), std::string::npos) << once;
+  EXPECT_EQ(stats(bin + " run --replay " + replay + " --stats --threads 3"), once)
+      << "the same world on any thread count";
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CliPlay, WithoutADisplayItSaysSoInOneLine) {

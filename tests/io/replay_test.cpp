@@ -297,3 +297,94 @@ TEST(Replay, AMissingSceneNamesTheReplayAndItsLine) {
 }
 
 }  // namespace sandfall::test
+
+namespace sandfall::test {
+
+TEST(Replay, BlowAndSparkEventsFormatAndParseBackExactly) {
+  io::Replay r;
+  r.width = 120, r.height = 80, r.end = 40;
+  io::ReplayEvent blow = Of(3, io::ReplayEvent::Type::kBlow);
+  blow.x0 = 10, blow.y0 = 20, blow.x1 = -4, blow.y1 = 30, blow.brush.radius = 12;
+  blow.wind_x = -1.0f / 3.0f, blow.wind_y = 0.1f;  // no short decimal is exactly either
+  io::ReplayEvent spark = Of(9, io::ReplayEvent::Type::kSpark);
+  spark.x0 = 50, spark.y0 = 60, spark.x1 = 70, spark.y1 = 60, spark.brush.radius = 2;
+  spark.brush.square = true;
+  r.events = {Of(3, io::ReplayEvent::Type::kBegin), blow, Of(9, io::ReplayEvent::Type::kBegin),
+              spark};
+  const std::string text = io::FormatReplay(r, *Materials());
+  EXPECT_NE(text.find("\n3 blow 10 20 -4 30 -0.333"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n9 spark 50 60 70 60 2 square\n"), std::string::npos) << text;
+  const io::Replay back = io::ParseReplay(text, "r.replay", *Materials());
+  ASSERT_EQ(back.events.size(), r.events.size());
+  for (size_t i = 0; i < r.events.size(); ++i) EXPECT_TRUE(back.events[i] == r.events[i]) << i;
+  EXPECT_EQ(back.events[1].wind_x, -1.0f / 3.0f) << "the very same float";
+}
+
+TEST(Replay, BadBlowAndSparkFieldsNameTheLineAndTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"0 blow 1 1 2 2 1 0 3 4\n", "r.replay:2: unexpected \"4\" at the end of the line"},
+      {"0 blow 1 1 2 2 1 0\n", "r.replay:2: the line ends too soon"},
+      {"0 blow 1 1 2 2 17 0 3\n", "r.replay:2: wind_x \"17\" must be a number from -16 to 16"},
+      {"0 blow 1 1 2 2 0 -16.5 3\n", "r.replay:2: wind_y \"-16.5\" must be a number from -16"},
+      {"0 blow 1 1 2 2 1e1 0 3\n", "r.replay:2: wind_x \"1e1\" must be a number"},
+      {"0 blow 1 1 2 2 +1 0 3\n", "r.replay:2: wind_x \"+1\" must be a number"},
+      {"0 blow 1 1 2 2 nan 0 3\n", "r.replay:2: wind_x \"nan\" must be a number"},
+      {"0 blow 1 1 2 2 1 0 1025\n", "r.replay:2: radius 1025 is out of range"},
+      {"0 blow 1 1 200000 2 1 0 3\n", "r.replay:2: x 200000 is out of range"},
+      {"0 spark 1 1 2 2 3 oval\n", "r.replay:2: the shape must be round or square"},
+      {"0 spark 1 1 2 2 -3 round\n", "r.replay:2: radius -3 is out of range"},
+      {"0 spark sand 1 1 2 2 3 round\n", "r.replay:2: x \"sand\" is not a whole number"},
+  };
+  for (const auto& [body, message] : cases) {
+    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body + "end 1\n");
+    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
+  }
+  EXPECT_EQ(ParseError("sandfall-replay 1\n0 blow 1 1 2 2 -16 16 0\n0 spark 1 1 1 1 0 round\n"
+                       "end 1\n"),
+            "")
+      << "the limits themselves are allowed";
+}
+
+TEST(Replay, ABlowMovesTheAirAlongItsStrokeAndNotPastItsRadius) {
+  World w = Empty(200, 100);
+  io::History h;
+  io::ReplayEvent blow = Of(0, io::ReplayEvent::Type::kBlow);
+  blow.x0 = 40, blow.y0 = 50, blow.x1 = 160, blow.y1 = 50, blow.brush.radius = 8;
+  blow.wind_x = 2.0f;
+  io::Apply(w, h, blow);
+  for (int x : {40, 100, 160}) EXPECT_GT(w.AirAt(x, 50).wind_x, 0.5f) << "along it, at " << x;
+  EXPECT_EQ(w.AirAt(100, 80).wind_x, 0.0f) << "30 cells off the stroke: still";
+  EXPECT_EQ(w.AirAt(10, 50).wind_x, 0.0f) << "30 cells before its start: still";
+  World walled = Empty(200, 100);
+  Fill(walled, 96, 40, 104, 60, "wall");
+  walled.Step();  // the air learns of the wall as it steps
+  io::Apply(walled, h, blow);
+  EXPECT_EQ(walled.AirAt(100, 50).wind_x, 0.0f) << "a wall takes no wind";
+  EXPECT_GT(walled.AirAt(140, 50).wind_x, 0.5f);
+}
+
+TEST(Replay, ASparkEventSendsOnePulseDownAWire) {
+  World w = Empty(120, 20);
+  Fill(w, 0, 10, 119, 10, "copper");
+  io::History h;
+  io::ReplayEvent spark = Of(0, io::ReplayEvent::Type::kSpark);
+  spark.x0 = 0, spark.y0 = 10, spark.x1 = 3, spark.y1 = 10, spark.brush.radius = 0;
+  io::Apply(w, h, spark);
+  w.Step(60);
+  EXPECT_EQ(w.ChargeAt(60, 10), Charge::kPulse) << "the pulse, one cell a step";
+  EXPECT_EQ(w.ChargeAt(2, 10), Charge::kNone) << "nothing follows it";
+  EXPECT_EQ(w.ChargeAt(30, 10), Charge::kNone);
+}
+
+TEST(Replay, BlowAndSparkWorkIsBoundedByTheWorld) {
+  io::ReplayEvent blow = Of(0, io::ReplayEvent::Type::kBlow);
+  blow.x0 = -100000, blow.y0 = -100000, blow.x1 = 100000, blow.y1 = 100000;
+  blow.brush.radius = 1024;
+  EXPECT_LE(io::ReplayWork(blow, 100, 100), uint64_t{100 * 100 / 16 + 1}) << "its air cells";
+  io::ReplayEvent spark = Of(0, io::ReplayEvent::Type::kSpark);
+  spark.x0 = 0, spark.y0 = 0, spark.x1 = 8191, spark.y1 = 0, spark.brush.radius = 2;
+  EXPECT_LE(io::ReplayWork(spark, 8192, 8192), uint64_t{8192 * 26}) << "dabs of 5x5";
+  EXPECT_GT(io::ReplayWork(spark, 8192, 8192), uint64_t{8192});
+}
+
+}  // namespace sandfall::test

@@ -38,14 +38,17 @@ class History {
 
 /// One thing the player did to the world, at a step.
 struct ReplayEvent {
-  /// kBegin starts an undoable stroke of kLine events; kRect, kFill and kClear are undoable
-  /// on their own.
-  enum class Type { kBegin, kLine, kRect, kFill, kClear, kUndo, kRedo };
+  /// kBegin starts an undoable stroke of kLine (or kBlow, kSpark) events; kRect, kFill and
+  /// kClear are undoable on their own. kBlow blows a wind into the air along a stroke (the wind
+  /// brush), kSpark sparks the conductors under the brush along one (the spark brush).
+  enum class Type { kBegin, kLine, kRect, kFill, kClear, kUndo, kRedo, kBlow, kSpark };
   uint64_t step = 0;  ///< done after this many steps, before the next
   Type type = Type::kLine;
   int material = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< cells: a stroke's ends, a rectangle's corners
-  Brush brush;
+  Brush brush;  ///< a kLine's, kRect's (density, only_over), kSpark's (radius, square), kBlow's
+                ///< radius
+  float wind_x = 0, wind_y = 0;  ///< a kBlow's wind: cells per step, rightward and downward
   int line = 0;  ///< where it stands in its replay file, for messages (not compared)
   bool operator==(const ReplayEvent&) const;
 };
@@ -66,6 +69,8 @@ inline constexpr uint64_t kMaxSteps = 100000000;
 /// The most work a replay may ask for: cells painted, filled, cleared, and kept or put back by
 /// undo, summed over its events (about a minute of work; 128 undo steps of an 8192x8192 world).
 inline constexpr uint64_t kMaxReplayWork = uint64_t{1} << 33;
+/// The strongest wind a `blow` event may name, cells per step each way (the air holds no more).
+inline constexpr float kMaxReplayWind = 16.0f;
 
 /// Parses a replay; errors name `name`, the line and what is wrong.
 Replay ParseReplay(std::string_view text, const std::string& name, const MaterialTable& table);
@@ -99,9 +104,10 @@ uint64_t ReplayWork(const ReplayEvent& event, int width, int height);
 /// for more than kMaxReplayWork.
 void CheckReplayWork(const Replay& replay, int width, int height, const std::string& name);
 
-/// The world a replay begins from: its scene (a path relative to the replay's folder if it is
-/// not found as given) or an empty world of its size, with its seed. Errors name the replay's
-/// file and line; a replay that asks for too much work in that world is refused.
+/// The world a replay begins from: its scene (a PNG or a .sand save; a path relative to the
+/// replay's folder if it is not found as given) or an empty world of its size, with its seed.
+/// Errors name the replay's file and line; a replay that asks for too much work in that world is
+/// refused.
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def);
 
 }  // namespace sandfall::io
