@@ -105,19 +105,30 @@ struct Pointer {
   int last_x = 0, last_y = 0;    // cell of the previous frame's stroke point
   int start_x = 0, start_y = 0;  // where a line or rectangle began
   Tool tool = Tool::kBrush;      // the tool of the current drag
+  double blown_at = 0;           // when the wind brush last blew, seconds (for the drag's speed)
   bool panning = false;
   int pan_mx = 0, pan_my = 0;
 };
 
-void PressCanvas(Game& g, Pointer& p, int x, int y, bool erase, bool shift) {
+void PressCanvas(Game& g, Pointer& p, int x, int y, bool erase, bool shift, double now) {
   p.down = true;
   p.erase = erase;
   p.start_x = p.last_x = x, p.start_y = p.last_y = y;
   p.tool = shift ? Tool::kLine : g.tool;
+  // The right button erases with the brush whatever blows or sparks.
+  if (erase && (p.tool == Tool::kWind || p.tool == Tool::kSpark)) p.tool = Tool::kBrush;
   switch (p.tool) {
     case Tool::kBrush:
       g.BeginStroke();
       g.StrokeTo(x, y, x, y, erase);
+      break;
+    case Tool::kWind:
+      g.BeginStroke();  // it blows once the mouse moves: a wind needs a way to blow
+      p.blown_at = now;
+      break;
+    case Tool::kSpark:
+      g.BeginStroke();
+      g.SparkAlong(x, y, x, y);
       break;
     case Tool::kFill:
       g.FloodFill(x, y, erase);
@@ -160,7 +171,10 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
       if (ctrl) g.Redo();
       break;
     case SDLK_s:
-      if (ctrl) panels.Ask(Dialog::kSave, g);
+      if (ctrl)
+        panels.Ask(Dialog::kSave, g);
+      else
+        g.tool = Tool::kSpark;
       break;
     case SDLK_o:
       if (ctrl) panels.Ask(Dialog::kOpen, g);
@@ -171,8 +185,28 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
     case SDLK_q:
       if (ctrl) quit = true;
       break;
-    case SDLK_e:
+    case SDLK_i:
       if (!ctrl) g.Pick(cursor.cx, cursor.cy);
+      break;
+    case SDLK_e:
+      if (!ctrl) {
+        v.Toggle(Look::kElectric);
+        g.Say(v.look == Look::kElectric ? "electric view: pulses yellow, cells resting after one "
+                                          "blue, what conducts at half its colour"
+                                        : "materials view");
+      }
+      break;
+    case SDLK_v:
+      if (!ctrl) {
+        v.Toggle(Look::kAir);
+        g.Say(v.look == Look::kAir ? "air view: pressure red above the open air's, blue below "
+                                     "(full at 20 air units); the wind as white lines"
+                                   : "materials view",
+              8.0);
+      }
+      break;
+    case SDLK_w:
+      if (!ctrl) g.tool = Tool::kWind;
       break;
     case SDLK_m:
       if (!ctrl) {
@@ -203,8 +237,9 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
       break;
     case SDLK_h:
       if (!ctrl) {
-        v.heat = !v.heat;
-        g.Say(v.heat ? "heat view: " + render::HeatLegendText() : "materials view", 8.0);
+        v.Toggle(Look::kHeat);
+        g.Say(v.look == Look::kHeat ? "heat view: " + render::HeatLegendText() : "materials view",
+              8.0);
       }
       break;
     case SDLK_LEFTBRACKET:
@@ -446,7 +481,8 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           int x, y;
           view.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
           const bool shift = (SDL_GetModState() & KMOD_SHIFT) != 0;
-          PressCanvas(game, pointer, x, y, ev.button.button == SDL_BUTTON_RIGHT, shift);
+          PressCanvas(game, pointer, x, y, ev.button.button == SDL_BUTTON_RIGHT, shift,
+                      seconds(Clock::now()));
           break;
         }
         case SDL_MOUSEBUTTONUP: {
@@ -466,12 +502,16 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
             view.fit = false;
             pointer.pan_mx = ev.motion.x, pointer.pan_my = ev.motion.y;
             view.Layout(view.canvas, game.world->Width(), game.world->Height());
-          } else if (pointer.down && pointer.tool == Tool::kBrush) {
+          } else if (pointer.down &&
+                     (pointer.tool == Tool::kBrush || pointer.tool == Tool::kSpark)) {
             // Every motion event extends the stroke: a fast drag is a continuous line.
             int x, y;
             view.CellAt(static_cast<float>(ev.motion.x), static_cast<float>(ev.motion.y), x, y);
             if (x != pointer.last_x || y != pointer.last_y) {
-              game.StrokeTo(pointer.last_x, pointer.last_y, x, y, pointer.erase);
+              if (pointer.tool == Tool::kSpark)
+                game.SparkAlong(pointer.last_x, pointer.last_y, x, y);
+              else
+                game.StrokeTo(pointer.last_x, pointer.last_y, x, y, pointer.erase);
               pointer.last_x = x, pointer.last_y = y;
             }
           }
@@ -495,6 +535,21 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           break;
         default:
           break;
+      }
+    }
+    // The wind brush blows once a frame along the way the mouse went since the last, as fast
+    // as it went: the events of one frame would each be too short a move to time.
+    if (pointer.down && pointer.tool == Tool::kWind) {
+      int mx, my, x, y;
+      SDL_GetMouseState(&mx, &my);
+      view.CellAt(static_cast<float>(mx), static_cast<float>(my), x, y);
+      if (x != pointer.last_x || y != pointer.last_y) {
+        const double t = seconds(Clock::now());
+        float wind_x, wind_y;
+        WindOfDrag(static_cast<float>(x - pointer.last_x), static_cast<float>(y - pointer.last_y),
+                   t - pointer.blown_at, wind_x, wind_y);
+        game.Blow(pointer.last_x, pointer.last_y, x, y, wind_x, wind_y);
+        pointer.last_x = x, pointer.last_y = y, pointer.blown_at = t;
       }
     }
     if (pixels.width != game.world->Width() || pixels.height != game.world->Height()) {
@@ -555,7 +610,19 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
     // Draw the world through the shared renderer.
     const auto r0 = Clock::now();
     render::RenderOptions look;
-    if (view.heat) look.view = render::View::kHeat;
+    switch (view.look) {
+      case Look::kHeat:
+        look.view = render::View::kHeat;
+        break;
+      case Look::kAir:
+        look.view = render::View::kAir;
+        break;
+      case Look::kElectric:
+        look.view = render::View::kElectric;
+        break;
+      case Look::kMaterials:
+        break;
+    }
     render::Render(*game.world, pixels.rgba, look);
     take(parts.render);
     SDL_UpdateTexture(texture, nullptr, pixels.rgba.data(), pixels.width * 4);

@@ -3,6 +3,8 @@
 #include "game.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "sandfall/io.h"
 #include "sandfall/save.h"
@@ -19,8 +21,54 @@ const char* ToolName(Tool t) {
       return "rect";
     case Tool::kFill:
       return "fill";
+    case Tool::kWind:
+      return "wind";
+    case Tool::kSpark:
+      return "spark";
   }
   return "brush";
+}
+
+void WindOfDrag(float dx, float dy, double seconds, float& wind_x, float& wind_y) {
+  // At least one step's time: a drag the clock did not see take time is a quick one, not an
+  // infinitely fast one.
+  const float steps = static_cast<float>(std::max(seconds * 60.0, 1.0));
+  wind_x = dx / steps * kWindPerDrag, wind_y = dy / steps * kWindPerDrag;
+  const float speed = std::hypot(wind_x, wind_y);
+  if (speed > kMaxBrushWind) wind_x *= kMaxBrushWind / speed, wind_y *= kMaxBrushWind / speed;
+}
+
+std::string ChargeText(const World& world, int x, int y) {
+  if (!world.Inside(x, y) || world.Materials().Def(world.At(x, y).material).conducts <= 0.0f)
+    return "";
+  switch (world.ChargeAt(x, y)) {
+    case Charge::kPulse:
+      return "pulse";
+    case Charge::kResting:
+      return "resting";
+    case Charge::kNone:
+      break;
+  }
+  return "no charge";
+}
+
+std::string AirText(const World& world, int x, int y) {
+  if (!world.Inside(x, y)) return "";
+  const AirSample a = world.AirAt(x, y);
+  if (a.blocked) return "no air (a solid)";
+  char buf[96];
+  const float speed = std::hypot(a.wind_x, a.wind_y);
+  std::snprintf(buf, sizeof buf, "pressure %+.1f, wind %.2f", static_cast<double>(a.pressure),
+                static_cast<double>(speed));
+  std::string text = buf;
+  if (speed < 0.005f) return text;
+  // The way it blows, in the eight directions a player names; y grows downward.
+  const bool right = a.wind_x > 0.38f * speed, left = a.wind_x < -0.38f * speed;
+  const bool down = a.wind_y > 0.38f * speed, up = a.wind_y < -0.38f * speed;
+  std::string way = right ? "right" : left ? "left" : "";
+  const char* vertical = down ? "down" : up ? "up" : "";
+  if (*vertical) way += way.empty() ? vertical : std::string(" and ") + vertical;
+  return text + " " + way;
 }
 
 const char* StateName(Kind kind) {
@@ -184,7 +232,7 @@ void Game::SelectSlot(int slot) {
 }
 
 void Game::Pick(int x, int y) {
-  if (!world->Inside(x, y)) return Say("the eyedropper (e) takes the material under the mouse");
+  if (!world->Inside(x, y)) return Say("the eyedropper (i) takes the material under the mouse");
   const int id = world->At(x, y).material;
   if (id == 0) return Say("nothing to pick up here: it is empty");
   Select(id);
@@ -203,7 +251,9 @@ void Game::Apply(const io::ReplayEvent& e) {
     step_shift = static_cast<int64_t>(world->StepCount()) - static_cast<int64_t>(step);
   };
   switch (e.type) {
-    case io::ReplayEvent::Type::kLine:
+    case io::ReplayEvent::Type::kLine:  // parts of a stroke: its begin took the snapshot
+    case io::ReplayEvent::Type::kBlow:
+    case io::ReplayEvent::Type::kSpark:
       break;
     case io::ReplayEvent::Type::kUndo:
       if (undo_after < undo_before && !undo_steps_.empty()) {
@@ -264,6 +314,25 @@ void Game::Rect(int x0, int y0, int x1, int y1, bool erase) {
 
 void Game::FloodFill(int x, int y, bool erase) {
   Edit(io::ReplayEvent::Type::kFill, erase, x, y);
+}
+
+void Game::Blow(int x0, int y0, int x1, int y1, float wind_x, float wind_y) {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kBlow;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.wind_x = std::clamp(wind_x, -io::kMaxReplayWind, io::kMaxReplayWind);
+  e.wind_y = std::clamp(wind_y, -io::kMaxReplayWind, io::kMaxReplayWind);
+  e.brush.radius = brush.radius;
+  Record(e);
+}
+
+void Game::SparkAlong(int x0, int y0, int x1, int y1) {
+  io::ReplayEvent e;
+  e.type = io::ReplayEvent::Type::kSpark;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.brush.radius = brush.radius;
+  e.brush.square = brush.square;
+  Record(e);
 }
 
 void Game::Clear() {

@@ -14,8 +14,23 @@
 
 namespace sandfall::app {
 
-enum class Tool { kBrush, kLine, kRect, kFill };
+enum class Tool { kBrush, kLine, kRect, kFill, kWind, kSpark };
 const char* ToolName(Tool t);
+
+/// The wind brush blows this many cells per step for each cell a step the mouse is dragged.
+inline constexpr float kWindPerDrag = 0.5f;
+/// The strongest wind the wind brush blows, cells per step (a fan blows 2).
+inline constexpr float kMaxBrushWind = 4.0f;
+/// The wind of a drag of (dx, dy) cells in `seconds` of the player's time: its direction, and its
+/// speed (at 60 steps a second) times kWindPerDrag, at most kMaxBrushWind.
+void WindOfDrag(float dx, float dy, double seconds, float& wind_x, float& wind_y);
+
+/// What a conducting cell's charge is doing, in words for the HUD: "pulse", "resting" or
+/// "no charge"; "" for a cell that does not conduct.
+std::string ChargeText(const World& world, int x, int y);
+/// The air over a cell in words for the HUD: its pressure, and its wind's speed and way
+/// ("pressure +3.2, wind 1.40 right and up"), or that a wall there holds none.
+std::string AirText(const World& world, int x, int y);
 
 /// What painting may paint over.
 enum class Over { kAnything, kEmpty, kMaterial };
@@ -116,6 +131,11 @@ struct Game {
   void StrokeTo(int x0, int y0, int x1, int y1, bool erase);
   void Rect(int x0, int y0, int x1, int y1, bool erase);
   void FloodFill(int x, int y, bool erase);
+  /// The wind brush: blows (wind_x, wind_y) cells per step along the stroke (x0, y0)-(x1, y1),
+  /// as far as the brush's radius reaches; part of the stroke BeginStroke started.
+  void Blow(int x0, int y0, int x1, int y1, float wind_x, float wind_y);
+  /// The spark brush: sparks the conductors under the brush along a stroke, once each.
+  void SparkAlong(int x0, int y0, int x1, int y1);
   void Clear();
   void Undo();
   void Redo();

@@ -81,10 +81,12 @@ constexpr Key kKeys[] = {
     {"right drag", "erase"},
     {"shift + drag", "a straight line"},
     {"B / L / R / F", "brush, line, rectangle, flood fill"},
+    {"W", "wind brush: drag to blow the air the way and as fast as the mouse goes"},
+    {"S", "spark brush: click or drag to spark the conductors under it once"},
     {"wheel, [ ]", "brush size (0 to 64)"},
     {"tab", "round or square brush"},
     {"1 .. 9", "the materials on the keys (the last nine used)"},
-    {"e", "eyedropper: take the material under the mouse"},
+    {"i", "eyedropper: take the material under the mouse"},
     {"/", "search the materials (Enter takes the first)"},
     {"space", "pause or go on"},
     {".", "one step"},
@@ -93,6 +95,8 @@ constexpr Key kKeys[] = {
     {"ctrl+z / ctrl+y", "undo / redo (the step counter goes with them)"},
     {"ctrl+s / ctrl+o", "save / open a world or scene (or drop one on the window)"},
     {"h", "heat view: temperatures as colours, legend along the bottom"},
+    {"v", "air view: pressure as colours (red high, blue low), the wind as white lines"},
+    {"e", "electric view: pulses yellow, cells resting after one blue"},
     {"m", "sound on or off"},
     {"F5", "reload the materials file (--materials), keeping the world"},
     {"F12", "screenshot (PNG)"},
@@ -160,10 +164,16 @@ void Panels::Tools(Game& g) {
     if (i > 0) ImGui::SameLine();
   };
 
-  const Tool tools[] = {Tool::kBrush, Tool::kLine, Tool::kRect, Tool::kFill};
-  for (int i = 0; i < 4; ++i) {
-    row(i);
-    if (Choice(ToolName(tools[i]), g.tool == tools[i], split(4))) g.tool = tools[i];
+  // Two rows of three: the painting tools, then the fill and the two that paint no material.
+  const Tool tools[] = {Tool::kBrush, Tool::kLine, Tool::kRect,
+                        Tool::kFill,  Tool::kWind, Tool::kSpark};
+  for (int i = 0; i < 6; ++i) {
+    row(i % 3);
+    if (Choice(ToolName(tools[i]), g.tool == tools[i], split(3))) g.tool = tools[i];
+    if (ImGui::IsItemHovered() && tools[i] == Tool::kWind)
+      ImGui::SetTooltip("drag to blow the air the way and as fast as you drag (w)");
+    if (ImGui::IsItemHovered() && tools[i] == Tool::kSpark)
+      ImGui::SetTooltip("click or drag to spark the wires under the brush once (s)");
   }
   ImGui::SetNextItemWidth(full);
   ImGui::SliderInt("##size", &g.brush.radius, 0, 64, "size %d");
@@ -316,18 +326,27 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
   std::vector<std::string> lines;
   std::string brush = Fmt("%s   %s   size %d %s", t.Def(g.material).name.c_str(), ToolName(g.tool),
                           g.brush.radius, g.brush.square ? "square" : "round");
-  if (g.over == Over::kEmpty) brush += "   over empty";
-  if (g.over == Over::kMaterial) brush += "   over " + t.Def(g.over_material).name;
+  // The wind and the spark lay no material down: the brush's size is all they take from it.
+  if (g.tool == Tool::kWind) brush = Fmt("wind brush   size %d", g.brush.radius);
+  if (g.tool == Tool::kSpark)
+    brush = Fmt("spark brush   size %d %s", g.brush.radius, g.brush.square ? "square" : "round");
+  const bool paints = g.tool != Tool::kWind && g.tool != Tool::kSpark;
+  if (paints && g.over == Over::kEmpty) brush += "   over empty";
+  if (paints && g.over == Over::kMaterial) brush += "   over " + t.Def(g.over_material).name;
   lines.push_back(brush);
   if (g.world->Inside(c.cx, c.cy)) {
     const Cell& cell = g.world->At(c.cx, c.cy);
     const MaterialDef& m = t.Def(cell.material);
     const std::string state = m.kind == Kind::kEmpty ? "" : std::string(", ") + StateName(m.kind);
-    lines.push_back(
+    std::string under =
         Fmt("(%d, %d)  %s%s%s, %.0f \xc2\xb0"
             "C",
             c.cx, c.cy, m.name.c_str(), state.c_str(), cell.Burning() ? ", burning" : "",
-            static_cast<double>(g.world->Temperature(c.cx, c.cy))));
+            static_cast<double>(g.world->Temperature(c.cx, c.cy)));
+    const std::string charge = ChargeText(*g.world, c.cx, c.cy);
+    if (!charge.empty()) under += ", " + charge;
+    if (view.look == Look::kAir) under += "   " + AirText(*g.world, c.cx, c.cy);
+    lines.push_back(under);
   } else {
     lines.push_back("the mouse is outside the world");
   }
@@ -338,7 +357,7 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
   std::string figures = Fmt("%.0f fps   %.0f steps/s   step %.2f ms   draw %.1f ms", g.fps,
                             g.steps_per_s, g.step_ms.value(), g.render_ms.value());
   std::string flags;
-  if (view.heat) flags += "   heat view";
+  if (view.look != Look::kMaterials) flags += std::string("   ") + LookName(view.look);
   if (gif_) flags += "   recording GIF";
   if (g.muted) flags += "   muted";
   if (g.replaying && !g.replay_reported) flags += "   replaying";
@@ -748,6 +767,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "paused=" << (g.paused || Modal() ? 1 : 0) << "\n";
   o << "material=" << t.Def(g.material).name << "\n";
   o << "tool=" << ToolName(g.tool) << "\n";
+  o << "view=" << (view.look == Look::kMaterials ? "materials" : LookName(view.look)) << "\n";
   o << "size=" << g.brush.radius << "\n";
   o << "shape=" << (g.brush.square ? "square" : "round") << "\n";
   o << "hotbar=";

@@ -16,6 +16,20 @@ constexpr float kLevels[] = {1.0f / 16, 1.0f / 12, 1.0f / 8, 1.0f / 6, 1.0f / 4,
 
 }  // namespace
 
+const char* LookName(Look l) {
+  switch (l) {
+    case Look::kHeat:
+      return "heat view";
+    case Look::kAir:
+      return "air view";
+    case Look::kElectric:
+      return "electric view";
+    case Look::kMaterials:
+      break;
+  }
+  return "";
+}
+
 float FitScale(float avail_w, float avail_h, int world_w, int world_h) {
   if (world_w <= 0 || world_h <= 0 || avail_w <= 1 || avail_h <= 1) return 1.0f;
   const float fit =

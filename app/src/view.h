@@ -17,13 +17,20 @@ struct Box {
 /// that would leave a quarter of it unused, and a fraction of a pixel when it is larger.
 float FitScale(float avail_w, float avail_h, int world_w, int world_h);
 
+/// What the world is drawn as: as it looks, or one of the views of its heat, air or charge.
+enum class Look { kMaterials, kHeat, kAir, kElectric };
+/// The view's name for the HUD and messages ("heat view"; "" for the materials).
+const char* LookName(Look l);
+
 struct View {
   float scale = 1.0f;  // window pixels a cell
   bool fit = true;     // the scale follows the canvas (on opening and resizing) until zoomed
-  float pan_x = 0, pan_y = 0;  // window pixels the world is moved from the centre of the canvas
-  bool heat = false;           // the heat view instead of the materials
-  Box canvas;                  // where the world may be drawn
-  Box world;                   // where it is drawn (may reach past the canvas when zoomed in)
+  float pan_x = 0, pan_y = 0;    // window pixels the world is moved from the centre of the canvas
+  Look look = Look::kMaterials;  // what the world is drawn as (h, v, e)
+  /// A view's key: that view, or back to the materials if it is the one shown.
+  void Toggle(Look l) { look = look == l ? Look::kMaterials : l; }
+  Box canvas;  // where the world may be drawn
+  Box world;   // where it is drawn (may reach past the canvas when zoomed in)
 
   /// Places the world in `canvas`: fitted when `fit`, centred, then panned.
   void Layout(const Box& canvas_box, int world_w, int world_h);

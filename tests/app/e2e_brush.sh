@@ -83,7 +83,7 @@ read -r n rx0 ry0 rx1 ry1 < <("$shotcheck" rect.png ffffff 60 "$cl" "$ct" "$cr" 
 xdotool mouseup 1
 until_true '[ "$(hud static)" = $((81 * 61)) ]'
 
-# The materials: the search takes the first match, keys 1..9 the hotbar, e the one under the
+# The materials: the search takes the first match, keys 1..9 the hotbar, i the one under the
 # mouse (and puts it on a key).
 focus=$(hud focus)
 press slash
@@ -104,7 +104,7 @@ wait_hud cursor '60 150 1'
 wait_hud hud2 '\(60, 150\)  wall, solid, -?[0-9]+ °C'
 press 2
 wait_hud material water
-press e
+press i
 wait_hud material wall
 wait_hud message_text 'picked wall'
 quit_game

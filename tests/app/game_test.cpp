@@ -1,9 +1,11 @@
 // The game without its window: undo and redo take the step counter back with the world, the
 // HUD's figures (moving and static cells, averaged timings), the hotbar and the eyedropper,
-// and a new world of any size.
+// a new world of any size, the wind and spark brushes and what the HUD says of air and charge.
 #include "game.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "grid.h"
 #include "sandfall/io.h"
@@ -209,6 +211,129 @@ TEST(Game, ANewWorldOfTheSameSizeCanBeUndone) {
   g.Undo();
   EXPECT_GT(g.world->Particles(), 0);
   EXPECT_EQ(g.ShownStep(), 4u);
+}
+
+/// The x of the middle of the cells of `material` (-1 if there are none).
+double MeanX(const World& w, const std::string& material) {
+  const int id = w.Materials().Find(material);
+  double sum = 0;
+  int64_t n = 0;
+  for (int y = 0; y < w.Height(); ++y)
+    for (int x = 0; x < w.Width(); ++x)
+      if (w.At(x, y).material == id) sum += x, ++n;
+  return n > 0 ? sum / static_cast<double>(n) : -1;
+}
+
+TEST(Game, TheWindBrushBlowsSmokeTheWayItIsDragged) {
+  // A cloud of smoke in a closed room; one world is left alone, in the other the wind brush is
+  // dragged rightward through the cloud, quickly.
+  auto room = [] {
+    auto g = std::make_unique<Game>(Empty(160, 80));
+    g->material = g->table->Find("wall");
+    g->Rect(0, 0, 159, 0, false), g->Rect(0, 79, 159, 79, false);
+    g->Rect(0, 0, 0, 79, false), g->Rect(159, 0, 159, 79, false);
+    g->material = g->table->Find("smoke");
+    g->density = 1.0f;
+    g->Rect(60, 30, 80, 50, false);
+    return g;
+  };
+  auto still = room(), blown = room();
+  blown->tool = Tool::kWind;
+  blown->brush.radius = 16;
+  blown->BeginStroke();
+  for (int x = 40; x < 100; x += 6) {
+    float wx = 0, wy = 0;
+    WindOfDrag(6, 0, 1.0 / 60, wx, wy);  // 6 cells a frame
+    blown->Blow(x, 40, x + 6, 40, wx, wy);
+  }
+  EXPECT_GT(blown->world->AirAt(70, 40).wind_x, 0.5f) << "the air is moving rightward";
+  EXPECT_LT(std::abs(blown->world->AirAt(70, 40).wind_y), 0.1f);
+  Steps(*still, 40), Steps(*blown, 40);
+  EXPECT_GT(MeanX(*blown->world, "smoke"), MeanX(*still->world, "smoke") + 5)
+      << "the smoke went downwind";
+  blown->Undo();
+  EXPECT_EQ(blown->world->AirAt(70, 40).wind_x, 0.0f) << "undo takes the gust back";
+}
+
+TEST(Game, ADragsWindFollowsItsSpeedUpToAMost) {
+  float wx = 0, wy = 0;
+  WindOfDrag(10, 0, 10.0 / 60, wx, wy);  // a cell a step
+  EXPECT_FLOAT_EQ(wx, kWindPerDrag);
+  EXPECT_EQ(wy, 0.0f);
+  WindOfDrag(0, -30, 10.0 / 60, wx, wy);  // three cells a step, upward
+  EXPECT_FLOAT_EQ(wy, -3 * kWindPerDrag);
+  WindOfDrag(3000, 4000, 1.0 / 60, wx, wy);  // far too fast: the strongest wind, the same way
+  EXPECT_NEAR(std::hypot(wx, wy), kMaxBrushWind, 1e-4);
+  EXPECT_NEAR(wx / wy, 0.75f, 1e-4);
+  WindOfDrag(5, 0, 0.0, wx, wy);  // no time seen: counted as one step, not as infinitely fast
+  EXPECT_FLOAT_EQ(wx, 5 * kWindPerDrag);
+}
+
+TEST(Game, TheSparkBrushSendsAPulseAlongAWireOnce) {
+  Game g(Empty(120, 40));
+  g.material = g.table->Find("copper");
+  g.Rect(10, 20, 109, 20, false);  // a 100-cell wire
+  Steps(g, 2);
+  g.tool = Tool::kSpark;
+  g.brush.radius = 1;
+  g.BeginStroke();
+  g.SparkAlong(10, 20, 10, 20);
+  EXPECT_EQ(ChargeText(*g.world, 10, 20), "pulse") << "at once, where it was clicked";
+  EXPECT_EQ(ChargeText(*g.world, 12, 20), "no charge");
+  Steps(g, 50);
+  EXPECT_EQ(ChargeText(*g.world, 60, 20), "pulse") << "one cell a step along the wire";
+  EXPECT_EQ(ChargeText(*g.world, 10, 20), "no charge") << "rested, and no second pulse";
+  EXPECT_EQ(ChargeText(*g.world, 57, 20), "resting") << "behind the pulse";
+  EXPECT_EQ(ChargeText(*g.world, 5, 5), "") << "empty: nothing to say";
+}
+
+TEST(Game, TheHudPutsTheAirIntoWords) {
+  Game g(Empty(80, 80));
+  EXPECT_EQ(AirText(*g.world, 40, 40), "pressure +0.0, wind 0.00") << "still air";
+  g.BeginStroke();
+  g.brush.radius = 8;
+  g.Blow(36, 40, 44, 40, 2.0f, -2.0f);
+  const std::string text = AirText(*g.world, 40, 40);
+  EXPECT_NE(text.find("right and up"), std::string::npos) << text;
+  g.material = g.table->Find("wall");
+  g.Rect(0, 0, 10, 10, false);
+  Steps(g, 1);  // the air learns of the wall as it steps
+  EXPECT_EQ(AirText(*g.world, 5, 5), "no air (a solid)");
+}
+
+TEST(Game, ARecordedBlowAndSparkReplayToTheSameWorld) {
+  test::TempDir dir;
+  PlayOptions o = Empty();
+  o.record = dir / "r.replay";
+  Game g(o);
+  g.material = g.table->Find("copper");
+  g.Rect(5, 60, 110, 60, false);
+  g.material = g.table->Find("smoke");
+  g.Rect(40, 20, 60, 40, false);
+  Steps(g, 3);
+  g.BeginStroke();
+  float wx = 0, wy = 0;
+  WindOfDrag(7, -3, 0.037, wx, wy);  // a wind with no short decimal
+  g.Blow(30, 30, 37, 27, wx, wy);
+  g.Blow(37, 27, 50, 27, 1.0f / 3.0f, -0.1f);
+  Steps(g, 5);
+  g.BeginStroke();
+  g.SparkAlong(5, 60, 5, 60);
+  Steps(g, 30);
+  g.SaveRecording();
+  io::Replay r = io::LoadReplay(dir / "r.replay", *g.table);
+  WorldDef def = DefaultWorldDef();
+  def.materials = g.table;
+  World headless = io::ReplayWorld(r, dir / "r.replay", def);
+  io::History history;
+  io::ReplayPlayer player(r);
+  while (!player.Done(headless)) {
+    player.ApplyDue(headless, history);
+    headless.Step();
+  }
+  player.ApplyDue(headless, history);
+  EXPECT_EQ(headless.Hash(), g.world->Hash());
+  EXPECT_FALSE(g.world->AirStill()) << "the blow is in both";
 }
 
 }  // namespace

@@ -100,5 +100,17 @@ TEST(View, CellAtIsTheInverseOfScreenPositions) {
   EXPECT_LT(y, 0);
 }
 
+TEST(View, EachViewsKeyShowsItAndPressedAgainGoesBackToTheMaterials) {
+  View v;
+  EXPECT_EQ(v.look, Look::kMaterials);
+  v.Toggle(Look::kAir);
+  EXPECT_EQ(v.look, Look::kAir);
+  v.Toggle(Look::kElectric);
+  EXPECT_EQ(v.look, Look::kElectric) << "another view's key goes straight to it";
+  v.Toggle(Look::kElectric);
+  EXPECT_EQ(v.look, Look::kMaterials);
+  EXPECT_STREQ(LookName(Look::kAir), "air view");
+}
+
 }  // namespace
 }  // namespace sandfall::app
