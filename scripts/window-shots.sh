@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Takes the README's pictures of the window (docs/images/window.png, window-help.png) from the
+# Takes the README's pictures of the window (docs/images/window.png, window-help.png,
+# window-air.png) from the
 # real game under Xvfb, driven as in the end-to-end tests. Usage: scripts/window-shots.sh
 # (after a build with `cmake --preset ci && cmake --build --preset ci`).
 set -euo pipefail
@@ -35,4 +36,18 @@ press F1
 wait_hud help '[0-9]+ [0-9]+ [1-9][0-9]* [1-9][0-9]*'
 window_shot "$root/docs/images/window-help.png"
 quit_game
-echo "window-shots: docs/images/window.png and window-help.png"
+
+# The air view: a charge of gunpowder 40 steps after it went off, the mouse in its wave.
+"$sandfall" run "$root/scenes/air_blast.png" --steps 40 --save "$work/blast.sand" > /dev/null
+start_game "$work/blast.sand" --mute
+press space
+wait_hud paused 1
+press v
+wait_hud view 'air view'
+cell_to_screen 70 60
+xdotool mousemove "$sx" "$sy"
+wait_hud hud2 '\(70, 60\)  .*pressure.*'
+wait_hud message_text ''
+window_shot "$root/docs/images/window-air.png"
+quit_game
+echo "window-shots: docs/images/window.png, window-help.png and window-air.png"

@@ -39,8 +39,9 @@ void WindOfDrag(float dx, float dy, double seconds, float& wind_x, float& wind_y
 }
 
 std::string ChargeText(const World& world, int x, int y) {
-  if (!world.Inside(x, y) || world.Materials().Def(world.At(x, y).material).conducts <= 0.0f)
-    return "";
+  if (!world.Inside(x, y)) return "";
+  const MaterialDef& m = world.Materials().Def(world.At(x, y).material);
+  if (m.conducts <= 0.0f) return "";
   switch (world.ChargeAt(x, y)) {
     case Charge::kPulse:
       return "pulse";
@@ -49,7 +50,8 @@ std::string ChargeText(const World& world, int x, int y) {
     case Charge::kNone:
       break;
   }
-  return "no charge";
+  // Only a solid's: a wire or a lamp is built to carry charge, a pool of water is not.
+  return m.kind == Kind::kStatic ? "no charge" : "";
 }
 
 std::string AirText(const World& world, int x, int y) {

@@ -25,8 +25,8 @@ inline constexpr float kMaxBrushWind = 4.0f;
 /// speed (at 60 steps a second) times kWindPerDrag, at most kMaxBrushWind.
 void WindOfDrag(float dx, float dy, double seconds, float& wind_x, float& wind_y);
 
-/// What a conducting cell's charge is doing, in words for the HUD: "pulse", "resting" or
-/// "no charge"; "" for a cell that does not conduct.
+/// What a conducting cell's charge is doing, in words for the HUD: "pulse", "resting" or (for a
+/// solid conductor) "no charge"; "" for a cell that does not conduct, or conducting water at rest.
 std::string ChargeText(const World& world, int x, int y);
 /// The air over a cell in words for the HUD: its pressure, and its wind's speed and way
 /// ("pressure +3.2, wind 1.40 right and up"), or that a wall there holds none.

@@ -285,6 +285,11 @@ TEST(Game, TheSparkBrushSendsAPulseAlongAWireOnce) {
   EXPECT_EQ(ChargeText(*g.world, 10, 20), "no charge") << "rested, and no second pulse";
   EXPECT_EQ(ChargeText(*g.world, 57, 20), "resting") << "behind the pulse";
   EXPECT_EQ(ChargeText(*g.world, 5, 5), "") << "empty: nothing to say";
+  g.material = g.table->Find("water");
+  g.density = 1.0f;
+  g.Rect(10, 30, 20, 35, false);
+  ASSERT_EQ(g.world->At(15, 34).material, g.table->Find("water"));
+  EXPECT_EQ(ChargeText(*g.world, 15, 34), "") << "water at rest: nothing to say";
 }
 
 TEST(Game, TheHudPutsTheAirIntoWords) {
