@@ -344,6 +344,30 @@ sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int mat
   return Edit(world, e);
 }
 
+sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float wind_x, float wind_y,
+                        int radius) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  const float most = sandfall::io::kMaxReplayWind;
+  if (!(wind_x >= -most && wind_x <= most && wind_y >= -most && wind_y <= most))
+    return Fail(SF_ERROR_INPUT, "blow: a wind is -16 to 16 cells per step each way");
+  if (radius < 0 || radius > 1024)
+    return Fail(SF_ERROR_INPUT,
+                "blow: radius " + std::to_string(radius) + " is not within 0 to 1024 cells");
+  sandfall::io::ReplayEvent e = Event(Type::kBlow);
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  e.wind_x = wind_x, e.wind_y = wind_y;
+  e.brush.radius = radius;
+  return Edit(world, e);
+}
+
+sf_status sf_world_spark(sf_world* world, int x0, int y0, int x1, int y1, const sf_brush* brush) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  sandfall::io::ReplayEvent e = Event(Type::kSpark);
+  if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  return Edit(world, e);
+}
+
 sf_status sf_world_fill(sf_world* world, int x, int y, int material) {
   if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   sandfall::io::ReplayEvent e = Event(Type::kFill);
@@ -402,6 +426,14 @@ const uint8_t* sf_world_render(sf_world* world, int view) {
     case SF_VIEW_SCENE:
       world->pixels = sandfall::io::SceneImage(w).rgba;
       break;
+    case SF_VIEW_AIR:
+    case SF_VIEW_ELECTRIC: {
+      sandfall::render::RenderOptions options;
+      options.view =
+          view == SF_VIEW_AIR ? sandfall::render::View::kAir : sandfall::render::View::kElectric;
+      sandfall::render::Render(w, world->pixels, options);
+      break;
+    }
     default:
       Fail(SF_ERROR_INPUT, "render: " + std::to_string(view) + " is no view");
       return nullptr;

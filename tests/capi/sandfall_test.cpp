@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -192,6 +193,43 @@ TEST(CApi, RenderGivesTheWorldAsRgbaAndTheSceneViewItsExactColours) {
   EXPECT_NE(sf_world_render(w.p, SF_VIEW_HEAT), nullptr);
   EXPECT_EQ(sf_world_render(w.p, 7), nullptr);
   EXPECT_STREQ(sf_last_error(), "render: 7 is no view");
+}
+
+TEST(CApi, TheSparkBrushSendsAPulseTheElectricViewShowsAndTheAirViewDraws) {
+  Materials m;
+  World w = Empty(m.p, 60, 10);
+  const sf_brush line = Round(0);
+  ASSERT_EQ(sf_world_rect(w.p, 0, 5, 59, 5, sf_materials_find(m.p, "copper"), &line), SF_OK);
+  sf_world_begin_stroke(w.p);
+  const sf_brush spark = Round(1);
+  ASSERT_EQ(sf_world_spark(w.p, 0, 5, 0, 5, &spark), SF_OK) << sf_last_error();
+  sf_world_step(w.p, 30);
+  const uint8_t* px = sf_world_render(w.p, SF_VIEW_ELECTRIC);
+  ASSERT_NE(px, nullptr);
+  // The pulse, one cell a step: bright yellow about 30 cells along, not at the start.
+  int yellow_at = -1;
+  for (int x = 0; x < 60; ++x) {
+    const uint8_t* c = px + (5 * 60 + x) * 4;
+    if (c[0] > 240 && c[1] > 220 && c[2] < 120) yellow_at = x;
+  }
+  EXPECT_GE(yellow_at, 28);
+  EXPECT_LE(yellow_at, 33);
+  EXPECT_NE(sf_world_render(w.p, SF_VIEW_AIR), nullptr);
+  EXPECT_EQ(sf_world_spark(w.p, 0, 0, 1, 1, nullptr), SF_ERROR_INPUT);
+}
+
+TEST(CApi, TheWindBrushBlowsAndABadWindIsRefused) {
+  Materials m;
+  World w = Empty(m.p, 80, 40);
+  sf_world_begin_stroke(w.p);
+  ASSERT_EQ(sf_world_blow(w.p, 10, 20, 70, 20, 2.0f, 0.0f, 6), SF_OK) << sf_last_error();
+  EXPECT_NE(sf_world_hash(w.p), sf_world_hash(Empty(m.p, 80, 40).p)) << "the air moves";
+  EXPECT_EQ(sf_world_undo(w.p), 1);
+  EXPECT_EQ(sf_world_hash(w.p), sf_world_hash(Empty(m.p, 80, 40).p)) << "undone as a stroke";
+  EXPECT_EQ(sf_world_blow(w.p, 0, 0, 1, 1, 17.0f, 0.0f, 6), SF_ERROR_INPUT);
+  EXPECT_STREQ(sf_last_error(), "blow: a wind is -16 to 16 cells per step each way");
+  EXPECT_EQ(sf_world_blow(w.p, 0, 0, 1, 1, 0.0f, std::nanf(""), 6), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_blow(w.p, 0, 0, 1, 1, 1.0f, 0.0f, 2000), SF_ERROR_INPUT);
 }
 
 TEST(CApi, AWorldFromItsSceneColoursHasTheSameMaterialsInTheSameCells) {

@@ -242,6 +242,59 @@ describe('on a phone', () => {
   });
 });
 
+describe('the air and the electricity', () => {
+  test('the spark brush sends a pulse along a wire (e shows it) and the wind brush blows (v)',
+       async () => {
+    const b = await open(`${server.url}?size=120x60&paused`);
+    try {
+      const {page} = b;
+      await page.$$eval('#palette button', (bs) =>
+        bs.find((x) => /copper/.test(x.textContent)).click());
+      await page.keyboard.press('r');
+      const a = await cellToScreen(page, 5, 30), z = await cellToScreen(page, 115, 30);
+      await page.mouse.move(a.x, a.y);
+      await page.mouse.down();
+      await page.mouse.move(z.x, z.y, {steps: 5});
+      await page.mouse.up();
+      await page.keyboard.press('s');
+      for (let i = 0; i < 5; ++i) await page.keyboard.press('[');  // size 0
+      await page.keyboard.press('e');
+      const s = await cellToScreen(page, 5, 30);
+      await page.mouse.click(s.x, s.y);
+      const from = await hudStep(page);
+      for (let i = 0; i < 30; ++i) await page.keyboard.press('.');
+      await waitForStep(page, from + 30);
+      let px = await canvasPixels(page);
+      const yellow = [];
+      for (let x = 0; x < 120; ++x) {
+        const i = (30 * 120 + x) * 4;
+        if (px.data[i] > 240 && px.data[i + 1] > 220 && px.data[i + 2] < 120) yellow.push(x);
+      }
+      assert.ok(yellow.length > 0 && yellow[0] >= 30 && yellow[0] <= 40,
+                `the pulse 30 cells along the wire: yellow at ${yellow}`);
+      await page.screenshot({path: join(shots, 'web-electric.png')});
+
+      await page.keyboard.press('v');
+      await page.keyboard.press('w');
+      for (let i = 0; i < 8; ++i) await page.keyboard.press(']');  // size 8
+      const bright = (p) => {
+        let n = 0;
+        for (let y = 0; y < 20; ++y)
+          for (let x = 0; x < 120; ++x) n += p.data[(y * 120 + x) * 4 + 1] > 120;
+        return n;
+      };
+      assert.equal(bright(await canvasPixels(page)), 0, 'still air: no wind lines');
+      await drag(page, 10, 110, 10);
+      px = await canvasPixels(page);
+      assert.ok(bright(px) > 20, `wind lines along the drag: ${bright(px)} pixels`);
+      await page.screenshot({path: join(shots, 'web-air.png')});
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+});
+
 describe('the same world as the desktop', () => {
   const replay = (scene) => [
     'sandfall-replay 1', scene ? `scene ${scene}` : 'size 240 160', 'seed 7',
@@ -250,6 +303,8 @@ describe('the same world as the desktop', () => {
     '60 rect wall 20 130 220 134 1 any', '90 fill water 120 100',
     '120 begin', '120 line oil 60 40 180 40 4 square 0.6 any',
     '150 begin', '150 line fire 100 120 140 120 3 round 1 any',
+    '170 begin', '170 blow 40 60 200 50 1.25 -0.3333333 12',
+    '180 rect copper 10 150 230 150 1 any', '190 begin', '190 spark 10 150 10 150 1 round',
     '200 undo', '201 redo', '260 clear', '261 undo', 'end 420', ''].join('\n');
 
   async function playInPage(files) {

@@ -45,7 +45,7 @@ const game = {
   paused: false,
   rate: 60,      // steps a second; 0: as fast as it goes
   singleSteps: 0,
-  view: 0,       // 0: materials, 1: heat
+  view: 0,       // 0: materials, 1: heat, 3: air, 4: electric (the C API's SF_VIEW_*)
   zoom: 1, panX: 0, panY: 0,
   replayEnd: -1,  // the end of the replay being played, or -1
 };
@@ -171,9 +171,11 @@ function setSquare(s) {
   $('shape').textContent = s ? 'square' : 'round';
 }
 
-function setView(v) {
-  game.view = v;
-  $('heat').classList.toggle('on', v === 1);
+/** A view's key or button: that view, or back to the materials if it is the one shown. */
+function toggleView(v) {
+  game.view = game.view === v ? 0 : v;
+  for (const b of document.querySelectorAll('[data-view]'))
+    b.classList.toggle('on', Number(b.dataset.view) === game.view);
   draw();
 }
 
@@ -207,18 +209,22 @@ $('save').addEventListener('click', saveWorld);
 $('save-png').addEventListener('click', saveScenePng);
 $('shot').addEventListener('click', screenshot);
 $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
-$('heat').addEventListener('click', () => setView(game.view === 1 ? 0 : 1));
+for (const b of document.querySelectorAll('[data-view]'))
+  b.addEventListener('click', () => toggleView(Number(b.dataset.view)));
 $('help').addEventListener('click', () => $('keys').showModal());
 
 const KEYS = [
   ['left drag', 'paint the selected material'], ['right drag', 'erase'],
   ['shift + drag', 'a straight line'], ['B / L / R / F', 'brush, line, rectangle, flood fill'],
+  ['W', 'wind brush: drag to blow the air the way and as fast as you drag'],
+  ['S', 'spark brush: click or drag to spark the conductors under it once'],
   ['wheel, [ ]', 'brush size (0 to 64)'], ['tab', 'round or square brush'],
   ['1 .. 9', 'select the n-th material of the palette'], ['space', 'pause or go on'],
   ['.', 'one step'], ['c', 'clear the world'], ['ctrl+z / ctrl+y', 'undo / redo'],
   ['ctrl+s', 'save the world (.sand)'],
   ['ctrl+o, or drop', 'open a scene PNG, a .sand save, a replay or a materials file'],
-  ['h', 'heat view'], ['F12', 'screenshot PNG'], ['+ / - / 0, middle drag', 'zoom, reset, pan'],
+  ['h / v / e', 'heat view / air view (pressure, wind) / electric view (pulses)'],
+  ['F12', 'screenshot PNG'], ['+ / - / 0, middle drag', 'zoom, reset, pan'],
   ['F1 or ?', 'these keys'],
 ];
 for (const [k, what] of KEYS) $('keys-table').insertRow().append(
@@ -394,9 +400,18 @@ canvas.addEventListener('pointerdown', (e) => {
   }
   const erase = e.button === 2;
   const material = erase ? 0 : game.material;
-  const tool = e.shiftKey && game.tool === 'brush' ? 'line' : game.tool;
-  drag = {id: e.pointerId, tool, material, start: c, last: c};
-  if (tool === 'brush') {
+  let tool = e.shiftKey && game.tool === 'brush' ? 'line' : game.tool;
+  if (erase && (tool === 'wind' || tool === 'spark')) tool = 'brush';  // the right button erases
+  drag = {id: e.pointerId, tool, material, start: c, last: c, at: e.timeStamp};
+  if (tool === 'wind') {
+    paint(() => world.beginStroke());  // it blows once the pointer moves
+  } else if (tool === 'spark') {
+    paint(() => {
+      world.beginStroke();
+      world.spark(c.x, c.y, c.x, c.y, {radius: game.radius, square: game.square, density: 1,
+                                       onlyOver: -1});
+    });
+  } else if (tool === 'brush') {
     paint(() => {
       world.beginStroke();
       world.line(c.x, c.y, c.x, c.y, material, strokeBrush(material));
@@ -418,6 +433,24 @@ canvas.addEventListener('pointermove', (e) => {
       drag.x = e.clientX;
       drag.y = e.clientY;
       fit();
+    } else if (drag.tool === 'wind' && (c.x !== drag.last.x || c.y !== drag.last.y)) {
+      // As the window's: half a cell a step of wind for each cell a step of the drag (60 steps
+      // a second, at least one step's time), at most 4.
+      const from = drag.last;
+      const steps = Math.max((e.timeStamp - drag.at) * 60 / 1000, 1);
+      let wx = (c.x - from.x) / steps * 0.5, wy = (c.y - from.y) / steps * 0.5;
+      const speed = Math.hypot(wx, wy);
+      if (speed > 4) { wx *= 4 / speed; wy *= 4 / speed; }
+      paint(() => world.blow(from.x, from.y, c.x, c.y, wx, wy, game.radius));
+      drag.last = c;
+      drag.at = e.timeStamp;
+      draw();
+    } else if (drag.tool === 'spark' && (c.x !== drag.last.x || c.y !== drag.last.y)) {
+      const from = drag.last;
+      paint(() => world.spark(from.x, from.y, c.x, c.y, {radius: game.radius, square: game.square,
+                                                         density: 1, onlyOver: -1}));
+      drag.last = c;
+      draw();
     } else if (drag.tool === 'brush') {
       const from = drag.last;
       paint(() => world.line(from.x, from.y, c.x, c.y, drag.material, strokeBrush(drag.material)));
@@ -644,7 +677,11 @@ addEventListener('keydown', (e) => {
   else if (key === 'F1' || key === '?') $('keys').open ? $('keys').close() : $('keys').showModal();
   else if (key === 'F12') screenshot();
   else if (key === 'F9') say('GIF clips are made by the desktop window (F9) and sandfall run --gif');
-  else if (key === 'h') setView(game.view === 1 ? 0 : 1);
+  else if (key === 'h') toggleView(1);
+  else if (key === 'v') toggleView(3);
+  else if (key === 'e') toggleView(4);
+  else if (key === 'w') setTool('wind');
+  else if (key === 's') setTool('spark');
   else if (key === '[') setRadius(game.radius - 1);
   else if (key === ']') setRadius(game.radius + 1);
   else if (key === '+' || key === '=') { game.zoom = Math.min(8, game.zoom + 1); fit(); }

@@ -189,6 +189,14 @@ export class World {
                                             this.engine.brush(brush)));
   }
   fill(x, y, material) { this.engine.check(this.m._sf_world_fill(this.p, x, y, material)); }
+  /** The wind brush: (windX, windY) cells per step blown along a stroke, as far as `radius`. */
+  blow(x0, y0, x1, y1, windX, windY, radius) {
+    this.engine.check(this.m._sf_world_blow(this.p, x0, y0, x1, y1, windX, windY, radius));
+  }
+  /** The spark brush: sparks the conductors under the brush along a stroke. */
+  spark(x0, y0, x1, y1, brush) {
+    this.engine.check(this.m._sf_world_spark(this.p, x0, y0, x1, y1, this.engine.brush(brush)));
+  }
   clear() { this.m._sf_world_clear(this.p); }
   undo() { return this.m._sf_world_undo(this.p) !== 0; }
   redo() { return this.m._sf_world_redo(this.p) !== 0; }

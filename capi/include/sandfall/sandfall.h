@@ -129,6 +129,16 @@ sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int mat
 sf_status sf_world_fill(sf_world* world, int x, int y, int material);
 /** Empties the world; one undo step. */
 void sf_world_clear(sf_world* world);
+/** The wind brush: blows a wind of (wind_x, wind_y) cells per step (rightward, downward; each
+ *  -16..16) into the air within `radius` cells (0..1024) of the stroke from (x0, y0) to
+ *  (x1, y1); part of the stroke sf_world_begin_stroke began. SF_ERROR_INPUT for a bad wind or
+ *  radius. */
+sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float wind_x, float wind_y,
+                        int radius);
+/** The spark brush: sparks the conductors under the brush (its radius and shape) along the
+ *  stroke from (x0, y0) to (x1, y1) that are ready for a pulse; part of the stroke
+ *  sf_world_begin_stroke began. */
+sf_status sf_world_spark(sf_world* world, int x0, int y0, int x1, int y1, const sf_brush* brush);
 /** Puts the world back as it was before the last edit; 0 if there was none. */
 int sf_world_undo(sf_world* world);
 /** Does again what was undone; 0 if there is nothing to redo. */
@@ -145,6 +155,8 @@ typedef enum sf_view {
   SF_VIEW_MATERIALS = 0, /**< the world as it looks: shades, flames, glow */
   SF_VIEW_HEAT = 1,      /**< every cell's temperature as a colour */
   SF_VIEW_SCENE = 2,     /**< every cell in its material's exact scene colour */
+  SF_VIEW_AIR = 3,       /**< the air: pressure as colour, the wind as short lines */
+  SF_VIEW_ELECTRIC = 4,  /**< the pulses running along conductors */
 } sf_view;
 
 /** Draws the world as RGBA (width * height * 4 bytes, rows from the top) into a buffer the
