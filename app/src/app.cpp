@@ -139,9 +139,22 @@ void PressCanvas(Game& g, Pointer& p, int x, int y, bool erase, bool shift, doub
   }
 }
 
-void ReleaseCanvas(Game& g, Pointer& p, int x, int y) {
+/// The wind brush's drag from where it last blew to cell (x, y) at `now` (seconds): a wind the
+/// way it went, as fast as it went.
+void BlowTo(Game& g, Pointer& p, int x, int y, double now) {
+  if (x == p.last_x && y == p.last_y) return;
+  float wind_x, wind_y;
+  WindOfDrag(static_cast<float>(x - p.last_x), static_cast<float>(y - p.last_y), now - p.blown_at,
+             wind_x, wind_y);
+  g.Blow(p.last_x, p.last_y, x, y, wind_x, wind_y);
+  p.last_x = x, p.last_y = y, p.blown_at = now;
+}
+
+void ReleaseCanvas(Game& g, Pointer& p, int x, int y, double now) {
   if (!p.down) return;
-  if (p.tool == Tool::kLine) {
+  if (p.tool == Tool::kWind) {
+    BlowTo(g, p, x, y, now);  // the last of the drag, since the frame before
+  } else if (p.tool == Tool::kLine) {
     g.BeginStroke();
     g.StrokeTo(p.start_x, p.start_y, x, y, p.erase);
   } else if (p.tool == Tool::kRect) {
@@ -492,7 +505,7 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
           }
           int x, y;
           view.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
-          ReleaseCanvas(game, pointer, x, y);
+          ReleaseCanvas(game, pointer, x, y, seconds(Clock::now()));
           break;
         }
         case SDL_MOUSEMOTION: {
@@ -543,14 +556,7 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
       int mx, my, x, y;
       SDL_GetMouseState(&mx, &my);
       view.CellAt(static_cast<float>(mx), static_cast<float>(my), x, y);
-      if (x != pointer.last_x || y != pointer.last_y) {
-        const double t = seconds(Clock::now());
-        float wind_x, wind_y;
-        WindOfDrag(static_cast<float>(x - pointer.last_x), static_cast<float>(y - pointer.last_y),
-                   t - pointer.blown_at, wind_x, wind_y);
-        game.Blow(pointer.last_x, pointer.last_y, x, y, wind_x, wind_y);
-        pointer.last_x = x, pointer.last_y = y, pointer.blown_at = t;
-      }
+      BlowTo(game, pointer, x, y, seconds(Clock::now()));
     }
     if (pixels.width != game.world->Width() || pixels.height != game.world->Height()) {
       pixels = io::Image(game.world->Width(), game.world->Height());
