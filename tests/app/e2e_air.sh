@@ -3,7 +3,8 @@
 # the air view, coloured where a blast went off, and the HUD gives the pressure and wind under
 # the mouse; the wind brush dragged through a cloud of smoke blows it downwind; `e` shows the
 # electric view, where a click of the spark brush on a copper wire sends a pulse along it into a
-# lamp; the recording of it all (blow and spark events) replays to the same world headless.
+# lamp, which lights; the recording of it all (blow and spark events) replays to the same world
+# headless and in the window.
 # Usage: e2e_air.sh SANDFALL SHOTCHECK SOURCE_DIR
 set -euo pipefail
 sandfall=$(realpath "$1")
@@ -80,9 +81,9 @@ scale=$(hud scale)
 [ "$n30" -gt 0 ] && [ $((px30 - px0)) -gt $((20 * scale)) ] ||
   die "the pulse did not run along the wire ($n0 px at x=$px0, then $n30 at x=$px30)"
 # It reaches the lamp 80 cells on, which the HUD says carries it.
-cell_to_screen 101 170
+cell_to_screen 104 170
 xdotool mousemove "$sx" "$sy"
-wait_hud cursor '101 170 1'
+wait_hud cursor '104 170 1'
 press --delay 30 --repeat 45 period
 wait_hud step $((step0 + 75))
 lit=""
@@ -95,6 +96,14 @@ done
 [ -n "$lit" ] || die "the pulse never reached the lamp: $(hud hud2)"
 press e
 wait_hud view materials
+# In the materials view the lamp the pulse runs through is lit: near white, where it was dim.
+cell_to_screen 100 164
+lx0=$sx ly0=$sy
+cell_to_screen 110 177
+shot lamp.png
+read -r glow _ < <("$shotcheck" lamp.png fff0c8 50 "$lx0" "$ly0" "$sx" "$sy")
+read -r glow_before _ < <("$shotcheck" pulse0.png fff0c8 50 "$lx0" "$ly0" "$sx" "$sy")
+[ "$glow" -gt 60 ] && [ "$glow_before" = 0 ] || die "the lamp is not lit ($glow bright pixels, $glow_before before)"
 
 # The wind brush: dragged quickly rightward through the smoke.
 press w bracketright bracketright bracketright bracketright bracketright bracketright \
@@ -136,4 +145,4 @@ read -r still_right _ < <("$shotcheck" still.png 707078 0 160 0 299 199)
 [ "$all" -gt 500 ] || die "the smoke is gone ($all cells)"
 [ $((100 * right / all)) -gt $((100 * still_right / still_all + 20)) ] ||
   die "the wind did not blow the smoke downwind: $right of $all cells right of x=160, $still_right of $still_all without it"
-echo "e2e_air: ok (pressure $red px, suction $blue px; pulse $px0 -> $px30; $lit; smoke right $right/$all vs $still_right/$still_all)"
+echo "e2e_air: ok (pressure $red px, suction $blue px; pulse $px0 -> $px30; $lit, $glow px lit; smoke right $right/$all vs $still_right/$still_all)"
