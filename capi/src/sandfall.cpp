@@ -451,6 +451,30 @@ float sf_world_temperature_at(const sf_world* world, int x, int y) {
   return world->world.Inside(x, y) ? world->world.Temperature(x, y) : 0.0f;
 }
 
+float sf_world_pressure_at(const sf_world* world, int x, int y) {
+  if (world == nullptr || !world->world.Inside(x, y)) return 0;
+  return world->world.AirAt(x, y).pressure;
+}
+
+float sf_world_wind_at(const sf_world* world, int x, int y, int axis) {
+  if (world == nullptr || !world->world.Inside(x, y)) return 0;
+  const sandfall::AirSample a = world->world.AirAt(x, y);
+  return axis == 0 ? a.wind_x : axis == 1 ? a.wind_y : 0.0f;
+}
+
+int sf_world_charge_at(const sf_world* world, int x, int y) {
+  if (world == nullptr || !world->world.Inside(x, y)) return -1;
+  switch (world->world.ChargeAt(x, y)) {
+    case sandfall::Charge::kPulse:
+      return 1;
+    case sandfall::Charge::kResting:
+      return 2;
+    case sandfall::Charge::kNone:
+      break;
+  }
+  return 0;
+}
+
 int64_t sf_world_count(const sf_world* world, int id) {
   if (world == nullptr) return 0;
   if (!ValidMaterial(world, id)) return 0;

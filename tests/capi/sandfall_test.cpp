@@ -214,6 +214,10 @@ TEST(CApi, TheSparkBrushSendsAPulseTheElectricViewShowsAndTheAirViewDraws) {
   }
   EXPECT_GE(yellow_at, 28);
   EXPECT_LE(yellow_at, 33);
+  EXPECT_EQ(sf_world_charge_at(w.p, yellow_at, 5), 1) << "a pulse";
+  EXPECT_EQ(sf_world_charge_at(w.p, yellow_at - 5, 5), 2) << "resting behind it";
+  EXPECT_EQ(sf_world_charge_at(w.p, 59, 5), 0);
+  EXPECT_EQ(sf_world_charge_at(w.p, 60, 5), -1);
   EXPECT_NE(sf_world_render(w.p, SF_VIEW_AIR), nullptr);
   EXPECT_EQ(sf_world_spark(w.p, 0, 0, 1, 1, nullptr), SF_ERROR_INPUT);
 }
@@ -223,9 +227,20 @@ TEST(CApi, TheWindBrushBlowsAndABadWindIsRefused) {
   World w = Empty(m.p, 80, 40);
   sf_world_begin_stroke(w.p);
   ASSERT_EQ(sf_world_blow(w.p, 10, 20, 70, 20, 2.0f, 0.0f, 6), SF_OK) << sf_last_error();
+  EXPECT_GT(sf_world_wind_at(w.p, 40, 20, 0), 0.5f) << "rightward";
+  EXPECT_EQ(sf_world_wind_at(w.p, 40, 20, 1), 0.0f);
   EXPECT_NE(sf_world_hash(w.p), sf_world_hash(Empty(m.p, 80, 40).p)) << "the air moves";
   EXPECT_EQ(sf_world_undo(w.p), 1);
   EXPECT_EQ(sf_world_hash(w.p), sf_world_hash(Empty(m.p, 80, 40).p)) << "undone as a stroke";
+  // Blown into a wall, the wind piles the air up against it.
+  const sf_brush wall = Round(0);
+  ASSERT_EQ(sf_world_rect(w.p, 60, 0, 63, 39, sf_materials_find(m.p, "wall"), &wall), SF_OK);
+  sf_world_step(w.p, 1);
+  sf_world_begin_stroke(w.p);
+  ASSERT_EQ(sf_world_blow(w.p, 10, 20, 55, 20, 2.0f, 0.0f, 6), SF_OK);
+  sf_world_step(w.p, 10);
+  EXPECT_GT(sf_world_pressure_at(w.p, 57, 20), 0.1f);
+  EXPECT_EQ(sf_world_pressure_at(w.p, 61, 20), 0.0f) << "no air in the wall";
   EXPECT_EQ(sf_world_blow(w.p, 0, 0, 1, 1, 17.0f, 0.0f, 6), SF_ERROR_INPUT);
   EXPECT_STREQ(sf_last_error(), "blow: a wind is -16 to 16 cells per step each way");
   EXPECT_EQ(sf_world_blow(w.p, 0, 0, 1, 1, 0.0f, std::nanf(""), 6), SF_ERROR_INPUT);

@@ -273,6 +273,10 @@ describe('the air and the electricity', () => {
       assert.ok(yellow.length > 0 && yellow[0] >= 30 && yellow[0] <= 40,
                 `the pulse 30 cells along the wire: yellow at ${yellow}`);
       await page.screenshot({path: join(shots, 'web-electric.png')});
+      const p = await cellToScreen(page, yellow[yellow.length - 1], 30);
+      await page.mouse.move(p.x, p.y);
+      await page.waitForFunction(() => /copper at .*, pulse/.test(
+        document.getElementById('hud').textContent), {timeout: 10000});
 
       await page.keyboard.press('v');
       await page.keyboard.press('w');
@@ -287,6 +291,10 @@ describe('the air and the electricity', () => {
       await drag(page, 10, 110, 10);
       px = await canvasPixels(page);
       assert.ok(bright(px) > 20, `wind lines along the drag: ${bright(px)} pixels`);
+      const q = await cellToScreen(page, 60, 10);
+      await page.mouse.move(q.x, q.y);
+      await page.waitForFunction(() => /pressure [-+][0-9.]+, wind [1-9]/.test(
+        document.getElementById('hud').textContent), {timeout: 10000});
       await page.screenshot({path: join(shots, 'web-air.png')});
       assert.deepEqual(b.errors, []);
     } finally {

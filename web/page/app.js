@@ -358,7 +358,15 @@ function hud() {
     const id = world.materialAt(hover.x, hover.y);
     if (id >= 0) {
       const t = world.temperatureAt(hover.x, hover.y);
-      parts.push(`${world.materials.list[id].name} at (${hover.x}, ${hover.y}), ${Math.round(t)} °C`);
+      let under = `${world.materials.list[id].name} at (${hover.x}, ${hover.y}), ${Math.round(t)} °C`;
+      const charge = world.chargeAt(hover.x, hover.y);
+      if (charge > 0) under += charge === 1 ? ', pulse' : ', resting';
+      if (game.view === 3) {
+        const [wx, wy] = world.windAt(hover.x, hover.y);
+        const p = world.pressureAt(hover.x, hover.y);
+        under += `, pressure ${p >= 0 ? '+' : ''}${p.toFixed(1)}, wind ${Math.hypot(wx, wy).toFixed(2)}`;
+      }
+      parts.push(under);
     }
   }
   if (game.replayEnd >= 0) parts.push(`replay to step ${game.replayEnd}`);

@@ -203,6 +203,11 @@ export class World {
 
   materialAt(x, y) { return this.m._sf_world_material_at(this.p, x, y); }
   temperatureAt(x, y) { return this.m._sf_world_temperature_at(this.p, x, y); }
+  pressureAt(x, y) { return this.m._sf_world_pressure_at(this.p, x, y); }
+  /** The wind over a cell, [rightward, downward] cells per step. */
+  windAt(x, y) { return [this.m._sf_world_wind_at(this.p, x, y, 0), this.m._sf_world_wind_at(this.p, x, y, 1)]; }
+  /** 1: a pulse, 2: resting after one, 0: none, -1: outside. */
+  chargeAt(x, y) { return this.m._sf_world_charge_at(this.p, x, y); }
 
   /** The world drawn as RGBA, a view into the module's memory valid until the next call. */
   render(view = 0) {

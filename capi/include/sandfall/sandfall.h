@@ -166,6 +166,12 @@ const uint8_t* sf_world_render(sf_world* world, int view);
 int sf_world_material_at(const sf_world* world, int x, int y);
 /** One cell's temperature, degrees C (0 outside). */
 float sf_world_temperature_at(const sf_world* world, int x, int y);
+/** The air's pressure over a cell, air units (0 the open air; 0 outside). */
+float sf_world_pressure_at(const sf_world* world, int x, int y);
+/** The wind over a cell, cells per step: rightward for `axis` 0, downward for 1 (0 outside). */
+float sf_world_wind_at(const sf_world* world, int x, int y, int axis);
+/** A cell's electric charge: 1 a pulse, 2 resting after one, 0 none, -1 outside the world. */
+int sf_world_charge_at(const sf_world* world, int x, int y);
 /** Cells of material `id`; 0 for a bad id. */
 int64_t sf_world_count(const sf_world* world, int id);
 /** Cells that are not empty. */
