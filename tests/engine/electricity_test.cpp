@@ -178,6 +178,26 @@ TEST(Electricity, SaltWaterCarriesAPulseAndFreshWaterBarely) {
   EXPECT_LT(fresh * 4, salt);
 }
 
+TEST(Electricity, AFallingDropOfSaltWaterTakesItsPulseWithIt) {
+  World w = Empty(20, 60);
+  Walls(w);
+  w.Step(5);  // a world with no charge in it: the steps have stopped looking for any
+  Fill(w, 10, 5, 10, 5, "saltwater");
+  w.Step();  // the drop is falling
+  int y = 0;
+  for (int i = 1; i < 59; ++i)
+    if (w.At(10, i).material == Id("saltwater")) y = i;
+  ASSERT_GT(y, 5);
+  SparkAt(w, 10, y);
+  w.Step(3);
+  int now = 0;
+  for (int i = 1; i < 59; ++i)
+    if (w.At(10, i).material == Id("saltwater")) now = i;
+  ASSERT_GT(now, y + 1) << "it fell on";
+  EXPECT_EQ(w.ChargeAt(10, now), Charge::kPulse) << "the pulse went down with the drop";
+  EXPECT_FALSE(AnyCharge(w, 1, 18, y)) << "and left nothing where it was sparked";
+}
+
 TEST(Electricity, APscnPulseTurnsASwitchOnAndAnNscnPulseTurnsItOff) {
   World w = Wire(80, 5, 70);
   Fill(w, 30, 5, 30, 5, "switch");
