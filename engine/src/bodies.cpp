@@ -10,6 +10,7 @@
 // plane: nothing the rules do ever moves it).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unordered_set>
 
 #include "bodies/physics.h"
@@ -38,6 +39,9 @@ struct Body {
   std::vector<std::ptrdiff_t> at;  // each cell's grid index now
   std::vector<LiftedCell> lifted;  // during the fixed point: its cells, out of the grid
   bool damaged = false;            // lost a cell since the last fixed point
+  // Restored from a save or an undo step, and not moved since: its state as it was given, which
+  // Box2D's units (metres, seconds) would not give back to the last bit.
+  std::optional<BodyInfo> given;
 };
 
 struct BodyWorld {
@@ -45,6 +49,7 @@ struct BodyWorld {
   std::vector<Body> list;       // in the order they were made: the order of every pass
   std::vector<uint32_t> owner;  // per world cell (y * w + x): the key of its body, 0 for none
   bodies::Mask solid;           // per world cell: kSolid where bodies collide with the world
+  std::vector<uint8_t> stale;   // per chunk: its cells in `solid` changed since it was traced
   uint32_t next_key = 1;
 };
 
@@ -64,6 +69,8 @@ using detail::LiftedCell;
 using detail::Props;
 
 constexpr bodies::PieceLimits kLimits{};
+/// Share of its speed a body wholly in a liquid loses per step (and its spin): water is thick.
+constexpr float kLiquidDrag = 0.05f;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -71,12 +78,73 @@ Point CellOf(const Grid& g, std::ptrdiff_t i) {
 size_t OwnerIndex(const Grid& g, int x, int y) {
   return static_cast<size_t>(y) * static_cast<size_t>(g.w) + static_cast<size_t>(x);
 }
+size_t OwnerIndex(const Grid& g, std::ptrdiff_t i) {
+  const Point p = CellOf(g, i);
+  return OwnerIndex(g, p.x, p.y);
+}
 
 /// Whether bodies collide with the cell: static cells of no body, and powder at rest (so a
 /// body lands on a pile rather than sinking through it).
 bool SolidForBodies(const Props& p, const Cell& c) {
   if (p.kind == Kind::kStatic) return true;
   return p.kind == Kind::kPowder && c.Speed() == 0 && !detail::Flying(c);
+}
+
+/// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
+/// as `vel` says at a point of the grid. Its own origin is its cells' top-left corner.
+template <typename Vel>
+Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
+              std::vector<Point> local, std::vector<std::ptrdiff_t> at, const bodies::Pose& pose,
+              Vel vel) {
+  int x0 = local[0].x, y0 = local[0].y, x1 = x0, y1 = y0;
+  for (const Point& q : local)
+    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  bodies::Mask mask(x1 - x0 + 1, y1 - y0 + 1);
+  double density = 0.0;
+  for (size_t k = 0; k < local.size(); ++k) {
+    local[k].x -= x0, local[k].y -= y0;
+    mask.At(local[k].x, local[k].y) = bodies::kRigid;
+    density += props[grid.cells.origin[at[k]].material].density;
+  }
+  const float c = std::cos(pose.angle), s = std::sin(pose.angle);
+  const bodies::Pose origin{pose.x + c * static_cast<float>(x0) - s * static_cast<float>(y0),
+                            pose.y + s * static_cast<float>(x0) + c * static_cast<float>(y0),
+                            pose.angle};
+  float vx = 0, vy = 0, spin = 0;
+  vel(origin.x, origin.y, vx, vy, spin);
+  Body b;
+  b.key = bw.next_key++;
+  b.physics = bw.physics->AddBody(bodies::Decompose(mask.View()),
+                                  static_cast<float>(density / static_cast<double>(local.size())),
+                                  origin, vx, vy, spin);
+  b.local = std::move(local);
+  b.at = std::move(at);
+  for (const std::ptrdiff_t i : b.at) bw.owner[OwnerIndex(grid, i)] = b.key;
+  return b;
+}
+
+/// The 4-connected parts of a set of cells, each in row order, the parts in the order of their
+/// first cells.
+std::vector<std::vector<size_t>> Parts(std::span<const Point> cells) {
+  int x0 = cells[0].x, y0 = cells[0].y, x1 = x0, y1 = y0;
+  for (const Point& q : cells)
+    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  bodies::Mask mask(x1 - x0 + 1, y1 - y0 + 1);
+  std::vector<size_t> of(mask.flags.size());
+  for (size_t k = 0; k < cells.size(); ++k) {
+    mask.At(cells[k].x - x0, cells[k].y - y0) = bodies::kRigid;
+    of[static_cast<size_t>(cells[k].y - y0) * mask.width + (cells[k].x - x0)] = k;
+  }
+  bodies::PieceLimits whole;
+  whole.min_cells = 1, whole.max_cells = 1 << 30, whole.max_side = 1 << 30;
+  whole.edges_anchor = false;
+  std::vector<std::vector<size_t>> parts;
+  for (const bodies::Piece& piece : bodies::FindPieces(mask.View(), whole).pieces) {
+    parts.emplace_back();
+    for (const Point& q : piece.cells)
+      parts.back().push_back(of[static_cast<size_t>(q.y) * mask.width + q.x]);
+  }
+  return parts;
 }
 
 }  // namespace
@@ -93,30 +161,19 @@ void World::Impl::StepBodies() {
   // Stripes run on any thread in any order: sorted, the list is the same whatever ran where.
   std::sort(gone.begin(), gone.end());
   gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
-  if (!bodies && gone.empty()) return;
+  std::vector<std::ptrdiff_t> painted = std::move(painted_bodies);
+  painted_bodies.clear();
+  std::sort(painted.begin(), painted.end());
+  painted.erase(std::unique(painted.begin(), painted.end()), painted.end());
+  if (!bodies && gone.empty() && painted.empty()) return;
   const auto& props = tables().props;
   auto rigid = [&](std::ptrdiff_t i) { return props[grid.cells.origin[i].material].rigid; };
 
-  if (!bodies) {
-    bodies.reset(new detail::BodyWorld);
-    bodies->owner.assign(static_cast<size_t>(grid.w) * grid.h, 0);
-    bodies->solid = bodies::Mask(grid.w, grid.h);
-    bodies->physics = std::make_unique<bodies::Physics>(bodies::PhysicsDef{}, grid.w, grid.h);
-    for (int y = 0; y < grid.h; ++y)
-      for (int x = 0; x < grid.w; ++x) {
-        const Cell& c = grid.At(x, y);
-        bodies->solid.At(x, y) = SolidForBodies(props[c.material], c) ? bodies::kSolid : 0;
-      }
-    std::vector<uint8_t> all(static_cast<size_t>(grid.cw) * grid.ch, 1);
-    bodies->physics->UpdateStatic(bodies->solid.View(), all);
-  }
+  if (!bodies) MakeBodyWorld(), TraceBodyWorld();
   BodyWorld& bw = *bodies;
 
   auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < grid.w && y < grid.h; };
-  auto owner = [&](std::ptrdiff_t i) -> uint32_t& {
-    const Point p = CellOf(grid, i);
-    return bw.owner[OwnerIndex(grid, p.x, p.y)];
-  };
+  auto owner = [&](std::ptrdiff_t i) -> uint32_t& { return bw.owner[OwnerIndex(grid, i)]; };
 
   // Cells the bodies lost: the body gives them up (it is rebuilt below); cells of the static
   // world that went may have held a piece up.
@@ -124,6 +181,8 @@ void World::Impl::StepBodies() {
   for (const std::ptrdiff_t i : gone) {
     const Point p = CellOf(grid, i);
     if (uint32_t& o = owner(i); o != 0) {
+      // Still rigid (a rule turned it into another rigid material): it stays the body's.
+      if (rigid(i)) continue;
       for (Body& b : bw.list) b.damaged = b.damaged || b.key == o;
       o = 0;
       continue;
@@ -136,39 +195,25 @@ void World::Impl::StepBodies() {
     }
   }
 
-  std::vector<Body> made;
-  // A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
-  // as `vel` says at a point of the grid. Its own origin is its cells' top-left corner.
-  auto make = [&](std::vector<Point> local, std::vector<std::ptrdiff_t> at,
-                  const bodies::Pose& pose, auto vel) {
-    int x0 = local[0].x, y0 = local[0].y, x1 = x0, y1 = y0;
-    for (const Point& q : local)
-      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x),
-      y1 = std::max(y1, q.y);
-    bodies::Mask mask(x1 - x0 + 1, y1 - y0 + 1);
-    double density = 0.0;
-    for (size_t k = 0; k < local.size(); ++k) {
-      local[k].x -= x0, local[k].y -= y0;
-      mask.At(local[k].x, local[k].y) = bodies::kRigid;
-      density += props[grid.cells.origin[at[k]].material].density;
+  // A piece too small to be a body crumbles into its powder, if all of its materials have one.
+  const uint64_t salt = detail::Mix64(step ^ 0xb0d1e5ULL);
+  auto crumble = [&](std::span<const std::ptrdiff_t> cells) {
+    if (static_cast<int>(cells.size()) >= kLimits.min_cells) return false;
+    for (const std::ptrdiff_t i : cells)
+      if (props[grid.cells.origin[i].material].crumbles_into == 0) return false;
+    for (const std::ptrdiff_t i : cells) {
+      const Point p = CellOf(grid, i);
+      owner(i) = 0;
+      grid.cells.origin[i] =
+          FreshOutside(p.x, p.y, props[grid.cells.origin[i].material].crumbles_into,
+                       salt ^ static_cast<uint64_t>(i));
+      DirtyAir(p.x, p.y, p.x, p.y);
+      MarkOutside(p.x, p.y, p.x, p.y);
     }
-    const float c = std::cos(pose.angle), s = std::sin(pose.angle);
-    const bodies::Pose origin{pose.x + c * static_cast<float>(x0) - s * static_cast<float>(y0),
-                              pose.y + s * static_cast<float>(x0) + c * static_cast<float>(y0),
-                              pose.angle};
-    float vx = 0, vy = 0, spin = 0;
-    vel(origin.x, origin.y, vx, vy, spin);
-    Body b;
-    b.key = bw.next_key++;
-    b.physics = bw.physics->AddBody(bodies::Decompose(mask.View()),
-                                    static_cast<float>(density / static_cast<double>(local.size())),
-                                    origin, vx, vy, spin);
-    b.local = std::move(local);
-    b.at = std::move(at);
-    for (const std::ptrdiff_t i : b.at) owner(i) = b.key;
-    made.push_back(std::move(b));
+    return true;
   };
 
+  std::vector<Body> made;
   // A damaged body is rebuilt from the cells it kept: each 4-connected part of them is a body of
   // its own, moving as the old one did at its origin.
   for (Body& b : bw.list) {
@@ -182,42 +227,44 @@ void World::Impl::StepBodies() {
     b.physics = -1;
     for (const std::ptrdiff_t i : at) owner(i) = 0;
     if (local.empty()) continue;
-    int x0 = local[0].x, y0 = local[0].y, x1 = x0, y1 = y0;
-    for (const Point& q : local)
-      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x),
-      y1 = std::max(y1, q.y);
-    bodies::Mask mask(x1 - x0 + 1, y1 - y0 + 1);
-    std::vector<size_t> of(mask.flags.size());
-    for (size_t k = 0; k < local.size(); ++k) {
-      mask.At(local[k].x - x0, local[k].y - y0) = bodies::kRigid;
-      of[static_cast<size_t>(local[k].y - y0) * mask.width + (local[k].x - x0)] = k;
-    }
-    bodies::PieceLimits whole;
-    whole.min_cells = 1, whole.max_cells = 1 << 30, whole.max_side = 1 << 30;
-    whole.edges_anchor = false;
-    for (const bodies::Piece& piece : bodies::FindPieces(mask.View(), whole).pieces) {
+    for (const std::vector<size_t>& part : Parts(local)) {
       std::vector<Point> pl;
       std::vector<std::ptrdiff_t> pa;
-      for (const Point& q : piece.cells) {
-        const size_t k = of[static_cast<size_t>(q.y) * mask.width + q.x];
-        pl.push_back(local[k]), pa.push_back(at[k]);
-      }
-      make(std::move(pl), std::move(pa), st.pose,
-           [&](float px, float py, float& vx, float& vy, float& spin) {
-             vx = st.vx - st.spin * (py - st.pose.y);
-             vy = st.vy + st.spin * (px - st.pose.x);
-             spin = st.spin;
-           });
+      for (const size_t k : part) pl.push_back(local[k]), pa.push_back(at[k]);
+      if (crumble(pa)) continue;
+      made.push_back(MakeBody(bw, grid, props, std::move(pl), std::move(pa), st.pose,
+                              [&](float px, float py, float& vx, float& vy, float& spin) {
+                                vx = st.vx - st.spin * (py - st.pose.y);
+                                vy = st.vy + st.spin * (px - st.pose.x);
+                                spin = st.spin;
+                              }));
     }
   }
   std::erase_if(bw.list, [](const Body& b) { return b.physics < 0; });
+  auto still = [](float, float, float& vx, float& vy, float& spin) { vx = vy = spin = 0; };
+
+  // What the body brush painted: each 4-connected part of it still rigid and of no body is one.
+  {
+    std::vector<Point> cells;
+    std::vector<std::ptrdiff_t> at;
+    for (const std::ptrdiff_t i : painted)
+      if (rigid(i) && owner(i) == 0) cells.push_back(CellOf(grid, i)), at.push_back(i);
+    if (!cells.empty())
+      for (const std::vector<size_t>& part : Parts(cells)) {
+        std::vector<Point> pl;
+        std::vector<std::ptrdiff_t> pa;
+        for (const size_t k : part) pl.push_back(cells[k]), pa.push_back(at[k]);
+        made.push_back(
+            MakeBody(bw, grid, props, std::move(pl), std::move(pa), bodies::Pose{}, still));
+      }
+  }
 
   // Pieces of the static world that nothing holds up any more: each is flooded from a rigid cell
   // beside a lost one, at most once a step, and given up as soon as it is held (by an anchored
   // material beside it or the world's edge) or too big to move.
   std::unordered_set<std::ptrdiff_t> seen;
   for (const std::ptrdiff_t seed : freed) {
-    if (!seen.insert(seed).second) continue;
+    if (!seen.insert(seed).second || owner(seed) != 0) continue;
     std::vector<std::ptrdiff_t> piece{seed};
     bool held = false;
     Point lo = CellOf(grid, seed), hi = lo;
@@ -240,15 +287,17 @@ void World::Impl::StepBodies() {
     }
     if (held) continue;
     std::sort(piece.begin(), piece.end());  // row order: the body's cells in a fixed order
+    if (crumble(piece)) continue;
     std::vector<Point> local;
     for (const std::ptrdiff_t i : piece) local.push_back(CellOf(grid, i));
-    make(std::move(local), std::move(piece), bodies::Pose{},
-         [](float, float, float& vx, float& vy, float& spin) { vx = vy = spin = 0; });
+    made.push_back(
+        MakeBody(bw, grid, props, std::move(local), std::move(piece), bodies::Pose{}, still));
   }
   for (Body& b : made) bw.list.push_back(std::move(b));
   if (bw.list.empty()) return;
 
-  // Lift the awake bodies out of the grid, every plane of their cells with them.
+  // Lift the awake bodies out of the grid, every plane of their cells with them; a body in a
+  // liquid is pushed up by the liquid it displaces first.
   std::vector<uint8_t> changed(static_cast<size_t>(grid.cw) * grid.ch, 0);
   auto touch = [&](std::ptrdiff_t i) {
     const Point p = CellOf(grid, i);
@@ -265,6 +314,7 @@ void World::Impl::StepBodies() {
   for (Body& b : bw.list) {
     if (!bw.physics->State(b.physics).awake) continue;
     moving.push_back(&b);
+    Float(b);
     b.lifted.resize(b.at.size());
     for (size_t k = 0; k < b.at.size(); ++k) {
       const std::ptrdiff_t i = b.at[k];
@@ -279,19 +329,47 @@ void World::Impl::StepBodies() {
     }
   }
 
-  // The static world's outline where cells changed, then Box2D's step.
+  // The static world's outline where what bodies collide with changed (a marked chunk's cells
+  // are read again, and only a chunk where that changed is traced again: tracing costs far more
+  // than reading), then Box2D's step.
   for (int cy = 0; cy < grid.ch; ++cy)
     for (int cx = 0; cx < grid.cw; ++cx) {
-      if (!changed[static_cast<size_t>(cy * grid.cw + cx)]) continue;
+      uint8_t& mark = changed[static_cast<size_t>(cy * grid.cw + cx)];
+      if (!mark) continue;
+      mark = 0;
       const detail::Chunk& k = grid.ChunkAt(cx, cy);
       for (int y = k.y0; y <= k.y1; ++y)
         for (int x = k.x0; x <= k.x1; ++x) {
           const Cell& c = grid.At(x, y);
           const bool solid =
               bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
-          bw.solid.At(x, y) = solid ? bodies::kSolid : 0;
+          const uint8_t bit = solid ? bodies::kSolid : 0;
+          if (bw.solid.At(x, y) != bit) bw.solid.At(x, y) = bit, mark = 1;
         }
+      if (mark) bw.stale[static_cast<size_t>(cy * grid.cw + cx)] = 1;
     }
+  // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
+  // of sand growing far from any body is traced once a body comes near it.
+  std::fill(changed.begin(), changed.end(), 0);
+  for (const Body& b : bw.list) {
+    const bodies::BodyState st = bw.physics->State(b.physics);
+    const int margin = 8 + static_cast<int>(2.0f * (std::abs(st.vx) + std::abs(st.vy)));
+    Point lo = CellOf(grid, b.at[0]), hi = lo;
+    for (const std::ptrdiff_t i : b.at) {
+      const Point p = CellOf(grid, i);
+      lo.x = std::min(lo.x, p.x), lo.y = std::min(lo.y, p.y);
+      hi.x = std::max(hi.x, p.x), hi.y = std::max(hi.y, p.y);
+    }
+    const int cx0 = std::max(lo.x - margin, 0) / kChunkSize;
+    const int cy0 = std::max(lo.y - margin, 0) / kChunkSize;
+    const int cx1 = std::min(hi.x + margin, grid.w - 1) / kChunkSize;
+    const int cy1 = std::min(hi.y + margin, grid.h - 1) / kChunkSize;
+    for (int cy = cy0; cy <= cy1; ++cy)
+      for (int cx = cx0; cx <= cx1; ++cx) {
+        const size_t at = static_cast<size_t>(cy * grid.cw + cx);
+        if (bw.stale[at]) changed[at] = 1, bw.stale[at] = 0;
+      }
+  }
   bw.physics->UpdateStatic(bw.solid.View(), changed);
   bw.physics->Step();
 
@@ -362,7 +440,135 @@ void World::Impl::StepBodies() {
       box(i);
     }
     b->lifted.clear();
+    b->given.reset();
     MarkOutside(bx0, by0, bx1, by1);
+  }
+}
+
+void World::Impl::MakeBodyWorld() {
+  bodies.reset(new detail::BodyWorld);
+  bodies->owner.assign(static_cast<size_t>(grid.w) * grid.h, 0);
+  bodies->solid = bodies::Mask(grid.w, grid.h);
+  bodies->stale.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
+  bodies->physics = std::make_unique<bodies::Physics>(bodies::PhysicsDef{}, grid.w, grid.h);
+}
+
+void World::Impl::TraceBodyWorld() {
+  const auto& props = tables().props;
+  BodyWorld& bw = *bodies;
+  for (int y = 0; y < grid.h; ++y)
+    for (int x = 0; x < grid.w; ++x) {
+      const Cell& c = grid.At(x, y);
+      const bool solid =
+          bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
+      bw.solid.At(x, y) = solid ? bodies::kSolid : 0;
+    }
+  std::vector<uint8_t> all(static_cast<size_t>(grid.cw) * grid.ch, 1);
+  bw.physics->UpdateStatic(bw.solid.View(), all);
+}
+
+void World::Impl::Float(detail::Body& b) {
+  // The liquid a body displaces: its cells in a row run between two liquid cells, or one, are
+  // below that liquid's surface (a body in a pool has liquid on both sides of each row under
+  // the surface, air beside the rows above it).
+  const auto& props = tables().props;
+  std::vector<std::ptrdiff_t> at = b.at;
+  std::sort(at.begin(), at.end());
+  double cells = 0, density = 0, sx = 0, sy = 0;
+  for (size_t k = 0; k < at.size();) {
+    size_t e = k + 1;
+    while (e < at.size() && at[e] == at[e - 1] + 1) ++e;
+    const Props& left = props[grid.cells.origin[at[k] - 1].material];
+    const Props& right = props[grid.cells.origin[at[e - 1] + 1].material];
+    const Props* liquid = left.kind == Kind::kLiquid    ? &left
+                          : right.kind == Kind::kLiquid ? &right
+                                                        : nullptr;
+    if (liquid != nullptr) {
+      const double n = static_cast<double>(e - k);
+      const Point p0 = CellOf(grid, at[k]);
+      cells += n;
+      density += n * liquid->density;
+      sx += n * (p0.x + 0.5 * n);
+      sy += n * (p0.y + 0.5);
+    }
+    k = e;
+  }
+  if (cells == 0) {
+    bodies->physics->Float(b.physics, 0, 0, 0, 0, 0);
+    return;
+  }
+  const float share = static_cast<float>(cells / static_cast<double>(at.size()));
+  bodies->physics->Float(b.physics, static_cast<float>(cells), static_cast<float>(density / cells),
+                         static_cast<float>(sx / cells), static_cast<float>(sy / cells),
+                         kLiquidDrag * share);
+}
+
+std::vector<BodyInfo> World::Impl::BodyList() const {
+  std::vector<BodyInfo> out;
+  if (!bodies) return out;
+  for (const Body& b : bodies->list) {
+    const bodies::BodyState st = bodies->physics->State(b.physics);
+    BodyInfo info;
+    info.x = st.pose.x, info.y = st.pose.y, info.angle = st.pose.angle;
+    info.vx = st.vx, info.vy = st.vy, info.spin = st.spin, info.awake = st.awake;
+    if (b.given) {
+      const BodyInfo& g = *b.given;
+      info.x = g.x, info.y = g.y, info.angle = g.angle;
+      info.vx = g.vx, info.vy = g.vy, info.spin = g.spin, info.awake = g.awake;
+    }
+    for (size_t k = 0; k < b.at.size(); ++k) {
+      const Point p = CellOf(grid, b.at[k]);
+      info.cells.push_back({b.local[k].x, b.local[k].y, p.x, p.y});
+    }
+    out.push_back(std::move(info));
+  }
+  return out;
+}
+
+void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
+  ForgetBodies();
+  if (!def.bodies || list.empty()) return;
+  const auto& props = tables().props;
+  std::vector<uint32_t> claimed(static_cast<size_t>(grid.w) * grid.h, 0);
+  for (size_t n = 0; n < list.size(); ++n) {
+    const std::string which = "body " + std::to_string(n);
+    if (list[n].cells.empty()) throw std::invalid_argument(which + " has no cells");
+    if (!std::isfinite(list[n].x) || !std::isfinite(list[n].y) || !std::isfinite(list[n].angle) ||
+        !std::isfinite(list[n].vx) || !std::isfinite(list[n].vy) || !std::isfinite(list[n].spin))
+      throw std::invalid_argument(which + " has a position or velocity that is not a number");
+    for (const BodyCell& c : list[n].cells) {
+      const std::string cell =
+          which + "'s cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+      if (c.x < 0 || c.y < 0 || c.x >= grid.w || c.y >= grid.h)
+        throw std::invalid_argument(cell + " is outside the world");
+      if (c.local_x < 0 || c.local_y < 0 || c.local_x >= kMaxWorldSide ||
+          c.local_y >= kMaxWorldSide)
+        throw std::invalid_argument(cell + " has a place in the body out of range");
+      if (!props[grid.At(c.x, c.y).material].rigid)
+        throw std::invalid_argument(cell + " is not of a rigid material");
+      uint32_t& o = claimed[OwnerIndex(grid, c.x, c.y)];
+      if (o != 0) throw std::invalid_argument(cell + " is in a body twice, or in two");
+      o = static_cast<uint32_t>(n + 1);
+    }
+  }
+  MakeBodyWorld();
+  BodyWorld& bw = *bodies;
+  bw.owner = std::move(claimed);  // keys 1..n, as MakeBody gives them below
+  TraceBodyWorld();
+  for (const BodyInfo& info : list) {
+    std::vector<Point> local;
+    std::vector<std::ptrdiff_t> at;
+    for (const BodyCell& c : info.cells)
+      local.push_back({c.local_x, c.local_y}), at.push_back(grid.Index(c.x, c.y));
+    Body b = MakeBody(bw, grid, props, std::move(local), std::move(at),
+                      bodies::Pose{info.x, info.y, info.angle},
+                      [&](float, float, float& vx, float& vy, float& spin) {
+                        vx = info.vx, vy = info.vy, spin = info.spin;
+                      });
+    bw.physics->SetAwake(b.physics, info.awake);
+    b.given = info;
+    b.given->cells.clear();
+    bw.list.push_back(std::move(b));
   }
 }
 

@@ -14,6 +14,13 @@ void World::Impl::BodiesDeleter::operator()(detail::BodyWorld* b) const {
 void World::Impl::StepBodies() {
   for (auto& l : lost) l.clear();
   lost_outside.clear();
+  painted_bodies.clear();
 }
+
+std::vector<BodyInfo> World::Impl::BodyList() const {
+  return {};
+}
+
+void World::Impl::RestoreBodies(std::span<const BodyInfo>) {}
 
 }  // namespace sandfall

@@ -314,6 +314,13 @@ const MaterialKey kKeys[] = {
      .doc_type = "bool",
      .doc_default = "false",
      .doc_meaning = "holds up the rigid pieces it touches, as the world's edge does (a wall)"},
+    {.name = "crumbles_into",
+     .type = KeyType::kMaterial,
+     .text = &MaterialDef::crumbles_into,
+     .doc_type = "material",
+     .doc_default = "\"\" (a body)",
+     .doc_meaning = "a loose rigid piece of fewer than 4 cells becomes this, its powder, rather "
+                    "than a body"},
     {.name = "ambient_rate",
      .type = KeyType::kNumber,
      .number = &MaterialDef::ambient_rate,

@@ -251,6 +251,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.holds = m.holds_temperature;
     p.rigid = m.rigid && m.kind == Kind::kStatic;
     p.anchored = m.anchored;
+    if (!m.crumbles_into.empty())
+      p.crumbles_into = static_cast<uint8_t>(
+          std::max(product(Where::kMaterial, i, "crumbles_into", m.crumbles_into), 0));
     p.ambient = m.ambient_rate;
     if (m.hot_at < kNoTemperature) {
       p.hot_at = m.hot_at + m.hot_latent;

@@ -86,6 +86,8 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
       cell = FreshOutside(x, y, material, salt);
       FreshPlanes(grid.Index(x, y), static_cast<uint8_t>(material));
       if (fan) cell.timer = direction;
+      if (brush.body && def.bodies && tables().props[static_cast<size_t>(material)].rigid)
+        painted_bodies.push_back(grid.Index(x, y));
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);

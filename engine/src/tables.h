@@ -57,8 +57,9 @@ struct Props {
   bool airy = false;      // empty, gas or fire: what a burning particle needs beside it
   bool reactive = false;  // has reactions of its own (as `a`)
   bool flammable = false;
-  bool rigid = false;     // falls as a rigid body once loose (static only)
-  bool anchored = false;  // holds up rigid pieces
+  bool rigid = false;         // falls as a rigid body once loose (static only)
+  bool anchored = false;      // holds up rigid pieces
+  uint8_t crumbles_into = 0;  // what a piece too small to be a body becomes; 0 = it is a body
   Behavior behavior = Behavior::kNone;
   Chance rate = kNever;  // a source's chance per step per free neighbour
   uint8_t burns_into = 0;

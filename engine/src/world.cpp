@@ -228,6 +228,14 @@ void World::Restore(std::span<const Cell> cells, uint64_t step, uint64_t edits) 
   }
 }
 
+std::vector<BodyInfo> World::Bodies() const {
+  return impl_->BodyList();
+}
+
+void World::RestoreBodies(std::span<const BodyInfo> bodies) {
+  impl_->RestoreBodies(bodies);
+}
+
 uint64_t World::Edits() const {
   return impl_->paints;
 }

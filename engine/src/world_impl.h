@@ -14,7 +14,8 @@
 namespace sandfall {
 namespace detail {
 struct BodyWorld;
-}
+struct Body;
+}  // namespace detail
 
 struct World::Impl {
   WorldDef def;
@@ -46,6 +47,11 @@ struct World::Impl {
   /// The fixed point at the start of the step, on the calling thread: pieces that came loose
   /// become bodies, awake bodies are lifted out of the grid, Box2D steps, and they are put back.
   void StepBodies();
+  /// A new, empty body world (bodies.cpp), and its static outline traced from every cell.
+  void MakeBodyWorld();
+  void TraceBodyWorld();
+  /// Buoyancy and drag on a body from the liquid beside its cells, before Box2D's step.
+  void Float(detail::Body& b);
   /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid cell,
   /// the bodies look at what it held up.
   void NoteLost(int x, int y, uint8_t material) {
@@ -53,8 +59,18 @@ struct World::Impl {
     if (def.bodies && props[grid.At(x, y).material].rigid && !props[material].rigid)
       lost_outside.push_back(grid.Index(x, y));
   }
+  /// Cells painted with a body brush since the last step (grid indices): they become bodies.
+  std::vector<std::ptrdiff_t> painted_bodies;
   /// Drops every body (a snapshot replaced the cells): their cells stay, as static cells.
-  void ForgetBodies() { bodies.reset(); }
+  void ForgetBodies() {
+    bodies.reset();
+    for (auto& l : lost) l.clear();
+    lost_outside.clear();
+    painted_bodies.clear();
+  }
+  /// The bodies as World::Bodies gives them, and World::RestoreBodies (bodies.cpp).
+  std::vector<BodyInfo> BodyList() const;
+  void RestoreBodies(std::span<const BodyInfo> list);
   // Whether any cell may hold charge: the last step found some, or the world was changed from
   // outside. Without, the step does not look for charge (a world with no electricity pays
   // nothing for it).

@@ -2,6 +2,9 @@
 // all kept, the same way run after run and at any thread count, and then sleeps.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <utility>
+
 #include "grid.h"
 
 namespace sandfall::test {
@@ -68,6 +71,186 @@ TEST(BodiesStep, TheSameRunGivesTheSameHashAtOneAndTwoThreads) {
   }
 }
 
+/// The rows of the world (top, bottom) that cells of `material` take, above row `below`.
+std::pair<int, int> Rows(const World& w, const std::string& material, int below = 1 << 30) {
+  const int id = Id(material);
+  int top = w.Height(), bottom = -1;
+  for (int y = 0; y < std::min(w.Height(), below); ++y)
+    for (int x = 0; x < w.Width(); ++x)
+      if (w.At(x, y).material == id) top = std::min(top, y), bottom = std::max(bottom, y);
+  return {top, bottom};
+}
+
+/// A 12x8 block of `material` held at the bottom of a tank of water (rows 30..78) by a stalk of
+/// the same material from the floor, then cut loose.
+World BlockInTank(const std::string& material) {
+  World w = WithBodies(80, 80);
+  Fill(w, 1, 30, 78, 78, "water");
+  Fill(w, 34, 66, 45, 73, material);
+  Fill(w, 39, 74, 40, 78, material);  // the stalk, on the floor
+  Fill(w, 39, 75, 40, 75, "water");   // cut: the block is loose
+  return w;
+}
+
+TEST(BodiesStep, ABlockOfIceInWaterRisesToTheSurfaceAndFloatsThere) {
+  World w = BlockInTank("ice");
+  // Ice melts in warm water: at 0.5 C the block keeps its cells through the test.
+  for (int y = 1; y < 79; ++y)
+    for (int x = 1; x < 79; ++x) w.SetTemperature(x, y, 0.5f);
+  for (int y = 66; y < 79; ++y)
+    for (int x = 34; x <= 45; ++x) w.SetTemperature(x, y, 0.0f);
+  w.Step(600);
+  const auto [top, bottom] = Rows(w, "ice", 75);  // above the stalk's stump
+  // Water's surface is at row 30 (less the stalk's cells): 917 kg/m^3 ice floats with about a
+  // twelfth of its 8 rows above it.
+  EXPECT_LE(top, 31) << "bottom " << bottom;
+  EXPECT_GE(bottom, 31);
+  EXPECT_LE(bottom, 40);
+}
+
+TEST(BodiesStep, WoodFloatsHigherThanIceAndConcreteSinks) {
+  World wood = BlockInTank("wood"), concrete = BlockInTank("concrete");
+  wood.Step(600), concrete.Step(600);
+  const auto [wood_top, wood_bottom] = Rows(wood, "wood", 75);
+  EXPECT_LT(wood_top, 30);  // 700 kg/m^3: nearly a third of it above the water
+  EXPECT_LE(wood_bottom, 38);
+  const auto [top, bottom] = Rows(concrete, "concrete", 75);
+  EXPECT_GE(top, 60) << "bottom " << bottom;  // 2400 kg/m^3: it stays on the bottom
+}
+
+TEST(BodiesStep, ALoosePieceTooSmallForABodyCrumblesIntoItsPowder) {
+  World w = WithBodies(60, 60);
+  Fill(w, 20, 20, 22, 20, "glass");  // three cells of glass on a glass stalk from the ceiling
+  Fill(w, 21, 1, 21, 19, "glass");
+  const int64_t shards = Count(w, "broken_glass");
+  Fill(w, 21, 19, 21, 19, "empty");  // cut
+  w.Step(2);
+  EXPECT_EQ(Count(w, "glass"), 18);  // the stalk, held by the ceiling
+  EXPECT_EQ(Count(w, "broken_glass"), shards + 3);
+  EXPECT_TRUE(w.Bodies().empty());
+  w.Step(200);  // ... and the powder falls to the floor as powder does
+  EXPECT_EQ(Rows(w, "broken_glass").second, 58);
+}
+
+TEST(BodiesStep, ABodyCutInTwoByAcidBecomesTwoBodies) {
+  World w = WithBodies(100, 60);
+  Fill(w, 20, 50, 79, 51, "wood");  // a plank on a stalk on the floor
+  Fill(w, 49, 52, 50, 58, "wood");
+  Fill(w, 49, 53, 50, 53, "empty");  // cut: it lands on the stalk's stump, in one piece
+  w.Step(200);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  Fill(w, 30, 30, 30, 48, "acid");  // a thin stream of acid onto its left arm
+  size_t most = 0;
+  for (int i = 0; i < 600; ++i) {
+    w.Step();
+    most = std::max(most, w.Bodies().size());
+  }
+  EXPECT_GE(most, 2u);
+  EXPECT_GE(w.Bodies().size(), 2u);
+  // Every cell of every body is wood, and each is in one body only.
+  std::set<std::pair<int, int>> cells;
+  for (const BodyInfo& b : w.Bodies())
+    for (const BodyCell& c : b.cells) {
+      EXPECT_EQ(w.At(c.x, c.y).material, Id("wood"));
+      EXPECT_TRUE(cells.insert({c.x, c.y}).second);
+    }
+}
+
+TEST(BodiesStep, NoCellIsLostOrDoubledOverTenThousandStepsOfTumblingBodies) {
+  World w = WithBodies(120, 90);
+  Fill(w, 1, 70, 118, 88, "water");
+  Fill(w, 60, 50, 62, 88, "wall");  // a wall in the tank to tumble over
+  Brush brush;
+  brush.body = true;
+  brush.radius = 3;
+  // (Not ice: it would melt in the warm water.)
+  const std::string kinds[] = {"wood", "concrete", "glass", "metal"};
+  std::vector<int64_t> want(4);
+  const int64_t water = Count(w, "water");
+  for (int i = 0; i < 10000; ++i) {
+    // Every 500 steps a body dropped from the top, on alternate sides of the wall.
+    if (i % 500 == 0 && i < 8000) {
+      const int k = (i / 500) % 4;
+      want[static_cast<size_t>(k)] += w.Paint(i % 1000 == 0 ? 40 : 80, 10, Id(kinds[k]), brush);
+    }
+    w.Step();
+    if (i % 50 != 0) continue;
+    for (size_t k = 0; k < 4; ++k)
+      ASSERT_EQ(Count(w, kinds[k]), want[k]) << kinds[k] << " at " << i;
+    ASSERT_EQ(Count(w, "water"), water) << "at " << i;
+    std::set<std::pair<int, int>> cells;
+    for (const BodyInfo& b : w.Bodies())
+      for (const BodyCell& c : b.cells) ASSERT_TRUE(cells.insert({c.x, c.y}).second) << "at " << i;
+  }
+  EXPECT_GT(w.Bodies().size(), 10u);
+}
+
+TEST(BodiesStep, WhatTheBodyBrushPaintsFallsAsOneBody) {
+  World w = WithBodies(80, 80);
+  Fill(w, 1, 1, 78, 1, "wood");  // wood along the ceiling: a body painted against it is its own
+  Brush brush;
+  brush.body = true;
+  brush.radius = 4;
+  const int64_t painted = w.Paint(40, 6, Id("wood"), brush);
+  w.Step();
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  EXPECT_EQ(static_cast<int64_t>(w.Bodies()[0].cells.size()), painted);
+  w.Step(300);
+  EXPECT_EQ(Rows(w, "wood").second, 78);  // on the floor
+  EXPECT_EQ(Count(w, "wood"), painted + 78);
+}
+
+TEST(BodiesStep, RestoredBodiesGoOnAsTheSameRunFromThere) {
+  World a = CutBeam();
+  a.Step(30);  // the beam is falling
+  const std::vector<BodyInfo> bodies = a.Bodies();
+  ASSERT_FALSE(bodies.empty());
+  ASSERT_TRUE(bodies[0].awake);
+  World b = CutBeam(), c = CutBeam();
+  std::vector<Cell> cells;
+  for (int y = 0; y < a.Height(); ++y)
+    for (int x = 0; x < a.Width(); ++x) cells.push_back(a.At(x, y));
+  for (World* w : {&b, &c}) {
+    w->Restore(cells, a.StepCount(), a.Edits());
+    w->RestoreBodies(bodies);
+    EXPECT_EQ(w->Bodies(), bodies);
+  }
+  b.Step(300), c.Step(300);
+  EXPECT_EQ(b.Hash(), c.Hash());
+  EXPECT_EQ(b.Bodies(), c.Bodies());
+  EXPECT_EQ(Count(b, "wood"), Count(a, "wood"));
+}
+
+TEST(BodiesStep, BadBodiesAreRefusedByName) {
+  World w = CutBeam();
+  w.Step(30);
+  std::vector<BodyInfo> bodies = w.Bodies();
+  ASSERT_FALSE(bodies.empty());
+  std::vector<BodyInfo> twice = bodies;
+  twice.push_back(bodies[0]);
+  EXPECT_THROW(w.RestoreBodies(twice), std::invalid_argument);
+  std::vector<BodyInfo> outside = bodies;
+  outside[0].cells[0].x = -1;
+  EXPECT_THROW(w.RestoreBodies(outside), std::invalid_argument);
+  std::vector<BodyInfo> air = bodies;
+  air[0].cells[0].x = 5, air[0].cells[0].y = 5;  // an empty cell
+  EXPECT_THROW(w.RestoreBodies(air), std::invalid_argument);
+}
+
+TEST(BodiesStep, WithoutBodiesACutPieceStaysWhereItIs) {
+  WorldDef d = DefaultWorldDef();
+  d.width = 120, d.height = 80, d.bodies = false;
+  d.materials = Materials();
+  World w(d);
+  Walls(w);
+  Fill(w, 30, 30, 69, 33, "wood");
+  Fill(w, 48, 34, 51, 78, "wood");
+  Fill(w, 48, 40, 51, 43, "empty");
+  w.Step(100);
+  EXPECT_EQ(Rows(w, "wood").first, 30);
+  EXPECT_TRUE(w.Bodies().empty());
+}
+
 TEST(BodiesStep, AFallingBodyPushesWaterAsideAndLosesNone) {
   World w = WithBodies(100, 80);
   Fill(w, 1, 60, 98, 78, "water");
@@ -80,8 +263,8 @@ TEST(BodiesStep, AFallingBodyPushesWaterAsideAndLosesNone) {
     ASSERT_EQ(Count(w, "water"), water) << "step " << i;
     ASSERT_EQ(Count(w, "wood"), wood - 4) << "step " << i;
   }
-  // Box2D knows no water yet (buoyancy is to come): the block goes down through it.
-  EXPECT_GT(MeanRow(w, "wood"), 60.0);
+  // It falls in, then floats up: wood is lighter than water.
+  EXPECT_LT(MeanRow(w, "wood"), 62.0);
 }
 
 }  // namespace

@@ -151,8 +151,9 @@ struct MaterialDef {
   float hot_pressure = 0.0f;    ///< gas or fire: pressure given per step per 100 C above the air's
   float blast_pressure = 0.0f;  ///< explode: pressure each exploding particle gives its air
   // Rigid bodies (issue 17).
-  bool rigid = false;     ///< a static solid whose loose pieces fall as rigid bodies
-  bool anchored = false;  ///< holds up the rigid pieces it touches (a wall)
+  bool rigid = false;         ///< a static solid whose loose pieces fall as rigid bodies
+  bool anchored = false;      ///< holds up the rigid pieces it touches (a wall)
+  std::string crumbles_into;  ///< a rigid piece too small to be a body becomes this ("" = a body)
   // Electricity (docs/electricity.md): a pulse beside a conductor passes into it.
   float conducts = 0.0f;      ///< 0..1: chance a pulse beside it passes into it (copper 1)
   float spark_heat = 0.0f;    ///< degrees C each pulse it carries adds to it
@@ -231,10 +232,9 @@ struct WorldDef {
   /// Never changes results: off, every particle goes through its rule (a check, and a way to
   /// see what the fast paths save).
   bool fast_paths = true;
-  /// Loose pieces of rigid materials fall as rigid bodies (desktop builds; the web build has no
-  /// Box2D and ignores it). Off (for now the default: issue 17's phase 2 is under way), rigid
-  /// solids stay where they are, as any static cell.
-  bool bodies = false;
+  /// Loose pieces of rigid materials fall as rigid bodies (docs/bodies.md). Off, rigid solids
+  /// stay where they are, as any static cell.
+  bool bodies = true;
   std::shared_ptr<const MaterialTable> materials;  ///< required
 };
 
@@ -303,6 +303,29 @@ struct Brush {
   float density = 1.0f;  ///< 0..1: share of the cells painted, so a stroke of sand is poured
   int only_over = -1;    ///< paint only over cells of this material (0: only over empty); -1 any
   int direction = 0;     ///< a fan's: the way it blows, eighths of a turn clockwise from up (0..7)
+  /// With a rigid material (wood, ice, ...): what is painted until the next step is one loose
+  /// piece, a rigid body of its own (each 4-connected part of it one), not joined to what it
+  /// touches. Without WorldDef::bodies, or with a material that is not rigid, it paints as usual.
+  bool body = false;
+};
+
+/// One cell of a rigid body: its place in the body and where it is in the grid now.
+struct BodyCell {
+  int32_t local_x = 0, local_y = 0;  ///< cells from the body's origin, in the body's frame, >= 0
+  int32_t x = 0, y = 0;              ///< the grid cell it is in
+  bool operator==(const BodyCell&) const = default;
+};
+
+/// A rigid body (docs/bodies.md): how it lies, how it moves, and its cells. Its cells are ordinary
+/// cells of the grid (Cells(), the planes); this is what the bodies add to them.
+struct BodyInfo {
+  float x = 0.0f, y = 0.0f;    ///< its origin in the grid (the corner of local cell (0, 0)), cells
+  float angle = 0.0f;          ///< radians, clockwise on the screen
+  float vx = 0.0f, vy = 0.0f;  ///< the origin's velocity, cells per step, down positive
+  float spin = 0.0f;           ///< radians per step, clockwise positive
+  bool awake = true;           ///< false once it has come to rest (it then costs nothing)
+  std::vector<BodyCell> cells;
+  bool operator==(const BodyInfo&) const = default;
 };
 
 /// What the last Step() did, for HUDs and benchmarks.
@@ -394,6 +417,13 @@ class World {
   /// Gives layer `name` the values a new world would have under its cells: each cell's plane
   /// as a new particle of its material has it (its own temperature). For saves that lack it.
   void ResetLayer(std::string_view name);
+  /// The rigid bodies, in the order the step moves them (none without WorldDef::bodies).
+  std::vector<BodyInfo> Bodies() const;
+  /// Replaces the bodies (after Restore or RestoreLayer, which drop them, when loading a save or an
+  /// undo step); throws std::invalid_argument on a cell outside the world, in two bodies or twice,
+  /// of a material that is not rigid, or a body with no cells, naming the body. Without
+  /// WorldDef::bodies the cells stay as static cells.
+  void RestoreBodies(std::span<const BodyInfo> bodies);
   /// Edits made so far (painting, setting cells): they key the edits' random numbers.
   uint64_t Edits() const;
 

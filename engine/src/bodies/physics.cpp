@@ -169,6 +169,25 @@ BodyState Physics::State(int id) const {
   return s;
 }
 
+void Physics::SetAwake(int id, bool awake) {
+  if (id < 0 || id >= Bodies() || impl_->bodies[static_cast<size_t>(id)] == nullptr) return;
+  impl_->bodies[static_cast<size_t>(id)]->SetAwake(awake);
+}
+
+void Physics::Float(int id, float cells, float density, float x, float y, float drag) {
+  Impl& m = *impl_;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return;
+  b2Body* body = m.bodies[static_cast<size_t>(id)];
+  // The displaced liquid's mass in Box2D's units (as AddBody's densities: kg/m^3 over 1000, per
+  // area), times gravity, upwards.
+  const float area = cells * m.meter * m.meter;
+  const float weight = density / 1000.0f * area * m.world.GetGravity().y;
+  body->ApplyForce(b2Vec2(0.0f, -weight), m.Meters(x, y), false);
+  // Box2D's damping is per second: a share `drag` of the speed per step is about drag * 60 / s.
+  body->SetLinearDamping(drag * m.def.steps_per_second);
+  body->SetAngularDamping(drag * m.def.steps_per_second);
+}
+
 int Physics::Bodies() const {
   return static_cast<int>(impl_->bodies.size());
 }

@@ -56,6 +56,12 @@ class Physics {
   /// Takes a body out of the world; its id is not reused.
   void RemoveBody(int id);
   BodyState State(int id) const;
+  /// Wakes a body or puts it to sleep (a body loaded from a save as it was).
+  void SetAwake(int id, bool awake);
+  /// Buoyancy and drag for this step: the liquid a body displaces, `cells` cells of it at mean
+  /// density `density` (kg/m^3), pushes it up with that liquid's weight at (x, y) (cells, the
+  /// centroid of the displaced cells); `drag` (0..1 per step) slows it while it is in the liquid.
+  void Float(int id, float cells, float density, float x, float y, float drag);
   int Bodies() const;        ///< ids handed out so far
   float Mass(int id) const;  ///< Box2D's mass: density / 1000 x area in m^2
 
