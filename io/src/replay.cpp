@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "sandfall/io.h"
+#include "sandfall/save.h"
 
 namespace sandfall::io {
 
@@ -44,7 +45,12 @@ size_t History::Bytes() const {
 // A snapshot: every layer of the world (the cells, the temperatures, ...), compressed together.
 std::vector<uint8_t> History::Snapshot(const World& world) const {
   const std::vector<LayerView> layers = world.Layers();
-  size_t total = 0;
+  // After the layers, the rigid bodies as a save's bodies section keeps them, after its size.
+  const std::vector<uint8_t> bodies = EncodeBodies(world);
+  uint8_t bodies_size[8];
+  for (int b = 0; b < 8; ++b)
+    bodies_size[b] = static_cast<uint8_t>(uint64_t{bodies.size()} >> (8 * b));
+  size_t total = sizeof bodies_size + bodies.size();
   for (const LayerView& l : layers) total += l.Row(0).size() * static_cast<size_t>(l.height);
   CCtx cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
   if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 1)) ||
@@ -65,6 +71,8 @@ std::vector<uint8_t> History::Snapshot(const World& world) const {
   };
   for (const LayerView& l : layers)
     for (int y = 0; y < l.height; ++y) feed(l.Row(y).data(), l.Row(y).size(), ZSTD_e_continue);
+  feed(bodies_size, sizeof bodies_size, ZSTD_e_continue);
+  feed(bodies.data(), bodies.size(), ZSTD_e_continue);
   feed(nullptr, 0, ZSTD_e_end);
   return std::vector<uint8_t>(out.begin(), out.begin() + static_cast<ptrdiff_t>(used));
 }
@@ -89,6 +97,15 @@ void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
     contents.emplace_back(l.Row(0).size() * static_cast<size_t>(l.height));
     fill(contents.back().data(), contents.back().size());
   }
+  uint8_t bodies_size[8];
+  fill(bodies_size, sizeof bodies_size);
+  uint64_t size = 0;
+  for (int b = 0; b < 8; ++b) size |= uint64_t{bodies_size[b]} << (8 * b);
+  // Each cell of the world is in one body at most, and a body has at least one cell.
+  if (size > uint64_t{4} + static_cast<uint64_t>(world.Width()) * world.Height() * 37)
+    UndoFailed("a snapshot does not fit this world");
+  std::vector<uint8_t> bodies(static_cast<size_t>(size));
+  if (!bodies.empty()) fill(bodies.data(), bodies.size());
   // The frame may still have its end to read; it must give no more bytes.
   while (left != 0) {
     uint8_t spare = 0;
@@ -100,6 +117,7 @@ void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
   }
   if (in.pos != in.size) UndoFailed("a snapshot does not fit this world");
   for (size_t i = 0; i < layers.size(); ++i) world.RestoreLayer(layers[i].name, contents[i]);
+  world.RestoreBodies(DecodeBodies(bodies, "an undo snapshot"));
 }
 
 // Over the bound, the oldest undo steps go first, then the redo steps furthest away.

@@ -86,6 +86,68 @@ class Reader {
 
 }  // namespace
 
+/// The most cells the bodies of one save can hold: each is a cell of the world, once.
+constexpr uint64_t kMaxBodyCells = uint64_t{kMaxWorldSide} * kMaxWorldSide;
+constexpr size_t kBodyHeaderBytes = 6 * 4 + 1 + 4;  // pose, velocities, awake, cell count
+constexpr size_t kBodyCellBytes = 4 * 2;            // local x, y, grid x, y
+
+uint32_t FloatBits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+float BitsFloat(uint64_t u) {
+  const uint32_t v = static_cast<uint32_t>(u);
+  float f;
+  std::memcpy(&f, &v, 4);
+  return f;
+}
+
+std::vector<uint8_t> EncodeBodies(const World& world) {
+  Writer w;
+  const std::vector<BodyInfo> list = world.Bodies();
+  w.U32(static_cast<uint32_t>(list.size()));
+  for (const BodyInfo& b : list) {
+    for (const float f : {b.x, b.y, b.angle, b.vx, b.vy, b.spin}) w.U32(FloatBits(f));
+    w.U8(b.awake ? 1 : 0);
+    w.U32(static_cast<uint32_t>(b.cells.size()));
+    for (const BodyCell& c : b.cells) {
+      w.U16(static_cast<uint16_t>(c.local_x)), w.U16(static_cast<uint16_t>(c.local_y));
+      w.U16(static_cast<uint16_t>(c.x)), w.U16(static_cast<uint16_t>(c.y));
+    }
+  }
+  return std::move(w.out);
+}
+
+std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name) {
+  Reader r(bytes, name);
+  const uint64_t n = r.Le(4, "the bodies");
+  if (n > r.left() / kBodyHeaderBytes) r.Fail("the bodies section is cut short");
+  std::vector<BodyInfo> list(static_cast<size_t>(n));
+  uint64_t cells = 0;
+  for (BodyInfo& b : list) {
+    r.Need(kBodyHeaderBytes, "the bodies");
+    for (float* f : {&b.x, &b.y, &b.angle, &b.vx, &b.vy, &b.spin})
+      *f = BitsFloat(r.Le(4, "the bodies"));
+    const uint64_t awake = r.Le(1, "the bodies");
+    if (awake > 1) r.Fail("a body's awake flag is " + std::to_string(awake) + ", not 0 or 1");
+    b.awake = awake == 1;
+    const uint64_t count = r.Le(4, "the bodies");
+    cells += count;
+    if (count > r.left() / kBodyCellBytes || cells > kMaxBodyCells)
+      r.Fail("the bodies section is cut short");
+    b.cells.resize(static_cast<size_t>(count));
+    for (BodyCell& c : b.cells) {
+      c.local_x = static_cast<int32_t>(r.Le(2, "the bodies"));
+      c.local_y = static_cast<int32_t>(r.Le(2, "the bodies"));
+      c.x = static_cast<int32_t>(r.Le(2, "the bodies"));
+      c.y = static_cast<int32_t>(r.Le(2, "the bodies"));
+    }
+  }
+  if (r.left() != 0) r.Fail("the bodies section runs on past its bodies");
+  return list;
+}
+
 uint64_t SaveChecksum(std::span<const uint8_t> bytes) {
   return Checksum(bytes);
 }
@@ -123,12 +185,16 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
   size_t raw_size = 0;
   for (const LayerView& l : layers)
     raw_size += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
+  const std::vector<uint8_t> bodies = EncodeBodies(world);
+  const size_t layers_size = raw_size;
+  raw_size += bodies.size();
   auto raw = std::make_unique<uint8_t[]>(raw_size);
   size_t at = 0;
   for (const LayerView& l : layers) {
     SplitBytes(l, raw.get() + at);
     at += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
   }
+  std::copy(bodies.begin(), bodies.end(), raw.get() + at);
 
   Writer w;
   w.Bytes(kSaveMagic, sizeof kSaveMagic);
@@ -151,7 +217,8 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
     w.U8(static_cast<uint8_t>(l.element_bytes));
     w.U8(static_cast<uint8_t>(l.scale));
   }
-  w.U64(raw_size);
+  w.U64(layers_size);
+  w.U64(bodies.size());
   // The compressed size goes here once it is known; the frame is written in place after it.
   const size_t size_at = w.out.size();
   w.U64(0);
@@ -252,11 +319,16 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     }
     if (layers.empty() || layers[0].name != "cells") r.Fail("the first layer is not the cells");
   }
-  const uint64_t raw_size = r.Le(8, "the header"), packed_size = r.Le(8, "the header");
-  if (raw_size != want_size)
-    r.Fail("the payload holds " + std::to_string(raw_size) + " bytes, not the " +
+  const uint64_t layers_size = r.Le(8, "the header");
+  // From version 6, the rigid bodies follow the layers in the payload.
+  const uint64_t bodies_size = version < 6 ? 0 : r.Le(8, "the header");
+  const uint64_t packed_size = r.Le(8, "the header");
+  if (layers_size != want_size)
+    r.Fail("the payload holds " + std::to_string(layers_size) + " bytes, not the " +
            std::to_string(want_size) + " a " + std::to_string(width) + "x" +
            std::to_string(height) + " world needs");
+  if (bodies_size > kMaxSaveBytes) r.Fail("the bodies section is larger than a save can be");
+  const uint64_t raw_size = layers_size + bodies_size;
   if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
   if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
   if (packed_size > ZSTD_compressBound(raw_size)) r.Fail("the payload is larger than it can be");
@@ -334,6 +406,11 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   def.seed = seed;
   World world(def);
   world.Restore(cells, step, edits);
+  const std::vector<BodyInfo> bodies =
+      bodies_size == 0
+          ? std::vector<BodyInfo>{}
+          : DecodeBodies(std::span(raw.get() + layers_size, static_cast<size_t>(bodies_size)),
+                         name);
   // The other layers, each checked by the engine; one the save lacks is as in a new world under
   // these cells (before version 3, every temperature its material's own).
   for (const LayerView& have : world.Layers()) {
@@ -353,6 +430,11 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     } catch (const std::invalid_argument& e) {
       r.Fail(e.what());
     }
+  }
+  try {
+    world.RestoreBodies(bodies);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(e.what());
   }
   return world;
 }

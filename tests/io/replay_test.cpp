@@ -50,6 +50,29 @@ TEST(History, UndoAndRedoRestoreTheWorldExactly) {
   EXPECT_FALSE(h.Redo(w));
 }
 
+TEST(History, UndoBringsBackTheBodiesAsTheyWere) {
+  World w = Empty(80, 60);
+  Walls(w);
+  Fill(w, 20, 20, 40, 23, "wood");  // a plank on a stalk from the ceiling...
+  Fill(w, 30, 1, 30, 19, "wood");
+  Fill(w, 30, 10, 30, 10, "empty");  // ... cut
+  w.Step(10);                        // falling
+  const std::vector<BodyInfo> falling = w.Bodies();
+  ASSERT_EQ(falling.size(), 1u);
+  const uint64_t before = w.Hash();
+  io::History h;
+  h.Push(w);
+  Brush b;
+  b.radius = 3;
+  w.Paint(60, 10, Id("sand"), b);
+  w.Step(200);  // landed
+  ASSERT_TRUE(h.Undo(w));
+  EXPECT_EQ(w.Hash(), before);
+  EXPECT_EQ(w.Bodies(), falling);
+  w.Step(200);  // and it falls again
+  EXPECT_GT(w.Bodies()[0].y, falling[0].y + 20.0f);
+}
+
 TEST(History, KeepsAtLeastFiftyStepsWithinItsBound) {
   World w = Empty(200, 200);
   io::History h(100, 64u << 20);

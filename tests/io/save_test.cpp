@@ -96,6 +96,56 @@ TEST(Save, ALoadedWorldGoesOnExactlyAsTheSavedOne) {
   }
 }
 
+TEST(Save, BodiesAreSavedAndGoOnTheSameFromTheSave) {
+  World w = Empty(100, 70);
+  Walls(w);
+  Fill(w, 20, 20, 45, 24, "wood");  // a plank on a stalk from the ceiling, cut: it falls
+  Fill(w, 30, 1, 30, 19, "wood");
+  Fill(w, 30, 10, 30, 10, "empty");
+  w.Step(12);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  ASSERT_TRUE(w.Bodies()[0].awake);
+  const std::vector<uint8_t> bytes = io::EncodeWorld(w);
+  World a = io::DecodeWorld(bytes, "w.sand", Def()), b = io::DecodeWorld(bytes, "w.sand", Def());
+  EXPECT_EQ(a.Hash(), w.Hash());
+  EXPECT_EQ(a.Bodies(), w.Bodies());
+  EXPECT_EQ(io::EncodeWorld(a), bytes);
+  // Box2D's contacts are not saved: from the save on, every load goes on the same.
+  for (int i = 0; i < 200; ++i) {
+    a.Step(), b.Step();
+    ASSERT_EQ(a.Hash(), b.Hash()) << "step " << i;
+  }
+  EXPECT_EQ(a.Bodies(), b.Bodies());
+  EXPECT_GT(a.Bodies()[0].y, w.Bodies()[0].y + 20.0f);  // it went on falling
+  // Without bodies, the same save loads with the plank as static cells where it was.
+  WorldDef off = Def();
+  off.bodies = false;
+  World still = io::DecodeWorld(bytes, "w.sand", off);
+  EXPECT_TRUE(still.Bodies().empty());
+  EXPECT_EQ(still.Hash(), w.Hash());
+}
+
+TEST(Save, ABodyOnACellThatIsNotRigidIsRefused) {
+  World w = Empty(100, 70);
+  Walls(w);
+  Fill(w, 20, 20, 45, 24, "wood");
+  Fill(w, 30, 1, 30, 19, "wood");
+  Fill(w, 30, 10, 30, 10, "empty");
+  w.Step(12);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  // The bodies section is the last of the payload: a body cell moved onto an empty cell is
+  // refused when the engine checks it, however the file was made.
+  World moved = Empty(100, 70);
+  Walls(moved);
+  std::vector<BodyInfo> bodies = w.Bodies();
+  bodies[0].cells[0].x = 50, bodies[0].cells[0].y = 50;
+  EXPECT_THROW(moved.RestoreBodies(bodies), std::invalid_argument);
+  const std::vector<uint8_t> section = io::EncodeBodies(w);
+  EXPECT_EQ(io::DecodeBodies(section, "w.sand"), w.Bodies());
+  std::vector<uint8_t> cut(section.begin(), section.end() - 3);
+  EXPECT_THROW(io::DecodeBodies(cut, "w.sand"), io::Error);
+}
+
 TEST(Save, MaterialsAreFoundByNameWhenIdsChange) {
   // The same materials in another order: ids differ, names do not.
   std::vector<MaterialDef> defs(Materials()->Defs().begin(), Materials()->Defs().end());

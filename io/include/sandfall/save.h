@@ -12,7 +12,7 @@
 namespace sandfall::io {
 
 inline constexpr char kSaveMagic[8] = {'S', 'A', 'N', 'D', 'F', 'A', 'L', 'L'};
-inline constexpr uint32_t kSaveVersion = 5;
+inline constexpr uint32_t kSaveVersion = 6;
 
 /// The bytes of a save of `world`: the same world always gives the same bytes.
 std::vector<uint8_t> EncodeWorld(const World& world);
@@ -40,6 +40,12 @@ World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped = 
 
 /// The checksum a save ends with: of every byte before it.
 uint64_t SaveChecksum(std::span<const uint8_t> bytes);
+
+/// The rigid bodies of `world` as a save's bodies section holds them (docs/save-format.md).
+std::vector<uint8_t> EncodeBodies(const World& world);
+/// The bodies of a bodies section; throws io::Error (kInput) naming `name` if it is cut short
+/// or runs on past its bodies.
+std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name);
 
 /// Whether a path names a save (ends in .sand) rather than a scene PNG.
 bool IsSaveFile(const std::string& path);
