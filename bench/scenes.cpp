@@ -90,6 +90,31 @@ void Settled(World& w) {
   for (int x = 40; x + 10 < W; x += 120) Rect(w, x, H / 2, x + 6, H - 1, wall);
 }
 
+/// Fifty 10x10 blocks of wood, concrete and glass painted with the body brush in five rows, to
+/// tumble down rows of slopes onto the floor (docs/bodies.md). Without WorldDef::bodies the same
+/// blocks hang where they were painted: the frozen world the bodies' cost is measured against.
+void Bodies(World& w) {
+  const int W = w.Width(), H = w.Height();
+  const int wall = Need(w, "wall");
+  const int kinds[] = {Need(w, "wood"), Need(w, "concrete"), Need(w, "glass")};
+  for (int r = 0; r < 3; ++r) {
+    const int y0 = H / 3 + r * H / 5;
+    for (int x0 = (r % 2) * 40; x0 + 60 <= W; x0 += 120)
+      for (int i = 0; i < 60; ++i) {
+        const int x = r % 2 ? x0 + i : x0 + 59 - i;
+        Rect(w, x, y0 + i / 2, x, y0 + i / 2 + 1, wall);
+      }
+  }
+  Brush body;
+  body.body = true, body.square = true, body.radius = 0;
+  int n = 0;
+  for (int r = 0; r < 5; ++r)
+    for (int k = 0; k < 10; ++k, ++n) {
+      const int x = W / 20 + k * W / 10 + (r % 2) * 7, y = 10 + r * 16;
+      w.PaintRect(x, y, x + 9, y + 9, kinds[n % 3], body);
+    }
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& StandardScenes() {
@@ -98,6 +123,7 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"sinking", 612, 384, 0, "top half sand, bottom quarter water: the sand sinks through"},
       {"busy", 600, 600, 600, "sources pour sand, water and oil onto slopes; the floor drains"},
       {"settled", 600, 600, 10, "a floor of sand under a pool of water, at rest"},
+      {"bodies", 600, 600, 1, "fifty blocks fall as rigid bodies and tumble down slopes"},
   };
   return scenes;
 }
@@ -121,6 +147,8 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
     Busy(w);
   else if (name == "settled")
     Settled(w);
+  else if (name == "bodies")
+    Bodies(w);
   else
     throw std::invalid_argument("unknown scene " + name);
   return w;

@@ -271,6 +271,29 @@ void Electric(const std::string& dir) {
   c.Save(dir + "/electric.png");
 }
 
+// Rigid bodies (docs/bodies.md): a wooden bridge on two posts standing in lava, which set them
+// alight until the deck comes down; and a block of ice held at the bottom of a tank by a thin
+// stalk of ice frozen to a heater, which melts its foot, so the block rises and floats.
+void Bodies(const std::string& dir) {
+  Canvas c(360, 220);
+  c.Box(3);
+  // Left: two cliffs of wall, lava between them, the bridge on its posts clear of both cliffs.
+  c.Rect(3, 120, 40, 216, "wall");
+  c.Rect(180, 120, 217, 216, "wall");
+  c.Rect(41, 170, 179, 216, "lava");
+  c.Rect(44, 112, 176, 117, "wood");
+  c.Rect(70, 118, 73, 216, "wood");
+  c.Rect(147, 118, 150, 216, "wood");
+  // Right: the tank.
+  c.Rect(218, 60, 221, 216, "wall");
+  c.Rect(352, 60, 356, 216, "wall");
+  c.Rect(222, 80, 351, 216, "water");
+  c.Rect(266, 180, 305, 203, "ice");
+  c.Rect(285, 204, 286, 215, "ice");
+  c.Rect(280, 216, 291, 216, "heater");
+  c.Save(dir + "/bodies.png");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -288,5 +311,6 @@ int main(int argc, char** argv) {
   AirBlast(dir);
   Feel(dir);
   Electric(dir);
+  Bodies(dir);
   return 0;
 }

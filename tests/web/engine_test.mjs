@@ -18,7 +18,9 @@ const {Engine, SandfallError} = await import(join(site, 'engine.js'));
 const createSandfall = createRequire(import.meta.url)(join(site, 'sandfall.js'));
 const engine = await Engine.load(createSandfall);
 const materials = engine.defaultMaterials;
-const run = (...args) => JSON.parse(execFileSync(desktop, ['run', ...args, '--stats']));
+// The web build has no Box2D, so no rigid bodies (docs/bodies.md): its worlds are the desktop's
+// without them.
+const run = (...args) => JSON.parse(execFileSync(desktop, ['run', ...args, '--no-bodies', '--stats']));
 
 let tmp;
 before(() => { tmp = mkdtempSync(join(tmpdir(), 'sandfall-engine-')); });
