@@ -132,9 +132,13 @@ void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64
       b.Clear();
     }
     if (i % 997 == 500) {
+      // Both through a save: a rigid body moving when saved goes on from the save as every load
+      // of it does, not exactly as the run that saved it (Box2D's contacts are not saved).
       WorldDef def = DefaultWorldDef();
       def.materials = Materials(), def.threads = 1, def.sleep = true;
       a = io::DecodeWorld(io::EncodeWorld(a), "soak.sand", def);
+      def.threads = 2, def.sleep = false;
+      b = io::DecodeWorld(io::EncodeWorld(b), "soak.sand", def);
     }
     const std::vector<int64_t> before = a.Counts();
     a.Step();

@@ -19,17 +19,21 @@
 namespace sandfall::test {
 namespace {
 
+// Without rigid bodies: a save goes on exactly as the run that saved it only where no body is
+// moving (Box2D's contacts are not saved, docs/save-format.md); saves of bodies are tested below.
 World Busy(uint64_t seed = 3) {
   WorldDef def = DefaultWorldDef();
   def.seed = seed;
+  def.bodies = false;
   def.materials = Materials();
   World w = io::LoadScene(std::string(SANDFALL_SOURCE_DIR) + "/scenes/demo.png", def);
   w.Step(90);  // fire burning, cement flowing, sand falling, water sloshing
   return w;
 }
 
-WorldDef Def() {
+WorldDef Def(bool bodies = false) {
   WorldDef def = DefaultWorldDef();
+  def.bodies = bodies;
   def.materials = Materials();
   return def;
 }
@@ -106,7 +110,8 @@ TEST(Save, BodiesAreSavedAndGoOnTheSameFromTheSave) {
   ASSERT_EQ(w.Bodies().size(), 1u);
   ASSERT_TRUE(w.Bodies()[0].awake);
   const std::vector<uint8_t> bytes = io::EncodeWorld(w);
-  World a = io::DecodeWorld(bytes, "w.sand", Def()), b = io::DecodeWorld(bytes, "w.sand", Def());
+  World a = io::DecodeWorld(bytes, "w.sand", Def(true)),
+        b = io::DecodeWorld(bytes, "w.sand", Def(true));
   EXPECT_EQ(a.Hash(), w.Hash());
   EXPECT_EQ(a.Bodies(), w.Bodies());
   EXPECT_EQ(io::EncodeWorld(a), bytes);
@@ -118,9 +123,7 @@ TEST(Save, BodiesAreSavedAndGoOnTheSameFromTheSave) {
   EXPECT_EQ(a.Bodies(), b.Bodies());
   EXPECT_GT(a.Bodies()[0].y, w.Bodies()[0].y + 20.0f);  // it went on falling
   // Without bodies, the same save loads with the plank as static cells where it was.
-  WorldDef off = Def();
-  off.bodies = false;
-  World still = io::DecodeWorld(bytes, "w.sand", off);
+  World still = io::DecodeWorld(bytes, "w.sand", Def(false));
   EXPECT_TRUE(still.Bodies().empty());
   EXPECT_EQ(still.Hash(), w.Hash());
 }
@@ -397,6 +400,7 @@ std::pair<size_t, size_t> Payload(const std::vector<uint8_t>& b) {
     for (size_t i = 0; i < layers; ++i) p += 1 + b[p] + 2;  // name, element bytes, scale
   }
   p += 8 + 8;
+  if (b[8] >= 6) p += 8;  // the size of the bodies section
   size_t size = 0;
   for (int i = 0; i < 8; ++i)
     size |= static_cast<size_t>(b[p - 8 + static_cast<size_t>(i)]) << (8 * i);
