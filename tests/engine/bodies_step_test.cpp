@@ -46,12 +46,14 @@ TEST(BodiesStep, APillarCutThroughKeepsEveryCellAndItsLoosePartFallsIntoTheCut) 
     w.Step();
     ASSERT_EQ(Count(w, "wood"), wood) << "step " << i;
   }
-  // The loose part came down onto the stump: the bottom of the cut is wood again.
-  // (Known bug, docs/bodies.md: the beam itself comes down only 4 rows.)
-  int landed = 0;
-  for (int x = 48; x <= 51; ++x)
-    for (int y = 50; y <= 59; ++y) landed += w.At(x, y).material == Id("wood");
-  EXPECT_GE(landed, 16);
+  // The loose part (the beam and the pillar's top) came down the 4 rows of the cut onto the
+  // stump, level, as it is balanced on it: the beam's arms now span rows 34 to 37.
+  for (int x : {30, 40, 60, 69}) {
+    EXPECT_EQ(w.At(x, 33).material, 0) << "column " << x;
+    for (int y = 34; y <= 37; ++y) EXPECT_EQ(w.At(x, y).material, Id("wood")) << x << ", " << y;
+  }
+  for (int y = 40; y <= 43; ++y)
+    EXPECT_EQ(w.At(49, y).material, Id("wood")) << "the cut, row " << y;
 }
 
 TEST(BodiesStep, ABodyAtRestSleepsAndChangesNothing) {
