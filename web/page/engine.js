@@ -189,12 +189,25 @@ export class World {
                                             this.engine.brush(brush)));
   }
   fill(x, y, material) { this.engine.check(this.m._sf_world_fill(this.p, x, y, material)); }
+  /** The wind brush: (windX, windY) cells per step blown along a stroke, as far as `radius`. */
+  blow(x0, y0, x1, y1, windX, windY, radius) {
+    this.engine.check(this.m._sf_world_blow(this.p, x0, y0, x1, y1, windX, windY, radius));
+  }
+  /** The spark brush: sparks the conductors under the brush along a stroke. */
+  spark(x0, y0, x1, y1, brush) {
+    this.engine.check(this.m._sf_world_spark(this.p, x0, y0, x1, y1, this.engine.brush(brush)));
+  }
   clear() { this.m._sf_world_clear(this.p); }
   undo() { return this.m._sf_world_undo(this.p) !== 0; }
   redo() { return this.m._sf_world_redo(this.p) !== 0; }
 
   materialAt(x, y) { return this.m._sf_world_material_at(this.p, x, y); }
   temperatureAt(x, y) { return this.m._sf_world_temperature_at(this.p, x, y); }
+  pressureAt(x, y) { return this.m._sf_world_pressure_at(this.p, x, y); }
+  /** The wind over a cell, [rightward, downward] cells per step. */
+  windAt(x, y) { return [this.m._sf_world_wind_at(this.p, x, y, 0), this.m._sf_world_wind_at(this.p, x, y, 1)]; }
+  /** 1: a pulse, 2: resting after one, 0: none, -1: outside. */
+  chargeAt(x, y) { return this.m._sf_world_charge_at(this.p, x, y); }
 
   /** The world drawn as RGBA, a view into the module's memory valid until the next call. */
   render(view = 0) {
