@@ -516,10 +516,14 @@ std::vector<BodyInfo> World::Impl::BodyList() const {
       info.x = g.x, info.y = g.y, info.angle = g.angle;
       info.vx = g.vx, info.vy = g.vy, info.spin = g.spin, info.awake = g.awake;
     }
+    // A cell a rule turned into something not rigid since the last step is given up by the body
+    // at the next: it is no longer the body's.
     for (size_t k = 0; k < b.at.size(); ++k) {
+      if (!tables().props[grid.cells.origin[b.at[k]].material].rigid) continue;
       const Point p = CellOf(grid, b.at[k]);
       info.cells.push_back({b.local[k].x, b.local[k].y, p.x, p.y});
     }
+    if (info.cells.empty()) continue;
     out.push_back(std::move(info));
   }
   return out;
