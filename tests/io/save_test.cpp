@@ -19,17 +19,21 @@
 namespace sandfall::test {
 namespace {
 
+// Without rigid bodies: a save goes on exactly as the run that saved it only where no body is
+// moving (Box2D's contacts are not saved, docs/save-format.md); saves of bodies are tested below.
 World Busy(uint64_t seed = 3) {
   WorldDef def = DefaultWorldDef();
   def.seed = seed;
+  def.bodies = false;
   def.materials = Materials();
   World w = io::LoadScene(std::string(SANDFALL_SOURCE_DIR) + "/scenes/demo.png", def);
   w.Step(90);  // fire burning, cement flowing, sand falling, water sloshing
   return w;
 }
 
-WorldDef Def() {
+WorldDef Def(bool bodies = false) {
   WorldDef def = DefaultWorldDef();
+  def.bodies = bodies;
   def.materials = Materials();
   return def;
 }
@@ -94,6 +98,55 @@ TEST(Save, ALoadedWorldGoesOnExactlyAsTheSavedOne) {
       ASSERT_EQ(w.Hash(), loaded.Hash()) << "seed " << seed << " step " << i;
     }
   }
+}
+
+TEST(Save, BodiesAreSavedAndGoOnTheSameFromTheSave) {
+  World w = Empty(100, 70);
+  Walls(w);
+  Fill(w, 20, 20, 45, 24, "wood");  // a plank on a stalk from the ceiling, cut: it falls
+  Fill(w, 30, 1, 30, 19, "wood");
+  Fill(w, 30, 10, 30, 10, "empty");
+  w.Step(12);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  ASSERT_TRUE(w.Bodies()[0].awake);
+  const std::vector<uint8_t> bytes = io::EncodeWorld(w);
+  World a = io::DecodeWorld(bytes, "w.sand", Def(true)),
+        b = io::DecodeWorld(bytes, "w.sand", Def(true));
+  EXPECT_EQ(a.Hash(), w.Hash());
+  EXPECT_EQ(a.Bodies(), w.Bodies());
+  EXPECT_EQ(io::EncodeWorld(a), bytes);
+  // Box2D's contacts are not saved: from the save on, every load goes on the same.
+  for (int i = 0; i < 200; ++i) {
+    a.Step(), b.Step();
+    ASSERT_EQ(a.Hash(), b.Hash()) << "step " << i;
+  }
+  EXPECT_EQ(a.Bodies(), b.Bodies());
+  EXPECT_GT(a.Bodies()[0].y, w.Bodies()[0].y + 20.0f);  // it went on falling
+  // Without bodies, the same save loads with the plank as static cells where it was.
+  World still = io::DecodeWorld(bytes, "w.sand", Def(false));
+  EXPECT_TRUE(still.Bodies().empty());
+  EXPECT_EQ(still.Hash(), w.Hash());
+}
+
+TEST(Save, ABodyOnACellThatIsNotRigidIsRefused) {
+  World w = Empty(100, 70);
+  Walls(w);
+  Fill(w, 20, 20, 45, 24, "wood");
+  Fill(w, 30, 1, 30, 19, "wood");
+  Fill(w, 30, 10, 30, 10, "empty");
+  w.Step(12);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  // The bodies section is the last of the payload: a body cell moved onto an empty cell is
+  // refused when the engine checks it, however the file was made.
+  World moved = Empty(100, 70);
+  Walls(moved);
+  std::vector<BodyInfo> bodies = w.Bodies();
+  bodies[0].cells[0].x = 50, bodies[0].cells[0].y = 50;
+  EXPECT_THROW(moved.RestoreBodies(bodies), std::invalid_argument);
+  const std::vector<uint8_t> section = io::EncodeBodies(w);
+  EXPECT_EQ(io::DecodeBodies(section, "w.sand"), w.Bodies());
+  std::vector<uint8_t> cut(section.begin(), section.end() - 3);
+  EXPECT_THROW(io::DecodeBodies(cut, "w.sand"), io::Error);
 }
 
 TEST(Save, MaterialsAreFoundByNameWhenIdsChange) {
@@ -347,6 +400,7 @@ std::pair<size_t, size_t> Payload(const std::vector<uint8_t>& b) {
     for (size_t i = 0; i < layers; ++i) p += 1 + b[p] + 2;  // name, element bytes, scale
   }
   p += 8 + 8;
+  if (b[8] >= 6) p += 8;  // the size of the bodies section
   size_t size = 0;
   for (int i = 0; i < 8; ++i)
     size |= static_cast<size_t>(b[p - 8 + static_cast<size_t>(i)]) << (8 * i);
