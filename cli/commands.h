@@ -32,7 +32,7 @@ struct RunOptions {
   int threads = 0;
   bool no_sleep = false;
   bool no_fast_paths = false;
-  bool no_bodies = false;
+  bool bodies = false;
   std::string materials;
   std::string out, out_scene, gif, save;
   std::string view = "materials";  // or "heat", for --out
@@ -55,7 +55,7 @@ struct BenchOptions {
   bool seed_reference = false;
   bool no_baseline = false;  // accepted and ignored
   bool no_fast_paths = false;
-  bool no_bodies = false;
+  bool bodies = false;
   int app_frames = 0;
   std::string materials;
 };

@@ -20,7 +20,7 @@ const engine = await Engine.load(createSandfall);
 const materials = engine.defaultMaterials;
 // The web build has no Box2D, so no rigid bodies (docs/bodies.md): its worlds are the desktop's
 // without them.
-const run = (...args) => JSON.parse(execFileSync(desktop, ['run', ...args, '--no-bodies', '--stats']));
+const run = (...args) => JSON.parse(execFileSync(desktop, ['run', ...args, '--stats']));
 
 let tmp;
 before(() => { tmp = mkdtempSync(join(tmpdir(), 'sandfall-engine-')); });

@@ -15,8 +15,8 @@ import {canvasPixels, cellToScreen, open, serve} from './browser.mjs';
 
 const site = process.env.SANDFALL_SITE;
 const desktop = process.env.SANDFALL_BINARY;
-// The web build has no Box2D, so no rigid bodies (docs/bodies.md): the desktop program is run with
-// --no-bodies wherever the page's world must equal its own.
+// The web build has no Box2D, so no rigid bodies (docs/bodies.md): the desktop program runs
+// without --bodies (its default) wherever the page's world must equal its own.
 assert.ok(site && existsSync(join(site, 'sandfall.wasm')), 'SANDFALL_SITE: the built site');
 const shots = process.env.SANDFALL_SHOTS || mkdtempSync(join(tmpdir(), 'sandfall-shots-'));
 mkdirSync(shots, {recursive: true});
@@ -151,7 +151,7 @@ describe('the page', () => {
     assert.deepEqual((await canvasPixels(page)).data, saved.data);
 
     if (desktop) {
-      const stats = JSON.parse(execFileSync(desktop, ['run', file, '--steps', '0', '--no-bodies', '--stats']));
+      const stats = JSON.parse(execFileSync(desktop, ['run', file, '--steps', '0', '--stats']));
       // The HUD is redrawn every 200 ms: wait for the line drawn after the file was opened.
       const hashOf = () => page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
       await page.waitForFunction((h) => document.getElementById('hud').textContent.includes(h),
@@ -336,7 +336,7 @@ describe('the same world as the desktop', () => {
     assert.ok(desktop && existsSync(desktop), 'SANDFALL_BINARY: the desktop sandfall');
     const file = join(tmp, 'strokes.replay');
     writeFileSync(file, replay(null));
-    const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--no-bodies', '--stats']));
+    const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--stats']));
     const [steps, hash] = await playInPage([file]);
     assert.equal(Number(steps), stats.steps);
     assert.equal(hash, stats.hash);
@@ -349,7 +349,7 @@ describe('the same world as the desktop', () => {
     writeFileSync(scene, readFileSync(new URL('../../scenes/sand_and_water.png', import.meta.url)));
     const file = join(dir, 'scene.replay');
     writeFileSync(file, replay('sand_and_water.png'));
-    const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--no-bodies', '--stats']));
+    const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--stats']));
     const [, hash] = await playInPage([file, scene]);
     assert.equal(hash, stats.hash);
   });
