@@ -51,7 +51,7 @@ TEST(History, UndoAndRedoRestoreTheWorldExactly) {
 }
 
 TEST(History, UndoBringsBackTheBodiesAsTheyWere) {
-  World w = Empty(80, 60);
+  World w = EmptyWithBodies(80, 60);
   Walls(w);
   Fill(w, 20, 20, 40, 23, "wood");  // a plank on a stalk from the ceiling...
   Fill(w, 30, 1, 30, 19, "wood");

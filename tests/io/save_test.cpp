@@ -101,7 +101,7 @@ TEST(Save, ALoadedWorldGoesOnExactlyAsTheSavedOne) {
 }
 
 TEST(Save, BodiesAreSavedAndGoOnTheSameFromTheSave) {
-  World w = Empty(100, 70);
+  World w = EmptyWithBodies(100, 70);
   Walls(w);
   Fill(w, 20, 20, 45, 24, "wood");  // a plank on a stalk from the ceiling, cut: it falls
   Fill(w, 30, 1, 30, 19, "wood");
@@ -129,7 +129,7 @@ TEST(Save, BodiesAreSavedAndGoOnTheSameFromTheSave) {
 }
 
 TEST(Save, ABodyOnACellThatIsNotRigidIsRefused) {
-  World w = Empty(100, 70);
+  World w = EmptyWithBodies(100, 70);
   Walls(w);
   Fill(w, 20, 20, 45, 24, "wood");
   Fill(w, 30, 1, 30, 19, "wood");
@@ -138,7 +138,7 @@ TEST(Save, ABodyOnACellThatIsNotRigidIsRefused) {
   ASSERT_EQ(w.Bodies().size(), 1u);
   // The bodies section is the last of the payload: a body cell moved onto an empty cell is
   // refused when the engine checks it, however the file was made.
-  World moved = Empty(100, 70);
+  World moved = EmptyWithBodies(100, 70);
   Walls(moved);
   std::vector<BodyInfo> bodies = w.Bodies();
   bodies[0].cells[0].x = 50, bodies[0].cells[0].y = 50;

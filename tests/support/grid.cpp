@@ -32,6 +32,13 @@ World Empty(int w, int h, uint64_t seed, bool sleep, int threads) {
   return World(def);
 }
 
+World EmptyWithBodies(int w, int h) {
+  WorldDef def = DefaultWorldDef();
+  def.width = w, def.height = h, def.bodies = true;
+  def.materials = Materials();
+  return World(def);
+}
+
 World FromGrid(const std::vector<std::string>& rows, uint64_t seed, bool sleep, int threads) {
   World world =
       Empty(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), seed, sleep, threads);
