@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "grid.h"
 #include "sandfall/io.h"
@@ -24,6 +25,22 @@ PlayOptions Empty(int w = 120, int h = 80) {
 
 void Steps(Game& g, int n) {
   for (int i = 0; i < n; ++i) g.Step();
+}
+
+/// The world the game's saved recording gives when played back headless to its end.
+World ReplayedHeadless(const Game& g, const std::filesystem::path& file) {
+  io::Replay r = io::LoadReplay(file, *g.table);
+  WorldDef def = DefaultWorldDef();
+  def.materials = g.table;
+  World headless = io::ReplayWorld(r, file, def);
+  io::History history;
+  io::ReplayPlayer player(r);
+  while (!player.Done(headless)) {
+    player.ApplyDue(headless, history);
+    headless.Step();
+  }
+  player.ApplyDue(headless, history);
+  return headless;
 }
 
 TEST(Game, UndoAndRedoTakeTheStepCounterBackWithTheWorld) {
@@ -100,17 +117,7 @@ TEST(Game, ARecordingWithUndoReplaysToTheSameWorldHeadless) {
   g.Redo();
   Steps(g, 10);
   g.SaveRecording();
-  io::Replay r = io::LoadReplay(dir / "r.replay", *g.table);
-  WorldDef def = DefaultWorldDef();
-  def.materials = g.table;
-  World headless = io::ReplayWorld(r, dir / "r.replay", def);
-  io::History history;
-  io::ReplayPlayer player(r);
-  while (!player.Done(headless)) {
-    player.ApplyDue(headless, history);
-    headless.Step();
-  }
-  player.ApplyDue(headless, history);
+  const World headless = ReplayedHeadless(g, dir / "r.replay");
   EXPECT_EQ(headless.Hash(), g.world->Hash());
 }
 
@@ -326,17 +333,7 @@ TEST(Game, ARecordedBlowAndSparkReplayToTheSameWorld) {
   g.SparkAlong(5, 60, 5, 60);
   Steps(g, 30);
   g.SaveRecording();
-  io::Replay r = io::LoadReplay(dir / "r.replay", *g.table);
-  WorldDef def = DefaultWorldDef();
-  def.materials = g.table;
-  World headless = io::ReplayWorld(r, dir / "r.replay", def);
-  io::History history;
-  io::ReplayPlayer player(r);
-  while (!player.Done(headless)) {
-    player.ApplyDue(headless, history);
-    headless.Step();
-  }
-  player.ApplyDue(headless, history);
+  const World headless = ReplayedHeadless(g, dir / "r.replay");
   EXPECT_EQ(headless.Hash(), g.world->Hash());
   EXPECT_FALSE(g.world->AirStill()) << "the blow is in both";
 }
