@@ -122,6 +122,15 @@ void Air::ApplyDrivesAndGains(bool drives, bool gains) {
   }
 }
 
+bool Air::ActiveNear(int cx, int cy, int reach) const {
+  for (int ny = std::max(0, cy - reach); ny <= std::min(ch_ - 1, cy + reach); ++ny)
+    for (int nx = std::max(0, cx - reach); nx <= std::min(cw_ - 1, cx + reach); ++nx) {
+      const size_t k = static_cast<size_t>(ny * cw_ + nx);
+      if (live_[k] != 0 || drives_[k] != 0) return true;
+    }
+  return false;
+}
+
 float Air::WindX(int ax, int ay) const {
   const size_t i = Index(ax, ay);
   return 0.5f * (u_[i - 1] + u_[i]);

@@ -126,6 +126,11 @@ class Air {
 
   /// Whether the air is still everywhere (every chunk asleep).
   bool Still() const { return live_count_ == 0; }
+  /// Whether any chunk is live or holds a fan's drive: whether the next Step() updates anything.
+  bool Active() const { return live_count_ != 0 || drive_count_ != 0; }
+  /// Whether a chunk within `reach` chunks of air chunk (cx, cy) (itself too) is live or holds a
+  /// fan's drive: with `reach` 2, whether the next Step() may read the chunk's blocking.
+  bool ActiveNear(int cx, int cy, int reach) const;
   /// Air chunks the last Step() updated.
   int ChunksUpdated() const { return updated_; }
   int ChunksAcross() const { return cw_; }

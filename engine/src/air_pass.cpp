@@ -27,6 +27,8 @@ constexpr float kStirWind = 0.05f;
 /// Wind x drift (cells per step) at which a grain of powder on the surface is lifted into
 /// flight; below it, powders lie still (a little sand drifts only in a strong wind).
 constexpr float kLiftWind = 0.3f;
+/// Wind x surface_wind (cells per step) over a liquid at which its top cells go with the wind.
+constexpr float kSurfaceWind = 0.05f;
 /// Furthest a particle is carried in one step, cells.
 constexpr int kMaxCarry = 4;
 /// The direction a fan was painted with, eighths of a turn clockwise from up (Cell::timer).
@@ -74,28 +76,44 @@ uint64_t World::Impl::HashAir(uint64_t h) const {
 
 void World::Impl::AirPass() {
   const detail::Tables& t = tables();
+  if (air_stale.size() != grid.chunks.size()) air_stale.assign(grid.chunks.size(), 1);
   // The blocking and the fans, read from the cells of the chunks that changed: an air cell is
-  // blocked if any of its cells blocks, and driven by the mean of its fans.
+  // blocked if any of its cells blocks and none is a fan (a fan beside a wall blows through it),
+  // or if all of them are liquid (a pool's air is water: the wind runs over its surface), and
+  // driven by the mean of its fans. Static cells change only where painted or turned into
+  // something else (air_dirty); liquids move all the time, so a chunk whose cells moved is read
+  // again only when the air may reach it in this step.
+  const int here = static_cast<int>(step & 1);
+  const bool active = air.Active();
   for (int cy = 0; cy < grid.ch; ++cy) {
     for (int cx = 0; cx < grid.cw; ++cx) {
-      if (air_dirty[static_cast<size_t>(cy * grid.cw + cx)].exchange(0) == 0) continue;
+      const size_t k = static_cast<size_t>(cy * grid.cw + cx);
+      const detail::Chunk& chunk = grid.chunks[k];
+      const bool moved = !chunk.pending[here][0].Empty() || !chunk.pending[here][1].Empty();
+      air_stale[k] = static_cast<uint8_t>(air_stale[k] | (moved ? 1 : 0));
+      const bool dirty = air_dirty[k].exchange(0) != 0;
+      if (!dirty && !(active && air_stale[k] != 0 && air.ActiveNear(cx, cy, 2))) continue;
+      air_stale[k] = 0;
       const int ax1 = std::min(air.Width(), (cx + 1) * detail::kAirChunkSize);
       const int ay1 = std::min(air.Height(), (cy + 1) * detail::kAirChunkSize);
       for (int ay = cy * detail::kAirChunkSize; ay < ay1; ++ay) {
         for (int ax = cx * detail::kAirChunkSize; ax < ax1; ++ax) {
-          bool blocked = false;
+          bool blocks = false;
           float fx = 0.0f, fy = 0.0f;
-          int fans = 0;
+          int fans = 0, cells = 0, liquid = 0;
           for (int y = ay * kAirCell; y < std::min(grid.h, (ay + 1) * kAirCell); ++y) {
             for (int x = ax * kAirCell; x < std::min(grid.w, (ax + 1) * kAirCell); ++x) {
               const Cell& cell = grid.At(x, y);
               const Props& p = t.props[cell.material];
-              if (p.air == AirRole::kBlocks) blocked = true;
+              ++cells;
+              liquid += p.kind == Kind::kLiquid ? 1 : 0;
+              if (p.air == AirRole::kBlocks) blocks = true;
               if (p.air != AirRole::kFan) continue;
               const auto& d = kFanDirections[cell.timer & 7];
               fx += d[0] * p.fan_speed, fy += d[1] * p.fan_speed, ++fans;
             }
           }
+          const bool blocked = (blocks && fans == 0) || liquid == cells;
           if (blocked != air.Blocked(ax, ay)) air.SetBlocked(ax, ay, blocked);
           const float n = static_cast<float>(std::max(fans, 1));
           air.SetDrive(ax, ay, blocked ? 0.0f : fx / n, blocked ? 0.0f : fy / n);
@@ -133,7 +151,34 @@ void World::Impl::AirPass() {
             broke = true;
             continue;
           }
-          if (!windy || p.drift == 0.0f || grid.moved.origin[grid.Index(x, y)] != 0) continue;
+          if (!windy || grid.moved.origin[grid.Index(x, y)] != 0) continue;
+          if (p.surface_wind != 0.0f) {
+            // A liquid's top cell (open air above it) goes with the wind over it, a cell at a
+            // time: along the surface into a free cell, or up onto the next cell of the surface,
+            // a crest the liquid then spreads from; so a wind piles a pool up downwind.
+            if (grid.At(x, y - 1).material != 0) continue;
+            const float push = air.WindX(ax, (y - 1) / kAirCell) * p.surface_wind;
+            if (std::abs(push) < kSurfaceWind) continue;
+            c.Begin(x, y);
+            if (c.rng.Bits16() >= static_cast<uint32_t>(std::min(std::abs(push), 1.0f) * 65535.0f))
+              continue;
+            const int dx = push > 0.0f ? 1 : -1;
+            int ny = y;
+            if (grid.At(x + dx, y).material != 0) {
+              if (grid.At(x + dx, y - 1).material != 0 ||
+                  t.props[grid.At(x + dx, y).material].kind != Kind::kLiquid)
+                continue;
+              ny = y - 1;
+            }
+            Cell& self = grid.At(x, y);
+            self.state = static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight
+                                                     : self.state & ~Cell::kRight);
+            if (!self.Burning()) self.timer = 0;  // it wanders on the way it was blown
+            grid.Ref(x, y).SwapWith(grid.Index(x + dx, ny) - grid.Index(x, y));
+            changed.Add(std::min(x, x + dx), ny, std::max(x, x + dx), y);
+            continue;
+          }
+          if (p.drift == 0.0f) continue;
           const float wx = air.WindX(ax, ay) * p.drift, wy = air.WindY(ax, ay) * p.drift;
           const float speed = std::abs(wx) + std::abs(wy);
           if (p.kind == Kind::kPowder) {

@@ -250,6 +250,17 @@ const MaterialKey kKeys[] = {
      .doc_meaning = "share of the wind a loose particle takes: a gas or flame is carried at the "
                     "wind's speed times this, a grain on the surface is lifted into flight when "
                     "that reaches 0.3 cells per step"},
+    {.name = "surface_wind",
+     .type = KeyType::kNumber,
+     .number = &MaterialDef::surface_wind,
+     .bounded = true,
+     .lo = 0,
+     .hi = 1,
+     .doc_type = "0..1",
+     .doc_default = "0",
+     .doc_meaning = "a liquid: share of the wind over it its surface takes; a top cell moves "
+                    "one cell downwind with that chance a step once it reaches 0.05, so a wind "
+                    "piles a pool up on its far side"},
     {.name = "hot_pressure",
      .type = KeyType::kNumber,
      .number = &MaterialDef::hot_pressure,

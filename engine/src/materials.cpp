@@ -289,6 +289,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
             : m.kind == Kind::kStatic    ? detail::AirRole::kBlocks
                                          : detail::AirRole::kPasses;
     p.drift = m.wind_drift;
+    p.surface_wind = m.surface_wind;
     if (m.breaks_above < kNoPressure) {
       p.breaks_above = m.breaks_above;
       p.breaks_into = static_cast<uint8_t>(

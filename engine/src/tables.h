@@ -33,8 +33,8 @@ inline constexpr float kPowderSlide = 0.7f;
 
 /// What a material does to the air field's cells it lies in.
 enum class AirRole : uint8_t {
-  kPasses,  // lets the air through (everything loose)
-  kBlocks,  // static: an air cell with any of it passes no air
+  kPasses,  // lets the air through (everything loose; but an air cell full of liquid is blocked)
+  kBlocks,  // static: an air cell with any of it passes no air (unless a fan is in it too)
   kFan,     // static, but lets the air through and drives it
 };
 
@@ -89,6 +89,7 @@ struct Props {
   // Air.
   AirRole air = AirRole::kPasses;
   float drift = 0.0f;                // wind_drift
+  float surface_wind = 0.0f;         // surface_wind: a liquid's top cells go with the wind
   float breaks_above = kNoPressure;  // air units
   uint8_t breaks_into = 0;
   float fan_speed = 0.0f;       // cells per step

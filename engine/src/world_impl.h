@@ -34,6 +34,9 @@ struct World::Impl {
   // since its blocking was last read from them.
   detail::Air air;
   std::unique_ptr<std::atomic<uint8_t>[]> air_dirty;
+  // By chunk: whether its cells moved since its blocking was last read. Liquids block the air
+  // cells they fill and move all the time, so they are read again only where the air is awake.
+  std::vector<uint8_t> air_stale;
   // [SECTION] Rigid bodies (bodies.cpp; bodies_off.cpp in the web build)
   /// By stripe: where rigid cells stopped being rigid during the step (StepContext::lost).
   std::vector<std::vector<std::ptrdiff_t>> lost;

@@ -52,6 +52,31 @@ World Breeze(bool fans, uint64_t seed = 3, int threads = 1, bool sleep = true) {
   return w;
 }
 
+/// A walled pool of water 40 cells deep across a 256x128 world; with `wind`, a steady breeze
+/// of about 0.8 cells per step blown over its surface (as the wind brush does) every step.
+World Pool(bool wind, int steps, int threads = 1) {
+  World w = Empty(256, 128, 3, true, threads);
+  Walls(w);
+  Fill(w, 1, 84, 254, 126, "water");
+  for (int i = 0; i < steps; ++i) {
+    if (wind)
+      for (int x = 16; x < 240; x += 16) w.Blow(x, 76, 0.02f, 0.0f, 8);
+    w.Step();
+  }
+  return w;
+}
+
+/// Mean height of the water's surface over columns x0..x1 (rows above the floor at y 127).
+double SurfaceHeight(const World& w, int x0, int x1) {
+  double sum = 0.0;
+  for (int x = x0; x <= x1; ++x) {
+    int y = 0;
+    while (y < w.Height() - 1 && w.At(x, y).material != Id("water")) ++y;
+    sum += w.Height() - 1 - y;
+  }
+  return sum / (x1 - x0 + 1);
+}
+
 /// A charge of gunpowder around (x, y), set off by heat at its middle.
 void Charge(World& w, int x, int y) {
   Fill(w, x - 4, y - 3, x + 4, y + 3, "gunpowder");
@@ -127,6 +152,7 @@ TEST(AirPass, SleepingAndThreadCountChangeNothing) {
     Charge(w, 200, 100);
     Fill(w, 150, 110, 220, 126, "ash");
     Fill(w, 230, 60, 231, 100, "glass");
+    Fill(w, 60, 100, 140, 126, "water");  // a pool the wind ruffles, and which blocks the air
     return w;
   };
   World reference = scene(1, true), threaded = scene(4, true), awake = scene(1, false);
@@ -159,6 +185,41 @@ TEST(AirPass, AWindBrushBlowsTheAir) {
   EXPECT_FALSE(w.AirStill());
   w.Step();
   EXPECT_GT(w.AirAt(64, 64).wind_x, 0.5f);
+}
+
+TEST(AirPass, WindOverAPoolPilesTheWaterUpDownwindAndAStillPoolStaysLevel) {
+  const World blown = Pool(true, 600), still = Pool(false, 600);
+  const double upwind = SurfaceHeight(blown, 8, 56), downwind = SurfaceHeight(blown, 200, 248);
+  EXPECT_GT(downwind, upwind + 3.0) << "the surface slopes up downwind";
+  EXPECT_EQ(Count(blown, "water"), Count(still, "water")) << "no water made or lost";
+  EXPECT_NEAR(SurfaceHeight(still, 8, 56), SurfaceHeight(still, 200, 248), 0.5) << "level";
+  EXPECT_EQ(Pool(true, 300, 1).Hash(), Pool(true, 300, 2).Hash()) << "the threads change nothing";
+}
+
+TEST(AirPass, ThePoolBoundsTheAirSoTheWindOfAFanRunsDownwindAlongItsSurface) {
+  World w = Empty(256, 128, 3);
+  Walls(w);
+  Fill(w, 1, 84, 254, 126, "water");
+  Brush right;
+  right.radius = 0, right.direction = 2;
+  for (int y = 60; y <= 82; ++y) w.Paint(20, y, Id("fan"), right), w.Paint(21, y, Id("fan"), right);
+  w.Step(300);
+  EXPECT_TRUE(w.AirAt(60, 100).blocked) << "the air under the surface is water";
+  for (int x = 24; x <= 48; x += 4)
+    EXPECT_GT(w.AirAt(x, 82).wind_x, 0.1f) << "over the surface, no eddy blows back, at " << x;
+}
+
+TEST(AirPass, AFanInTheSameAirCellsAsAWallStillBlows) {
+  World w = Empty(128, 128);
+  Brush right;
+  right.radius = 0, right.direction = 2;
+  // The wall fills x 56..61 and the fans 62..63: the air cells of x 60..63 hold both.
+  Fill(w, 56, 40, 61, 90, "wall");
+  for (int y = 50; y <= 80; ++y) w.Paint(62, y, Id("fan"), right), w.Paint(63, y, Id("fan"), right);
+  w.Step(120);
+  EXPECT_FALSE(w.AirAt(62, 64).blocked) << "the fans open their air cells";
+  // With the wall at their back they draw air in only around their ends: they blow, if weakly.
+  EXPECT_GT(w.AirAt(66, 64).wind_x, 0.2f) << "and blow";
 }
 
 }  // namespace sandfall::test
