@@ -186,8 +186,13 @@ void World::Impl::AirPass() {
             if (speed < kLiftWind || cell.Burning() || detail::Flying(cell)) continue;
             const int dx = wx > 0.0f ? 1 : -1;
             if (grid.At(x + dx, y).material != 0 && grid.At(x, y - 1).material != 0) continue;
-            detail::Launch(grid.At(x, y), static_cast<int>(std::lround(wx * 4.0f)),
-                           static_cast<int>(std::lround(wy * 4.0f)) - 1);
+            // It leaves the ground rising, at up to the wind's speed (grains hop off a windswept
+            // surface): a cloud, not a sheet along the ground.
+            c.Begin(x, y);
+            const int vx = static_cast<int>(std::lround(wx * 4.0f));
+            const int hop =
+                static_cast<int>((c.rng.Bits16() * static_cast<uint32_t>(std::abs(vx) + 1)) >> 16);
+            detail::Launch(grid.At(x, y), vx, static_cast<int>(std::lround(wy * 4.0f)) - 1 - hop);
             changed.Add(x, y, x, y);
             continue;
           }

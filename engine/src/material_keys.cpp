@@ -261,6 +261,17 @@ const MaterialKey kKeys[] = {
      .doc_meaning = "a liquid: share of the wind over it its surface takes; a top cell moves "
                     "one cell downwind with that chance a step once it reaches 0.05, so a wind "
                     "piles a pool up on its far side"},
+    {.name = "flight_drag",
+     .type = KeyType::kNumber,
+     .number = &MaterialDef::flight_drag,
+     .bounded = true,
+     .lo = 0,
+     .hi = 1,
+     .doc_type = "0..1",
+     .doc_default = "0",
+     .doc_meaning = "a powder in flight (lifted by the wind, or thrown): share of the gap between "
+                    "its velocity and the gusty wind around it it closes a step, so it drifts "
+                    "and flutters and falls slowly (ash 0.2); 0 flies on its own velocity"},
     {.name = "hot_pressure",
      .type = KeyType::kNumber,
      .number = &MaterialDef::hot_pressure,

@@ -290,6 +290,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
                                          : detail::AirRole::kPasses;
     p.drift = m.wind_drift;
     p.surface_wind = m.surface_wind;
+    p.flight_drag = m.flight_drag;
     if (m.breaks_above < kNoPressure) {
       p.breaks_above = m.breaks_above;
       p.breaks_into = static_cast<uint8_t>(

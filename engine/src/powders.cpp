@@ -58,6 +58,34 @@ int FlightCells(int v, uint64_t step) {
   return (((phase + 1) * v) >> 2) - ((phase * v) >> 2);  // >> floors negatives too
 }
 
+/// Share of the wind's speed by which the wind a light grain in flight meets gusts, either way
+/// on each axis, at random each step: eddies far finer than an air cell, which scatter a lifted
+/// cloud up and down as well as along.
+constexpr float kGust = 0.6f;
+
+/// `value` rounded down or up at random, in proportion to how near it is to each.
+int RoundAtRandom(StepContext& c, float value) {
+  const float low = std::floor(value);
+  return static_cast<int>(low) + (c.rng.Bits16() < static_cast<uint32_t>((value - low) * 65536.0f));
+}
+
+/// A light grain in flight (flight_drag) is slowed or sped towards the wind around it, gusts and
+/// all; with gravity, it falls at about kGravity / flight_drag quarter cells a step in still air.
+void Drag(StepContext& c, int x, int y, const Props& p, int& vx, int& vy) {
+  float wx = 0.0f, wy = 0.0f;
+  if (c.air != nullptr) {
+    wx = 4.0f * c.air->WindX(x / kAirCell, y / kAirCell);  // quarter cells a step
+    wy = 4.0f * c.air->WindY(x / kAirCell, y / kAirCell);
+  }
+  const float gust = kGust * (std::abs(wx) + std::abs(wy));
+  if (gust > 0.0f) {
+    wx += gust * (static_cast<float>(c.rng.Bits16()) / 32768.0f - 1.0f);
+    wy += gust * (static_cast<float>(c.rng.Bits16()) / 32768.0f - 1.0f);
+  }
+  vx += RoundAtRandom(c, p.flight_drag * (wx - static_cast<float>(vx)));
+  vy += RoundAtRandom(c, p.flight_drag * (wy - static_cast<float>(vy)));
+}
+
 /// A grain in flight: gravity pulls it down a little every step, and it moves cell by cell
 /// along its velocity, no further on either axis than the reach allows. Once it flies
 /// straight down it is an ordinary falling grain again. Behind a grain in flight it waits,
@@ -65,7 +93,8 @@ int FlightCells(int v, uint64_t step) {
 void Fly(StepContext& c, int x, int y) {
   Cell& self = c.At(x, y);
   const Props& p = c.PropsOf(self);
-  const int vx = FlightVx(self), vy = std::min(FlightVy(self) + kGravity, kMaxFlight);
+  int vx = FlightVx(self), vy = std::min(FlightVy(self) + kGravity, kMaxFlight);
+  if (p.flight_drag > 0.0f) Drag(c, x, y, p, vx, vy);
   c.DragAir(x, y, 0.25f * static_cast<float>(vx), 0.25f * static_cast<float>(vy));
   if (vx == 0 && vy >= 0) {
     Ground(self, std::min<int>(vy, p.terminal));

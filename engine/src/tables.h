@@ -90,6 +90,7 @@ struct Props {
   AirRole air = AirRole::kPasses;
   float drift = 0.0f;                // wind_drift
   float surface_wind = 0.0f;         // surface_wind: a liquid's top cells go with the wind
+  float flight_drag = 0.0f;          // flight_drag: a grain in flight is slowed towards the wind
   float breaks_above = kNoPressure;  // air units
   uint8_t breaks_into = 0;
   float fan_speed = 0.0f;       // cells per step

@@ -2,6 +2,7 @@
 // sleeping nor the thread count changes what the air does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "grid.h"
@@ -220,6 +221,36 @@ TEST(AirPass, AFanInTheSameAirCellsAsAWallStillBlows) {
   EXPECT_FALSE(w.AirAt(62, 64).blocked) << "the fans open their air cells";
   // With the wall at their back they draw air in only around their ends: they blow, if weakly.
   EXPECT_GT(w.AirAt(66, 64).wind_x, 0.2f) << "and blow";
+}
+
+TEST(AirPass, LiftedAshDriftsAsACloudThatSpreadsUpAndDownAndSettlesOnceTheWindDrops) {
+  World w = Empty(384, 160, 5);
+  Walls(w);
+  Fill(w, 1, 140, 382, 158, "stone");
+  Fill(w, 30, 120, 70, 139, "ash");
+  const int64_t ash = Count(w, "ash");
+  int highest = 160, rows = 0;
+  for (int step = 0; step < 300; ++step) {
+    for (int y = 112; y <= 136; y += 8) w.Blow(24, y, 0.3f, 0.0f, 6);  // a gale from the left
+    w.Step();
+    // The ash blown off the heap: how high it flies, and over how many rows it is spread.
+    int top = 160, bottom = 0;
+    for (int y = 0; y < 140; ++y)
+      for (int x = 80; x < 383; ++x)
+        if (w.At(x, y).material == Id("ash")) top = std::min(top, y), bottom = std::max(bottom, y);
+    highest = std::min(highest, top);
+    rows = std::max(rows, bottom - top + 1);
+  }
+  EXPECT_LT(highest, 115) << "it rises well above the heap's foot";
+  EXPECT_GT(rows, 25) << "a cloud over many rows, not a sheet along the ground";
+  EXPECT_GT(CountIn(w, "ash", 120, 0, 382, 139), 100) << "carried far downwind";
+  w.Step(600);
+  EXPECT_EQ(Count(w, "ash"), ash);
+  int64_t aloft = 0;
+  for (int y = 0; y < 139; ++y)
+    for (int x = 1; x < 383; ++x)
+      aloft += w.At(x, y).material == Id("ash") && w.At(x, y + 1).material == 0 ? 1 : 0;
+  EXPECT_EQ(aloft, 0) << "once the wind has dropped, it has all come down";
 }
 
 }  // namespace sandfall::test

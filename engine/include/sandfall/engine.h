@@ -146,6 +146,7 @@ struct MaterialDef {
   // cells per step. Static materials block the air, but for fans.
   float wind_drift = 0.0f;  ///< 0..1: share of the wind a loose particle takes (smoke 1, sand 0.05)
   float surface_wind = 0.0f;  ///< 0..1: liquid: share of the wind over it its surface goes with
+  float flight_drag = 0.0f;  ///< 0..1: powder in flight: share of its gap to the wind closed a step
   float breaks_above = kNoPressure;  ///< a static particle pressed this hard becomes breaks_into
   std::string breaks_into;           ///< what it breaks into ("" = empty)
   float fan_speed = 0.0f;       ///< fan: wind it blows in the direction painted, cells per step
