@@ -115,6 +115,37 @@ void Bodies(World& w) {
     }
 }
 
+/// A closed building of six rooms, walls all round, glass panes in the walls between them and
+/// sand on the floors, with two charges of gunpowder in each room, beside its walls, set off at
+/// the start: the air's blast waves fill the rooms, throw the sand and break the glass
+/// (docs/air.md).
+void Blast(World& w) {
+  const int W = w.Width(), H = w.Height();
+  const int wall = Need(w, "wall"), glass = Need(w, "glass"), sand = Need(w, "sand");
+  const int gunpowder = Need(w, "gunpowder");
+  Rect(w, 0, 0, W - 1, 3, wall), Rect(w, 0, H - 4, W - 1, H - 1, wall);
+  Rect(w, 0, 0, 3, H - 1, wall), Rect(w, W - 4, 0, W - 1, H - 1, wall);
+  const int floor_y = H / 2;  // two storeys
+  Rect(w, 0, floor_y - 2, W - 1, floor_y + 1, wall);
+  for (int i = 1; i < 3; ++i) {  // three rooms a storey, a pane in each wall between
+    const int x = i * W / 3;
+    Rect(w, x - 2, 0, x + 1, H - 1, wall);
+    for (const int bottom : {floor_y - 3, H - 5})
+      Rect(w, x - 1, bottom - H / 20 - H / 5, x, bottom - H / 20 - 1, glass);
+  }
+  for (const int bottom : {floor_y - 3, H - 5}) {
+    for (int r = 0; r < 3; ++r) {
+      const int x0 = r * W / 3 + 4, x1 = (r + 1) * W / 3 - 4;
+      Rect(w, x0, bottom - H / 20, x1, bottom, sand);
+      const int cy = bottom - H / 20 - 5;
+      for (const int cx : {x0 + W / 20, x1 - W / 20}) {
+        Rect(w, cx - 6, cy - 4, cx + 6, cy + 4, gunpowder);
+        w.SetTemperature(cx, cy, 400.0f);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& StandardScenes() {
@@ -124,6 +155,7 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"busy", 600, 600, 600, "sources pour sand, water and oil onto slopes; the floor drains"},
       {"settled", 600, 600, 10, "a floor of sand under a pool of water, at rest"},
       {"bodies", 600, 600, 1, "fifty blocks fall as rigid bodies and tumble down slopes"},
+      {"blast", 600, 600, 0, "six charges go off in the closed rooms of a building with glass"},
   };
   return scenes;
 }
@@ -149,6 +181,8 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
     Settled(w);
   else if (name == "bodies")
     Bodies(w);
+  else if (name == "blast")
+    Blast(w);
   else
     throw std::invalid_argument("unknown scene " + name);
   return w;

@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-for scene, marker in (("busy", "o"), ("mix", "s"), ("settled", "^")):
+for scene, marker in (("busy", "o"), ("mix", "s"), ("settled", "^"), ("blast", "D")):
     for threads, style in ((1, "-"), (2, "--")):
         pts = sorted((r["width"] * r["height"], r["ms_per_step"]) for r in rows
                      if r["scene"] == scene and r["threads"] == threads and r.get("warmup", 0) >= 0
@@ -25,8 +25,8 @@ a.set_title("Step time against world size")
 a.grid(True, which="both", alpha=0.3)
 a.legend(fontsize=8)
 
-active = [r for r in rows if r["threads"] == 1 and r["scene"] in ("busy", "mix")]
-for scene, marker in (("busy", "o"), ("mix", "s")):
+active = [r for r in rows if r["threads"] == 1 and r["scene"] in ("busy", "mix", "blast")]
+for scene, marker in (("busy", "o"), ("mix", "s"), ("blast", "D")):
     pts = [(r["particles"], r["ms_per_step"], r["width"]) for r in active if r["scene"] == scene]
     b.scatter([p[0] for p in pts], [p[1] for p in pts], marker=marker, label=scene)
     for p in pts:

@@ -15,7 +15,7 @@ out=docs/perf/results.jsonl
 mkdir -p docs/perf
 : > "$out"
 for size in 256 512 1024 2048; do
-  for scene in busy settled mix; do
+  for scene in busy settled mix blast; do
     for threads in 1 2; do
       "$bin" bench --scene "$scene" --size ${size}x${size} --threads "$threads" --steps 200 \
         --json >> "$out"
