@@ -195,12 +195,15 @@ void World::Impl::StepBodies() {
     }
   }
 
-  // A piece too small to be a body crumbles into its powder, if all of its materials have one.
+  // A piece too small to be a body crumbles into its powder, if all of its materials have one,
+  // and else stays where it is, a static piece of the world: a cloud of tiny splinters left by a
+  // fire would be as many bodies as splinters, each costing Box2D as much as a plank, for
+  // nothing a player could see turn. Returns whether the piece was too small.
   const uint64_t salt = detail::Mix64(step ^ 0xb0d1e5ULL);
   auto crumble = [&](std::span<const std::ptrdiff_t> cells) {
     if (static_cast<int>(cells.size()) >= kLimits.min_cells) return false;
     for (const std::ptrdiff_t i : cells)
-      if (props[grid.cells.origin[i].material].crumbles_into == 0) return false;
+      if (props[grid.cells.origin[i].material].crumbles_into == 0) return true;
     for (const std::ptrdiff_t i : cells) {
       const Point p = CellOf(grid, i);
       owner(i) = 0;

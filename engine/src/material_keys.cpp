@@ -313,7 +313,8 @@ const MaterialKey kKeys[] = {
      .flag = &MaterialDef::anchored,
      .doc_type = "bool",
      .doc_default = "false",
-     .doc_meaning = "holds up the rigid pieces it touches, as the world's edge does (a wall)"},
+     .doc_meaning = "holds up the rigid pieces it touches, as the world's edge does (a wall); "
+                    "every static material that is not `rigid` does, as it never moves"},
     {.name = "crumbles_into",
      .type = KeyType::kMaterial,
      .text = &MaterialDef::crumbles_into,

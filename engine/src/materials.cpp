@@ -250,7 +250,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     p.capacity = m.heat_capacity;
     p.holds = m.holds_temperature;
     p.rigid = m.rigid && m.kind == Kind::kStatic;
-    p.anchored = m.anchored;
+    // A static material that is not rigid never moves: it holds up what rests on it, as a wall
+    // does, whether the file says so or not.
+    p.anchored = m.anchored || (m.kind == Kind::kStatic && !p.rigid);
     if (!m.crumbles_into.empty())
       p.crumbles_into = static_cast<uint8_t>(
           std::max(product(Where::kMaterial, i, "crumbles_into", m.crumbles_into), 0));

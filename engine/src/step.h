@@ -299,7 +299,8 @@ class StepContext {
   void Replace(int x, int y, Cell c) {
     if (tables.props[At(x, y).material].air != tables.props[c.material].air && air_dirty)
       air_dirty[(y >> 6) * grid.cw + (x >> 6)].store(1, std::memory_order_relaxed);
-    if (lost != nullptr && tables.props[At(x, y).material].rigid && !tables.props[c.material].rigid)
+    if (lost != nullptr &&
+        detail::EndsSupport(tables.props[At(x, y).material], tables.props[c.material]))
       lost->push_back(grid.Index(x, y));
     if (tables.props[c.material].makes_charge) ++charges;  // the next step looks for charge
     At(x, y) = c;

@@ -103,6 +103,12 @@ struct Props {
   bool makes_charge = false;  // a battery or a spark: where one is, the step looks for charge
 };
 
+/// Whether a cell of `from` becoming `to` may let a rigid piece loose: it was rigid or held
+/// pieces up, and is no longer so.
+inline bool EndsSupport(const Props& from, const Props& to) {
+  return (from.rigid && !to.rigid) || (from.anchored && !to.anchored);
+}
+
 /// One reaction as the step applies it: partner, products and chance.
 struct Reaction {
   uint8_t b = 0;

@@ -52,11 +52,11 @@ struct World::Impl {
   void TraceBodyWorld();
   /// Buoyancy and drag on a body from the liquid beside its cells, before Box2D's step.
   void Float(detail::Body& b);
-  /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid cell,
-  /// the bodies look at what it held up.
+  /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid or
+  /// anchored cell, the bodies look at what it held up.
   void NoteLost(int x, int y, uint8_t material) {
     const auto& props = tables().props;
-    if (def.bodies && props[grid.At(x, y).material].rigid && !props[material].rigid)
+    if (def.bodies && detail::EndsSupport(props[grid.At(x, y).material], props[material]))
       lost_outside.push_back(grid.Index(x, y));
   }
   /// Cells painted with a body brush since the last step (grid indices): they become bodies.

@@ -11,21 +11,6 @@ namespace sandfall::bodies {
 static_assert(kMaxPolygonVertices == b2_maxPolygonVertices,
               "the shapes module cuts polygons to Box2D's vertex limit");
 
-namespace {
-
-/// Wakes the dynamic bodies whose boxes overlap a query box: Box2D lets a sleeping body sleep
-/// on when the ground under it is destroyed.
-class Waker : public b2QueryCallback {
- public:
-  bool ReportFixture(b2Fixture* fixture) override {
-    b2Body* body = fixture->GetBody();
-    if (body->GetType() == b2_dynamicBody) body->SetAwake(true);
-    return true;
-  }
-};
-
-}  // namespace
-
 struct Physics::Impl {
   explicit Impl(const PhysicsDef& d, int w, int h)
       : def(d),
@@ -38,6 +23,7 @@ struct Physics::Impl {
     chunks_y = (height + def.chunk_size - 1) / def.chunk_size;
     chunk_bodies.assign(static_cast<size_t>(chunks_x) * chunks_y, nullptr);
     chunk_chains.resize(chunk_bodies.size());
+    chunk_fixtures.resize(chunk_bodies.size());
     AddWalls();
   }
 
@@ -63,43 +49,68 @@ struct Physics::Impl {
     }
   }
 
+  /// Puts the chunk's new chains in place of its old ones. A chain that is in both keeps its
+  /// fixture, so the bodies touching it keep their contacts (and Box2D their warm start), and
+  /// Box2D's broad phase takes in only the chains that changed.
   void Rebuild(int cx, int cy, std::vector<Chain> chains) {
     const size_t at = static_cast<size_t>(cy) * chunks_x + cx;
-    if (chunk_bodies[at] != nullptr) world.DestroyBody(chunk_bodies[at]);
-    chunk_bodies[at] = nullptr;
-    if (!chains.empty()) {
-      b2BodyDef body;
-      chunk_bodies[at] = world.CreateBody(&body);
-      std::vector<b2Vec2> v;
-      for (const Chain& c : chains) {
-        v.clear();
-        for (Point p : c.points) v.push_back(Meters(p));
-        b2ChainShape shape;
-        if (c.closed) {
-          if (v.size() < 3) continue;
-          shape.CreateLoop(v.data(), static_cast<int32>(v.size()));
-        } else {
-          if (v.size() < 2) continue;
-          shape.CreateChain(v.data(), static_cast<int32>(v.size()), Meters(c.prev), Meters(c.next));
-        }
-        b2FixtureDef fixture;
-        fixture.shape = &shape;
-        fixture.friction = def.friction;
-        fixture.restitution = def.restitution;
-        chunk_bodies[at]->CreateFixture(&fixture);
+    std::vector<Chain>& old = chunk_chains[at];
+    std::vector<b2Fixture*>& fixtures = chunk_fixtures[at];
+    std::vector<b2Fixture*> kept(chains.size(), nullptr);
+    std::vector<uint8_t> matched(old.size(), 0);
+    for (size_t n = 0; n < chains.size(); ++n) {
+      for (size_t o = 0; o < old.size(); ++o) {
+        if (matched[o] || fixtures[o] == nullptr || !(old[o] == chains[n])) continue;
+        matched[o] = 1;
+        kept[n] = fixtures[o];
+        break;
       }
     }
-    chunk_chains[at] = std::move(chains);
-    // Bodies asleep on the old outline must notice it is gone.
-    const float margin = 1.0f;
-    const float x0 = static_cast<float>(cx * def.chunk_size) - margin;
-    const float y0 = static_cast<float>(cy * def.chunk_size) - margin;
-    const float size = static_cast<float>(def.chunk_size) + 2.0f * margin;
-    b2AABB box;
-    box.lowerBound = Meters(x0, y0);
-    box.upperBound = Meters(x0 + size, y0 + size);
-    Waker waker;
-    world.QueryAABB(&waker, box);
+    // Box2D lets a sleeping body sleep on when the ground under it is destroyed: the bodies
+    // touching a chain that goes are woken.
+    bool doomed = false;
+    for (size_t o = 0; o < old.size(); ++o) {
+      if (matched[o] || fixtures[o] == nullptr) continue;
+      fixtures[o]->GetUserData().pointer = 1;
+      doomed = true;
+    }
+    if (doomed) {
+      for (b2ContactEdge* e = chunk_bodies[at]->GetContactList(); e != nullptr; e = e->next) {
+        b2Contact* c = e->contact;
+        if (!c->IsTouching()) continue;
+        if (c->GetFixtureA()->GetUserData().pointer == 1 ||
+            c->GetFixtureB()->GetUserData().pointer == 1)
+          e->other->SetAwake(true);
+      }
+      for (size_t o = 0; o < old.size(); ++o)
+        if (!matched[o] && fixtures[o] != nullptr) chunk_bodies[at]->DestroyFixture(fixtures[o]);
+    }
+    if (chunk_bodies[at] == nullptr && !chains.empty()) {
+      b2BodyDef body;
+      chunk_bodies[at] = world.CreateBody(&body);
+    }
+    std::vector<b2Vec2> v;
+    for (size_t n = 0; n < chains.size(); ++n) {
+      if (kept[n] != nullptr) continue;
+      const Chain& c = chains[n];
+      v.clear();
+      for (Point p : c.points) v.push_back(Meters(p));
+      b2ChainShape shape;
+      if (c.closed) {
+        if (v.size() < 3) continue;
+        shape.CreateLoop(v.data(), static_cast<int32>(v.size()));
+      } else {
+        if (v.size() < 2) continue;
+        shape.CreateChain(v.data(), static_cast<int32>(v.size()), Meters(c.prev), Meters(c.next));
+      }
+      b2FixtureDef fixture;
+      fixture.shape = &shape;
+      fixture.friction = def.friction;
+      fixture.restitution = def.restitution;
+      kept[n] = chunk_bodies[at]->CreateFixture(&fixture);
+    }
+    old = std::move(chains);
+    fixtures = std::move(kept);
   }
 
   PhysicsDef def;
@@ -110,6 +121,7 @@ struct Physics::Impl {
   std::vector<b2Body*> bodies;
   std::vector<b2Body*> chunk_bodies;
   std::vector<std::vector<Chain>> chunk_chains;
+  std::vector<std::vector<b2Fixture*>> chunk_fixtures;  // one per chain (null: too short)
 };
 
 Physics::Physics(const PhysicsDef& def, int width, int height)
