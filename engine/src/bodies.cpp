@@ -46,10 +46,12 @@ struct Body {
 
 struct BodyWorld {
   std::unique_ptr<bodies::Physics> physics;
-  std::vector<Body> list;       // in the order they were made: the order of every pass
-  std::vector<uint32_t> owner;  // per world cell (y * w + x): the key of its body, 0 for none
-  bodies::Mask solid;           // per world cell: kSolid where bodies collide with the world
-  std::vector<uint8_t> stale;   // per chunk: its cells in `solid` changed since it was traced
+  std::vector<Body> list;        // in the order they were made: the order of every pass
+  std::vector<uint32_t> owner;   // per world cell (y * w + x): the key of its body, 0 for none
+  bodies::Mask solid;            // per world cell: kSolid where bodies collide with the world
+  std::vector<uint8_t> stale;    // per chunk: its cells in `solid` changed since it was traced
+  std::vector<Rect> look;        // per chunk, during the fixed point: cells to read into `solid`
+  std::vector<uint8_t> changed;  // per chunk, during the fixed point: to be traced again
   uint32_t next_key = 1;
 };
 
@@ -71,6 +73,8 @@ using detail::Props;
 constexpr bodies::PieceLimits kLimits{};
 /// Share of its speed a body wholly in a liquid loses per step (and its spin): water is thick.
 constexpr float kLiquidDrag = 0.05f;
+/// Steps between two refreshes of the static outline around sleeping bodies (below).
+constexpr uint64_t kSleeperRefresh = 8;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -300,18 +304,23 @@ void World::Impl::StepBodies() {
   if (bw.list.empty()) return;
 
   // Lift the awake bodies out of the grid, every plane of their cells with them; a body in a
-  // liquid is pushed up by the liquid it displaces first.
-  std::vector<uint8_t> changed(static_cast<size_t>(grid.cw) * grid.ch, 0);
+  // liquid is pushed up by the liquid it displaces first. `look` is, by chunk, where a cell may
+  // have changed what bodies collide with since the last step: what the step marked for its
+  // next update (a cell that changed is marked, with its neighbours) and the bodies' cells.
+  std::vector<detail::Rect>& look = bw.look;
+  look.assign(static_cast<size_t>(grid.cw) * grid.ch, detail::Rect{});
   auto touch = [&](std::ptrdiff_t i) {
     const Point p = CellOf(grid, i);
-    changed[static_cast<size_t>((p.y / kChunkSize) * grid.cw + p.x / kChunkSize)] = 1;
+    look[static_cast<size_t>((p.y / kChunkSize) * grid.cw + p.x / kChunkSize)].Add(p.x, p.y, p.x,
+                                                                                   p.y);
   };
   const int here = static_cast<int>(step & 1);
   for (int cy = 0; cy < grid.ch; ++cy)
     for (int cx = 0; cx < grid.cw; ++cx) {
       const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      if (!k.pending[here][0].Empty() || !k.pending[here][1].Empty())
-        changed[static_cast<size_t>(cy * grid.cw + cx)] = 1;
+      detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
+      r.Add(k.pending[here][0]);
+      r.Add(k.pending[here][1]);
     }
   std::vector<Body*> moving;
   for (Body& b : bw.list) {
@@ -337,25 +346,33 @@ void World::Impl::StepBodies() {
   // than reading), then Box2D's step.
   for (int cy = 0; cy < grid.ch; ++cy)
     for (int cx = 0; cx < grid.cw; ++cx) {
-      uint8_t& mark = changed[static_cast<size_t>(cy * grid.cw + cx)];
-      if (!mark) continue;
-      mark = 0;
+      detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
+      if (r.Empty()) continue;
       const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      for (int y = k.y0; y <= k.y1; ++y)
-        for (int x = k.x0; x <= k.x1; ++x) {
+      bool mark = false;
+      for (int y = std::max(r.y0, k.y0); y <= std::min(r.y1, k.y1); ++y)
+        for (int x = std::max(r.x0, k.x0); x <= std::min(r.x1, k.x1); ++x) {
           const Cell& c = grid.At(x, y);
           const bool solid =
               bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
           const uint8_t bit = solid ? bodies::kSolid : 0;
-          if (bw.solid.At(x, y) != bit) bw.solid.At(x, y) = bit, mark = 1;
+          if (bw.solid.At(x, y) != bit) bw.solid.At(x, y) = bit, mark = true;
         }
+      r = detail::Rect{};
       if (mark) bw.stale[static_cast<size_t>(cy * grid.cw + cx)] = 1;
     }
   // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
   // of sand growing far from any body is traced once a body comes near it.
-  std::fill(changed.begin(), changed.end(), 0);
+  // Around a sleeping body the outline is brought up to date only every kSleeperRefresh steps:
+  // Box2D does not look at it until the body wakes (or its ground goes, which takes a refresh to
+  // see), and a body asleep near sand that never settles would else have its chunks traced
+  // again at every step.
+  std::vector<uint8_t>& changed = bw.changed;
+  changed.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
+  const bool refresh_sleepers = step % kSleeperRefresh == 0;
   for (const Body& b : bw.list) {
     const bodies::BodyState st = bw.physics->State(b.physics);
+    if (!st.awake && !refresh_sleepers) continue;
     const int margin = 8 + static_cast<int>(2.0f * (std::abs(st.vx) + std::abs(st.vy)));
     Point lo = CellOf(grid, b.at[0]), hi = lo;
     for (const std::ptrdiff_t i : b.at) {
