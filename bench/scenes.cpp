@@ -115,6 +115,17 @@ void Bodies(World& w) {
     }
 }
 
+/// The same fifty blocks, each a rigid body from the start but asleep where it was painted (with
+/// WorldDef::bodies): what the bodies' tumbling costs is measured against this, the same bodies
+/// in the same world, frozen. Its one step of warm-up is the one that made them.
+void BodiesFrozen(World& w) {
+  Bodies(w);
+  w.Step();
+  std::vector<BodyInfo> list = w.Bodies();
+  for (BodyInfo& b : list) b.vx = b.vy = b.spin = 0.0f, b.awake = false;
+  w.RestoreBodies(list);
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& StandardScenes() {
@@ -124,6 +135,7 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"busy", 600, 600, 600, "sources pour sand, water and oil onto slopes; the floor drains"},
       {"settled", 600, 600, 10, "a floor of sand under a pool of water, at rest"},
       {"bodies", 600, 600, 1, "fifty blocks fall as rigid bodies and tumble down slopes"},
+      {"bodies_frozen", 600, 600, 0, "the same fifty blocks as bodies, asleep in the air"},
   };
   return scenes;
 }
@@ -149,6 +161,8 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
     Settled(w);
   else if (name == "bodies")
     Bodies(w);
+  else if (name == "bodies_frozen")
+    BodiesFrozen(w);
   else
     throw std::invalid_argument("unknown scene " + name);
   return w;
