@@ -73,6 +73,10 @@ using detail::Props;
 constexpr bodies::PieceLimits kLimits{};
 /// Share of its speed a body wholly in a liquid loses per step (and its spin): water is thick.
 constexpr float kLiquidDrag = 0.05f;
+/// The most bodies the static world lets loose (docs/bodies.md): Box2D 2.4's continuous
+/// collision costs about the square of the bodies jostling at once, and a world painted full of
+/// small pieces (the soak test) would else hold hundreds.
+constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
 
@@ -295,6 +299,9 @@ void World::Impl::StepBodies() {
     if (held) continue;
     std::sort(piece.begin(), piece.end());  // row order: the body's cells in a fixed order
     if (crumble(piece)) continue;
+    // Past the most bodies there may be, a loose piece stays where it is, as one too big does,
+    // until it or a cell beside it goes once there is room.
+    if (bw.list.size() + made.size() >= kMaxBodies) continue;
     std::vector<Point> local;
     for (const std::ptrdiff_t i : piece) local.push_back(CellOf(grid, i));
     made.push_back(

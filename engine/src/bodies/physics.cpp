@@ -4,6 +4,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace sandfall::bodies {
@@ -246,6 +247,24 @@ int Physics::StaticChains(int cx, int cy) const {
 
 void Physics::Step() {
   Impl& m = *impl_;
+  // Box2D 2.4's continuous collision (time of impact against the static world) keeps a fast body
+  // from passing through a thin wall, but each impact it finds scans every contact of the world
+  // again: a heap of a hundred bodies jostling in water costs it seconds a step. It is needed
+  // only when a body may cross an edge of the outline in one step (its centre behind the edge,
+  // where a one-sided chain no longer pushes it back): so only when an awake body moves faster
+  // than kSlow, a third of the half width of the thinnest body, a one-cell line.
+  constexpr float kSlow = 1.0f / 6.0f;                          // cells/step
+  const float slow = kSlow * m.meter * m.def.steps_per_second;  // m/s
+  bool fast = false;
+  for (const b2Body* b : m.bodies) {
+    if (b == nullptr || !b->IsAwake()) continue;
+    const b2Vec2 v = b->GetLinearVelocity();
+    if (std::abs(v.x) > slow || std::abs(v.y) > slow) {
+      fast = true;
+      break;
+    }
+  }
+  m.world.SetContinuousPhysics(fast);
   m.world.Step(1.0f / m.def.steps_per_second, m.def.velocity_iterations, m.def.position_iterations);
 }
 

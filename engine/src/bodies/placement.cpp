@@ -73,7 +73,8 @@ class Placer {
     arrived_.resize(n_);
     std::vector<uint32_t> fill(arrivals_.begin(), arrivals_.end() - 1);
     for (size_t k = 0; k < n_; ++k) arrived_[fill[At(home_[k])]++] = static_cast<uint32_t>(k);
-    for (size_t k = 0; k < n_; ++k) SortChoices(k);
+    sorted_.assign(n_, 0);
+    for (size_t k = 0; k < n_; ++k) FirstChoice(k);
   }
 
   /// False if the last resort found no room within the pad.
@@ -128,6 +129,25 @@ class Placer {
         if (body[static_cast<size_t>(ly - ly0) * lw + (lx - lx0)]) inside_[At({gx, gy})] = 1;
       }
     }
+  }
+
+  /// The nearest of a cell's 3x3 choices (the first in scan order of equals), as the first of
+  /// its choices: all that a cell taking its place at once needs. The rest are sorted when a
+  /// chain of shifts first looks at them.
+  void FirstChoice(size_t k) {
+    uint8_t best = 0;
+    float best_cost = Cost(k, Choice(k, 0));
+    for (uint8_t m = 1; m < 9; ++m) {
+      const float c = Cost(k, Choice(k, m));
+      if (c < best_cost) best = m, best_cost = c;
+    }
+    choices_[k][0] = best;
+    best_cost_[k] = best_cost;
+  }
+
+  const std::array<uint8_t, 9>& Choices(size_t k) {
+    if (!sorted_[k]) SortChoices(k), sorted_[k] = 1;
+    return choices_[k];
   }
 
   void SortChoices(size_t k) {
@@ -195,7 +215,7 @@ class Placer {
     seen_cell_[u] = stamp_;
     for (size_t head = 0; head < queue_.size(); ++head) {
       const uint32_t v = queue_[head];
-      for (uint8_t m : choices_[v]) {
+      for (uint8_t m : Choices(v)) {
         const Point g = Choice(v, m);
         const size_t gi = At(g);
         if (seen_grid_[gi] == stamp_) continue;
@@ -345,6 +365,7 @@ class Placer {
   std::vector<uint8_t> inside_;
   std::vector<uint32_t> arrivals_, arrived_;     // grid cell -> the cells landing there
   std::vector<std::array<uint8_t, 9>> choices_;  // each cell's 3x3 choices, nearest first
+  std::vector<uint8_t> sorted_;                  // ... all nine, or only the first, so far
   std::vector<float> best_cost_;
   std::vector<Point> out_;
   std::vector<uint8_t> placed_;
