@@ -68,6 +68,7 @@ struct PlayCliOptions {
   int threads = 0;
   int rate = -1;  // not given: the player's setting
   bool stats = false, quit_at_end = false, mute = false;
+  bool bodies = false;  // AddPlay sets the engine's default
 };
 void AddPlay(CLI::App& app, PlayCliOptions& o);
 int Play(const PlayCliOptions& o);

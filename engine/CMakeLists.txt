@@ -27,20 +27,20 @@ target_compile_features(sandfall_engine PUBLIC cxx_std_20)
 # same heat flow, bit for bit.
 target_compile_options(sandfall_engine PRIVATE -ffp-contract=off)
 
-# Rigid bodies (issue 17): pieces, their shapes, placement and the Box2D world, engine-internal
-# for now. Box2D 2.4 from Debian (libbox2d-dev; v3 is another, C API). The web build has no
-# Box2D (there is no offline Emscripten port of it), so the module stays out of it until the
-# step uses it. Built like the rest of the engine: -ffp-contract=off, no -march=native.
-if(NOT EMSCRIPTEN)
-  find_package(box2d 2.4...<3.0 REQUIRED)
-  target_sources(sandfall_engine PRIVATE
-    src/bodies/pieces.cpp
-    src/bodies/shapes.cpp
-    src/bodies/placement.cpp
-    src/bodies/physics.cpp
-    src/bodies.cpp
-  )
-  target_link_libraries(sandfall_engine PRIVATE box2d::box2d)
+# Rigid bodies (issue 17): pieces, their shapes, placement and the Box2D world. Box2D 2.4 from
+# Debian (libbox2d-dev; v3 is another, C API); the web build compiles the same version from
+# Debian's source package (web/box2d.cmake). Built like the rest of the engine:
+# -ffp-contract=off, no -march=native.
+if(EMSCRIPTEN)
+  include(${PROJECT_SOURCE_DIR}/web/box2d.cmake)
 else()
-  target_sources(sandfall_engine PRIVATE src/bodies_off.cpp)
+  find_package(box2d 2.4...<3.0 REQUIRED)
 endif()
+target_sources(sandfall_engine PRIVATE
+  src/bodies/pieces.cpp
+  src/bodies/shapes.cpp
+  src/bodies/placement.cpp
+  src/bodies/physics.cpp
+  src/bodies.cpp
+)
+target_link_libraries(sandfall_engine PRIVATE box2d::box2d)

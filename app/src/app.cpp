@@ -115,8 +115,9 @@ void PressCanvas(Game& g, Pointer& p, int x, int y, bool erase, bool shift, doub
   p.erase = erase;
   p.start_x = p.last_x = x, p.start_y = p.last_y = y;
   p.tool = shift ? Tool::kLine : g.tool;
-  // The right button erases with the brush whatever blows or sparks.
-  if (erase && (p.tool == Tool::kWind || p.tool == Tool::kSpark)) p.tool = Tool::kBrush;
+  // The right button erases with the brush whatever blows, sparks or drops a body.
+  if (erase && (p.tool == Tool::kWind || p.tool == Tool::kSpark || p.tool == Tool::kBody))
+    p.tool = Tool::kBrush;
   switch (p.tool) {
     case Tool::kBrush:
       g.BeginStroke();
@@ -129,6 +130,10 @@ void PressCanvas(Game& g, Pointer& p, int x, int y, bool erase, bool shift, doub
     case Tool::kSpark:
       g.BeginStroke();
       g.SparkAlong(x, y, x, y);
+      break;
+    case Tool::kBody:
+      g.body_stroke.clear();  // drawn as dragged, painted as one piece on release
+      g.BodyStrokeTo(x, y, x, y);
       break;
     case Tool::kFill:
       g.FloodFill(x, y, erase);
@@ -159,6 +164,9 @@ void ReleaseCanvas(Game& g, Pointer& p, int x, int y, double now) {
     g.StrokeTo(p.start_x, p.start_y, x, y, p.erase);
   } else if (p.tool == Tool::kRect) {
     g.Rect(p.start_x, p.start_y, x, y, p.erase);
+  } else if (p.tool == Tool::kBody) {
+    if (x != p.last_x || y != p.last_y) g.BodyStrokeTo(p.last_x, p.last_y, x, y);
+    g.DropBody();
   }
   p.down = false;
 }
@@ -220,6 +228,9 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
       break;
     case SDLK_w:
       if (!ctrl) g.tool = Tool::kWind;
+      break;
+    case SDLK_d:
+      if (!ctrl) g.tool = Tool::kBody;
       break;
     case SDLK_m:
       if (!ctrl) {
@@ -516,13 +527,16 @@ int Play(const PlayOptions& options, std::unique_ptr<World> start) {
             pointer.pan_mx = ev.motion.x, pointer.pan_my = ev.motion.y;
             view.Layout(view.canvas, game.world->Width(), game.world->Height());
           } else if (pointer.down &&
-                     (pointer.tool == Tool::kBrush || pointer.tool == Tool::kSpark)) {
+                     (pointer.tool == Tool::kBrush || pointer.tool == Tool::kSpark ||
+                      pointer.tool == Tool::kBody)) {
             // Every motion event extends the stroke: a fast drag is a continuous line.
             int x, y;
             view.CellAt(static_cast<float>(ev.motion.x), static_cast<float>(ev.motion.y), x, y);
             if (x != pointer.last_x || y != pointer.last_y) {
               if (pointer.tool == Tool::kSpark)
                 game.SparkAlong(pointer.last_x, pointer.last_y, x, y);
+              else if (pointer.tool == Tool::kBody)
+                game.BodyStrokeTo(pointer.last_x, pointer.last_y, x, y);
               else
                 game.StrokeTo(pointer.last_x, pointer.last_y, x, y, pointer.erase);
               pointer.last_x = x, pointer.last_y = y;

@@ -25,6 +25,8 @@ const char* ToolName(Tool t) {
       return "wind";
     case Tool::kSpark:
       return "spark";
+    case Tool::kBody:
+      return "body";
   }
   return "brush";
 }
@@ -102,6 +104,7 @@ Census CountCells(const World& world) {
     else if (k != Kind::kEmpty)
       c.moving += counts[static_cast<size_t>(id)];
   }
+  c.bodies = static_cast<int64_t>(world.Bodies().size());
   return c;
 }
 
@@ -142,12 +145,14 @@ Game::Game(const PlayOptions& o, std::unique_ptr<World> start)
   def.threads = o.threads;
   def.materials = table;
   def.seed = o.seed;
+  def.bodies = o.bodies;
   if (start) {
     world = std::move(start);
     table = world->MaterialsPtr();
   } else if (!o.replay.empty()) {
     replay = io::LoadReplay(o.replay, *table);
     replaying = true;
+    if (replay.bodies) options.bodies = *replay.bodies;  // the worlds it opens are of its kind
     world = std::make_unique<World>(io::ReplayWorld(replay, o.replay, def));
     recording = replay;
     recording.events.clear();
@@ -162,6 +167,7 @@ Game::Game(const PlayOptions& o, std::unique_ptr<World> start)
   recording.width = world->Width();
   recording.height = world->Height();
   recording.seed = world->Seed();
+  recording.bodies = options.bodies;
   std::vector<std::string> first(std::begin(kFirstHotbar), std::end(kFirstHotbar));
   SetHotbar(first);
   material = hotbar[0];
@@ -256,6 +262,7 @@ void Game::Apply(const io::ReplayEvent& e) {
     case io::ReplayEvent::Type::kLine:  // parts of a stroke: its begin took the snapshot
     case io::ReplayEvent::Type::kBlow:
     case io::ReplayEvent::Type::kSpark:
+    case io::ReplayEvent::Type::kBody:
       break;
     case io::ReplayEvent::Type::kUndo:
       if (undo_after < undo_before && !undo_steps_.empty()) {
@@ -337,6 +344,32 @@ void Game::SparkAlong(int x0, int y0, int x1, int y1) {
   Record(e);
 }
 
+void Game::BodyStrokeTo(int x0, int y0, int x1, int y1) {
+  body_stroke.push_back(Segment{x0, y0, x1, y1});
+}
+
+std::string Game::RigidNames() const {
+  std::string names;
+  for (int id = 1; id < table->Size(); ++id)
+    if (table->Def(id).rigid) names += (names.empty() ? "" : ", ") + table->Def(id).name;
+  return names.empty() ? "none in this materials file" : names;
+}
+
+void Game::DropBody() {
+  if (body_stroke.empty()) return;
+  // Every part is painted before the next step, which makes what they painted one piece.
+  BeginStroke();
+  for (const Segment& s : body_stroke)
+    Edit(io::ReplayEvent::Type::kBody, false, s.x0, s.y0, s.x1, s.y1);
+  body_stroke.clear();
+  if (!options.bodies)
+    Say("bodies are off, so this stays put: sandfall play --bodies turns them on", 8.0);
+  else if (!table->Def(material).rigid)
+    Say(table->Def(material).name +
+            " is not rigid and was painted as the brush paints; bodies are " + RigidNames(),
+        8.0);
+}
+
 void Game::Clear() {
   Edit(io::ReplayEvent::Type::kClear);
   Say("cleared (ctrl+z brings it back)");
@@ -370,9 +403,11 @@ void Game::Step() {
 
 void Game::Started() {
   step_shift = 0;
+  body_stroke.clear();
   recording = io::Replay();
   recording.width = world->Width(), recording.height = world->Height();
   recording.seed = world->Seed();
+  recording.bodies = options.bodies;
   ++changes;
 }
 
@@ -382,6 +417,7 @@ bool Game::Open(const std::string& path) {
     def.threads = options.threads;
     def.materials = table;
     def.seed = world->Seed();
+    def.bodies = options.bodies;
     auto opened = std::make_unique<World>(io::LoadAny(path, def));
     // The old world can be had back with ctrl+z if it had the same size; not while recording,
     // since a recording begins with the world it opens.
@@ -413,6 +449,7 @@ void Game::NewWorld(int width, int height) {
   def.threads = options.threads;
   def.materials = table;
   def.seed = world->Seed();
+  def.bodies = options.bodies;
   def.width = width, def.height = height;
   std::unique_ptr<World> made;
   try {
@@ -443,6 +480,7 @@ void Game::ReloadMaterials() {
     WorldDef def = DefaultWorldDef();
     def.threads = options.threads;
     def.materials = io::LoadMaterials(options.materials);
+    def.bodies = options.bodies;
     int64_t dropped = 0;
     auto changed = std::make_unique<World>(io::WithMaterials(*world, def, &dropped));
     const std::string selected = table->Def(material).name;
@@ -478,6 +516,7 @@ bool Game::Save(const std::string& path) {
         def.width = world->Width(), def.height = world->Height();
         def.seed = world->Seed();
         def.materials = table;
+        def.bodies = options.bodies;
         World copy(def);
         const CellView view = world->Cells();
         const TemperatureView heat = world->Temperatures();
@@ -491,6 +530,7 @@ bool Game::Save(const std::string& path) {
         }
         copy.Restore(cells, ShownStep(), world->Edits());
         copy.RestoreTemperatures(temps);
+        copy.RestoreBodies(world->Bodies());
         io::SaveWorld(path, copy);
       }
     } else {

@@ -14,7 +14,7 @@
 
 namespace sandfall::app {
 
-enum class Tool { kBrush, kLine, kRect, kFill, kWind, kSpark };
+enum class Tool { kBrush, kLine, kRect, kFill, kWind, kSpark, kBody };
 const char* ToolName(Tool t);
 
 /// The wind brush blows this many cells per step for each cell a step the mouse is dragged.
@@ -35,9 +35,10 @@ std::string AirText(const World& world, int x, int y);
 /// What painting may paint over.
 enum class Over { kAnything, kEmpty, kMaterial };
 
-/// Cells that move (powders, liquids, gases, fire) and cells that stay (solids).
+/// Cells that move (powders, liquids, gases, fire) and cells that stay (solids), and the rigid
+/// bodies.
 struct Census {
-  int64_t moving = 0, fixed = 0;
+  int64_t moving = 0, fixed = 0, bodies = 0;
 };
 Census CountCells(const World& world);
 
@@ -136,6 +137,16 @@ struct Game {
   void Blow(int x0, int y0, int x1, int y1, float wind_x, float wind_y);
   /// The spark brush: sparks the conductors under the brush along a stroke, once each.
   void SparkAlong(int x0, int y0, int x1, int y1);
+  /// The body brush: adds a part of the stroke (x0, y0)-(x1, y1) to the piece being drawn;
+  /// nothing is painted until DropBody, so that a stroke drawn over many steps is one piece.
+  void BodyStrokeTo(int x0, int y0, int x1, int y1);
+  /// Paints the piece drawn since the last drop, of the selected material, as one loose rigid
+  /// body (one undo step; recorded as `body` events of one step); it falls from the next step.
+  void DropBody();
+  struct Segment {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Segment> body_stroke;  // the piece being drawn, in cells
   void Clear();
   void Undo();
   void Redo();
@@ -149,6 +160,8 @@ struct Game {
   void ReloadMaterials();
   void SaveRecording() const;
   std::string StatsJson() const;
+  /// The materials whose loose pieces are rigid bodies (wood, ice, ...), named for messages.
+  std::string RigidNames() const;
 
  private:
   /// Does one event to the world and the history, and keeps the shown steps of the history's

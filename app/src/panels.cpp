@@ -83,6 +83,9 @@ constexpr Key kKeys[] = {
     {"B / L / R / F", "brush, line, rectangle, flood fill"},
     {"W", "wind brush: drag to blow the air the way and as fast as the mouse goes"},
     {"S", "spark brush: click or drag to spark the conductors under it once"},
+    {"D",
+     "body brush: what one stroke paints of a rigid solid (wood, ice, glass, metal, "
+     "concrete) drops as one loose piece, which falls and tumbles (sandfall play --bodies)"},
     {"wheel, [ ]", "brush size (0 to 64)"},
     {"tab", "round or square brush"},
     {"1 .. 9", "the materials on the keys (the last nine used)"},
@@ -164,12 +167,16 @@ void Panels::Tools(Game& g) {
     if (i > 0) ImGui::SameLine();
   };
 
-  // Two rows of three: the painting tools, then the fill and the two that paint no material.
-  const Tool tools[] = {Tool::kBrush, Tool::kLine, Tool::kRect,
-                        Tool::kFill,  Tool::kWind, Tool::kSpark};
-  for (int i = 0; i < 6; ++i) {
-    row(i % 3);
-    if (Choice(ToolName(tools[i]), g.tool == tools[i], split(3))) g.tool = tools[i];
+  // Two rows: the four that paint material where it is drawn, then the two that paint none
+  // and the body brush.
+  const Tool tools[] = {Tool::kBrush, Tool::kLine,  Tool::kRect, Tool::kFill,
+                        Tool::kWind,  Tool::kSpark, Tool::kBody};
+  for (int i = 0; i < 7; ++i) {
+    row(i % 4);
+    if (Choice(ToolName(tools[i]), g.tool == tools[i], split(4))) g.tool = tools[i];
+    if (ImGui::IsItemHovered() && tools[i] == Tool::kBody)
+      ImGui::SetTooltip("what one stroke paints falls as one rigid piece (d; %s)",
+                        g.RigidNames().c_str());
     if (ImGui::IsItemHovered() && tools[i] == Tool::kWind)
       ImGui::SetTooltip("drag to blow the air the way and as fast as you drag (w)");
     if (ImGui::IsItemHovered() && tools[i] == Tool::kSpark)
@@ -350,8 +357,10 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
   } else {
     lines.push_back("the mouse is outside the world");
   }
-  lines.push_back(Fmt("moving %s   static %s   step %llu%s", Grouped(g.census.moving).c_str(),
-                      Grouped(g.census.fixed).c_str(),
+  const std::string bodies =
+      g.options.bodies ? "   bodies " + Grouped(g.census.bodies) : std::string();
+  lines.push_back(Fmt("moving %s   static %s%s   step %llu%s", Grouped(g.census.moving).c_str(),
+                      Grouped(g.census.fixed).c_str(), bodies.c_str(),
                       static_cast<unsigned long long>(g.ShownStep()),
                       g.paused || Modal() ? "   PAUSED" : ""));
   std::string figures = Fmt("%.0f fps   %.0f steps/s   step %.2f ms   draw %.1f ms", g.fps,
@@ -422,6 +431,23 @@ void Panels::DrawBrush(const Game& g, const View& view, const Cursor& c) {
     draw->AddLine(a, b, IM_COL32(255, 255, 255, 60), std::max((2 * r + 1) * s, 1.0f));
     draw->AddLine(a, b, ink, 1.0f);
     dab(c.start_x, c.start_y);
+  }
+  // The body being drawn, in its material's colour: it is painted when the button is let go.
+  if (!g.body_stroke.empty()) {
+    const uint32_t rgb = g.table->Def(g.material).color;
+    const ImU32 fill = IM_COL32((rgb >> 16) & 255, (rgb >> 8) & 255, rgb & 255, 170);
+    const float half = std::max((r + 0.5f) * s, 1.0f);
+    for (const Game::Segment& seg : g.body_stroke) {
+      const ImVec2 a(view.ScreenX(static_cast<float>(seg.x0) + 0.5f),
+                     view.ScreenY(static_cast<float>(seg.y0) + 0.5f));
+      const ImVec2 b(view.ScreenX(static_cast<float>(seg.x1) + 0.5f),
+                     view.ScreenY(static_cast<float>(seg.y1) + 0.5f));
+      draw->AddLine(a, b, fill, 2 * half);
+      if (g.brush.square)
+        draw->AddRectFilled(ImVec2(b.x - half, b.y - half), ImVec2(b.x + half, b.y + half), fill);
+      else
+        draw->AddCircleFilled(b, half, fill);
+    }
   }
   if (g.tool == Tool::kFill && !c.dragging) {
     const float cx = view.ScreenX(static_cast<float>(c.cx) + 0.5f);
@@ -775,6 +801,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "\n";
   o << "cursor=" << c.cx << " " << c.cy << " " << (c.on_canvas ? 1 : 0) << "\n";
   o << "moving=" << g.census.moving << "\nstatic=" << g.census.fixed << "\n";
+  o << "bodies=" << g.census.bodies << "\nbodies_on=" << (g.options.bodies ? 1 : 0) << "\n";
   o << "muted=" << (g.muted ? 1 : 0) << "\n";
   o << "rate=" << g.rate << "\n";
   box("rate_slider", rate_slider_);

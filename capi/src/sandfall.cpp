@@ -21,10 +21,17 @@ struct sf_materials {
   std::shared_ptr<const sandfall::MaterialTable> table;
 };
 
+namespace {
+// sf_set_bodies: whether worlds made from now on have rigid bodies.
+bool bodies_on = sandfall::DefaultWorldDef().bodies;
+}  // namespace
+
 struct sf_world {
-  explicit sf_world(sandfall::World w) : world(std::move(w)), materials{world.MaterialsPtr()} {}
+  explicit sf_world(sandfall::World w, bool with_bodies = bodies_on)
+      : world(std::move(w)), materials{world.MaterialsPtr()}, bodies(with_bodies) {}
   sandfall::World world;
   sf_materials materials;
+  bool bodies;  // made with WorldDef::bodies
   sandfall::io::History history;
   std::unique_ptr<sandfall::io::ReplayPlayer> player;
   std::vector<uint8_t> pixels;
@@ -83,6 +90,7 @@ sandfall::WorldDef Def(const sf_materials* materials, uint64_t seed) {
   sandfall::WorldDef def = sandfall::DefaultWorldDef();
   def.seed = seed;
   def.threads = 1;
+  def.bodies = bodies_on;
   def.materials = materials != nullptr ? materials->table : sandfall::io::DefaultMaterials();
   return def;
 }
@@ -272,14 +280,33 @@ sf_status sf_world_with_materials(const sf_world* world, const sf_materials* mat
   if (materials == nullptr) return Fail(SF_ERROR_INPUT, "world: no materials table");
   return Guard([&] {
     int64_t n = 0;
-    *out = new sf_world(
-        sandfall::io::WithMaterials(world->world, Def(materials, world->world.Seed()), &n));
+    sandfall::WorldDef def = Def(materials, world->world.Seed());
+    def.bodies = world->bodies;  // the same world, with or without bodies as it was
+    *out = new sf_world(sandfall::io::WithMaterials(world->world, def, &n), def.bodies);
     if (dropped != nullptr) *dropped = n;
   });
 }
 
 void sf_world_free(sf_world* world) {
   delete world;
+}
+
+void sf_set_bodies(int on) {
+  bodies_on = on != 0;
+}
+
+int sf_bodies(void) {
+  return bodies_on ? 1 : 0;
+}
+
+int sf_world_bodies(const sf_world* world) {
+  if (world == nullptr) return 0;
+  return world->bodies ? 1 : 0;
+}
+
+int sf_world_body_count(const sf_world* world) {
+  if (world == nullptr) return 0;
+  return static_cast<int>(world->world.Bodies().size());
 }
 
 const sf_materials* sf_world_materials(const sf_world* world) {
@@ -326,6 +353,17 @@ sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int mat
                         const sf_brush* brush) {
   if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   sandfall::io::ReplayEvent e = Event(Type::kLine);
+  if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
+  if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
+  e.material = material;
+  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+  return Edit(world, e);
+}
+
+sf_status sf_world_body(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  sandfall::io::ReplayEvent e = Event(Type::kBody);
   if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
   if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
   e.material = material;
@@ -604,12 +642,15 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
       def.materials = scene != nullptr ? scene->world.MaterialsPtr() : def.materials;
       def.width = r.width;
       def.height = r.height;
-      w = std::make_unique<sf_world>(sandfall::World(def));
+      def.bodies = r.bodies.value_or(def.bodies);
+      w = std::make_unique<sf_world>(sandfall::World(def), def.bodies);
     } else {
       // A save and its load are exact: the copy goes on as the scene's world would.
       sandfall::WorldDef def = Def(&scene->materials, r.seed);
+      def.bodies = r.bodies.value_or(def.bodies);
       w = std::make_unique<sf_world>(
-          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, def));
+          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, def),
+          def.bodies);
     }
     w->player = std::make_unique<sandfall::io::ReplayPlayer>(r);
     w->player->ApplyDue(w->world, w->history);

@@ -172,11 +172,12 @@ struct Kind {
   ReplayEvent::Type type;
   const char* word;
 };
-constexpr Kind kKinds[] = {{ReplayEvent::Type::kBegin, "begin"}, {ReplayEvent::Type::kLine, "line"},
-                           {ReplayEvent::Type::kRect, "rect"},   {ReplayEvent::Type::kFill, "fill"},
-                           {ReplayEvent::Type::kClear, "clear"}, {ReplayEvent::Type::kUndo, "undo"},
-                           {ReplayEvent::Type::kRedo, "redo"},   {ReplayEvent::Type::kBlow, "blow"},
-                           {ReplayEvent::Type::kSpark, "spark"}};
+constexpr Kind kKinds[] = {
+    {ReplayEvent::Type::kBegin, "begin"}, {ReplayEvent::Type::kLine, "line"},
+    {ReplayEvent::Type::kRect, "rect"},   {ReplayEvent::Type::kFill, "fill"},
+    {ReplayEvent::Type::kClear, "clear"}, {ReplayEvent::Type::kUndo, "undo"},
+    {ReplayEvent::Type::kRedo, "redo"},   {ReplayEvent::Type::kBlow, "blow"},
+    {ReplayEvent::Type::kSpark, "spark"}, {ReplayEvent::Type::kBody, "body"}};
 
 /// Whether `w` is a plain decimal: digits with at most one point, and with `sign`, a leading
 /// minus allowed (no plus, exponent or hex).
@@ -318,6 +319,11 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
     } else if (head == "seed") {
       r.seed = in.Seed(1);
       in.End(2);
+    } else if (head == "bodies") {
+      if (in.Word(1) != "on" && in.Word(1) != "off")
+        in.Fail("bodies must be on or off, not \"" + in.Word(1) + "\"");
+      r.bodies = in.Word(1) == "on";
+      in.End(2);
     } else if (head == "end") {
       r.end = in.Steps(1, "end");
       if (!r.events.empty() && r.end < r.events.back().step)
@@ -341,6 +347,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
       };
       switch (e.type) {
         case ReplayEvent::Type::kLine:
+        case ReplayEvent::Type::kBody:
           e.material = in.Material(2);
           coords(3, e.x0, e.y0);
           coords(5, e.x1, e.y1);
@@ -400,6 +407,7 @@ std::string FormatReplay(const Replay& r, const MaterialTable& table) {
   else
     out << "size " << r.width << " " << r.height << "\n";
   out << "seed " << r.seed << "\n";
+  if (r.bodies) out << "bodies " << (*r.bodies ? "on" : "off") << "\n";
   for (const ReplayEvent& e : r.events) {
     const char* word = "line";
     for (const Kind& k : kKinds)
@@ -407,6 +415,7 @@ std::string FormatReplay(const Replay& r, const MaterialTable& table) {
     out << e.step << " " << word;
     switch (e.type) {
       case ReplayEvent::Type::kLine:
+      case ReplayEvent::Type::kBody:
         out << " " << table.Def(e.material).name << " " << e.x0 << " " << e.y0 << " " << e.x1 << " "
             << e.y1 << " " << e.brush.radius << " " << (e.brush.square ? "square" : "round") << " "
             << e.brush.density << " " << over(e.brush.only_over);
@@ -519,6 +528,12 @@ void Apply(World& world, History& history, const ReplayEvent& e) {
     case ReplayEvent::Type::kSpark:
       SparkAlong(world, e);
       break;
+    case ReplayEvent::Type::kBody: {
+      Brush loose = e.brush;
+      loose.body = true;
+      world.PaintLine(e.x0, e.y0, e.x1, e.y1, e.material, loose);
+      break;
+    }
   }
 }
 
@@ -542,7 +557,8 @@ uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
   switch (e.type) {
     case ReplayEvent::Type::kBegin:
       return cells;  // a snapshot
-    case ReplayEvent::Type::kLine: {
+    case ReplayEvent::Type::kLine:
+    case ReplayEvent::Type::kBody: {
       // The brush swept along the line covers at most its own square at one end and a band of
       // its width along the rest; each row also costs a little to find.
       const int64_t r = e.brush.radius, side = 2 * r + 1;
@@ -595,6 +611,7 @@ void CheckReplayWork(const Replay& replay, int width, int height, const std::str
 
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def) {
   def.seed = replay.seed;
+  if (replay.bodies) def.bodies = *replay.bodies;
   if (replay.scene.empty()) {
     def.width = replay.width;
     def.height = replay.height;

@@ -340,3 +340,89 @@ TEST(Game, ARecordedBlowAndSparkReplayToTheSameWorld) {
 
 }  // namespace
 }  // namespace sandfall::app
+
+namespace sandfall::app {
+namespace {
+
+PlayOptions WithBodies(int w, int h) {
+  PlayOptions o = Empty(w, h);
+  o.bodies = true;
+  return o;
+}
+
+TEST(Game, WhatOneStrokeOfTheBodyBrushPaintsFallsAsOneBodyAndLands) {
+  Game g(WithBodies(120, 80));
+  g.material = g.table->Find("wall");
+  g.Rect(0, 75, 119, 79, false);  // a floor
+  g.material = g.table->Find("wood");
+  g.tool = Tool::kBody;
+  g.brush.radius = 2;
+  // An L drawn over several steps: nothing is painted while it is drawn.
+  g.BodyStrokeTo(40, 20, 40, 20);
+  Steps(g, 3);
+  g.BodyStrokeTo(40, 20, 70, 20);
+  Steps(g, 3);
+  g.BodyStrokeTo(70, 20, 70, 35);
+  EXPECT_EQ(test::Count(*g.world, "wood"), 0) << "drawn, not yet painted";
+  g.DropBody();
+  EXPECT_TRUE(g.body_stroke.empty());
+  const int64_t wood = test::Count(*g.world, "wood");
+  EXPECT_GT(wood, 150);
+  Steps(g, 1);
+  ASSERT_EQ(g.world->Bodies().size(), 1u) << "one stroke, one body";
+  EXPECT_EQ(CountCells(*g.world).bodies, 1);
+  Steps(g, 300);
+  const std::vector<BodyInfo> bodies = g.world->Bodies();
+  ASSERT_EQ(bodies.size(), 1u);
+  int lowest = 0, highest = 80;
+  for (const BodyCell& c : bodies[0].cells)
+    lowest = std::max(lowest, c.y), highest = std::min(highest, c.y);
+  EXPECT_EQ(lowest, 74) << "it fell and lies on the floor";
+  EXPECT_GT(highest, 40) << "all of it came down";
+  EXPECT_FALSE(bodies[0].awake) << "at rest";
+  EXPECT_EQ(test::Count(*g.world, "wood"), wood) << "no cell lost or doubled";
+  g.Undo();
+  EXPECT_EQ(test::Count(*g.world, "wood"), 0) << "the stroke is one undo step";
+}
+
+TEST(Game, TheBodyBrushWithBodiesOffPaintsAPieceThatStaysAndSaysWhy) {
+  PlayOptions o = Empty(80, 60);
+  o.bodies = false;
+  Game g(o);
+  g.material = g.table->Find("ice");
+  g.brush.radius = 3;
+  g.BodyStrokeTo(20, 10, 50, 10);
+  g.DropBody();
+  EXPECT_NE(g.message.find("--bodies"), std::string::npos) << g.message;
+  Steps(g, 60);
+  EXPECT_EQ(g.world->At(35, 10).material, g.table->Find("ice")) << "it hangs where it was painted";
+  EXPECT_TRUE(g.world->Bodies().empty());
+}
+
+TEST(Game, ARecordedBodyStrokeReplaysToTheSameWorldWithBodiesOn) {
+  test::TempDir dir;
+  PlayOptions o = WithBodies(120, 80);
+  o.record = dir / "b.replay";
+  Game g(o);
+  g.material = g.table->Find("wall");
+  g.Rect(0, 70, 119, 79, false);
+  g.material = g.table->Find("water");
+  g.density = 1.0f;
+  g.Rect(10, 50, 109, 69, false);
+  Steps(g, 4);
+  g.material = g.table->Find("ice");
+  g.brush.radius = 3;
+  g.BodyStrokeTo(30, 20, 30, 20);
+  g.BodyStrokeTo(30, 20, 60, 25);
+  Steps(g, 2);  // the frames of a drag
+  g.BodyStrokeTo(60, 25, 80, 20);
+  g.DropBody();
+  Steps(g, 120);
+  g.SaveRecording();
+  const World headless = ReplayedHeadless(g, dir / "b.replay");  // without bodies, but for the file
+  EXPECT_EQ(headless.Bodies().size(), 1u);
+  EXPECT_EQ(headless.Hash(), g.world->Hash());
+}
+
+}  // namespace
+}  // namespace sandfall::app

@@ -411,3 +411,88 @@ TEST(Replay, BlowAndSparkWorkIsBoundedByTheWorld) {
 }
 
 }  // namespace sandfall::test
+
+namespace sandfall::test {
+
+TEST(Replay, BodyEventsAndTheBodiesLineFormatAndParseBackExactly) {
+  io::Replay r;
+  r.width = 120, r.height = 80, r.end = 40, r.bodies = true;
+  io::ReplayEvent body = Line(5, Id("wood"), 10, 20, 30, 22, 3);
+  body.type = io::ReplayEvent::Type::kBody;
+  body.brush.density = 1.0f, body.brush.square = true;
+  r.events = {Of(5, io::ReplayEvent::Type::kBegin), body};
+  const std::string text = io::FormatReplay(r, *Materials());
+  EXPECT_NE(text.find("\nbodies on\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n5 body wood 10 20 30 22 3 square 1 any\n"), std::string::npos) << text;
+  const io::Replay back = io::ParseReplay(text, "r.replay", *Materials());
+  ASSERT_TRUE(back.bodies.has_value());
+  EXPECT_TRUE(*back.bodies);
+  ASSERT_EQ(back.events.size(), r.events.size());
+  for (size_t i = 0; i < r.events.size(); ++i) EXPECT_TRUE(back.events[i] == r.events[i]) << i;
+  EXPECT_EQ(io::FormatReplay(back, *Materials()), text);
+  r.bodies = false;
+  EXPECT_NE(io::FormatReplay(r, *Materials()).find("\nbodies off\n"), std::string::npos);
+  r.bodies.reset();
+  EXPECT_EQ(io::FormatReplay(r, *Materials()).find("bodies"), std::string::npos)
+      << "unsaid, as in replays from before bodies";
+  EXPECT_FALSE(io::ParseReplay("sandfall-replay 1\nend 1\n", "r", *Materials()).bodies);
+}
+
+TEST(Replay, BadBodyFieldsNameTheLineAndTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"bodies maybe\n", "r.replay:2: bodies must be on or off, not \"maybe\""},
+      {"bodies\n", "r.replay:2: the line ends too soon"},
+      {"bodies on off\n", "r.replay:2: unexpected \"off\" at the end of the line"},
+      {"0 body gold 1 1 2 2 3 round 1 any\n", "r.replay:2: unknown material \"gold\""},
+      {"0 body wood 1 1 2 2 3 round 1\n", "r.replay:2: the line ends too soon"},
+      {"0 body wood 1 1 2 2 3 round 1 any 7\n", "r.replay:2: unexpected \"7\" at the end"},
+      {"0 body wood 1 1 2 2 1025 round 1 any\n", "r.replay:2: radius 1025 is out of range"},
+      {"0 body wood 1 1 2 2 3 blob 1 any\n", "r.replay:2: the shape must be round or square"},
+      {"0 body wood 1 1 2 2 3 round -1 any\n", "r.replay:2: density \"-1\" must be a number"},
+      {"0 body wood 1 -200000 2 2 3 round 1 any\n", "r.replay:2: y -200000 is out of range"},
+  };
+  for (const auto& [body, message] : cases) {
+    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body + "end 1\n");
+    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
+  }
+}
+
+TEST(Replay, TheBodyEventsOfOneStepPaintOneLoosePieceThatFalls) {
+  io::Replay r;
+  r.width = 100, r.height = 80, r.end = 200, r.bodies = true;
+  io::ReplayEvent floor;
+  floor.type = io::ReplayEvent::Type::kRect, floor.material = Id("wall");
+  floor.x0 = 0, floor.y0 = 75, floor.x1 = 99, floor.y1 = 79;
+  io::ReplayEvent part1 = Line(0, Id("wood"), 30, 20, 60, 20, 2);
+  io::ReplayEvent part2 = Line(0, Id("wood"), 60, 20, 60, 35, 2);
+  part1.type = part2.type = io::ReplayEvent::Type::kBody;
+  part1.brush.density = part2.brush.density = 1.0f;
+  r.events = {floor, Of(0, io::ReplayEvent::Type::kBegin), part1, part2};
+  WorldDef def = DefaultWorldDef();
+  def.materials = Materials();
+  def.bodies = false;  // the replay's own line turns them on
+  World w = io::ReplayWorld(r, "r.replay", def);
+  io::History h;
+  io::ReplayPlayer player(r);
+  player.ApplyDue(w, h);
+  const int64_t wood = Count(w, "wood");
+  EXPECT_GT(wood, 100);
+  w.Step();
+  ASSERT_EQ(w.Bodies().size(), 1u) << "both parts are one piece";
+  while (!player.Done(w)) player.ApplyDue(w, h), w.Step();
+  const std::vector<BodyInfo> bodies = w.Bodies();
+  ASSERT_EQ(bodies.size(), 1u);
+  int lowest = 0;
+  for (const BodyCell& c : bodies[0].cells) lowest = std::max(lowest, c.y);
+  EXPECT_EQ(lowest, 74) << "it fell onto the floor";
+  EXPECT_EQ(Count(w, "wood"), wood) << "no cell lost or doubled";
+  // The same without bodies: it stays where it was painted.
+  r.bodies = false;
+  World still = io::ReplayWorld(r, "r.replay", def);
+  io::ReplayPlayer again(r);
+  while (!again.Done(still)) again.ApplyDue(still, h), still.Step();
+  EXPECT_EQ(still.At(45, 20).material, Id("wood"));
+  EXPECT_TRUE(still.Bodies().empty());
+}
+
+}  // namespace sandfall::test

@@ -23,6 +23,8 @@ struct PlayOptions {
   int rate = -1;  ///< steps per second, 1..240; 0 = as fast as it goes; -1 = the setting (60)
   int measure_frames = 0;  ///< time this many frames, print their parts as JSON, and close
   bool mute = false;       ///< no sound this time (the setting stays as it was)
+  /// Rigid bodies in the worlds it makes and opens (WorldDef::bodies; a replay says its own).
+  bool bodies = DefaultWorldDef().bodies;
   /// Read the player's settings (window size, brush, rate, folder, sound) from the XDG config
   /// folder, and write them back on closing.
   bool settings = false;

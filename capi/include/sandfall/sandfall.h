@@ -93,6 +93,17 @@ sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba,
 sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
                                   int64_t* dropped, sf_world** out);
 void sf_world_free(sf_world* world);
+/** Whether the worlds made from now on (by every function here that makes one) have rigid
+ *  bodies (docs/bodies.md): loose pieces of rigid solids fall, tumble and float. 1 on, 0 off;
+ *  the default is the engine's (WorldDef::bodies). A replay that says `bodies on` or `off`
+ *  makes its world as it says. */
+void sf_set_bodies(int on);
+/** The setting sf_set_bodies made: 1 on, 0 off. */
+int sf_bodies(void);
+/** Whether this world has rigid bodies: 1 on, 0 off (or no world). */
+int sf_world_bodies(const sf_world* world);
+/** Its rigid bodies now; 0 without them. */
+int sf_world_body_count(const sf_world* world);
 /** The world's materials table, valid as long as the world. */
 const sf_materials* sf_world_materials(const sf_world* world);
 int sf_world_width(const sf_world* world);  /**< cells */
@@ -139,6 +150,12 @@ sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float w
  *  stroke from (x0, y0) to (x1, y1) that are ready for a pulse; part of the stroke
  *  sf_world_begin_stroke began. */
 sf_status sf_world_spark(sf_world* world, int x0, int y0, int x1, int y1, const sf_brush* brush);
+/** The body brush: paints as sf_world_line does, but what this paints until the next step (in
+ *  any number of calls) is one loose rigid body of each 4-connected part, not joined to what it
+ *  touches; part of the stroke sf_world_begin_stroke began. With a material that is not rigid,
+ *  or in a world without bodies, it paints as sf_world_line. */
+sf_status sf_world_body(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush);
 /** Puts the world back as it was before the last edit; 0 if there was none. */
 int sf_world_undo(sf_world* world);
 /** Does again what was undone; 0 if there is nothing to redo. */

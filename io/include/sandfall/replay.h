@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,16 +39,18 @@ class History {
 
 /// One thing the player did to the world, at a step.
 struct ReplayEvent {
-  /// kBegin starts an undoable stroke of kLine (or kBlow, kSpark) events; kRect, kFill and
-  /// kClear are undoable on their own. kBlow blows a wind into the air along a stroke (the wind
-  /// brush), kSpark sparks the conductors under the brush along one (the spark brush).
-  enum class Type { kBegin, kLine, kRect, kFill, kClear, kUndo, kRedo, kBlow, kSpark };
+  /// kBegin starts an undoable stroke of kLine (or kBlow, kSpark, kBody) events; kRect, kFill
+  /// and kClear are undoable on their own. kBlow blows a wind into the air along a stroke (the
+  /// wind brush), kSpark sparks the conductors under the brush along one (the spark brush); kBody
+  /// paints as kLine does with Brush::body (the body brush: what the kBody events of one step
+  /// paint is one loose rigid piece).
+  enum class Type { kBegin, kLine, kRect, kFill, kClear, kUndo, kRedo, kBlow, kSpark, kBody };
   uint64_t step = 0;  ///< done after this many steps, before the next
   Type type = Type::kLine;
   int material = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< cells: a stroke's ends, a rectangle's corners
-  Brush brush;  ///< a kLine's, kRect's (density, only_over), kSpark's (radius, square), kBlow's
-                ///< radius
+  Brush brush;  ///< a kLine's or kBody's, kRect's (density, only_over), kSpark's (radius, square),
+                ///< kBlow's radius
   float wind_x = 0, wind_y = 0;  ///< a kBlow's wind: cells per step, rightward and downward
   int line = 0;  ///< where it stands in its replay file, for messages (not compared)
   bool operator==(const ReplayEvent&) const;
@@ -59,6 +62,9 @@ struct Replay {
   int scene_line = 0;  ///< the line of the file that names the scene
   int width = 600, height = 600;
   uint64_t seed = 1;
+  /// Whether its world has rigid bodies (WorldDef::bodies), if the file says (`bodies on|off`);
+  /// unsaid, the world is made as the caller's WorldDef says.
+  std::optional<bool> bodies;
   uint64_t end = 0;  ///< the step count at the end of the recording
   std::vector<ReplayEvent> events;
 };
@@ -105,7 +111,8 @@ uint64_t ReplayWork(const ReplayEvent& event, int width, int height);
 void CheckReplayWork(const Replay& replay, int width, int height, const std::string& name);
 
 /// The world a replay begins from: its scene (a PNG or a .sand save; a path relative to the
-/// replay's folder if it is not found as given) or an empty world of its size, with its seed.
+/// replay's folder if it is not found as given) or an empty world of its size, with its seed
+/// (and its `bodies`, if it says).
 /// Errors name the replay's file and line; a replay that asks for too much work in that world is
 /// refused.
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def);
