@@ -18,6 +18,8 @@ const params = new URLSearchParams(location.search);
 //-----------------------------------------------------------------------------
 
 const engine = await Engine.load(window.createSandfall);
+// ?bodies=1 or 0: rigid bodies in the worlds the page makes (else the engine's default).
+if (params.has('bodies')) engine.bodies = params.get('bodies') !== '0';
 let table = engine.defaultMaterials;  // for new worlds; a world keeps its own
 let world = null;
 
@@ -84,6 +86,7 @@ function setWorld(next) {
   canvas.height = world.height;
   image = ctx.createImageData(world.width, world.height);
   game.replayEnd = -1;
+  $('bodies').classList.toggle('on', world.bodies);
   buildPalette();
   fit();
   draw();
@@ -179,6 +182,17 @@ function toggleView(v) {
   draw();
 }
 
+/** Rigid bodies on or off: the world goes on as it is, now with them or without (its undo
+ *  steps are let go). */
+function toggleBodies() {
+  engine.bodies = !world.bodies;
+  try {
+    setWorld(engine.loadWorld(table, world.save(), 'world.sand'));
+    say(engine.bodies ? 'rigid bodies on: loose pieces of rigid solids fall (the body brush, d, drops one)'
+                      : 'rigid bodies off: rigid solids stay where they are');
+  } catch (e) { fail(e); }
+}
+
 function undo() { if (world.undo()) draw(); else say('nothing to undo'); }
 function redo() { if (world.redo()) draw(); else say('nothing to redo'); }
 function clearWorld() { world.clear(); draw(); }
@@ -212,12 +226,14 @@ $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
 for (const b of document.querySelectorAll('[data-view]'))
   b.addEventListener('click', () => toggleView(Number(b.dataset.view)));
 $('help').addEventListener('click', () => $('keys').showModal());
+$('bodies').addEventListener('click', toggleBodies);
 
 const KEYS = [
   ['left drag', 'paint the selected material'], ['right drag', 'erase'],
   ['shift + drag', 'a straight line'], ['B / L / R / F', 'brush, line, rectangle, flood fill'],
   ['W', 'wind brush: drag to blow the air the way and as fast as you drag'],
   ['S', 'spark brush: click or drag to spark the conductors under it once'],
+  ['D', 'body brush: what one stroke paints of a rigid solid falls as one loose piece (bodies on)'],
   ['wheel, [ ]', 'brush size (0 to 64)'], ['tab', 'round or square brush'],
   ['1 .. 9', 'select the n-th material of the palette'], ['space', 'pause or go on'],
   ['.', 'one step'], ['c', 'clear the world'], ['ctrl+z / ctrl+y', 'undo / redo'],
@@ -291,6 +307,20 @@ function drawOverlay() {
     const x1 = Math.max(drag.start.x, drag.last.x), y1 = Math.max(drag.start.y, drag.last.y);
     octx.strokeRect(x0 * s, y0 * s, (x1 - x0 + 1) * s, (y1 - y0 + 1) * s);
   }
+  if (drag && drag.tool === 'body') {
+    // The piece being drawn, in its material's colour: it is painted when the stroke ends.
+    octx.save();
+    octx.globalAlpha = 0.65;
+    octx.strokeStyle = octx.fillStyle = hex(world.materials.list[drag.material].color);
+    octx.lineWidth = (2 * game.radius + 1) * s;
+    octx.lineCap = octx.lineJoin = game.square ? 'square' : 'round';
+    octx.beginPath();
+    octx.moveTo(...centre(drag.points[0]));
+    for (const p of drag.points) octx.lineTo(...centre(p));
+    if (drag.points.length === 1) octx.lineTo(...centre(drag.points[0]));
+    octx.stroke();
+    octx.restore();
+  }
   if (hover && game.tool !== 'fill' && game.tool !== 'rect') {
     const [cx, cy] = centre(hover);
     const r = (game.radius + 0.5) * s;
@@ -353,6 +383,7 @@ function frame(now) {
 function hud() {
   const parts = [`${fps} fps`, `${stepsPerS} steps/s`, `${world.particles} particles`,
                  `step ${world.steps}`];
+  if (world.bodies) parts.splice(3, 0, `${world.bodyCount} bodies`);
   if (game.paused) parts.push(`paused · hash ${world.hash}`);
   if (hover) {
     const id = world.materialAt(hover.x, hover.y);
@@ -409,8 +440,9 @@ canvas.addEventListener('pointerdown', (e) => {
   const erase = e.button === 2;
   const material = erase ? 0 : game.material;
   let tool = e.shiftKey && game.tool === 'brush' ? 'line' : game.tool;
-  if (erase && (tool === 'wind' || tool === 'spark')) tool = 'brush';  // the right button erases
-  drag = {id: e.pointerId, tool, material, start: c, last: c, at: e.timeStamp};
+  // The right button erases with the brush.
+  if (erase && (tool === 'wind' || tool === 'spark' || tool === 'body')) tool = 'brush';
+  drag = {id: e.pointerId, tool, material, start: c, last: c, at: e.timeStamp, points: [c]};
   if (tool === 'wind') {
     paint(() => world.beginStroke());  // it blows once the pointer moves
   } else if (tool === 'spark') {
@@ -459,6 +491,9 @@ canvas.addEventListener('pointermove', (e) => {
                                                          density: 1, onlyOver: -1}));
       drag.last = c;
       draw();
+    } else if (drag.tool === 'body') {
+      if (c.x !== drag.last.x || c.y !== drag.last.y) drag.points.push(c);
+      drag.last = c;
     } else if (drag.tool === 'brush') {
       const from = drag.last;
       paint(() => world.line(from.x, from.y, c.x, c.y, drag.material, strokeBrush(drag.material)));
@@ -483,6 +518,16 @@ function endDrag(e) {
   } else if (d.tool === 'rect') {
     paint(() => world.rect(d.start.x, d.start.y, d.last.x, d.last.y, d.material,
                            strokeBrush(d.material)));
+  } else if (d.tool === 'body') {
+    // The whole stroke at once, before the next step: one piece, as in the window.
+    paint(() => {
+      world.beginStroke();
+      const b = strokeBrush(d.material);
+      world.body(d.start.x, d.start.y, d.start.x, d.start.y, d.material, b);
+      for (let i = 1; i < d.points.length; ++i)
+        world.body(d.points[i - 1].x, d.points[i - 1].y, d.points[i].x, d.points[i].y, d.material, b);
+    });
+    if (!world.bodies) say('rigid bodies are off, so this stays put: the bodies button turns them on');
   }
   if (e.pointerType !== 'mouse') hover = null;
   draw();
@@ -690,6 +735,7 @@ addEventListener('keydown', (e) => {
   else if (key === 'e') toggleView(4);
   else if (key === 'w') setTool('wind');
   else if (key === 's') setTool('spark');
+  else if (key === 'd') setTool('body');
   else if (key === '[') setRadius(game.radius - 1);
   else if (key === ']') setRadius(game.radius + 1);
   else if (key === '+' || key === '=') { game.zoom = Math.min(8, game.zoom + 1); fit(); }

@@ -35,6 +35,10 @@ export class Engine {
 
   version() { return this.m.UTF8ToString(this.m._sf_version()); }
 
+  /** Whether the worlds made from now on have rigid bodies (the engine's default to begin). */
+  get bodies() { return this.m._sf_bodies() !== 0; }
+  set bodies(on) { this.m._sf_set_bodies(on ? 1 : 0); }
+
   /** Runs `body(pointer)` with `text` as a zero-ended C string in the module's memory. */
   withString(text, body) {
     const size = this.m.lengthBytesUTF8(text) + 1;
@@ -172,6 +176,9 @@ export class World {
   get hash() { return this.m.UTF8ToString(this.m._sf_world_hash_hex(this.p)); }
   get undoSteps() { return this.m._sf_world_undo_steps(this.p); }
   get redoSteps() { return this.m._sf_world_redo_steps(this.p); }
+  /** Whether this world has rigid bodies, and how many there are now. */
+  get bodies() { return this.m._sf_world_bodies(this.p) !== 0; }
+  get bodyCount() { return this.m._sf_world_body_count(this.p); }
   get replayDone() { return this.m._sf_world_replay_done(this.p) !== 0; }
   stats() { return JSON.parse(this.m.UTF8ToString(this.m._sf_world_stats_json(this.p))); }
   count(id) { return Number(this.m._sf_world_count(this.p, id)); }
@@ -192,6 +199,11 @@ export class World {
   /** The wind brush: (windX, windY) cells per step blown along a stroke, as far as `radius`. */
   blow(x0, y0, x1, y1, windX, windY, radius) {
     this.engine.check(this.m._sf_world_blow(this.p, x0, y0, x1, y1, windX, windY, radius));
+  }
+  /** The body brush: what this paints before the next step is one loose rigid body. */
+  body(x0, y0, x1, y1, material, brush) {
+    this.engine.check(this.m._sf_world_body(this.p, x0, y0, x1, y1, material,
+                                            this.engine.brush(brush)));
   }
   /** The spark brush: sparks the conductors under the brush along a stroke. */
   spark(x0, y0, x1, y1, brush) {
