@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Takes the README's pictures of the window (docs/images/window.png, window-help.png,
-# window-air.png) from the
-# real game under Xvfb, driven as in the end-to-end tests. Usage: scripts/window-shots.sh
-# (after a build with `cmake --preset ci && cmake --build --preset ci`).
+# window-air.png) from the real game under Xvfb, driven as in the end-to-end tests, and makes
+# the clip of the rigid bodies' scene (docs/images/bodies.gif, headless). Usage:
+# scripts/window-shots.sh (after a build with `cmake --preset ci && cmake --build --preset ci`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -50,4 +50,9 @@ wait_hud hud2 '\(70, 60\)  .*pressure.*'
 wait_hud message_text ''
 window_shot "$root/docs/images/window-air.png"
 quit_game
-echo "window-shots: docs/images/window.png, window-help.png and window-air.png"
+
+# The rigid bodies (docs/bodies.md): the bridge over lava burns through and falls, the block of
+# ice rises to the top of its tank; 25 s of game time at 6 frames a second, under 2 MB.
+"$sandfall" run "$root/scenes/bodies.png" --bodies --gif "$root/docs/images/bodies.gif" --every 10 \
+  --steps 1500 > /dev/null
+echo "window-shots: docs/images/window.png, window-help.png, window-air.png and bodies.gif"

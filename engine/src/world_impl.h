@@ -34,7 +34,7 @@ struct World::Impl {
   // since its blocking was last read from them.
   detail::Air air;
   std::unique_ptr<std::atomic<uint8_t>[]> air_dirty;
-  // [SECTION] Rigid bodies (bodies.cpp; bodies_off.cpp in the web build)
+  // [SECTION] Rigid bodies (bodies.cpp)
   /// By stripe: where rigid cells stopped being rigid during the step (StepContext::lost).
   std::vector<std::vector<std::ptrdiff_t>> lost;
   /// ... and outside it (painting over them), in grid indices.

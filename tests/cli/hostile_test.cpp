@@ -360,7 +360,8 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
   };
   const std::map<std::string, std::vector<Example>> examples = {
       {"sandfall [play] [SCENE] [--size WxH] [--seed S] [--threads T] [--materials FILE] "
-       "[--record FILE] [--replay FILE] [--rate N] [--stats] [--quit-at-end] [--mute]",
+       "[--record FILE] [--replay FILE] [--rate N] [--stats] [--quit-at-end] [--mute] "
+       "[--bodies | --no-bodies]",
        {{{}, Want::kNoDisplay},
         {{"play"}, Want::kNoDisplay},
         {{Scene("demo")}, Want::kNoDisplay},
@@ -370,6 +371,8 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
           "--record", rec, "--rate", "0"},
          Want::kNoDisplay},
         {{"--size", "64x48", "--threads", "1", "--rate", "240", "--mute"}, Want::kNoDisplay},
+        {{"play", Scene("demo"), "--bodies"}, Want::kNoDisplay},
+        {{"--size", "64x48", "--no-bodies"}, Want::kNoDisplay},
         {{"--replay", replay, "--stats", "--quit-at-end", "--rate", "30"}, Want::kNoDisplay},
         {{"play", "--replay", replay, "--materials", materials, "--stats"}, Want::kNoDisplay}}},
       {"sandfall --help | --version", {{{"--help"}, Want::kOk}, {{"--version"}, Want::kOk}}},

@@ -18,8 +18,6 @@ const {Engine, SandfallError} = await import(join(site, 'engine.js'));
 const createSandfall = createRequire(import.meta.url)(join(site, 'sandfall.js'));
 const engine = await Engine.load(createSandfall);
 const materials = engine.defaultMaterials;
-// The web build has no Box2D, so no rigid bodies (docs/bodies.md): its worlds are the desktop's
-// without them.
 const run = (...args) => JSON.parse(execFileSync(desktop, ['run', ...args, '--stats']));
 
 let tmp;
@@ -40,6 +38,53 @@ test('a replay gives the hash of sandfall run --replay', () => {
   assert.equal(world.finishReplay(), 300);
   const stats = run('--replay', file);
   assert.deepEqual(world.stats(), stats);
+  world.free();
+});
+
+// Rigid bodies (docs/bodies.md): the web build has Box2D 2.4.1 compiled from Debian's source
+// package, the desktop Debian's library. Bodies dropped with the body brush tip off a pillar,
+// tumble, float on water and sink; with `bodies off`, the same strokes hang where they were.
+const bodiesReplay = (on) => ['sandfall-replay 1', 'size 200 150', 'seed 3', `bodies ${on}`,
+  '0 rect wall 0 140 199 149 1 any', '0 rect wall 60 100 70 139 1 any',
+  '0 rect wall 110 100 113 139 1 any', '0 rect water 114 100 199 139 1 any',
+  '0 begin', '0 body wood 30 60 90 60 3 round 1 any', '0 body wood 90 60 90 75 3 round 1 any',
+  '0 begin', '0 body ice 140 40 165 52 4 square 1 any',
+  '0 begin', '0 body concrete 20 20 28 28 5 round 1 any',
+  '200 begin', '200 body glass 150 10 170 14 2 round 1 any', 'end 900', ''].join('\n');
+
+for (const on of ['on', 'off']) {
+  test(`bodies ${on}: a replay with body strokes gives the hash of sandfall run --replay`, () => {
+    const text = bodiesReplay(on);
+    const file = join(tmp, `bodies-${on}.replay`);
+    writeFileSync(file, text);
+    const replay = engine.parseReplay(materials, text, file);
+    const world = engine.startReplay(replay);
+    replay.free();
+    assert.equal(world.bodies, on === 'on');
+    world.step(100);
+    if (on === 'on') assert.equal(world.bodyCount, 3, 'three strokes, three bodies');
+    else assert.equal(world.bodyCount, 0);
+    assert.equal(world.finishReplay(), 800);
+    assert.deepEqual(world.stats(), run('--replay', file));
+    world.free();
+  });
+}
+
+test('a world with bodies saved in the web goes on in the desktop program to the same world', () => {
+  const replay = engine.parseReplay(materials, bodiesReplay('on'), 'b.replay');
+  const world = engine.startReplay(replay);
+  replay.free();
+  world.step(300);  // the glass is still falling, the others at rest
+  const file = join(tmp, 'bodies.sand');
+  writeFileSync(file, world.save());
+  engine.bodies = true;  // a save keeps its bodies only in a world that has them
+  const loaded = engine.loadWorld(materials, readFileSync(file), 'bodies.sand');
+  engine.bodies = false;
+  assert.equal(loaded.bodies, true);
+  assert.equal(loaded.bodyCount, world.bodyCount);
+  loaded.step(200);
+  assert.equal(run(file, '--bodies', '--steps', '200').hash, loaded.hash);
+  loaded.free();
   world.free();
 });
 

@@ -1,7 +1,8 @@
 // The page as a player uses it, in Debian's chromium: a stroke of sand painted with the mouse
 // falls to the bottom under it, undo takes it back, a finger paints too, a dropped scene
 // opens, a save made with ctrl+s opens again (and in the desktop program), a bad file shows an
-// error and keeps the world, and replays give the desktop program's hashes. Screenshots go
+// error and keeps the world, the body brush drops one rigid body, and replays (with bodies on
+// and off) give the desktop program's hashes. Screenshots go
 // to $SANDFALL_SHOTS (default: a temporary folder).
 // Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test page_test.mjs
 import assert from 'node:assert/strict';
@@ -15,8 +16,6 @@ import {canvasPixels, cellToScreen, open, serve} from './browser.mjs';
 
 const site = process.env.SANDFALL_SITE;
 const desktop = process.env.SANDFALL_BINARY;
-// The web build has no Box2D, so no rigid bodies (docs/bodies.md): the desktop program runs
-// without --bodies (its default) wherever the page's world must equal its own.
 assert.ok(site && existsSync(join(site, 'sandfall.wasm')), 'SANDFALL_SITE: the built site');
 const shots = process.env.SANDFALL_SHOTS || mkdtempSync(join(tmpdir(), 'sandfall-shots-'));
 mkdirSync(shots, {recursive: true});
@@ -305,6 +304,48 @@ describe('the air and the electricity', () => {
   });
 });
 
+describe('rigid bodies', () => {
+  test('the body brush (d) drops what one stroke paints as one body, which falls', async () => {
+    const b = await open(`${server.url}?size=120x80&bodies=1`);
+    try {
+      const {page} = b;
+      await page.$$eval('#palette button', (bs) =>
+        bs.find((x) => /^\s*wood/.test(x.textContent)).click());
+      await page.keyboard.press('d');
+      for (let i = 0; i < 2; ++i) await page.keyboard.press('[');  // size 2
+      await page.waitForFunction(() => /0 bodies/.test(document.getElementById('hud').textContent),
+                                 {timeout: 10000});
+      const wood = (px, y0, y1) => {
+        let n = 0;
+        for (let y = y0; y <= y1; ++y)
+          for (let x = 0; x < 120; ++x) {
+            const i = (y * 120 + x) * 4;
+            n += Math.abs(px.data[i] - 0x8a) < 40 && Math.abs(px.data[i + 1] - 0x5a) < 40 &&
+                 Math.abs(px.data[i + 2] - 0x2b) < 40;
+          }
+        return n;
+      };
+      const a = await cellToScreen(page, 20, 15), z = await cellToScreen(page, 100, 15);
+      await page.mouse.move(a.x, a.y);
+      await page.mouse.down();
+      for (let i = 1; i <= 20; ++i) await page.mouse.move(a.x + (z.x - a.x) * i / 20, a.y);
+      assert.equal(wood(await canvasPixels(page), 0, 79), 0, 'drawn, not painted, until let go');
+      await page.mouse.up();
+      assert.ok(wood(await canvasPixels(page), 10, 20) > 300, 'painted when let go');
+      await page.waitForFunction(() => / 1 body /.test(document.getElementById('hud').textContent),
+                                 {timeout: 10000});
+      await waitForStep(page, (await hudStep(page)) + 120);
+      const px = await canvasPixels(page);
+      assert.ok(wood(px, 70, 79) > 300, `it lies at the bottom: ${wood(px, 70, 79)} px`);
+      assert.equal(wood(px, 0, 60), 0, 'nothing of it is left up high');
+      await page.screenshot({path: join(shots, 'web-bodies.png')});
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+});
+
 describe('the same world as the desktop', () => {
   const replay = (scene) => [
     'sandfall-replay 1', scene ? `scene ${scene}` : 'size 240 160', 'seed 7',
@@ -341,6 +382,19 @@ describe('the same world as the desktop', () => {
     assert.equal(Number(steps), stats.steps);
     assert.equal(hash, stats.hash);
   });
+
+  for (const on of ['on', 'off']) {
+    test(`a replay of body strokes with bodies ${on} gives the desktop hash in the page`, async () => {
+      const file = join(tmp, `bodies-${on}.replay`);
+      writeFileSync(file, ['sandfall-replay 1', 'size 160 100', 'seed 5', `bodies ${on}`,
+                           '0 rect wall 50 70 56 99 1 any', '0 begin',
+                           '0 body wood 20 40 70 40 3 round 1 any', '0 begin',
+                           '0 body ice 110 20 130 30 3 square 1 any', 'end 400', ''].join('\n'));
+      const stats = JSON.parse(execFileSync(desktop, ['run', '--replay', file, '--stats']));
+      const [, hash] = await playInPage([file]);
+      assert.equal(hash, stats.hash);
+    });
+  }
 
   test('a replay of a scene PNG, decoded by the browser, gives the desktop hash too', async () => {
     const dir = join(tmp, 'scene');

@@ -383,7 +383,10 @@ function frame(now) {
 function hud() {
   const parts = [`${fps} fps`, `${stepsPerS} steps/s`, `${world.particles} particles`,
                  `step ${world.steps}`];
-  if (world.bodies) parts.splice(3, 0, `${world.bodyCount} bodies`);
+  if (world.bodies) {
+    const n = world.bodyCount;
+    parts.splice(3, 0, `${n} ${n === 1 ? 'body' : 'bodies'}`);
+  }
   if (game.paused) parts.push(`paused · hash ${world.hash}`);
   if (hover) {
     const id = world.materialAt(hover.x, hover.y);
