@@ -465,6 +465,58 @@ TEST(CApi, AWorldUnderANewMaterialsTableKeepsWhatItStillHasByName) {
   EXPECT_EQ(sf_world_particles(moved.p), 20);
 }
 
+TEST(CApi, WithBodiesOnTheBodyBrushDropsOnePieceThatFalls) {
+  Materials m;
+  const int old = sf_bodies();
+  sf_set_bodies(1);
+  World w = Empty(m.p, 100, 60);
+  sf_set_bodies(old);  // the world keeps what it was made with
+  EXPECT_EQ(sf_world_bodies(w.p), 1);
+  const int wood = sf_materials_find(m.p, "wood");
+  const sf_brush brush = Round(2);
+  sf_world_begin_stroke(w.p);
+  ASSERT_EQ(sf_world_body(w.p, 20, 10, 60, 10, wood, &brush), SF_OK) << sf_last_error();
+  ASSERT_EQ(sf_world_body(w.p, 60, 10, 60, 20, wood, &brush), SF_OK);
+  EXPECT_EQ(InRow(w.p, 10, wood), 45) << "painted at once";
+  sf_world_step(w.p, 1);
+  EXPECT_EQ(sf_world_body_count(w.p), 1) << "two calls before a step, one body";
+  sf_world_step(w.p, 200);
+  EXPECT_EQ(InRow(w.p, 10, wood), 0) << "it fell";
+  EXPECT_GT(InRow(w.p, 59, wood), 0) << "onto the floor";
+  EXPECT_EQ(sf_world_undo(w.p), 1);
+  EXPECT_EQ(sf_world_count(w.p, wood), 0) << "the stroke is one undo step";
+  EXPECT_EQ(sf_world_body(w.p, 0, 0, 1, 1, 999, &brush), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_body(w.p, 0, 0, 1, 1, wood, nullptr), SF_ERROR_INPUT);
+
+  // Without bodies the same stroke stays where it was painted.
+  sf_set_bodies(0);
+  World still = Empty(m.p, 100, 60);
+  sf_set_bodies(old);
+  EXPECT_EQ(sf_world_bodies(still.p), 0);
+  sf_world_begin_stroke(still.p);
+  ASSERT_EQ(sf_world_body(still.p, 20, 10, 60, 10, wood, &brush), SF_OK);
+  sf_world_step(still.p, 200);
+  EXPECT_EQ(InRow(still.p, 10, wood), 45) << "it hangs where it was painted";
+  EXPECT_EQ(sf_world_body_count(still.p), 0);
+}
+
+TEST(CApi, AReplaySaysWhetherItsWorldHasBodies) {
+  Materials m;
+  for (const char* on : {"on", "off"}) {
+    const std::string text = std::string("sandfall-replay 1\nsize 40 30\nbodies ") + on +
+                             "\n0 begin\n0 body ice 10 5 20 5 2 round 1 any\nend 60\n";
+    sf_replay* r = nullptr;
+    ASSERT_EQ(sf_replay_parse(m.p, text.data(), text.size(), "b.replay", &r), SF_OK)
+        << sf_last_error();
+    World w;
+    ASSERT_EQ(sf_replay_start(r, nullptr, &w.p), SF_OK) << sf_last_error();
+    sf_replay_free(r);
+    EXPECT_EQ(sf_world_bodies(w.p), std::string(on) == "on" ? 1 : 0) << on;
+    sf_world_replay_finish(w.p);
+    EXPECT_EQ(sf_world_body_count(w.p), std::string(on) == "on" ? 1 : 0) << on;
+  }
+}
+
 TEST(CApi, NullHandlesAreRefusedRatherThanFollowed) {
   const sf_brush brush = Round(1);
   sf_world* out = nullptr;
@@ -477,6 +529,9 @@ TEST(CApi, NullHandlesAreRefusedRatherThanFollowed) {
   sf_world_clear(nullptr);
   EXPECT_EQ(sf_world_undo(nullptr), 0);
   EXPECT_EQ(sf_world_width(nullptr), 0);
+  EXPECT_EQ(sf_world_bodies(nullptr), 0);
+  EXPECT_EQ(sf_world_body_count(nullptr), 0);
+  EXPECT_EQ(sf_world_body(nullptr, 0, 0, 1, 1, 1, &brush), SF_ERROR_INPUT);
   EXPECT_EQ(sf_world_material_at(nullptr, 0, 0), -1);
   EXPECT_EQ(sf_world_render(nullptr, SF_VIEW_MATERIALS), nullptr);
   EXPECT_STREQ(sf_world_hash_hex(nullptr), "");
