@@ -338,6 +338,7 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
   if (g.tool == Tool::kSpark)
     brush = Fmt("spark brush   size %d %s", g.brush.radius, g.brush.square ? "square" : "round");
   const bool paints = g.tool != Tool::kWind && g.tool != Tool::kSpark;
+  if (g.tool == Tool::kBody && !g.options.bodies) brush += "   (bodies are off: play --bodies)";
   if (paints && g.over == Over::kEmpty) brush += "   over empty";
   if (paints && g.over == Over::kMaterial) brush += "   over " + t.Def(g.over_material).name;
   lines.push_back(brush);

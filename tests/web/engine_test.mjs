@@ -77,9 +77,10 @@ test('a world with bodies saved in the web goes on in the desktop program to the
   world.step(300);  // the glass is still falling, the others at rest
   const file = join(tmp, 'bodies.sand');
   writeFileSync(file, world.save());
+  const was = engine.bodies;
   engine.bodies = true;  // a save keeps its bodies only in a world that has them
   const loaded = engine.loadWorld(materials, readFileSync(file), 'bodies.sand');
-  engine.bodies = false;
+  engine.bodies = was;
   assert.equal(loaded.bodies, true);
   assert.equal(loaded.bodyCount, world.bodyCount);
   loaded.step(200);
