@@ -363,7 +363,8 @@ void Game::DropBody() {
     Edit(io::ReplayEvent::Type::kBody, false, s.x0, s.y0, s.x1, s.y1);
   body_stroke.clear();
   if (!options.bodies)
-    Say("bodies are off, so this stays put: sandfall play --bodies turns them on", 8.0);
+    Say("bodies are off, so this stays put: the bodies button (or play --bodies) turns them on",
+        8.0);
   else if (!table->Def(material).rigid)
     Say(table->Def(material).name +
             " is not rigid and was painted as the brush paints; bodies are " + RigidNames(),
@@ -469,6 +470,33 @@ void Game::NewWorld(int width, int height) {
   world = std::move(made);
   Started();
   Say("new world, " + std::to_string(width) + "x" + std::to_string(height));
+}
+
+void Game::SetBodies(bool on) {
+  if (on == options.bodies) return;
+  if (!options.record.empty() || replaying)
+    return Say(std::string("a recording keeps the bodies it began with: sandfall play ") +
+                   (options.bodies ? "--no-bodies" : "--bodies") + " starts one without",
+               8.0);
+  try {
+    WorldDef def = DefaultWorldDef();
+    def.threads = options.threads;
+    def.materials = table;
+    def.bodies = on;
+    // A save and its load are exact: the world goes on as it was, bodies and all.
+    auto changed =
+        std::make_unique<World>(io::DecodeWorld(io::EncodeWorld(*world), "the world", def));
+    world = std::move(changed);
+    options.bodies = on;
+    recording.bodies = on;
+    body_stroke.clear();
+    ResetHistory();  // its snapshots were of a world of the other kind
+    ++changes;
+    Say(on ? "rigid bodies on: loose pieces of rigid solids fall (d drops one)"
+           : "rigid bodies off: rigid solids stay where they are");
+  } catch (const std::exception& e) {
+    Say(e.what(), 8.0);  // the world stays as it was
+  }
 }
 
 void Game::ReloadMaterials() {

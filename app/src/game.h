@@ -156,6 +156,10 @@ struct Game {
   bool Save(const std::string& path);
   /// A new empty world of this size (the recording starts again with it).
   void NewWorld(int width, int height);
+  /// Rigid bodies on or off (the tools' "bodies" button): the world goes on as it is, now with
+  /// them or without (its undo steps are let go). Refused while recording or replaying, since a
+  /// recording's world keeps the bodies it began with.
+  void SetBodies(bool on);
   /// Re-reads the materials file (F5) and carries the world over to it by material name.
   void ReloadMaterials();
   void SaveRecording() const;

@@ -182,6 +182,12 @@ void Panels::Tools(Game& g) {
     if (ImGui::IsItemHovered() && tools[i] == Tool::kSpark)
       ImGui::SetTooltip("click or drag to spark the wires under the brush once (s)");
   }
+  // Beside the body brush: the rigid bodies themselves, on or off.
+  row(3);
+  if (Choice("bodies", g.options.bodies, split(4))) g.SetBodies(!g.options.bodies);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "rigid bodies on or off: loose pieces of rigid solids fall, tumble and float");
   ImGui::SetNextItemWidth(full);
   ImGui::SliderInt("##size", &g.brush.radius, 0, 64, "size %d");
   if (Choice("round", !g.brush.square, split(2))) g.brush.square = false;
@@ -338,7 +344,7 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
   if (g.tool == Tool::kSpark)
     brush = Fmt("spark brush   size %d %s", g.brush.radius, g.brush.square ? "square" : "round");
   const bool paints = g.tool != Tool::kWind && g.tool != Tool::kSpark;
-  if (g.tool == Tool::kBody && !g.options.bodies) brush += "   (bodies are off: play --bodies)";
+  if (g.tool == Tool::kBody && !g.options.bodies) brush += "   (bodies are off)";
   if (paints && g.over == Over::kEmpty) brush += "   over empty";
   if (paints && g.over == Over::kMaterial) brush += "   over " + t.Def(g.over_material).name;
   lines.push_back(brush);

@@ -426,3 +426,45 @@ TEST(Game, ARecordedBodyStrokeReplaysToTheSameWorldWithBodiesOn) {
 
 }  // namespace
 }  // namespace sandfall::app
+
+namespace sandfall::app {
+namespace {
+
+TEST(Game, TheBodiesButtonTurnsBodiesOnForTheWorldAsItIs) {
+  PlayOptions o = Empty(100, 60);
+  o.bodies = false;
+  Game g(o);
+  g.material = g.table->Find("sand");
+  g.density = 1.0f;
+  g.Rect(10, 50, 90, 59, false);
+  Steps(g, 5);
+  const uint64_t hash = g.world->Hash(), steps = g.ShownStep();
+  g.SetBodies(true);
+  EXPECT_TRUE(g.options.bodies);
+  EXPECT_EQ(g.world->Hash(), hash) << "the same world goes on";
+  EXPECT_EQ(g.ShownStep(), steps);
+  g.material = g.table->Find("metal");
+  g.brush.radius = 2;
+  g.BodyStrokeTo(30, 10, 60, 10);
+  g.DropBody();
+  Steps(g, 1);
+  EXPECT_EQ(g.world->Bodies().size(), 1u) << "the body brush now drops a body";
+  Steps(g, 30);
+  g.SetBodies(false);
+  EXPECT_TRUE(g.world->Bodies().empty()) << "off: the piece stays where it is";
+  const int64_t metal = test::Count(*g.world, "metal");
+  Steps(g, 30);
+  EXPECT_EQ(test::Count(*g.world, "metal"), metal);
+
+  test::TempDir dir;
+  PlayOptions r = Empty(60, 40);
+  r.bodies = false;
+  r.record = dir / "r.replay";
+  Game recorded(r);
+  recorded.SetBodies(true);
+  EXPECT_FALSE(recorded.options.bodies) << "a recording keeps the bodies it began with";
+  EXPECT_NE(recorded.message.find("--bodies"), std::string::npos) << recorded.message;
+}
+
+}  // namespace
+}  // namespace sandfall::app
