@@ -185,6 +185,10 @@ void Panels::Tools(Game& g) {
   // Beside the body brush: the rigid bodies themselves, on or off.
   row(3);
   if (Choice("bodies", g.options.bodies, split(4))) g.SetBodies(!g.options.bodies);
+  {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    bodies_button_ = Box{a.x, a.y, b.x - a.x, b.y - a.y};
+  }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "rigid bodies on or off: loose pieces of rigid solids fall, tumble and float");
@@ -812,6 +816,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "muted=" << (g.muted ? 1 : 0) << "\n";
   o << "rate=" << g.rate << "\n";
   box("rate_slider", rate_slider_);
+  box("bodies_button", bodies_button_);
   o << "gif=" << (gif_ ? 1 : 0) << "\n";
   o << "scale=" << view.scale << "\nfit=" << (view.fit ? 1 : 0) << "\nfitted=" << view.Fitted()
     << "\n";

@@ -92,7 +92,7 @@ class Panels {
   double gif_last_ = 0;  // when the last frame was added, seconds
   static constexpr double kGifInterval = 1.0 / 30;
   // The last frame's layout, for Canvas() and the log.
-  Box window_, tools_, materials_, hud_, message_, help_, rate_slider_;
+  Box window_, tools_, materials_, hud_, message_, help_, rate_slider_, bodies_button_;
   float hud_reserve_ = 84, tools_scroll_ = 0, help_content_ = 0;
   bool clipped_ = false;  // a label did not fit its button
   bool typing_ = false;   // a text field has the keyboard

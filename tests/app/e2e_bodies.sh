@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# End to end, as a player: the body brush in the real window under Xvfb, with bodies on. `d`
-# picks it; a stroke of wood dragged in mid-air over many frames is drawn but not painted until
+# End to end, as a player: the body brush in the real window under Xvfb. Without bodies it says
+# so and the bodies button turns them on. `d` picks it; a stroke of wood dragged in mid-air over many frames is drawn but not painted until
 # the button is let go, then it is one body (the HUD counts it) that falls onto the floor; the
 # recording (bodies on, body events) replays to the same world headless and in the window.
 # Usage: e2e_bodies.sh SANDFALL SHOTCHECK
@@ -15,6 +15,27 @@ start_x 1280x1024
 printf '%s\n' 'sandfall-replay 1' 'size 240 160' '0 rect wall 0 150 239 159 1 any' \
   '0 rect wall 0 0 3 149 1 any' '0 rect wall 236 0 239 149 1 any' 'end 1' > room.replay
 "$sandfall" run --replay room.replay --save room.sand > /dev/null
+
+# Without bodies the body brush says they are off, and the bodies button turns them on.
+start_game room.sand --no-bodies --mute
+wait_hud bodies_on 0
+press d
+wait_hud hud1 '.*   body   .*\(bodies are off\)'
+read -r bx by bw bh <<< "$(hud bodies_button)"
+[ "$bw" -gt 0 ] || die "no bodies button"
+xdotool mousemove $((X + bx + bw / 2)) $((Y + by + bh / 2)) click 1
+wait_hud bodies_on 1
+wait_hud message_text 'rigid bodies on: .*'
+wait_hud hud3 'moving 0   static [0-9,]+   bodies 0   step [0-9]+'
+# The pointer is left over the world for the next window, which opens under it: under Xvfb,
+# with the pointer over the panels when it opened, the panels went on seeing it there after
+# xdotool moved it away (ImGui's mouse position, read from SDL's global mouse state), and kept
+# the mouse from the world.
+cell_to_screen 120 80
+xdotool mousemove "$sx" "$sy"
+wait_hud cursor '120 80 [01]'
+quit_game
+
 start_game room.sand --bodies --mute --record rec.replay
 wait_hud hud3 'moving 0   static [0-9,]+   bodies 0   step [0-9]+'
 press 6
@@ -27,7 +48,9 @@ wait_hud hud1 'wood   body   size 3 round'
 points=()
 for i in $(seq 0 40); do points+=("$((60 + 3 * i)),40"); done
 cell_to_screen "${points[0]%,*}" 40
-xdotool mousemove "$sx" "$sy" mousedown 1
+xdotool mousemove "$sx" "$sy"
+wait_hud cursor "${points[0]%,*} 40 1"  # the mouse is the canvas's, not the panels'
+xdotool mousedown 1
 step0=$(hud step)
 for p in "${points[@]:1}"; do
   cell_to_screen "${p%,*}" 40
