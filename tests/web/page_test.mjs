@@ -305,6 +305,36 @@ describe('the air and the electricity', () => {
 });
 
 describe('rigid bodies', () => {
+  test('the bodies button turns bodies on and off for the world as it is', async () => {
+    const b = await open(`${server.url}?size=80x60&bodies=0&paused`);
+    try {
+      const {page} = b;
+      const on = () => page.$eval('#bodies', (e) => e.classList.contains('on'));
+      assert.equal(await on(), false);
+      await page.$$eval('#palette button', (bs) =>
+        bs.find((x) => /^\s*sand/.test(x.textContent)).click());
+      await drag(page, 10, 70, 20);
+      const before = await canvasPixels(page);
+      let drawn = 0;
+      for (let y = 0; y < 60; ++y) for (let x = 0; x < 80; ++x) drawn += !isDark(before, x, y);
+      assert.ok(drawn > 100, `the sand is there: ${drawn} px`);
+      await page.click('#bodies');
+      assert.equal(await on(), true);
+      await page.waitForFunction(() => /0 bodies/.test(document.getElementById('hud').textContent),
+                                 {timeout: 10000});
+      assert.match((await message(page)).text, /rigid bodies on/);
+      const after = await canvasPixels(page);
+      assert.ok(Buffer.from(after.data).equals(Buffer.from(before.data)), 'the same world goes on');
+      await page.click('#bodies');
+      assert.equal(await on(), false);
+      await page.waitForFunction(() => !/bodies/.test(document.getElementById('hud').textContent),
+                                 {timeout: 10000});
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
   test('the body brush (d) drops what one stroke paints as one body, which falls', async () => {
     const b = await open(`${server.url}?size=120x80&bodies=1`);
     try {
