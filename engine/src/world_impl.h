@@ -37,7 +37,7 @@ struct World::Impl {
   // By chunk: whether its cells moved since its blocking was last read. Liquids block the air
   // cells they fill and move all the time, so they are read again only where the air is awake.
   std::vector<uint8_t> air_stale;
-  // [SECTION] Rigid bodies (bodies.cpp; bodies_off.cpp in the web build)
+  // [SECTION] Rigid bodies (bodies.cpp)
   /// By stripe: where rigid cells stopped being rigid during the step (StepContext::lost).
   std::vector<std::vector<std::ptrdiff_t>> lost;
   /// ... and outside it (painting over them), in grid indices.
