@@ -349,10 +349,13 @@ void sf_world_begin_stroke(sf_world* world) {
   Edit(world, Event(Type::kBegin));
 }
 
-sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int material,
-                        const sf_brush* brush) {
+namespace {
+
+// A line of material from (x0, y0) to (x1, y1): painted (kLine) or one loose body (kBody).
+sf_status Stroke(sf_world* world, Type type, int x0, int y0, int x1, int y1, int material,
+                 const sf_brush* brush) {
   if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
-  sandfall::io::ReplayEvent e = Event(Type::kLine);
+  sandfall::io::ReplayEvent e = Event(type);
   if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
   if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
   e.material = material;
@@ -360,15 +363,16 @@ sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int mat
   return Edit(world, e);
 }
 
+}  // namespace
+
+sf_status sf_world_line(sf_world* world, int x0, int y0, int x1, int y1, int material,
+                        const sf_brush* brush) {
+  return Stroke(world, Type::kLine, x0, y0, x1, y1, material, brush);
+}
+
 sf_status sf_world_body(sf_world* world, int x0, int y0, int x1, int y1, int material,
                         const sf_brush* brush) {
-  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
-  sandfall::io::ReplayEvent e = Event(Type::kBody);
-  if (sf_status s = CheckMaterial(world, material); s != SF_OK) return s;
-  if (sf_status s = ToBrush(world, brush, e.brush); s != SF_OK) return s;
-  e.material = material;
-  e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
-  return Edit(world, e);
+  return Stroke(world, Type::kBody, x0, y0, x1, y1, material, brush);
 }
 
 sf_status sf_world_rect(sf_world* world, int x0, int y0, int x1, int y1, int material,

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # End to end, as a player: the body brush in the real window under Xvfb. Without bodies it says
-# so and the bodies button turns them on. `d` picks it; a stroke of wood dragged in mid-air over many frames is drawn but not painted until
-# the button is let go, then it is one body (the HUD counts it) that falls onto the floor; the
-# recording (bodies on, body events) replays to the same world headless and in the window.
+# so and the bodies button turns them on. `d` picks it; a stroke of wood dragged in mid-air over
+# many frames is drawn but not painted until the button is let go, then it is one body (the HUD
+# counts it) that falls onto the floor; the recording (bodies on, body events) replays to the
+# same world headless and in the window.
 # Usage: e2e_bodies.sh SANDFALL SHOTCHECK
 set -euo pipefail
 sandfall=$(realpath "$1")
