@@ -52,16 +52,11 @@ sand=$(sed -n 's/.*"sand":\([0-9]*\).*/\1/p' saved.json)
 
 # The recording replays to the same world headless and in the window.
 [ -f rec.replay ] || die "no recording"
-headless=$("$sandfall" run --replay rec.replay --stats)
-window=$(timeout 120 "$sandfall" play --replay rec.replay --rate 0 --stats --quit-at-end \
-  2> play.err) || die "the replay in the window failed"
-h1=$(echo "$headless" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
-h2=$(echo "$window" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
-[ -n "$h1" ] && [ "$h1" = "$h2" ] || die "the replay's hash differs: headless $h1, window $h2"
+same_replay_hash rec.replay
 # The frame's parts can be timed in the window.
 timing=$(timeout 120 "$sandfall" bench --app 30 --scene mix --size 200x150 --threads 1)
 for part in step render upload ui present total; do
   echo "$timing" | grep -q "\"$part\":[0-9]" || die "bench --app gives no $part time: $timing"
 done
 echo "$timing" | grep -q '"frames":30,' || die "bench --app did not time 30 frames: $timing"
-echo "e2e: ok (stroke $n px, fallen to y=$fy1, saved sand $sand, replay hash $h1)"
+echo "e2e: ok (stroke $n px, fallen to y=$fy1, saved sand $sand, replay hash $replay_hash)"

@@ -127,12 +127,7 @@ quit_game
 # the window.
 grep -q '^[0-9]* spark 21 170 21 170 1 round$' rec.replay || die "no spark recorded: $(cat rec.replay)"
 grep -q '^[0-9]* blow ' rec.replay || die "no blow recorded: $(cat rec.replay)"
-headless=$("$sandfall" run --replay rec.replay --stats --out-scene blown.png)
-window=$(timeout 120 "$sandfall" play --replay rec.replay --rate 0 --stats --quit-at-end \
-  2> replay.err) || die "the replay in the window failed: $(cat replay.err)"
-h1=$(echo "$headless" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
-h2=$(echo "$window" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
-[ -n "$h1" ] && [ "$h1" = "$h2" ] || die "the replay's hash differs: headless $h1, window $h2"
+same_replay_hash rec.replay --out-scene blown.png
 
 # Downwind: the same recording without its blows leaves the smoke where it was; with them,
 # much more of it lies right of where the cloud was (x >= 160).

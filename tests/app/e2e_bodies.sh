@@ -83,14 +83,9 @@ body_events=$(grep -c '^[0-9]* body wood ' rec.replay)
 [ "$(grep '^[0-9]* body wood ' rec.replay | cut -d' ' -f1 | sort -u | wc -l)" = 1 ] ||
   die "the stroke's body events are not all of one step: $(cat rec.replay)"
 # Headless without --bodies: the recording's own line turns them on.
-headless=$("$sandfall" run --replay rec.replay --stats --out-scene end.png)
-window=$(timeout 120 "$sandfall" play --replay rec.replay --rate 0 --stats --quit-at-end \
-  2> replay.err) || die "the replay in the window failed: $(cat replay.err)"
-h1=$(echo "$headless" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
-h2=$(echo "$window" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
-[ -n "$h1" ] && [ "$h1" = "$h2" ] || die "the replay's hash differs: headless $h1, window $h2"
+same_replay_hash rec.replay --out-scene end.png
 read -r on_floor _ < <("$shotcheck" end.png 8a5a2b 0 0 120 239 149)
 read -r wood _ < <("$shotcheck" end.png 8a5a2b 0)
 [ "$wood" -gt 200 ] && [ "$on_floor" = "$wood" ] ||
   die "headless, the wood is not all on the floor ($on_floor of $wood cells below row 120)"
-echo "e2e_bodies: ok ($body_events body events; $high px drawn, $low px landed; $wood cells on the floor; hash $h1)"
+echo "e2e_bodies: ok ($body_events body events; $high px drawn, $low px landed; $wood cells on the floor; hash $replay_hash)"

@@ -244,3 +244,17 @@ drag_cells() {
   done
   xdotool mouseup "$button"
 }
+
+# Plays the recording $1 headless (with any further arguments, say --out-scene F) and in the
+# window, and dies unless both end on the same hash; that hash is left in replay_hash.
+same_replay_hash() {
+  local file=$1 headless window in_window
+  shift
+  headless=$("$sandfall" run --replay "$file" --stats "$@")
+  window=$(timeout 120 "$sandfall" play --replay "$file" --rate 0 --stats --quit-at-end \
+    2> replay.err) || die "the replay in the window failed: $(cat replay.err)"
+  replay_hash=$(echo "$headless" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
+  in_window=$(echo "$window" | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
+  [ -n "$replay_hash" ] && [ "$replay_hash" = "$in_window" ] ||
+    die "the replay's hash differs: headless $replay_hash, window $in_window"
+}
