@@ -39,6 +39,10 @@ struct Body {
   std::vector<std::ptrdiff_t> at;  // each cell's grid index now
   std::vector<LiftedCell> lifted;  // during the fixed point: its cells, out of the grid
   bool damaged = false;            // lost a cell since the last fixed point
+  // The pose its cells were last written at (none: to be written at the next step it is awake),
+  // and how far from its origin its furthest cell centre is, cells.
+  std::optional<bodies::Pose> placed;
+  float reach = 0.0f;
   // Restored from a save or an undo step, and not moved since: its state as it was given, which
   // Box2D's units (metres, seconds) would not give back to the last bit.
   std::optional<BodyInfo> given;
@@ -79,6 +83,10 @@ constexpr float kLiquidDrag = 0.05f;
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
+/// Cells: a body none of whose cells has moved this far since they were written is left where
+/// it is (a body settling, or rocking on the water, would else be written back at every step
+/// to the same cells, pushing what is round it aside and waking its chunks for nothing).
+constexpr float kStill = 1.0f / 20.0f;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -125,6 +133,13 @@ Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
   b.physics = bw.physics->AddBody(bodies::Decompose(mask.View()),
                                   static_cast<float>(density / static_cast<double>(local.size())),
                                   origin, vx, vy, spin);
+  float reach2 = 0.0f;
+  for (const Point& q : local) {
+    const float x = static_cast<float>(q.x) + 0.5f, y = static_cast<float>(q.y) + 0.5f;
+    reach2 = std::max(reach2, x * x + y * y);
+  }
+  b.reach = std::sqrt(reach2);
+  b.placed = origin;  // its cells sit at `local` in the frame at `pose`
   b.local = std::move(local);
   b.at = std::move(at);
   for (const std::ptrdiff_t i : b.at) bw.owner[OwnerIndex(grid, i)] = b.key;
@@ -249,6 +264,8 @@ void World::Impl::StepBodies() {
                                 vy = st.vy + st.spin * (px - st.pose.x);
                                 spin = st.spin;
                               }));
+      // Its cells sit where the old body's were last written, not quite at its pose now.
+      made.back().placed.reset();
     }
   }
   std::erase_if(bw.list, [](const Body& b) { return b.physics < 0; });
@@ -310,10 +327,10 @@ void World::Impl::StepBodies() {
   for (Body& b : made) bw.list.push_back(std::move(b));
   if (bw.list.empty()) return;
 
-  // Lift the awake bodies out of the grid, every plane of their cells with them; a body in a
-  // liquid is pushed up by the liquid it displaces first. `look` is, by chunk, where a cell may
-  // have changed what bodies collide with since the last step: what the step marked for its
-  // next update (a cell that changed is marked, with its neighbours) and the bodies' cells.
+  // A body in a liquid is pushed up by the liquid it displaces. `look` is, by chunk, where a
+  // cell may have changed what bodies collide with since the last step: what the step marked for
+  // its next update (a cell that changed is marked, with its neighbours) and the awake bodies'
+  // cells (a body just made out of the static world no longer counts in its outline).
   std::vector<detail::Rect>& look = bw.look;
   look.assign(static_cast<size_t>(grid.cw) * grid.ch, detail::Rect{});
   auto touch = [&](std::ptrdiff_t i) {
@@ -329,23 +346,12 @@ void World::Impl::StepBodies() {
       r.Add(k.pending[here][0]);
       r.Add(k.pending[here][1]);
     }
-  std::vector<Body*> moving;
+  std::vector<Body*> awake;
   for (Body& b : bw.list) {
     if (!bw.physics->State(b.physics).awake) continue;
-    moving.push_back(&b);
+    awake.push_back(&b);
     Float(b);
-    b.lifted.resize(b.at.size());
-    for (size_t k = 0; k < b.at.size(); ++k) {
-      const std::ptrdiff_t i = b.at[k];
-      LiftedCell& l = b.lifted[k];
-      l.cell = grid.cells.origin[i];
-#define SANDFALL_PLANE_LIFT(Plane, member) l.member = grid.member.origin[i];
-      SANDFALL_PLANES(SANDFALL_PLANE_LIFT)
-#undef SANDFALL_PLANE_LIFT
-      Empty(i);
-      owner(i) = 0;
-      touch(i);
-    }
+    for (const std::ptrdiff_t i : b.at) touch(i);
   }
 
   // The static world's outline where what bodies collide with changed (a marked chunk's cells
@@ -399,6 +405,33 @@ void World::Impl::StepBodies() {
   }
   bw.physics->UpdateStatic(bw.solid.View(), changed);
   bw.physics->Step();
+
+  // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
+  // any is written back, so that bodies moving together do not stand in each other's way. A body
+  // that was awake but none of whose cells moved by kStill since they were written keeps them
+  // where they are (its cells were always its own: the outline read above did not count them).
+  std::vector<Body*> moving;
+  for (Body* b : awake) {
+    b->given.reset();
+    const bodies::BodyState st = bw.physics->State(b->physics);
+    if (b->placed) {
+      const float dx = st.pose.x - b->placed->x, dy = st.pose.y - b->placed->y;
+      const float turn = std::abs(st.pose.angle - b->placed->angle) * b->reach;
+      if (std::sqrt(dx * dx + dy * dy) + turn < kStill) continue;
+    }
+    moving.push_back(b);
+    b->lifted.resize(b->at.size());
+    for (size_t k = 0; k < b->at.size(); ++k) {
+      const std::ptrdiff_t i = b->at[k];
+      LiftedCell& l = b->lifted[k];
+      l.cell = grid.cells.origin[i];
+#define SANDFALL_PLANE_LIFT(Plane, member) l.member = grid.member.origin[i];
+      SANDFALL_PLANES(SANDFALL_PLANE_LIFT)
+#undef SANDFALL_PLANE_LIFT
+      Empty(i);
+      owner(i) = 0;
+    }
+  }
 
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
@@ -467,7 +500,7 @@ void World::Impl::StepBodies() {
       box(i);
     }
     b->lifted.clear();
-    b->given.reset();
+    b->placed = st.pose;
     MarkOutside(bx0, by0, bx1, by1);
   }
 }
@@ -597,6 +630,7 @@ void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
                         vx = info.vx, vy = info.vy, spin = info.spin;
                       });
     bw.physics->SetAwake(b.physics, info.awake);
+    b.placed.reset();  // written at some pose near this one, which the save does not hold
     b.given = info;
     b.given->cells.clear();
     bw.list.push_back(std::move(b));
