@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace sandfall::bodies {
 
@@ -32,6 +33,20 @@ constexpr float kOutsideCost = 1.0f;
 /// A squared distance, cells^2, within which a cell alone in wanting a grid cell takes it.
 constexpr float kSure = 0.25f;
 
+/// floor(x) for the coordinates of a world (far inside int's range): std::floor is a call into
+/// libm on the baseline x86-64 the build targets, and placement takes a few per cell.
+int32_t Floor(float x) {
+  const auto i = static_cast<int32_t>(x);
+  return i - (static_cast<float>(i) > x ? 1 : 0);
+}
+
+/// A non-negative float's bits, which sort as the numbers do.
+uint32_t Bits(float x) {
+  uint32_t u = 0;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
 class Placer {
  public:
   /// `pad`: the grid cells kept around where the cells land, for the last resort.
@@ -45,8 +60,7 @@ class Placer {
     int gx0 = INT32_MAX, gy0 = INT32_MAX, gx1 = INT32_MIN, gy1 = INT32_MIN;
     for (size_t k = 0; k < n_; ++k) {
       Turn(local[k], pose, cos_, sin_, centre_x_[k], centre_y_[k]);
-      home_[k] = {static_cast<int32_t>(std::floor(centre_x_[k])),
-                  static_cast<int32_t>(std::floor(centre_y_[k]))};
+      home_[k] = {Floor(centre_x_[k]), Floor(centre_y_[k])};
       gx0 = std::min(gx0, home_[k].x);
       gx1 = std::max(gx1, home_[k].x);
       gy0 = std::min(gy0, home_[k].y);
@@ -123,8 +137,8 @@ class Placer {
       for (int gx = gx0 - 1; gx <= gx1 + 1; ++gx) {
         const float dx = static_cast<float>(gx) + 0.5f - pose.x;
         const float dy = static_cast<float>(gy) + 0.5f - pose.y;
-        const int lx = static_cast<int>(std::floor(c * dx + s * dy));
-        const int ly = static_cast<int>(std::floor(-s * dx + c * dy));
+        const int lx = Floor(c * dx + s * dy);
+        const int ly = Floor(-s * dx + c * dy);
         if (lx < lx0 || ly < ly0 || lx > lx1 || ly > ly1) continue;
         if (body[static_cast<size_t>(ly - ly0) * lw + (lx - lx0)]) inside_[At({gx, gy})] = 1;
       }
@@ -176,12 +190,9 @@ class Placer {
       uint16_t& w = wanted[At(Choice(k, choices_[k][0]))];
       if (w < UINT16_MAX) ++w;
     }
-    struct Offer {
-      float cost;
-      uint32_t cell;
-      uint32_t choice;
-    };
-    std::vector<Offer> offers;
+    // An offer in one word, cost (never negative), then cell, then choice: sorted as numbers,
+    // the same order as by each in turn, at a fraction of the cost of comparing them so.
+    std::vector<uint64_t> offers;
     for (size_t k = 0; k < n_; ++k) {
       const Point g = Choice(k, choices_[k][0]);
       if (wanted[At(g)] == 1 && best_cost_[k] < kSure) {
@@ -190,20 +201,17 @@ class Placer {
         continue;
       }
       for (uint8_t m = 0; m < 9; ++m) {
-        offers.push_back({Cost(k, Choice(k, m)), static_cast<uint32_t>(k), m});
+        offers.push_back(uint64_t{Bits(Cost(k, Choice(k, m)))} << 32 | uint64_t{k} << 4 | m);
       }
     }
-    std::sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) {
-      if (a.cost != b.cost) return a.cost < b.cost;
-      if (a.cell != b.cell) return a.cell < b.cell;
-      return a.choice < b.choice;
-    });
-    for (const Offer& o : offers) {
-      if (placed_[o.cell]) continue;
-      const Point g = Choice(o.cell, static_cast<uint8_t>(o.choice));
+    std::sort(offers.begin(), offers.end());
+    for (const uint64_t o : offers) {
+      const auto cell = static_cast<size_t>((o >> 4) & 0xFFFFFFFu);
+      if (placed_[cell]) continue;
+      const Point g = Choice(cell, static_cast<uint8_t>(o & 15u));
       if (owner_[At(g)] >= 0) continue;
-      Take(o.cell, g);
-      placed_[o.cell] = 1;
+      Take(cell, g);
+      placed_[cell] = 1;
     }
   }
 
