@@ -22,9 +22,8 @@ struct Physics::Impl {
     world.SetAllowSleeping(def.sleep);
     chunks_x = (width + def.chunk_size - 1) / def.chunk_size;
     chunks_y = (height + def.chunk_size - 1) / def.chunk_size;
-    chunk_bodies.assign(static_cast<size_t>(chunks_x) * chunks_y, nullptr);
-    chunk_chains.resize(chunk_bodies.size());
-    chunk_fixtures.resize(chunk_bodies.size());
+    chunk_chains.resize(static_cast<size_t>(chunks_x) * chunks_y);
+    chunk_statics.resize(chunk_chains.size());
     AddWalls();
   }
 
@@ -51,67 +50,61 @@ struct Physics::Impl {
   }
 
   /// Puts the chunk's new chains in place of its old ones. A chain that is in both keeps its
-  /// fixture, so the bodies touching it keep their contacts (and Box2D their warm start), and
+  /// body, so the bodies touching it keep their contacts (and Box2D their warm start), and
   /// Box2D's broad phase takes in only the chains that changed.
+  ///
+  /// Each chain is a static body of its own: Box2D 2.4 looks for an existing contact by walking
+  /// the whole contact list of one of the two bodies, at every pair its broad phase reports, so
+  /// a chunk's chains on one body (whose list holds every contact of every body near any of
+  /// them) cost the square of the bodies jostling in the chunk. (Small convex loops as solid
+  /// polygons, one proxy each, were tried: bodies resting against them jitter, and it costs
+  /// several times more.)
   void Rebuild(int cx, int cy, std::vector<Chain> chains) {
     const size_t at = static_cast<size_t>(cy) * chunks_x + cx;
     std::vector<Chain>& old = chunk_chains[at];
-    std::vector<b2Fixture*>& fixtures = chunk_fixtures[at];
-    std::vector<b2Fixture*> kept(chains.size(), nullptr);
+    std::vector<b2Body*>& statics = chunk_statics[at];
+    std::vector<b2Body*> kept(chains.size(), nullptr);
     std::vector<uint8_t> matched(old.size(), 0);
     for (size_t n = 0; n < chains.size(); ++n) {
       for (size_t o = 0; o < old.size(); ++o) {
-        if (matched[o] || fixtures[o] == nullptr || !(old[o] == chains[n])) continue;
+        if (matched[o] || statics[o] == nullptr || !(old[o] == chains[n])) continue;
         matched[o] = 1;
-        kept[n] = fixtures[o];
+        kept[n] = statics[o];
         break;
       }
     }
     // Box2D lets a sleeping body sleep on when the ground under it is destroyed: the bodies
     // touching a chain that goes are woken.
-    bool doomed = false;
     for (size_t o = 0; o < old.size(); ++o) {
-      if (matched[o] || fixtures[o] == nullptr) continue;
-      fixtures[o]->GetUserData().pointer = 1;
-      doomed = true;
-    }
-    if (doomed) {
-      for (b2ContactEdge* e = chunk_bodies[at]->GetContactList(); e != nullptr; e = e->next) {
-        b2Contact* c = e->contact;
-        if (!c->IsTouching()) continue;
-        if (c->GetFixtureA()->GetUserData().pointer == 1 ||
-            c->GetFixtureB()->GetUserData().pointer == 1)
-          e->other->SetAwake(true);
-      }
-      for (size_t o = 0; o < old.size(); ++o)
-        if (!matched[o] && fixtures[o] != nullptr) chunk_bodies[at]->DestroyFixture(fixtures[o]);
-    }
-    if (chunk_bodies[at] == nullptr && !chains.empty()) {
-      b2BodyDef body;
-      chunk_bodies[at] = world.CreateBody(&body);
+      if (matched[o] || statics[o] == nullptr) continue;
+      for (b2ContactEdge* e = statics[o]->GetContactList(); e != nullptr; e = e->next)
+        if (e->contact->IsTouching()) e->other->SetAwake(true);
+      world.DestroyBody(statics[o]);
     }
     std::vector<b2Vec2> v;
     for (size_t n = 0; n < chains.size(); ++n) {
       if (kept[n] != nullptr) continue;
       const Chain& c = chains[n];
-      v.clear();
-      for (Point p : c.points) v.push_back(Meters(p));
-      b2ChainShape shape;
-      if (c.closed) {
-        if (v.size() < 3) continue;
-        shape.CreateLoop(v.data(), static_cast<int32>(v.size()));
-      } else {
-        if (v.size() < 2) continue;
-        shape.CreateChain(v.data(), static_cast<int32>(v.size()), Meters(c.prev), Meters(c.next));
-      }
       b2FixtureDef fixture;
-      fixture.shape = &shape;
       fixture.friction = def.friction;
       fixture.restitution = def.restitution;
-      kept[n] = chunk_bodies[at]->CreateFixture(&fixture);
+      b2ChainShape chain;
+      v.clear();
+      for (Point p : c.points) v.push_back(Meters(p));
+      if (c.closed) {
+        if (v.size() < 3) continue;
+        chain.CreateLoop(v.data(), static_cast<int32>(v.size()));
+      } else {
+        if (v.size() < 2) continue;
+        chain.CreateChain(v.data(), static_cast<int32>(v.size()), Meters(c.prev), Meters(c.next));
+      }
+      fixture.shape = &chain;
+      b2BodyDef body;
+      kept[n] = world.CreateBody(&body);
+      kept[n]->CreateFixture(&fixture);
     }
     old = std::move(chains);
-    fixtures = std::move(kept);
+    statics = std::move(kept);
   }
 
   PhysicsDef def;
@@ -120,9 +113,8 @@ struct Physics::Impl {
   int chunks_x = 0, chunks_y = 0;
   b2World world;
   std::vector<b2Body*> bodies;
-  std::vector<b2Body*> chunk_bodies;
   std::vector<std::vector<Chain>> chunk_chains;
-  std::vector<std::vector<b2Fixture*>> chunk_fixtures;  // one per chain (null: too short)
+  std::vector<std::vector<b2Body*>> chunk_statics;  // one static body per chain (null: too short)
 };
 
 Physics::Physics(const PhysicsDef& def, int width, int height)
