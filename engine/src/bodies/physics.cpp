@@ -244,8 +244,11 @@ void Physics::Step() {
   // again: a heap of a hundred bodies jostling in water costs it seconds a step. It is needed
   // only when a body may cross an edge of the outline in one step (its centre behind the edge,
   // where a one-sided chain no longer pushes it back): so only when an awake body moves faster
-  // than kSlow, a third of the half width of the thinnest body, a one-cell line.
-  constexpr float kSlow = 1.0f / 6.0f;                          // cells/step
+  // than kSlow along an axis, half the half width of the thinnest body, a one-cell line (so
+  // under 0.36 cells a step along a diagonal, short of the 0.5 that would put its centre behind
+  // the edge it meets). A sixth of a cell, as before, cost the soak painted with wood and water
+  // half as much time again (67x129 cells: 23 s of CPU against 16 s).
+  constexpr float kSlow = 1.0f / 4.0f;                          // cells/step
   const float slow = kSlow * m.meter * m.def.steps_per_second;  // m/s
   bool fast = false;
   for (const b2Body* b : m.bodies) {
