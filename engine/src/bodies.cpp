@@ -495,9 +495,13 @@ void World::Impl::TraceBodyWorld() {
 }
 
 void World::Impl::Float(detail::Body& b) {
-  // The liquid a body displaces: its cells in a row run between two liquid cells, or one, are
-  // below that liquid's surface (a body in a pool has liquid on both sides of each row under
-  // the surface, air beside the rows above it).
+  // The liquid a body displaces: its cells in a row run between two liquid cells are below that
+  // liquid's surface (a body in a pool has liquid on both sides of each row under the surface,
+  // air beside the rows above it). Liquid at one end and air or gas at the other means the
+  // surface is higher on one side than the other (water pushed aside that has not yet flowed
+  // back under the body): the row counts half, so the body floats at the mean of the two
+  // surfaces rather than at the higher one. Liquid at one end and a solid at the other (a wall,
+  // another body) says nothing of the far side's surface: the row counts whole.
   const auto& props = tables().props;
   std::vector<std::ptrdiff_t> at = b.at;
   std::sort(at.begin(), at.end());
@@ -511,11 +515,13 @@ void World::Impl::Float(detail::Body& b) {
                           : right.kind == Kind::kLiquid ? &right
                                                         : nullptr;
     if (liquid != nullptr) {
-      const double n = static_cast<double>(e - k);
+      const Kind other = liquid == &left ? right.kind : left.kind;
+      const bool open = other == Kind::kEmpty || other == Kind::kGas || other == Kind::kFire;
+      const double run = static_cast<double>(e - k), n = (open ? 0.5 : 1.0) * run;
       const Point p0 = CellOf(grid, at[k]);
       cells += n;
       density += n * liquid->density;
-      sx += n * (p0.x + 0.5 * n);
+      sx += n * (p0.x + 0.5 * run);
       sy += n * (p0.y + 0.5);
     }
     k = e;

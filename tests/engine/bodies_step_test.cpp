@@ -110,6 +110,28 @@ TEST(BodiesStep, ABlockOfIceInWaterRisesToTheSurfaceAndFloatsThere) {
   EXPECT_LE(bottom, 40);
 }
 
+TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater) {
+  // A 40x22 block, wide enough to float flat, cut loose at the bottom of a wide, deep tank.
+  World w = WithBodies(160, 100);
+  Fill(w, 1, 40, 158, 98, "water");
+  Fill(w, 60, 70, 99, 91, "ice");
+  Fill(w, 79, 92, 80, 98, "ice");    // the stalk, on the floor
+  Fill(w, 79, 93, 80, 93, "water");  // cut: the block is loose
+  for (int y = 1; y < 99; ++y)
+    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, 0.5f);
+  for (int y = 70; y < 99; ++y)
+    for (int x = 60; x <= 99; ++x) w.SetTemperature(x, y, 0.0f);
+  w.Step(900);
+  const auto [top, bottom] = Rows(w, "ice", 92);
+  // Water's surface far from the block: the top water cell of the tank's left edge.
+  int surface = 0;
+  while (surface < 99 && w.At(5, surface).material != Id("water")) ++surface;
+  const double above = static_cast<double>(surface - top) / (bottom - top + 1);
+  // 917 kg/m^3 in 1000: 1/11 (9%) of it above, 2 of its 22 rows; a third row (13%) is too high.
+  EXPECT_GE(above, 0.05) << "top " << top << " bottom " << bottom << " surface " << surface;
+  EXPECT_LE(above, 0.11) << "top " << top << " bottom " << bottom << " surface " << surface;
+}
+
 TEST(BodiesStep, WoodFloatsHigherThanIceAndConcreteSinks) {
   World wood = BlockInTank("wood"), concrete = BlockInTank("concrete");
   wood.Step(600), concrete.Step(600);
