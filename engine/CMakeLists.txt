@@ -27,15 +27,11 @@ target_compile_features(sandfall_engine PUBLIC cxx_std_20)
 # same heat flow, bit for bit.
 target_compile_options(sandfall_engine PRIVATE -ffp-contract=off)
 
-# Rigid bodies (issue 17): pieces, their shapes, placement and the Box2D world. Box2D 2.4 from
-# Debian (libbox2d-dev; v3 is another, C API); the web build compiles the same version from
-# Debian's source package (web/box2d.cmake). Built like the rest of the engine:
+# Rigid bodies (issue 17): pieces, their shapes, placement and the Box2D world. Box2D 2.4 (v3 is
+# another, C API), compiled from Debian's source package for every build, with the engine's own
+# sinf, cosf and atan2f (cmake/box2d.cmake). Built like the rest of the engine:
 # -ffp-contract=off, no -march=native.
-if(EMSCRIPTEN)
-  include(${PROJECT_SOURCE_DIR}/web/box2d.cmake)
-else()
-  find_package(box2d 2.4...<3.0 REQUIRED)
-endif()
+include(${PROJECT_SOURCE_DIR}/cmake/box2d.cmake)
 target_sources(sandfall_engine PRIVATE
   src/bodies/pieces.cpp
   src/bodies/shapes.cpp

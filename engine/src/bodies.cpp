@@ -17,6 +17,7 @@
 #include "bodies/pieces.h"
 #include "bodies/placement.h"
 #include "bodies/shapes.h"
+#include "bodies/trig.h"
 #include "world_impl.h"
 
 namespace sandfall {
@@ -114,7 +115,7 @@ Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
     mask.At(local[k].x, local[k].y) = bodies::kRigid;
     density += props[grid.cells.origin[at[k]].material].density;
   }
-  const float c = std::cos(pose.angle), s = std::sin(pose.angle);
+  const float c = trig::Cos(pose.angle), s = trig::Sin(pose.angle);
   const bodies::Pose origin{pose.x + c * static_cast<float>(x0) - s * static_cast<float>(y0),
                             pose.y + s * static_cast<float>(x0) + c * static_cast<float>(y0),
                             pose.angle};

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "bodies/trig.h"
+
 namespace sandfall::bodies {
 
 namespace {
@@ -20,7 +22,7 @@ void Turn(Point local, const Pose& pose, float c, float s, float& x, float& y) {
 }  // namespace
 
 void CellCentre(Point local, const Pose& pose, float& x, float& y) {
-  Turn(local, pose, std::cos(pose.angle), std::sin(pose.angle), x, y);
+  Turn(local, pose, trig::Cos(pose.angle), trig::Sin(pose.angle), x, y);
 }
 
 namespace {
@@ -40,8 +42,8 @@ class Placer {
     centre_x_.resize(n_);
     centre_y_.resize(n_);
     home_.resize(n_);
-    cos_ = std::cos(pose.angle);
-    sin_ = std::sin(pose.angle);
+    cos_ = trig::Cos(pose.angle);
+    sin_ = trig::Sin(pose.angle);
     int gx0 = INT32_MAX, gy0 = INT32_MAX, gx1 = INT32_MIN, gy1 = INT32_MIN;
     for (size_t k = 0; k < n_; ++k) {
       Turn(local[k], pose, cos_, sin_, centre_x_[k], centre_y_[k]);
