@@ -41,8 +41,8 @@ test('a replay gives the hash of sandfall run --replay', () => {
   world.free();
 });
 
-// Rigid bodies (docs/bodies.md): the web build has Box2D 2.4.1 compiled from Debian's source
-// package, the desktop Debian's library. Bodies dropped with the body brush tip off a pillar,
+// Rigid bodies (docs/bodies.md): both builds compile Box2D 2.4.1 from Debian's source package,
+// with the engine's own sinf, cosf and atan2f. Bodies dropped with the body brush tip off a pillar,
 // tumble, float on water and sink; with `bodies off`, the same strokes hang where they were.
 const bodiesReplay = (on) => ['sandfall-replay 1', 'size 200 150', 'seed 3', `bodies ${on}`,
   '0 rect wall 0 140 199 149 1 any', '0 rect wall 60 100 70 139 1 any',
@@ -69,6 +69,24 @@ for (const on of ['on', 'off']) {
     world.free();
   });
 }
+
+// The demo of bodies for as long as its clip: the bridge burns, breaks and tumbles into the lava
+// and the ice rises and floats, thousands of Box2D rotations later still bit for bit the
+// desktop's (the web has no PNG decoder under node: the scene comes as a save of its step 0).
+test('scenes/bodies.png with bodies burns and tumbles for 1500 steps to the hash of sandfall run', () => {
+  const scene = new URL('../../scenes/bodies.png', import.meta.url).pathname;
+  const file = join(tmp, 'bodies-scene.sand');
+  run(scene, '--bodies', '--steps', '0', '--save', file);
+  const was = engine.bodies;
+  engine.bodies = true;
+  const world = engine.loadWorld(materials, readFileSync(file), 'bodies-scene.sand');
+  engine.bodies = was;
+  world.step(700);
+  assert.ok(world.bodyCount > 0, 'the bridge has broken into bodies');
+  world.step(800);
+  assert.deepEqual(world.stats(), run(scene, '--bodies', '--steps', '1500'));
+  world.free();
+});
 
 test('a world with bodies saved in the web goes on in the desktop program to the same world', () => {
   const replay = engine.parseReplay(materials, bodiesReplay('on'), 'b.replay');
