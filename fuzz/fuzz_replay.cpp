@@ -20,10 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     sandfall::World world = sandfall::io::ReplayWorld(r, "", def);
     sandfall::io::History history(20, 4u << 20);
     sandfall::io::ReplayPlayer player(r);
-    while (!player.Done(world)) {
-      player.ApplyDue(world, history);
-      world.Step();
-    }
+    player.PlayToEnd(world, history);
   } catch (const sandfall::io::Error&) {
   }
   return 0;

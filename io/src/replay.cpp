@@ -546,6 +546,14 @@ void ReplayPlayer::ApplyDue(World& world, History& history) {
     Apply(world, history, replay_.events[next_++]);
 }
 
+void ReplayPlayer::PlayToEnd(World& world, History& history) {
+  while (!Done(world)) {
+    ApplyDue(world, history);
+    world.Step();
+  }
+  ApplyDue(world, history);
+}
+
 uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
   const uint64_t cells = static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
   // The part of a box that lies in the world, in cells.

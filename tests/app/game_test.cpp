@@ -35,11 +35,7 @@ World ReplayedHeadless(const Game& g, const std::filesystem::path& file) {
   World headless = io::ReplayWorld(r, file, def);
   io::History history;
   io::ReplayPlayer player(r);
-  while (!player.Done(headless)) {
-    player.ApplyDue(headless, history);
-    headless.Step();
-  }
-  player.ApplyDue(headless, history);
+  player.PlayToEnd(headless, history);
   return headless;
 }
 

@@ -158,11 +158,7 @@ TEST(Replay, PlayingItGivesTheSameWorldAsDoingItByHand) {
   World played = io::ReplayWorld(r, "", def);
   io::History h;
   io::ReplayPlayer player(r);
-  while (!player.Done(played)) {
-    player.ApplyDue(played, h);
-    played.Step();
-  }
-  player.ApplyDue(played, h);
+  player.PlayToEnd(played, h);
 
   World by_hand = Empty(100, 80, 4);
   io::History h2;
@@ -479,7 +475,7 @@ TEST(Replay, TheBodyEventsOfOneStepPaintOneLoosePieceThatFalls) {
   EXPECT_GT(wood, 100);
   w.Step();
   ASSERT_EQ(w.Bodies().size(), 1u) << "both parts are one piece";
-  while (!player.Done(w)) player.ApplyDue(w, h), w.Step();
+  player.PlayToEnd(w, h);
   const std::vector<BodyInfo> bodies = w.Bodies();
   ASSERT_EQ(bodies.size(), 1u);
   int lowest = 0;
@@ -490,7 +486,7 @@ TEST(Replay, TheBodyEventsOfOneStepPaintOneLoosePieceThatFalls) {
   r.bodies = false;
   World still = io::ReplayWorld(r, "r.replay", def);
   io::ReplayPlayer again(r);
-  while (!again.Done(still)) again.ApplyDue(still, h), still.Step();
+  again.PlayToEnd(still, h);
   EXPECT_EQ(still.At(45, 20).material, Id("wood"));
   EXPECT_TRUE(still.Bodies().empty());
 }

@@ -95,6 +95,9 @@ class ReplayPlayer {
   /// Does every event due at the world's step count; call before each step, and once at the
   /// end.
   void ApplyDue(World& world, History& history);
+  /// Steps the world to the replay's end, doing each event at its step (and those due at the
+  /// end).
+  void PlayToEnd(World& world, History& history);
   /// Whether the world has reached the replay's end.
   bool Done(const World& world) const { return world.StepCount() >= replay_.end; }
   const Replay& replay() const { return replay_; }
