@@ -57,8 +57,7 @@ struct Physics::Impl {
   /// the whole contact list of one of the two bodies, at every pair its broad phase reports, so
   /// a chunk's chains on one body (whose list holds every contact of every body near any of
   /// them) cost the square of the bodies jostling in the chunk. (Small convex loops as solid
-  /// polygons, one proxy each, were tried: bodies resting against them jitter, and it costs
-  /// several times more.)
+  /// polygons, one proxy each, were tried: the soak with bodies took several times longer.)
   void Rebuild(int cx, int cy, std::vector<Chain> chains) {
     const size_t at = static_cast<size_t>(cy) * chunks_x + cx;
     std::vector<Chain>& old = chunk_chains[at];
