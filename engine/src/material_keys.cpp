@@ -344,6 +344,19 @@ const MaterialKey kKeys[] = {
      .doc_default = "\"\" (a body)",
      .doc_meaning = "a loose rigid piece of fewer than 4 cells becomes this, its powder, rather "
                     "than a body"},
+    {.name = "shatter_speed",
+     .type = KeyType::kNumber,
+     .number = &MaterialDef::shatter_speed,
+     .bounded = true,
+     .lo = 0,
+     .hi = 100,
+     .unit = " cells per step",
+     .doc_type = "0..100",
+     .doc_default = "0 (never)",
+     .doc_meaning = "a rigid body of it breaks when an impact changes the speed of one of its "
+                    "cells by more than this many cells per step in one step: into pieces along "
+                    "cracks from the point of impact, and its `crumbles_into` there. A fall from "
+                    "h rows lands at about sqrt(h / 2): 3 is a drop of 18 rows (docs/bodies.md)"},
     {.name = "ambient_rate",
      .type = KeyType::kNumber,
      .number = &MaterialDef::ambient_rate,

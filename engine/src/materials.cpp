@@ -256,6 +256,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (!m.crumbles_into.empty())
       p.crumbles_into = static_cast<uint8_t>(
           std::max(product(Where::kMaterial, i, "crumbles_into", m.crumbles_into), 0));
+    p.shatter_speed = p.rigid ? m.shatter_speed : 0.0f;
     p.ambient = m.ambient_rate;
     if (m.hot_at < kNoTemperature) {
       p.hot_at = m.hot_at + m.hot_latent;

@@ -75,6 +75,7 @@ struct Props {
   Chance decay_yield = kAlways;
   Chance burn_yield = kAlways;  // share of burnt-out particles left as burns_into
   float density = 0.0f;
+  float shatter_speed = 0.0f;  // cells/step of impact that breaks a body of it; 0 = never
   // Heat.
   bool holds = false;                                  // holds_temperature
   float ambient = 0.0f;                                // ambient_rate

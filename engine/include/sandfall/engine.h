@@ -153,9 +153,10 @@ struct MaterialDef {
   float hot_pressure = 0.0f;    ///< gas or fire: pressure given per step per 100 C above the air's
   float blast_pressure = 0.0f;  ///< explode: pressure each exploding particle gives its air
   // Rigid bodies (issue 17).
-  bool rigid = false;         ///< a static solid whose loose pieces fall as rigid bodies
-  bool anchored = false;      ///< holds up the rigid pieces it touches (a wall)
-  std::string crumbles_into;  ///< a rigid piece too small to be a body becomes this ("" = a body)
+  bool rigid = false;          ///< a static solid whose loose pieces fall as rigid bodies
+  bool anchored = false;       ///< holds up the rigid pieces it touches (a wall)
+  std::string crumbles_into;   ///< a rigid piece too small to be a body becomes this ("" = a body)
+  float shatter_speed = 0.0f;  ///< cells/step: a body of it breaks on a harder impact (0 = never)
   // Electricity (docs/electricity.md): a pulse beside a conductor passes into it.
   float conducts = 0.0f;      ///< 0..1: chance a pulse beside it passes into it (copper 1)
   float spark_heat = 0.0f;    ///< degrees C each pulse it carries adds to it
