@@ -294,6 +294,37 @@ void Bodies(const std::string& dir) {
   c.Save(dir + "/bodies.png");
 }
 
+// Brittle bodies (docs/bodies.md): blocks hanging from the ceiling by stalks of plant that a
+// flame burns through, so each drops onto the stone floor or a pedestal: glass from high shatters,
+// glass from a few rows lands whole, ice takes a higher drop than glass to break, and metal and
+// concrete never break.
+void Shatter(const std::string& dir) {
+  Canvas c(300, 140);
+  c.Box(3);
+  c.Rect(3, 130, 296, 136, "concrete");  // the floor: stone blocks
+  struct Hung {
+    int x, w, h;
+    const char* material;
+    int pedestal;  // the top row of a wall pedestal under it, 0 for none
+  };
+  const Hung hung[] = {
+      {8, 36, 4, "glass", 0},       {52, 16, 10, "glass", 28}, {76, 16, 10, "glass", 70},
+      {104, 24, 10, "ice", 0},      {138, 24, 10, "ice", 60},  {172, 36, 4, "glass", 100},
+      {216, 18, 10, "concrete", 0}, {244, 40, 4, "metal", 0},
+  };
+  for (const Hung& b : hung) {
+    // One cell of plant holds it to the ceiling, flames on both sides: pressed under the
+    // ceiling, they stay by the stalk until it has caught.
+    const int top = 4, mid = b.x + b.w / 2;
+    c.Rect(b.x, top, b.x + b.w - 1, top + b.h - 1, b.material);
+    c.Set(mid, 3, "plant");
+    c.Rect(mid - 3, 3, mid - 1, 3, "fire");
+    c.Rect(mid + 1, 3, mid + 3, 3, "fire");
+    if (b.pedestal > 0) c.Rect(b.x + 2, b.pedestal, b.x + b.w - 3, 129, "wall");
+  }
+  c.Save(dir + "/shatter.png");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -312,5 +343,6 @@ int main(int argc, char** argv) {
   Feel(dir);
   Electric(dir);
   Bodies(dir);
+  Shatter(dir);
   return 0;
 }
