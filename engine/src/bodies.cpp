@@ -17,6 +17,7 @@
 #include "bodies/pieces.h"
 #include "bodies/placement.h"
 #include "bodies/shapes.h"
+#include "bodies/shatter.h"
 #include "world_impl.h"
 
 namespace sandfall {
@@ -39,6 +40,8 @@ struct Body {
   std::vector<std::ptrdiff_t> at;  // each cell's grid index now
   std::vector<LiftedCell> lifted;  // during the fixed point: its cells, out of the grid
   bool damaged = false;            // lost a cell since the last fixed point
+  std::vector<int32_t> crack;      // if it broke at an impact: each cell's shard (shatter.h)
+  bodies::Impact impact;           // ... and the impact
   // Restored from a save or an undo step, and not moved since: its state as it was given, which
   // Box2D's units (metres, seconds) would not give back to the last bit.
   std::optional<BodyInfo> given;
@@ -132,8 +135,26 @@ Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
 }
 
 /// The 4-connected parts of a set of cells, each in row order, the parts in the order of their
-/// first cells.
-std::vector<std::vector<size_t>> Parts(std::span<const Point> cells) {
+/// first cells; with `label`s (one a cell), cells of two labels are never in one part.
+std::vector<std::vector<size_t>> Parts(std::span<const Point> cells,
+                                       std::span<const int32_t> label = {}) {
+  if (!label.empty()) {
+    std::vector<int32_t> labels(label.begin(), label.end());
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    std::vector<std::vector<size_t>> parts;
+    for (const int32_t l : labels) {
+      std::vector<Point> some;
+      std::vector<size_t> of;
+      for (size_t k = 0; k < cells.size(); ++k)
+        if (label[k] == l) some.push_back(cells[k]), of.push_back(k);
+      for (std::vector<size_t>& part : Parts(some)) {
+        for (size_t& k : part) k = of[k];
+        parts.push_back(std::move(part));
+      }
+    }
+    return parts;
+  }
   int x0 = cells[0].x, y0 = cells[0].y, x1 = x0, y1 = y0;
   for (const Point& q : cells)
     x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
@@ -231,22 +252,32 @@ void World::Impl::StepBodies() {
     if (!b.damaged) continue;
     std::vector<Point> local;
     std::vector<std::ptrdiff_t> at;
+    std::vector<int32_t> crack;  // a broken body comes apart along its cracks too
     for (size_t k = 0; k < b.at.size(); ++k)
-      if (owner(b.at[k]) == b.key) local.push_back(b.local[k]), at.push_back(b.at[k]);
+      if (owner(b.at[k]) == b.key) {
+        local.push_back(b.local[k]), at.push_back(b.at[k]);
+        if (!b.crack.empty()) crack.push_back(b.crack[k]);
+      }
     const bodies::BodyState st = bw.physics->State(b.physics);
     bw.physics->RemoveBody(b.physics);
     b.physics = -1;
     for (const std::ptrdiff_t i : at) owner(i) = 0;
     if (local.empty()) continue;
-    for (const std::vector<size_t>& part : Parts(local)) {
+    for (const std::vector<size_t>& part : Parts(local, crack)) {
       std::vector<Point> pl;
       std::vector<std::ptrdiff_t> pa;
       for (const size_t k : part) pl.push_back(local[k]), pa.push_back(at[k]);
       if (crumble(pa)) continue;
+      float sx = 0, sy = 0;  // a shard flies off from the impact
+      if (!crack.empty()) {
+        std::vector<Point> cells;
+        for (const std::ptrdiff_t i : pa) cells.push_back(CellOf(grid, i));
+        bodies::Spread(cells, b.impact, salt, sx, sy);
+      }
       made.push_back(MakeBody(bw, grid, props, std::move(pl), std::move(pa), st.pose,
                               [&](float px, float py, float& vx, float& vy, float& spin) {
-                                vx = st.vx - st.spin * (py - st.pose.y);
-                                vy = st.vy + st.spin * (px - st.pose.x);
+                                vx = st.vx - st.spin * (py - st.pose.y) + sx;
+                                vy = st.vy + st.spin * (px - st.pose.x) + sy;
                                 spin = st.spin;
                               }));
     }
@@ -398,6 +429,8 @@ void World::Impl::StepBodies() {
       }
   }
   bw.physics->UpdateStatic(bw.solid.View(), changed);
+  std::vector<bodies::BodyState> before;  // to see the impacts the step gave
+  for (const Body& b : bw.list) before.push_back(bw.physics->State(b.physics));
   bw.physics->Step();
 
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
@@ -470,6 +503,7 @@ void World::Impl::StepBodies() {
     b->given.reset();
     MarkOutside(bx0, by0, bx1, by1);
   }
+  for (size_t n = 0; n < bw.list.size(); ++n) Shatter(bw.list[n], before[n]);
 }
 
 void World::Impl::MakeBodyWorld() {
@@ -528,6 +562,52 @@ void World::Impl::Float(detail::Body& b) {
   bodies->physics->Float(b.physics, static_cast<float>(cells), static_cast<float>(density / cells),
                          static_cast<float>(sx / cells), static_cast<float>(sy / cells),
                          kLiquidDrag * share);
+}
+
+void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
+  // A hard impact breaks a brittle body (bodies/shatter.h): its cells near the point of impact
+  // turn into their powder now, and at the next step it is rebuilt as a damaged body is, each
+  // shard between the cracks a body of its own.
+  if (b.damaged || static_cast<int>(b.at.size()) < bodies::kMinShatterCells) return;
+  const bodies::BodyState after = bodies->physics->State(b.physics);
+  if (!after.awake) return;  // asleep: at rest, or put to rest by Box2D (which stops it)
+  const auto& props = tables().props;
+  float least = 0;  // the lowest shatter_speed of its cells
+  for (const std::ptrdiff_t i : b.at) {
+    const float s = props[grid.cells.origin[i].material].shatter_speed;
+    if (s > 0 && (least == 0 || s < least)) least = s;
+  }
+  if (least == 0) return;
+  std::vector<Point> cells;
+  for (const std::ptrdiff_t i : b.at) cells.push_back(CellOf(grid, i));
+  bodies::Impact impact = bodies::FindImpact(cells, before, after, bodies::PhysicsDef{}.gravity);
+  // A body struck by another while the ground holds it changes speed little: what it takes then
+  // is the other's push (a stone dropped on a pane lying on the floor).
+  if (const bodies::Physics::Struck s = bodies->physics->StruckBy(b.physics);
+      s.speed > impact.speed)
+    impact = bodies::StruckAt(cells, s.speed, s.x, s.y);
+  if (impact.speed <= least) return;
+  std::vector<uint8_t> flags(b.at.size(), 0);
+  for (size_t k = 0; k < b.at.size(); ++k) {
+    const Props& p = props[grid.cells.origin[b.at[k]].material];
+    if (p.shatter_speed <= 0 || p.shatter_speed >= impact.speed) continue;
+    flags[k] = bodies::kBreaks | (p.crumbles_into != 0 ? bodies::kPowders : 0);
+  }
+  const uint64_t seed = detail::Mix64(def.seed ^ detail::Mix64(step ^ (uint64_t{b.key} << 32)));
+  b.crack = bodies::Crack(cells, flags, impact, impact.speed / least, seed);
+  b.impact = impact;
+  b.damaged = true;
+  for (size_t k = 0; k < b.at.size(); ++k) {
+    if (b.crack[k] != bodies::kPowder) continue;
+    const std::ptrdiff_t i = b.at[k];
+    const Point p = cells[k];
+    bodies->owner[OwnerIndex(grid, i)] = 0;
+    grid.cells.origin[i] =
+        FreshOutside(p.x, p.y, props[grid.cells.origin[i].material].crumbles_into,
+                     seed ^ static_cast<uint64_t>(i));
+    DirtyAir(p.x, p.y, p.x, p.y);
+    MarkOutside(p.x, p.y, p.x, p.y);
+  }
 }
 
 std::vector<BodyInfo> World::Impl::BodyList() const {

@@ -16,6 +16,9 @@ namespace detail {
 struct BodyWorld;
 struct Body;
 }  // namespace detail
+namespace bodies {
+struct BodyState;
+}  // namespace bodies
 
 struct World::Impl {
   WorldDef def;
@@ -55,6 +58,8 @@ struct World::Impl {
   void TraceBodyWorld();
   /// Buoyancy and drag on a body from the liquid beside its cells, before Box2D's step.
   void Float(detail::Body& b);
+  /// Breaks a brittle body that the last Box2D step knocked harder than it takes.
+  void Shatter(detail::Body& b, const bodies::BodyState& before);
   /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid or
   /// anchored cell, the bodies look at what it held up.
   void NoteLost(int x, int y, uint8_t material) {

@@ -177,8 +177,10 @@ TEST(BodiesStep, NoCellIsLostOrDoubledOverTenThousandStepsOfTumblingBodies) {
     }
     w.Step();
     if (i % 50 != 0) continue;
+    // Glass that hits the bottom hard shatters, in part into broken glass, which counts with it.
     for (size_t k = 0; k < 4; ++k)
-      ASSERT_EQ(Count(w, kinds[k]), want[k]) << kinds[k] << " at " << i;
+      ASSERT_EQ(Count(w, kinds[k]) + (k == 2 ? Count(w, "broken_glass") : 0), want[k])
+          << kinds[k] << " at " << i;
     ASSERT_EQ(Count(w, "water"), water) << "at " << i;
     std::set<std::pair<int, int>> cells;
     for (const BodyInfo& b : w.Bodies())

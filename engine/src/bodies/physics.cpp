@@ -12,6 +12,29 @@ namespace sandfall::bodies {
 static_assert(kMaxPolygonVertices == b2_maxPolygonVertices,
               "the shapes module cuts polygons to Box2D's vertex limit");
 
+/// Sums the impulses that bodies' contacts with other bodies took in a step, per body (its id + 1
+/// is its user data): a brittle body struck hard by another breaks (bodies/shatter.h).
+struct StrikeListener : b2ContactListener {
+  struct Sum {
+    float impulse = 0, x = 0, y = 0;  // Box2D units; x, y weighted by impulse
+  };
+  std::vector<Sum>* sums = nullptr;
+  void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override {
+    b2Body* a = contact->GetFixtureA()->GetBody();
+    b2Body* b = contact->GetFixtureB()->GetBody();
+    if (a->GetType() != b2_dynamicBody || b->GetType() != b2_dynamicBody) return;
+    b2WorldManifold m;
+    contact->GetWorldManifold(&m);
+    for (int i = 0; i < impulse->count && i < contact->GetManifold()->pointCount; ++i) {
+      const float j = impulse->normalImpulses[i];
+      for (b2Body* body : {a, b}) {
+        Sum& s = (*sums)[static_cast<size_t>(body->GetUserData().pointer - 1)];
+        s.impulse += j, s.x += j * m.points[i].x, s.y += j * m.points[i].y;
+      }
+    }
+  }
+};
+
 struct Physics::Impl {
   explicit Impl(const PhysicsDef& d, int w, int h)
       : def(d),
@@ -20,6 +43,8 @@ struct Physics::Impl {
         meter(1.0f / d.cells_per_meter),
         world(b2Vec2(0.0f, d.gravity * d.steps_per_second * d.steps_per_second * meter)) {
     world.SetAllowSleeping(def.sleep);
+    strikes.sums = &struck;
+    world.SetContactListener(&strikes);
     chunks_x = (width + def.chunk_size - 1) / def.chunk_size;
     chunks_y = (height + def.chunk_size - 1) / def.chunk_size;
     chunk_bodies.assign(static_cast<size_t>(chunks_x) * chunks_y, nullptr);
@@ -120,6 +145,9 @@ struct Physics::Impl {
   int chunks_x = 0, chunks_y = 0;
   b2World world;
   std::vector<b2Body*> bodies;
+  StrikeListener strikes;
+  std::vector<StrikeListener::Sum> struck;  // by body id, over the last step
+  std::vector<float> struck_before;         // ... and the impulse of the step before
   std::vector<b2Body*> chunk_bodies;
   std::vector<std::vector<Chain>> chunk_chains;
   std::vector<std::vector<b2Fixture*>> chunk_fixtures;  // one per chain (null: too short)
@@ -140,6 +168,7 @@ int Physics::AddBody(std::span<const ConvexPolygon> polygons, float density, con
   def.angle = pose.angle;
   def.linearVelocity = m.Meters(vx * sps, vy * sps);
   def.angularVelocity = spin * sps;
+  def.userData.pointer = m.bodies.size() + 1;
   b2Body* body = m.world.CreateBody(&def);
   for (const ConvexPolygon& p : polygons) {
     if (!IsValidPolygon(p)) continue;
@@ -157,6 +186,8 @@ int Physics::AddBody(std::span<const ConvexPolygon> polygons, float density, con
     body->CreateFixture(&fixture);
   }
   m.bodies.push_back(body);
+  m.struck.emplace_back();
+  m.struck_before.push_back(0.0f);
   return static_cast<int>(m.bodies.size()) - 1;
 }
 
@@ -199,6 +230,21 @@ void Physics::Float(int id, float cells, float density, float x, float y, float 
   // Box2D's damping is per second: a share `drag` of the speed per step is about drag * 60 / s.
   body->SetLinearDamping(drag * m.def.steps_per_second);
   body->SetAngularDamping(drag * m.def.steps_per_second);
+}
+
+Physics::Struck Physics::StruckBy(int id) const {
+  const Impl& m = *impl_;
+  Struck out;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return out;
+  const StrikeListener::Sum& s = m.struck[static_cast<size_t>(id)];
+  // A load resting on the body pushes as hard every step: only what is new is a blow.
+  const float blow = s.impulse - m.struck_before[static_cast<size_t>(id)];
+  const float mass = m.bodies[static_cast<size_t>(id)]->GetMass();
+  if (blow <= 0 || mass <= 0) return out;
+  const float cells = m.def.cells_per_meter;
+  out.speed = blow / mass * cells / m.def.steps_per_second;
+  out.x = s.x / s.impulse * cells, out.y = s.y / s.impulse * cells;
+  return out;
 }
 
 int Physics::Bodies() const {
@@ -265,6 +311,8 @@ void Physics::Step() {
     }
   }
   m.world.SetContinuousPhysics(fast);
+  for (size_t i = 0; i < m.struck.size(); ++i) m.struck_before[i] = m.struck[i].impulse;
+  std::fill(m.struck.begin(), m.struck.end(), StrikeListener::Sum{});
   m.world.Step(1.0f / m.def.steps_per_second, m.def.velocity_iterations, m.def.position_iterations);
 }
 

@@ -62,6 +62,14 @@ class Physics {
   /// density `density` (kg/m^3), pushes it up with that liquid's weight at (x, y) (cells, the
   /// centroid of the displaced cells); `drag` (0..1 per step) slows it while it is in the liquid.
   void Float(int id, float cells, float density, float x, float y, float drag);
+  /// The blow other bodies gave a body in the last step: the normal impulses of its contacts
+  /// with them, less those of the step before (a load at rest is no blow), over its mass, a
+  /// change of speed in cells/step (0 for none), and where, in grid cells (the contact points,
+  /// weighted by their impulses).
+  struct Struck {
+    float speed = 0.0f, x = 0.0f, y = 0.0f;
+  };
+  Struck StruckBy(int id) const;
   int Bodies() const;        ///< ids handed out so far
   float Mass(int id) const;  ///< Box2D's mass: density / 1000 x area in m^2
 
