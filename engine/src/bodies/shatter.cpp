@@ -158,8 +158,8 @@ std::vector<int32_t> Crack(std::span<const Point> cells, std::span<const uint8_t
   }
   far = std::sqrt(far);
   const float ring = r * r >= 2.0f ? far * (0.3f + 0.3f * rng.Unit()) : 0.0f;
-  // Powder within about `dust` of the point, its rim ragged; past kMostDust the impact's energy
-  // goes into more cracks instead.
+  // Powder within about `dust` of the point, its rim ragged; kMostDust keeps the hardest falls
+  // from grinding a thin pane wholly to powder.
   const float dust = std::min(1.0f + 2.0f * (r - 1.0f), kMostDust);
   const uint64_t block_seed = rng.Next(), cell_seed = rng.Next();
 
