@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "air.h"
+#include "mix.h"
 #include "planes.h"
 #include "sandfall/engine.h"
 #include "tables.h"
@@ -115,12 +116,6 @@ struct Grid {
     return chunks[static_cast<size_t>(cy * cw + cx)];
   }
 };
-
-inline uint64_t Mix64(uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 /// Random bits for one cell's update, keyed by (seed, step, cell): the same wherever and
 /// whenever the cell is updated, so neither threads nor sleeping change a result.

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mix.h"
+
 namespace sandfall::bodies {
 namespace {
 
@@ -22,15 +24,10 @@ constexpr float kMostDust = 4.0f;
 /// How far the cracks wander from straight lines out of the point of impact, cells.
 constexpr float kWander = 0.8f;
 
-/// A SplitMix64 stream (Steele, Lea and Flood 2014): the cracks' random numbers from one seed.
+/// A SplitMix64 stream: the cracks' random numbers from one seed.
 struct Stream {
   uint64_t s;
-  uint64_t Next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
+  uint64_t Next() { return detail::Mix64(s += 0x9e3779b97f4a7c15ULL); }
   float Unit() { return static_cast<float>(Next() >> 40) * (1.0f / 16777216.0f); }  // [0, 1)
   size_t Below(size_t n) { return static_cast<size_t>(Next() % n); }
 };
@@ -48,16 +45,22 @@ float Cy(Point p) {
   return static_cast<float>(p.y) + 0.5f;
 }
 
+/// The middle of a body's cells, grid cells (`cells` not empty).
+void Middle(std::span<const Point> cells, float& x, float& y) {
+  double sx = 0, sy = 0;
+  for (const Point& c : cells) sx += Cx(c), sy += Cy(c);
+  x = static_cast<float>(sx / static_cast<double>(cells.size()));
+  y = static_cast<float>(sy / static_cast<double>(cells.size()));
+}
+
 }  // namespace
 
 Impact FindImpact(std::span<const Point> cells, const BodyState& before, const BodyState& after,
                   float gravity) {
   Impact out;
   if (cells.empty()) return out;
-  double sx = 0, sy = 0;
-  for (const Point& c : cells) sx += Cx(c), sy += Cy(c);
-  const float mx = static_cast<float>(sx / static_cast<double>(cells.size()));
-  const float my = static_cast<float>(sy / static_cast<double>(cells.size()));
+  float mx, my;
+  Middle(cells, mx, my);
   out.x = mx, out.y = my;
   // What the contacts did to the body this step: its change of velocity (of its centre of mass,
   // about where its cells' middle is) and of spin, without the step's own gravity.
@@ -103,10 +106,9 @@ Impact FindImpact(std::span<const Point> cells, const BodyState& before, const B
 Impact StruckAt(std::span<const Point> cells, float speed, float x, float y) {
   Impact out{speed, x, y, 0.0f, 0.0f};
   if (cells.empty()) return out;
-  double sx = 0, sy = 0;
-  for (const Point& c : cells) sx += Cx(c), sy += Cy(c);
-  const float dx = static_cast<float>(sx / static_cast<double>(cells.size())) - x;
-  const float dy = static_cast<float>(sy / static_cast<double>(cells.size())) - y;
+  float mx, my;
+  Middle(cells, mx, my);
+  const float dx = mx - x, dy = my - y;
   const float len = std::sqrt(dx * dx + dy * dy);
   if (len > 1e-3f) out.nx = dx / len, out.ny = dy / len;
   return out;
@@ -190,10 +192,9 @@ void Spread(std::span<const Point> cells, const Impact& impact, uint64_t seed, f
             float& vy) {
   vx = vy = 0;
   if (cells.empty()) return;
-  double sx = 0, sy = 0;
-  for (const Point& c : cells) sx += Cx(c), sy += Cy(c);
-  const float dx = static_cast<float>(sx / static_cast<double>(cells.size())) - impact.x;
-  const float dy = static_cast<float>(sy / static_cast<double>(cells.size())) - impact.y;
+  float mx, my;
+  Middle(cells, mx, my);
+  const float dx = mx - impact.x, dy = my - impact.y;
   const float len = std::sqrt(dx * dx + dy * dy);
   const uint32_t x = static_cast<uint32_t>(cells[0].x), y = static_cast<uint32_t>(cells[0].y);
   const float out = kSpread * impact.speed * (0.5f + Hashed(seed, x, y, 3));
