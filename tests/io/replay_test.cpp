@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <span>
+#include <string>
+#include <utility>
 
 #include "grid.h"
 #include "sandfall/io.h"
@@ -199,6 +202,16 @@ std::string ParseError(const std::string& text) {
   return "";
 }
 
+/// Each replay body (after its header line, before `end`) fails to parse with an error that
+/// holds its message.
+void ExpectErrors(std::span<const std::pair<const char*, const char*>> cases,
+                  const char* end = "end 1\n") {
+  for (const auto& [body, message] : cases) {
+    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body + end);
+    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
+  }
+}
+
 }  // namespace
 
 TEST(History, TheBoundCountsTheMemorySnapshotsHold) {
@@ -253,10 +266,7 @@ TEST(Replay, StepCountsAndSeedsAreDecimalAndWithinTheirLimits) {
       {"0 line sand 1 1 2 2 3 round -0 any\nend 0\n", "r.replay:2: density \"-0\""},
       {"0 line sand 1 1 2 2 0x3 round 1 any\nend 0\n", "r.replay:2: radius \"0x3\" is not"},
   };
-  for (const auto& [body, message] : cases) {
-    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body);
-    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
-  }
+  ExpectErrors(cases, "");
 }
 
 TEST(Replay, EventsKnowTheirLines) {
@@ -354,10 +364,7 @@ TEST(Replay, BadBlowAndSparkFieldsNameTheLineAndTheField) {
       {"0 spark 1 1 2 2 -3 round\n", "r.replay:2: radius -3 is out of range"},
       {"0 spark sand 1 1 2 2 3 round\n", "r.replay:2: x \"sand\" is not a whole number"},
   };
-  for (const auto& [body, message] : cases) {
-    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body + "end 1\n");
-    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
-  }
+  ExpectErrors(cases);
   EXPECT_EQ(ParseError("sandfall-replay 1\n0 blow 1 1 2 2 -16 16 0\n0 spark 1 1 1 1 0 round\n"
                        "end 1\n"),
             "")
@@ -447,10 +454,7 @@ TEST(Replay, BadBodyFieldsNameTheLineAndTheField) {
       {"0 body wood 1 1 2 2 3 round -1 any\n", "r.replay:2: density \"-1\" must be a number"},
       {"0 body wood 1 -200000 2 2 3 round 1 any\n", "r.replay:2: y -200000 is out of range"},
   };
-  for (const auto& [body, message] : cases) {
-    const std::string e = ParseError(std::string("sandfall-replay 1\n") + body + "end 1\n");
-    EXPECT_NE(e.find(message), std::string::npos) << "got: " << e << "\nwanted: " << message;
-  }
+  ExpectErrors(cases);
 }
 
 TEST(Replay, TheBodyEventsOfOneStepPaintOneLoosePieceThatFalls) {
