@@ -157,6 +157,32 @@ void BodiesFrozen(World& w) {
   w.RestoreBodies(list);
 }
 
+/// The busy scene after its 600 steps of warm-up, its sources still pouring sand, water and oil
+/// onto the slopes, with fifty 10x10 blocks of wood, concrete and glass painted with the body
+/// brush in two rows across the top, under the streams: bodies tumbling in a world that is
+/// doing something, against `bodies_busy_frozen`, the same with the blocks asleep.
+void BodiesBusy(World& w) {
+  Busy(w);
+  w.Step(600);
+  const int kinds[] = {Need(w, "wood"), Need(w, "concrete"), Need(w, "glass")};
+  Brush body;
+  body.body = true, body.square = true, body.radius = 0;
+  const int W = w.Width();
+  for (int n = 0; n < 50; ++n) {
+    const int r = n / 25, k = n % 25;
+    const int x = W / 50 + k * W / 25 + r * 10, y = 8 + r * 14;
+    w.PaintRect(x, y, x + 9, y + 9, kinds[n % 3], body);
+  }
+}
+
+void BodiesBusyFrozen(World& w) {
+  BodiesBusy(w);
+  w.Step();
+  std::vector<BodyInfo> list = w.Bodies();
+  for (BodyInfo& b : list) b.vx = b.vy = b.spin = 0.0f, b.awake = false;
+  w.RestoreBodies(list);
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& StandardScenes() {
@@ -168,6 +194,8 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"bodies", 600, 600, 1, "fifty blocks fall as rigid bodies and tumble down slopes"},
       {"blast", 600, 600, 0, "six charges go off in the closed rooms of a building with glass"},
       {"bodies_frozen", 600, 600, 0, "the same fifty blocks as bodies, asleep in the air"},
+      {"bodies_busy", 600, 600, 1, "fifty blocks fall as bodies into the busy scene's streams"},
+      {"bodies_busy_frozen", 600, 600, 0, "the busy scene with the same fifty bodies asleep"},
   };
   return scenes;
 }
@@ -197,6 +225,10 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
     Blast(w);
   else if (name == "bodies_frozen")
     BodiesFrozen(w);
+  else if (name == "bodies_busy")
+    BodiesBusy(w);
+  else if (name == "bodies_busy_frozen")
+    BodiesBusyFrozen(w);
   else
     throw std::invalid_argument("unknown scene " + name);
   return w;

@@ -733,8 +733,25 @@ std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int c
   std::vector<uint8_t> passed(static_cast<size_t>(row) * (y1 - y0 + 1), 0);
   auto mark = [&](Edge e) { passed[static_cast<size_t>(e.y - y0) * row + (e.x - x0)] |= 1 << e.d; };
   auto no_visit = [](Edge) {};
+  // The chunk's cells and a ring round them, filled or not, read once: an edge starts at a
+  // corner only where the four cells round it differ, and most corners of a chunk lie in open
+  // air or inside solid ground, so the scan below skips them on four bytes.
+  const int fw = x1 - x0 + 2, fh = y1 - y0 + 2;  // cells x0-1 .. x1, y0-1 .. y1
+  std::vector<uint8_t> filled(static_cast<size_t>(fw) * fh, 0);
+  for (int y = std::max(y0 - 1, 0); y <= std::min(y1, mask.height - 1); ++y) {
+    uint8_t* to = &filled[static_cast<size_t>(y - y0 + 1) * fw];
+    const uint8_t* from = mask.flags + static_cast<ptrdiff_t>(y) * mask.stride;
+    for (int x = std::max(x0 - 1, 0); x <= std::min(x1, mask.width - 1); ++x)
+      to[x - x0 + 1] = (from[x] & bits) != 0 ? 1 : 0;
+  }
   for (int y = y0; y <= y1; ++y) {
+    const uint8_t* above = &filled[static_cast<size_t>(y - y0) * fw];  // cells of row y - 1
+    const uint8_t* below = above + fw;                                 // ... of row y
     for (int x = x0; x <= x1; ++x) {
+      // Cells x - 1 and x of the two rows: the corner (x, y) is where they meet.
+      const int i = x - x0;
+      const int around = above[i] + above[i + 1] + below[i] + below[i + 1];
+      if (around == 0 || around == 4) continue;
       for (int d = 0; d < 4; ++d) {
         const Edge e{x, y, d};
         if ((passed[static_cast<size_t>(y - y0) * row + (x - x0)] >> d) & 1) continue;
