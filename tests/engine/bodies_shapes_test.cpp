@@ -458,5 +458,36 @@ TEST(BodiesShapes, EveryOutlineEdgeBelongsToExactlyOneChunksChains) {
   EXPECT_EQ(total, Perimeter(rigid));
 }
 
+TEST(BodiesShapes, ChunksOfEverySizeRunEveryEdgeOfNoiseOnceWhateverElseTheCellsHold) {
+  // Noise from sparse to nearly full, other flags set at random beside the solid one, and chunks
+  // narrower and wider than 64 cells and not dividing the mask: the chains still run each edge
+  // of the solid cells' outline once, none missed where a chunk's corners are skipped.
+  std::mt19937 random(5);
+  for (const int size : {5, 8, 63, 64, 65, 70}) {
+    for (const int percent : {10, 50, 90}) {
+      Mask m(151, 97);
+      for (auto& f : m.flags) {
+        f = static_cast<uint8_t>(static_cast<int>(random() % 100) < percent ? kSolid : 0);
+        if (random() % 3 == 0) f |= kRigid | kAnchor;
+      }
+      int64_t total = 0;
+      for (int cy = 0; cy * size < m.height; ++cy) {
+        for (int cx = 0; cx * size < m.width; ++cx) {
+          for (const Chain& c : ChunkChains(m.View(), kSolid, cx, cy, size, 0.0f)) {
+            const size_t n = c.points.size();
+            for (size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i) {
+              const Point a = c.points[i], b = c.points[(i + 1) % n];
+              total += std::abs(b.x - a.x) + std::abs(b.y - a.y);
+            }
+          }
+        }
+      }
+      Mask solid = m;
+      for (auto& f : solid.flags) f = (f & kSolid) ? kRigid : 0;
+      EXPECT_EQ(total, Perimeter(solid)) << "chunks of " << size << ", " << percent << " % full";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sandfall::bodies

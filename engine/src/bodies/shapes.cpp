@@ -9,7 +9,9 @@
 #include "bodies/shapes.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 #include <unordered_map>
 
@@ -733,52 +735,76 @@ std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int c
   std::vector<uint8_t> passed(static_cast<size_t>(row) * (y1 - y0 + 1), 0);
   auto mark = [&](Edge e) { passed[static_cast<size_t>(e.y - y0) * row + (e.x - x0)] |= 1 << e.d; };
   auto no_visit = [](Edge) {};
-  // The chunk's cells and a ring round them, filled or not, read once: an edge starts at a
-  // corner only where the four cells round it differ, and most corners of a chunk lie in open
-  // air or inside solid ground, so the scan below skips them on four bytes.
-  const int fw = x1 - x0 + 2, fh = y1 - y0 + 2;  // cells x0-1 .. x1, y0-1 .. y1
-  std::vector<uint8_t> filled(static_cast<size_t>(fw) * fh, 0);
+  // The chunk's cells and a ring round them, a bit each (filled or not), read once: an edge
+  // starts at a corner only where the four cells round it differ, and most corners of a chunk
+  // lie in open air or inside solid ground, so the scan below finds the others a word at a time.
+  const int fw = x1 - x0 + 2, fh = y1 - y0 + 2;  // cells x0-1 .. x1 (bit j: x0-1+j), y0-1 .. y1
+  const int nw = (fw + 63) / 64;
+  std::vector<uint64_t> filled(static_cast<size_t>(nw) * fh, 0);
   for (int y = std::max(y0 - 1, 0); y <= std::min(y1, mask.height - 1); ++y) {
-    uint8_t* to = &filled[static_cast<size_t>(y - y0 + 1) * fw];
+    uint64_t* to = &filled[static_cast<size_t>(y - y0 + 1) * nw];
     const uint8_t* from = mask.flags + static_cast<ptrdiff_t>(y) * mask.stride;
-    for (int x = std::max(x0 - 1, 0); x <= std::min(x1, mask.width - 1); ++x)
-      to[x - x0 + 1] = (from[x] & bits) != 0 ? 1 : 0;
+    auto set = [&](int j, uint64_t b) {  // bits j, j+1, ... from b's bits 0, 1, ...
+      to[j >> 6] |= b << (j & 63);
+      if ((j & 63) != 0 && (j >> 6) + 1 < nw) to[(j >> 6) + 1] |= b >> (64 - (j & 63));
+    };
+    int x = std::max(x0 - 1, 0);
+    const int last = std::min(x1, mask.width - 1);
+    for (; x + 7 <= last; x += 8) {
+      uint64_t v = 0;
+      std::memcpy(&v, from + x, sizeof v);
+      v &= uint64_t{bits} * 0x0101010101010101ULL;
+      // Each byte's bits or'ed into its lowest, then the eight lowest gathered into one byte:
+      // no carry reaches the top byte, where the product holds byte k's bit at bit 56 + k.
+      v |= v >> 4, v |= v >> 2, v |= v >> 1;
+      set(x - x0 + 1, ((v & 0x0101010101010101ULL) * 0x0102040810204080ULL) >> 56);
+    }
+    for (; x <= last; ++x)
+      if ((from[x] & bits) != 0) set(x - x0 + 1, 1);
   }
+  // Corner i (x = x0 + i) lies between bits i and i + 1 of the rows above and below it.
+  const uint64_t last_bits =
+      (fw - 1) % 64 == 0 ? ~uint64_t{0} : (uint64_t{1} << ((fw - 1) % 64)) - 1;
+  const int corner_words = (fw - 1 + 63) / 64;
   for (int y = y0; y <= y1; ++y) {
-    const uint8_t* above = &filled[static_cast<size_t>(y - y0) * fw];  // cells of row y - 1
-    const uint8_t* below = above + fw;                                 // ... of row y
-    for (int x = x0; x <= x1; ++x) {
-      // Cells x - 1 and x of the two rows: the corner (x, y) is where they meet.
-      const int i = x - x0;
-      const int around = above[i] + above[i + 1] + below[i] + below[i + 1];
-      if (around == 0 || around == 4) continue;
-      for (int d = 0; d < 4; ++d) {
-        const Edge e{x, y, d};
-        if ((passed[static_cast<size_t>(y - y0) * row + (x - x0)] >> d) & 1) continue;
-        if (!outline.Exists(e)) continue;
-        const Point owner = outline.Owner(e);
-        if (owner.x < x0 || owner.x >= x1 || owner.y < y0 || owner.y >= y1) continue;
-        const Run run = TraceRun(outline, chunks, e, mark);
-        Chain chain;
-        chain.closed = run.closed;
-        if (run.closed) {
-          chain.points = SimplifyChecked(run.points, tolerance, {});
-        } else {
-          // The neighbours' runs, simplified as their own chunks simplify them, give the ghost
-          // vertices: the same points their chains have next to this chain's ends.
-          chain.points = SimplifyOpen(run.points, tolerance);
-          chain.prev = chain.points.front();
-          chain.next = chain.points.back();
-          if (const Edge p = outline.Prev(run.first); p.d >= 0) {
-            const auto b = SimplifyOpen(TraceRun(outline, chunks, p, no_visit).points, tolerance);
-            if (b.size() >= 2) chain.prev = Toward(chain.points.front(), b[b.size() - 2]);
+    const uint64_t* above = &filled[static_cast<size_t>(y - y0) * nw];  // cells of row y - 1
+    const uint64_t* below = above + nw;                                 // ... of row y
+    for (int k = 0; k < corner_words; ++k) {
+      auto next = [&](const uint64_t* r) { return k + 1 < nw ? r[k + 1] << 63 : uint64_t{0}; };
+      const uint64_t a = above[k], a1 = (a >> 1) | next(above);
+      const uint64_t b = below[k], b1 = (b >> 1) | next(below);
+      uint64_t differ = (a ^ b) | (a1 ^ b1) | (a ^ a1);
+      if (k == corner_words - 1) differ &= last_bits;
+      for (; differ != 0; differ &= differ - 1) {
+        const int x = x0 + k * 64 + std::countr_zero(differ);
+        for (int d = 0; d < 4; ++d) {
+          const Edge e{x, y, d};
+          if ((passed[static_cast<size_t>(y - y0) * row + (x - x0)] >> d) & 1) continue;
+          if (!outline.Exists(e)) continue;
+          const Point owner = outline.Owner(e);
+          if (owner.x < x0 || owner.x >= x1 || owner.y < y0 || owner.y >= y1) continue;
+          const Run run = TraceRun(outline, chunks, e, mark);
+          Chain chain;
+          chain.closed = run.closed;
+          if (run.closed) {
+            chain.points = SimplifyChecked(run.points, tolerance, {});
+          } else {
+            // The neighbours' runs, simplified as their own chunks simplify them, give the ghost
+            // vertices: the same points their chains have next to this chain's ends.
+            chain.points = SimplifyOpen(run.points, tolerance);
+            chain.prev = chain.points.front();
+            chain.next = chain.points.back();
+            if (const Edge p = outline.Prev(run.first); p.d >= 0) {
+              const auto b = SimplifyOpen(TraceRun(outline, chunks, p, no_visit).points, tolerance);
+              if (b.size() >= 2) chain.prev = Toward(chain.points.front(), b[b.size() - 2]);
+            }
+            if (const Edge n = outline.Next(run.last); n.d >= 0) {
+              const auto a = SimplifyOpen(TraceRun(outline, chunks, n, no_visit).points, tolerance);
+              if (a.size() >= 2) chain.next = Toward(chain.points.back(), a[1]);
+            }
           }
-          if (const Edge n = outline.Next(run.last); n.d >= 0) {
-            const auto a = SimplifyOpen(TraceRun(outline, chunks, n, no_visit).points, tolerance);
-            if (a.size() >= 2) chain.next = Toward(chain.points.back(), a[1]);
-          }
+          out.push_back(std::move(chain));
         }
-        out.push_back(std::move(chain));
       }
     }
   }
