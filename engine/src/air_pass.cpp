@@ -98,21 +98,34 @@ void World::Impl::AirPass() {
       const int ay1 = std::min(air.Height(), (cy + 1) * detail::kAirChunkSize);
       for (int ay = cy * detail::kAirChunkSize; ay < ay1; ++ay) {
         for (int ax = cx * detail::kAirChunkSize; ax < ax1; ++ax) {
-          bool blocks = false;
-          float fx = 0.0f, fy = 0.0f;
-          int fans = 0, cells = 0, liquid = 0;
-          for (int y = ay * kAirCell; y < std::min(grid.h, (ay + 1) * kAirCell); ++y) {
-            for (int x = ax * kAirCell; x < std::min(grid.w, (ax + 1) * kAirCell); ++x) {
-              const Cell& cell = grid.At(x, y);
-              const Props& p = t.props[cell.material];
-              ++cells;
-              liquid += p.kind == Kind::kLiquid ? 1 : 0;
-              if (p.air == AirRole::kBlocks) blocks = true;
-              if (p.air != AirRole::kFan) continue;
-              const auto& d = kFanDirections[cell.timer & 7];
-              fx += d[0] * p.fan_speed, fy += d[1] * p.fan_speed, ++fans;
+          // One look-up a cell for what the air reads of it; the fans, rare, in a second pass.
+          const int x0 = ax * kAirCell, x1 = std::min(grid.w, (ax + 1) * kAirCell);
+          const int y0 = ay * kAirCell, y1 = std::min(grid.h, (ay + 1) * kAirCell);
+          uint8_t read = 0;
+          int liquid = 0;
+          for (int y = y0; y < y1; ++y) {
+            const Cell* row = &grid.At(0, y);
+            for (int x = x0; x < x1; ++x) {
+              const uint8_t r = t.air_read[row[x].material];
+              read |= r;
+              liquid += r & detail::Tables::kAirLiquid;
             }
           }
+          const int cells = (x1 - x0) * (y1 - y0);
+          float fx = 0.0f, fy = 0.0f;
+          int fans = 0;
+          if (read & detail::Tables::kAirFan) {
+            for (int y = y0; y < y1; ++y) {
+              for (int x = x0; x < x1; ++x) {
+                const Cell& cell = grid.At(x, y);
+                const Props& p = t.props[cell.material];
+                if (p.air != AirRole::kFan) continue;
+                const auto& d = kFanDirections[cell.timer & 7];
+                fx += d[0] * p.fan_speed, fy += d[1] * p.fan_speed, ++fans;
+              }
+            }
+          }
+          const bool blocks = (read & detail::Tables::kAirBlocks) != 0;
           const bool blocked = (blocks && fans == 0) || liquid == cells;
           if (blocked != air.Blocked(ax, ay)) air.SetBlocked(ax, ay, blocked);
           const float n = static_cast<float>(std::max(fans, 1));

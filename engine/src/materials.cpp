@@ -428,6 +428,13 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
   for (int i = 0; i < 256; ++i)
     t.stops_spread[static_cast<size_t>(i)] =
         i != 0 && t.props[static_cast<size_t>(i)].kind != Kind::kGas;
+  for (size_t i = 0; i < 256; ++i) {
+    const Props& p = t.props[i];
+    t.air_read[i] =
+        static_cast<uint8_t>((p.kind == Kind::kLiquid ? detail::Tables::kAirLiquid : 0) |
+                             (p.air == detail::AirRole::kBlocks ? detail::Tables::kAirBlocks : 0) |
+                             (p.air == detail::AirRole::kFan ? detail::Tables::kAirFan : 0));
+  }
   t.mover.fill(Kind::kEmpty);
   for (int i = 1; i < n; ++i) {
     const Props& p = t.props[static_cast<size_t>(i)];

@@ -144,6 +144,9 @@ struct Tables {
   std::array<Kind, 256> mover{};
   // By id: 1 for what a liquid spreading sideways stops at (anything but empty and gases).
   std::array<uint8_t, 256> stops_spread{};
+  // By id, what the air reads of a cell (air_pass.cpp): kAirLiquid | kAirBlocks | kAirFan.
+  std::array<uint8_t, 256> air_read{};
+  static constexpr uint8_t kAirLiquid = 1, kAirBlocks = 2, kAirFan = 4;
   float least_break = kNoPressure;  // the lowest breaks_above of any material
   int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
   /// Whether a cell of material `m` at `celsius` has nothing to do about its temperature
