@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <set>
 
 namespace sandfall::bodies {
@@ -125,6 +126,98 @@ TEST(BodiesPlacement, AnIrregularBodyTurningKeepsItsCellCount) {
     ASSERT_EQ(Distinct(placed), cells.size()) << i;
     EXPECT_LE(Holes(placed), 4) << i;  // its own slot, four cells long
   }
+}
+
+TEST(BodiesPlacement, ABodyMovedWithoutTurningKeepsItsShape) {
+  std::vector<Point> cells = Rectangle(9, 4);
+  cells.push_back({4, 4});  // a knob below, so that the shape is not symmetric
+  // Fractions of a cell from nearly none to nearly one, past the middle where each cell is as
+  // near to two grid cells.
+  for (const float f : {0.0f, 0.2f, 0.45f, 0.55f, 0.8f, 0.99f}) {
+    for (const float g : {0.0f, 0.3f, 0.6f, 0.95f}) {
+      SCOPED_TRACE(testing::Message() << f << ", " << g);
+      const Pose pose{40.0f + f, 25.0f + g, 0.0f};
+      const auto placed = PlaceCells(cells, pose);
+      ASSERT_EQ(placed.size(), cells.size());
+      const Point shift{placed[0].x - cells[0].x, placed[0].y - cells[0].y};
+      EXPECT_LE(std::abs(static_cast<float>(shift.x) - pose.x), 1.0f);
+      EXPECT_LE(std::abs(static_cast<float>(shift.y) - pose.y), 1.0f);
+      for (size_t k = 0; k < cells.size(); ++k) {
+        EXPECT_EQ(placed[k], (Point{cells[k].x + shift.x, cells[k].y + shift.y})) << k;
+      }
+    }
+  }
+}
+
+/// Random shapes of up to 16x16 cells: full rectangles, lines, scattered cells, an L, a ring.
+std::vector<Point> RandomShape(std::mt19937& rng) {
+  std::uniform_int_distribution<int> side(1, 16), kind(0, 4);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const int w = side(rng), h = kind(rng) == 1 ? 1 : side(rng), k = kind(rng);
+  std::vector<Point> cells;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      bool keep = true;
+      if (k == 2) keep = unit(rng) < 0.7f;
+      if (k == 3) keep = x < w / 3 + 1 || y >= h - h / 3 - 1;
+      if (k == 4) keep = x == 0 || y == 0 || x == w - 1 || y == h - 1;
+      if (keep) cells.push_back({x, y});
+    }
+  }
+  if (cells.empty()) cells.push_back({0, 0});
+  return cells;
+}
+
+/// Random poses, with many of those where cells tie: whole and half cells, right angles.
+Pose RandomPose(std::mt19937& rng) {
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::uniform_int_distribution<int> kind(0, 6), quarter(-8, 8);
+  Pose pose{5.0f + 200.0f * unit(rng), 5.0f + 200.0f * unit(rng), 20.0f * (unit(rng) - 0.5f)};
+  switch (kind(rng)) {
+    case 0:
+      pose.x = std::floor(pose.x), pose.y = std::floor(pose.y);
+      break;
+    case 1:
+      pose.x = std::floor(pose.x) + 0.5f, pose.angle = 0.0f;
+      break;
+    case 2:
+      pose.angle = static_cast<float>(quarter(rng)) * std::numbers::pi_v<float> / 4;
+      break;
+    case 3:
+      pose.angle = 0.0f;
+      break;
+    case 4:
+      pose.angle = 0.01f * (unit(rng) - 0.5f);
+      break;
+    case 5:
+      pose.x -= 5.0f, pose.y -= 5.0f;
+      break;  // about the grid's corner, either side
+    default:
+      break;
+  }
+  return pose;
+}
+
+TEST(BodiesPlacement, TheShortcutsGiveTheSameCellsAsTheFullMatching) {
+  std::mt19937 rng(17);
+  for (int i = 0; i < 3000; ++i) {
+    const auto cells = RandomShape(rng);
+    const Pose pose = RandomPose(rng);
+    SCOPED_TRACE(testing::Message() << "case " << i << ": " << cells.size() << " cells at ("
+                                    << pose.x << ", " << pose.y << "), angle " << pose.angle);
+    const auto placed = PlaceCells(cells, pose);
+    ASSERT_EQ(placed, PlaceCellsInFull(cells, pose));
+    ASSERT_EQ(Distinct(placed), cells.size());
+  }
+}
+
+TEST(BodiesPlacement, APlacementDoesNotDependOnTheBodiesPlacedBeforeIt) {
+  const auto beam = Rectangle(20, 7), speck = Rectangle(2, 1);
+  const Pose pose{17.25f, 9.5f, 0.7f};
+  const auto first = PlaceCells(beam, pose);
+  PlaceCells(speck, {3.9f, 80.2f, -2.0f});
+  PlaceCells(Rectangle(40, 40), {300.1f, 2.7f, 1.1f});
+  EXPECT_EQ(PlaceCells(beam, pose), first);
 }
 
 TEST(BodiesPlacement, TheSamePoseAlwaysGivesTheSameCells) {

@@ -27,4 +27,8 @@ void CellCentre(Point local, const Pose& pose, float& x, float& y);
 /// neighbourhood takes the nearest free cell further out.
 std::vector<Point> PlaceCells(std::span<const Point> local, const Pose& pose);
 
+/// PlaceCells without its shortcuts, each step of the matching worked out in full: the same
+/// cells, slower, for the tests that show the shortcuts change nothing.
+std::vector<Point> PlaceCellsInFull(std::span<const Point> local, const Pose& pose);
+
 }  // namespace sandfall::bodies
