@@ -58,8 +58,8 @@ uint32_t Bits(float x) {
 /// The matching, kept from one body to the next (one a thread, in PlaceCells) so that its
 /// buffers, a score of them, are allocated once rather than for every body every step.
 ///
-/// Each step of it is as it has always been; what the shortcuts change is only how much work
-/// finds the same result (PlaceCellsInFull does without them, and the tests compare the two).
+/// Its shortcuts skip only work whose outcome is known beforehand: the same cells either way
+/// (PlaceCellsInFull does without them, and the tests compare the two).
 class Placer {
  public:
   /// Where `local` lands at `pose`, into `out`. `pad`: the grid cells kept around where the
@@ -79,7 +79,7 @@ class Placer {
   }
 
  private:
-  // [SECTION] The box of grid cells around where the cells land, and the outline in it.
+  // The box of grid cells around where the cells land, and the outline in it.
 
   void Start(std::span<const Point> local, const Pose& pose, int pad, bool shortcuts,
              std::vector<Point>& out) {
@@ -154,7 +154,6 @@ class Placer {
     for (Point p : local) body_[static_cast<size_t>(p.y - cells.y0) * lw + (p.x - cells.x0)] = 1;
     depth_.assign(owner_.size(), 0);
     inside_list_.clear();
-    depths_marked_ = false;
     // The products of the turn for each column and row, once: -s * dx is -(s * dx) to the bit,
     // so each grid cell's turned centre is the same float as when worked out in full.
     const int cols = homes.x1 - homes.x0 + 3;
@@ -186,7 +185,9 @@ class Placer {
         const float v = -column_s_[static_cast<size_t>(i)] + cdy;
         // Compared as floats first: floor(u) >= x0 exactly when u >= x0, and so on.
         if (!(u >= fx0 && u < fx1 && v >= fy0 && v < fy1)) continue;
-        const int lx = Floor(u), ly = Floor(v);
+        // Truncation floors what is not negative, as the body's own cells nearly always are.
+        const int lx = cells.x0 >= 0 ? static_cast<int>(u) : Floor(u);
+        const int ly = cells.y0 >= 0 ? static_cast<int>(v) : Floor(v);
         if (body_[static_cast<size_t>(ly - cells.y0) * lw + (lx - cells.x0)]) {
           depth_[row + static_cast<size_t>(i)] = 1;
           inside_list_.push_back(static_cast<uint32_t>(row + static_cast<size_t>(i)));
@@ -205,11 +206,12 @@ class Placer {
     double a = (static_cast<double>(lo) - kMargin - offset) / slope - across;
     double b = (static_cast<double>(hi) + kMargin - offset) / slope - across;
     if (a > b) std::swap(a, b);
-    // Truncated, a column out either way, within int's range.
-    a = std::clamp(a, -2.0, static_cast<double>(last) + 2.0);
-    b = std::clamp(b, -2.0, static_cast<double>(last) + 2.0);
-    first = std::max(first, static_cast<int>(a) - 1);
-    last = std::min(last, static_cast<int>(b) + 1);
+    // Within int's range, and truncated towards zero: no further in than the whole columns
+    // between a and b.
+    a = std::clamp(a, -1.0, static_cast<double>(last) + 1.0);
+    b = std::clamp(b, -1.0, static_cast<double>(last) + 1.0);
+    first = std::max(first, static_cast<int>(a));
+    last = std::min(last, static_cast<int>(b));
   }
 
   /// How deep each grid cell of the outline is: 1 on its rim (a side neighbour is outside), 2
@@ -219,10 +221,9 @@ class Placer {
     for (const uint32_t gi : inside_list_) {
       if (depth_[gi - 1] && depth_[gi + 1] && depth_[gi - w_] && depth_[gi + w_]) depth_[gi] = 2;
     }
-    depths_marked_ = true;
   }
 
-  // [SECTION] What each choice costs.
+  // What each choice costs.
 
   float Cost(size_t k, Point g) const {
     const float dx = static_cast<float>(g.x) + 0.5f - centre_x_[k];
@@ -288,20 +289,19 @@ class Placer {
   void SortChoices(size_t k) {
     float cost[9];
     Costs(k, cost);
-    auto& o = choices_[k];
-    for (uint8_t m = 0; m < 9; ++m) o[m] = m;
-    // Insertion sort of nine: stable, so ties keep the scan order.
-    for (int i = 1; i < 9; ++i) {
-      const uint8_t m = o[static_cast<size_t>(i)];
-      int j = i - 1;
-      for (; j >= 0 && cost[o[static_cast<size_t>(j)]] > cost[m]; --j) {
-        o[static_cast<size_t>(j + 1)] = o[static_cast<size_t>(j)];
-      }
-      o[static_cast<size_t>(j + 1)] = m;
+    // Sorted as words, cost then choice: ties keep the scan order.
+    std::array<uint64_t, 9> key{};
+    for (uint8_t m = 0; m < 9; ++m) key[m] = uint64_t{Bits(cost[m])} << 4 | m;
+    for (size_t i = 1; i < 9; ++i) {
+      const uint64_t x = key[i];
+      size_t j = i;
+      for (; j > 0 && key[j - 1] > x; --j) key[j] = key[j - 1];
+      key[j] = x;
     }
+    for (size_t i = 0; i < 9; ++i) choices_[k][i] = static_cast<uint8_t>(key[i] & 15u);
   }
 
-  // [SECTION] Nearest pairs first.
+  // Nearest pairs first.
 
   /// A cell alone in wanting its nearest grid cell, and within half a cell of its centre, takes
   /// it at once (what the nearest-first pass would nearly always give it, without sorting it);
@@ -420,7 +420,7 @@ class Placer {
     }
   }
 
-  // [SECTION] Chains of shifts.
+  // Chains of shifts.
 
   /// Places u by the shortest chain of cells, each moving to another of its 3x3 choices
   /// (nearest first), that ends on a free grid cell (inside the outline only, if asked).
@@ -471,7 +471,7 @@ class Placer {
       for (const uint32_t gi : inside_list_) hole |= owner_[gi] < 0;
       if (!hole) return;
     }
-    if (!depths_marked_) MarkDepths();
+    MarkDepths();
     size_t outside = 0;
     for (size_t k = 0; k < n_; ++k) outside += placed_[k] && !Inside(at_[k]);
     for (int depth = 2; depth >= 1; --depth) {
@@ -617,7 +617,6 @@ class Placer {
   std::vector<int32_t> first_arrival_;  // the first cell landing in it, or -1
   // The outline:
   std::vector<uint32_t> inside_list_;  // its grid cells, row by row
-  bool depths_marked_ = false;
   bool arrivals_listed_ = false;
   std::vector<uint8_t> body_;               // the body's own cells, in their bounding box
   std::vector<float> column_c_, column_s_;  // the turn's products along a row
