@@ -102,6 +102,17 @@ std::unique_ptr<World> StartWorld(const BenchOptions& o, const WorldDef& def, in
   return world;
 }
 
+/// The steps timed, in a function of their own so that a profiler can count them alone
+/// (callgrind's --toggle-collect='*TimedSteps*': not the scene's making, its warm-up or the
+/// counted run).
+[[gnu::noinline]] void TimedSteps(World& world, int steps, int64_t& awake, int64_t& visited) {
+  for (int i = 0; i < steps; ++i) {
+    world.Step();
+    awake += world.LastStepStats().chunks_awake;
+    visited += world.LastStepStats().cells_visited;
+  }
+}
+
 }  // namespace
 
 int Bench(const BenchOptions& o) {
@@ -123,11 +134,7 @@ int Bench(const BenchOptions& o) {
 
   int64_t awake = 0, visited = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < o.steps; ++i) {
-    world->Step();
-    awake += world->LastStepStats().chunks_awake;
-    visited += world->LastStepStats().cells_visited;
-  }
+  TimedSteps(*world, o.steps, awake, visited);
   const double seconds = Seconds(std::chrono::steady_clock::now() - t0);
   const int64_t peak_rss = PeakRss();  // before anything but the timed world is made
   const int threads =
