@@ -322,6 +322,10 @@ void Shatter(const std::string& dir) {
     c.Rect(mid + 1, 3, mid + 3, 3, "fire");
     if (b.pedestal > 0) c.Rect(b.x + 2, b.pedestal, b.x + b.w - 3, 129, "wall");
   }
+  // Under the metal slab, a pane of the static world between two pillars: the slab breaks
+  // through it.
+  c.Rect(238, 76, 241, 129, "wall"), c.Rect(287, 76, 290, 129, "wall");
+  c.Rect(242, 76, 286, 78, "glass");
   c.Save(dir + "/shatter.png");
 }
 

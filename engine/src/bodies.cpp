@@ -537,7 +537,10 @@ void World::Impl::StepBodies() {
     b->placed = st.pose;
     MarkOutside(bx0, by0, bx1, by1);
   }
-  for (size_t n = 0; n < bw.list.size(); ++n) Shatter(bw.list[n], before[n]);
+  for (size_t n = 0; n < bw.list.size(); ++n) {
+    BreakStruck(bw.list[n], before[n]);
+    Shatter(bw.list[n], before[n]);
+  }
 }
 
 void World::Impl::MakeBodyWorld() {
@@ -648,6 +651,80 @@ void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
     DirtyAir(p.x, p.y, p.x, p.y);
     MarkOutside(p.x, p.y, p.x, p.y);
   }
+}
+
+void World::Impl::BreakStruck(detail::Body& b, const bodies::BodyState& before) {
+  const auto& props = tables().props;
+  if (b.at.empty() || tables().least_shatter <= 0) return;
+  const bodies::BodyState after = bodies->physics->State(b.physics);
+  if (!after.awake) return;
+  // No cell of the body changed speed by more than this (its middle's change, and its spin's
+  // at the furthest cell): nothing it hit breaks. Most bodies stop here.
+  const float gravity = bodies::PhysicsDef{}.gravity;
+  const float dvx = after.vx - before.vx, dvy = after.vy - before.vy - gravity;
+  const float bound =
+      std::abs(dvx) + std::abs(dvy) + std::abs(after.spin - before.spin) * 2.0f * (b.reach + 1.0f);
+  if (bound <= tables().least_shatter) return;
+  std::vector<Point> cells;
+  for (const std::ptrdiff_t i : b.at) cells.push_back(CellOf(grid, i));
+  const bodies::Impact impact = bodies::FindImpact(cells, before, after, gravity);
+  if (impact.speed <= tables().least_shatter || (impact.nx == 0 && impact.ny == 0)) return;
+  // What it hit lies behind its cells, against the push: a cell or two past each of them, the
+  // first there that is not the body's own. Only brittle cells of the static world knocked
+  // harder than their shatter_speed break (another body breaks by its own Shatter).
+  const float reach = 1.5f + std::min(6.0f, std::abs(before.vx) + std::abs(before.vy));
+  std::vector<Point> hits;
+  float takes = 0;
+  for (const Point& c : cells) {
+    for (float t = 1.0f; t <= reach; t += 0.5f) {
+      const int x = static_cast<int>(std::floor(c.x + 0.5f - impact.nx * t));
+      const int y = static_cast<int>(std::floor(c.y + 0.5f - impact.ny * t));
+      if (x < 0 || y < 0 || x >= grid.w || y >= grid.h) break;
+      const uint32_t o = bodies->owner[OwnerIndex(grid, x, y)];
+      if (o == b.key) break;  // the body's own: this cell is not on the side it was hit
+      const Props& p = props[grid.At(x, y).material];
+      if (o == 0 && p.kind == Kind::kEmpty) continue;
+      if (o == 0 && p.kind == Kind::kStatic && p.shatter_speed > 0 &&
+          p.shatter_speed < impact.speed) {
+        if (hits.empty() || hits.back().x != x || hits.back().y != y) hits.push_back({x, y});
+        takes = std::max(takes, p.shatter_speed);
+      }
+      break;
+    }
+  }
+  if (hits.empty()) return;
+  // The harder the blow, the wider the break round where the body met it: a cell at what the
+  // material takes, a cell more for each time over, a ragged rim a cell on.
+  const float r = std::min(6.0f, impact.speed / takes);
+  const int ri = static_cast<int>(std::ceil(r + 1.0f));
+  int x0 = hits[0].x, y0 = hits[0].y, x1 = x0, y1 = y0;
+  for (const Point& h : hits)
+    x0 = std::min(x0, h.x), y0 = std::min(y0, h.y), x1 = std::max(x1, h.x), y1 = std::max(y1, h.y);
+  const uint64_t seed =
+      detail::Mix64(def.seed ^ detail::Mix64(step ^ (uint64_t{b.key} << 32) ^ 0x5a11ULL));
+  for (int y = std::max(y0 - ri, 0); y <= std::min(y1 + ri, grid.h - 1); ++y) {
+    for (int x = std::max(x0 - ri, 0); x <= std::min(x1 + ri, grid.w - 1); ++x) {
+      const std::ptrdiff_t i = grid.Index(x, y);
+      if (bodies->owner[OwnerIndex(grid, x, y)] != 0) continue;
+      const Props& p = props[grid.cells.origin[i].material];
+      if (p.kind != Kind::kStatic || p.shatter_speed <= 0 || p.shatter_speed >= impact.speed)
+        continue;
+      int near = INT32_MAX;
+      for (const Point& h : hits)
+        near = std::min(near, (x - h.x) * (x - h.x) + (y - h.y) * (y - h.y));
+      const float d = std::sqrt(static_cast<float>(near));
+      if (d > r + 1.0f) continue;
+      if (d > r && (detail::Mix64(seed ^ static_cast<uint64_t>(i)) & 1) == 0) continue;
+      NoteLost(x, y, p.crumbles_into);
+      grid.cells.origin[i] = FreshOutside(x, y, p.crumbles_into, seed ^ static_cast<uint64_t>(i));
+      DirtyAir(x, y, x, y);
+      MarkOutside(x, y, x, y);
+    }
+  }
+  // Breaking through took the blow that the material takes: the body goes on as it came, that
+  // much slower along the push, instead of bouncing off what is no longer there.
+  bodies->physics->SetVelocity(b.physics, before.vx + impact.nx * takes,
+                               before.vy + gravity + impact.ny * takes, before.spin);
 }
 
 std::vector<BodyInfo> World::Impl::BodyList() const {

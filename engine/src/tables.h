@@ -148,6 +148,7 @@ struct Tables {
   std::array<uint8_t, 256> air_read{};
   static constexpr uint8_t kAirLiquid = 1, kAirBlocks = 2, kAirFan = 4;
   float least_break = kNoPressure;  // the lowest breaks_above of any material
+  float least_shatter = 0.0f;       // the lowest shatter_speed of any static material, 0: none
   int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
   /// Whether a cell of material `m` at `celsius` has nothing to do about its temperature
   /// (temperatures are never NaN).

@@ -60,6 +60,9 @@ struct World::Impl {
   void Float(detail::Body& b);
   /// Breaks a brittle body that the last Box2D step knocked harder than it takes.
   void Shatter(detail::Body& b, const bodies::BodyState& before);
+  /// Breaks what is brittle in the static world where the last Box2D step saw a body hit it
+  /// harder than it takes (a glass pane under a falling stone).
+  void BreakStruck(detail::Body& b, const bodies::BodyState& before);
   /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid or
   /// anchored cell, the bodies look at what it held up.
   void NoteLost(int x, int y, uint8_t material) {

@@ -53,6 +53,55 @@ TEST(BodiesShatter, AGlassSlabDroppedSixtyRowsShattersIntoShardsAndPowder) {
   EXPECT_EQ(near, Count(w, "broken_glass") - shards);
 }
 
+/// A pane of glass `thick` rows deep held between two wall pillars, in the static world, with a
+/// 10x10 block of `block` hanging `drop` rows above its middle by a nub that is taken away.
+World PaneUnder(const std::string& block, int drop, int thick = 3) {
+  WorldDef d = DefaultWorldDef();
+  d.width = 80, d.height = drop + 60, d.bodies = true;
+  d.materials = Materials();
+  World w(d);
+  Walls(w);
+  const int pane = drop + 22;  // the pane's top row
+  Fill(w, 10, pane, 14, d.height - 1, "wall"), Fill(w, 65, pane, 69, d.height - 1, "wall");
+  Fill(w, 15, pane, 64, pane + thick - 1, "glass");
+  Fill(w, 35, pane - drop - 10, 44, pane - drop - 1, block);
+  Fill(w, 40, pane - drop - 11, 40, pane - drop - 11, block);  // the nub, to a wall above
+  Fill(w, 40, 1, 40, pane - drop - 12, "wall");
+  Fill(w, 40, pane - drop - 11, 40, pane - drop - 11, "empty");
+  return w;
+}
+
+/// The lowest row the block's cells reach, and the cells of it.
+int LowestRow(const World& w, const std::string& material) {
+  int lowest = -1;
+  for (int y = 0; y < w.Height(); ++y)
+    for (int x = 0; x < w.Width(); ++x)
+      if (w.At(x, y).material == Id(material)) lowest = y;
+  return lowest;
+}
+
+TEST(BodiesShatter, AMetalBlockDroppedFromHighBreaksThroughAGlassPaneInTheStaticWorld) {
+  World w = PaneUnder("metal", 60);
+  const int64_t glass = Count(w, "glass");
+  const int pane = 60 + 22;
+  w.Step(400);
+  EXPECT_GT(Count(w, "broken_glass"), 10);
+  EXPECT_EQ(Count(w, "glass") + Count(w, "broken_glass"), glass);  // nothing lost
+  EXPECT_GT(LowestRow(w, "metal"), pane + 3) << "the block went through the pane";
+  EXPECT_EQ(Count(w, "metal"), 100);
+}
+
+TEST(BodiesShatter, AGlassPaneTakesALowDropAndAWoodenBlockFromHigh) {
+  for (const auto& [block, drop] : {std::pair<std::string, int>{"metal", 2}, {"wood", 8}}) {
+    World w = PaneUnder(block, drop);
+    const int64_t glass = Count(w, "glass");
+    w.Step(300);
+    EXPECT_EQ(Count(w, "glass"), glass) << block << " from " << drop << " rows";
+    EXPECT_EQ(Count(w, "broken_glass"), 0) << block << " from " << drop << " rows";
+    EXPECT_LT(LowestRow(w, block), drop + 22) << block << " rests on the pane";
+  }
+}
+
 TEST(BodiesShatter, AGlassSlabDroppedOneOrTwoRowsStaysWhole) {
   for (int drop : {1, 2}) {
     const Outcome o = DropAndSee("glass", "broken_glass", drop);

@@ -209,6 +209,15 @@ void Physics::SetAwake(int id, bool awake) {
   impl_->bodies[static_cast<size_t>(id)]->SetAwake(awake);
 }
 
+void Physics::SetVelocity(int id, float vx, float vy, float spin) {
+  Impl& m = *impl_;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return;
+  b2Body* body = m.bodies[static_cast<size_t>(id)];
+  const float cells = m.def.cells_per_meter, sps = m.def.steps_per_second;
+  body->SetLinearVelocity(b2Vec2(vx * sps / cells, vy * sps / cells));
+  body->SetAngularVelocity(spin * sps);
+}
+
 void Physics::Float(int id, float cells, float density, float x, float y, float drag) {
   Impl& m = *impl_;
   if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return;

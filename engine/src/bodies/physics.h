@@ -58,6 +58,8 @@ class Physics {
   BodyState State(int id) const;
   /// Wakes a body or puts it to sleep (a body loaded from a save as it was).
   void SetAwake(int id, bool awake);
+  /// Sets a body's velocity (cells/step, as State gives it) and spin (radians/step), waking it.
+  void SetVelocity(int id, float vx, float vy, float spin);
   /// Buoyancy and drag for this step: the liquid a body displaces, `cells` cells of it at mean
   /// density `density` (kg/m^3), pushes it up with that liquid's weight at (x, y) (cells, the
   /// centroid of the displaced cells); `drag` (0..1 per step) slows it while it is in the liquid.
