@@ -103,11 +103,26 @@ size_t OwnerIndex(const Grid& g, std::ptrdiff_t i) {
   return OwnerIndex(g, p.x, p.y);
 }
 
-/// Whether bodies collide with the cell: static cells of no body, and powder at rest (so a
-/// body lands on a pile rather than sinking through it).
-bool SolidForBodies(const Props& p, const Cell& c) {
-  if (p.kind == Kind::kStatic) return true;
-  return p.kind == Kind::kPowder && c.Speed() == 0 && !detail::Flying(c);
+/// In BodyWorld::solid beside kSolid: the cell is powder (below).
+constexpr uint8_t kLoose = 1 << 3;
+/// BodyWorld::stale: what changed in a chunk's cells since its outline was traced. A static
+/// cell come or gone (a support burnt through) is seen at the next step a body is near it; a
+/// grain of powder come to rest or gone at the next step of every kSleeperRefresh.
+constexpr uint8_t kStaleNow = 1 << 0;
+constexpr uint8_t kStaleLoose = 1 << 1;
+
+/// What bodies collide with at the cell (x, y), of no body: kSolid for a static cell, kSolid |
+/// kLoose for powder at rest on something that holds it (static cells, other powder, the floor),
+/// so that a body lands on a pile rather than sinking through it; 0 for anything else. A grain
+/// sinking through water stops at each swap with it, at rest at one step and not at the next,
+/// and is not counted: its chunk's outline would change at every step.
+uint8_t SolidForBodies(std::span<const Props> props, const Grid& grid, int x, int y) {
+  const Cell& c = grid.At(x, y);
+  const Props& p = props[c.material];
+  if (p.kind == Kind::kStatic) return bodies::kSolid;
+  if (p.kind != Kind::kPowder || c.Speed() != 0 || detail::Flying(c)) return 0;
+  const Kind below = y + 1 >= grid.h ? Kind::kStatic : props[grid.At(x, y + 1).material].kind;
+  return below == Kind::kStatic || below == Kind::kPowder ? bodies::kSolid | kLoose : 0;
 }
 
 /// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
@@ -394,24 +409,35 @@ void World::Impl::StepBodies() {
       detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
       if (r.Empty()) continue;
       const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      bool mark = false;
+      bool hard = false, soft = false;
       for (int y = std::max(r.y0, k.y0); y <= std::min(r.y1, k.y1); ++y)
         for (int x = std::max(r.x0, k.x0); x <= std::min(r.x1, k.x1); ++x) {
-          const Cell& c = grid.At(x, y);
-          const bool solid =
-              bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
-          const uint8_t bit = solid ? bodies::kSolid : 0;
-          if (bw.solid.At(x, y) != bit) bw.solid.At(x, y) = bit, mark = true;
+          const uint8_t bit = bw.owner[OwnerIndex(grid, x, y)] == 0
+                                  ? SolidForBodies(props, grid, x, y)
+                                  : uint8_t{0};
+          const uint8_t was = bw.solid.At(x, y);
+          if (was == bit) continue;
+          bw.solid.At(x, y) = bit;
+          // Static to powder at rest or back leaves the outline as it was.
+          if (((was ^ bit) & bodies::kSolid) == 0) continue;
+          if (was == bodies::kSolid || bit == bodies::kSolid)
+            hard = true;
+          else
+            soft = true;
         }
       r = detail::Rect{};
-      if (mark) bw.stale[static_cast<size_t>(cy * grid.cw + cx)] = 1;
+      uint8_t& stale = bw.stale[static_cast<size_t>(cy * grid.cw + cx)];
+      stale |= (hard ? kStaleNow : 0) | (soft ? kStaleLoose : 0);
     }
   // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
   // of sand growing far from any body is traced once a body comes near it.
   // Around a sleeping body the outline is brought up to date only every kSleeperRefresh steps:
   // Box2D does not look at it until the body wakes (or its ground goes, which takes a refresh to
   // see), and a body asleep near sand that never settles would else have its chunks traced
-  // again at every step.
+  // again at every step. So too, round an awake body, a chunk where only powder came to rest or
+  // went (kStaleLoose): sand piled under water shuffles without end, grains swapping with the
+  // water round them, and a soak of wood in water over such piles spent most of its time
+  // tracing their chunks and remaking their Box2D shapes at every step.
   std::vector<uint8_t>& changed = bw.changed;
   changed.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
   const bool refresh_sleepers = step % kSleeperRefresh == 0;
@@ -432,7 +458,8 @@ void World::Impl::StepBodies() {
     for (int cy = cy0; cy <= cy1; ++cy)
       for (int cx = cx0; cx <= cx1; ++cx) {
         const size_t at = static_cast<size_t>(cy * grid.cw + cx);
-        if (bw.stale[at]) changed[at] = 1, bw.stale[at] = 0;
+        const uint8_t due = refresh_sleepers ? kStaleNow | kStaleLoose : st.awake ? kStaleNow : 0;
+        if (bw.stale[at] & due) changed[at] = 1, bw.stale[at] = 0;
       }
   }
   bw.physics->UpdateStatic(bw.solid.View(), changed);
@@ -553,10 +580,8 @@ void World::Impl::TraceBodyWorld() {
   BodyWorld& bw = *bodies;
   for (int y = 0; y < grid.h; ++y)
     for (int x = 0; x < grid.w; ++x) {
-      const Cell& c = grid.At(x, y);
-      const bool solid =
-          bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
-      bw.solid.At(x, y) = solid ? bodies::kSolid : 0;
+      bw.solid.At(x, y) =
+          bw.owner[OwnerIndex(grid, x, y)] == 0 ? SolidForBodies(props, grid, x, y) : uint8_t{0};
     }
   std::vector<uint8_t> all(static_cast<size_t>(grid.cw) * grid.ch, 1);
   bw.physics->UpdateStatic(bw.solid.View(), all);

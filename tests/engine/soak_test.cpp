@@ -5,6 +5,7 @@
 // without) must agree. Now and then one of them goes through a save and a load.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <random>
 
@@ -114,14 +115,23 @@ class Painter {
   std::vector<int> materials_;
 };
 
+/// An empty world for the soak, with rigid bodies or without.
+World SoakWorld(Size size, uint64_t seed, bool bodies, bool sleep, int threads) {
+  WorldDef def = DefaultWorldDef();
+  def.width = size.w, def.height = size.h, def.seed = seed, def.sleep = sleep;
+  def.threads = threads, def.bodies = bodies, def.materials = Materials();
+  return World(def);
+}
+
 /// Runs `steps` steps of random painting; `conserved` says whether the materials used are ones
-/// that no step creates or destroys, so their counts must hold across every step.
+/// that no step creates or destroys, so their counts must hold across every step. `most` is set
+/// to the most rigid bodies seen in one world at once (looked at every 50th step).
 void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64_t seed,
-             bool conserved) {
+             bool conserved, bool bodies, size_t* most = nullptr) {
   std::vector<int> ids;
   for (const std::string& n : names) ids.push_back(Id(n));
-  World a = Empty(size.w, size.h, seed, /*sleep=*/true, /*threads=*/1);
-  World b = Empty(size.w, size.h, seed, /*sleep=*/false, /*threads=*/2);
+  World a = SoakWorld(size, seed, bodies, /*sleep=*/true, /*threads=*/1);
+  World b = SoakWorld(size, seed, bodies, /*sleep=*/false, /*threads=*/2);
   Painter painter(seed * 7919 + static_cast<uint64_t>(size.w) * 131 + size.h, ids);
   for (int i = 0; i < steps; ++i) {
     // Bursts of painting, then quiet stretches in which chunks fall asleep.
@@ -135,7 +145,7 @@ void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64
       // Both through a save: a rigid body moving when saved goes on from the save as every load
       // of it does, not exactly as the run that saved it (Box2D's contacts are not saved).
       WorldDef def = DefaultWorldDef();
-      def.materials = Materials(), def.threads = 1, def.sleep = true;
+      def.materials = Materials(), def.threads = 1, def.sleep = true, def.bodies = bodies;
       a = io::DecodeWorld(io::EncodeWorld(a), "soak.sand", def);
       def.threads = 2, def.sleep = false;
       b = io::DecodeWorld(io::EncodeWorld(b), "soak.sand", def);
@@ -149,6 +159,7 @@ void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64
     }
     ASSERT_EQ(a.Hash(), b.Hash()) << "the two runs parted in step " << a.StepCount() << " at "
                                   << size.w << "x" << size.h << ": " << FirstDifference(a, b);
+    if (most != nullptr && i % 50 == 0) *most = std::max(*most, a.Bodies().size());
   }
   ASSERT_NO_FATAL_FAILURE(ExpectValid(b, b.StepCount()));
 }
@@ -158,17 +169,30 @@ void RunSoak(Size size, const std::vector<std::string>& names, int steps, uint64
 const Size kSizes[] = {{1, 1}, {1, 40},   {40, 1},   {2, 150},  {150, 2},
                        {3, 3}, {67, 129}, {130, 65}, {257, 190}};
 
+const std::vector<std::string> kConserved = {"empty", "wall", "wet_sand", "stone",
+                                             "water", "oil",  "wood"};
+
+// The sizes soak without rigid bodies (the soak of each size would take several times as long
+// with them, under the sanitizers of the full CI too long); the soak below has them.
 class Soak : public ::testing::TestWithParam<Size> {};
 
 TEST_P(Soak, ConservedMaterialsKeepTheirCountsAndBothRunsAgree) {
-  RunSoak(GetParam(), {"empty", "wall", "wet_sand", "stone", "water", "oil", "wood"}, 3000, 11,
-          true);
+  RunSoak(GetParam(), kConserved, 3000, 11, true, /*bodies=*/false);
 }
 
 TEST_P(Soak, EveryMaterialLeavesValidCellsAndBothRunsAgree) {
   std::vector<std::string> all;
   for (const MaterialDef& m : Materials()->Defs()) all.push_back(m.name);
-  RunSoak(GetParam(), all, 3000, 12, false);
+  RunSoak(GetParam(), all, 3000, 12, false, /*bodies=*/false);
+}
+
+// Wood painted into water, oil, wet sand and stone, with rigid bodies: the pieces that come
+// loose float, sink and jostle, and no cell is lost or made, on one thread or two, through saves.
+// Across a stripe boundary (128 cells) and two chunks.
+TEST(SoakWithBodies, ConservedMaterialsKeepTheirCountsAndBothRunsAgree) {
+  size_t most = 0;
+  RunSoak({130, 65}, kConserved, 3000, 11, true, /*bodies=*/true, &most);
+  EXPECT_GT(most, 0u) << "no piece came loose";
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, Soak, ::testing::ValuesIn(kSizes),

@@ -43,6 +43,8 @@ struct Physics::Impl {
         meter(1.0f / d.cells_per_meter),
         world(b2Vec2(0.0f, d.gravity * d.steps_per_second * d.steps_per_second * meter)) {
     world.SetAllowSleeping(def.sleep);
+    world.SetContinuousPhysics(false);  // sub-steps instead (Step)
+    world.SetAutoClearForces(false);
     strikes.sums = &struck;
     world.SetContactListener(&strikes);
     chunks_x = (width + def.chunk_size - 1) / def.chunk_size;
@@ -58,7 +60,7 @@ struct Physics::Impl {
   /// Boxes just outside the four sides, as thick as a chunk: the edge is a wall.
   void AddWalls() {
     b2BodyDef def_walls;
-    b2Body* walls = world.CreateBody(&def_walls);
+    walls = world.CreateBody(&def_walls);
     const float t = static_cast<float>(def.chunk_size), w = static_cast<float>(width),
                 h = static_cast<float>(height);
     const float boxes[4][4] = {
@@ -131,11 +133,29 @@ struct Physics::Impl {
     statics = std::move(kept);
   }
 
+  /// Whether a shape of the static world's outline (not the walls round it, which are thick)
+  /// overlaps `box`, by Box2D's broad phase.
+  bool NearStatic(const b2AABB& box) const {
+    struct Query : b2QueryCallback {
+      const b2Body* walls = nullptr;
+      bool found = false;
+      bool ReportFixture(b2Fixture* f) override {
+        const b2Body* b = f->GetBody();
+        found = b->GetType() == b2_staticBody && b != walls;
+        return !found;
+      }
+    } query;
+    query.walls = walls;
+    world.QueryAABB(&query, box);
+    return query.found;
+  }
+
   PhysicsDef def;
   int width, height;
   float meter;  // metres per cell
   int chunks_x = 0, chunks_y = 0;
   b2World world;
+  b2Body* walls = nullptr;
   std::vector<b2Body*> bodies;
   StrikeListener strikes;
   std::vector<StrikeListener::Sum> struck;  // by body id, over the last step
@@ -285,29 +305,48 @@ int Physics::StaticChains(int cx, int cy) const {
 void Physics::Step() {
   Impl& m = *impl_;
   // Box2D 2.4's continuous collision (time of impact against the static world) keeps a fast body
-  // from passing through a thin wall, but each impact it finds scans every contact of the world
-  // again: a heap of a hundred bodies jostling in water costs it seconds a step. It is needed
-  // only when a body may cross an edge of the outline in one step (its centre behind the edge,
-  // where a one-sided chain no longer pushes it back): so only when an awake body moves faster
-  // than kSlow along an axis, half the half width of the thinnest body, a one-cell line (so
-  // under 0.36 cells a step along a diagonal, short of the 0.5 that would put its centre behind
-  // the edge it meets). A sixth of a cell, as before, cost the soak painted with wood and water
-  // half as much time again (67x129 cells: 23 s of CPU against 16 s).
-  constexpr float kSlow = 1.0f / 4.0f;                          // cells/step
-  const float slow = kSlow * m.meter * m.def.steps_per_second;  // m/s
-  bool fast = false;
+  // from passing through a thin wall, but it costs far more than the step it guards: each impact
+  // it finds makes it compute the time of impact of every contact of the world again and look
+  // for new pairs, and a heap of bodies jostling among specks of stone in water spent nine tenths
+  // of the soak's time there (tests/engine/soak_test.cpp painted with bodies on, 67x129 cells:
+  // 29 s against 8 s). It is off; a step with a fast body near the static world is cut instead
+  // into sub-steps short enough that no body crosses an edge of the outline in one: a body may
+  // cross one only if its centre gets behind the edge (where a one-sided chain no longer pushes
+  // it back), so each sub-step moves it at most kSlow along an axis, half the half width of the
+  // thinnest body, a one-cell line. A fast body far from any static shape, falling through the
+  // open air, is stepped whole, as a step of Box2D's integrates gravity as the engine's cells do.
+  constexpr float kSlow = 1.0f / 4.0f;  // cells per sub-step
+  const float dt = 1.0f / m.def.steps_per_second;
+  const float slow = kSlow * m.meter / dt;  // m/s
+  float fastest = 0;                        // of the fast bodies near a static shape, m/s
   for (const b2Body* b : m.bodies) {
     if (b == nullptr || !b->IsAwake()) continue;
     const b2Vec2 v = b->GetLinearVelocity();
-    if (std::abs(v.x) > slow || std::abs(v.y) > slow) {
-      fast = true;
-      break;
+    const float speed = std::max(std::abs(v.x), std::abs(v.y));
+    if (speed <= std::max(slow, fastest)) continue;
+    b2AABB box;
+    bool any = false;
+    for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      const b2AABB a = f->GetAABB(0);
+      box = any ? b2AABB{b2Min(box.lowerBound, a.lowerBound), b2Max(box.upperBound, a.upperBound)}
+                : a;
+      any = true;
     }
+    if (!any) continue;
+    // Its fixtures' boxes swept along its motion in this step, with a cell to spare.
+    const b2Vec2 move = dt * v, spare(m.meter, m.meter);
+    box.lowerBound += b2Min(move, b2Vec2_zero) - spare;
+    box.upperBound += b2Max(move, b2Vec2_zero) + spare;
+    if (m.NearStatic(box)) fastest = speed;
   }
-  m.world.SetContinuousPhysics(fast);
+  const int steps = std::max(1, static_cast<int>(std::ceil(fastest / slow)));
   for (size_t i = 0; i < m.struck.size(); ++i) m.struck_before[i] = m.struck[i].impulse;
   std::fill(m.struck.begin(), m.struck.end(), StrikeListener::Sum{});
-  m.world.Step(1.0f / m.def.steps_per_second, m.def.velocity_iterations, m.def.position_iterations);
+  // The forces given for the step (buoyancy) act over all of its sub-steps.
+  for (int k = 0; k < steps; ++k)
+    m.world.Step(dt / static_cast<float>(steps), m.def.velocity_iterations,
+                 m.def.position_iterations);
+  m.world.ClearForces();
 }
 
 }  // namespace sandfall::bodies
