@@ -50,6 +50,12 @@ struct Body {
   // Restored from a save or an undo step, and not moved since: its state as it was given, which
   // Box2D's units (metres, seconds) would not give back to the last bit.
   std::optional<BodyInfo> given;
+  // Floating: the liquid it displaced at its last step awake (World::Impl::Float), where it has
+  // bobbed about since which step, and, put to sleep there, the liquid it displaced then.
+  double lift = 0;
+  std::optional<bodies::Pose> calm_at;
+  uint64_t calm_since = 0;
+  double rest_lift = 0;
 };
 
 struct BodyWorld {
@@ -87,6 +93,15 @@ constexpr float kLiquidDrag = 0.05f;
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
+/// A floating body never comes to rest by Box2D's measure: the liquid it displaces is counted in
+/// whole cells, so its lift changes in steps as it rises and sinks, and it bobs by about a cell
+/// for ever (a block of wood in a still tank, measured: up and down 1.2 cells, at up to a sixth
+/// of a cell a step, after 4000 steps). One that has stayed within kCalmBand cells of where it
+/// was for kCalmSteps steps is put to sleep; it wakes when the liquid it displaces changes by
+/// more than kLiftChange of it (the liquid drained, a wave), as well as when touched.
+constexpr float kCalmBand = 1.5f;
+constexpr uint64_t kCalmSteps = 120;
+constexpr double kLiftChange = 0.1;
 /// Cells: a body none of whose cells has moved this far since they were written is left where
 /// it is (a body settling, or rocking on the water, would else be written back at every step
 /// to the same cells, pushing what is round it aside and waking its chunks for nothing).
@@ -395,9 +410,15 @@ void World::Impl::StepBodies() {
     }
   std::vector<Body*> awake;
   for (Body& b : bw.list) {
-    if (!bw.physics->State(b.physics).awake) continue;
+    if (!bw.physics->State(b.physics).awake) {
+      // A floating body put to sleep: its liquid is looked at as its outline is.
+      if (b.rest_lift <= 0 || step % kSleeperRefresh != 0) continue;
+      if (std::abs(Float(b, false) - b.rest_lift) <= kLiftChange * b.rest_lift) continue;
+      bw.physics->SetAwake(b.physics, true);
+    }
     awake.push_back(&b);
-    Float(b);
+    b.rest_lift = 0;
+    b.lift = Float(b);
     for (const std::ptrdiff_t i : b.at) touch(i);
   }
 
@@ -475,6 +496,19 @@ void World::Impl::StepBodies() {
   for (Body* b : awake) {
     b->given.reset();
     const bodies::BodyState st = bw.physics->State(b->physics);
+    if (b->lift <= 0) {
+      b->calm_at.reset();
+    } else if (!b->calm_at || std::hypot(st.pose.x - b->calm_at->x, st.pose.y - b->calm_at->y) +
+                                      std::abs(st.pose.angle - b->calm_at->angle) * b->reach >
+                                  kCalmBand) {
+      b->calm_at = st.pose, b->calm_since = step;
+    } else if (step - b->calm_since >= kCalmSteps) {
+      // Asleep where it is (its cells are written there below if they are not yet). The calm is
+      // kept: a raft of floating bodies touching each other wakes each one put to sleep while
+      // another is still awake, and would sleep only if all went to sleep in the same step.
+      bw.physics->SetAwake(b->physics, false);
+      b->rest_lift = b->lift;
+    }
     if (b->placed) {
       const float dx = st.pose.x - b->placed->x, dy = st.pose.y - b->placed->y;
       const float turn = std::abs(st.pose.angle - b->placed->angle) * b->reach;
@@ -587,7 +621,7 @@ void World::Impl::TraceBodyWorld() {
   bw.physics->UpdateStatic(bw.solid.View(), all);
 }
 
-void World::Impl::Float(detail::Body& b) {
+double World::Impl::Float(detail::Body& b, bool push) {
   // The liquid a body displaces: its cells in a row run between two liquid cells are below that
   // liquid's surface (a body in a pool has liquid on both sides of each row under the surface,
   // air beside the rows above it). Liquid at one end and air or gas at the other means the
@@ -619,14 +653,16 @@ void World::Impl::Float(detail::Body& b) {
     }
     k = e;
   }
+  if (!push) return density;
   if (cells == 0) {
     bodies->physics->Float(b.physics, 0, 0, 0, 0, 0);
-    return;
+    return 0;
   }
   const float share = static_cast<float>(cells / static_cast<double>(at.size()));
   bodies->physics->Float(b.physics, static_cast<float>(cells), static_cast<float>(density / cells),
                          static_cast<float>(sx / cells), static_cast<float>(sy / cells),
                          kLiquidDrag * share);
+  return density;
 }
 
 void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
@@ -742,6 +778,7 @@ void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
                         vx = info.vx, vy = info.vy, spin = info.spin;
                       });
     bw.physics->SetAwake(b.physics, info.awake);
+    if (!info.awake) b.rest_lift = Float(b, false);  // floating asleep, it wakes if that changes
     b.placed.reset();  // written at some pose near this one, which the save does not hold
     b.given = info;
     b.given->cells.clear();

@@ -56,8 +56,10 @@ struct World::Impl {
   /// A new, empty body world (bodies.cpp), and its static outline traced from every cell.
   void MakeBodyWorld();
   void TraceBodyWorld();
-  /// Buoyancy and drag on a body from the liquid beside its cells, before Box2D's step.
-  void Float(detail::Body& b);
+  /// Buoyancy and drag on a body from the liquid beside its cells, before Box2D's step (with
+  /// `push` false, only measured). Returns the mass of the liquid it displaces (cells times
+  /// kg/m^3), 0 out of any liquid.
+  double Float(detail::Body& b, bool push = true);
   /// Breaks a brittle body that the last Box2D step knocked harder than it takes.
   void Shatter(detail::Body& b, const bodies::BodyState& before);
   /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid or

@@ -142,6 +142,22 @@ TEST(BodiesStep, WoodFloatsHigherThanIceAndConcreteSinks) {
   EXPECT_GE(top, 60) << "bottom " << bottom;  // 2400 kg/m^3: it stays on the bottom
 }
 
+TEST(BodiesStep, ABodyFloatingOnStillWaterFallsAsleepAndWakesWhenTheWaterGoes) {
+  World w = BlockInTank("wood");
+  w.Step(900);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  EXPECT_FALSE(w.Bodies()[0].awake) << "still bobbing after 900 steps";
+  const uint64_t rest = w.Hash();
+  w.Step(100);
+  EXPECT_EQ(w.Hash(), rest) << "a floating body asleep changes nothing";
+  const double afloat = MeanRow(w, "wood");
+  for (int y = 1; y < 79; ++y)
+    for (int x = 1; x < 79; ++x)
+      if (w.At(x, y).material == Id("water")) w.Set(x, y, Id("empty"));
+  w.Step(200);
+  EXPECT_GT(MeanRow(w, "wood"), afloat + 20) << "the tank drained, it falls";
+}
+
 TEST(BodiesStep, ALoosePieceTooSmallForABodyCrumblesIntoItsPowder) {
   World w = WithBodies(60, 60);
   Fill(w, 20, 20, 22, 20, "glass");  // three cells of glass on a glass stalk from the ceiling
