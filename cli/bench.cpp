@@ -44,7 +44,8 @@ void AddBench(CLI::App& app, BenchOptions& o) {
   cmd->add_flag("--no-baseline", o.no_baseline)->group("");
   cmd->add_flag("--no-fast-paths", o.no_fast_paths,
                 "update every particle through its rule: what the row loops' fast paths save");
-  cmd->add_flag("--bodies", o.bodies, "rigid bodies on: what they cost");
+  cmd->add_flag("--no-bodies", o.no_bodies, "no rigid bodies: what they cost");
+  cmd->add_flag("--bodies", o.bodies)->group("");  // the default; kept for older scripts
   cmd->add_option("--app", o.app_frames,
                   "instead: open the game window on the scene and time the parts of N frames")
       ->expected(0, 1)
@@ -109,7 +110,7 @@ int Bench(const BenchOptions& o) {
   def.seed = o.seed;
   def.threads = o.threads;
   def.fast_paths = !o.no_fast_paths;
-  def.bodies = o.bodies;
+  def.bodies = !o.no_bodies;  // --bodies is the default and changes nothing
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   int warmup = 0;
   std::unique_ptr<World> world = StartWorld(o, def, warmup);

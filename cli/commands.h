@@ -32,7 +32,8 @@ struct RunOptions {
   int threads = 0;
   bool no_sleep = false;
   bool no_fast_paths = false;
-  bool bodies = false;
+  bool no_bodies = false;
+  bool bodies = false;  // accepted and ignored: bodies are on unless --no-bodies
   std::string materials;
   std::string out, out_scene, gif, save;
   std::string view = "materials";  // or "heat", for --out
@@ -55,7 +56,8 @@ struct BenchOptions {
   bool seed_reference = false;
   bool no_baseline = false;  // accepted and ignored
   bool no_fast_paths = false;
-  bool bodies = false;
+  bool no_bodies = false;
+  bool bodies = false;  // accepted and ignored: bodies are on unless --no-bodies
   int app_frames = 0;
   std::string materials;
 };

@@ -48,8 +48,9 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
   cmd->add_flag("--no-fast-paths", o.no_fast_paths,
                 "update every particle through its rule (a check: same result)");
-  cmd->add_flag("--bodies", o.bodies,
-                "rigid bodies: solids cut loose fall, tumble and float (docs/bodies.md)");
+  cmd->add_flag("--no-bodies", o.no_bodies,
+                "rigid solids stay put when cut loose, as before issue 17 (no rigid bodies)");
+  cmd->add_flag("--bodies", o.bodies)->group("");  // the default; kept for older scripts
   cmd->add_option("--save", o.save, "save the world at the end to this FILE.sand")
       ->check(file_name);
   cmd->add_flag("--drop-unknown", o.drop_unknown,
@@ -80,7 +81,7 @@ int Run(const RunOptions& o) {
   def.threads = o.threads;
   def.sleep = !o.no_sleep;
   def.fast_paths = !o.no_fast_paths;
-  def.bodies = o.bodies;
+  def.bodies = !o.no_bodies;  // --bodies is the default and changes nothing
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   if (o.replay.empty() && o.scene.empty()) throw UsageError("run: a SCENE or --replay is needed");
   if (!o.replay.empty() && !o.scene.empty())

@@ -351,7 +351,7 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
        {std::vector<std::string>{"--seed", "2", "--threads", "2", "--materials", materials},
         {"--out", dir / "a.png", "--out-scene", dir / "b.png"},
         {"--gif", dir / "c.gif", "--every", "3", "--save", dir / "e.sand"},
-        {"--stats", "--no-sleep", "--no-fast-paths", "--bodies"}})
+        {"--stats", "--no-sleep", "--no-fast-paths", "--no-bodies"}})
     every_run_option.insert(every_run_option.end(), more.begin(), more.end());
   enum class Want { kOk, kNoDisplay };
   struct Example {
@@ -378,7 +378,7 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
       {"sandfall --help | --version", {{{"--help"}, Want::kOk}, {{"--version"}, Want::kOk}}},
       {"sandfall run SCENE --steps N [--seed S] [--threads T] [--materials FILE] "
        "[--out IMAGE.png] [--out-scene SCENE.png] [--gif FILE.gif --every K] [--save FILE.sand] "
-       "[--stats] [--no-sleep] [--no-fast-paths] [--bodies]",
+       "[--stats] [--no-sleep] [--no-fast-paths] [--no-bodies]",
        {{{"run", Scene("campfire"), "--steps", "3"}, Want::kOk},
         {every_run_option, Want::kOk},
         {{"run", dir / "e.sand", "--steps", "2", "--stats"}, Want::kOk}}},
@@ -391,12 +391,12 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
         {{"materials", "--keys"}, Want::kOk},
         {{"materials", "--json", "--materials", materials}, Want::kOk}}},
       {"sandfall bench [--scene NAME|FILE] [--size WxH] [--in WxH] [--steps N] [--warmup N] "
-       "[--threads T] [--seed S] [--json] [--seed-reference] [--no-fast-paths] [--bodies]",
+       "[--threads T] [--seed S] [--json] [--seed-reference] [--no-fast-paths] [--no-bodies]",
        {{{"bench", "--scene", "mix", "--size", "48x48", "--steps", "2", "--warmup", "0"},
          Want::kOk},
         {{"bench", "--scene", Scene("hourglass"), "--in", "300x400", "--steps", "2", "--warmup",
           "1", "--threads", "1", "--seed", "4", "--json", "--seed-reference", "--no-fast-paths",
-          "--bodies"},
+          "--no-bodies"},
          Want::kOk}}},
   };
   const std::vector<std::string> forms = UsageForms();

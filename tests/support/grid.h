@@ -22,7 +22,7 @@ World FromGrid(const std::vector<std::string>& rows, uint64_t seed = 1, bool sle
 std::vector<std::string> ToGrid(const World& world);
 /// An empty world of the given size.
 World Empty(int w, int h, uint64_t seed = 1, bool sleep = true, int threads = 1);
-/// The same with rigid bodies on (WorldDef::bodies, off by default).
+/// The same with rigid bodies on (WorldDef::bodies, the default, said outright).
 World EmptyWithBodies(int w, int h);
 /// Fills a rectangle (inclusive) with a material.
 void Fill(World& world, int x0, int y0, int x1, int y1, const std::string& material);

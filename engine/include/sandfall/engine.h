@@ -235,10 +235,9 @@ struct WorldDef {
   /// Never changes results: off, every particle goes through its rule (a check, and a way to
   /// see what the fast paths save).
   bool fast_paths = true;
-  /// Loose pieces of rigid materials fall as rigid bodies (docs/bodies.md). Off (the default
-  /// until a world full of small pieces steps fast enough), rigid solids stay where they are, as
-  /// any static cell.
-  bool bodies = false;
+  /// Loose pieces of rigid materials fall as rigid bodies (docs/bodies.md). Off, rigid solids
+  /// stay where they are, as any static cell.
+  bool bodies = true;
   std::shared_ptr<const MaterialTable> materials;  ///< required
 };
 
