@@ -50,6 +50,12 @@ struct Body {
   // Restored from a save or an undo step, and not moved since: its state as it was given, which
   // Box2D's units (metres, seconds) would not give back to the last bit.
   std::optional<BodyInfo> given;
+  // Floating: the liquid it displaced at its last step awake (World::Impl::Float), where it has
+  // bobbed about since which step, and, put to sleep there, the liquid it displaced then.
+  double lift = 0;
+  std::optional<bodies::Pose> calm_at;
+  uint64_t calm_since = 0;
+  double rest_lift = 0;
 };
 
 struct BodyWorld {
@@ -87,6 +93,15 @@ constexpr float kLiquidDrag = 0.05f;
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
+/// A floating body never comes to rest by Box2D's measure: the liquid it displaces is counted in
+/// whole cells, so its lift changes in steps as it rises and sinks, and it bobs by about a cell
+/// for ever (a block of wood in a still tank, measured: up and down 1.2 cells, at up to a sixth
+/// of a cell a step, after 4000 steps). One that has stayed within kCalmBand cells of where it
+/// was for kCalmSteps steps is put to sleep; it wakes when the liquid it displaces changes by
+/// more than kLiftChange of it (the liquid drained, a wave), as well as when touched.
+constexpr float kCalmBand = 1.5f;
+constexpr uint64_t kCalmSteps = 120;
+constexpr double kLiftChange = 0.1;
 /// Cells: a body none of whose cells has moved this far since they were written is left where
 /// it is (a body settling, or rocking on the water, would else be written back at every step
 /// to the same cells, pushing what is round it aside and waking its chunks for nothing).
@@ -103,11 +118,26 @@ size_t OwnerIndex(const Grid& g, std::ptrdiff_t i) {
   return OwnerIndex(g, p.x, p.y);
 }
 
-/// Whether bodies collide with the cell: static cells of no body, and powder at rest (so a
-/// body lands on a pile rather than sinking through it).
-bool SolidForBodies(const Props& p, const Cell& c) {
-  if (p.kind == Kind::kStatic) return true;
-  return p.kind == Kind::kPowder && c.Speed() == 0 && !detail::Flying(c);
+/// In BodyWorld::solid beside kSolid: the cell is powder (below).
+constexpr uint8_t kLoose = 1 << 3;
+/// BodyWorld::stale: what changed in a chunk's cells since its outline was traced. A static
+/// cell come or gone (a support burnt through) is seen at the next step a body is near it; a
+/// grain of powder come to rest or gone at the next step of every kSleeperRefresh.
+constexpr uint8_t kStaleNow = 1 << 0;
+constexpr uint8_t kStaleLoose = 1 << 1;
+
+/// What bodies collide with at the cell (x, y), of no body: kSolid for a static cell, kSolid |
+/// kLoose for powder at rest on something that holds it (static cells, other powder, the floor),
+/// so that a body lands on a pile rather than sinking through it; 0 for anything else. A grain
+/// sinking through water stops at each swap with it, at rest at one step and not at the next,
+/// and is not counted: its chunk's outline would change at every step.
+uint8_t SolidForBodies(std::span<const Props> props, const Grid& grid, int x, int y) {
+  const Cell& c = grid.At(x, y);
+  const Props& p = props[c.material];
+  if (p.kind == Kind::kStatic) return bodies::kSolid;
+  if (p.kind != Kind::kPowder || c.Speed() != 0 || detail::Flying(c)) return 0;
+  const Kind below = y + 1 >= grid.h ? Kind::kStatic : props[grid.At(x, y + 1).material].kind;
+  return below == Kind::kStatic || below == Kind::kPowder ? bodies::kSolid | kLoose : 0;
 }
 
 /// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
@@ -380,9 +410,15 @@ void World::Impl::StepBodies() {
     }
   std::vector<Body*> awake;
   for (Body& b : bw.list) {
-    if (!bw.physics->State(b.physics).awake) continue;
+    if (!bw.physics->State(b.physics).awake) {
+      // A floating body put to sleep: its liquid is looked at as its outline is.
+      if (b.rest_lift <= 0 || step % kSleeperRefresh != 0) continue;
+      if (std::abs(Float(b, false) - b.rest_lift) <= kLiftChange * b.rest_lift) continue;
+      bw.physics->SetAwake(b.physics, true);
+    }
     awake.push_back(&b);
-    Float(b);
+    b.rest_lift = 0;
+    b.lift = Float(b);
     for (const std::ptrdiff_t i : b.at) touch(i);
   }
 
@@ -394,24 +430,35 @@ void World::Impl::StepBodies() {
       detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
       if (r.Empty()) continue;
       const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      bool mark = false;
+      bool hard = false, soft = false;
       for (int y = std::max(r.y0, k.y0); y <= std::min(r.y1, k.y1); ++y)
         for (int x = std::max(r.x0, k.x0); x <= std::min(r.x1, k.x1); ++x) {
-          const Cell& c = grid.At(x, y);
-          const bool solid =
-              bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
-          const uint8_t bit = solid ? bodies::kSolid : 0;
-          if (bw.solid.At(x, y) != bit) bw.solid.At(x, y) = bit, mark = true;
+          const uint8_t bit = bw.owner[OwnerIndex(grid, x, y)] == 0
+                                  ? SolidForBodies(props, grid, x, y)
+                                  : uint8_t{0};
+          const uint8_t was = bw.solid.At(x, y);
+          if (was == bit) continue;
+          bw.solid.At(x, y) = bit;
+          // Static to powder at rest or back leaves the outline as it was.
+          if (((was ^ bit) & bodies::kSolid) == 0) continue;
+          if (was == bodies::kSolid || bit == bodies::kSolid)
+            hard = true;
+          else
+            soft = true;
         }
       r = detail::Rect{};
-      if (mark) bw.stale[static_cast<size_t>(cy * grid.cw + cx)] = 1;
+      uint8_t& stale = bw.stale[static_cast<size_t>(cy * grid.cw + cx)];
+      stale |= (hard ? kStaleNow : 0) | (soft ? kStaleLoose : 0);
     }
   // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
   // of sand growing far from any body is traced once a body comes near it.
   // Around a sleeping body the outline is brought up to date only every kSleeperRefresh steps:
   // Box2D does not look at it until the body wakes (or its ground goes, which takes a refresh to
   // see), and a body asleep near sand that never settles would else have its chunks traced
-  // again at every step.
+  // again at every step. So too, round an awake body, a chunk where only powder came to rest or
+  // went (kStaleLoose): sand piled under water shuffles without end, grains swapping with the
+  // water round them, and a soak of wood in water over such piles spent most of its time
+  // tracing their chunks and remaking their Box2D shapes at every step.
   std::vector<uint8_t>& changed = bw.changed;
   changed.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
   const bool refresh_sleepers = step % kSleeperRefresh == 0;
@@ -432,7 +479,8 @@ void World::Impl::StepBodies() {
     for (int cy = cy0; cy <= cy1; ++cy)
       for (int cx = cx0; cx <= cx1; ++cx) {
         const size_t at = static_cast<size_t>(cy * grid.cw + cx);
-        if (bw.stale[at]) changed[at] = 1, bw.stale[at] = 0;
+        const uint8_t due = refresh_sleepers ? kStaleNow | kStaleLoose : st.awake ? kStaleNow : 0;
+        if (bw.stale[at] & due) changed[at] = 1, bw.stale[at] = 0;
       }
   }
   bw.physics->UpdateStatic(bw.solid.View(), changed);
@@ -448,6 +496,19 @@ void World::Impl::StepBodies() {
   for (Body* b : awake) {
     b->given.reset();
     const bodies::BodyState st = bw.physics->State(b->physics);
+    if (b->lift <= 0) {
+      b->calm_at.reset();
+    } else if (!b->calm_at || std::hypot(st.pose.x - b->calm_at->x, st.pose.y - b->calm_at->y) +
+                                      std::abs(st.pose.angle - b->calm_at->angle) * b->reach >
+                                  kCalmBand) {
+      b->calm_at = st.pose, b->calm_since = step;
+    } else if (step - b->calm_since >= kCalmSteps) {
+      // Asleep where it is (its cells are written there below if they are not yet). The calm is
+      // kept: a raft of floating bodies touching each other wakes each one put to sleep while
+      // another is still awake, and would sleep only if all went to sleep in the same step.
+      bw.physics->SetAwake(b->physics, false);
+      b->rest_lift = b->lift;
+    }
     if (b->placed) {
       const float dx = st.pose.x - b->placed->x, dy = st.pose.y - b->placed->y;
       const float turn = std::abs(st.pose.angle - b->placed->angle) * b->reach;
@@ -556,16 +617,14 @@ void World::Impl::TraceBodyWorld() {
   BodyWorld& bw = *bodies;
   for (int y = 0; y < grid.h; ++y)
     for (int x = 0; x < grid.w; ++x) {
-      const Cell& c = grid.At(x, y);
-      const bool solid =
-          bw.owner[OwnerIndex(grid, x, y)] == 0 && SolidForBodies(props[c.material], c);
-      bw.solid.At(x, y) = solid ? bodies::kSolid : 0;
+      bw.solid.At(x, y) =
+          bw.owner[OwnerIndex(grid, x, y)] == 0 ? SolidForBodies(props, grid, x, y) : uint8_t{0};
     }
   std::vector<uint8_t> all(static_cast<size_t>(grid.cw) * grid.ch, 1);
   bw.physics->UpdateStatic(bw.solid.View(), all);
 }
 
-void World::Impl::Float(detail::Body& b) {
+double World::Impl::Float(detail::Body& b, bool push) {
   // The liquid a body displaces: its cells in a row run between two liquid cells are below that
   // liquid's surface (a body in a pool has liquid on both sides of each row under the surface,
   // air beside the rows above it). Liquid at one end and air or gas at the other means the
@@ -597,14 +656,16 @@ void World::Impl::Float(detail::Body& b) {
     }
     k = e;
   }
+  if (!push) return density;
   if (cells == 0) {
     bodies->physics->Float(b.physics, 0, 0, 0, 0, 0);
-    return;
+    return 0;
   }
   const float share = static_cast<float>(cells / static_cast<double>(at.size()));
   bodies->physics->Float(b.physics, static_cast<float>(cells), static_cast<float>(density / cells),
                          static_cast<float>(sx / cells), static_cast<float>(sy / cells),
                          kLiquidDrag * share);
+  return density;
 }
 
 void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
@@ -794,6 +855,7 @@ void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
                         vx = info.vx, vy = info.vy, spin = info.spin;
                       });
     bw.physics->SetAwake(b.physics, info.awake);
+    if (!info.awake) b.rest_lift = Float(b, false);  // floating asleep, it wakes if that changes
     b.placed.reset();  // written at some pose near this one, which the save does not hold
     b.given = info;
     b.given->cells.clear();
