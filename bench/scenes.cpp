@@ -160,7 +160,9 @@ void BodiesFrozen(World& w) {
 /// The busy scene after its 600 steps of warm-up, its sources still pouring sand, water and oil
 /// onto the slopes, with fifty 10x10 blocks of wood, concrete and glass painted with the body
 /// brush in two rows across the top, under the streams: bodies tumbling in a world that is
-/// doing something, against `bodies_busy_frozen`, the same with the blocks asleep.
+/// doing something. Frozen, to compare, is the same with --no-bodies: the blocks hang where they
+/// were painted as static cells and the streams run round them (asleep as bodies in the air,
+/// they would be woken by the streams and fall).
 void BodiesBusy(World& w) {
   Busy(w);
   w.Step(600);
@@ -175,14 +177,6 @@ void BodiesBusy(World& w) {
   }
 }
 
-void BodiesBusyFrozen(World& w) {
-  BodiesBusy(w);
-  w.Step();
-  std::vector<BodyInfo> list = w.Bodies();
-  for (BodyInfo& b : list) b.vx = b.vy = b.spin = 0.0f, b.awake = false;
-  w.RestoreBodies(list);
-}
-
 }  // namespace
 
 const std::vector<SceneInfo>& StandardScenes() {
@@ -195,7 +189,6 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"blast", 600, 600, 0, "six charges go off in the closed rooms of a building with glass"},
       {"bodies_frozen", 600, 600, 0, "the same fifty blocks as bodies, asleep in the air"},
       {"bodies_busy", 600, 600, 1, "fifty blocks fall as bodies into the busy scene's streams"},
-      {"bodies_busy_frozen", 600, 600, 0, "the busy scene with the same fifty bodies asleep"},
   };
   return scenes;
 }
@@ -227,8 +220,6 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
     BodiesFrozen(w);
   else if (name == "bodies_busy")
     BodiesBusy(w);
-  else if (name == "bodies_busy_frozen")
-    BodiesBusyFrozen(w);
   else
     throw std::invalid_argument("unknown scene " + name);
   return w;

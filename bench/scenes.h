@@ -18,7 +18,7 @@ struct SceneInfo {
   std::string description;
 };
 
-/// mix, sinking, busy, settled, bodies, blast, bodies_frozen, bodies_busy, bodies_busy_frozen.
+/// mix, sinking, busy, settled, bodies, blast, bodies_frozen, bodies_busy.
 const std::vector<SceneInfo>& StandardScenes();
 /// The scene of that name, or nullptr.
 const SceneInfo* FindScene(const std::string& name);

@@ -1,6 +1,7 @@
 // `sandfall bench`: times a whole scene and counts its particle updates; on request, times the
 // seed's naive algorithm on the same start as a historical reference, with no ratio.
 #include <sys/resource.h>
+#include <algorithm>
 
 #include <chrono>
 #include <cstdio>
@@ -178,6 +179,12 @@ int Bench(const BenchOptions& o) {
   j["chunks_awake_per_step"] = static_cast<double>(awake) / o.steps;
   j["cells_visited_per_step"] = static_cast<double>(visited) / o.steps;
   j["hash"] = io::HashHex(world->Hash());
+  {
+    const std::vector<BodyInfo> bodies = world->Bodies();
+    j["bodies"] = bodies.size();
+    j["bodies_awake"] =
+        std::count_if(bodies.begin(), bodies.end(), [](const BodyInfo& b) { return b.awake; });
+  }
   j["world_bytes_per_cell"] = static_cast<double>(world->MemoryBytes()) / cells;
   j["peak_rss_bytes_per_cell"] = static_cast<double>(peak_rss) / cells;
   if (naive) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace sandfall::bodies {
@@ -34,6 +35,43 @@ struct StrikeListener : b2ContactListener {
     }
   }
 };
+
+namespace {
+
+/// The least a body may move in a sub-step, cells: half the half width of a one-cell line.
+constexpr float kLeastStride = 1.0f / 4.0f;
+
+float PolygonArea(const ConvexPolygon& p) {
+  int64_t twice = 0;
+  for (int i = 0; i < p.count; ++i) {
+    const Point a = p.v[static_cast<size_t>(i)], b = p.v[static_cast<size_t>((i + 1) % p.count)];
+    twice += int64_t{a.x} * b.y - int64_t{b.x} * a.y;
+  }
+  return static_cast<float>(std::abs(twice)) / 2.0f;
+}
+
+/// How wide a convex polygon is across its thinnest way: of its edges' lines, the one its
+/// furthest vertex is nearest to.
+float PolygonWidth(const ConvexPolygon& p) {
+  float least = INFINITY;
+  for (int i = 0; i < p.count; ++i) {
+    const Point a = p.v[static_cast<size_t>(i)], b = p.v[static_cast<size_t>((i + 1) % p.count)];
+    const float ex = static_cast<float>(b.x - a.x), ey = static_cast<float>(b.y - a.y);
+    const float length = std::sqrt(ex * ex + ey * ey);
+    if (length == 0) continue;
+    float far = 0;
+    for (int k = 0; k < p.count; ++k) {
+      const Point c = p.v[static_cast<size_t>(k)];
+      const float d =
+          std::abs(ex * static_cast<float>(c.y - a.y) - ey * static_cast<float>(c.x - a.x));
+      far = std::max(far, d / length);
+    }
+    least = std::min(least, far);
+  }
+  return least;
+}
+
+}  // namespace
 
 struct Physics::Impl {
   explicit Impl(const PhysicsDef& d, int w, int h)
@@ -157,6 +195,8 @@ struct Physics::Impl {
   b2World world;
   b2Body* walls = nullptr;
   std::vector<b2Body*> bodies;
+  // By body id: how far it may move in a sub-step, cells (Step).
+  std::vector<float> stride;
   StrikeListener strikes;
   std::vector<StrikeListener::Sum> struck;  // by body id, over the last step
   std::vector<float> struck_before;         // ... and the impulse of the step before
@@ -181,8 +221,10 @@ int Physics::AddBody(std::span<const ConvexPolygon> polygons, float density, con
   def.angularVelocity = spin * sps;
   def.userData.pointer = m.bodies.size() + 1;
   b2Body* body = m.world.CreateBody(&def);
+  float thinnest = INFINITY;  // of its polygons of a cell or more, cells across
   for (const ConvexPolygon& p : polygons) {
     if (!IsValidPolygon(p)) continue;
+    if (PolygonArea(p) >= 1.0f) thinnest = std::min(thinnest, PolygonWidth(p));
     b2Vec2 v[b2_maxPolygonVertices];
     for (int i = 0; i < p.count; ++i) v[i] = m.Meters(p.v[static_cast<size_t>(i)]);
     b2PolygonShape shape;
@@ -197,6 +239,8 @@ int Physics::AddBody(std::span<const ConvexPolygon> polygons, float density, con
     body->CreateFixture(&fixture);
   }
   m.bodies.push_back(body);
+  // A quarter of its thinnest part: its centre stays in front of any edge it meets.
+  m.stride.push_back(std::max(kLeastStride, std::isinf(thinnest) ? 0.0f : thinnest / 4.0f));
   m.struck.emplace_back();
   m.struck_before.push_back(0.0f);
   return static_cast<int>(m.bodies.size()) - 1;
@@ -321,18 +365,20 @@ void Physics::Step() {
   // 29 s against 8 s). It is off; a step with a fast body near the static world is cut instead
   // into sub-steps short enough that no body crosses an edge of the outline in one: a body may
   // cross one only if its centre gets behind the edge (where a one-sided chain no longer pushes
-  // it back), so each sub-step moves it at most kSlow along an axis, half the half width of the
-  // thinnest body, a one-cell line. A fast body far from any static shape, falling through the
-  // open air, is stepped whole, as a step of Box2D's integrates gravity as the engine's cells do.
-  constexpr float kSlow = 1.0f / 4.0f;  // cells per sub-step
+  // it back), so each sub-step moves a body at most its stride along an axis, half the half
+  // width of its thinnest part (a quarter of a cell for a one-cell line; a 10x10 block may move
+  // 2.5 cells, so fifty blocks tumbling down slopes at two cells a step need no sub-steps). A fast
+  // body far from any static shape, falling through the open air, is stepped whole, as a step of
+  // Box2D's integrates gravity as the engine's cells do.
   const float dt = 1.0f / m.def.steps_per_second;
-  const float slow = kSlow * m.meter / dt;  // m/s
-  float fastest = 0;                        // of the fast bodies near a static shape, m/s
-  for (const b2Body* b : m.bodies) {
+  const float per_cell = m.meter / dt;  // m/s of a cell a step
+  float most = 1;                       // sub-steps the fast bodies near a static shape need
+  for (size_t id = 0; id < m.bodies.size(); ++id) {
+    const b2Body* b = m.bodies[id];
     if (b == nullptr || !b->IsAwake()) continue;
     const b2Vec2 v = b->GetLinearVelocity();
-    const float speed = std::max(std::abs(v.x), std::abs(v.y));
-    if (speed <= std::max(slow, fastest)) continue;
+    const float need = std::max(std::abs(v.x), std::abs(v.y)) / (m.stride[id] * per_cell);
+    if (need <= most) continue;
     b2AABB box;
     bool any = false;
     for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
@@ -346,9 +392,9 @@ void Physics::Step() {
     const b2Vec2 move = dt * v, spare(m.meter, m.meter);
     box.lowerBound += b2Min(move, b2Vec2_zero) - spare;
     box.upperBound += b2Max(move, b2Vec2_zero) + spare;
-    if (m.NearStatic(box)) fastest = speed;
+    if (m.NearStatic(box)) most = need;
   }
-  const int steps = std::max(1, static_cast<int>(std::ceil(fastest / slow)));
+  const int steps = std::max(1, static_cast<int>(std::ceil(most)));
   for (size_t i = 0; i < m.struck.size(); ++i) m.struck_before[i] = m.struck[i].impulse;
   std::fill(m.struck.begin(), m.struck.end(), StrikeListener::Sum{});
   // The forces given for the step (buoyancy) act over all of its sub-steps.
