@@ -2,6 +2,7 @@
 // Usage: make_scenes OUTDIR. The committed PNGs were made with it; run it after changing it.
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <random>
 #include <string>
@@ -332,21 +333,26 @@ void Shatter(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: make_scenes OUTDIR\n");
+  if (argc != 2 || argv[1][0] == '-') {
+    std::fprintf(stderr, "usage: make_scenes OUTDIR (writes the scenes/*.png there)\n");
     return 2;
   }
-  std::string dir = argv[1];
-  Hourglass(dir);
-  OilOnWater(dir);
-  Campfire(dir);
-  CementPour(dir);
-  SandAndWater(dir);
-  Demo(dir);
-  AirBlast(dir);
-  Feel(dir);
-  Electric(dir);
-  Bodies(dir);
-  Shatter(dir);
+  const std::string dir = argv[1];
+  try {
+    Hourglass(dir);
+    OilOnWater(dir);
+    Campfire(dir);
+    CementPour(dir);
+    SandAndWater(dir);
+    Demo(dir);
+    AirBlast(dir);
+    Feel(dir);
+    Electric(dir);
+    Bodies(dir);
+    Shatter(dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_scenes: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }
