@@ -87,9 +87,10 @@ using detail::Props;
 constexpr bodies::PieceLimits kLimits{};
 /// Share of its speed a body wholly in a liquid loses per step (and its spin): water is thick.
 constexpr float kLiquidDrag = 0.05f;
-/// The most bodies the static world lets loose (docs/bodies.md): Box2D 2.4's continuous
-/// collision costs about the square of the bodies jostling at once, and a world painted full of
-/// small pieces (the soak test) would else hold hundreds.
+/// The most bodies the static world lets loose (docs/bodies.md): every awake body costs Box2D
+/// its contacts at each step, and each sub-step of a step with a fast body near the static world
+/// (bodies/physics.cpp), and a world painted full of small pieces (the soak test) would else
+/// hold hundreds.
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
@@ -280,13 +281,8 @@ void World::Impl::StepBodies() {
     for (const std::ptrdiff_t i : cells)
       if (props[grid.cells.origin[i].material].crumbles_into == 0) return true;
     for (const std::ptrdiff_t i : cells) {
-      const Point p = CellOf(grid, i);
       owner(i) = 0;
-      grid.cells.origin[i] =
-          FreshOutside(p.x, p.y, props[grid.cells.origin[i].material].crumbles_into,
-                       salt ^ static_cast<uint64_t>(i));
-      DirtyAir(p.x, p.y, p.x, p.y);
-      MarkOutside(p.x, p.y, p.x, p.y);
+      Crumble(CellOf(grid, i), salt ^ static_cast<uint64_t>(i));
     }
     return true;
   };
@@ -668,6 +664,14 @@ double World::Impl::Float(detail::Body& b, bool push) {
   return density;
 }
 
+void World::Impl::Crumble(Point p, uint64_t salt) {
+  const std::ptrdiff_t i = grid.Index(p.x, p.y);
+  grid.cells.origin[i] =
+      FreshOutside(p.x, p.y, tables().props[grid.cells.origin[i].material].crumbles_into, salt);
+  DirtyAir(p.x, p.y, p.x, p.y);
+  MarkOutside(p.x, p.y, p.x, p.y);
+}
+
 void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
   // A hard impact breaks a brittle body (bodies/shatter.h): its cells near the point of impact
   // turn into their powder now, and at the next step it is rebuilt as a damaged body is, each
@@ -704,13 +708,8 @@ void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
   for (size_t k = 0; k < b.at.size(); ++k) {
     if (b.crack[k] != bodies::kPowder) continue;
     const std::ptrdiff_t i = b.at[k];
-    const Point p = cells[k];
     bodies->owner[OwnerIndex(grid, i)] = 0;
-    grid.cells.origin[i] =
-        FreshOutside(p.x, p.y, props[grid.cells.origin[i].material].crumbles_into,
-                     seed ^ static_cast<uint64_t>(i));
-    DirtyAir(p.x, p.y, p.x, p.y);
-    MarkOutside(p.x, p.y, p.x, p.y);
+    Crumble(cells[k], seed ^ static_cast<uint64_t>(i));
   }
 }
 
@@ -777,9 +776,7 @@ void World::Impl::BreakStruck(detail::Body& b, const bodies::BodyState& before) 
       if (d > r + 1.0f) continue;
       if (d > r && (detail::Mix64(seed ^ static_cast<uint64_t>(i)) & 1) == 0) continue;
       NoteLost(x, y, p.crumbles_into);
-      grid.cells.origin[i] = FreshOutside(x, y, p.crumbles_into, seed ^ static_cast<uint64_t>(i));
-      DirtyAir(x, y, x, y);
-      MarkOutside(x, y, x, y);
+      Crumble({x, y}, seed ^ static_cast<uint64_t>(i));
     }
   }
   // Breaking through took the blow that the material takes: the body goes on as it came, that

@@ -435,15 +435,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
                              (p.air == detail::AirRole::kBlocks ? detail::Tables::kAirBlocks : 0) |
                              (p.air == detail::AirRole::kFan ? detail::Tables::kAirFan : 0));
   }
+  t.mover.fill(Kind::kEmpty);
   for (int i = 1; i < n; ++i) {
     const Props& p = t.props[static_cast<size_t>(i)];
     if (p.kind == Kind::kStatic && p.shatter_speed > 0 &&
         (t.least_shatter == 0 || p.shatter_speed < t.least_shatter))
       t.least_shatter = p.shatter_speed;
-  }
-  t.mover.fill(Kind::kEmpty);
-  for (int i = 1; i < n; ++i) {
-    const Props& p = t.props[static_cast<size_t>(i)];
     if ((p.kind == Kind::kPowder || p.kind == Kind::kLiquid) && !p.reactive &&
         p.behavior == detail::Behavior::kNone &&
         t.Sink(static_cast<uint8_t>(i), 0) == detail::kAlways)

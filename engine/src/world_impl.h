@@ -18,6 +18,7 @@ struct Body;
 }  // namespace detail
 namespace bodies {
 struct BodyState;
+struct Point;
 }  // namespace bodies
 
 struct World::Impl {
@@ -65,6 +66,9 @@ struct World::Impl {
   /// Breaks what is brittle in the static world where the last Box2D step saw a body hit it
   /// harder than it takes (a glass pane under a falling stone).
   void BreakStruck(detail::Body& b, const bodies::BodyState& before);
+  /// Turns the cell at p into its material's crumbles_into from outside the step (a body's cell
+  /// broken off or crumbled, a pane broken), marking its chunk and its air.
+  void Crumble(bodies::Point p, uint64_t salt);
   /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid or
   /// anchored cell, the bodies look at what it held up.
   void NoteLost(int x, int y, uint8_t material) {
