@@ -88,9 +88,8 @@ constexpr bodies::PieceLimits kLimits{};
 /// Share of its speed a body wholly in a liquid loses per step (and its spin): water is thick.
 constexpr float kLiquidDrag = 0.05f;
 /// The most bodies the static world lets loose (docs/bodies.md): every awake body costs Box2D
-/// its contacts at each step, and each sub-step of a step with a fast body near the static world
-/// (bodies/physics.cpp), and a world painted full of small pieces (the soak test) would else
-/// hold hundreds.
+/// its contacts at each step, and a world painted full of small pieces (the soak test) would
+/// else hold hundreds.
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;

@@ -61,12 +61,13 @@ TEST(BodiesPhysics, ABodyFallsWithTheEnginesGravityAQuarterCellPerStepPerStep) {
 }
 
 TEST(BodiesPhysics, FastBodiesThinAndThickDoNotPassThroughAOneCellFloor) {
-  // A one-cell line and a 10x10 block thrown down at 3 to 9 cells a step onto a floor one cell
-  // thick: each stops on it (sub-steps of a quarter of the body's thinnest width).
+  // A one-cell line and a 10x10 block thrown down at 3 to 17 cells a step onto a floor one cell
+  // thick: each stops on it (a body faster than a quarter of its thinnest width a step is swept
+  // against the floor and arrives on it).
   const PhysicsDef def;
   const int w = 64, h = 128;
   for (const auto& [bw, bh] : {std::pair{8, 1}, std::pair{1, 8}, std::pair{10, 10}}) {
-    for (const float speed : {3.0f, 6.0f, 9.0f}) {
+    for (const float speed : {3.0f, 6.0f, 9.0f, 17.0f}) {
       Physics physics(def, w, h);
       const Mask floor = SolidWhere(w, h, [](int, int y) { return y == 100; });
       physics.UpdateStatic(floor.View(), AllChanged(def, w, h));
@@ -78,6 +79,29 @@ TEST(BodiesPhysics, FastBodiesThinAndThickDoNotPassThroughAOneCellFloor) {
           << bw << "x" << bh << " at " << speed << " cells a step";
     }
   }
+}
+
+TEST(BodiesPhysics, ABodySlidingFastOnTheFloorReachesAOneCellWallOnTimeAndStopsThere) {
+  // Sliding on the floor at 8 cells a step towards a wall one cell thick: slowed for the step in
+  // which it would reach the wall, it is given its speed back (the floor under it takes none), so
+  // it is there when its speed says and does not pass through.
+  PhysicsDef def;
+  def.friction = 0.0f;
+  const int w = 128, h = 64;
+  const Mask world =
+      SolidWhere(w, h, [](int x, int y) { return y >= 48 || (x == 100 && y >= 30); });
+  Physics physics(def, w, h);
+  physics.UpdateStatic(world.View(), AllChanged(def, w, h));
+  const int id = physics.AddBody(Box(4, 4), Density("stone"), {10.0f, 43.0f, 0.0f});
+  for (int i = 0; i < 20; ++i) physics.Step();  // lands on the floor
+  ASSERT_NEAR(physics.State(id).pose.y + 4.0f, 48.0f, 0.25f);
+  const float x0 = physics.State(id).pose.x;
+  physics.SetVelocity(id, 8.0f, 0.0f, 0.0f);
+  const int due = static_cast<int>(std::ceil((100.0f - 4.0f - x0) / 8.0f));
+  for (int i = 0; i < due; ++i) physics.Step();
+  EXPECT_GT(physics.State(id).pose.x + 4.0f, 99.0f) << "not at the wall after " << due << " steps";
+  for (int i = 0; i < 60; ++i) physics.Step();
+  EXPECT_LT(physics.State(id).pose.x + 4.0f, 100.5f);
 }
 
 TEST(BodiesPhysics, ABodyLandsFlatOnTheFloorAndFallsAsleep) {

@@ -179,7 +179,7 @@ TEST(BodiesStep, ABodyCutInTwoByAcidBecomesTwoBodies) {
   Fill(w, 49, 53, 50, 53, "empty");  // cut: it lands on the stalk's stump, in one piece
   w.Step(200);
   ASSERT_EQ(w.Bodies().size(), 1u);
-  Fill(w, 30, 30, 30, 48, "acid");  // a thin stream of acid onto its left arm
+  Fill(w, 34, 30, 34, 48, "acid");  // a thin stream of acid onto its left arm
   size_t most = 0;
   for (int i = 0; i < 600; ++i) {
     w.Step();

@@ -1,11 +1,15 @@
 // Physics: the Box2D 2.4 world behind bodies/physics.h, and the unit conversions at its edge.
 #include "bodies/physics.h"
+#include <cstdio>
+#include <cstdlib>
 
+#include <box2d/b2_time_of_impact.h>
 #include <box2d/box2d.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sandfall::bodies {
@@ -38,7 +42,7 @@ struct StrikeListener : b2ContactListener {
 
 namespace {
 
-/// The least a body may move in a sub-step, cells: half the half width of a one-cell line.
+/// The least stride (Step), cells: half the half width of a one-cell line.
 constexpr float kLeastStride = 1.0f / 4.0f;
 
 float PolygonArea(const ConvexPolygon& p) {
@@ -81,7 +85,7 @@ struct Physics::Impl {
         meter(1.0f / d.cells_per_meter),
         world(b2Vec2(0.0f, d.gravity * d.steps_per_second * d.steps_per_second * meter)) {
     world.SetAllowSleeping(def.sleep);
-    world.SetContinuousPhysics(false);  // sub-steps instead (Step)
+    world.SetContinuousPhysics(false);  // a sweep of the fast bodies alone instead (Step)
     world.SetAutoClearForces(false);
     strikes.sums = &struck;
     world.SetContactListener(&strikes);
@@ -171,21 +175,88 @@ struct Physics::Impl {
     statics = std::move(kept);
   }
 
-  /// Whether a shape of the static world's outline (not the walls round it, which are thick)
-  /// overlaps `box`, by Box2D's broad phase.
-  bool NearStatic(const b2AABB& box) const {
-    struct Query : b2QueryCallback {
-      const b2Body* walls = nullptr;
-      bool found = false;
-      bool ReportFixture(b2Fixture* f) override {
-        const b2Body* b = f->GetBody();
-        found = b->GetType() == b2_staticBody && b != walls;
-        return !found;
+  /// Where a body first meets the static world in a step: the share of its motion it makes
+  /// before, and which of its fixtures meets which edge (null if none).
+  struct Impact {
+    float share = 1;
+    const b2Fixture* fixture = nullptr;
+    const b2Fixture* edge = nullptr;
+    int32 child = 0;
+  };
+
+  /// The share of its motion over a step (at velocity `v` for `dt`, turning at its angular
+  /// velocity) that body `b` makes before one of its polygons first touches an edge of the static
+  /// world's outline (not the walls round it, which are thick): 1 if none is in its way. Box2D's
+  /// broad phase gives the edges whose boxes meet each polygon's box swept over the step; Box2D's
+  /// time of impact says when the two meet.
+  Impact FirstImpact(const b2Body& b, const b2Vec2& v, float dt) const {
+    b2Sweep sweep;
+    sweep.localCenter = b.GetLocalCenter();
+    sweep.c0 = b.GetWorldCenter();
+    sweep.c = sweep.c0 + dt * v;
+    sweep.a0 = b.GetAngle();
+    sweep.a = sweep.a0 + dt * b.GetAngularVelocity();
+    sweep.alpha0 = 0;
+    b2Sweep still;  // the static bodies sit at the origin
+    still.localCenter.SetZero(), still.c0.SetZero(), still.c.SetZero();
+    still.a0 = still.a = still.alpha0 = 0;
+    const b2BroadPhase& broad = world.GetContactManager().m_broadPhase;
+    struct Edges {
+      const b2BroadPhase* broad;
+      const b2Body* walls;
+      std::vector<const b2FixtureProxy*>* found;
+      bool QueryCallback(int32 id) {
+        const auto* p = static_cast<const b2FixtureProxy*>(broad->GetUserData(id));
+        const b2Body* owner = p->fixture->GetBody();
+        if (owner->GetType() == b2_staticBody && owner != walls) found->push_back(p);
+        return true;
       }
-    } query;
-    query.walls = walls;
-    world.QueryAABB(&query, box);
-    return query.found;
+    };
+    // The edges it touches already: their contacts are Box2D's to solve in the step.
+    std::vector<std::pair<const b2Fixture*, int32>>& touching = touching_scratch;
+    touching.clear();
+    for (const b2ContactEdge* e = b.GetContactList(); e != nullptr; e = e->next) {
+      const b2Contact* c = e->contact;
+      if (!c->IsTouching()) continue;
+      if (c->GetFixtureA()->GetBody() == &b)
+        touching.emplace_back(c->GetFixtureB(), c->GetChildIndexB());
+      else
+        touching.emplace_back(c->GetFixtureA(), c->GetChildIndexA());
+    }
+    std::vector<const b2FixtureProxy*>& found = edges_scratch;
+    Impact first;
+    const b2Vec2 move = dt * v;
+    const float turn = std::abs(dt * b.GetAngularVelocity());
+    for (const b2Fixture* f = b.GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if (f->GetType() != b2Shape::e_polygon) continue;
+      // Its box now, swept along the move, and grown by what turning may add at its reach.
+      b2AABB box = f->GetAABB(0);
+      const b2Vec2 half = 0.5f * (box.upperBound - box.lowerBound);
+      const float reach = turn * half.Length();
+      const b2Vec2 grow(reach + meter, reach + meter);
+      box.lowerBound += b2Min(move, b2Vec2_zero) - grow;
+      box.upperBound += b2Max(move, b2Vec2_zero) + grow;
+      found.clear();
+      Edges query{&broad, walls, &found};
+      broad.Query(&query, box);
+      if (found.empty()) continue;
+      b2TOIInput in;
+      in.proxyA.Set(f->GetShape(), 0);
+      in.sweepA = sweep;
+      in.sweepB = still;
+      in.tMax = first.share;
+      for (const b2FixtureProxy* p : found) {
+        const std::pair<const b2Fixture*, int32> edge(p->fixture, p->childIndex);
+        if (std::find(touching.begin(), touching.end(), edge) != touching.end()) continue;
+        in.proxyB.Set(p->fixture->GetShape(), p->childIndex);
+        b2TOIOutput out;
+        b2TimeOfImpact(&out, &in);
+        // An edge it touches already (or overlaps) is Box2D's contact to solve in the step.
+        if (out.state != b2TOIOutput::e_touching || out.t <= 0) continue;
+        if (out.t < first.share) first = {out.t, f, p->fixture, p->childIndex}, in.tMax = out.t;
+      }
+    }
+    return first;
   }
 
   PhysicsDef def;
@@ -195,13 +266,16 @@ struct Physics::Impl {
   b2World world;
   b2Body* walls = nullptr;
   std::vector<b2Body*> bodies;
-  // By body id: how far it may move in a sub-step, cells (Step).
+  // By body id: how far it may move in a step before its motion is swept against the static
+  // world, cells (Step).
   std::vector<float> stride;
   StrikeListener strikes;
   std::vector<StrikeListener::Sum> struck;  // by body id, over the last step
   std::vector<float> struck_before;         // ... and the impulse of the step before
   std::vector<std::vector<Chain>> chunk_chains;
   std::vector<std::vector<b2Body*>> chunk_statics;  // one static body per chain (null: too short)
+  mutable std::vector<const b2FixtureProxy*> edges_scratch;  // FirstImpact's
+  mutable std::vector<std::pair<const b2Fixture*, int32>> touching_scratch;
 };
 
 Physics::Physics(const PhysicsDef& def, int width, int height)
@@ -362,46 +436,96 @@ void Physics::Step() {
   // it finds makes it compute the time of impact of every contact of the world again and look
   // for new pairs, and a heap of bodies jostling among specks of stone in water spent nine tenths
   // of the soak's time there (tests/engine/soak_test.cpp painted with bodies on, 67x129 cells:
-  // 29 s against 8 s). It is off; a step with a fast body near the static world is cut instead
-  // into sub-steps short enough that no body crosses an edge of the outline in one: a body may
-  // cross one only if its centre gets behind the edge (where a one-sided chain no longer pushes
-  // it back), so each sub-step moves a body at most its stride along an axis, half the half
-  // width of its thinnest part (a quarter of a cell for a one-cell line; a 10x10 block may move
-  // 2.5 cells, so fifty blocks tumbling down slopes at two cells a step need no sub-steps). A fast
-  // body far from any static shape, falling through the open air, is stepped whole, as a step of
-  // Box2D's integrates gravity as the engine's cells do.
+  // 29 s against 8 s). Cutting the whole world's step into sub-steps short enough for the fastest
+  // body near the static world cost nearly as much (shards of glass thrown down slopes took eight
+  // or more Box2D steps a step for fifty bodies). Here only a fast body near a static shape is
+  // looked at: a body may cross an edge of the outline only if its centre gets behind it (where a
+  // one-sided chain no longer pushes it back), so a body that would move further than its stride
+  // along an axis (half the half width of its thinnest part: a quarter of a cell for a one-cell
+  // line, 2.5 cells for a 10x10 block) has its motion of the step swept against the static edges
+  // in its way (not those it touches already, whose contacts Box2D solves), and is slowed for
+  // this step to arrive where it first touches one. The speed taken is given back after the
+  // step, so that at the next step Box2D meets the impact at the body's full speed, as its own
+  // continuous collision would (advance to the time of impact, then solve the contact), and the
+  // bodies that strike glass or shatter see the same speeds. A fast body far from any static shape,
+  // falling through the open air, is stepped whole, as a step of Box2D's integrates gravity as the
+  // engine's cells do.
   const float dt = 1.0f / m.def.steps_per_second;
   const float per_cell = m.meter / dt;  // m/s of a cell a step
-  float most = 1;                       // sub-steps the fast bodies near a static shape need
+  const b2Vec2 gravity = m.world.GetGravity();
+  struct Slowed {
+    b2Body* body;
+    b2Vec2 taken;  // linear velocity taken for the step
+    float spin;    // angular velocity taken
+    Impl::Impact impact;
+  };
+  std::vector<Slowed> slowed;
   for (size_t id = 0; id < m.bodies.size(); ++id) {
-    const b2Body* b = m.bodies[id];
+    b2Body* b = m.bodies[id];
     if (b == nullptr || !b->IsAwake()) continue;
-    const b2Vec2 v = b->GetLinearVelocity();
+    // The velocity it moves at through this step: Box2D adds the step's gravity first.
+    const b2Vec2 v = b->GetLinearVelocity() + dt * b->GetGravityScale() * gravity;
     const float need = std::max(std::abs(v.x), std::abs(v.y)) / (m.stride[id] * per_cell);
-    if (need <= most) continue;
-    b2AABB box;
-    bool any = false;
-    for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
-      const b2AABB a = f->GetAABB(0);
-      box = any ? b2AABB{b2Min(box.lowerBound, a.lowerBound), b2Max(box.upperBound, a.upperBound)}
-                : a;
-      any = true;
+    if (need <= 1) continue;
+    // Swept, its motion into a surface it touches is left out: that the contact solver stops
+    // (a body sliding on the floor would else be seen to sink into the next edge of it).
+    b2Vec2 swept = v;
+    for (const b2ContactEdge* e = b->GetContactList(); e != nullptr; e = e->next) {
+      if (!e->contact->IsTouching()) continue;
+      b2WorldManifold wm;
+      e->contact->GetWorldManifold(&wm);
+      const b2Vec2 n = e->contact->GetFixtureB()->GetBody() == b ? wm.normal : -wm.normal;
+      const float into = b2Dot(swept, n);
+      if (into < 0) swept -= into * n;
     }
-    if (!any) continue;
-    // Its fixtures' boxes swept along its motion in this step, with a cell to spare.
-    const b2Vec2 move = dt * v, spare(m.meter, m.meter);
-    box.lowerBound += b2Min(move, b2Vec2_zero) - spare;
-    box.upperBound += b2Max(move, b2Vec2_zero) + spare;
-    if (m.NearStatic(box)) most = need;
+    const Impl::Impact impact = m.FirstImpact(*b, swept, dt);
+    const float share = impact.share;  // of its motion it may make in this step
+    if (share >= 1) continue;
+    const float w = b->GetAngularVelocity();
+    slowed.push_back({b, (1 - share) * v, (1 - share) * w, impact});
+    b->SetLinearVelocity(b->GetLinearVelocity() - (1 - share) * v);
+    b->SetAngularVelocity(share * w);
   }
-  const int steps = std::max(1, static_cast<int>(std::ceil(most)));
   for (size_t i = 0; i < m.struck.size(); ++i) m.struck_before[i] = m.struck[i].impulse;
   std::fill(m.struck.begin(), m.struck.end(), StrikeListener::Sum{});
-  // The forces given for the step (buoyancy) act over all of its sub-steps.
-  for (int k = 0; k < steps; ++k)
-    m.world.Step(dt / static_cast<float>(steps), m.def.velocity_iterations,
-                 m.def.position_iterations);
+  m.world.Step(dt, m.def.velocity_iterations, m.def.position_iterations);
   m.world.ClearForces();
+  // What was taken is given back but for its part into a surface the body touched in the step:
+  // that part Box2D has already stopped (the body was slowed for an edge further on than one it
+  // was resting on), and given back it would drive the body on into the surface step after step.
+  for (Slowed& s : slowed) {
+    for (const b2ContactEdge* e = s.body->GetContactList(); e != nullptr; e = e->next) {
+      b2Contact* c = e->contact;
+      if (!c->IsTouching() || !c->IsEnabled()) continue;
+      b2WorldManifold wm;
+      c->GetWorldManifold(&wm);
+      // From the other towards this body.
+      const b2Vec2 n = c->GetFixtureB()->GetBody() == s.body ? wm.normal : -wm.normal;
+      const float into = b2Dot(s.taken, n);
+      if (into < 0) s.taken -= into * n, s.spin = 0;
+    }
+    // It arrived at the edge with the speed it had in the step; the next step adds its gravity
+    // again before Box2D meets the contact, and what of that is into the edge the edge holds (so
+    // a block dropped on a pedestal strikes it as fast as it fell, not a step's gravity faster).
+    b2DistanceInput in;
+    in.proxyA.Set(s.impact.fixture->GetShape(), 0);
+    in.proxyB.Set(s.impact.edge->GetShape(), s.impact.child);
+    in.transformA = s.body->GetTransform();
+    in.transformB.SetIdentity();
+    in.useRadii = false;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput out;
+    b2Distance(&out, &cache, &in);
+    const b2Vec2 gap = out.pointB - out.pointA;
+    if (out.distance > b2_epsilon) {
+      const b2Vec2 n = (1.0f / out.distance) * gap;  // from the body towards the edge
+      const float held = b2Dot(dt * s.body->GetGravityScale() * gravity, n);
+      if (held > 0) s.taken -= held * n;
+    }
+    s.body->SetLinearVelocity(s.body->GetLinearVelocity() + s.taken);
+    s.body->SetAngularVelocity(s.body->GetAngularVelocity() + s.spin);
+  }
 }
 
 }  // namespace sandfall::bodies
