@@ -127,18 +127,46 @@ constexpr uint8_t kLoose = 1 << 3;
 constexpr uint8_t kStaleNow = 1 << 0;
 constexpr uint8_t kStaleLoose = 1 << 1;
 
-/// What bodies collide with at the cell (x, y), of no body: kSolid for a static cell, kSolid |
-/// kLoose for powder at rest on something that holds it (static cells, other powder, the floor),
-/// so that a body lands on a pile rather than sinking through it; 0 for anything else. A grain
-/// sinking through water stops at each swap with it, at rest at one step and not at the next,
-/// and is not counted: its chunk's outline would change at every step.
-uint8_t SolidForBodies(std::span<const Props> props, const Grid& grid, int x, int y) {
-  const Cell& c = grid.At(x, y);
-  const Props& p = props[c.material];
-  if (p.kind == Kind::kStatic) return bodies::kSolid;
-  if (p.kind != Kind::kPowder || c.Speed() != 0 || detail::Flying(c)) return 0;
-  const Kind below = y + 1 >= grid.h ? Kind::kStatic : props[grid.At(x, y + 1).material].kind;
-  return below == Kind::kStatic || below == Kind::kPowder ? bodies::kSolid | kLoose : 0;
+/// Brings BodyWorld::solid up to date over the cells of `r` and says what that changed there:
+/// kStaleNow if a static cell came or went, kStaleLoose if only powder at rest did. A cell is
+/// kSolid where it is static and of no body, kSolid | kLoose where it is powder at rest on
+/// something that holds it (static cells, other powder, the floor), so that a body lands on a
+/// pile rather than sinking through it, and 0 for anything else. A grain sinking through water
+/// stops at each swap with it, at rest at one step and not at the next, and is not counted: its
+/// chunk's outline would change at every step. Every marked cell of the world comes through here
+/// at every step: row by row, one byte of the table a cell, and the owner looked at only where a
+/// cell could be solid (bodies' cells are static; most cells of a busy world are liquid or air).
+uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, const detail::Rect& r) {
+  using T = detail::Tables;
+  bool hard = false, soft = false;
+  const int n = r.x1 - r.x0 + 1;
+  for (int y = r.y0; y <= r.y1; ++y) {
+    const Cell* cell = &grid.At(r.x0, y);
+    // Under the bottom row lie the edge's cells, static: the floor holds a pile up.
+    const Cell* below = cell + grid.stride;
+    const uint32_t* owner = &bw.owner[OwnerIndex(grid, r.x0, y)];
+    uint8_t* solid = &bw.solid.At(r.x0, y);
+    for (int i = 0; i < n; ++i) {
+      const uint8_t what = t.body_read[cell[i].material];
+      uint8_t bit = 0;
+      if (what == T::kBodyStatic) {
+        bit = owner[i] == 0 ? bodies::kSolid : uint8_t{0};
+      } else if (what == T::kBodyPowder && cell[i].Speed() == 0 && !detail::Flying(cell[i]) &&
+                 t.body_read[below[i].material] != T::kBodyNever && owner[i] == 0) {
+        bit = bodies::kSolid | kLoose;
+      }
+      const uint8_t was = solid[i];
+      if (was == bit) continue;
+      solid[i] = bit;
+      // Static to powder at rest or back leaves the outline as it was.
+      if (((was ^ bit) & bodies::kSolid) == 0) continue;
+      if (was == bodies::kSolid || bit == bodies::kSolid)
+        hard = true;
+      else
+        soft = true;
+    }
+  }
+  return static_cast<uint8_t>((hard ? kStaleNow : 0) | (soft ? kStaleLoose : 0));
 }
 
 /// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
@@ -426,25 +454,11 @@ void World::Impl::StepBodies() {
       detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
       if (r.Empty()) continue;
       const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      bool hard = false, soft = false;
-      for (int y = std::max(r.y0, k.y0); y <= std::min(r.y1, k.y1); ++y)
-        for (int x = std::max(r.x0, k.x0); x <= std::min(r.x1, k.x1); ++x) {
-          const uint8_t bit = bw.owner[OwnerIndex(grid, x, y)] == 0
-                                  ? SolidForBodies(props, grid, x, y)
-                                  : uint8_t{0};
-          const uint8_t was = bw.solid.At(x, y);
-          if (was == bit) continue;
-          bw.solid.At(x, y) = bit;
-          // Static to powder at rest or back leaves the outline as it was.
-          if (((was ^ bit) & bodies::kSolid) == 0) continue;
-          if (was == bodies::kSolid || bit == bodies::kSolid)
-            hard = true;
-          else
-            soft = true;
-        }
+      const detail::Rect in{std::max(r.x0, k.x0), std::max(r.y0, k.y0), std::min(r.x1, k.x1),
+                            std::min(r.y1, k.y1)};
       r = detail::Rect{};
-      uint8_t& stale = bw.stale[static_cast<size_t>(cy * grid.cw + cx)];
-      stale |= (hard ? kStaleNow : 0) | (soft ? kStaleLoose : 0);
+      if (in.Empty()) continue;
+      bw.stale[static_cast<size_t>(cy * grid.cw + cx)] |= ReadSolid(tables(), grid, bw, in);
     }
   // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
   // of sand growing far from any body is traced once a body comes near it.
@@ -609,13 +623,8 @@ void World::Impl::MakeBodyWorld() {
 }
 
 void World::Impl::TraceBodyWorld() {
-  const auto& props = tables().props;
   BodyWorld& bw = *bodies;
-  for (int y = 0; y < grid.h; ++y)
-    for (int x = 0; x < grid.w; ++x) {
-      bw.solid.At(x, y) =
-          bw.owner[OwnerIndex(grid, x, y)] == 0 ? SolidForBodies(props, grid, x, y) : uint8_t{0};
-    }
+  ReadSolid(tables(), grid, bw, detail::Rect{0, 0, grid.w - 1, grid.h - 1});
   std::vector<uint8_t> all(static_cast<size_t>(grid.cw) * grid.ch, 1);
   bw.physics->UpdateStatic(bw.solid.View(), all);
 }

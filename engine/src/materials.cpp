@@ -435,6 +435,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
                              (p.air == detail::AirRole::kBlocks ? detail::Tables::kAirBlocks : 0) |
                              (p.air == detail::AirRole::kFan ? detail::Tables::kAirFan : 0));
   }
+  for (size_t i = 0; i < 256; ++i) {
+    const Kind k = t.props[i].kind;
+    t.body_read[i] = k == Kind::kStatic   ? detail::Tables::kBodyStatic
+                     : k == Kind::kPowder ? detail::Tables::kBodyPowder
+                                          : detail::Tables::kBodyNever;
+  }
   t.mover.fill(Kind::kEmpty);
   for (int i = 1; i < n; ++i) {
     const Props& p = t.props[static_cast<size_t>(i)];
