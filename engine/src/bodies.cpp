@@ -64,7 +64,8 @@ struct BodyWorld {
   std::vector<uint32_t> owner;   // per world cell (y * w + x): the key of its body, 0 for none
   bodies::Mask solid;            // per world cell: kSolid where bodies collide with the world
   std::vector<uint8_t> stale;    // per chunk: its cells in `solid` changed since it was traced
-  std::vector<Rect> look;        // per chunk, during the fixed point: cells to read into `solid`
+  std::vector<Rect> look;        // per chunk: cells to read into `solid` before it is traced
+  std::vector<uint8_t> near;     // per chunk, during the fixed point: near a body (StepBodies)
   std::vector<uint8_t> changed;  // per chunk, during the fixed point: to be traced again
   uint32_t next_key = 1;
 };
@@ -411,27 +412,28 @@ void World::Impl::StepBodies() {
         MakeBody(bw, grid, props, std::move(local), std::move(piece), bodies::Pose{}, still));
   }
   for (Body& b : made) bw.list.push_back(std::move(b));
-  if (bw.list.empty()) return;
 
-  // A body in a liquid is pushed up by the liquid it displaces. `look` is, by chunk, where a
-  // cell may have changed what bodies collide with since the last step: what the step marked for
-  // its next update (a cell that changed is marked, with its neighbours) and the awake bodies'
-  // cells (a body just made out of the static world no longer counts in its outline).
+  // `look` is, by chunk, where a cell may have changed what bodies collide with since the chunk
+  // was last read into `solid`: what the steps since marked for their next update (a cell that
+  // changed is marked, with its neighbours) and the awake bodies' cells (a body just made out of
+  // the static world no longer counts in its outline). A chunk is read only when a body may need
+  // its outline (below), so far from the bodies the marks of many steps pile up, and are read
+  // once: most of a busy world's marks are of liquid and air that no body comes near.
   std::vector<detail::Rect>& look = bw.look;
-  look.assign(static_cast<size_t>(grid.cw) * grid.ch, detail::Rect{});
+  const size_t chunks = static_cast<size_t>(grid.cw) * grid.ch;
   auto touch = [&](std::ptrdiff_t i) {
     const Point p = CellOf(grid, i);
     look[static_cast<size_t>((p.y / kChunkSize) * grid.cw + p.x / kChunkSize)].Add(p.x, p.y, p.x,
                                                                                    p.y);
   };
   const int here = static_cast<int>(step & 1);
-  for (int cy = 0; cy < grid.ch; ++cy)
-    for (int cx = 0; cx < grid.cw; ++cx) {
-      const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
-      r.Add(k.pending[here][0]);
-      r.Add(k.pending[here][1]);
-    }
+  for (size_t at = 0; at < chunks; ++at) {
+    look[at].Add(grid.chunks[at].pending[here][0]);
+    look[at].Add(grid.chunks[at].pending[here][1]);
+  }
+  if (bw.list.empty()) return;
+
+  // A body in a liquid is pushed up by the liquid it displaces.
   std::vector<Body*> awake;
   for (Body& b : bw.list) {
     if (!bw.physics->State(b.physics).awake) {
@@ -446,20 +448,9 @@ void World::Impl::StepBodies() {
     for (const std::ptrdiff_t i : b.at) touch(i);
   }
 
-  // The static world's outline where what bodies collide with changed (a marked chunk's cells
+  // The static world's outline where what bodies collide with changed (a chunk's marked cells
   // are read again, and only a chunk where that changed is traced again: tracing costs far more
   // than reading), then Box2D's step.
-  for (int cy = 0; cy < grid.ch; ++cy)
-    for (int cx = 0; cx < grid.cw; ++cx) {
-      detail::Rect& r = look[static_cast<size_t>(cy * grid.cw + cx)];
-      if (r.Empty()) continue;
-      const detail::Chunk& k = grid.ChunkAt(cx, cy);
-      const detail::Rect in{std::max(r.x0, k.x0), std::max(r.y0, k.y0), std::min(r.x1, k.x1),
-                            std::min(r.y1, k.y1)};
-      r = detail::Rect{};
-      if (in.Empty()) continue;
-      bw.stale[static_cast<size_t>(cy * grid.cw + cx)] |= ReadSolid(tables(), grid, bw, in);
-    }
   // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
   // of sand growing far from any body is traced once a body comes near it.
   // Around a sleeping body the outline is brought up to date only every kSleeperRefresh steps:
@@ -469,8 +460,22 @@ void World::Impl::StepBodies() {
   // went (kStaleLoose): sand piled under water shuffles without end, grains swapping with the
   // water round them, and a soak of wood in water over such piles spent most of its time
   // tracing their chunks and remaking their Box2D shapes at every step.
-  std::vector<uint8_t>& changed = bw.changed;
-  changed.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
+  auto read = [&](size_t at) {
+    detail::Rect& r = look[at];
+    if (r.Empty()) return;
+    const detail::Chunk& k = grid.chunks[at];
+    const detail::Rect in{std::max(r.x0, k.x0), std::max(r.y0, k.y0), std::min(r.x1, k.x1),
+                          std::min(r.y1, k.y1)};
+    r = detail::Rect{};
+    if (!in.Empty()) bw.stale[at] |= ReadSolid(tables(), grid, bw, in);
+  };
+  // `near`: 1 for the chunks within the margin of a body whose outline is brought up to date in
+  // this step, 2 for those a chunk beyond. Those beyond are read too: a body coming their way
+  // finds their stale marks as they were, each change seen as it came, as when every chunk was
+  // read at every step. Far from every body a chunk's changes are seen only once it is read, and
+  // one that came and went marks nothing: its outline would have been traced again the same.
+  std::vector<uint8_t>& near = bw.near;
+  near.assign(chunks, 0);
   const bool refresh_sleepers = step % kSleeperRefresh == 0;
   for (const Body& b : bw.list) {
     const bodies::BodyState st = bw.physics->State(b.physics);
@@ -486,13 +491,32 @@ void World::Impl::StepBodies() {
     const int cy0 = std::max(lo.y - margin, 0) / kChunkSize;
     const int cx1 = std::min(hi.x + margin, grid.w - 1) / kChunkSize;
     const int cy1 = std::min(hi.y + margin, grid.h - 1) / kChunkSize;
-    for (int cy = cy0; cy <= cy1; ++cy)
-      for (int cx = cx0; cx <= cx1; ++cx) {
-        const size_t at = static_cast<size_t>(cy * grid.cw + cx);
-        const uint8_t due = refresh_sleepers ? kStaleNow | kStaleLoose : st.awake ? kStaleNow : 0;
-        if (bw.stale[at] & due) changed[at] = 1, bw.stale[at] = 0;
+    for (int cy = std::max(cy0 - 1, 0); cy <= std::min(cy1 + 1, grid.ch - 1); ++cy)
+      for (int cx = std::max(cx0 - 1, 0); cx <= std::min(cx1 + 1, grid.cw - 1); ++cx) {
+        uint8_t& n = near[static_cast<size_t>(cy * grid.cw + cx)];
+        if (cx >= cx0 && cx <= cx1 && cy >= cy0 && cy <= cy1)
+          n = 1;
+        else if (n == 0)
+          n = 2;
       }
   }
+  for (size_t at = 0; at < chunks; ++at)
+    if (near[at] != 0) read(at);
+  const uint8_t due = refresh_sleepers ? kStaleNow | kStaleLoose : kStaleNow;
+  std::vector<uint8_t>& changed = bw.changed;
+  changed.assign(chunks, 0);
+  for (size_t at = 0; at < chunks; ++at)
+    if (near[at] == 1 && (bw.stale[at] & due) != 0) changed[at] = 1, bw.stale[at] = 0;
+  // Tracing a chunk again retraces its neighbours too, and each of those reads a cell beyond
+  // itself (Physics::UpdateStatic): every chunk within two of one traced is brought up to date
+  // first, so that what is traced is what the world holds now.
+  for (int cy = 0; cy < grid.ch; ++cy)
+    for (int cx = 0; cx < grid.cw; ++cx) {
+      if (!changed[static_cast<size_t>(cy * grid.cw + cx)]) continue;
+      for (int y = std::max(cy - 2, 0); y <= std::min(cy + 2, grid.ch - 1); ++y)
+        for (int x = std::max(cx - 2, 0); x <= std::min(cx + 2, grid.cw - 1); ++x)
+          read(static_cast<size_t>(y * grid.cw + x));
+    }
   bw.physics->UpdateStatic(bw.solid.View(), changed);
   std::vector<bodies::BodyState> before;  // to see the impacts the step gave
   for (const Body& b : bw.list) before.push_back(bw.physics->State(b.physics));
@@ -581,7 +605,6 @@ void World::Impl::StepBodies() {
       const Point p = CellOf(grid, i);
       bx0 = std::min(bx0, p.x), by0 = std::min(by0, p.y);
       bx1 = std::max(bx1, p.x), by1 = std::max(by1, p.y);
-      touch(i);
     };
     for (const std::ptrdiff_t i : b->at) box(i);
     for (size_t k = 0; k < to.size(); ++k) {
@@ -619,6 +642,7 @@ void World::Impl::MakeBodyWorld() {
   bodies->owner.assign(static_cast<size_t>(grid.w) * grid.h, 0);
   bodies->solid = bodies::Mask(grid.w, grid.h);
   bodies->stale.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
+  bodies->look.assign(static_cast<size_t>(grid.cw) * grid.ch, detail::Rect{});
   bodies->physics = std::make_unique<bodies::Physics>(bodies::PhysicsDef{}, grid.w, grid.h);
 }
 

@@ -293,6 +293,54 @@ TEST(BodiesStep, WithoutBodiesACutPieceStaysWhereItIs) {
   EXPECT_TRUE(w.Bodies().empty());
 }
 
+/// A tall world with a square body of wood asleep on a shelf of wall near the top (rows 0 to
+/// 127), the rest of it seven chunks of 64 rows below, far from any body until the shelf goes;
+/// with a floor of wall across row `floor` if it is not 0.
+World BodyOnAShelf(int floor = 0) {
+  World w = WithBodies(128, 448);
+  Fill(w, 1, 60, 126, 60, "wall");
+  if (floor != 0) Fill(w, 1, floor, 126, floor, "wall");
+  Brush brush;
+  brush.body = true, brush.square = true, brush.radius = 4;
+  w.Paint(64, 40, Id("wood"), brush);
+  w.Step(300);
+  return w;
+}
+
+TEST(BodiesStep, ABodyFallsThroughWhereASupportWentWhileNoBodyWasNearAndLandsOnOneMadeThen) {
+  World w = BodyOnAShelf(200);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  ASSERT_EQ(Rows(w, "wood").second, 59);
+  // Far below the body the floor at row 200 goes, one at row 260 comes and goes, and one at row
+  // 320 comes.
+  Fill(w, 1, 200, 126, 200, "empty");
+  Fill(w, 1, 260, 126, 260, "wall");
+  w.Step(20);
+  Fill(w, 1, 260, 126, 260, "empty");
+  Fill(w, 1, 320, 126, 320, "wall");
+  w.Step(20);
+  Fill(w, 1, 60, 126, 60, "empty");  // the shelf goes: the body falls
+  w.Step(300);
+  EXPECT_EQ(Rows(w, "wood").second, 319);
+}
+
+TEST(BodiesStep, ABodyLandsOnAPileOfSandThatSettledWhileNoBodyWasNear) {
+  World w = BodyOnAShelf();
+  ASSERT_EQ(Rows(w, "wood").second, 59);
+  for (int y = 446; y >= 360; y -= 20) {  // poured in layers, each settling before the next
+    Fill(w, 1, std::max(y - 19, 360), 126, y, "sand");
+    w.Step(30);
+  }
+  const int sand_top = Rows(w, "sand").first;
+  Fill(w, 1, 60, 126, 60, "empty");
+  w.Step(300);
+  // On the sand, at most a row pressed into it, and not down through it to the floor.
+  const int bottom = Rows(w, "wood").second;
+  EXPECT_GE(bottom, sand_top - 1) << "sand from row " << sand_top;
+  EXPECT_LE(bottom, sand_top + 1) << "sand from row " << sand_top;
+  EXPECT_LE(Rows(w, "sand").first, sand_top + 2);
+}
+
 TEST(BodiesStep, AFallingBodyPushesWaterAsideAndLosesNone) {
   World w = WithBodies(100, 80);
   Fill(w, 1, 60, 98, 78, "water");
