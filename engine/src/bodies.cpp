@@ -149,6 +149,8 @@ uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, cons
     uint8_t* solid = &bw.solid.At(r.x0, y);
     for (int i = 0; i < n; ++i) {
       const uint8_t what = t.body_read[cell[i].material];
+      const uint8_t was = solid[i];
+      if ((what | was) == 0) continue;  // liquid, gas or air, as it was: most cells of a busy world
       uint8_t bit = 0;
       if (what == T::kBodyStatic) {
         bit = owner[i] == 0 ? bodies::kSolid : uint8_t{0};
@@ -156,7 +158,6 @@ uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, cons
                  t.body_read[below[i].material] != T::kBodyNever && owner[i] == 0) {
         bit = bodies::kSolid | kLoose;
       }
-      const uint8_t was = solid[i];
       if (was == bit) continue;
       solid[i] = bit;
       // Static to powder at rest or back leaves the outline as it was.
