@@ -469,11 +469,9 @@ void World::Impl::StepBodies() {
     r = detail::Rect{};
     if (!in.Empty()) bw.stale[at] |= ReadSolid(tables(), grid, bw, in);
   };
-  // `near`: 1 for the chunks within the margin of a body whose outline is brought up to date in
-  // this step, 2 for those a chunk beyond. Those beyond are read too: a body coming their way
-  // finds their stale marks as they were, each change seen as it came, as when every chunk was
-  // read at every step. Far from every body a chunk's changes are seen only once it is read, and
-  // one that came and went marks nothing: its outline would have been traced again the same.
+  // `near`: the chunks within the margin of a body whose outline is brought up to date in this
+  // step; only those are read. Elsewhere a chunk's changes are seen once it is read, and one that
+  // came and went marks nothing: its outline would have been traced again the same.
   std::vector<uint8_t>& near = bw.near;
   near.assign(chunks, 0);
   const bool refresh_sleepers = step % kSleeperRefresh == 0;
@@ -491,14 +489,8 @@ void World::Impl::StepBodies() {
     const int cy0 = std::max(lo.y - margin, 0) / kChunkSize;
     const int cx1 = std::min(hi.x + margin, grid.w - 1) / kChunkSize;
     const int cy1 = std::min(hi.y + margin, grid.h - 1) / kChunkSize;
-    for (int cy = std::max(cy0 - 1, 0); cy <= std::min(cy1 + 1, grid.ch - 1); ++cy)
-      for (int cx = std::max(cx0 - 1, 0); cx <= std::min(cx1 + 1, grid.cw - 1); ++cx) {
-        uint8_t& n = near[static_cast<size_t>(cy * grid.cw + cx)];
-        if (cx >= cx0 && cx <= cx1 && cy >= cy0 && cy <= cy1)
-          n = 1;
-        else if (n == 0)
-          n = 2;
-      }
+    for (int cy = cy0; cy <= cy1; ++cy)
+      for (int cx = cx0; cx <= cx1; ++cx) near[static_cast<size_t>(cy * grid.cw + cx)] = 1;
   }
   for (size_t at = 0; at < chunks; ++at)
     if (near[at] != 0) read(at);
@@ -506,7 +498,7 @@ void World::Impl::StepBodies() {
   std::vector<uint8_t>& changed = bw.changed;
   changed.assign(chunks, 0);
   for (size_t at = 0; at < chunks; ++at)
-    if (near[at] == 1 && (bw.stale[at] & due) != 0) changed[at] = 1, bw.stale[at] = 0;
+    if (near[at] != 0 && (bw.stale[at] & due) != 0) changed[at] = 1, bw.stale[at] = 0;
   // Tracing a chunk again retraces its neighbours too, and each of those reads a cell beyond
   // itself (Physics::UpdateStatic): every chunk within two of one traced is brought up to date
   // first, so that what is traced is what the world holds now.
