@@ -621,7 +621,16 @@ void World::Impl::StepBodies() {
     }
     b->lifted.clear();
     b->placed = st.pose;
-    MarkOutside(bx0, by0, bx1, by1);
+    // The air reads again what blocks it where a body moved; while all of it is still, nothing
+    // it reads can matter until it stirs, so the chunks are only marked for it to read once air
+    // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
+    bool fan = false;
+    if (!air.Active())
+      for (const std::ptrdiff_t i : b->at)
+        fan = fan || props[grid.cells.origin[i].material].fan_speed > 0;
+    const bool air_too = air.Active() || fan;
+    MarkOutside(bx0, by0, bx1, by1, air_too);
+    if (!air_too) StaleAir(bx0, by0, bx1, by1);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
     BreakStruck(bw.list[n], before[n]);

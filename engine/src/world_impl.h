@@ -132,6 +132,9 @@ struct World::Impl {
   uint64_t HashAir(uint64_t h) const;
   /// Marks the chunks of a box (world cells, inclusive) for a new read of the air's blocking.
   void DirtyAir(int x0, int y0, int x1, int y1);
+  /// Marks them to be read once air moves near them (as where liquid moved): for a change that
+  /// matters to still air only when it stirs.
+  void StaleAir(int x0, int y0, int x1, int y1);
 
   // [SECTION] The sweep (sweep.cpp)
   /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,

@@ -134,6 +134,27 @@ TEST(AirPass, ABlastInAClosedBoxRaisesItsPressureWhichThenEvensOut) {
       EXPECT_NEAR(w.AirAt(x, y).pressure, later, 0.25 * later) << "even at " << x << "," << y;
 }
 
+TEST(AirPass, ALidThatFellOnABoxWhileTheAirWasStillHoldsInABlastSetOffAfter) {
+  // The same box without its top wall; a wooden lid dropped as a body lands on its rim. The air
+  // was still all the while it fell: what blocks the air where it came to rest is read once the
+  // blast stirs the air, and the gas stays in as under a wall.
+  World w = EmptyWithBodies(256, 160);
+  Walls(w);
+  Fill(w, 100, 116, 187, 119, "wall");
+  Fill(w, 100, 40, 103, 119, "wall"), Fill(w, 184, 40, 187, 119, "wall");
+  Brush lid;
+  lid.body = true, lid.square = true, lid.radius = 0;
+  w.PaintRect(100, 16, 187, 19, Id("wood"), lid);
+  w.Step(200);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  EXPECT_EQ(CountIn(w, "wood", 100, 36, 187, 39), 88 * 4) << "the lid rests on the rim";
+  EXPECT_EQ(MeanPressure(w, 0, 0, 255, 159), 0.0) << "and the air is still";
+  Charge(w, 120, 100);
+  w.Step(60);
+  EXPECT_GT(MeanPressure(w, 104, 40, 183, 115), 0.5) << "the blast's gas fills the box";
+  EXPECT_EQ(MeanPressure(w, 0, 0, 255, 31), 0.0) << "and none leaks out above the lid";
+}
+
 TEST(AirPass, GlassShattersNearABlastButNotFarAway) {
   World w = Empty(384, 128, 9);
   Walls(w);
