@@ -478,6 +478,8 @@ void Physics::Step() {
       const float into = b2Dot(swept, n);
       if (into < 0) swept -= into * n;
     }
+    // A body at rest on the ground, or one sliding slower than its stride, has nothing to sweep.
+    if (std::max(std::abs(swept.x), std::abs(swept.y)) <= m.stride[id] * per_cell) continue;
     const Impl::Impact impact = m.FirstImpact(*b, swept, dt);
     const float share = impact.share;  // of its motion it may make in this step
     if (share >= 1) continue;
