@@ -52,21 +52,28 @@ bool UpdateFan(StepContext&, int, int) {
 
 }  // namespace detail
 
-void World::Impl::DirtyAir(int x0, int y0, int x1, int y1) {
+namespace {
+
+/// Calls `f` with the index of each chunk of a box of world cells (inclusive, clipped to it).
+template <typename F>
+void ForChunks(const detail::Grid& grid, int x0, int y0, int x1, int y1, F f) {
   x0 = std::max(x0, 0), y0 = std::max(y0, 0);
   x1 = std::min(x1, grid.w - 1), y1 = std::min(y1, grid.h - 1);
   for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy)
     for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx)
-      air_dirty[static_cast<size_t>(cy * grid.cw + cx)].store(1, std::memory_order_relaxed);
+      f(static_cast<size_t>(cy * grid.cw + cx));
+}
+
+}  // namespace
+
+void World::Impl::DirtyAir(int x0, int y0, int x1, int y1) {
+  ForChunks(grid, x0, y0, x1, y1,
+            [&](size_t k) { air_dirty[k].store(1, std::memory_order_relaxed); });
 }
 
 void World::Impl::StaleAir(int x0, int y0, int x1, int y1) {
   if (air_stale.size() != grid.chunks.size()) return;  // all stale until the first air pass
-  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
-  x1 = std::min(x1, grid.w - 1), y1 = std::min(y1, grid.h - 1);
-  for (int cy = y0 / kChunkSize; cy <= y1 / kChunkSize; ++cy)
-    for (int cx = x0 / kChunkSize; cx <= x1 / kChunkSize; ++cx)
-      air_stale[static_cast<size_t>(cy * grid.cw + cx)] = 1;
+  ForChunks(grid, x0, y0, x1, y1, [&](size_t k) { air_stale[k] = 1; });
 }
 
 uint64_t World::Impl::HashAir(uint64_t h) const {

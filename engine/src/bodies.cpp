@@ -133,7 +133,7 @@ constexpr uint8_t kStaleLoose = 1 << 1;
 /// something that holds it (static cells, other powder, the floor), so that a body lands on a
 /// pile rather than sinking through it, and 0 for anything else. A grain sinking through water
 /// stops at each swap with it, at rest at one step and not at the next, and is not counted: its
-/// chunk's outline would change at every step. Every marked cell of the world comes through here
+/// chunk's outline would change at every step. Every marked cell near a body comes through here
 /// at every step: row by row, one byte of the table a cell, and the owner looked at only where a
 /// cell could be solid (bodies' cells are static; most cells of a busy world are liquid or air).
 uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, const detail::Rect& r) {
@@ -624,11 +624,9 @@ void World::Impl::StepBodies() {
     // The air reads again what blocks it where a body moved; while all of it is still, nothing
     // it reads can matter until it stirs, so the chunks are only marked for it to read once air
     // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
-    bool fan = false;
-    if (!air.Active())
-      for (const std::ptrdiff_t i : b->at)
-        fan = fan || props[grid.cells.origin[i].material].fan_speed > 0;
-    const bool air_too = air.Active() || fan;
+    const bool air_too = air.Active() || std::any_of(b->at.begin(), b->at.end(), [&](auto i) {
+                           return props[grid.cells.origin[i].material].fan_speed > 0;
+                         });
     MarkOutside(bx0, by0, bx1, by1, air_too);
     if (!air_too) StaleAir(bx0, by0, bx1, by1);
   }
@@ -702,8 +700,7 @@ void World::Impl::Crumble(Point p, uint64_t salt) {
   const std::ptrdiff_t i = grid.Index(p.x, p.y);
   grid.cells.origin[i] =
       FreshOutside(p.x, p.y, tables().props[grid.cells.origin[i].material].crumbles_into, salt);
-  DirtyAir(p.x, p.y, p.x, p.y);
-  MarkOutside(p.x, p.y, p.x, p.y);
+  MarkOutside(p.x, p.y, p.x, p.y);  // and its air
 }
 
 void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {

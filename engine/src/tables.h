@@ -147,10 +147,10 @@ struct Tables {
   // By id, what the air reads of a cell (air_pass.cpp): kAirLiquid | kAirBlocks | kAirFan.
   std::array<uint8_t, 256> air_read{};
   static constexpr uint8_t kAirLiquid = 1, kAirBlocks = 2, kAirFan = 4;
-  // By id, what a cell is to the rigid bodies' outline of the world (bodies.cpp, SolidForBodies):
+  // By id, what a cell is to the rigid bodies' outline of the world (bodies.cpp, ReadSolid):
   // kBodyNever (nothing a body collides with), kBodyStatic (solid unless a body owns it) or
-  // kBodyPowder (solid only at rest on a static or powder cell). Read for every marked cell at
-  // every step, so a byte a material rather than its Props' cache lines.
+  // kBodyPowder (solid only at rest on a static or powder cell). Read for every marked cell near
+  // a body at every step, so a byte a material rather than its Props' cache lines.
   std::array<uint8_t, 256> body_read{};
   static constexpr uint8_t kBodyNever = 0, kBodyStatic = 1, kBodyPowder = 2;
   float least_break = kNoPressure;  // the lowest breaks_above of any material

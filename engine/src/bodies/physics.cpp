@@ -1,7 +1,5 @@
 // Physics: the Box2D 2.4 world behind bodies/physics.h, and the unit conversions at its edge.
 #include "bodies/physics.h"
-#include <cstdio>
-#include <cstdlib>
 
 #include <box2d/b2_time_of_impact.h>
 #include <box2d/box2d.h>
@@ -173,6 +171,23 @@ struct Physics::Impl {
     }
     old = std::move(chains);
     statics = std::move(kept);
+  }
+
+  /// Takes out of `v` its parts into the surfaces body `b` touches (those its contacts' solver
+  /// stops); whether there were any.
+  static bool OffTouched(const b2Body& b, b2Vec2& v) {
+    bool any = false;
+    for (const b2ContactEdge* e = b.GetContactList(); e != nullptr; e = e->next) {
+      b2Contact* c = e->contact;
+      if (!c->IsTouching() || !c->IsEnabled()) continue;
+      b2WorldManifold wm;
+      c->GetWorldManifold(&wm);
+      // From the other towards this body.
+      const b2Vec2 n = c->GetFixtureB()->GetBody() == &b ? wm.normal : -wm.normal;
+      const float into = b2Dot(v, n);
+      if (into < 0) v -= into * n, any = true;
+    }
+    return any;
   }
 
   /// Where a body first meets the static world in a step: the share of its motion it makes
@@ -470,14 +485,7 @@ void Physics::Step() {
     // Swept, its motion into a surface it touches is left out: that the contact solver stops
     // (a body sliding on the floor would else be seen to sink into the next edge of it).
     b2Vec2 swept = v;
-    for (const b2ContactEdge* e = b->GetContactList(); e != nullptr; e = e->next) {
-      if (!e->contact->IsTouching()) continue;
-      b2WorldManifold wm;
-      e->contact->GetWorldManifold(&wm);
-      const b2Vec2 n = e->contact->GetFixtureB()->GetBody() == b ? wm.normal : -wm.normal;
-      const float into = b2Dot(swept, n);
-      if (into < 0) swept -= into * n;
-    }
+    Impl::OffTouched(*b, swept);
     // A body at rest on the ground, or one sliding slower than its stride, has nothing to sweep.
     if (std::max(std::abs(swept.x), std::abs(swept.y)) <= m.stride[id] * per_cell) continue;
     const Impl::Impact impact = m.FirstImpact(*b, swept, dt);
@@ -496,16 +504,7 @@ void Physics::Step() {
   // that part Box2D has already stopped (the body was slowed for an edge further on than one it
   // was resting on), and given back it would drive the body on into the surface step after step.
   for (Slowed& s : slowed) {
-    for (const b2ContactEdge* e = s.body->GetContactList(); e != nullptr; e = e->next) {
-      b2Contact* c = e->contact;
-      if (!c->IsTouching() || !c->IsEnabled()) continue;
-      b2WorldManifold wm;
-      c->GetWorldManifold(&wm);
-      // From the other towards this body.
-      const b2Vec2 n = c->GetFixtureB()->GetBody() == s.body ? wm.normal : -wm.normal;
-      const float into = b2Dot(s.taken, n);
-      if (into < 0) s.taken -= into * n, s.spin = 0;
-    }
+    if (Impl::OffTouched(*s.body, s.taken)) s.spin = 0;
     // It arrived at the edge with the speed it had in the step; the next step adds its gravity
     // again before Box2D meets the contact, and what of that is into the edge the edge holds (so
     // a block dropped on a pedestal strikes it as fast as it fell, not a step's gravity faster).
