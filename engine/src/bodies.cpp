@@ -573,7 +573,10 @@ void World::Impl::StepBodies() {
     }
     return -1;
   };
+  bool charge = false;  // whether a cell the body moves holds charge or makes it
   auto move_cell = [&](std::ptrdiff_t from, std::ptrdiff_t to) {
+    charge = charge || grid.charge.origin[from] != 0 ||
+             props[grid.cells.origin[from].material].makes_charge;
     grid.cells.origin[to] = grid.cells.origin[from];
 #define SANDFALL_PLANE_MOVE(Plane, member) grid.member.origin[to] = grid.member.origin[from];
     SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
@@ -624,11 +627,21 @@ void World::Impl::StepBodies() {
     // The air reads again what blocks it where a body moved; while all of it is still, nothing
     // it reads can matter until it stirs, so the chunks are only marked for it to read once air
     // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
-    const bool air_too = air.Active() || std::any_of(b->at.begin(), b->at.end(), [&](auto i) {
-                           return props[grid.cells.origin[i].material].fan_speed > 0;
-                         });
-    MarkOutside(bx0, by0, bx1, by1, air_too);
-    if (!air_too) StaleAir(bx0, by0, bx1, by1);
+    // The step looks for charge only while a cell holds some or makes it (Grid::charged): it
+    // looks again if the body or what it pushed aside does.
+    bool fan = false;
+    for (const std::ptrdiff_t i : b->at) {
+      const Props& p = props[grid.cells.origin[i].material];
+      fan = fan || p.fan_speed > 0;
+      charge = charge || p.makes_charge || grid.charge.origin[i] != 0;
+    }
+    if (air.Active() || fan)
+      DirtyAir(bx0, by0, bx1, by1);
+    else
+      StaleAir(bx0, by0, bx1, by1);
+    if (charge) grid.charged = true;
+    charge = false;
+    MarkCells(bx0, by0, bx1, by1, /*and_next=*/false);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
     BreakStruck(bw.list[n], before[n]);
@@ -700,7 +713,11 @@ void World::Impl::Crumble(Point p, uint64_t salt) {
   const std::ptrdiff_t i = grid.Index(p.x, p.y);
   grid.cells.origin[i] =
       FreshOutside(p.x, p.y, tables().props[grid.cells.origin[i].material].crumbles_into, salt);
-  MarkOutside(p.x, p.y, p.x, p.y);  // and its air
+  // The step looks for charge only while a cell holds some or makes it (Grid::charged).
+  if (grid.charge.origin[i] != 0 || tables().props[grid.cells.origin[i].material].makes_charge)
+    grid.charged = true;
+  DirtyAir(p.x, p.y, p.x, p.y);
+  MarkCells(p.x, p.y, p.x, p.y, /*and_next=*/false);
 }
 
 void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {

@@ -2,6 +2,7 @@
 // all kept, the same way run after run and at any thread count, and then sleeps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -240,6 +241,34 @@ TEST(BodiesStep, WhatTheBodyBrushPaintsFallsAsOneBody) {
   w.Step(300);
   EXPECT_EQ(Rows(w, "wood").second, 78);  // on the floor
   EXPECT_EQ(Count(w, "wood"), painted + 78);
+}
+
+TEST(BodiesStep, AMetalBarSparkedAsItFallsCarriesItsPulseAlongIt) {
+  // The step looks for charge only while some cell holds it: a body that moves charged cells
+  // keeps it looking, and the pulse runs along the falling bar, a cell a step, as along a wire.
+  World w = WithBodies(80, 80);
+  Brush brush;
+  brush.body = true;
+  brush.radius = 0;
+  for (int x = 20; x < 60; ++x) w.Paint(x, 10, Id("metal"), brush);
+  w.Step(5);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  const std::vector<BodyCell> before = w.Bodies()[0].cells;
+  auto left = std::min_element(before.begin(), before.end(),
+                               [](const BodyCell& a, const BodyCell& b) { return a.x < b.x; });
+  ASSERT_TRUE(w.Bodies()[0].awake) << "falling";
+  Brush dot;
+  dot.radius = 0;
+  ASSERT_EQ(w.Spark(left->x, left->y, dot), 1);
+  w.Step(20);
+  const BodyInfo bar = w.Bodies()[0];
+  int front = -1, lowest = 0;
+  for (const BodyCell& c : bar.cells) {
+    lowest = std::max(lowest, c.y);
+    if (w.ChargeAt(c.x, c.y) == Charge::kPulse) front = std::max(front, c.x);
+  }
+  EXPECT_GT(lowest, left->y + 5) << "it fell on";
+  EXPECT_NEAR(front - left->x, 20, 2) << "the pulse ran 20 cells along it in 20 steps";
 }
 
 TEST(BodiesStep, RestoredBodiesGoOnAsTheSameRunFromThere) {
