@@ -419,6 +419,56 @@ TEST(BodiesShapes, AFloorAcrossTwoChunksIsTwoChainsMeetingEndToEndWithEachOthers
   }
 }
 
+TEST(BodiesShapes, ALongChainIsCutIntoPiecesThatJoinEndToEndAndChangeOnlyWhereItDoes) {
+  // A ragged line 400 cells long, as a pile's top is.
+  Chain line;
+  for (int x = 0; x <= 400; x += 2) line.points.push_back({x, 50 + (x * 7 / 2) % 5});
+  line.prev = {-1, 50}, line.next = {401, 50};
+  const std::vector<Chain> pieces = CutChains({line});
+  ASSERT_GT(pieces.size(), 10u);
+  std::vector<Point> joined = pieces[0].points;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const Chain& p = pieces[k];
+    EXPECT_FALSE(p.closed);
+    ASSERT_GE(p.points.size(), 2u);
+    EXPECT_LE(p.points.size(), 17u) << "at most 16 edges";
+    if (k == 0) continue;
+    const Chain& q = pieces[k - 1];
+    ASSERT_EQ(p.points.front(), q.points.back()) << "end to end";
+    EXPECT_EQ(p.prev, q.points[q.points.size() - 2]) << "the ghosts are the vertices beside";
+    EXPECT_EQ(q.next, p.points[1]);
+    joined.insert(joined.end(), p.points.begin() + 1, p.points.end());
+  }
+  EXPECT_EQ(joined, line.points);
+  EXPECT_EQ(pieces.front().prev, line.prev);
+  EXPECT_EQ(pieces.back().next, line.next);
+
+  // A grain more in the middle changes the pieces round it, not the others.
+  Chain grown = line;
+  grown.points[100].y -= 3;
+  const std::vector<Chain> after = CutChains({grown});
+  size_t kept = 0;
+  for (const Chain& p : after) kept += std::count(pieces.begin(), pieces.end(), p);
+  EXPECT_GE(kept + 3, pieces.size());
+  EXPECT_LE(kept, pieces.size() - 1);
+
+  // A loop is cut at its cut points too, and a small one stays whole.
+  Chain loop;
+  loop.closed = true;
+  for (int x = 0; x < 100; x += 2) loop.points.push_back({x, (x * 7 / 2) % 5});
+  for (int x = 100; x > 0; x -= 2) loop.points.push_back({x, 40 + (x * 7 / 2) % 5});
+  const std::vector<Chain> round = CutChains({loop});
+  ASSERT_GT(round.size(), 2u);
+  for (size_t k = 0; k < round.size(); ++k) {
+    EXPECT_FALSE(round[k].closed);
+    EXPECT_EQ(round[k].points.back(), round[(k + 1) % round.size()].points.front());
+  }
+  Chain small;
+  small.closed = true;
+  small.points = {{0, 0}, {0, 4}, {4, 4}, {4, 0}};
+  EXPECT_EQ(CutChains({small}), std::vector<Chain>{small});
+}
+
 TEST(BodiesShapes, AnIslandInsideAChunkIsOneClosedChain) {
   Mask m(16, 16);
   for (int y = 2; y < 6; ++y) {

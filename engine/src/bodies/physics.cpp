@@ -429,7 +429,8 @@ int Physics::UpdateStatic(const MaskView& solid, std::span<const uint8_t> change
     for (int cx = 0; cx < cw; ++cx) {
       const size_t at = static_cast<size_t>(cy) * cw + cx;
       if (!look[at]) continue;
-      auto chains = ChunkChains(solid, kSolid, cx, cy, m.def.chunk_size, m.def.tolerance);
+      auto chains =
+          CutChains(ChunkChains(solid, kSolid, cx, cy, m.def.chunk_size, m.def.tolerance));
       if (chains == m.chunk_chains[at]) continue;
       m.Rebuild(cx, cy, std::move(chains));
       ++replaced;

@@ -811,4 +811,52 @@ std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int c
   return out;
 }
 
+namespace {
+
+/// CutChains's cut points: a fixed eighth of the lattice, scattered.
+bool IsCut(Point p) {
+  uint32_t h = static_cast<uint32_t>(p.x) * 0x9E3779B1u ^ static_cast<uint32_t>(p.y) * 0x85EBCA77u;
+  h ^= h >> 15;
+  return (h & 7u) == 0;
+}
+
+}  // namespace
+
+std::vector<Chain> CutChains(std::vector<Chain> chains, int most) {
+  std::vector<Chain> out;
+  for (Chain& c : chains) {
+    const std::vector<Point>& p = c.points;
+    const size_t n = p.size();
+    // The vertices (by index, in order) where pieces meet, and the first one again at the end.
+    std::vector<size_t> cuts;
+    for (size_t i = c.closed ? 0 : 1; i + (c.closed ? 0 : 1) < n; ++i)
+      if (IsCut(p[i])) cuts.push_back(i);
+    if (c.closed) {
+      if (cuts.size() < 2) {
+        out.push_back(std::move(c));
+        continue;
+      }
+      cuts.push_back(cuts.front() + n);
+    } else {
+      cuts.insert(cuts.begin(), 0);
+      cuts.push_back(n - 1);
+    }
+    auto at = [&](size_t i) { return p[i % n]; };
+    for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+      // From one cut to the next, in pieces of `most` edges or fewer.
+      for (size_t a = cuts[k]; a < cuts[k + 1];) {
+        const size_t b = std::min(a + static_cast<size_t>(most), cuts[k + 1]);
+        Chain piece;
+        for (size_t i = a; i <= b; ++i) piece.points.push_back(at(i));
+        const bool first = !c.closed && a == 0, last = !c.closed && b == n - 1;
+        piece.prev = first ? c.prev : at(a + n - 1);
+        piece.next = last ? c.next : at(b + 1);
+        out.push_back(std::move(piece));
+        a = b;
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace sandfall::bodies

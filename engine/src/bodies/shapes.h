@@ -130,4 +130,11 @@ struct Chain {
 std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int cy, int chunk_size,
                                float tolerance);
 
+/// The chains cut into pieces of at most `most` edges, at vertices chosen by where they are alone
+/// (a hash of the lattice point, about one vertex in eight), so that where an outline changes
+/// only the pieces round the change differ from before, and Box2D remakes those and keeps the
+/// rest (a pile of sand settling a grain at a time under a stream). A piece's ghost vertices are
+/// the vertices beside it. A closed loop with fewer than two such vertices stays whole.
+std::vector<Chain> CutChains(std::vector<Chain> chains, int most = 16);
+
 }  // namespace sandfall::bodies
