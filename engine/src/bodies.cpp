@@ -499,16 +499,11 @@ void World::Impl::StepBodies() {
   changed.assign(chunks, 0);
   for (size_t at = 0; at < chunks; ++at)
     if (near[at] != 0 && (bw.stale[at] & due) != 0) changed[at] = 1, bw.stale[at] = 0;
-  // Tracing a chunk again retraces its neighbours too, and each of those reads a cell beyond
-  // itself (Physics::UpdateStatic): every chunk within two of one traced is brought up to date
-  // first, so that what is traced is what the world holds now.
-  for (int cy = 0; cy < grid.ch; ++cy)
-    for (int cx = 0; cx < grid.cw; ++cx) {
-      if (!changed[static_cast<size_t>(cy * grid.cw + cx)]) continue;
-      for (int y = std::max(cy - 2, 0); y <= std::min(cy + 2, grid.ch - 1); ++y)
-        for (int x = std::max(cx - 2, 0); x <= std::min(cx + 2, grid.cw - 1); ++x)
-          read(static_cast<size_t>(y * grid.cw + x));
-    }
+  // Tracing a chunk again retraces its neighbours too, and their traces look into their own
+  // neighbours (Physics::UpdateStatic): chunks that may not have been read in this step. They
+  // are not read for it: what a trace takes from a chunk no body is near shapes only outline no
+  // body is near either, and once a body comes near, the chunk's marks, kept till then, are read,
+  // and it and its neighbours are traced again if they changed it.
   bw.physics->UpdateStatic(bw.solid.View(), changed);
   std::vector<bodies::BodyState> before;  // to see the impacts the step gave
   for (const Body& b : bw.list) before.push_back(bw.physics->State(b.physics));
