@@ -64,7 +64,7 @@ struct BodyWorld {
   std::vector<uint32_t> owner;   // per world cell (y * w + x): the key of its body, 0 for none
   bodies::Mask solid;            // per world cell: kSolid where bodies collide with the world
   std::vector<uint8_t> stale;    // per chunk: its cells in `solid` changed since it was traced
-  std::vector<Rect> look;        // per chunk: cells to read into `solid` before it is traced
+  std::vector<Rect> look;        // per kTile x kTile tile: cells to read into `solid`
   std::vector<uint8_t> near;     // per chunk, during the fixed point: near a body (StepBodies)
   std::vector<uint8_t> changed;  // per chunk, during the fixed point: to be traced again
   uint32_t next_key = 1;
@@ -126,6 +126,11 @@ constexpr uint8_t kLoose = 1 << 3;
 /// grain of powder come to rest or gone at the next step of every kSleeperRefresh.
 constexpr uint8_t kStaleNow = 1 << 0;
 constexpr uint8_t kStaleLoose = 1 << 1;
+/// BodyWorld::look's tiles: a chunk's side is four.
+constexpr int kTile = kChunkSize / 4;
+int Tiles(int cells) {
+  return (cells + kTile - 1) / kTile;
+}
 
 /// Brings BodyWorld::solid up to date over the cells of `r` and says what that changed there:
 /// kStaleNow if a static cell came or went, kStaleLoose if only powder at rest did. A cell is
@@ -413,24 +418,31 @@ void World::Impl::StepBodies() {
   }
   for (Body& b : made) bw.list.push_back(std::move(b));
 
-  // `look` is, by chunk, where a cell may have changed what bodies collide with since the chunk
+  // `look` is, by tile, where a cell may have changed what bodies collide with since the tile
   // was last read into `solid`: what the steps since marked for their next update (a cell that
   // changed is marked, with its neighbours) and the awake bodies' cells (a body just made out of
-  // the static world no longer counts in its outline). A chunk is read only when a body may need
+  // the static world no longer counts in its outline). A tile is read only when a body may need
   // its outline (below), so far from the bodies the marks of many steps pile up, and are read
   // once: most of a busy world's marks are of liquid and air that no body comes near.
   std::vector<detail::Rect>& look = bw.look;
   const size_t chunks = static_cast<size_t>(grid.cw) * grid.ch;
+  const int tiles_w = Tiles(grid.w);
+  auto tile = [&](int x, int y) { return static_cast<size_t>((y / kTile) * tiles_w + x / kTile); };
   auto touch = [&](std::ptrdiff_t i) {
     const Point p = CellOf(grid, i);
-    look[static_cast<size_t>((p.y / kChunkSize) * grid.cw + p.x / kChunkSize)].Add(p.x, p.y, p.x,
-                                                                                   p.y);
+    look[tile(p.x, p.y)].Add(p.x, p.y, p.x, p.y);
   };
   const int here = static_cast<int>(step & 1);
-  for (size_t at = 0; at < chunks; ++at) {
-    look[at].Add(grid.chunks[at].pending[here][0]);
-    look[at].Add(grid.chunks[at].pending[here][1]);
-  }
+  for (const detail::Chunk& k : grid.chunks)
+    for (const detail::Rect& m : k.pending[here]) {
+      // A chunk's marks, in it, split by tile.
+      const int x0 = std::max(m.x0, k.x0), y0 = std::max(m.y0, k.y0);
+      const int x1 = std::min(m.x1, k.x1), y1 = std::min(m.y1, k.y1);
+      for (int ty = y0 / kTile * kTile; ty <= y1; ty += kTile)
+        for (int tx = x0 / kTile * kTile; tx <= x1; tx += kTile)
+          look[tile(tx, ty)].Add(std::max(x0, tx), std::max(y0, ty), std::min(x1, tx + kTile - 1),
+                                 std::min(y1, ty + kTile - 1));
+    }
   if (bw.list.empty()) return;
 
   // A body in a liquid is pushed up by the liquid it displaces.
@@ -460,18 +472,22 @@ void World::Impl::StepBodies() {
   // went (kStaleLoose): sand piled under water shuffles without end, grains swapping with the
   // water round them, and a soak of wood in water over such piles spent most of its time
   // tracing their chunks and remaking their Box2D shapes at every step.
-  auto read = [&](size_t at) {
-    detail::Rect& r = look[at];
-    if (r.Empty()) return;
-    const detail::Chunk& k = grid.chunks[at];
-    const detail::Rect in{std::max(r.x0, k.x0), std::max(r.y0, k.y0), std::min(r.x1, k.x1),
-                          std::min(r.y1, k.y1)};
-    r = detail::Rect{};
-    if (!in.Empty()) bw.stale[at] |= ReadSolid(tables(), grid, bw, in);
+  // Reads the marked cells of the tiles that meet `reach` (in the grid).
+  auto read = [&](const detail::Rect& reach) {
+    for (int ty = reach.y0 / kTile; ty <= reach.y1 / kTile; ++ty)
+      for (int tx = reach.x0 / kTile; tx <= reach.x1 / kTile; ++tx) {
+        detail::Rect& r = look[tile(tx * kTile, ty * kTile)];
+        if (r.Empty()) continue;
+        const size_t at =
+            static_cast<size_t>((ty * kTile / kChunkSize) * grid.cw + tx * kTile / kChunkSize);
+        bw.stale[at] |= ReadSolid(tables(), grid, bw, r);
+        r = detail::Rect{};
+      }
   };
   // `near`: the chunks within the margin of a body whose outline is brought up to date in this
-  // step; only those are read. Elsewhere a chunk's changes are seen once it is read, and one that
-  // came and went marks nothing: its outline would have been traced again the same.
+  // step; only the marks within a margin are read. Elsewhere the changes are seen once they are
+  // read, and one that came and went marks nothing: its outline would have been traced again the
+  // same.
   std::vector<uint8_t>& near = bw.near;
   near.assign(chunks, 0);
   const bool refresh_sleepers = step % kSleeperRefresh == 0;
@@ -485,15 +501,14 @@ void World::Impl::StepBodies() {
       lo.x = std::min(lo.x, p.x), lo.y = std::min(lo.y, p.y);
       hi.x = std::max(hi.x, p.x), hi.y = std::max(hi.y, p.y);
     }
-    const int cx0 = std::max(lo.x - margin, 0) / kChunkSize;
-    const int cy0 = std::max(lo.y - margin, 0) / kChunkSize;
-    const int cx1 = std::min(hi.x + margin, grid.w - 1) / kChunkSize;
-    const int cy1 = std::min(hi.y + margin, grid.h - 1) / kChunkSize;
-    for (int cy = cy0; cy <= cy1; ++cy)
-      for (int cx = cx0; cx <= cx1; ++cx) near[static_cast<size_t>(cy * grid.cw + cx)] = 1;
+    const detail::Rect reach{std::max(lo.x - margin, 0), std::max(lo.y - margin, 0),
+                             std::min(hi.x + margin, grid.w - 1),
+                             std::min(hi.y + margin, grid.h - 1)};
+    for (int cy = reach.y0 / kChunkSize; cy <= reach.y1 / kChunkSize; ++cy)
+      for (int cx = reach.x0 / kChunkSize; cx <= reach.x1 / kChunkSize; ++cx)
+        near[static_cast<size_t>(cy * grid.cw + cx)] = 1;
+    read(reach);
   }
-  for (size_t at = 0; at < chunks; ++at)
-    if (near[at] != 0) read(at);
   const uint8_t due = refresh_sleepers ? kStaleNow | kStaleLoose : kStaleNow;
   std::vector<uint8_t>& changed = bw.changed;
   changed.assign(chunks, 0);
@@ -649,7 +664,7 @@ void World::Impl::MakeBodyWorld() {
   bodies->owner.assign(static_cast<size_t>(grid.w) * grid.h, 0);
   bodies->solid = bodies::Mask(grid.w, grid.h);
   bodies->stale.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
-  bodies->look.assign(static_cast<size_t>(grid.cw) * grid.ch, detail::Rect{});
+  bodies->look.assign(static_cast<size_t>(Tiles(grid.w)) * Tiles(grid.h), detail::Rect{});
   bodies->physics = std::make_unique<bodies::Physics>(bodies::PhysicsDef{}, grid.w, grid.h);
 }
 
