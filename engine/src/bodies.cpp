@@ -138,9 +138,10 @@ int Tiles(int cells) {
 /// something that holds it (static cells, other powder, the floor), so that a body lands on a
 /// pile rather than sinking through it, and 0 for anything else. A grain sinking through water
 /// stops at each swap with it, at rest at one step and not at the next, and is not counted: its
-/// chunk's outline would change at every step. Every marked cell near a body comes through here
-/// at every step: row by row, one byte of the table a cell, and the owner looked at only where a
-/// cell could be solid (bodies' cells are static; most cells of a busy world are liquid or air).
+/// chunk's outline would change at every step. Every marked cell within a body's margin (by
+/// tile: BodyWorld::look) comes through here at every step: row by row, one byte of the table a
+/// cell, and the owner looked at only where a cell could be solid (bodies' cells are static; most
+/// cells of a busy world are liquid or air).
 uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, const detail::Rect& r) {
   using T = detail::Tables;
   bool hard = false, soft = false;
@@ -585,8 +586,7 @@ void World::Impl::StepBodies() {
   };
   bool charge = false;  // whether a cell the body moves holds charge or makes it
   auto move_cell = [&](std::ptrdiff_t from, std::ptrdiff_t to) {
-    charge = charge || grid.charge.origin[from] != 0 ||
-             props[grid.cells.origin[from].material].makes_charge;
+    charge = charge || Charged(from);
     grid.cells.origin[to] = grid.cells.origin[from];
 #define SANDFALL_PLANE_MOVE(Plane, member) grid.member.origin[to] = grid.member.origin[from];
     SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
@@ -641,9 +641,8 @@ void World::Impl::StepBodies() {
     // looks again if the body or what it pushed aside does.
     bool fan = false;
     for (const std::ptrdiff_t i : b->at) {
-      const Props& p = props[grid.cells.origin[i].material];
-      fan = fan || p.fan_speed > 0;
-      charge = charge || p.makes_charge || grid.charge.origin[i] != 0;
+      fan = fan || props[grid.cells.origin[i].material].fan_speed > 0;
+      charge = charge || Charged(i);
     }
     if (air.Active() || fan)
       DirtyAir(bx0, by0, bx1, by1);
@@ -723,9 +722,7 @@ void World::Impl::Crumble(Point p, uint64_t salt) {
   const std::ptrdiff_t i = grid.Index(p.x, p.y);
   grid.cells.origin[i] =
       FreshOutside(p.x, p.y, tables().props[grid.cells.origin[i].material].crumbles_into, salt);
-  // The step looks for charge only while a cell holds some or makes it (Grid::charged).
-  if (grid.charge.origin[i] != 0 || tables().props[grid.cells.origin[i].material].makes_charge)
-    grid.charged = true;
+  if (Charged(i)) grid.charged = true;
   DirtyAir(p.x, p.y, p.x, p.y);
   MarkCells(p.x, p.y, p.x, p.y, /*and_next=*/false);
 }

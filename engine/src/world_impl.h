@@ -69,6 +69,11 @@ struct World::Impl {
   /// Turns the cell at p into its material's crumbles_into from outside the step (a body's cell
   /// broken off or crumbled, a pane broken), marking its chunk and its air.
   void Crumble(bodies::Point p, uint64_t salt);
+  /// Whether the cell at grid index `i` holds charge or makes it: one moved or changed from
+  /// outside the step makes the step look for charge again (Grid::charged).
+  bool Charged(std::ptrdiff_t i) const {
+    return grid.charge.origin[i] != 0 || tables().props[grid.cells.origin[i].material].makes_charge;
+  }
   /// Cell (x, y) is about to become `material` from outside the step: if that ends a rigid or
   /// anchored cell, the bodies look at what it held up.
   void NoteLost(int x, int y, uint8_t material) {
