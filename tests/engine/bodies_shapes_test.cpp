@@ -467,6 +467,7 @@ TEST(BodiesShapes, ALongChainIsCutIntoPiecesThatJoinEndToEndAndChangeOnlyWhereIt
   small.closed = true;
   small.points = {{0, 0}, {0, 4}, {4, 4}, {4, 0}};
   EXPECT_EQ(CutChains({small}), std::vector<Chain>{small});
+  EXPECT_EQ(CutChains({Chain{}}), std::vector<Chain>{Chain{}}) << "an empty chain, as it was";
 }
 
 TEST(BodiesShapes, AnIslandInsideAChunkIsOneClosedChain) {

@@ -827,6 +827,10 @@ std::vector<Chain> CutChains(std::vector<Chain> chains, int most) {
   for (Chain& c : chains) {
     const std::vector<Point>& p = c.points;
     const size_t n = p.size();
+    if (n < 2) {  // nothing to cut (and no vertex to go round a loop by)
+      out.push_back(std::move(c));
+      continue;
+    }
     // The vertices (by index, in order) where pieces meet, and the first one again at the end.
     std::vector<size_t> cuts;
     for (size_t i = c.closed ? 0 : 1; i + (c.closed ? 0 : 1) < n; ++i)
