@@ -39,6 +39,7 @@ struct Body {
   int physics = -1;                // its id in the Physics world
   std::vector<Point> local;        // each cell's place in the body, relative to its origin
   std::vector<std::ptrdiff_t> at;  // each cell's grid index now
+  Rect bounds;                     // the box of the grid cells at `at`
   std::vector<LiftedCell> lifted;  // during the fixed point: its cells, out of the grid
   bool damaged = false;            // lost a cell since the last fixed point
   std::vector<int32_t> crack;      // if it broke at an impact: each cell's shard (shatter.h)
@@ -212,7 +213,11 @@ Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
   b.placed = origin;  // its cells sit at `local` in the frame at `pose`
   b.local = std::move(local);
   b.at = std::move(at);
-  for (const std::ptrdiff_t i : b.at) bw.owner[OwnerIndex(grid, i)] = b.key;
+  for (const std::ptrdiff_t i : b.at) {
+    const Point p = CellOf(grid, i);
+    bw.owner[OwnerIndex(grid, p.x, p.y)] = b.key;
+    b.bounds.Add(p.x, p.y, p.x, p.y);
+  }
   return b;
 }
 
@@ -429,21 +434,17 @@ void World::Impl::StepBodies() {
   const size_t chunks = static_cast<size_t>(grid.cw) * grid.ch;
   const int tiles_w = Tiles(grid.w);
   auto tile = [&](int x, int y) { return static_cast<size_t>((y / kTile) * tiles_w + x / kTile); };
-  auto touch = [&](std::ptrdiff_t i) {
-    const Point p = CellOf(grid, i);
-    look[tile(p.x, p.y)].Add(p.x, p.y, p.x, p.y);
+  // Adds a box of cells (in the grid, maybe empty) to `look`, split by tile.
+  auto touch = [&](int x0, int y0, int x1, int y1) {
+    for (int ty = y0 / kTile * kTile; ty <= y1; ty += kTile)
+      for (int tx = x0 / kTile * kTile; tx <= x1; tx += kTile)
+        look[tile(tx, ty)].Add(std::max(x0, tx), std::max(y0, ty), std::min(x1, tx + kTile - 1),
+                               std::min(y1, ty + kTile - 1));
   };
   const int here = static_cast<int>(step & 1);
   for (const detail::Chunk& k : grid.chunks)
-    for (const detail::Rect& m : k.pending[here]) {
-      // A chunk's marks, in it, split by tile.
-      const int x0 = std::max(m.x0, k.x0), y0 = std::max(m.y0, k.y0);
-      const int x1 = std::min(m.x1, k.x1), y1 = std::min(m.y1, k.y1);
-      for (int ty = y0 / kTile * kTile; ty <= y1; ty += kTile)
-        for (int tx = x0 / kTile * kTile; tx <= x1; tx += kTile)
-          look[tile(tx, ty)].Add(std::max(x0, tx), std::max(y0, ty), std::min(x1, tx + kTile - 1),
-                                 std::min(y1, ty + kTile - 1));
-    }
+    for (const detail::Rect& m : k.pending[here])  // a chunk's marks, in it
+      touch(std::max(m.x0, k.x0), std::max(m.y0, k.y0), std::min(m.x1, k.x1), std::min(m.y1, k.y1));
   if (bw.list.empty()) return;
 
   // A body in a liquid is pushed up by the liquid it displaces.
@@ -458,7 +459,7 @@ void World::Impl::StepBodies() {
     awake.push_back(&b);
     b.rest_lift = 0;
     b.lift = Float(b);
-    for (const std::ptrdiff_t i : b.at) touch(i);
+    touch(b.bounds.x0, b.bounds.y0, b.bounds.x1, b.bounds.y1);
   }
 
   // The static world's outline where what bodies collide with changed (a chunk's marked cells
@@ -496,15 +497,10 @@ void World::Impl::StepBodies() {
     const bodies::BodyState st = bw.physics->State(b.physics);
     if (!st.awake && !refresh_sleepers) continue;
     const int margin = 8 + static_cast<int>(2.0f * (std::abs(st.vx) + std::abs(st.vy)));
-    Point lo = CellOf(grid, b.at[0]), hi = lo;
-    for (const std::ptrdiff_t i : b.at) {
-      const Point p = CellOf(grid, i);
-      lo.x = std::min(lo.x, p.x), lo.y = std::min(lo.y, p.y);
-      hi.x = std::max(hi.x, p.x), hi.y = std::max(hi.y, p.y);
-    }
-    const detail::Rect reach{std::max(lo.x - margin, 0), std::max(lo.y - margin, 0),
-                             std::min(hi.x + margin, grid.w - 1),
-                             std::min(hi.y + margin, grid.h - 1)};
+    const detail::Rect& at = b.bounds;
+    const detail::Rect reach{std::max(at.x0 - margin, 0), std::max(at.y0 - margin, 0),
+                             std::min(at.x1 + margin, grid.w - 1),
+                             std::min(at.y1 + margin, grid.h - 1)};
     for (int cy = reach.y0 / kChunkSize; cy <= reach.y1 / kChunkSize; ++cy)
       for (int cx = reach.x0 / kChunkSize; cx <= reach.x1 / kChunkSize; ++cx)
         near[static_cast<size_t>(cy * grid.cw + cx)] = 1;
@@ -605,24 +601,20 @@ void World::Impl::StepBodies() {
       target[k] = i;
       owner(i) = b->key;
     }
-    int bx0 = grid.w, by0 = grid.h, bx1 = -1, by1 = -1;
-    auto box = [&](std::ptrdiff_t i) {
-      const Point p = CellOf(grid, i);
-      bx0 = std::min(bx0, p.x), by0 = std::min(by0, p.y);
-      bx1 = std::max(bx1, p.x), by1 = std::max(by1, p.y);
-    };
-    for (const std::ptrdiff_t i : b->at) box(i);
+    detail::Rect box = b->bounds;  // where it was, what it pushed aside, and where it is now
+    b->bounds = detail::Rect{};
     for (size_t k = 0; k < to.size(); ++k) {
       std::ptrdiff_t i = target[k];
+      Point p = to[k];
       if (i < 0) {
-        const Point p{std::clamp(to[k].x, 0, grid.w - 1), std::clamp(to[k].y, 0, grid.h - 1)};
-        i = nearest_empty(p.x, p.y);
+        i = nearest_empty(std::clamp(p.x, 0, grid.w - 1), std::clamp(p.y, 0, grid.h - 1));
         owner(i) = b->key;
+        p = CellOf(grid, i);
       } else if (grid.cells.origin[i].material != 0) {
-        const Point p = CellOf(grid, i);
         const std::ptrdiff_t free = nearest_empty(p.x, p.y);
         move_cell(i, free);
-        box(free);
+        const Point f = CellOf(grid, free);
+        box.Add(f.x, f.y, f.x, f.y);
       }
       const LiftedCell& l = b->lifted[k];
       grid.cells.origin[i] = l.cell;
@@ -630,8 +622,9 @@ void World::Impl::StepBodies() {
       SANDFALL_PLANES(SANDFALL_PLANE_PUT)
 #undef SANDFALL_PLANE_PUT
       b->at[k] = i;
-      box(i);
+      b->bounds.Add(p.x, p.y, p.x, p.y);
     }
+    box.Add(b->bounds);
     b->lifted.clear();
     b->placed = st.pose;
     // The air reads again what blocks it where a body moved; while all of it is still, nothing
@@ -645,12 +638,12 @@ void World::Impl::StepBodies() {
       charge = charge || Charged(i);
     }
     if (air.Active() || fan)
-      DirtyAir(bx0, by0, bx1, by1);
+      DirtyAir(box.x0, box.y0, box.x1, box.y1);
     else
-      StaleAir(bx0, by0, bx1, by1);
+      StaleAir(box.x0, box.y0, box.x1, box.y1);
     if (charge) grid.charged = true;
     charge = false;
-    MarkCells(bx0, by0, bx1, by1, /*and_next=*/false);
+    MarkCells(box.x0, box.y0, box.x1, box.y1, /*and_next=*/false);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
     BreakStruck(bw.list[n], before[n]);
@@ -683,35 +676,41 @@ double World::Impl::Float(detail::Body& b, bool push) {
   // surfaces rather than at the higher one. Liquid at one end and a solid at the other (a wall,
   // another body) says nothing of the far side's surface: the row counts whole.
   const auto& props = tables().props;
-  std::vector<std::ptrdiff_t> at = b.at;
-  std::sort(at.begin(), at.end());
   double cells = 0, density = 0, sx = 0, sy = 0;
-  for (size_t k = 0; k < at.size();) {
-    size_t e = k + 1;
-    while (e < at.size() && at[e] == at[e - 1] + 1) ++e;
-    const Props& left = props[grid.cells.origin[at[k] - 1].material];
-    const Props& right = props[grid.cells.origin[at[e - 1] + 1].material];
-    const Props* liquid = left.kind == Kind::kLiquid    ? &left
-                          : right.kind == Kind::kLiquid ? &right
-                                                        : nullptr;
-    if (liquid != nullptr) {
-      const Kind other = liquid == &left ? right.kind : left.kind;
-      const bool open = other == Kind::kEmpty || other == Kind::kGas || other == Kind::kFire;
-      const double run = static_cast<double>(e - k), n = (open ? 0.5 : 1.0) * run;
-      const Point p0 = CellOf(grid, at[k]);
-      cells += n;
-      density += n * liquid->density;
-      sx += n * (p0.x + 0.5 * run);
-      sy += n * (p0.y + 0.5);
+  // The body's runs of cells, row by row: its cells are those of its box it owns.
+  const detail::Rect& r = b.bounds;
+  for (int y = r.y0; y <= r.y1; ++y) {
+    const uint32_t* owner = &bodies->owner[OwnerIndex(grid, 0, y)];
+    for (int x = r.x0; x <= r.x1;) {
+      if (owner[x] != b.key) {
+        ++x;
+        continue;
+      }
+      int e = x + 1;
+      while (e <= r.x1 && owner[e] == b.key) ++e;
+      const Props& left = props[grid.At(x - 1, y).material];
+      const Props& right = props[grid.At(e, y).material];
+      const Props* liquid = left.kind == Kind::kLiquid    ? &left
+                            : right.kind == Kind::kLiquid ? &right
+                                                          : nullptr;
+      if (liquid != nullptr) {
+        const Kind other = liquid == &left ? right.kind : left.kind;
+        const bool open = other == Kind::kEmpty || other == Kind::kGas || other == Kind::kFire;
+        const double run = static_cast<double>(e - x), n = (open ? 0.5 : 1.0) * run;
+        cells += n;
+        density += n * liquid->density;
+        sx += n * (x + 0.5 * run);
+        sy += n * (y + 0.5);
+      }
+      x = e;
     }
-    k = e;
   }
   if (!push) return density;
   if (cells == 0) {
     bodies->physics->Float(b.physics, 0, 0, 0, 0, 0);
     return 0;
   }
-  const float share = static_cast<float>(cells / static_cast<double>(at.size()));
+  const float share = static_cast<float>(cells / static_cast<double>(b.at.size()));
   bodies->physics->Float(b.physics, static_cast<float>(cells), static_cast<float>(density / cells),
                          static_cast<float>(sx / cells), static_cast<float>(sy / cells),
                          kLiquidDrag * share);
@@ -727,6 +726,18 @@ void World::Impl::Crumble(Point p, uint64_t salt) {
   MarkCells(p.x, p.y, p.x, p.y, /*and_next=*/false);
 }
 
+namespace {
+
+/// No cell of the body changed speed in the step by more than this (its middle's change, and
+/// its spin's at the furthest cell), not counting gravity: no impact FindImpact sees is harder.
+float ImpactBound(const Body& b, const bodies::BodyState& before, const bodies::BodyState& after) {
+  const float dvx = after.vx - before.vx, dvy = after.vy - before.vy - bodies::PhysicsDef{}.gravity;
+  return std::abs(dvx) + std::abs(dvy) +
+         std::abs(after.spin - before.spin) * 2.0f * (b.reach + 1.0f);
+}
+
+}  // namespace
+
 void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
   // A hard impact breaks a brittle body (bodies/shatter.h): its cells near the point of impact
   // turn into their powder now, and at the next step it is rebuilt as a damaged body is, each
@@ -741,14 +752,15 @@ void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
     if (s > 0 && (least == 0 || s < least)) least = s;
   }
   if (least == 0) return;
+  // A body struck by another while the ground holds it changes speed little: what it takes then
+  // is the other's push (a stone dropped on a pane lying on the floor).
+  const bodies::Physics::Struck struck = bodies->physics->StruckBy(b.physics);
+  if (ImpactBound(b, before, after) <= least && struck.speed <= least) return;
   std::vector<Point> cells;
   for (const std::ptrdiff_t i : b.at) cells.push_back(CellOf(grid, i));
   bodies::Impact impact = bodies::FindImpact(cells, before, after, bodies::PhysicsDef{}.gravity);
-  // A body struck by another while the ground holds it changes speed little: what it takes then
-  // is the other's push (a stone dropped on a pane lying on the floor).
-  if (const bodies::Physics::Struck s = bodies->physics->StruckBy(b.physics);
-      s.speed > impact.speed)
-    impact = bodies::StruckAt(cells, s.speed, s.x, s.y);
+  if (struck.speed > impact.speed)
+    impact = bodies::StruckAt(cells, struck.speed, struck.x, struck.y);
   if (impact.speed <= least) return;
   std::vector<uint8_t> flags(b.at.size(), 0);
   for (size_t k = 0; k < b.at.size(); ++k) {
@@ -773,13 +785,9 @@ void World::Impl::BreakStruck(detail::Body& b, const bodies::BodyState& before) 
   if (b.at.empty() || tables().least_shatter <= 0) return;
   const bodies::BodyState after = bodies->physics->State(b.physics);
   if (!after.awake) return;
-  // No cell of the body changed speed by more than this (its middle's change, and its spin's
-  // at the furthest cell): nothing it hit breaks. Most bodies stop here.
+  // Nothing it hit breaks: most bodies stop here.
+  if (ImpactBound(b, before, after) <= tables().least_shatter) return;
   const float gravity = bodies::PhysicsDef{}.gravity;
-  const float dvx = after.vx - before.vx, dvy = after.vy - before.vy - gravity;
-  const float bound =
-      std::abs(dvx) + std::abs(dvy) + std::abs(after.spin - before.spin) * 2.0f * (b.reach + 1.0f);
-  if (bound <= tables().least_shatter) return;
   std::vector<Point> cells;
   for (const std::ptrdiff_t i : b.at) cells.push_back(CellOf(grid, i));
   const bodies::Impact impact = bodies::FindImpact(cells, before, after, gravity);
