@@ -62,7 +62,7 @@ struct Body {
 struct BodyWorld {
   std::unique_ptr<bodies::Physics> physics;
   std::vector<Body> list;        // in the order they were made: the order of every pass
-  std::vector<uint32_t> owner;   // per world cell (y * w + x): the key of its body, 0 for none
+  std::vector<uint32_t> owner;   // per world cell (by grid index): the key of its body, or 0
   bodies::Mask solid;            // per world cell: kSolid where bodies collide with the world
   std::vector<uint8_t> stale;    // per chunk: its cells in `solid` changed since it was traced
   std::vector<Rect> look;        // per kTile x kTile tile: cells to read into `solid`
@@ -112,12 +112,16 @@ constexpr float kStill = 1.0f / 20.0f;
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
 }
-size_t OwnerIndex(const Grid& g, int x, int y) {
-  return static_cast<size_t>(y) * static_cast<size_t>(g.w) + static_cast<size_t>(x);
+/// BodyWorld::owner is laid out as the grid's rows are (the world's cells at the same indices,
+/// without the border): a cell's index is its owner's, with no division to find its row.
+size_t OwnerSize(const Grid& g) {
+  return static_cast<size_t>(g.h) * static_cast<size_t>(g.stride);
 }
-size_t OwnerIndex(const Grid& g, std::ptrdiff_t i) {
-  const Point p = CellOf(g, i);
-  return OwnerIndex(g, p.x, p.y);
+size_t OwnerIndex(const Grid& g, int x, int y) {
+  return static_cast<size_t>(g.Index(x, y));
+}
+size_t OwnerIndex(const Grid&, std::ptrdiff_t i) {
+  return static_cast<size_t>(i);
 }
 
 /// In BodyWorld::solid beside kSolid: the cell is powder (below).
@@ -653,7 +657,7 @@ void World::Impl::StepBodies() {
 
 void World::Impl::MakeBodyWorld() {
   bodies.reset(new detail::BodyWorld);
-  bodies->owner.assign(static_cast<size_t>(grid.w) * grid.h, 0);
+  bodies->owner.assign(OwnerSize(grid), 0);
   bodies->solid = bodies::Mask(grid.w, grid.h);
   bodies->stale.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
   bodies->look.assign(static_cast<size_t>(Tiles(grid.w)) * Tiles(grid.h), detail::Rect{});
@@ -878,7 +882,7 @@ void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
   ForgetBodies();
   if (!def.bodies || list.empty()) return;
   const auto& props = tables().props;
-  std::vector<uint32_t> claimed(static_cast<size_t>(grid.w) * grid.h, 0);
+  std::vector<uint32_t> claimed(OwnerSize(grid), 0);
   for (size_t n = 0; n < list.size(); ++n) {
     const std::string which = "body " + std::to_string(n);
     if (list[n].cells.empty()) throw std::invalid_argument(which + " has no cells");
