@@ -540,5 +540,32 @@ TEST(BodiesShapes, ChunksOfEverySizeRunEveryEdgeOfNoiseOnceWhateverElseTheCellsH
   }
 }
 
+TEST(BodiesShapes, ChunksTracedWithASharedCacheHaveTheChainsTheyHaveAlone) {
+  // UpdateStatic traces a chunk's neighbours with it, and they share the runs each traces for
+  // the others' ghost vertices: in any order, every chunk's chains, ghosts and all, are those it
+  // has when traced alone.
+  std::mt19937 random(11);
+  for (const int percent : {20, 50, 80}) {
+    Mask m(130, 90);
+    for (auto& f : m.flags)
+      f = static_cast<uint8_t>(static_cast<int>(random() % 100) < percent ? kSolid : 0);
+    const int size = 16, cw = (m.width + size - 1) / size, ch = (m.height + size - 1) / size;
+    std::vector<std::pair<int, int>> order;
+    for (int cy = 0; cy < ch; ++cy)
+      for (int cx = 0; cx < cw; ++cx) order.emplace_back(cx, cy);
+    std::shuffle(order.begin(), order.end(), random);
+    RunCache cache;
+    int open = 0;
+    for (const auto& [cx, cy] : order) {
+      const auto alone = ChunkChains(m.View(), kSolid, cx, cy, size, 0.9f);
+      EXPECT_EQ(ChunkChains(m.View(), kSolid, cx, cy, size, 0.9f, &cache), alone)
+          << "chunk " << cx << ", " << cy << " of noise at " << percent << "%";
+      for (const Chain& c : alone) open += c.closed ? 0 : 1;
+    }
+    EXPECT_GT(open, 0);
+    EXPECT_FALSE(cache.runs.empty());
+  }
+}
+
 }  // namespace
 }  // namespace sandfall::bodies

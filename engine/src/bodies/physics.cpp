@@ -425,12 +425,13 @@ int Physics::UpdateStatic(const MaskView& solid, std::span<const uint8_t> change
     }
   }
   int replaced = 0;
+  RunCache runs;  // the chunks traced side by side read each other's runs
   for (int cy = 0; cy < ch; ++cy) {
     for (int cx = 0; cx < cw; ++cx) {
       const size_t at = static_cast<size_t>(cy) * cw + cx;
       if (!look[at]) continue;
       auto chains =
-          CutChains(ChunkChains(solid, kSolid, cx, cy, m.def.chunk_size, m.def.tolerance));
+          CutChains(ChunkChains(solid, kSolid, cx, cy, m.def.chunk_size, m.def.tolerance, &runs));
       if (chains == m.chunk_chains[at]) continue;
       m.Rebuild(cx, cy, std::move(chains));
       ++replaced;

@@ -723,8 +723,24 @@ Run TraceRun(const Outline& outline, const ChunkGrid& chunks, Edge e, Visit visi
 }  // namespace
 
 std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int cy, int chunk_size,
-                               float tolerance) {
+                               float tolerance, RunCache* cache) {
   const Outline outline(mask, bits, Connectivity::kEight);
+  RunCache own;
+  RunCache& runs = cache != nullptr ? *cache : own;
+  auto id = [](Edge e) {
+    return uint64_t{static_cast<uint32_t>(e.x)} << 32 | uint64_t{static_cast<uint32_t>(e.y)} << 2 |
+           static_cast<uint64_t>(e.d);
+  };
+  // An open run's simplified points, by their index in `runs`.
+  auto simplified = [&](const Run& run) {
+    if (const auto it = runs.by_first.find(id(run.first)); it != runs.by_first.end())
+      return it->second;
+    const auto k = static_cast<uint32_t>(runs.runs.size());
+    runs.runs.push_back(SimplifyOpen(run.points, tolerance));
+    runs.by_first.emplace(id(run.first), k);
+    runs.by_last.emplace(id(run.last), k);
+    return k;
+  };
   const ChunkGrid chunks(chunk_size);
   const int x0 = cx * chunk_size, y0 = cy * chunk_size;
   const int x1 = std::min(x0 + chunk_size, mask.width), y1 = std::min(y0 + chunk_size, mask.height);
@@ -791,15 +807,21 @@ std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int c
           } else {
             // The neighbours' runs, simplified as their own chunks simplify them, give the ghost
             // vertices: the same points their chains have next to this chain's ends.
-            chain.points = SimplifyOpen(run.points, tolerance);
+            chain.points = runs.runs[simplified(run)];
             chain.prev = chain.points.front();
             chain.next = chain.points.back();
+            // The run before ends at p, the one after starts at n.
+            auto beside = [&](Edge e, const std::unordered_map<uint64_t, uint32_t>& by) {
+              const auto it = by.find(id(e));
+              return it != by.end() ? it->second
+                                    : simplified(TraceRun(outline, chunks, e, no_visit));
+            };
             if (const Edge p = outline.Prev(run.first); p.d >= 0) {
-              const auto b = SimplifyOpen(TraceRun(outline, chunks, p, no_visit).points, tolerance);
+              const std::vector<Point>& b = runs.runs[beside(p, runs.by_last)];
               if (b.size() >= 2) chain.prev = Toward(chain.points.front(), b[b.size() - 2]);
             }
             if (const Edge n = outline.Next(run.last); n.d >= 0) {
-              const auto a = SimplifyOpen(TraceRun(outline, chunks, n, no_visit).points, tolerance);
+              const std::vector<Point>& a = runs.runs[beside(n, runs.by_first)];
               if (a.size() >= 2) chain.next = Toward(chain.points.back(), a[1]);
             }
           }

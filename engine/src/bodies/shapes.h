@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "bodies/mask.h"
@@ -124,11 +125,21 @@ struct Chain {
   bool operator==(const Chain&) const = default;
 };
 
+/// The simplified open runs of outline that ChunkChains has traced, for calls on the same mask
+/// (unchanged between them) with the same bits, chunk size and tolerance: a chunk's ghost
+/// vertices come from its neighbours' runs, and chunks traced side by side would else each trace
+/// and simplify their neighbours' runs again. Keyed by a run's first and last edges.
+struct RunCache {
+  std::unordered_map<uint64_t, uint32_t> by_first, by_last;  // into `runs`
+  std::vector<std::vector<Point>> runs;
+};
+
 /// The outline of the cells having one of `bits`, traced with kEight and simplified, as the
 /// chains of the chunk (cx, cy) of a grid of `chunk_size`-cell chunks. An edge belongs to the
-/// chunk of the cell it bounds, so neighbouring chunks' chains meet end to end.
+/// chunk of the cell it bounds, so neighbouring chunks' chains meet end to end. With `cache`,
+/// the runs it holds are taken from it and those traced are added to it; the chains are the same.
 std::vector<Chain> ChunkChains(const MaskView& mask, uint8_t bits, int cx, int cy, int chunk_size,
-                               float tolerance);
+                               float tolerance, RunCache* cache = nullptr);
 
 /// The chains cut into pieces of at most `most` edges, at vertices chosen by where they are alone
 /// (a hash of the lattice point, about one vertex in eight), so that where an outline changes
