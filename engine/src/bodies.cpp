@@ -106,8 +106,13 @@ constexpr uint64_t kCalmSteps = 120;
 constexpr double kLiftChange = 0.1;
 /// Cells: a body none of whose cells has moved this far since they were written is left where
 /// it is (a body settling, or rocking on the water, would else be written back at every step
-/// to the same cells, pushing what is round it aside and waking its chunks for nothing).
+/// to the same cells, pushing what is round it aside and waking its chunks for nothing). While
+/// it is awake its cells may lag it by up to kStillAwake, a third of a cell, which no one sees
+/// (a cell's place is rounded by half a cell anyway); once it sleeps they are at most kStill
+/// from where it lies. A floating body's cells keep up within kStill: the liquid they displace
+/// lifts it, and a lift that lags the body makes it bob for ever.
 constexpr float kStill = 1.0f / 20.0f;
+constexpr float kStillAwake = 1.0f / 3.0f;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -527,12 +532,14 @@ void World::Impl::StepBodies() {
 
   // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
   // any is written back, so that bodies moving together do not stand in each other's way. A body
-  // that was awake but none of whose cells moved by kStill since they were written keeps them
-  // where they are (its cells were always its own: the outline read above did not count them).
+  // that was awake but none of whose cells moved by kStillAwake (kStill if it sleeps now) since
+  // they were written keeps them where they are (its cells were always its own: the outline read
+  // above did not count them).
   std::vector<Body*> moving;
   for (Body* b : awake) {
     b->given.reset();
     const bodies::BodyState st = bw.physics->State(b->physics);
+    bool sleeps = !st.awake;
     if (b->lift <= 0) {
       b->calm_at.reset();
     } else if (!b->calm_at || std::hypot(st.pose.x - b->calm_at->x, st.pose.y - b->calm_at->y) +
@@ -545,11 +552,13 @@ void World::Impl::StepBodies() {
       // another is still awake, and would sleep only if all went to sleep in the same step.
       bw.physics->SetAwake(b->physics, false);
       b->rest_lift = b->lift;
+      sleeps = true;
     }
     if (b->placed) {
       const float dx = st.pose.x - b->placed->x, dy = st.pose.y - b->placed->y;
       const float turn = std::abs(st.pose.angle - b->placed->angle) * b->reach;
-      if (std::sqrt(dx * dx + dy * dy) + turn < kStill) continue;
+      const float still = sleeps || b->lift > 0 ? kStill : kStillAwake;
+      if (std::sqrt(dx * dx + dy * dy) + turn < still) continue;
     }
     moving.push_back(b);
     b->lifted.resize(b->at.size());
