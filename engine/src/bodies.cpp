@@ -48,6 +48,9 @@ struct Body {
   // and how far from its origin its furthest cell centre is, cells.
   std::optional<bodies::Pose> placed;
   float reach = 0.0f;
+  // Where PlaceCells last put its cells, and for which pose (none yet: empty).
+  std::vector<Point> in_full;
+  bodies::Pose in_full_at;
   // Restored from a save or an undo step, and not moved since: its state as it was given, which
   // Box2D's units (metres, seconds) would not give back to the last bit.
   std::optional<BodyInfo> given;
@@ -113,6 +116,10 @@ constexpr double kLiftChange = 0.1;
 /// lifts it, and a lift that lags the body makes it bob for ever.
 constexpr float kStill = 1.0f / 20.0f;
 constexpr float kStillAwake = 1.0f / 3.0f;
+/// Cells: an awake body that does not float, and has turned by less than this at its furthest
+/// cell since PlaceCells last placed it, is written at those cells moved by whole cells (a
+/// falling block keeps its look, rather than its cells' rounding changing as it goes).
+constexpr float kTurnKept = 0.25f;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -561,6 +568,7 @@ void World::Impl::StepBodies() {
       if (std::sqrt(dx * dx + dy * dy) + turn < still) continue;
     }
     moving.push_back(b);
+    if (sleeps || b->lift > 0) b->in_full.clear();  // placed in full below
     b->lifted.resize(b->at.size());
     for (size_t k = 0; k < b->at.size(); ++k) {
       const std::ptrdiff_t i = b->at[k];
@@ -604,7 +612,18 @@ void World::Impl::StepBodies() {
   };
   for (Body* b : moving) {
     const bodies::BodyState st = bw.physics->State(b->physics);
-    const std::vector<Point> to = bodies::PlaceCells(b->local, st.pose);
+    std::vector<Point> to;
+    if (!b->in_full.empty() &&
+        std::abs(st.pose.angle - b->in_full_at.angle) * b->reach < kTurnKept) {
+      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
+      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b->in_full_at.y));
+      to = b->in_full;
+      for (Point& p : to) p.x += dx, p.y += dy;
+    } else {
+      to = bodies::PlaceCells(b->local, st.pose);
+      b->in_full_at = st.pose;
+      b->in_full = to.size() == b->local.size() ? to : std::vector<Point>{};
+    }
     // The targets are claimed first, so that nothing pushed aside lands on one still to come.
     std::vector<std::ptrdiff_t> target(to.size(), -1);
     for (size_t k = 0; k < to.size(); ++k) {
