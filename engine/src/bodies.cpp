@@ -539,9 +539,9 @@ void World::Impl::StepBodies() {
 
   // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
   // any is written back, so that bodies moving together do not stand in each other's way. A body
-  // that was awake but none of whose cells moved by kStillAwake (kStill if it sleeps now) since
-  // they were written keeps them where they are (its cells were always its own: the outline read
-  // above did not count them).
+  // that was awake but none of whose cells moved by kStillAwake (kStill if it floats or sleeps
+  // now) since they were written keeps them where they are (its cells were always its own: the
+  // outline read above did not count them).
   std::vector<Body*> moving;
   for (Body* b : awake) {
     b->given.reset();
@@ -561,14 +561,14 @@ void World::Impl::StepBodies() {
       b->rest_lift = b->lift;
       sleeps = true;
     }
+    const bool close = sleeps || b->lift > 0;  // its cells are to keep close to it
     if (b->placed) {
       const float dx = st.pose.x - b->placed->x, dy = st.pose.y - b->placed->y;
       const float turn = std::abs(st.pose.angle - b->placed->angle) * b->reach;
-      const float still = sleeps || b->lift > 0 ? kStill : kStillAwake;
-      if (std::sqrt(dx * dx + dy * dy) + turn < still) continue;
+      if (std::sqrt(dx * dx + dy * dy) + turn < (close ? kStill : kStillAwake)) continue;
     }
     moving.push_back(b);
-    if (sleeps || b->lift > 0) b->in_full.clear();  // placed in full below
+    if (close) b->in_full.clear();  // placed in full below
     b->lifted.resize(b->at.size());
     for (size_t k = 0; k < b->at.size(); ++k) {
       const std::ptrdiff_t i = b->at[k];
