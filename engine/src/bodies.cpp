@@ -586,16 +586,22 @@ void World::Impl::StepBodies() {
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
   // cell; if that grid cell is taken by something solid (the world, or a body) the body's cell
   // takes the nearest empty cell itself. Every cell ends up somewhere, one cell each.
+  // Ring by ring, row by row, left to right; of each ring's rows in between, its two ends.
   auto nearest_empty = [&](int x, int y) -> std::ptrdiff_t {
     const int most = std::max(grid.w, grid.h);
+    auto free = [&](std::ptrdiff_t n) {
+      return grid.cells.origin[n].material == 0 && bw.owner[static_cast<size_t>(n)] == 0;
+    };
     for (int r = 1; r <= most; ++r) {
-      for (int dy = -r; dy <= r; ++dy) {
-        const int step_x = (dy == -r || dy == r) ? 1 : 2 * r;
-        for (int dx = -r; dx <= r; dx += step_x) {
-          const int nx = x + dx, ny = y + dy;
-          if (!inside(nx, ny)) continue;
-          const std::ptrdiff_t n = grid.Index(nx, ny);
-          if (grid.cells.origin[n].material == 0 && owner(n) == 0) return n;
+      const int left = std::max(x - r, 0), right = std::min(x + r, grid.w - 1);
+      for (int ny = std::max(y - r, 0); ny <= std::min(y + r, grid.h - 1); ++ny) {
+        const std::ptrdiff_t row = grid.Index(0, ny);
+        if (ny == y - r || ny == y + r) {
+          for (int nx = left; nx <= right; ++nx)
+            if (free(row + nx)) return row + nx;
+        } else {
+          if (x - r >= 0 && free(row + x - r)) return row + x - r;
+          if (x + r < grid.w && free(row + x + r)) return row + x + r;
         }
       }
     }
