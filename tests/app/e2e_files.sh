@@ -48,6 +48,8 @@ open_dialog ctrl+o open        # a whole path typed
 type_text "$work/worlds/newest.sand"
 press Return
 wait_hud world '80 60'
+wait_hud dialog none           # closed, and its field no longer takes the keys
+wait_hud typing 0
 
 # Settings to keep: a bigger square brush, sound off, a slower rate, the hotbar, a smaller
 # window.
