@@ -590,7 +590,7 @@ void World::Impl::StepBodies() {
   auto nearest_empty = [&](int x, int y) -> std::ptrdiff_t {
     const int most = std::max(grid.w, grid.h);
     auto free = [&](std::ptrdiff_t n) {
-      return grid.cells.origin[n].material == 0 && bw.owner[static_cast<size_t>(n)] == 0;
+      return grid.cells.origin[n].material == 0 && owner(n) == 0;
     };
     for (int r = 1; r <= most; ++r) {
       const int left = std::max(x - r, 0), right = std::min(x + r, grid.w - 1);
