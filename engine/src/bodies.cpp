@@ -64,13 +64,14 @@ struct Body {
 
 struct BodyWorld {
   std::unique_ptr<bodies::Physics> physics;
-  std::vector<Body> list;        // in the order they were made: the order of every pass
-  std::vector<uint32_t> owner;   // per world cell (by grid index): the key of its body, or 0
-  bodies::Mask solid;            // per world cell: kSolid where bodies collide with the world
-  std::vector<uint8_t> stale;    // per chunk: its cells in `solid` changed since it was traced
-  std::vector<Rect> look;        // per kTile x kTile tile: cells to read into `solid`
-  std::vector<uint8_t> near;     // per chunk, during the fixed point: near a body (StepBodies)
-  std::vector<uint8_t> changed;  // per chunk, during the fixed point: to be traced again
+  std::vector<Body> list;         // in the order they were made: the order of every pass
+  std::vector<uint32_t> owner;    // per world cell (by grid index): the key of its body, or 0
+  bodies::Mask solid;             // per world cell: kSolid where bodies collide with the world
+  std::vector<uint8_t> stale;     // per chunk: its cells in `solid` changed since it was traced
+  std::vector<Rect> look;         // per kTile x kTile tile: cells to read into `solid`
+  std::vector<uint64_t> reached;  // per tile: the last step it met a body's reach, or kNever
+  std::vector<uint8_t> near;      // per chunk, during the fixed point: near a body (StepBodies)
+  std::vector<uint8_t> changed;   // per chunk, during the fixed point: to be traced again
   uint32_t next_key = 1;
 };
 
@@ -98,6 +99,17 @@ constexpr float kLiquidDrag = 0.05f;
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
+/// Steps between two refreshes of the outline where only powder came to rest or went (below):
+/// a body lying on a pile that is washed away follows it down at most this late, a quarter of
+/// a second. At every 8 steps, bodies_busy's fifty blocks in the streams spent a quarter of
+/// their instructions tracing the piles round them again and remaking them in Box2D.
+constexpr uint64_t kLooseRefresh = 16;
+/// Cells: powder come to rest or gone in a tile (BodyWorld::look) new to the bodies' reach that
+/// makes its chunk due at once: a pile that settled while no body was near is traced before the
+/// body coming to it lands on it (it would else fall through it). What powder does in a tile
+/// that stays within reach, grains sliding on a pile a body pushes into, waits for the refresh
+/// (bodies_busy's blocks, tumbling in the streams' piles, move a few dozen grains a tile a step).
+constexpr int kLooseMany = 32;
 /// A floating body never comes to rest by Box2D's measure: the liquid it displaces is counted in
 /// whole cells, so its lift changes in steps as it rises and sinks, and it bobs by about a cell
 /// for ever (a block of wood in a still tank, measured: up and down 1.2 cells, at up to a sixth
@@ -140,9 +152,12 @@ size_t OwnerIndex(const Grid&, std::ptrdiff_t i) {
 constexpr uint8_t kLoose = 1 << 3;
 /// BodyWorld::stale: what changed in a chunk's cells since its outline was traced. A static
 /// cell come or gone (a support burnt through) is seen at the next step a body is near it; a
-/// grain of powder come to rest or gone at the next step of every kSleeperRefresh.
+/// grain of powder come to rest or gone at the next step of every kLooseRefresh, or at the next
+/// step if kLooseMany did in a tile new to the bodies' reach.
 constexpr uint8_t kStaleNow = 1 << 0;
 constexpr uint8_t kStaleLoose = 1 << 1;
+/// BodyWorld::reached: a tile no body's reach has met yet.
+constexpr uint64_t kNever = UINT64_MAX;
 /// BodyWorld::look's tiles: a chunk's side is four.
 constexpr int kTile = kChunkSize / 4;
 int Tiles(int cells) {
@@ -150,7 +165,8 @@ int Tiles(int cells) {
 }
 
 /// Brings BodyWorld::solid up to date over the cells of `r` and says what that changed there:
-/// kStaleNow if a static cell came or went, kStaleLoose if only powder at rest did. A cell is
+/// kStaleNow if a static cell came or went (or, `fresh`: the tile is new to the bodies' reach,
+/// kLooseMany grains of powder at rest), kStaleLoose if only powder at rest did. A cell is
 /// kSolid where it is static and of no body, kSolid | kLoose where it is powder at rest on
 /// something that holds it (static cells, other powder, the floor), so that a body lands on a
 /// pile rather than sinking through it, and 0 for anything else. A grain sinking through water
@@ -159,9 +175,11 @@ int Tiles(int cells) {
 /// tile: BodyWorld::look) comes through here at every step: row by row, one byte of the table a
 /// cell, and the owner looked at only where a cell could be solid (bodies' cells are static; most
 /// cells of a busy world are liquid or air).
-uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, const detail::Rect& r) {
+uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, const detail::Rect& r,
+                  bool fresh = false) {
   using T = detail::Tables;
-  bool hard = false, soft = false;
+  bool hard = false, taken = false;
+  int soft = 0;
   const int n = r.x1 - r.x0 + 1;
   for (int y = r.y0; y <= r.y1; ++y) {
     const Cell* cell = &grid.At(r.x0, y);
@@ -186,11 +204,14 @@ uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, cons
       if (((was ^ bit) & bodies::kSolid) == 0) continue;
       if (was == bodies::kSolid || bit == bodies::kSolid)
         hard = true;
+      else if (owner[i] == 0)
+        ++soft;
       else
-        soft = true;
+        taken = true;  // a body moved into the pile: not a grain come or gone
     }
   }
-  return static_cast<uint8_t>((hard ? kStaleNow : 0) | (soft ? kStaleLoose : 0));
+  return static_cast<uint8_t>((hard || (fresh && soft >= kLooseMany) ? kStaleNow : 0) |
+                              (soft > 0 || taken ? kStaleLoose : 0));
 }
 
 /// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
@@ -486,19 +507,24 @@ void World::Impl::StepBodies() {
   // Around a sleeping body the outline is brought up to date only every kSleeperRefresh steps:
   // Box2D does not look at it until the body wakes (or its ground goes, which takes a refresh to
   // see), and a body asleep near sand that never settles would else have its chunks traced
-  // again at every step. So too, round an awake body, a chunk where only powder came to rest or
-  // went (kStaleLoose): sand piled under water shuffles without end, grains swapping with the
-  // water round them, and a soak of wood in water over such piles spent most of its time
-  // tracing their chunks and remaking their Box2D shapes at every step.
+  // again at every step. A chunk where only powder came to rest or went (kStaleLoose), but fewer
+  // than kLooseMany grains in a tile, is traced again only every kLooseRefresh steps, round any
+  // body: sand piled under water shuffles without end, grains swapping with the water round
+  // them, and a soak of wood in water over such piles spent most of its time tracing their
+  // chunks and remaking their Box2D shapes at every step.
   // Reads the marked cells of the tiles that meet `reach` (in the grid).
   auto read = [&](const detail::Rect& reach) {
     for (int ty = reach.y0 / kTile; ty <= reach.y1 / kTile; ++ty)
       for (int tx = reach.x0 / kTile; tx <= reach.x1 / kTile; ++tx) {
-        detail::Rect& r = look[tile(tx * kTile, ty * kTile)];
+        const size_t t = tile(tx * kTile, ty * kTile);
+        // New to the bodies' reach since the step before last.
+        const bool fresh = bw.reached[t] == kNever || bw.reached[t] + 1 < step;
+        bw.reached[t] = step;
+        detail::Rect& r = look[t];
         if (r.Empty()) continue;
         const size_t at =
             static_cast<size_t>((ty * kTile / kChunkSize) * grid.cw + tx * kTile / kChunkSize);
-        bw.stale[at] |= ReadSolid(tables(), grid, bw, r);
+        bw.stale[at] |= ReadSolid(tables(), grid, bw, r, fresh);
         r = detail::Rect{};
       }
   };
@@ -522,7 +548,7 @@ void World::Impl::StepBodies() {
         near[static_cast<size_t>(cy * grid.cw + cx)] = 1;
     read(reach);
   }
-  const uint8_t due = refresh_sleepers ? kStaleNow | kStaleLoose : kStaleNow;
+  const uint8_t due = step % kLooseRefresh == 0 ? kStaleNow | kStaleLoose : kStaleNow;
   std::vector<uint8_t>& changed = bw.changed;
   changed.assign(chunks, 0);
   for (size_t at = 0; at < chunks; ++at)
@@ -695,6 +721,7 @@ void World::Impl::MakeBodyWorld() {
   bodies->solid = bodies::Mask(grid.w, grid.h);
   bodies->stale.assign(static_cast<size_t>(grid.cw) * grid.ch, 0);
   bodies->look.assign(static_cast<size_t>(Tiles(grid.w)) * Tiles(grid.h), detail::Rect{});
+  bodies->reached.assign(bodies->look.size(), kNever);
   bodies->physics = std::make_unique<bodies::Physics>(bodies::PhysicsDef{}, grid.w, grid.h);
 }
 
