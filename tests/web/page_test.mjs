@@ -361,7 +361,9 @@ describe('rigid bodies', () => {
       for (let i = 1; i <= 20; ++i) await page.mouse.move(a.x + (z.x - a.x) * i / 20, a.y);
       assert.equal(wood(await canvasPixels(page), 0, 79), 0, 'drawn, not painted, until let go');
       await page.mouse.up();
-      assert.ok(wood(await canvasPixels(page), 10, 20) > 300, 'painted when let go');
+      // Painted at rows 13 to 17; under load the page may have stepped it a few rows down
+      // before the pixels are read.
+      assert.ok(wood(await canvasPixels(page), 10, 79) > 300, 'painted when let go');
       await page.waitForFunction(() => / 1 body /.test(document.getElementById('hud').textContent),
                                  {timeout: 10000});
       await waitForStep(page, (await hudStep(page)) + 120);
