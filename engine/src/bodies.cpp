@@ -107,8 +107,9 @@ constexpr uint64_t kLooseRefresh = 16;
 /// Cells: powder come to rest or gone in a tile (BodyWorld::look) new to the bodies' reach that
 /// makes its chunk due at once: a pile that settled while no body was near is traced before the
 /// body coming to it lands on it (it would else fall through it). What powder does in a tile
-/// that stays within reach, grains sliding on a pile a body pushes into, waits for the refresh
-/// (bodies_busy's blocks, tumbling in the streams' piles, move a few dozen grains a tile a step).
+/// that stays within reach, grains sliding on a pile a body pushes into, waits for the refresh:
+/// made due at once wherever a tile had this many, bodies_busy's blocks, which push into the
+/// streams' piles at every step, cost more than the refresh every 8 steps had.
 constexpr int kLooseMany = 32;
 /// A floating body never comes to rest by Box2D's measure: the liquid it displaces is counted in
 /// whole cells, so its lift changes in steps as it rises and sinks, and it bobs by about a cell
@@ -517,7 +518,7 @@ void World::Impl::StepBodies() {
     for (int ty = reach.y0 / kTile; ty <= reach.y1 / kTile; ++ty)
       for (int tx = reach.x0 / kTile; tx <= reach.x1 / kTile; ++tx) {
         const size_t t = tile(tx * kTile, ty * kTile);
-        // New to the bodies' reach since the step before last.
+        // In no body's reach at the step before.
         const bool fresh = bw.reached[t] == kNever || bw.reached[t] + 1 < step;
         bw.reached[t] = step;
         detail::Rect& r = look[t];
