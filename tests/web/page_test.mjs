@@ -336,7 +336,8 @@ describe('rigid bodies', () => {
   });
 
   test('the body brush (d) drops what one stroke paints as one body, which falls', async () => {
-    const b = await open(`${server.url}?size=120x80&bodies=1`);
+    // Paused while it is drawn, so that the body is seen where it was painted.
+    const b = await open(`${server.url}?size=120x80&bodies=1&paused`);
     try {
       const {page} = b;
       await page.$$eval('#palette button', (bs) =>
@@ -361,9 +362,8 @@ describe('rigid bodies', () => {
       for (let i = 1; i <= 20; ++i) await page.mouse.move(a.x + (z.x - a.x) * i / 20, a.y);
       assert.equal(wood(await canvasPixels(page), 0, 79), 0, 'drawn, not painted, until let go');
       await page.mouse.up();
-      // Painted at rows 13 to 17; under load the page may have stepped it a few rows down
-      // before the pixels are read.
-      assert.ok(wood(await canvasPixels(page), 10, 79) > 300, 'painted when let go');
+      assert.ok(wood(await canvasPixels(page), 10, 20) > 300, 'painted when let go');
+      await page.keyboard.press('Space');  // let it fall
       await page.waitForFunction(() => / 1 body /.test(document.getElementById('hud').textContent),
                                  {timeout: 10000});
       await waitForStep(page, (await hudStep(page)) + 120);
