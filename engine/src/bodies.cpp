@@ -1,6 +1,8 @@
 // The rigid bodies in the step (issue 17): the one fixed point at the start of each step, on the
 // calling thread, where pieces of rigid cells that came loose become bodies, awake bodies are
-// lifted out of the grid, Box2D steps and their cells are written back at the new pose.
+// lifted out of the grid, Box2D steps and their cells are written back at the new pose (the
+// reading of what they collide with, and the working out of where their cells land, are shared
+// among the threads).
 //
 // A body's cells are ordinary cells of the grid between two steps: heat, fire and reactions act
 // on them as on any static cell. They are static, so no rule moves them; a rule that turns one
@@ -62,6 +64,14 @@ struct Body {
   double rest_lift = 0;
 };
 
+/// A tile of BodyWorld::look to be read in this step: its chunk, whether it is new to the bodies'
+/// reach, and what reading it changed (ReadSolid).
+struct TileRead {
+  size_t tile = 0, chunk = 0;
+  bool fresh = false;
+  uint8_t stale = 0;
+};
+
 struct BodyWorld {
   std::unique_ptr<bodies::Physics> physics;
   std::vector<Body> list;         // in the order they were made: the order of every pass
@@ -72,6 +82,7 @@ struct BodyWorld {
   std::vector<uint64_t> reached;  // per tile: the last step it met a body's reach, or kNever
   std::vector<uint8_t> near;      // per chunk, during the fixed point: near a body (StepBodies)
   std::vector<uint8_t> changed;   // per chunk, during the fixed point: to be traced again
+  std::vector<TileRead> reads;    // during the fixed point: the tiles to read
   uint32_t next_key = 1;
 };
 
@@ -133,6 +144,12 @@ constexpr float kStillAwake = 1.0f / 3.0f;
 /// cell since PlaceCells last placed it, is written at those cells moved by whole cells (a
 /// falling block keeps its look, rather than its cells' rounding changing as it goes).
 constexpr float kTurnKept = 0.25f;
+/// Cells to be placed in full in a step, and marked cells to be read, from which that work is
+/// shared out among the threads: below, the few microseconds of waking another thread would be
+/// more than it saves (chosen, not measured; bodies_busy places about 3,000 and reads about
+/// 60,000 a step, `bodies` fewer).
+constexpr size_t kPlacedApart = 1024;
+constexpr int64_t kReadApart = 8192;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -513,20 +530,25 @@ void World::Impl::StepBodies() {
   // body: sand piled under water shuffles without end, grains swapping with the water round
   // them, and a soak of wood in water over such piles spent most of its time tracing their
   // chunks and remaking their Box2D shapes at every step.
-  // Reads the marked cells of the tiles that meet `reach` (in the grid).
+  // Lists the tiles with marks that meet `reach` (in the grid), each once a step; they are read
+  // below.
+  std::vector<detail::TileRead>& reads = bw.reads;
+  reads.clear();
+  int64_t marked = 0;  // cells to read
   auto read = [&](const detail::Rect& reach) {
     for (int ty = reach.y0 / kTile; ty <= reach.y1 / kTile; ++ty)
       for (int tx = reach.x0 / kTile; tx <= reach.x1 / kTile; ++tx) {
         const size_t t = tile(tx * kTile, ty * kTile);
+        if (bw.reached[t] == step) continue;  // listed for another body
         // In no body's reach at the step before.
         const bool fresh = bw.reached[t] == kNever || bw.reached[t] + 1 < step;
         bw.reached[t] = step;
-        detail::Rect& r = look[t];
+        const detail::Rect& r = look[t];
         if (r.Empty()) continue;
         const size_t at =
             static_cast<size_t>((ty * kTile / kChunkSize) * grid.cw + tx * kTile / kChunkSize);
-        bw.stale[at] |= ReadSolid(tables(), grid, bw, r, fresh);
-        r = detail::Rect{};
+        reads.push_back({t, at, fresh, 0});
+        marked += static_cast<int64_t>(r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1);
       }
   };
   // `near`: the chunks within the margin of a body whose outline is brought up to date in this
@@ -549,6 +571,20 @@ void World::Impl::StepBodies() {
         near[static_cast<size_t>(cy * grid.cw + cx)] = 1;
     read(reach);
   }
+  // Each tile's read writes the cells of its own tile in `solid` alone: they are spread over the
+  // threads once there are enough of them to be worth waking one.
+  auto read_tile = [&](int q) {
+    detail::TileRead& tr = reads[static_cast<size_t>(q)];
+    tr.stale = ReadSolid(tables(), grid, bw, look[tr.tile], tr.fresh);
+    look[tr.tile] = detail::Rect{};
+  };
+  const int tiles_read = static_cast<int>(reads.size());
+  if (marked >= kReadApart) {
+    pool->Run(tiles_read, read_tile);
+  } else {
+    for (int q = 0; q < tiles_read; ++q) read_tile(q);
+  }
+  for (const detail::TileRead& tr : reads) bw.stale[tr.chunk] |= tr.stale;
   const uint8_t due = step % kLooseRefresh == 0 ? kStaleNow | kStaleLoose : kStaleNow;
   std::vector<uint8_t>& changed = bw.changed;
   changed.assign(chunks, 0);
@@ -643,9 +679,23 @@ void World::Impl::StepBodies() {
 #undef SANDFALL_PLANE_MOVE
     Empty(from);
   };
-  for (Body* b : moving) {
-    const bodies::BodyState st = bw.physics->State(b->physics);
-    std::vector<Point> to;
+  // Where each body's cells go is worked out for all of them first, spread over the threads:
+  // it is geometry, from the body's own cells and pose alone. They are then written back one
+  // body after another, in the list's order, which alone decides who gets a cell two want.
+  std::vector<bodies::BodyState> states(moving.size());
+  std::vector<std::vector<Point>> aims(moving.size());
+  size_t placing = 0;  // cells to be placed in full
+  for (size_t n = 0; n < moving.size(); ++n) {
+    Body* b = moving[n];
+    states[n] = bw.physics->State(b->physics);
+    if (b->in_full.empty() ||
+        std::abs(states[n].pose.angle - b->in_full_at.angle) * b->reach >= kTurnKept)
+      placing += b->local.size();
+  }
+  auto aim = [&](int n) {
+    Body* b = moving[static_cast<size_t>(n)];
+    const bodies::BodyState& st = states[static_cast<size_t>(n)];
+    std::vector<Point>& to = aims[static_cast<size_t>(n)];
     if (!b->in_full.empty() &&
         std::abs(st.pose.angle - b->in_full_at.angle) * b->reach < kTurnKept) {
       const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
@@ -657,6 +707,17 @@ void World::Impl::StepBodies() {
       b->in_full_at = st.pose;
       b->in_full = to.size() == b->local.size() ? to : std::vector<Point>{};
     }
+  };
+  const int aimed = static_cast<int>(moving.size());
+  if (placing >= kPlacedApart) {
+    pool->Run(aimed, aim);
+  } else {
+    for (int n = 0; n < aimed; ++n) aim(n);
+  }
+  for (size_t n = 0; n < moving.size(); ++n) {
+    Body* b = moving[n];
+    const bodies::BodyState& st = states[n];
+    const std::vector<Point>& to = aims[n];
     // The targets are claimed first, so that nothing pushed aside lands on one still to come.
     std::vector<std::ptrdiff_t> target(to.size(), -1);
     for (size_t k = 0; k < to.size(); ++k) {

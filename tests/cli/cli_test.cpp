@@ -415,6 +415,16 @@ TEST(CliBench, AFallingBlockCountsEachOfItsGrainsInEveryStep) {
   EXPECT_EQ(j["hash"], Stats(Quote(scene) + " --steps 10")["hash"]);
 }
 
+TEST(CliBench, FiftyBodiesInTheStreamsEndTheSameAtOneAndTwoThreads) {
+  // Fifty blocks fall into the streams, float and tumble: at every step the placing of their
+  // cells and the reading of what they collide with are shared among the threads (thousands of
+  // cells each, past kPlacedApart and kReadApart in engine/src/bodies.cpp).
+  const std::string args = "--scene bodies_busy --warmup 120 --steps 20 --no-baseline";
+  json one = BenchJson(args + " --threads 1");
+  json two = BenchJson(args + " --threads 2");
+  EXPECT_EQ(one["hash"], two["hash"]);
+}
+
 TEST(CliBench, SleepingGrainsAreNotCounted) {
   TempDir dir;
   json j = BenchJson("--scene " + Quote(SandBlock(dir)) + " --steps 300 --threads 1");

@@ -633,7 +633,7 @@ class Placer {
 std::vector<Point> Place(std::span<const Point> local, const Pose& pose, bool shortcuts) {
   std::vector<Point> out;
   if (local.empty()) return out;
-  // One a thread: the engine places its bodies on one, and tests may on several.
+  // One a thread: the engine places its bodies on all of its threads, and tests on several.
   thread_local Placer placer;
   // Two cells around where the cells land are room enough but for bodies that the 3x3 choices
   // fail; then as much room as a body of this size can need.
