@@ -682,22 +682,23 @@ void World::Impl::StepBodies() {
   // Where each body's cells go is worked out for all of them first, spread over the threads:
   // it is geometry, from the body's own cells and pose alone. They are then written back one
   // body after another, in the list's order, which alone decides who gets a cell two want.
+  // A body placed in full rather than moved by whole cells: one with no full placement kept, or
+  // turned too far since it.
+  auto needs_full = [](const Body& b, const bodies::BodyState& st) {
+    return b.in_full.empty() || std::abs(st.pose.angle - b.in_full_at.angle) * b.reach >= kTurnKept;
+  };
   std::vector<bodies::BodyState> states(moving.size());
   std::vector<std::vector<Point>> aims(moving.size());
   size_t placing = 0;  // cells to be placed in full
   for (size_t n = 0; n < moving.size(); ++n) {
-    Body* b = moving[n];
-    states[n] = bw.physics->State(b->physics);
-    if (b->in_full.empty() ||
-        std::abs(states[n].pose.angle - b->in_full_at.angle) * b->reach >= kTurnKept)
-      placing += b->local.size();
+    states[n] = bw.physics->State(moving[n]->physics);
+    if (needs_full(*moving[n], states[n])) placing += moving[n]->local.size();
   }
   auto aim = [&](int n) {
     Body* b = moving[static_cast<size_t>(n)];
     const bodies::BodyState& st = states[static_cast<size_t>(n)];
     std::vector<Point>& to = aims[static_cast<size_t>(n)];
-    if (!b->in_full.empty() &&
-        std::abs(st.pose.angle - b->in_full_at.angle) * b->reach < kTurnKept) {
+    if (!needs_full(*b, st)) {
       const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
       const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b->in_full_at.y));
       to = b->in_full;
