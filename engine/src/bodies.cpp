@@ -682,8 +682,9 @@ void World::Impl::StepBodies() {
   // Where each body's cells go is worked out for all of them first, spread over the threads:
   // it is geometry, from the body's own cells and pose alone. They are then written back one
   // body after another, in the list's order, which alone decides who gets a cell two want.
-  // A body placed in full rather than moved by whole cells: one with no full placement kept, or
-  // turned too far since it.
+
+  // Whether a body is placed in full rather than moved by whole cells: it has no full placement
+  // kept, or has turned too far since it.
   auto needs_full = [](const Body& b, const bodies::BodyState& st) {
     return b.in_full.empty() || std::abs(st.pose.angle - b.in_full_at.angle) * b.reach >= kTurnKept;
   };
