@@ -144,11 +144,9 @@ constexpr float kStillAwake = 1.0f / 3.0f;
 /// cell since PlaceCells last placed it, is written at those cells moved by whole cells (a
 /// falling block keeps its look, rather than its cells' rounding changing as it goes).
 constexpr float kTurnKept = 0.25f;
-/// Cells to be placed in full in a step, and marked cells to be read, from which that work is
-/// shared out among the threads: below, the few microseconds of waking another thread would be
-/// more than it saves (chosen, not measured; bodies_busy places about 3,000 and reads about
-/// 60,000 a step, `bodies` fewer).
-constexpr size_t kPlacedApart = 1024;
+/// Marked cells to be read in a step from which the reading is shared out among the threads:
+/// below, the few microseconds of waking another thread would be more than it saves (chosen, not
+/// measured; bodies_busy reads about 60,000 a step, `bodies` fewer).
 constexpr int64_t kReadApart = 8192;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
@@ -679,26 +677,15 @@ void World::Impl::StepBodies() {
 #undef SANDFALL_PLANE_MOVE
     Empty(from);
   };
-  // Where each body's cells go is worked out for all of them first, spread over the threads:
-  // it is geometry, from the body's own cells and pose alone. They are then written back one
-  // body after another, in the list's order, which alone decides who gets a cell two want.
-
   // Whether a body is placed in full rather than moved by whole cells: it has no full placement
   // kept, or has turned too far since it.
   auto needs_full = [](const Body& b, const bodies::BodyState& st) {
     return b.in_full.empty() || std::abs(st.pose.angle - b.in_full_at.angle) * b.reach >= kTurnKept;
   };
-  std::vector<bodies::BodyState> states(moving.size());
-  std::vector<std::vector<Point>> aims(moving.size());
-  size_t placing = 0;  // cells to be placed in full
-  for (size_t n = 0; n < moving.size(); ++n) {
-    states[n] = bw.physics->State(moving[n]->physics);
-    if (needs_full(*moving[n], states[n])) placing += moving[n]->local.size();
-  }
-  auto aim = [&](int n) {
-    Body* b = moving[static_cast<size_t>(n)];
-    const bodies::BodyState& st = states[static_cast<size_t>(n)];
-    std::vector<Point>& to = aims[static_cast<size_t>(n)];
+  // One body after another, in the list's order, which alone decides who gets a cell two want.
+  std::vector<Point> to;
+  for (Body* b : moving) {
+    const bodies::BodyState st = bw.physics->State(b->physics);
     if (!needs_full(*b, st)) {
       const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
       const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b->in_full_at.y));
@@ -707,19 +694,8 @@ void World::Impl::StepBodies() {
     } else {
       to = bodies::PlaceCells(b->local, st.pose);
       b->in_full_at = st.pose;
-      b->in_full = to.size() == b->local.size() ? to : std::vector<Point>{};
+      b->in_full = to;
     }
-  };
-  const int aimed = static_cast<int>(moving.size());
-  if (placing >= kPlacedApart) {
-    pool->Run(aimed, aim);
-  } else {
-    for (int n = 0; n < aimed; ++n) aim(n);
-  }
-  for (size_t n = 0; n < moving.size(); ++n) {
-    Body* b = moving[n];
-    const bodies::BodyState& st = states[n];
-    const std::vector<Point>& to = aims[n];
     // The targets are claimed first, so that nothing pushed aside lands on one still to come.
     std::vector<std::ptrdiff_t> target(to.size(), -1);
     for (size_t k = 0; k < to.size(); ++k) {

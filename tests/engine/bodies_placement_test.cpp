@@ -94,19 +94,19 @@ TEST(BodiesPlacement, ABeamTurningThroughAFullCircleKeepsEveryCellOnceAndNearIts
       worst = std::max(worst, d);
       far += d > 1.0f;
       ++total;
-      // Is the grid cell's centre inside the turned beam, give or take half a cell?
+      // Is the grid cell's centre inside the turned beam, give or take a little over half a
+      // cell? (The shears' roundings put a cell in 15,000 a few hundredths further out.)
       const float gx = static_cast<float>(placed[k].x) + 0.5f - pose.x;
       const float gy = static_cast<float>(placed[k].y) + 0.5f - pose.y;
       const float bx = c * gx + s * gy, by = -s * gx + c * gy;
-      outside += bx < -0.5f || by < -0.5f || bx > w + 0.5f || by > h + 0.5f;
+      outside += bx < -0.55f || by < -0.55f || bx > w + 0.55f || by > h + 0.55f;
     }
     holes += Holes(placed);
   }
-  // Where the turned lattice and the grid beat, some cells shift along by a cell to fill the
-  // gaps; none leaves the 3x3 cells around where it lands, and the beam keeps its outline with
-  // no hole in it.
-  EXPECT_LE(worst, 2.13f);
-  EXPECT_LE(far, total / 8);
+  // The shears' roundings move a cell in a few hundred more than a cell from where its centre
+  // lands, none more than sqrt(5) / 2, and the beam keeps its outline with no hole in it.
+  EXPECT_LE(worst, 1.119f);
+  EXPECT_LE(far, total / 400);
   EXPECT_EQ(outside, 0);
   EXPECT_EQ(holes, 0);
 }
@@ -198,17 +198,27 @@ Pose RandomPose(std::mt19937& rng) {
   return pose;
 }
 
-TEST(BodiesPlacement, TheShortcutsGiveTheSameCellsAsTheFullMatching) {
+TEST(BodiesPlacement, AnyShapeAtAnyPoseLandsOneToOneNearItsPlace) {
   std::mt19937 rng(17);
+  float worst = 0.0f;
   for (int i = 0; i < 3000; ++i) {
     const auto cells = RandomShape(rng);
     const Pose pose = RandomPose(rng);
     SCOPED_TRACE(testing::Message() << "case " << i << ": " << cells.size() << " cells at ("
                                     << pose.x << ", " << pose.y << "), angle " << pose.angle);
     const auto placed = PlaceCells(cells, pose);
-    ASSERT_EQ(placed, PlaceCellsInFull(cells, pose));
+    ASSERT_EQ(placed.size(), cells.size());
     ASSERT_EQ(Distinct(placed), cells.size());
+    for (size_t k = 0; k < cells.size(); ++k) {
+      float x = 0, y = 0;
+      CellCentre(cells[k], pose, x, y);
+      const float dx = static_cast<float>(placed[k].x) + 0.5f - x;
+      const float dy = static_cast<float>(placed[k].y) + 0.5f - y;
+      worst = std::max(worst, std::sqrt(dx * dx + dy * dy));
+    }
   }
+  // Three roundings of at most half a cell: sqrt(5) / 2 at most.
+  EXPECT_LE(worst, 1.119f);
 }
 
 TEST(BodiesPlacement, APlacementDoesNotDependOnTheBodiesPlacedBeforeIt) {

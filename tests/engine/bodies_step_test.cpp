@@ -148,9 +148,17 @@ TEST(BodiesStep, ABodyFloatingOnStillWaterFallsAsleepAndWakesWhenTheWaterGoes) {
   w.Step(900);
   ASSERT_EQ(w.Bodies().size(), 1u);
   EXPECT_FALSE(w.Bodies()[0].awake) << "still bobbing after 900 steps";
-  const uint64_t rest = w.Hash();
+  // The water it pushed aside as it last moved may still be finding its level.
+  uint64_t rest = w.Hash();
+  for (int i = 0; i < 200; ++i) {
+    w.Step();
+    if (w.Hash() == rest) break;
+    rest = w.Hash();
+  }
+  const BodyInfo asleep = w.Bodies()[0];
   w.Step(100);
   EXPECT_EQ(w.Hash(), rest) << "a floating body asleep changes nothing";
+  EXPECT_EQ(w.Bodies()[0], asleep);
   const double afloat = MeanRow(w, "wood");
   for (int y = 1; y < 79; ++y)
     for (int x = 1; x < 79; ++x)

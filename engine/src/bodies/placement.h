@@ -21,14 +21,9 @@ struct Pose {
 void CellCentre(Point local, const Pose& pose, float& x, float& y);
 
 /// The grid cell each of the body's cells takes at `pose`, in the order given: all different,
-/// each the nearest to where that cell's centre lands that no nearer cell took. Cells whose
-/// centres land nearest to a grid cell's centre choose first, so a body at a right angle and a
-/// whole-cell position lands exactly as its cells turned; a cell crowded out of its 3x3
-/// neighbourhood takes the nearest free cell further out.
+/// each within sqrt(5) / 2 (1.12) cells of where that cell's centre lands. A body at a right
+/// angle and a whole-cell position lands exactly as its cells turned, and one moved without
+/// turning keeps its shape. A few dozen instructions a cell.
 std::vector<Point> PlaceCells(std::span<const Point> local, const Pose& pose);
-
-/// PlaceCells without its shortcuts, each step of the matching worked out in full: the same
-/// cells, slower, for the tests that show the shortcuts change nothing.
-std::vector<Point> PlaceCellsInFull(std::span<const Point> local, const Pose& pose);
 
 }  // namespace sandfall::bodies
