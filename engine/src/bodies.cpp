@@ -559,7 +559,11 @@ void World::Impl::StepBodies() {
   for (const Body& b : bw.list) {
     const bodies::BodyState st = bw.physics->State(b.physics);
     if (!st.awake && !refresh_sleepers) continue;
-    const int margin = 8 + static_cast<int>(2.0f * (std::abs(st.vx) + std::abs(st.vy)));
+    // Its reach: the box of its cells, widened by twice its move in a step and by 4 cells. Its
+    // cells may lag it by 2.2 cells at most (a third of a cell kept while it is awake, a quarter
+    // turned while moved by whole cells, the half cell that move rounds by, and placement's
+    // sqrt(5)/2), and Box2D's broad phase looks a cell beyond its shapes.
+    const int margin = 4 + static_cast<int>(2.0f * (std::abs(st.vx) + std::abs(st.vy)));
     const detail::Rect& at = b.bounds;
     const detail::Rect reach{std::max(at.x0 - margin, 0), std::max(at.y0 - margin, 0),
                              std::min(at.x1 + margin, grid.w - 1),
