@@ -95,7 +95,8 @@ TEST(BodiesPlacement, ABeamTurningThroughAFullCircleKeepsEveryCellOnceAndNearIts
       far += d > 1.0f;
       ++total;
       // Is the grid cell's centre inside the turned beam, give or take a little over half a
-      // cell? (The shears' roundings put a cell in 15,000 a few hundredths further out.)
+      // cell? (The shears' roundings put one of the 100,940 placed here a few hundredths of a
+      // cell further out.)
       const float gx = static_cast<float>(placed[k].x) + 0.5f - pose.x;
       const float gy = static_cast<float>(placed[k].y) + 0.5f - pose.y;
       const float bx = c * gx + s * gy, by = -s * gx + c * gy;
@@ -103,7 +104,7 @@ TEST(BodiesPlacement, ABeamTurningThroughAFullCircleKeepsEveryCellOnceAndNearIts
     }
     holes += Holes(placed);
   }
-  // The shears' roundings move a cell in a few hundred more than a cell from where its centre
+  // The shears' roundings move about one cell in 500 more than a cell from where its centre
   // lands, none more than sqrt(5) / 2, and the beam keeps its outline with no hole in it.
   EXPECT_LE(worst, 1.119f);
   EXPECT_LE(far, total / 400);
