@@ -231,7 +231,8 @@ uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, cons
 }
 
 /// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
-/// as `vel` says at a point of the grid. Its own origin is its cells' top-left corner.
+/// as `vel` says at a point of the grid (its cells' centroid, where its centre of mass is). Its
+/// own origin is its cells' top-left corner.
 template <typename Vel>
 Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
               std::vector<Point> local, std::vector<std::ptrdiff_t> at, const bodies::Pose& pose,
@@ -250,8 +251,12 @@ Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
   const bodies::Pose origin{pose.x + c * static_cast<float>(x0) - s * static_cast<float>(y0),
                             pose.y + s * static_cast<float>(x0) + c * static_cast<float>(y0),
                             pose.angle};
+  double sum_x = 0.0, sum_y = 0.0;  // of its cells' centres, in its own frame
+  for (const Point& q : local) sum_x += q.x + 0.5, sum_y += q.y + 0.5;
+  const auto n = static_cast<double>(local.size());
+  const auto mx = static_cast<float>(sum_x / n), my = static_cast<float>(sum_y / n);
   float vx = 0, vy = 0, spin = 0;
-  vel(origin.x, origin.y, vx, vy, spin);
+  vel(origin.x + (c * mx - s * my), origin.y + (s * mx + c * my), vx, vy, spin);
   Body b;
   b.key = bw.next_key++;
   b.physics = bw.physics->AddBody(bodies::Decompose(mask.View()),
@@ -411,8 +416,8 @@ void World::Impl::StepBodies() {
       }
       made.push_back(MakeBody(bw, grid, props, std::move(pl), std::move(pa), st.pose,
                               [&](float px, float py, float& vx, float& vy, float& spin) {
-                                vx = st.vx - st.spin * (py - st.pose.y) + sx;
-                                vy = st.vy + st.spin * (px - st.pose.x) + sy;
+                                vx = st.vx - st.spin * (py - st.cy) + sx;
+                                vy = st.vy + st.spin * (px - st.cx) + sy;
                                 spin = st.spin;
                               }));
       // Its cells sit where the old body's were last written, not quite at its pose now.

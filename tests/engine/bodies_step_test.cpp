@@ -133,6 +133,38 @@ TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater
   EXPECT_LE(above, 0.11) << "top " << top << " bottom " << bottom << " surface " << surface;
 }
 
+TEST(BodiesStep, AFloatingBlockOfIceThatKeepsLosingCellsStaysAtTheSurface) {
+  // The block above, afloat; then a cell of it turns to water at every third step, as melting
+  // does, and the body is rebuilt each time from the cells it kept.
+  World w = WithBodies(160, 100);
+  Fill(w, 1, 40, 158, 98, "water");
+  Fill(w, 60, 70, 99, 91, "ice");
+  Fill(w, 79, 92, 80, 98, "ice");
+  Fill(w, 79, 93, 80, 93, "water");
+  for (int y = 1; y < 99; ++y)
+    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, 0.2f);
+  w.Step(400);
+  int deepest = -100;  // how far its top came below the water's surface, rows
+  for (int i = 1; i <= 500; ++i) {
+    w.Step();
+    ASSERT_EQ(w.Bodies().size(), 1u) << i;
+    const BodyInfo b = w.Bodies()[0];
+    if (i % 3 == 0) {
+      const BodyCell& c = b.cells[(static_cast<size_t>(i) * 7919u) % b.cells.size()];
+      w.Set(c.x, c.y, Id("water"));
+    }
+    int top = 100;
+    for (const BodyCell& c : b.cells) top = std::min(top, c.y);
+    int surface = 0;
+    while (surface < 99 && w.At(5, surface).material != Id("water")) ++surface;
+    deepest = std::max(deepest, top - surface);
+  }
+  // It floats with a row or two above the water to the end (167 cells of its 884 gone). A body
+  // rebuilt with its centre of mass given its origin's speed gained the spin times their
+  // distance at each rebuild, and dived 20 rows under.
+  EXPECT_LE(deepest, 1);
+}
+
 TEST(BodiesStep, WoodFloatsHigherThanIceAndConcreteSinks) {
   World wood = BlockInTank("wood"), concrete = BlockInTank("concrete");
   wood.Step(600), concrete.Step(600);

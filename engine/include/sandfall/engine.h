@@ -324,7 +324,7 @@ struct BodyCell {
 struct BodyInfo {
   float x = 0.0f, y = 0.0f;    ///< its origin in the grid (the corner of local cell (0, 0)), cells
   float angle = 0.0f;          ///< radians, clockwise on the screen
-  float vx = 0.0f, vy = 0.0f;  ///< the origin's velocity, cells per step, down positive
+  float vx = 0.0f, vy = 0.0f;  ///< its centre of mass's velocity, cells per step, down positive
   float spin = 0.0f;           ///< radians per step, clockwise positive
   bool awake = true;           ///< false once it has come to rest (it then costs nothing)
   std::vector<BodyCell> cells;

@@ -327,6 +327,11 @@ int Physics::AddBody(std::span<const ConvexPolygon> polygons, float density, con
     fixture.restitution = m.def.restitution;
     body->CreateFixture(&fixture);
   }
+  // Box2D takes a body definition's velocity as its origin's and, as the fixtures move its
+  // centre of mass off the origin, adds the spin times that offset to it: a body rebuilt at
+  // every step a cell of it melted gained that each time, and a block of ice bobbed deeper and
+  // deeper. The velocity given is its centre of mass's, as State gives it.
+  body->SetLinearVelocity(def.linearVelocity);
   m.bodies.push_back(body);
   // A quarter of its thinnest part: its centre stays in front of any edge it meets.
   m.stride.push_back(std::max(kLeastStride, std::isinf(thinnest) ? 0.0f : thinnest / 4.0f));
@@ -349,7 +354,9 @@ BodyState Physics::State(int id) const {
   const b2Body* body = m.bodies[static_cast<size_t>(id)];
   const float cells = m.def.cells_per_meter, sps = m.def.steps_per_second;
   const b2Vec2 p = body->GetPosition(), v = body->GetLinearVelocity();
+  const b2Vec2 c = body->GetWorldCenter();
   s.pose = {p.x * cells, p.y * cells, body->GetAngle()};
+  s.cx = c.x * cells, s.cy = c.y * cells;
   s.vx = v.x * cells / sps;
   s.vy = v.y * cells / sps;
   s.spin = body->GetAngularVelocity() / sps;

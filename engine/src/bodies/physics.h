@@ -33,7 +33,8 @@ struct PhysicsDef {
 /// A body's state read back from Box2D, in grid units.
 struct BodyState {
   Pose pose;                   ///< origin in the grid, cells; angle, radians
-  float vx = 0.0f, vy = 0.0f;  ///< of the origin, cells/step
+  float vx = 0.0f, vy = 0.0f;  ///< of its centre of mass, cells/step
+  float cx = 0.0f, cy = 0.0f;  ///< its centre of mass in the grid, cells
   float spin = 0.0f;           ///< radians/step
   bool awake = false;          ///< false once Box2D has put the body to sleep
 };
@@ -50,7 +51,8 @@ class Physics {
   Physics& operator=(const Physics&) = delete;
 
   /// A dynamic body of `polygons` (cell lattice points relative to its origin) at `pose`,
-  /// density kg/m^3 as in the materials file, velocity cells/step. Returns its id, from 0.
+  /// density kg/m^3 as in the materials file, its centre of mass moving at (vx, vy) cells/step
+  /// (as State gives it). Returns its id, from 0.
   int AddBody(std::span<const ConvexPolygon> polygons, float density, const Pose& pose,
               float vx = 0.0f, float vy = 0.0f, float spin = 0.0f);
   /// Takes a body out of the world; its id is not reused.
