@@ -111,15 +111,21 @@ TEST(BodiesStep, ABlockOfIceInWaterRisesToTheSurfaceAndFloatsThere) {
   EXPECT_LE(bottom, 40);
 }
 
-TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater) {
-  // A 40x22 block, wide enough to float flat, cut loose at the bottom of a wide, deep tank.
+/// A 40x22 block of ice, wide enough to float flat, cut loose at the bottom of a wide, deep tank
+/// of water at `celsius` (ice melts in warm water: a little above 0 C it keeps its cells).
+World WideIceTank(float celsius) {
   World w = WithBodies(160, 100);
   Fill(w, 1, 40, 158, 98, "water");
   Fill(w, 60, 70, 99, 91, "ice");
   Fill(w, 79, 92, 80, 98, "ice");    // the stalk, on the floor
   Fill(w, 79, 93, 80, 93, "water");  // cut: the block is loose
   for (int y = 1; y < 99; ++y)
-    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, 0.5f);
+    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, celsius);
+  return w;
+}
+
+TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater) {
+  World w = WideIceTank(0.5f);
   for (int y = 70; y < 99; ++y)
     for (int x = 60; x <= 99; ++x) w.SetTemperature(x, y, 0.0f);
   w.Step(900);
@@ -134,15 +140,9 @@ TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater
 }
 
 TEST(BodiesStep, AFloatingBlockOfIceThatKeepsLosingCellsStaysAtTheSurface) {
-  // The block above, afloat; then a cell of it turns to water at every third step, as melting
+  // The wide block, afloat; then a cell of it turns to water at every third step, as melting
   // does, and the body is rebuilt each time from the cells it kept.
-  World w = WithBodies(160, 100);
-  Fill(w, 1, 40, 158, 98, "water");
-  Fill(w, 60, 70, 99, 91, "ice");
-  Fill(w, 79, 92, 80, 98, "ice");
-  Fill(w, 79, 93, 80, 93, "water");
-  for (int y = 1; y < 99; ++y)
-    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, 0.2f);
+  World w = WideIceTank(0.2f);
   w.Step(400);
   int deepest = -100;  // how far its top came below the water's surface, rows
   for (int i = 1; i <= 500; ++i) {
