@@ -1,8 +1,7 @@
 // The rigid bodies in the step (issue 17): the one fixed point at the start of each step, on the
 // calling thread, where pieces of rigid cells that came loose become bodies, awake bodies are
 // lifted out of the grid, Box2D steps and their cells are written back at the new pose (the
-// reading of what they collide with, and the working out of where their cells land, are shared
-// among the threads).
+// reading of what they collide with is shared among the threads).
 //
 // A body's cells are ordinary cells of the grid between two steps: heat, fire and reactions act
 // on them as on any static cell. They are static, so no rule moves them; a rule that turns one
@@ -686,16 +685,13 @@ void World::Impl::StepBodies() {
 #undef SANDFALL_PLANE_MOVE
     Empty(from);
   };
-  // Whether a body is placed in full rather than moved by whole cells: it has no full placement
-  // kept, or has turned too far since it.
-  auto needs_full = [](const Body& b, const bodies::BodyState& st) {
-    return b.in_full.empty() || std::abs(st.pose.angle - b.in_full_at.angle) * b.reach >= kTurnKept;
-  };
   // One body after another, in the list's order, which alone decides who gets a cell two want.
   std::vector<Point> to;
   for (Body* b : moving) {
     const bodies::BodyState st = bw.physics->State(b->physics);
-    if (!needs_full(*b, st)) {
+    // Moved by whole cells from its last full placement, if it has one and has barely turned.
+    if (!b->in_full.empty() &&
+        std::abs(st.pose.angle - b->in_full_at.angle) * b->reach < kTurnKept) {
       const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
       const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b->in_full_at.y));
       to = b->in_full;

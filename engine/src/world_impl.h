@@ -52,9 +52,8 @@ struct World::Impl {
   /// The bodies and their Box2D world; null until the first loose piece.
   std::unique_ptr<detail::BodyWorld, BodiesDeleter> bodies;
   /// The fixed point at the start of the step, on the calling thread (with the reading of what
-  /// bodies collide with and the working out of where their cells land shared among the
-  /// threads): pieces that came loose become bodies, awake bodies are lifted out of the grid,
-  /// Box2D steps, and they are put back.
+  /// bodies collide with shared among the threads): pieces that came loose become bodies, awake
+  /// bodies are lifted out of the grid, Box2D steps, and they are put back.
   void StepBodies();
   /// A new, empty body world (bodies.cpp), and its static outline traced from every cell.
   void MakeBodyWorld();

@@ -416,9 +416,9 @@ TEST(CliBench, AFallingBlockCountsEachOfItsGrainsInEveryStep) {
 }
 
 TEST(CliBench, FiftyBodiesInTheStreamsEndTheSameAtOneAndTwoThreads) {
-  // Fifty blocks fall into the streams, float and tumble: at every step the placing of their
-  // cells and the reading of what they collide with are shared among the threads (thousands of
-  // cells each, past kPlacedApart and kReadApart in engine/src/bodies.cpp).
+  // Fifty blocks fall into the streams, float and tumble: at every step the reading of what they
+  // collide with is shared among the threads (tens of thousands of cells, past kReadApart in
+  // engine/src/bodies.cpp).
   const std::string args = "--scene bodies_busy --warmup 120 --steps 20 --no-baseline";
   json one = BenchJson(args + " --threads 1");
   json two = BenchJson(args + " --threads 2");

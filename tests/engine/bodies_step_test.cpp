@@ -184,8 +184,9 @@ TEST(BodiesStep, ABodyFloatingOnStillWaterFallsAsleepAndWakesWhenTheWaterGoes) {
   uint64_t rest = w.Hash();
   for (int i = 0; i < 200; ++i) {
     w.Step();
-    if (w.Hash() == rest) break;
-    rest = w.Hash();
+    const uint64_t now = w.Hash();
+    if (now == rest) break;
+    rest = now;
   }
   const BodyInfo asleep = w.Bodies()[0];
   w.Step(100);
