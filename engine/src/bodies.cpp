@@ -130,6 +130,9 @@ constexpr int kLooseMany = 32;
 constexpr float kCalmBand = 1.5f;
 constexpr uint64_t kCalmSteps = 120;
 constexpr double kLiftChange = 0.1;
+/// Columns out from a floating body over which the surface of the liquid on each side is
+/// averaged (World::Impl::Float).
+constexpr int kSurfaceColumns = 5;
 /// Cells: a body none of whose cells has moved this far since they were written is left where
 /// it is (a body settling, or rocking on the water, would else be written back at every step
 /// to the same cells, pushing what is round it aside and waking its chunks for nothing). While
@@ -778,19 +781,32 @@ void World::Impl::TraceBodyWorld() {
 }
 
 double World::Impl::Float(detail::Body& b, bool push) {
-  // The liquid a body displaces: its cells in a row run between two liquid cells are below that
+  // The liquid a body displaces. Its cells in a row run between two liquid cells are below that
   // liquid's surface (a body in a pool has liquid on both sides of each row under the surface,
-  // air beside the rows above it). Liquid at one end and air or gas at the other means the
-  // surface is higher on one side than the other (water pushed aside that has not yet flowed
-  // back under the body): the row counts half, so the body floats at the mean of the two
-  // surfaces rather than at the higher one. Liquid at one end and a solid at the other (a wall,
-  // another body) says nothing of the far side's surface: the row counts whole.
+  // air beside the rows above it); that count, weighted by the liquid's density, is what is
+  // returned, to see the liquid change round a body at rest. Liquid at one end and air or gas at
+  // the other means the surface is higher on one side than the other (water pushed aside that
+  // has not yet flowed back under the body): the row counts half. Liquid at one end and a solid
+  // at the other (a wall, another body) says nothing of the far side's surface: the row counts
+  // whole.
+  //
+  // What pushes it up is the liquid under the surface round it, as Archimedes has it: the part of
+  // its shapes below the surface, at the pose Box2D has it in now (Physics::Float), not its
+  // cells. Its cells lag it and move by whole cells: counted, they made the lift jump a cell's
+  // worth at a time, and lag the body's turn.
   const auto& props = tables().props;
-  double cells = 0, density = 0, sx = 0, sy = 0;
+  double cells = 0, density = 0;
+  struct Side {
+    int x = 0, y = -1;  // its topmost liquid cell beside the body's outer run, y < 0 if none
+    int open = -1;      // the lowest row with air or gas beside the outer run, -1 if none
+  };
+  Side side[2];
+  auto open_kind = [](Kind k) { return k == Kind::kEmpty || k == Kind::kGas || k == Kind::kFire; };
   // The body's runs of cells, row by row: its cells are those of its box it owns.
   const detail::Rect& r = b.bounds;
   for (int y = r.y0; y <= r.y1; ++y) {
     const uint32_t* owner = &bodies->owner[OwnerIndex(grid, 0, y)];
+    int outer[2] = {-1, -1};  // the cells beside the row's first and last runs
     for (int x = r.x0; x <= r.x1;) {
       if (owner[x] != b.key) {
         ++x;
@@ -798,6 +814,8 @@ double World::Impl::Float(detail::Body& b, bool push) {
       }
       int e = x + 1;
       while (e <= r.x1 && owner[e] == b.key) ++e;
+      if (outer[0] < 0) outer[0] = x - 1;
+      outer[1] = e;
       const Props& left = props[grid.At(x - 1, y).material];
       const Props& right = props[grid.At(e, y).material];
       const Props* liquid = left.kind == Kind::kLiquid    ? &left
@@ -805,25 +823,67 @@ double World::Impl::Float(detail::Body& b, bool push) {
                                                           : nullptr;
       if (liquid != nullptr) {
         const Kind other = liquid == &left ? right.kind : left.kind;
-        const bool open = other == Kind::kEmpty || other == Kind::kGas || other == Kind::kFire;
-        const double run = static_cast<double>(e - x), n = (open ? 0.5 : 1.0) * run;
+        const double n = (open_kind(other) ? 0.5 : 1.0) * static_cast<double>(e - x);
         cells += n;
         density += n * liquid->density;
-        sx += n * (x + 0.5 * run);
-        sy += n * (y + 0.5);
       }
       x = e;
     }
+    for (int s = 0; s < 2; ++s) {
+      if (outer[s] < 0) continue;
+      const Kind k = props[grid.At(outer[s], y).material].kind;
+      if (k == Kind::kLiquid && side[s].y < 0) side[s].x = outer[s], side[s].y = y;
+      if (open_kind(k)) side[s].open = y;
+    }
   }
   if (!push) return density;
-  if (cells == 0) {
-    bodies->physics->Float(b.physics, 0, 0, 0, 0, 0);
-    return 0;
+  if (cells == 0 || (side[0].y < 0 && side[1].y < 0)) {
+    bodies->physics->Dry(b.physics);
+    return density;
   }
-  const float share = static_cast<float>(cells / static_cast<double>(b.at.size()));
-  bodies->physics->Float(b.physics, static_cast<float>(cells), static_cast<float>(density / cells),
-                         static_cast<float>(sx / cells), static_cast<float>(sy / cells),
-                         kLiquidDrag * share);
+  // The surface on a side: the mean over the first kSurfaceColumns columns out from the body
+  // of the top of the liquid in each (up its column from the row of the side's topmost liquid
+  // beside the body while it is liquid, or down from it through air and gas), at most the body's
+  // height above that row (higher, the body is wholly under on that side). Water pushed aside
+  // as a body's cells are written back piles up against its sides for a step or two: the column
+  // beside it alone had a block of ice floating a row higher than the water round it.
+  float level[2] = {0, 0};
+  const int height = r.y1 - r.y0 + 1;
+  auto kind = [&](int x, int y) { return props[grid.At(x, y).material].kind; };
+  for (int s = 0; s < 2; ++s) {
+    if (side[s].y < 0) continue;
+    double sum = 0;
+    int columns = 0;
+    for (int k = 0; k < kSurfaceColumns; ++k) {
+      const int x = side[s].x + (s == 0 ? -k : k);
+      if (x < 0 || x >= grid.w) break;
+      int y = side[s].y;
+      if (kind(x, y) == Kind::kLiquid) {
+        const int top = std::max(0, side[s].y - height);
+        while (y > top && kind(x, y - 1) == Kind::kLiquid) --y;
+      } else {
+        while (y < std::min(grid.h - 1, side[s].y + height) && open_kind(kind(x, y))) ++y;
+        if (kind(x, y) != Kind::kLiquid) break;  // a wall, or the pool's floor: no surface
+      }
+      sum += y, ++columns;  // the top edge of that cell
+    }
+    level[s] = static_cast<float>(sum / columns);
+  }
+  // Level, at the mean of the two sides: the surface round a body is uneven by a row or so from
+  // step to step as the liquid's cells shuffle, and a line from one side's to the other's tilted
+  // with it, rocking floating bodies that way (of sixteen blocks of wood cut loose in a tank, a
+  // tenth to a third of a radian for as long as it was watched, and three never fell asleep).
+  // A side with no liquid is open (air or gas beside the body below the other side's surface:
+  // its level is the body's bottom, so half the rows under count, as counted above) or closed (a
+  // solid: the other side's level alone).
+  for (int s = 0; s < 2; ++s) {
+    if (side[s].y >= 0) continue;
+    const int other = s ^ 1;
+    const bool open = side[s].open >= side[other].y;
+    level[s] = open ? static_cast<float>(r.y1 + 1) : level[other];
+  }
+  bodies->physics->Float(b.physics, 0.5f * (level[0] + level[1]),
+                         static_cast<float>(density / cells), kLiquidDrag);
   return density;
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <set>
 #include <utility>
 
@@ -130,10 +132,19 @@ TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater
     for (int x = 60; x <= 99; ++x) w.SetTemperature(x, y, 0.0f);
   w.Step(900);
   const auto [top, bottom] = Rows(w, "ice", 92);
-  // Water's surface far from the block: the top water cell of the tank's left edge.
-  int surface = 0;
-  while (surface < 99 && w.At(5, surface).material != Id("water")) ++surface;
-  const double above = static_cast<double>(surface - top) / (bottom - top + 1);
+  // Water's surface away from the block: the mean of the top water cell's row over the columns
+  // more than 5 cells from it. It is uneven by a row or two from one side of the tank to the
+  // other (a column at the left edge had it a row higher than the mean).
+  double surface = 0;
+  int columns = 0;
+  for (int x = 1; x < 159; ++x) {
+    if (x >= 55 && x <= 104) continue;
+    int y = 0;
+    while (y < 99 && w.At(x, y).material != Id("water")) ++y;
+    surface += y, ++columns;
+  }
+  surface /= columns;
+  const double above = (surface - top) / (bottom - top + 1);
   // 917 kg/m^3 in 1000: 1/11 (9%) of it above, 2 of its 22 rows; a third row (13%) is too high.
   EXPECT_GE(above, 0.05) << "top " << top << " bottom " << bottom << " surface " << surface;
   EXPECT_LE(above, 0.11) << "top " << top << " bottom " << bottom << " surface " << surface;
@@ -173,6 +184,31 @@ TEST(BodiesStep, WoodFloatsHigherThanIceAndConcreteSinks) {
   EXPECT_LE(wood_bottom, 38);
   const auto [top, bottom] = Rows(concrete, "concrete", 75);
   EXPECT_GE(top, 60) << "bottom " << bottom;  // 2400 kg/m^3: it stays on the bottom
+}
+
+TEST(BodiesStep, BlocksOfWoodCutLooseAnywhereInATankFloatLevelAndFallAsleep) {
+  // Sixteen blocks, 12 cells wide and 5 to 8 high, cut loose at the tank's bottom at sixteen
+  // places. With their lift counted in whole cells, one rocked for ever and others took a
+  // thousand steps to be still; with it from their shapes under the surface, all sleep within
+  // about 500 steps, flat to a thirtieth of a radian.
+  for (int place = 0; place < 16; ++place) {
+    World w = WithBodies(80, 80);
+    Fill(w, 1, 30, 78, 78, "water");
+    const int h = 5 + place % 4, x0 = 22 + place * 2;
+    Fill(w, x0, 66, x0 + 11, 65 + h, "wood");
+    Fill(w, x0 + 5, 66 + h, x0 + 6, 78, "wood");       // the stalk, on the floor
+    Fill(w, x0 + 5, 67 + h, x0 + 6, 67 + h, "water");  // cut
+    int slept = -1;
+    for (int i = 1; i <= 800 && slept < 0; ++i) {
+      w.Step();
+      ASSERT_EQ(w.Bodies().size(), 1u) << "place " << place;
+      if (!w.Bodies()[0].awake) slept = i;
+    }
+    EXPECT_GT(slept, 0) << "place " << place << ": still awake after 800 steps";
+    const float tilt = std::remainder(w.Bodies()[0].angle, std::numbers::pi_v<float> / 2);
+    EXPECT_LE(std::abs(tilt), 0.06f) << "place " << place;
+    EXPECT_LT(w.Bodies()[0].y, 30) << "place " << place << ": it floats, its top above the water";
+  }
 }
 
 TEST(BodiesStep, ABodyFloatingOnStillWaterFallsAsleepAndWakesWhenTheWaterGoes) {

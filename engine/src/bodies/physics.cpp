@@ -378,18 +378,63 @@ void Physics::SetVelocity(int id, float vx, float vy, float spin) {
   body->SetAngularVelocity(spin * sps);
 }
 
-void Physics::Float(int id, float cells, float density, float x, float y, float drag) {
+float Physics::Float(int id, float surface, float density, float drag) {
   Impl& m = *impl_;
-  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return 0.0f;
   b2Body* body = m.bodies[static_cast<size_t>(id)];
+  const float cells = m.def.cells_per_meter;
+  auto depth = [&](b2Vec2 p) { return p.y - surface; };  // below the surface: positive
+  // Each convex shape cut by the surface (the part under it is convex too): its area and the
+  // first moments of that part, by the shoelace formula, in grid cells.
+  double area = 0, mx = 0, my = 0, whole = 0;
+  for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+    if (f->GetType() != b2Shape::e_polygon) continue;
+    const auto* shape = static_cast<const b2PolygonShape*>(f->GetShape());
+    b2Vec2 v[b2_maxPolygonVertices];
+    for (int i = 0; i < shape->m_count; ++i)
+      v[i] = cells * body->GetWorldPoint(shape->m_vertices[i]);
+    b2Vec2 under[b2_maxPolygonVertices + 1];
+    int n = 0;
+    for (int i = 0; i < shape->m_count; ++i) {
+      const b2Vec2 p = v[i], q = v[(i + 1) % shape->m_count];
+      const float dp = depth(p), dq = depth(q);
+      if (dp >= 0) under[n++] = p;
+      if ((dp >= 0) != (dq >= 0)) under[n++] = p + (dp / (dp - dq)) * (q - p);
+    }
+    for (int i = 0; i < shape->m_count; ++i) {
+      const b2Vec2 p = v[i], q = v[(i + 1) % shape->m_count];
+      whole += 0.5 * (static_cast<double>(p.x) * q.y - static_cast<double>(q.x) * p.y);
+    }
+    for (int i = 0; i < n; ++i) {
+      const b2Vec2 p = under[i], q = under[(i + 1) % n];
+      const double c = static_cast<double>(p.x) * q.y - static_cast<double>(q.x) * p.y;
+      area += 0.5 * c;
+      mx += c * (static_cast<double>(p.x) + q.x) / 6.0;
+      my += c * (static_cast<double>(p.y) + q.y) / 6.0;
+    }
+  }
+  if (area <= 0 || whole <= 0) {
+    Dry(id);
+    return 0.0f;
+  }
   // The displaced liquid's mass in Box2D's units (as AddBody's densities: kg/m^3 over 1000, per
   // area), times gravity, upwards.
-  const float area = cells * m.meter * m.meter;
-  const float weight = density / 1000.0f * area * m.world.GetGravity().y;
-  body->ApplyForce(b2Vec2(0.0f, -weight), m.Meters(x, y), false);
+  const float share = static_cast<float>(std::min(area / whole, 1.0));
+  const float weight =
+      density / 1000.0f * static_cast<float>(area) * m.meter * m.meter * m.world.GetGravity().y;
+  body->ApplyForce(b2Vec2(0.0f, -weight),
+                   m.Meters(static_cast<float>(mx / area), static_cast<float>(my / area)), false);
   // Box2D's damping is per second: a share `drag` of the speed per step is about drag * 60 / s.
-  body->SetLinearDamping(drag * m.def.steps_per_second);
-  body->SetAngularDamping(drag * m.def.steps_per_second);
+  body->SetLinearDamping(drag * share * m.def.steps_per_second);
+  body->SetAngularDamping(drag * share * m.def.steps_per_second);
+  return share;
+}
+
+void Physics::Dry(int id) {
+  Impl& m = *impl_;
+  if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return;
+  m.bodies[static_cast<size_t>(id)]->SetLinearDamping(0.0f);
+  m.bodies[static_cast<size_t>(id)]->SetAngularDamping(0.0f);
 }
 
 Physics::Struck Physics::StruckBy(int id) const {

@@ -62,10 +62,14 @@ class Physics {
   void SetAwake(int id, bool awake);
   /// Sets a body's velocity (cells/step, as State gives it) and spin (radians/step), waking it.
   void SetVelocity(int id, float vx, float vy, float spin);
-  /// Buoyancy and drag for this step: the liquid a body displaces, `cells` cells of it at mean
-  /// density `density` (kg/m^3), pushes it up with that liquid's weight at (x, y) (cells, the
-  /// centroid of the displaced cells); `drag` (0..1 per step) slows it while it is in the liquid.
-  void Float(int id, float cells, float density, float x, float y, float drag);
+  /// Buoyancy and drag for the next step: liquid of density `density` (kg/m^3) up to `surface`
+  /// (a row of the grid, cells from its top) pushes the body up with the weight of the liquid its
+  /// shapes displace below that, at their pose now, at the centroid of that part of them; and
+  /// while it is in the liquid the body loses a share of its speed per step `drag` (0..1) times
+  /// the share of its area under the surface. Returns that share.
+  float Float(int id, float surface, float density, float drag);
+  /// No liquid round the body: no buoyancy, no drag.
+  void Dry(int id);
   /// The blow other bodies gave a body in the last step: the normal impulses of its contacts
   /// with them, less those of the step before (a load at rest is no blow), over its mass, a
   /// change of speed in cells/step (0 for none), and where, in grid cells (the contact points,
