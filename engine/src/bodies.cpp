@@ -13,6 +13,7 @@
 #include <cmath>
 #include <optional>
 #include <unordered_set>
+#include <utility>
 
 #include "bodies/physics.h"
 #include "bodies/pieces.h"
@@ -61,6 +62,7 @@ struct Body {
   std::optional<bodies::Pose> calm_at;
   uint64_t calm_since = 0;
   double rest_lift = 0;
+  bool floated = false;  // its lift for the next step is set (BodiesAfter)
 };
 
 /// A tile of BodyWorld::look to be read in this step: its chunk, whether it is new to the bodies'
@@ -79,9 +81,13 @@ struct BodyWorld {
   std::vector<uint8_t> stale;     // per chunk: its cells in `solid` changed since it was traced
   std::vector<Rect> look;         // per kTile x kTile tile: cells to read into `solid`
   std::vector<uint64_t> reached;  // per tile: the last step it met a body's reach, or kNever
-  std::vector<uint8_t> near;      // per chunk, during the fixed point: near a body (StepBodies)
+  std::vector<uint8_t> near;      // per chunk, during the fixed point: near a body (BodiesBefore)
   std::vector<uint8_t> changed;   // per chunk, during the fixed point: to be traced again
   std::vector<TileRead> reads;    // during the fixed point: the tiles to read
+  // From BodiesBefore to BodiesAfter: the bodies awake at the step's start, and every body's
+  // state then (to see the impacts Box2D's step gave).
+  std::vector<Body*> awake;
+  std::vector<bodies::BodyState> before;
   uint32_t next_key = 1;
 };
 
@@ -131,8 +137,9 @@ constexpr float kCalmBand = 1.5f;
 constexpr uint64_t kCalmSteps = 120;
 constexpr double kLiftChange = 0.1;
 /// Columns out from a floating body over which the surface of the liquid on each side is
-/// averaged (World::Impl::Float).
-constexpr int kSurfaceColumns = 5;
+/// averaged, past the kSurfaceSkip nearest it (World::Impl::Float).
+constexpr int kSurfaceColumns = 6;
+constexpr int kSurfaceSkip = 2;
 /// Cells: a body none of whose cells has moved this far since they were written is left where
 /// it is (a body settling, or rocking on the water, would else be written back at every step
 /// to the same cells, pushing what is round it aside and waking its chunks for nothing). While
@@ -150,6 +157,10 @@ constexpr float kTurnKept = 0.25f;
 /// below, the few microseconds of waking another thread would be more than it saves (chosen, not
 /// measured; bodies_busy reads about 60,000 a step, `bodies` fewer).
 constexpr int64_t kReadApart = 8192;
+/// Floating bodies, and cells of moving bodies, from which their lift and their places are
+/// worked out on all the threads (BodiesAfter).
+constexpr size_t kFloatApart = 8;
+constexpr size_t kPlaceApart = 2048;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -325,8 +336,8 @@ std::vector<std::vector<size_t>> Parts(std::span<const Point> cells,
 
 }  // namespace
 
-void World::Impl::StepBodies() {
-  if (!def.bodies) return;
+bool World::Impl::BodiesBefore() {
+  if (!def.bodies) return false;
   std::vector<std::ptrdiff_t> gone;
   for (auto& l : lost) {
     gone.insert(gone.end(), l.begin(), l.end());
@@ -341,7 +352,7 @@ void World::Impl::StepBodies() {
   painted_bodies.clear();
   std::sort(painted.begin(), painted.end());
   painted.erase(std::unique(painted.begin(), painted.end()), painted.end());
-  if (!bodies && gone.empty() && painted.empty()) return;
+  if (!bodies && gone.empty() && painted.empty()) return false;
   const auto& props = tables().props;
   auto rigid = [&](std::ptrdiff_t i) { return props[grid.cells.origin[i].material].rigid; };
 
@@ -505,26 +516,31 @@ void World::Impl::StepBodies() {
   for (const detail::Chunk& k : grid.chunks)
     for (const detail::Rect& m : k.pending[here])  // a chunk's marks, in it
       touch(std::max(m.x0, k.x0), std::max(m.y0, k.y0), std::min(m.x1, k.x1), std::min(m.y1, k.y1));
-  if (bw.list.empty()) return;
+  if (bw.list.empty()) return false;
 
-  // A body in a liquid is pushed up by the liquid it displaces.
-  std::vector<Body*> awake;
+  // A body in a liquid is pushed up by the liquid it displaces: measured at the end of the last
+  // step (BodiesAfter) if it was awake and whole then, and else now.
+  std::vector<Body*>& awake = bw.awake;
+  awake.clear();
   for (Body& b : bw.list) {
+    bool floated = std::exchange(b.floated, false);
     if (!bw.physics->State(b.physics).awake) {
-      // A floating body put to sleep: its liquid is looked at as its outline is.
+      // A floating body put to sleep: its liquid is looked at as its outline is. (Put to sleep,
+      // it lost the lift it had been given.)
       if (b.rest_lift <= 0 || step % kSleeperRefresh != 0) continue;
       if (std::abs(Float(b, false) - b.rest_lift) <= kLiftChange * b.rest_lift) continue;
       bw.physics->SetAwake(b.physics, true);
+      floated = false;
     }
     awake.push_back(&b);
     b.rest_lift = 0;
-    b.lift = Float(b);
+    if (!floated) b.lift = Float(b);
     touch(b.bounds.x0, b.bounds.y0, b.bounds.x1, b.bounds.y1);
   }
 
   // The static world's outline where what bodies collide with changed (a chunk's marked cells
   // are read again, and only a chunk where that changed is traced again: tracing costs far more
-  // than reading), then Box2D's step.
+  // than reading, and is done beside the cells' step, in BodiesPhysics), then Box2D's step.
   // Only where a body is, or may be by the end of the step, does Box2D need the outline: a pile
   // of sand growing far from any body is traced once a body comes near it.
   // Around a sleeping body the outline is brought up to date only every kSleeperRefresh steps:
@@ -599,23 +615,62 @@ void World::Impl::StepBodies() {
   changed.assign(chunks, 0);
   for (size_t at = 0; at < chunks; ++at)
     if (near[at] != 0 && (bw.stale[at] & due) != 0) changed[at] = 1, bw.stale[at] = 0;
-  // Tracing a chunk again retraces its neighbours too, and their traces look into their own
-  // neighbours (Physics::UpdateStatic): chunks that may not have been read in this step. They
-  // are not read for it: what a trace takes from a chunk no body is near shapes only outline no
-  // body is near either, and once a body comes near, the chunk's marks, kept till then, are read,
-  // and it and its neighbours are traced again if they changed it.
-  bw.physics->UpdateStatic(bw.solid.View(), changed);
-  std::vector<bodies::BodyState> before;  // to see the impacts the step gave
-  for (const Body& b : bw.list) before.push_back(bw.physics->State(b.physics));
+  return true;
+}
+
+void World::Impl::BodiesPhysics() {
+  BodyWorld& bw = *bodies;
+  // The chunks' outlines are traced again from `solid`, which the cells' step running beside
+  // this does not touch. Tracing a chunk again retraces its neighbours too, and their traces
+  // look into their own neighbours (Physics::UpdateStatic): chunks that may not have been read
+  // in this step. They are not read for it: what a trace takes from a chunk no body is near
+  // shapes only outline no body is near either, and once a body comes near, the chunk's marks,
+  // kept till then, are read, and it and its neighbours are traced again if they changed it.
+  bw.physics->UpdateStatic(bw.solid.View(), bw.changed);
+  bw.before.clear();
+  for (const Body& b : bw.list) bw.before.push_back(bw.physics->State(b.physics));
   bw.physics->Step();
+}
+
+void World::Impl::BodiesAfter() {
+  BodyWorld& bw = *bodies;
+  const auto& props = tables().props;
+  auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < grid.w && y < grid.h; };
+  auto owner = [&](std::ptrdiff_t i) -> uint32_t& { return bw.owner[OwnerIndex(grid, i)]; };
+  // A body that lost a cell in the cells' step, which ran beside Box2D's, stays where it is: the
+  // cell may have gone from its place (ice melted to water that flowed away), so its cells are no
+  // longer all its own. The next step rebuilds it from what it kept, at its pose.
+  for (const auto& l : lost)
+    for (const std::ptrdiff_t i : l)
+      if (const uint32_t o = owner(i); o != 0 && !props[grid.cells.origin[i].material].rigid)
+        for (Body& b : bw.list) b.damaged = b.damaged || b.key == o;
 
   // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
   // any is written back, so that bodies moving together do not stand in each other's way. A body
   // that was awake but none of whose cells moved by kStillAwake (kStill if it floats or sleeps
   // now) since they were written keeps them where they are (its cells were always its own: the
   // outline read above did not count them).
+  // The lift for the next step, from the liquid as the cells' step left it round the bodies'
+  // cells, before any moves: just after they are written back, the liquid they pushed aside has
+  // not yet flowed back (read then, a floating block of ice tilted with the water piled on one
+  // side of it). Their shapes are at their pose now, which is where the next step starts.
+  // Each body's is its own (what it reads of the grid, what it sets in Box2D): they are spread
+  // over the threads once there are enough of them to be worth waking one.
+  std::vector<Body*> floating;
+  for (Body* b : bw.awake)
+    if (!b->damaged && bw.physics->State(b->physics).awake) floating.push_back(b);
+  auto float_body = [&](int n) {
+    Body& b = *floating[static_cast<size_t>(n)];
+    b.lift = Float(b), b.floated = true;
+  };
+  if (floating.size() >= kFloatApart) {
+    pool->Run(static_cast<int>(floating.size()), float_body);
+  } else {
+    for (size_t n = 0; n < floating.size(); ++n) float_body(static_cast<int>(n));
+  }
   std::vector<Body*> moving;
-  for (Body* b : awake) {
+  for (Body* b : bw.awake) {
+    if (b->damaged) continue;
     b->given.reset();
     const bodies::BodyState st = bw.physics->State(b->physics);
     bool sleeps = !st.awake;
@@ -688,22 +743,37 @@ void World::Impl::StepBodies() {
 #undef SANDFALL_PLANE_MOVE
     Empty(from);
   };
-  // One body after another, in the list's order, which alone decides who gets a cell two want.
-  std::vector<Point> to;
-  for (Body* b : moving) {
-    const bodies::BodyState st = bw.physics->State(b->physics);
+  // Where each body's cells land is geometry, the body's alone: spread over the threads once
+  // there are enough cells to be worth waking one.
+  std::vector<std::vector<Point>> places(moving.size());
+  size_t moved_cells = 0;
+  for (const Body* b : moving) moved_cells += b->at.size();
+  auto place = [&](int n) {
+    Body& b = *moving[static_cast<size_t>(n)];
+    const bodies::BodyState st = bw.physics->State(b.physics);
+    std::vector<Point>& to = places[static_cast<size_t>(n)];
     // Moved by whole cells from its last full placement, if it has one and has barely turned.
-    if (!b->in_full.empty() &&
-        std::abs(st.pose.angle - b->in_full_at.angle) * b->reach < kTurnKept) {
-      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
-      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b->in_full_at.y));
-      to = b->in_full;
+    if (!b.in_full.empty() && std::abs(st.pose.angle - b.in_full_at.angle) * b.reach < kTurnKept) {
+      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b.in_full_at.x));
+      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b.in_full_at.y));
+      to = b.in_full;
       for (Point& p : to) p.x += dx, p.y += dy;
     } else {
-      to = bodies::PlaceCells(b->local, st.pose);
-      b->in_full_at = st.pose;
-      b->in_full = to;
+      to = bodies::PlaceCells(b.local, st.pose);
+      b.in_full_at = st.pose;
+      b.in_full = to;
     }
+  };
+  if (moved_cells >= kPlaceApart) {
+    pool->Run(static_cast<int>(moving.size()), place);
+  } else {
+    for (size_t n = 0; n < moving.size(); ++n) place(static_cast<int>(n));
+  }
+  // One body after another, in the list's order, which alone decides who gets a cell two want.
+  for (size_t n = 0; n < moving.size(); ++n) {
+    Body* b = moving[n];
+    const bodies::BodyState st = bw.physics->State(b->physics);
+    const std::vector<Point>& to = places[n];
     // The targets are claimed first, so that nothing pushed aside lands on one still to come.
     std::vector<std::ptrdiff_t> target(to.size(), -1);
     for (size_t k = 0; k < to.size(); ++k) {
@@ -758,8 +828,9 @@ void World::Impl::StepBodies() {
     MarkCells(box.x0, box.y0, box.x1, box.y1, /*and_next=*/false);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
-    BreakStruck(bw.list[n], before[n]);
-    Shatter(bw.list[n], before[n]);
+    if (bw.list[n].damaged) continue;  // it hit something as it burnt: rebuilt, it breaks no more
+    BreakStruck(bw.list[n], bw.before[n]);
+    Shatter(bw.list[n], bw.before[n]);
   }
 }
 
@@ -841,20 +912,21 @@ double World::Impl::Float(detail::Body& b, bool push) {
     bodies->physics->Dry(b.physics);
     return density;
   }
-  // The surface on a side: the mean over the first kSurfaceColumns columns out from the body
-  // of the top of the liquid in each (up its column from the row of the side's topmost liquid
-  // beside the body while it is liquid, or down from it through air and gas), at most the body's
-  // height above that row (higher, the body is wholly under on that side). Water pushed aside
-  // as a body's cells are written back piles up against its sides for a step or two: the column
-  // beside it alone had a block of ice floating a row higher than the water round it.
+  // The surface on a side: the mean over kSurfaceColumns columns out from the body of the top of
+  // the liquid in each (up its column from the row of the side's topmost liquid beside the body
+  // while it is liquid, or down from it through air and gas), at most the body's height above
+  // that row (higher, the body is wholly under on that side). The kSurfaceSkip columns nearest
+  // the body are left out if there are more: water pushed aside as a body's cells are written
+  // back piles up against its sides for a step or two, and the column beside it alone had a
+  // block of ice floating a row higher than the water round it.
   float level[2] = {0, 0};
   const int height = r.y1 - r.y0 + 1;
   auto kind = [&](int x, int y) { return props[grid.At(x, y).material].kind; };
   for (int s = 0; s < 2; ++s) {
     if (side[s].y < 0) continue;
-    double sum = 0;
+    int tops[kSurfaceSkip + kSurfaceColumns];
     int columns = 0;
-    for (int k = 0; k < kSurfaceColumns; ++k) {
+    for (int k = 0; k < kSurfaceSkip + kSurfaceColumns; ++k) {
       const int x = side[s].x + (s == 0 ? -k : k);
       if (x < 0 || x >= grid.w) break;
       int y = side[s].y;
@@ -865,9 +937,12 @@ double World::Impl::Float(detail::Body& b, bool push) {
         while (y < std::min(grid.h - 1, side[s].y + height) && open_kind(kind(x, y))) ++y;
         if (kind(x, y) != Kind::kLiquid) break;  // a wall, or the pool's floor: no surface
       }
-      sum += y, ++columns;  // the top edge of that cell
+      tops[columns++] = y;  // the top edge of that cell
     }
-    level[s] = static_cast<float>(sum / columns);
+    const int from = columns > kSurfaceSkip ? kSurfaceSkip : 0;
+    double sum = 0;
+    for (int k = from; k < columns; ++k) sum += tops[k];
+    level[s] = static_cast<float>(sum / (columns - from));
   }
   // Level, at the mean of the two sides: the surface round a body is uneven by a row or so from
   // step to step as the liquid's cells shuffle, and a line from one side's to the other's tilted
@@ -915,6 +990,12 @@ void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
   if (b.damaged || static_cast<int>(b.at.size()) < bodies::kMinShatterCells) return;
   const bodies::BodyState after = bodies->physics->State(b.physics);
   if (!after.awake) return;  // asleep: at rest, or put to rest by Box2D (which stops it)
+  // A body struck by another while the ground holds it changes speed little: what it takes then
+  // is the other's push (a stone dropped on a pane lying on the floor). Too gentle a blow for
+  // the most brittle material breaks nothing, whatever the body is made of.
+  const bodies::Physics::Struck struck = bodies->physics->StruckBy(b.physics);
+  const float bound = ImpactBound(b, before, after);
+  if (bound <= tables().least_shatter && struck.speed <= tables().least_shatter) return;
   const auto& props = tables().props;
   float least = 0;  // the lowest shatter_speed of its cells
   for (const std::ptrdiff_t i : b.at) {
@@ -922,10 +1003,7 @@ void World::Impl::Shatter(detail::Body& b, const bodies::BodyState& before) {
     if (s > 0 && (least == 0 || s < least)) least = s;
   }
   if (least == 0) return;
-  // A body struck by another while the ground holds it changes speed little: what it takes then
-  // is the other's push (a stone dropped on a pane lying on the floor).
-  const bodies::Physics::Struck struck = bodies->physics->StruckBy(b.physics);
-  if (ImpactBound(b, before, after) <= least && struck.speed <= least) return;
+  if (bound <= least && struck.speed <= least) return;
   std::vector<Point> cells;
   for (const std::ptrdiff_t i : b.at) cells.push_back(CellOf(grid, i));
   bodies::Impact impact = bodies::FindImpact(cells, before, after, bodies::PhysicsDef{}.gravity);

@@ -16,7 +16,7 @@ using detail::StepContext;
 
 void World::Impl::StepOnce() {
   AirPass();
-  StepBodies();
+  const bool bodies_step = BodiesBefore();
   const uint64_t step_key = detail::Mix64(def.seed ^ detail::Mix64(step + 0x5eedULL));
   // The direction of each row and which stripes go first are drawn anew each step: a fixed
   // alternation would meet events that repeat with the step's parity (particles falling in
@@ -79,9 +79,14 @@ void World::Impl::StepOnce() {
             stripe_done[static_cast<size_t>(j + 1)].load(std::memory_order_acquire));
   };
   // Each thread takes stripes of the first pass while there are any, then the busiest stripe
-  // of the second whose neighbours are done. No more threads than stripes: a sleeping world
-  // wakes none.
-  pool->Run(std::min(pool->Size(), static_cast<int>(stripes.size())), [&](int) {
+  // of the second whose neighbours are done. No more threads than stripes (and the bodies'
+  // physics): a sleeping world wakes none. The bodies' physics (BodiesPhysics) goes to the first
+  // thread to start, and reads and writes nothing the stripes do: where it runs, and when, never
+  // changes the result.
+  std::atomic<bool> physics_taken{!bodies_step};
+  const int tasks = static_cast<int>(stripes.size()) + (bodies_step ? 1 : 0);
+  pool->Run(std::min(pool->Size(), tasks), [&](int) {
+    if (!physics_taken.exchange(true)) BodiesPhysics();
     for (size_t i = next.fetch_add(1); i < first_pass; i = next.fetch_add(1)) {
       const int j = stripes[i].second;
       UpdateStripe(j, offset, step_key);
@@ -117,6 +122,9 @@ void World::Impl::StepOnce() {
     for (int cy = 0; cy < grid.ch; ++cy) EndStep(cy);
   }
   ++step;
+  // The bodies are written back after the step's end, so that what they push aside and where
+  // they go is marked for the next step, whose cells' step is the first to see them there.
+  if (bodies_step) BodiesAfter();
 }
 
 /// After both passes, for chunk row `cy`: forget who moved (every moved flag lies in a chunk

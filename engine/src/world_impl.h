@@ -51,14 +51,22 @@ struct World::Impl {
   };
   /// The bodies and their Box2D world; null until the first loose piece.
   std::unique_ptr<detail::BodyWorld, BodiesDeleter> bodies;
-  /// The fixed point at the start of the step, on the calling thread (with the reading of what
-  /// bodies collide with shared among the threads): pieces that came loose become bodies, awake
-  /// bodies are lifted out of the grid, Box2D steps, and they are put back.
-  void StepBodies();
+  /// The bodies' step, in three parts. Before the cells' step, on the calling thread (with the
+  /// reading of what bodies collide with shared among the threads): pieces that came loose
+  /// become bodies, and what bodies collide with is read from the grid into a mask; returns
+  /// whether there are bodies for Box2D to step. Then, on one thread beside the cells' step, the
+  /// static outline is traced again from that mask where it changed and Box2D steps: neither
+  /// reads nor writes anything of the grid. After the cells' step, on the calling thread (with
+  /// what is each body's own shared among the threads): the lift for the next step is read from
+  /// the liquid round the bodies, and those that moved are lifted out of the grid and written
+  /// back where Box2D put them.
+  bool BodiesBefore();
+  void BodiesPhysics();
+  void BodiesAfter();
   /// A new, empty body world (bodies.cpp), and its static outline traced from every cell.
   void MakeBodyWorld();
   void TraceBodyWorld();
-  /// Buoyancy and drag on a body from the liquid beside its cells, before Box2D's step (with
+  /// Buoyancy and drag on a body from the liquid round its cells, for the next Box2D step (with
   /// `push` false, only measured). Returns the mass of the liquid it displaces (cells times
   /// kg/m^3), 0 out of any liquid.
   double Float(detail::Body& b, bool push = true);
