@@ -88,6 +88,9 @@ struct BodyWorld {
   // state then (to see the impacts Box2D's step gave).
   std::vector<Body*> awake;
   std::vector<bodies::BodyState> before;
+  // From BodiesAfter to the next BodiesBefore: the boxes the bodies written back moved or pushed
+  // cells in, to be marked for the cells' step.
+  std::vector<Rect> written;
   uint32_t next_key = 1;
 };
 
@@ -516,6 +519,13 @@ bool World::Impl::BodiesBefore() {
   for (const detail::Chunk& k : grid.chunks)
     for (const detail::Rect& m : k.pending[here])  // a chunk's marks, in it
       touch(std::max(m.x0, k.x0), std::max(m.y0, k.y0), std::min(m.x1, k.x1), std::min(m.y1, k.y1));
+  // Where the bodies were written back at the end of the last step is marked for the cells' step
+  // only now, after `look` has its marks: what is read there is what an awake body's cells cover
+  // (below) and what the cells' step does round them. Marked with the rest, the box each body
+  // left, pushed aside and came to, widened by the rules' reach, was read at every step: a
+  // twentieth more instructions for the fifty blocks of `bodies` tumbling down their slopes.
+  for (const detail::Rect& r : bw.written) MarkCells(r.x0, r.y0, r.x1, r.y1, /*and_next=*/false);
+  bw.written.clear();
   if (bw.list.empty()) return false;
 
   // A body in a liquid is pushed up by the liquid it displaces: measured at the end of the last
@@ -825,7 +835,7 @@ void World::Impl::BodiesAfter() {
       StaleAir(box.x0, box.y0, box.x1, box.y1);
     if (charge) grid.charged = true;
     charge = false;
-    MarkCells(box.x0, box.y0, box.x1, box.y1, /*and_next=*/false);
+    bw.written.push_back(box);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
     if (bw.list[n].damaged) continue;  // it hit something as it burnt: rebuilt, it breaks no more
