@@ -655,11 +655,6 @@ void World::Impl::BodiesAfter() {
       if (const uint32_t o = owner(i); o != 0 && !props[grid.cells.origin[i].material].rigid)
         for (Body& b : bw.list) b.damaged = b.damaged || b.key == o;
 
-  // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
-  // any is written back, so that bodies moving together do not stand in each other's way. A body
-  // that was awake but none of whose cells moved by kStillAwake (kStill if it floats or sleeps
-  // now) since they were written keeps them where they are (its cells were always its own: the
-  // outline read above did not count them).
   // The lift for the next step, from the liquid as the cells' step left it round the bodies'
   // cells, before any moves: just after they are written back, the liquid they pushed aside has
   // not yet flowed back (read then, a floating block of ice tilted with the water piled on one
@@ -678,6 +673,11 @@ void World::Impl::BodiesAfter() {
   } else {
     for (size_t n = 0; n < floating.size(); ++n) float_body(static_cast<int>(n));
   }
+  // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
+  // any is written back, so that bodies moving together do not stand in each other's way. A body
+  // that was awake but none of whose cells moved by kStillAwake (kStill if it floats or sleeps
+  // now) since they were written keeps them where they are (its cells were always its own: the
+  // outline read above did not count them), as does one whose cells would land where they are.
   std::vector<Body*> moving;
   for (Body* b : bw.awake) {
     if (b->damaged) continue;
@@ -706,6 +706,54 @@ void World::Impl::BodiesAfter() {
     }
     moving.push_back(b);
     if (close) b->in_full.clear();  // placed in full below
+  }
+  // Where each body's cells land is geometry, the body's alone: spread over the threads once
+  // there are enough cells to be worth waking one.
+  std::vector<std::vector<Point>> places(moving.size());
+  size_t moved_cells = 0;
+  for (const Body* b : moving) moved_cells += b->at.size();
+  auto place = [&](int n) {
+    Body& b = *moving[static_cast<size_t>(n)];
+    const bodies::BodyState st = bw.physics->State(b.physics);
+    std::vector<Point>& to = places[static_cast<size_t>(n)];
+    // Moved by whole cells from its last full placement, if it has one and has barely turned.
+    if (!b.in_full.empty() && std::abs(st.pose.angle - b.in_full_at.angle) * b.reach < kTurnKept) {
+      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b.in_full_at.x));
+      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b.in_full_at.y));
+      to = b.in_full;
+      for (Point& p : to) p.x += dx, p.y += dy;
+    } else {
+      to = bodies::PlaceCells(b.local, st.pose);
+      b.in_full_at = st.pose;
+      b.in_full = to;
+    }
+  };
+  if (moved_cells >= kPlaceApart) {
+    pool->Run(static_cast<int>(moving.size()), place);
+  } else {
+    for (size_t n = 0; n < moving.size(); ++n) place(static_cast<int>(n));
+  }
+  // A body whose cells would land where they are stays there (a block sliding slowly, moved
+  // by whole cells, is most steps where it was): lifted and written back, it would be put back
+  // as it was, and the box round it marked for the cells' step for nothing.
+  size_t kept = 0;
+  for (size_t n = 0; n < moving.size(); ++n) {
+    Body* b = moving[n];
+    const std::vector<Point>& to = places[n];
+    bool same = to.size() == b->at.size();
+    for (size_t k = 0; same && k < to.size(); ++k) {
+      const Point p = CellOf(grid, b->at[k]);
+      same = p.x == to[k].x && p.y == to[k].y;
+    }
+    if (same) {
+      b->placed = bw.physics->State(b->physics).pose;
+      continue;
+    }
+    if (kept != n) moving[kept] = b, places[kept] = std::move(places[n]);
+    ++kept;
+  }
+  moving.resize(kept), places.resize(kept);
+  for (Body* b : moving) {
     b->lifted.resize(b->at.size());
     for (size_t k = 0; k < b->at.size(); ++k) {
       const std::ptrdiff_t i = b->at[k];
@@ -753,32 +801,6 @@ void World::Impl::BodiesAfter() {
 #undef SANDFALL_PLANE_MOVE
     Empty(from);
   };
-  // Where each body's cells land is geometry, the body's alone: spread over the threads once
-  // there are enough cells to be worth waking one.
-  std::vector<std::vector<Point>> places(moving.size());
-  size_t moved_cells = 0;
-  for (const Body* b : moving) moved_cells += b->at.size();
-  auto place = [&](int n) {
-    Body& b = *moving[static_cast<size_t>(n)];
-    const bodies::BodyState st = bw.physics->State(b.physics);
-    std::vector<Point>& to = places[static_cast<size_t>(n)];
-    // Moved by whole cells from its last full placement, if it has one and has barely turned.
-    if (!b.in_full.empty() && std::abs(st.pose.angle - b.in_full_at.angle) * b.reach < kTurnKept) {
-      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b.in_full_at.x));
-      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b.in_full_at.y));
-      to = b.in_full;
-      for (Point& p : to) p.x += dx, p.y += dy;
-    } else {
-      to = bodies::PlaceCells(b.local, st.pose);
-      b.in_full_at = st.pose;
-      b.in_full = to;
-    }
-  };
-  if (moved_cells >= kPlaceApart) {
-    pool->Run(static_cast<int>(moving.size()), place);
-  } else {
-    for (size_t n = 0; n < moving.size(); ++n) place(static_cast<int>(n));
-  }
   // One body after another, in the list's order, which alone decides who gets a cell two want.
   for (size_t n = 0; n < moving.size(); ++n) {
     Body* b = moving[n];
