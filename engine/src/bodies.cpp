@@ -802,12 +802,13 @@ void World::Impl::BodiesAfter() {
     Empty(from);
   };
   // One body after another, in the list's order, which alone decides who gets a cell two want.
+  std::vector<std::ptrdiff_t> target;
   for (size_t n = 0; n < moving.size(); ++n) {
     Body* b = moving[n];
     const bodies::BodyState st = bw.physics->State(b->physics);
     const std::vector<Point>& to = places[n];
     // The targets are claimed first, so that nothing pushed aside lands on one still to come.
-    std::vector<std::ptrdiff_t> target(to.size(), -1);
+    target.assign(to.size(), -1);
     for (size_t k = 0; k < to.size(); ++k) {
       if (!inside(to[k].x, to[k].y)) continue;
       const std::ptrdiff_t i = grid.Index(to[k].x, to[k].y);
@@ -817,6 +818,12 @@ void World::Impl::BodiesAfter() {
     }
     detail::Rect box = b->bounds;  // where it was, what it pushed aside, and where it is now
     b->bounds = detail::Rect{};
+    // The air reads again what blocks it where a body moved; while all of it is still, nothing
+    // it reads can matter until it stirs, so the chunks are only marked for it to read once air
+    // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
+    // The step looks for charge only while a cell holds some or makes it (Grid::charged): it
+    // looks again if the body or what it pushed aside does.
+    bool fan = false;
     for (size_t k = 0; k < to.size(); ++k) {
       std::ptrdiff_t i = target[k];
       Point p = to[k];
@@ -837,20 +844,12 @@ void World::Impl::BodiesAfter() {
 #undef SANDFALL_PLANE_PUT
       b->at[k] = i;
       b->bounds.Add(p.x, p.y, p.x, p.y);
+      fan = fan || props[l.cell.material].fan_speed > 0;
+      charge = charge || Charged(i);
     }
     box.Add(b->bounds);
     b->lifted.clear();
     b->placed = st.pose;
-    // The air reads again what blocks it where a body moved; while all of it is still, nothing
-    // it reads can matter until it stirs, so the chunks are only marked for it to read once air
-    // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
-    // The step looks for charge only while a cell holds some or makes it (Grid::charged): it
-    // looks again if the body or what it pushed aside does.
-    bool fan = false;
-    for (const std::ptrdiff_t i : b->at) {
-      fan = fan || props[grid.cells.origin[i].material].fan_speed > 0;
-      charge = charge || Charged(i);
-    }
     if (air.Active() || fan)
       DirtyAir(box.x0, box.y0, box.x1, box.y1);
     else
