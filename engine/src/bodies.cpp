@@ -160,8 +160,8 @@ constexpr float kTurnKept = 0.25f;
 /// below, the few microseconds of waking another thread would be more than it saves (chosen, not
 /// measured; bodies_busy reads about 60,000 a step, `bodies` fewer).
 constexpr int64_t kReadApart = 8192;
-/// Floating bodies, and cells of moving bodies, from which their lift and their places are
-/// worked out on all the threads (BodiesAfter).
+/// Floating bodies, and cells of awake bodies, from which their lift, and their calm, places and
+/// lifting out, are worked out on all the threads (BodiesAfter).
 constexpr size_t kFloatApart = 8;
 constexpr size_t kPlaceApart = 2048;
 
@@ -678,9 +678,16 @@ void World::Impl::BodiesAfter() {
   // that was awake but none of whose cells moved by kStillAwake (kStill if it floats or sleeps
   // now) since they were written keeps them where they are (its cells were always its own: the
   // outline read above did not count them), as does one whose cells would land where they are.
-  std::vector<Body*> moving;
-  for (Body* b : bw.awake) {
-    if (b->damaged) continue;
+  // What each body does here is its own (its calm, where its cells land, lifting them out): the
+  // bodies are spread over the threads once they have enough cells to be worth waking one.
+  std::vector<Body*> settling;
+  size_t settling_cells = 0;
+  for (Body* b : bw.awake)
+    if (!b->damaged) settling.push_back(b), settling_cells += b->at.size();
+  std::vector<std::vector<Point>> places(settling.size());
+  std::vector<uint8_t> moves(settling.size(), 0);
+  auto settle = [&](int n) {
+    Body* b = settling[static_cast<size_t>(n)];
     b->given.reset();
     const bodies::BodyState st = bw.physics->State(b->physics);
     bool sleeps = !st.awake;
@@ -702,58 +709,35 @@ void World::Impl::BodiesAfter() {
     if (b->placed) {
       const float dx = st.pose.x - b->placed->x, dy = st.pose.y - b->placed->y;
       const float turn = std::abs(st.pose.angle - b->placed->angle) * b->reach;
-      if (std::sqrt(dx * dx + dy * dy) + turn < (close ? kStill : kStillAwake)) continue;
+      if (std::sqrt(dx * dx + dy * dy) + turn < (close ? kStill : kStillAwake)) return;
     }
-    moving.push_back(b);
-    if (close) b->in_full.clear();  // placed in full below
-  }
-  // Where each body's cells land is geometry, the body's alone: spread over the threads once
-  // there are enough cells to be worth waking one.
-  std::vector<std::vector<Point>> places(moving.size());
-  size_t moved_cells = 0;
-  for (const Body* b : moving) moved_cells += b->at.size();
-  auto place = [&](int n) {
-    Body& b = *moving[static_cast<size_t>(n)];
-    const bodies::BodyState st = bw.physics->State(b.physics);
+    // Where its cells land is geometry: moved by whole cells from its last full placement, if it
+    // has one, has barely turned and does not keep close, and else placed in full.
     std::vector<Point>& to = places[static_cast<size_t>(n)];
-    // Moved by whole cells from its last full placement, if it has one and has barely turned.
-    if (!b.in_full.empty() && std::abs(st.pose.angle - b.in_full_at.angle) * b.reach < kTurnKept) {
-      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b.in_full_at.x));
-      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b.in_full_at.y));
-      to = b.in_full;
+    if (!close && !b->in_full.empty() &&
+        std::abs(st.pose.angle - b->in_full_at.angle) * b->reach < kTurnKept) {
+      const auto dx = static_cast<int32_t>(std::lround(st.pose.x - b->in_full_at.x));
+      const auto dy = static_cast<int32_t>(std::lround(st.pose.y - b->in_full_at.y));
+      to = b->in_full;
       for (Point& p : to) p.x += dx, p.y += dy;
     } else {
-      to = bodies::PlaceCells(b.local, st.pose);
-      b.in_full_at = st.pose;
-      b.in_full = to;
+      to = bodies::PlaceCells(b->local, st.pose);
+      b->in_full_at = st.pose;
+      b->in_full = to;
     }
-  };
-  if (moved_cells >= kPlaceApart) {
-    pool->Run(static_cast<int>(moving.size()), place);
-  } else {
-    for (size_t n = 0; n < moving.size(); ++n) place(static_cast<int>(n));
-  }
-  // A body whose cells would land where they are stays there (a block sliding slowly, moved
-  // by whole cells, is most steps where it was): lifted and written back, it would be put back
-  // as it was, and the box round it marked for the cells' step for nothing.
-  size_t kept = 0;
-  for (size_t n = 0; n < moving.size(); ++n) {
-    Body* b = moving[n];
-    const std::vector<Point>& to = places[n];
+    // Its cells would land where they are (a block sliding slowly, moved by whole cells, is most
+    // steps where it was): lifted and written back, it would be put back as it was, and the box
+    // round it marked for the cells' step for nothing.
     bool same = to.size() == b->at.size();
     for (size_t k = 0; same && k < to.size(); ++k) {
       const Point p = CellOf(grid, b->at[k]);
       same = p.x == to[k].x && p.y == to[k].y;
     }
     if (same) {
-      b->placed = bw.physics->State(b->physics).pose;
-      continue;
+      b->placed = st.pose;
+      return;
     }
-    if (kept != n) moving[kept] = b, places[kept] = std::move(places[n]);
-    ++kept;
-  }
-  moving.resize(kept), places.resize(kept);
-  for (Body* b : moving) {
+    moves[static_cast<size_t>(n)] = 1;
     b->lifted.resize(b->at.size());
     for (size_t k = 0; k < b->at.size(); ++k) {
       const std::ptrdiff_t i = b->at[k];
@@ -765,7 +749,21 @@ void World::Impl::BodiesAfter() {
       Empty(i);
       owner(i) = 0;
     }
+  };
+  if (settling_cells >= kPlaceApart) {
+    pool->Run(static_cast<int>(settling.size()), settle);
+  } else {
+    for (size_t n = 0; n < settling.size(); ++n) settle(static_cast<int>(n));
   }
+  std::vector<Body*> moving;
+  size_t kept = 0;
+  for (size_t n = 0; n < settling.size(); ++n) {
+    if (moves[n] == 0) continue;
+    moving.push_back(settling[n]);
+    if (kept != n) places[kept] = std::move(places[n]);
+    ++kept;
+  }
+  places.resize(kept);
 
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
