@@ -1,14 +1,15 @@
-// The rigid bodies in the step (issue 17): the one fixed point at the start of each step, on the
-// calling thread, where pieces of rigid cells that came loose become bodies, awake bodies are
-// lifted out of the grid, Box2D steps and their cells are written back at the new pose (the
-// reading of what they collide with is shared among the threads).
+// The rigid bodies in the step (issue 17), in three parts (World::Impl::BodiesBefore,
+// BodiesPhysics, BodiesAfter): before the cells' step pieces of rigid cells that came loose
+// become bodies and what they collide with is read; beside it the static outline is retraced and
+// Box2D steps; after it each body's lift is read, and the awake bodies are lifted out of the grid
+// and their cells written back at the new pose.
 //
 // A body's cells are ordinary cells of the grid between two steps: heat, fire and reactions act
 // on them as on any static cell. They are static, so no rule moves them; a rule that turns one
 // into something else (burning out, melting) goes through StepContext::Replace, which notes the
-// place, and the body gives the cell up at the next fixed point. So the world's table of bodies
-// keeps, for each body, where each of its cells is, and a per-cell owner beside the grid (not a
-// plane: nothing the rules do ever moves it).
+// place, and the body gives the cell up at the end of the step or the start of the next. So the
+// world's table of bodies keeps, for each body, where each of its cells is, and a per-cell owner
+// beside the grid (not a plane: nothing the rules do ever moves it).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -42,8 +43,8 @@ struct Body {
   std::vector<Point> local;        // each cell's place in the body, relative to its origin
   std::vector<std::ptrdiff_t> at;  // each cell's grid index now
   Rect bounds;                     // the box of the grid cells at `at`
-  std::vector<LiftedCell> lifted;  // during the fixed point: its cells, out of the grid
-  bool damaged = false;            // lost a cell since the last fixed point
+  std::vector<LiftedCell> lifted;  // during the write-back: its cells, out of the grid
+  bool damaged = false;            // lost a cell since it was last rebuilt
   std::vector<int32_t> crack;      // if it broke at an impact: each cell's shard (shatter.h)
   bodies::Impact impact;           // ... and the impact
   // The pose its cells were last written at (none: to be written at the next step it is awake),
@@ -81,9 +82,9 @@ struct BodyWorld {
   std::vector<uint8_t> stale;     // per chunk: its cells in `solid` changed since it was traced
   std::vector<Rect> look;         // per kTile x kTile tile: cells to read into `solid`
   std::vector<uint64_t> reached;  // per tile: the last step it met a body's reach, or kNever
-  std::vector<uint8_t> near;      // per chunk, during the fixed point: near a body (BodiesBefore)
-  std::vector<uint8_t> changed;   // per chunk, during the fixed point: to be traced again
-  std::vector<TileRead> reads;    // during the fixed point: the tiles to read
+  std::vector<uint8_t> near;      // per chunk, in BodiesBefore: near a body
+  std::vector<uint8_t> changed;   // per chunk, from BodiesBefore to BodiesPhysics: to retrace
+  std::vector<TileRead> reads;    // in BodiesBefore: the tiles to read
   // From BodiesBefore to BodiesAfter: the bodies awake at the step's start, and every body's
   // state then (to see the impacts Box2D's step gave).
   std::vector<Body*> awake;
@@ -901,7 +902,7 @@ double World::Impl::Float(detail::Body& b, bool push) {
     int open = -1;      // the lowest row with air or gas beside the outer run, -1 if none
   };
   Side side[2];
-  auto open_kind = [](Kind k) { return k == Kind::kEmpty || k == Kind::kGas || k == Kind::kFire; };
+  auto at = [&](int x, int y) -> const Props& { return props[grid.At(x, y).material]; };
   // The body's runs of cells, row by row: its cells are those of its box it owns.
   const detail::Rect& r = b.bounds;
   for (int y = r.y0; y <= r.y1; ++y) {
@@ -916,14 +917,14 @@ double World::Impl::Float(detail::Body& b, bool push) {
       while (e <= r.x1 && owner[e] == b.key) ++e;
       if (outer[0] < 0) outer[0] = x - 1;
       outer[1] = e;
-      const Props& left = props[grid.At(x - 1, y).material];
-      const Props& right = props[grid.At(e, y).material];
+      const Props& left = at(x - 1, y);
+      const Props& right = at(e, y);
       const Props* liquid = left.kind == Kind::kLiquid    ? &left
                             : right.kind == Kind::kLiquid ? &right
                                                           : nullptr;
       if (liquid != nullptr) {
-        const Kind other = liquid == &left ? right.kind : left.kind;
-        const double n = (open_kind(other) ? 0.5 : 1.0) * static_cast<double>(e - x);
+        const bool open = (liquid == &left ? right : left).airy;
+        const double n = (open ? 0.5 : 1.0) * static_cast<double>(e - x);
         cells += n;
         density += n * liquid->density;
       }
@@ -931,9 +932,9 @@ double World::Impl::Float(detail::Body& b, bool push) {
     }
     for (int s = 0; s < 2; ++s) {
       if (outer[s] < 0) continue;
-      const Kind k = props[grid.At(outer[s], y).material].kind;
-      if (k == Kind::kLiquid && side[s].y < 0) side[s].x = outer[s], side[s].y = y;
-      if (open_kind(k)) side[s].open = y;
+      const Props& beside = at(outer[s], y);
+      if (beside.kind == Kind::kLiquid && side[s].y < 0) side[s].x = outer[s], side[s].y = y;
+      if (beside.airy) side[s].open = y;
     }
   }
   if (!push) return density;
@@ -950,7 +951,6 @@ double World::Impl::Float(detail::Body& b, bool push) {
   // block of ice floating a row higher than the water round it.
   float level[2] = {0, 0};
   const int height = r.y1 - r.y0 + 1;
-  auto kind = [&](int x, int y) { return props[grid.At(x, y).material].kind; };
   for (int s = 0; s < 2; ++s) {
     if (side[s].y < 0) continue;
     int tops[kSurfaceSkip + kSurfaceColumns];
@@ -959,12 +959,12 @@ double World::Impl::Float(detail::Body& b, bool push) {
       const int x = side[s].x + (s == 0 ? -k : k);
       if (x < 0 || x >= grid.w) break;
       int y = side[s].y;
-      if (kind(x, y) == Kind::kLiquid) {
+      if (at(x, y).kind == Kind::kLiquid) {
         const int top = std::max(0, side[s].y - height);
-        while (y > top && kind(x, y - 1) == Kind::kLiquid) --y;
+        while (y > top && at(x, y - 1).kind == Kind::kLiquid) --y;
       } else {
-        while (y < std::min(grid.h - 1, side[s].y + height) && open_kind(kind(x, y))) ++y;
-        if (kind(x, y) != Kind::kLiquid) break;  // a wall, or the pool's floor: no surface
+        while (y < std::min(grid.h - 1, side[s].y + height) && at(x, y).airy) ++y;
+        if (at(x, y).kind != Kind::kLiquid) break;  // a wall, or the pool's floor: no surface
       }
       tops[columns++] = y;  // the top edge of that cell
     }

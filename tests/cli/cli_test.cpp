@@ -416,9 +416,10 @@ TEST(CliBench, AFallingBlockCountsEachOfItsGrainsInEveryStep) {
 }
 
 TEST(CliBench, FiftyBodiesInTheStreamsEndTheSameAtOneAndTwoThreads) {
-  // Fifty blocks fall into the streams, float and tumble: at every step the reading of what they
-  // collide with is shared among the threads (tens of thousands of cells, past kReadApart in
-  // engine/src/bodies.cpp).
+  // Fifty blocks fall into the streams, float and tumble: at every step Box2D runs beside the
+  // cells' step, and the reading of what they collide with (tens of thousands of cells, past
+  // kReadApart in engine/src/bodies.cpp) and each body's lift, placement and lifting out (past
+  // kFloatApart and kPlaceApart) are shared among the threads.
   const std::string args = "--scene bodies_busy --warmup 120 --steps 20 --no-baseline";
   json one = BenchJson(args + " --threads 1");
   json two = BenchJson(args + " --threads 2");

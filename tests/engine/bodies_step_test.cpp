@@ -190,7 +190,7 @@ TEST(BodiesStep, BlocksOfWoodCutLooseAnywhereInATankFloatLevelAndFallAsleep) {
   // Sixteen blocks, 12 cells wide and 5 to 8 high, cut loose at the tank's bottom at sixteen
   // places. With their lift counted in whole cells, one rocked for ever and others took a
   // thousand steps to be still; with it from their shapes under the surface, all sleep within
-  // 330 to 660 steps, flat to a thirtieth of a radian. (With the lift read at the end of the step
+  // 330 to 660 steps, flat to 0.04 rad. (With the lift read at the end of the step
   // before, in whole cells, as it is read now, 14 of them rocked by up to 0.75 rad for ever.)
   for (int place = 0; place < 16; ++place) {
     World w = WithBodies(80, 80);

@@ -397,13 +397,10 @@ float Physics::Float(int id, float surface, float density, float drag) {
     int n = 0;
     for (int i = 0; i < shape->m_count; ++i) {
       const b2Vec2 p = v[i], q = v[(i + 1) % shape->m_count];
+      whole += 0.5 * (static_cast<double>(p.x) * q.y - static_cast<double>(q.x) * p.y);
       const float dp = depth(p), dq = depth(q);
       if (dp >= 0) under[n++] = p;
       if ((dp >= 0) != (dq >= 0)) under[n++] = p + (dp / (dp - dq)) * (q - p);
-    }
-    for (int i = 0; i < shape->m_count; ++i) {
-      const b2Vec2 p = v[i], q = v[(i + 1) % shape->m_count];
-      whole += 0.5 * (static_cast<double>(p.x) * q.y - static_cast<double>(q.x) * p.y);
     }
     for (int i = 0; i < n; ++i) {
       const b2Vec2 p = under[i], q = under[(i + 1) % n];
