@@ -18,8 +18,10 @@ target_compile_options(sandfall_trig PRIVATE -ffp-contract=off)
 
 # The rope is left out: it is the one user of expf, whose rounding also differs between libms,
 # and the engine has no ropes. Box2D's other libm calls are sqrtf and floorf, exact in IEEE.
+# Its profiling timer is the engine's, which reads no clock (engine/src/bodies/box2d_timer.cpp).
 file(GLOB_RECURSE box2d_sources ${SANDFALL_BOX2D_DIR}/src/*.cpp)
-list(FILTER box2d_sources EXCLUDE REGEX "/rope/")
+list(FILTER box2d_sources EXCLUDE REGEX "/rope/|/b2_timer\\.cpp$")
+list(APPEND box2d_sources ${PROJECT_SOURCE_DIR}/engine/src/bodies/box2d_timer.cpp)
 add_library(sandfall_box2d STATIC ${box2d_sources})
 target_include_directories(sandfall_box2d SYSTEM PUBLIC ${SANDFALL_BOX2D_DIR}/include
                            PRIVATE ${SANDFALL_BOX2D_DIR}/src)
