@@ -197,6 +197,50 @@ int Tiles(int cells) {
   return (cells + kTile - 1) / kTile;
 }
 
+/// What ReadSolid saw change over the rows it read.
+struct SolidChanges {
+  bool hard = false, taken = false;
+  int soft = 0;
+};
+
+/// ReadSolid's row of `n` cells from (x0, y). Unrolled for a tile's whole row (N, the most
+/// common by far; 0: any `n`), the loop has no end to mispredict: once a row of sixteen, it was
+/// two fifths of the mispredicted branches here.
+template <int N>
+void ReadSolidRow(const detail::Tables& t, const Grid& grid, BodyWorld& bw, int x0, int y, int n,
+                  SolidChanges& out) {
+  using T = detail::Tables;
+  const Cell* cell = &grid.At(x0, y);
+  // Under the bottom row lie the edge's cells, static: the floor holds a pile up.
+  const Cell* below = cell + grid.stride;
+  const uint32_t* owner = &bw.owner[OwnerIndex(grid, x0, y)];
+  uint8_t* solid = &bw.solid.At(x0, y);
+  if constexpr (N != 0) n = N;
+#pragma GCC unroll 16
+  for (int i = 0; i < n; ++i) {
+    const uint8_t what = t.body_read[cell[i].material];
+    const uint8_t was = solid[i];
+    if ((what | was) == 0) continue;  // liquid, gas or air, as it was: most cells of a busy world
+    uint8_t bit = 0;
+    if (what == T::kBodyStatic) {
+      bit = owner[i] == 0 ? bodies::kSolid : uint8_t{0};
+    } else if (what == T::kBodyPowder && cell[i].Speed() == 0 && !detail::Flying(cell[i]) &&
+               t.body_read[below[i].material] != T::kBodyNever && owner[i] == 0) {
+      bit = bodies::kSolid | kLoose;
+    }
+    if (was == bit) continue;
+    solid[i] = bit;
+    // Static to powder at rest or back leaves the outline as it was.
+    if (((was ^ bit) & bodies::kSolid) == 0) continue;
+    if (was == bodies::kSolid || bit == bodies::kSolid)
+      out.hard = true;
+    else if (owner[i] == 0)
+      ++out.soft;
+    else
+      out.taken = true;  // a body moved into the pile: not a grain come or gone
+  }
+}
+
 /// Brings BodyWorld::solid up to date over the cells of `r` and says what that changed there:
 /// kStaleNow if a static cell came or went (or, `fresh`: the tile is new to the bodies' reach,
 /// kLooseMany grains of powder at rest), kStaleLoose if only powder at rest did. A cell is
@@ -210,39 +254,16 @@ int Tiles(int cells) {
 /// cells of a busy world are liquid or air).
 uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, const detail::Rect& r,
                   bool fresh = false) {
-  using T = detail::Tables;
-  bool hard = false, taken = false;
-  int soft = 0;
+  SolidChanges c;
   const int n = r.x1 - r.x0 + 1;
   for (int y = r.y0; y <= r.y1; ++y) {
-    const Cell* cell = &grid.At(r.x0, y);
-    // Under the bottom row lie the edge's cells, static: the floor holds a pile up.
-    const Cell* below = cell + grid.stride;
-    const uint32_t* owner = &bw.owner[OwnerIndex(grid, r.x0, y)];
-    uint8_t* solid = &bw.solid.At(r.x0, y);
-    for (int i = 0; i < n; ++i) {
-      const uint8_t what = t.body_read[cell[i].material];
-      const uint8_t was = solid[i];
-      if ((what | was) == 0) continue;  // liquid, gas or air, as it was: most cells of a busy world
-      uint8_t bit = 0;
-      if (what == T::kBodyStatic) {
-        bit = owner[i] == 0 ? bodies::kSolid : uint8_t{0};
-      } else if (what == T::kBodyPowder && cell[i].Speed() == 0 && !detail::Flying(cell[i]) &&
-                 t.body_read[below[i].material] != T::kBodyNever && owner[i] == 0) {
-        bit = bodies::kSolid | kLoose;
-      }
-      if (was == bit) continue;
-      solid[i] = bit;
-      // Static to powder at rest or back leaves the outline as it was.
-      if (((was ^ bit) & bodies::kSolid) == 0) continue;
-      if (was == bodies::kSolid || bit == bodies::kSolid)
-        hard = true;
-      else if (owner[i] == 0)
-        ++soft;
-      else
-        taken = true;  // a body moved into the pile: not a grain come or gone
-    }
+    if (n == kTile)
+      ReadSolidRow<kTile>(t, grid, bw, r.x0, y, n, c);
+    else
+      ReadSolidRow<0>(t, grid, bw, r.x0, y, n, c);
   }
+  const bool hard = c.hard, taken = c.taken;
+  const int soft = c.soft;
   return static_cast<uint8_t>((hard || (fresh && soft >= kLooseMany) ? kStaleNow : 0) |
                               (soft > 0 || taken ? kStaleLoose : 0));
 }
