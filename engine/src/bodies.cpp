@@ -262,10 +262,8 @@ uint8_t ReadSolid(const detail::Tables& t, const Grid& grid, BodyWorld& bw, cons
     else
       ReadSolidRow<0>(t, grid, bw, r.x0, y, n, c);
   }
-  const bool hard = c.hard, taken = c.taken;
-  const int soft = c.soft;
-  return static_cast<uint8_t>((hard || (fresh && soft >= kLooseMany) ? kStaleNow : 0) |
-                              (soft > 0 || taken ? kStaleLoose : 0));
+  return static_cast<uint8_t>((c.hard || (fresh && c.soft >= kLooseMany) ? kStaleNow : 0) |
+                              (c.soft > 0 || c.taken ? kStaleLoose : 0));
 }
 
 /// A body of the cells at grid indices `at`, which sit at `local` in a frame at `pose`, moving
