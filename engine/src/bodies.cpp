@@ -12,6 +12,7 @@
 // beside the grid (not a plane: nothing the rules do ever moves it).
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <unordered_set>
 #include <utility>
@@ -165,6 +166,10 @@ constexpr int64_t kReadApart = 8192;
 /// lifting out, are worked out on all the threads (BodiesAfter).
 constexpr size_t kFloatApart = 8;
 constexpr size_t kPlaceApart = 2048;
+/// Cells: how far beyond where a body's cells were and go its writing back looks for an empty
+/// cell (BodiesAfter). The cells it left are empty, and nearer than this to where its cells go
+/// unless it moved further in a step.
+constexpr int kWriteReach = 6;
 
 Point CellOf(const Grid& g, std::ptrdiff_t i) {
   return {static_cast<int32_t>(i % g.stride), static_cast<int32_t>(i / g.stride)};
@@ -693,18 +698,18 @@ void World::Impl::BodiesAfter() {
   } else {
     for (size_t n = 0; n < floating.size(); ++n) float_body(static_cast<int>(n));
   }
-  // Lift the bodies that moved out of the grid, every plane of their cells with them, all before
-  // any is written back, so that bodies moving together do not stand in each other's way. A body
-  // that was awake but none of whose cells moved by kStillAwake (kStill if it floats or sleeps
-  // now) since they were written keeps them where they are (its cells were always its own: the
-  // outline read above did not count them), as does one whose cells would land where they are.
-  // What each body does here is its own (its calm, where its cells land, lifting them out): the
-  // bodies are spread over the threads once they have enough cells to be worth waking one.
+  // Where each awake body's cells land. A body that was awake but none of whose cells moved by
+  // kStillAwake (kStill if it floats or sleeps now) since they were written keeps them where they
+  // are (its cells were always its own: the outline read above did not count them), as does one
+  // whose cells would land where they are. What each body does here is its own (its calm, where
+  // its cells land): the bodies are spread over the threads once they have enough cells to be
+  // worth waking one.
   std::vector<Body*> settling;
   size_t settling_cells = 0;
   for (Body* b : bw.awake)
     if (!b->damaged) settling.push_back(b), settling_cells += b->at.size();
   std::vector<std::vector<Point>> places(settling.size());
+  std::vector<detail::Rect> reach(settling.size());  // what writing it back may touch (below)
   std::vector<uint8_t> moves(settling.size(), 0);
   auto settle = [&](int n) {
     Body* b = settling[static_cast<size_t>(n)];
@@ -758,17 +763,11 @@ void World::Impl::BodiesAfter() {
       return;
     }
     moves[static_cast<size_t>(n)] = 1;
-    b->lifted.resize(b->at.size());
-    for (size_t k = 0; k < b->at.size(); ++k) {
-      const std::ptrdiff_t i = b->at[k];
-      LiftedCell& l = b->lifted[k];
-      l.cell = grid.cells.origin[i];
-#define SANDFALL_PLANE_LIFT(Plane, member) l.member = grid.member.origin[i];
-      SANDFALL_PLANES(SANDFALL_PLANE_LIFT)
-#undef SANDFALL_PLANE_LIFT
-      Empty(i);
-      owner(i) = 0;
-    }
+    detail::Rect r = b->bounds;
+    for (const Point& p : to) r.Add(p.x, p.y, p.x, p.y);
+    reach[static_cast<size_t>(n)] = {
+        std::max(r.x0 - kWriteReach, 0), std::max(r.y0 - kWriteReach, 0),
+        std::min(r.x1 + kWriteReach, grid.w - 1), std::min(r.y1 + kWriteReach, grid.h - 1)};
   };
   if (settling_cells >= kPlaceApart) {
     pool->Run(static_cast<int>(settling.size()), settle);
@@ -780,101 +779,193 @@ void World::Impl::BodiesAfter() {
   for (size_t n = 0; n < settling.size(); ++n) {
     if (moves[n] == 0) continue;
     moving.push_back(settling[n]);
-    if (kept != n) places[kept] = std::move(places[n]);
+    if (kept != n) places[kept] = std::move(places[n]), reach[kept] = reach[n];
     ++kept;
   }
   places.resize(kept);
+  reach.resize(kept);
 
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
   // cell; if that grid cell is taken by something solid (the world, or a body) the body's cell
   // takes the nearest empty cell itself. Every cell ends up somewhere, one cell each.
-  // Ring by ring, row by row, left to right; of each ring's rows in between, its two ends.
-  auto nearest_empty = [&](int x, int y) -> std::ptrdiff_t {
-    const int most = std::max(grid.w, grid.h);
+  // Ring by ring, row by row, left to right; of each ring's rows in between, its two ends. Only
+  // the cells in `in` are looked at: -1 if none of them is empty.
+  auto nearest_empty = [&](int x, int y, const detail::Rect& in) -> std::ptrdiff_t {
     auto free = [&](std::ptrdiff_t n) {
       return grid.cells.origin[n].material == 0 && owner(n) == 0;
     };
+    const int most = std::max({x - in.x0, in.x1 - x, y - in.y0, in.y1 - y});
     for (int r = 1; r <= most; ++r) {
-      const int left = std::max(x - r, 0), right = std::min(x + r, grid.w - 1);
-      for (int ny = std::max(y - r, 0); ny <= std::min(y + r, grid.h - 1); ++ny) {
+      const int left = std::max(x - r, in.x0), right = std::min(x + r, in.x1);
+      for (int ny = std::max(y - r, in.y0); ny <= std::min(y + r, in.y1); ++ny) {
         const std::ptrdiff_t row = grid.Index(0, ny);
         if (ny == y - r || ny == y + r) {
           for (int nx = left; nx <= right; ++nx)
             if (free(row + nx)) return row + nx;
         } else {
-          if (x - r >= 0 && free(row + x - r)) return row + x - r;
-          if (x + r < grid.w && free(row + x + r)) return row + x + r;
+          if (x - r >= in.x0 && free(row + x - r)) return row + x - r;
+          if (x + r <= in.x1 && free(row + x + r)) return row + x + r;
         }
       }
     }
     return -1;
   };
-  bool charge = false;  // whether a cell the body moves holds charge or makes it
-  auto move_cell = [&](std::ptrdiff_t from, std::ptrdiff_t to) {
-    charge = charge || Charged(from);
-    grid.cells.origin[to] = grid.cells.origin[from];
-#define SANDFALL_PLANE_MOVE(Plane, member) grid.member.origin[to] = grid.member.origin[from];
-    SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
-#undef SANDFALL_PLANE_MOVE
-    Empty(from);
+  const detail::Rect everywhere{0, 0, grid.w - 1, grid.h - 1};
+  // What writing a body back did beyond its own cells.
+  struct Written {
+    detail::Rect box;                  // where it was, what it pushed aside, and where it is now
+    bool fan = false, charge = false;  // a cell it moved drives the air, holds or makes charge
+    std::vector<size_t> late;          // its cells that found no empty cell in its reach (below)
   };
-  // One body after another, in the list's order, which alone decides who gets a cell two want.
-  std::vector<std::ptrdiff_t> target;
+  std::vector<Written> written(moving.size());
+  // Claims the place of body n's cell k if nothing solid is there: its grid index, or -1.
+  auto claim = [&](size_t n, size_t k) -> std::ptrdiff_t {
+    const Point p = places[n][k];
+    if (!inside(p.x, p.y)) return -1;
+    const std::ptrdiff_t i = grid.Index(p.x, p.y);
+    if (owner(i) != 0 || props[grid.cells.origin[i].material].kind == Kind::kStatic) return -1;
+    owner(i) = moving[n]->key;
+    return i;
+  };
+  // Puts body n's cell k at its place `target` (claimed; -1: none), pushing aside what is there,
+  // with the empty cells it or that takes looked for in `in`: false if there is none there (and
+  // the place is not taken). What it did beyond the cell goes in `w` (kept apart from `written`
+  // while a body is written: the stores to the grid could be to it, for all the compiler knows).
+  auto put = [&](size_t n, size_t k, std::ptrdiff_t target, const detail::Rect& in, Written& w) {
+    Body* b = moving[n];
+    Point p = places[n][k];
+    std::ptrdiff_t i = target;
+    if (i < 0) {
+      i = nearest_empty(std::clamp(p.x, 0, grid.w - 1), std::clamp(p.y, 0, grid.h - 1), in);
+      if (i < 0) return false;
+      owner(i) = b->key;
+      p = CellOf(grid, i);
+    } else if (grid.cells.origin[i].material != 0) {
+      // What is there goes to the nearest empty cell; its own is written over just below.
+      const std::ptrdiff_t free = nearest_empty(p.x, p.y, in);
+      if (free < 0) return false;
+      w.charge = w.charge || Charged(i);
+      grid.cells.origin[free] = grid.cells.origin[i];
+#define SANDFALL_PLANE_MOVE(Plane, member) grid.member.origin[free] = grid.member.origin[i];
+      SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
+#undef SANDFALL_PLANE_MOVE
+      const Point f = CellOf(grid, free);
+      w.box.Add(f.x, f.y, f.x, f.y);
+    }
+    const LiftedCell& l = b->lifted[k];
+    grid.cells.origin[i] = l.cell;
+#define SANDFALL_PLANE_PUT(Plane, member) grid.member.origin[i] = l.member;
+    SANDFALL_PLANES(SANDFALL_PLANE_PUT)
+#undef SANDFALL_PLANE_PUT
+    b->at[k] = i;
+    b->bounds.Add(p.x, p.y, p.x, p.y);
+    w.fan = w.fan || props[l.cell.material].fan_speed > 0;
+    w.charge = w.charge || Charged(i);
+    return true;
+  };
+  // The bodies are lifted out and written back in groups, side by side on all the threads. A
+  // body reads and writes only cells in its reach: the box of where its cells were and go,
+  // widened by kWriteReach. Its group is every body whose reach meets its own or another's of
+  // the group, so no two groups read or write a cell in common. In a group every body is lifted
+  // out of the grid, every plane of its cells with it, before any is written back, so that bodies
+  // moving together do not stand in each other's way; then one is written after another in the
+  // list's order, which alone decides who gets a cell two want. A cell that finds no empty cell
+  // in its body's reach (a block sunk in a full tank, pushing water where the cells it left are
+  // not near enough) is put afterwards, one body after another in the list's order, with the
+  // whole world to look in.
+  // The groups, by union-find over the reaches that meet, found left to right: each group's
+  // root is its first body in the list.
+  std::vector<size_t> up(moving.size()), by_x(moving.size());
+  std::iota(up.begin(), up.end(), size_t{0});
+  std::iota(by_x.begin(), by_x.end(), size_t{0});
+  std::sort(by_x.begin(), by_x.end(), [&](size_t a, size_t b) {
+    return reach[a].x0 != reach[b].x0 ? reach[a].x0 < reach[b].x0 : a < b;
+  });
+  auto root = [&](size_t a) {
+    while (up[a] != a) a = up[a] = up[up[a]];
+    return a;
+  };
+  for (size_t i = 0; i < by_x.size(); ++i) {
+    const detail::Rect& a = reach[by_x[i]];
+    for (size_t j = i + 1; j < by_x.size() && reach[by_x[j]].x0 <= a.x1; ++j) {
+      const detail::Rect& b = reach[by_x[j]];
+      if (a.y0 > b.y1 || b.y0 > a.y1) continue;
+      const size_t ra = root(by_x[i]), rb = root(by_x[j]);
+      up[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  std::vector<std::vector<size_t>> groups;  // each in the list's order
+  std::vector<size_t> group_of(moving.size()), group_cells;
+  for (size_t n = 0; n < moving.size(); ++n) {
+    const size_t r = root(n);
+    if (r == n) group_of[n] = groups.size(), groups.emplace_back(), group_cells.push_back(0);
+    group_of[n] = group_of[r];
+    groups[group_of[n]].push_back(n);
+    group_cells[group_of[n]] += places[n].size();
+  }
+  auto write_group = [&](const std::vector<size_t>& group) {
+    for (const size_t n : group) {
+      Body* b = moving[n];
+      b->lifted.resize(b->at.size());
+      for (size_t k = 0; k < b->at.size(); ++k) {
+        const std::ptrdiff_t i = b->at[k];
+        LiftedCell& l = b->lifted[k];
+        l.cell = grid.cells.origin[i];
+#define SANDFALL_PLANE_LIFT(Plane, member) l.member = grid.member.origin[i];
+        SANDFALL_PLANES(SANDFALL_PLANE_LIFT)
+#undef SANDFALL_PLANE_LIFT
+        Empty(i);
+        owner(i) = 0;
+      }
+    }
+    std::vector<std::ptrdiff_t> target;
+    for (const size_t n : group) {
+      Body* b = moving[n];
+      // The places are claimed first, so that nothing pushed aside lands on one still to come.
+      target.resize(places[n].size());
+      for (size_t k = 0; k < target.size(); ++k) target[k] = claim(n, k);
+      Written w;
+      w.box = b->bounds;
+      b->bounds = detail::Rect{};
+      for (size_t k = 0; k < target.size(); ++k) {
+        if (put(n, k, target[k], reach[n], w)) continue;
+        if (target[k] >= 0) owner(target[k]) = 0;  // claimed again afterwards
+        w.late.push_back(k);
+      }
+      written[n] = std::move(w);
+    }
+  };
+  // The biggest groups first, so that no thread is left with a big one at the end.
+  std::vector<size_t> order(groups.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return group_cells[a] != group_cells[b] ? group_cells[a] > group_cells[b] : a < b;
+  });
+  if (groups.size() > 1 && settling_cells >= kPlaceApart) {
+    pool->Run(static_cast<int>(groups.size()),
+              [&](int q) { write_group(groups[order[static_cast<size_t>(q)]]); });
+  } else {
+    for (const std::vector<size_t>& group : groups) write_group(group);
+  }
   for (size_t n = 0; n < moving.size(); ++n) {
     Body* b = moving[n];
-    const bodies::BodyState st = bw.physics->State(b->physics);
-    const std::vector<Point>& to = places[n];
-    // The targets are claimed first, so that nothing pushed aside lands on one still to come.
-    target.assign(to.size(), -1);
-    for (size_t k = 0; k < to.size(); ++k) {
-      if (!inside(to[k].x, to[k].y)) continue;
-      const std::ptrdiff_t i = grid.Index(to[k].x, to[k].y);
-      if (owner(i) != 0 || props[grid.cells.origin[i].material].kind == Kind::kStatic) continue;
-      target[k] = i;
-      owner(i) = b->key;
-    }
-    detail::Rect box = b->bounds;  // where it was, what it pushed aside, and where it is now
-    b->bounds = detail::Rect{};
+    Written& w = written[n];
+    for (const size_t k : w.late) put(n, k, claim(n, k), everywhere, w);
+    w.box.Add(b->bounds);
+    b->lifted.clear();
+    b->placed = bw.physics->State(b->physics).pose;
     // The air reads again what blocks it where a body moved; while all of it is still, nothing
     // it reads can matter until it stirs, so the chunks are only marked for it to read once air
     // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
     // The step looks for charge only while a cell holds some or makes it (Grid::charged): it
     // looks again if the body or what it pushed aside does.
-    bool fan = false;
-    for (size_t k = 0; k < to.size(); ++k) {
-      std::ptrdiff_t i = target[k];
-      Point p = to[k];
-      if (i < 0) {
-        i = nearest_empty(std::clamp(p.x, 0, grid.w - 1), std::clamp(p.y, 0, grid.h - 1));
-        owner(i) = b->key;
-        p = CellOf(grid, i);
-      } else if (grid.cells.origin[i].material != 0) {
-        const std::ptrdiff_t free = nearest_empty(p.x, p.y);
-        move_cell(i, free);
-        const Point f = CellOf(grid, free);
-        box.Add(f.x, f.y, f.x, f.y);
-      }
-      const LiftedCell& l = b->lifted[k];
-      grid.cells.origin[i] = l.cell;
-#define SANDFALL_PLANE_PUT(Plane, member) grid.member.origin[i] = l.member;
-      SANDFALL_PLANES(SANDFALL_PLANE_PUT)
-#undef SANDFALL_PLANE_PUT
-      b->at[k] = i;
-      b->bounds.Add(p.x, p.y, p.x, p.y);
-      fan = fan || props[l.cell.material].fan_speed > 0;
-      charge = charge || Charged(i);
-    }
-    box.Add(b->bounds);
-    b->lifted.clear();
-    b->placed = st.pose;
-    if (air.Active() || fan)
-      DirtyAir(box.x0, box.y0, box.x1, box.y1);
+    if (air.Active() || w.fan)
+      DirtyAir(w.box.x0, w.box.y0, w.box.x1, w.box.y1);
     else
-      StaleAir(box.x0, box.y0, box.x1, box.y1);
-    if (charge) grid.charged = true;
-    charge = false;
-    bw.written.push_back(box);
+      StaleAir(w.box.x0, w.box.y0, w.box.x1, w.box.y1);
+    if (w.charge) grid.charged = true;
+    bw.written.push_back(w.box);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
     if (bw.list[n].damaged) continue;  // it hit something as it burnt: rebuilt, it breaks no more
