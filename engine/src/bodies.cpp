@@ -670,7 +670,6 @@ void World::Impl::BodiesPhysics() {
 void World::Impl::BodiesAfter() {
   BodyWorld& bw = *bodies;
   const auto& props = tables().props;
-  auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < grid.w && y < grid.h; };
   auto owner = [&](std::ptrdiff_t i) -> uint32_t& { return bw.owner[OwnerIndex(grid, i)]; };
   // A body that lost a cell in the cells' step, which ran beside Box2D's, stays where it is: the
   // cell may have gone from its place (ice melted to water that flowed away), so its cells are no
@@ -785,6 +784,23 @@ void World::Impl::BodiesAfter() {
   places.resize(kept);
   reach.resize(kept);
 
+  // The grid's arrays, held here: a store to a cell (its bytes) could be to anything else in
+  // memory for all the compiler knows, and it would load each array's place again after each.
+  Cell* const cells = grid.cells.origin;
+#define SANDFALL_PLANE_ARRAY(Plane, member) auto* const member##_of = grid.member.origin;
+  SANDFALL_PLANES(SANDFALL_PLANE_ARRAY)
+#undef SANDFALL_PLANE_ARRAY
+#define SANDFALL_PLANE_EMPTY(Plane, member) \
+  const Plane::Value member##_empty = Plane::Fresh(tables(), 0);
+  SANDFALL_PLANES(SANDFALL_PLANE_EMPTY)
+#undef SANDFALL_PLANE_EMPTY
+  uint32_t* const owners = &bw.owner[OwnerIndex(grid, 0)];
+  const Props* const of = props.data();
+  const std::ptrdiff_t stride = grid.stride;
+  const int gw = grid.w, gh = grid.h;
+  auto charged = [&](std::ptrdiff_t i) {
+    return charge_of[i] != 0 || of[cells[i].material].makes_charge;
+  };
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
   // cell; if that grid cell is taken by something solid (the world, or a body) the body's cell
@@ -792,14 +808,12 @@ void World::Impl::BodiesAfter() {
   // Ring by ring, row by row, left to right; of each ring's rows in between, its two ends. Only
   // the cells in `in` are looked at: -1 if none of them is empty.
   auto nearest_empty = [&](int x, int y, const detail::Rect& in) -> std::ptrdiff_t {
-    auto free = [&](std::ptrdiff_t n) {
-      return grid.cells.origin[n].material == 0 && owner(n) == 0;
-    };
+    auto free = [&](std::ptrdiff_t n) { return cells[n].material == 0 && owners[n] == 0; };
     const int most = std::max({x - in.x0, in.x1 - x, y - in.y0, in.y1 - y});
     for (int r = 1; r <= most; ++r) {
       const int left = std::max(x - r, in.x0), right = std::min(x + r, in.x1);
       for (int ny = std::max(y - r, in.y0); ny <= std::min(y + r, in.y1); ++ny) {
-        const std::ptrdiff_t row = grid.Index(0, ny);
+        const std::ptrdiff_t row = ny * stride;
         if (ny == y - r || ny == y + r) {
           for (int nx = left; nx <= right; ++nx)
             if (free(row + nx)) return row + nx;
@@ -811,7 +825,7 @@ void World::Impl::BodiesAfter() {
     }
     return -1;
   };
-  const detail::Rect everywhere{0, 0, grid.w - 1, grid.h - 1};
+  const detail::Rect everywhere{0, 0, gw - 1, gh - 1};
   // What writing a body back did beyond its own cells.
   struct Written {
     detail::Rect box;                  // where it was, what it pushed aside, and where it is now
@@ -819,50 +833,46 @@ void World::Impl::BodiesAfter() {
     std::vector<size_t> late;          // its cells that found no empty cell in its reach (below)
   };
   std::vector<Written> written(moving.size());
-  // Claims the place of body n's cell k if nothing solid is there: its grid index, or -1.
-  auto claim = [&](size_t n, size_t k) -> std::ptrdiff_t {
-    const Point p = places[n][k];
-    if (!inside(p.x, p.y)) return -1;
-    const std::ptrdiff_t i = grid.Index(p.x, p.y);
-    if (owner(i) != 0 || props[grid.cells.origin[i].material].kind == Kind::kStatic) return -1;
-    owner(i) = moving[n]->key;
+  // Claims place p for the body `key` if nothing solid is there: its grid index, or -1.
+  auto claim = [&](Point p, uint32_t key) -> std::ptrdiff_t {
+    if (p.x < 0 || p.y < 0 || p.x >= gw || p.y >= gh) return -1;
+    const std::ptrdiff_t i = p.y * stride + p.x;
+    if (owners[i] != 0 || of[cells[i].material].kind == Kind::kStatic) return -1;
+    owners[i] = key;
     return i;
   };
-  // Puts body n's cell k at its place `target` (claimed; -1: none), pushing aside what is there,
-  // with the empty cells it or that takes looked for in `in`: false if there is none there (and
-  // the place is not taken). What it did beyond the cell goes in `w` (kept apart from `written`
-  // while a body is written: the stores to the grid could be to it, for all the compiler knows).
-  auto put = [&](size_t n, size_t k, std::ptrdiff_t target, const detail::Rect& in, Written& w) {
-    Body* b = moving[n];
-    Point p = places[n][k];
+  // Puts lifted cell `l` of the body `key` at its place p, grid cell `target` (claimed; -1:
+  // none), pushing aside what is there, with the empty cell it or that takes looked for in `in`.
+  // Returns the grid cell it went to, which `bounds` takes in, or -1 if there is no empty cell in
+  // `in` (and the place is not taken). What it did beyond the cell goes in `out`.
+  auto put = [&](const LiftedCell& l, Point p, std::ptrdiff_t target, uint32_t key,
+                 const detail::Rect& in, detail::Rect& bounds, Written& out) -> std::ptrdiff_t {
     std::ptrdiff_t i = target;
     if (i < 0) {
-      i = nearest_empty(std::clamp(p.x, 0, grid.w - 1), std::clamp(p.y, 0, grid.h - 1), in);
-      if (i < 0) return false;
-      owner(i) = b->key;
+      i = nearest_empty(std::clamp(p.x, 0, gw - 1), std::clamp(p.y, 0, gh - 1), in);
+      if (i < 0) return -1;
+      owners[i] = key;
       p = CellOf(grid, i);
-    } else if (grid.cells.origin[i].material != 0) {
+    } else if (cells[i].material != 0) {
       // What is there goes to the nearest empty cell; its own is written over just below.
       const std::ptrdiff_t free = nearest_empty(p.x, p.y, in);
-      if (free < 0) return false;
-      w.charge = w.charge || Charged(i);
-      grid.cells.origin[free] = grid.cells.origin[i];
-#define SANDFALL_PLANE_MOVE(Plane, member) grid.member.origin[free] = grid.member.origin[i];
+      if (free < 0) return -1;
+      out.charge = out.charge || charged(i);
+      cells[free] = cells[i];
+#define SANDFALL_PLANE_MOVE(Plane, member) member##_of[free] = member##_of[i];
       SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
 #undef SANDFALL_PLANE_MOVE
       const Point f = CellOf(grid, free);
-      w.box.Add(f.x, f.y, f.x, f.y);
+      out.box.Add(f.x, f.y, f.x, f.y);
     }
-    const LiftedCell& l = b->lifted[k];
-    grid.cells.origin[i] = l.cell;
-#define SANDFALL_PLANE_PUT(Plane, member) grid.member.origin[i] = l.member;
+    cells[i] = l.cell;
+#define SANDFALL_PLANE_PUT(Plane, member) member##_of[i] = l.member;
     SANDFALL_PLANES(SANDFALL_PLANE_PUT)
 #undef SANDFALL_PLANE_PUT
-    b->at[k] = i;
-    b->bounds.Add(p.x, p.y, p.x, p.y);
-    w.fan = w.fan || props[l.cell.material].fan_speed > 0;
-    w.charge = w.charge || Charged(i);
-    return true;
+    bounds.Add(p.x, p.y, p.x, p.y);
+    out.fan = out.fan || of[l.cell.material].fan_speed > 0;
+    out.charge = out.charge || charged(i);
+    return i;
   };
   // The bodies are lifted out and written back in groups, side by side on all the threads. A
   // body reads and writes only cells in its reach: the box of where its cells were and go,
@@ -908,32 +918,47 @@ void World::Impl::BodiesAfter() {
     for (const size_t n : group) {
       Body* b = moving[n];
       b->lifted.resize(b->at.size());
-      for (size_t k = 0; k < b->at.size(); ++k) {
-        const std::ptrdiff_t i = b->at[k];
-        LiftedCell& l = b->lifted[k];
-        l.cell = grid.cells.origin[i];
-#define SANDFALL_PLANE_LIFT(Plane, member) l.member = grid.member.origin[i];
+      LiftedCell* const lifted = b->lifted.data();
+      const std::ptrdiff_t* const at = b->at.data();
+      for (size_t k = 0, count = b->at.size(); k < count; ++k) {
+        const std::ptrdiff_t i = at[k];
+        LiftedCell& l = lifted[k];
+        l.cell = cells[i];
+        cells[i] = Cell{};
+#define SANDFALL_PLANE_LIFT(Plane, member) \
+  l.member = member##_of[i];               \
+  member##_of[i] = member##_empty;
         SANDFALL_PLANES(SANDFALL_PLANE_LIFT)
 #undef SANDFALL_PLANE_LIFT
-        Empty(i);
-        owner(i) = 0;
+        owners[i] = 0;
       }
     }
     std::vector<std::ptrdiff_t> target;
     for (const size_t n : group) {
       Body* b = moving[n];
+      const uint32_t key = b->key;
+      const Point* const to = places[n].data();
+      const size_t count = places[n].size();
       // The places are claimed first, so that nothing pushed aside lands on one still to come.
-      target.resize(places[n].size());
-      for (size_t k = 0; k < target.size(); ++k) target[k] = claim(n, k);
-      Written w;
-      w.box = b->bounds;
-      b->bounds = detail::Rect{};
-      for (size_t k = 0; k < target.size(); ++k) {
-        if (put(n, k, target[k], reach[n], w)) continue;
-        if (target[k] >= 0) owner(target[k]) = 0;  // claimed again afterwards
-        w.late.push_back(k);
+      target.resize(count);
+      for (size_t k = 0; k < count; ++k) target[k] = claim(to[k], key);
+      Written out;
+      out.box = b->bounds;
+      detail::Rect bounds;
+      const LiftedCell* const lifted = b->lifted.data();
+      std::ptrdiff_t* const at = b->at.data();
+      const detail::Rect in = reach[n];
+      for (size_t k = 0; k < count; ++k) {
+        const std::ptrdiff_t i = put(lifted[k], to[k], target[k], key, in, bounds, out);
+        if (i >= 0) {
+          at[k] = i;
+          continue;
+        }
+        if (target[k] >= 0) owners[target[k]] = 0;  // claimed again afterwards
+        out.late.push_back(k);
       }
-      written[n] = std::move(w);
+      b->bounds = bounds;
+      written[n] = std::move(out);
     }
   };
   // The biggest groups first, so that no thread is left with a big one at the end.
@@ -951,7 +976,9 @@ void World::Impl::BodiesAfter() {
   for (size_t n = 0; n < moving.size(); ++n) {
     Body* b = moving[n];
     Written& w = written[n];
-    for (const size_t k : w.late) put(n, k, claim(n, k), everywhere, w);
+    for (const size_t k : w.late)
+      b->at[k] = put(b->lifted[k], places[n][k], claim(places[n][k], b->key), b->key, everywhere,
+                     b->bounds, w);
     w.box.Add(b->bounds);
     b->lifted.clear();
     b->placed = bw.physics->State(b->physics).pose;
