@@ -826,11 +826,16 @@ void World::Impl::BodiesAfter() {
     return -1;
   };
   const detail::Rect everywhere{0, 0, gw - 1, gh - 1};
-  // What writing a body back did beyond its own cells.
+  // What writing a body back did: the box of its cells now, and of where it was, what it pushed
+  // aside and where it is now; whether a cell it moved drives the air, holds or makes charge.
+  // (A local of the loop while it is written, kept in registers.)
+  struct Doing {
+    detail::Rect bounds, box;
+    bool fan = false, charge = false;
+  };
   struct Written {
-    detail::Rect box;                  // where it was, what it pushed aside, and where it is now
-    bool fan = false, charge = false;  // a cell it moved drives the air, holds or makes charge
-    std::vector<size_t> late;          // its cells that found no empty cell in its reach (below)
+    Doing done;
+    std::vector<size_t> late;  // its cells that found no empty cell in its reach (below)
   };
   std::vector<Written> written(moving.size());
   // Claims place p for the body `key` if nothing solid is there: its grid index, or -1.
@@ -843,10 +848,10 @@ void World::Impl::BodiesAfter() {
   };
   // Puts lifted cell `l` of the body `key` at its place p, grid cell `target` (claimed; -1:
   // none), pushing aside what is there, with the empty cell it or that takes looked for in `in`.
-  // Returns the grid cell it went to, which `bounds` takes in, or -1 if there is no empty cell in
-  // `in` (and the place is not taken). What it did beyond the cell goes in `out`.
+  // Returns the grid cell it went to, or -1 if there is no empty cell in `in` (and the place is
+  // not taken).
   auto put = [&](const LiftedCell& l, Point p, std::ptrdiff_t target, uint32_t key,
-                 const detail::Rect& in, detail::Rect& bounds, Written& out) -> std::ptrdiff_t {
+                 const detail::Rect& in, Doing& out) -> std::ptrdiff_t {
     std::ptrdiff_t i = target;
     if (i < 0) {
       i = nearest_empty(std::clamp(p.x, 0, gw - 1), std::clamp(p.y, 0, gh - 1), in);
@@ -869,7 +874,7 @@ void World::Impl::BodiesAfter() {
 #define SANDFALL_PLANE_PUT(Plane, member) member##_of[i] = l.member;
     SANDFALL_PLANES(SANDFALL_PLANE_PUT)
 #undef SANDFALL_PLANE_PUT
-    bounds.Add(p.x, p.y, p.x, p.y);
+    out.bounds.Add(p.x, p.y, p.x, p.y);
     out.fan = out.fan || of[l.cell.material].fan_speed > 0;
     out.charge = out.charge || charged(i);
     return i;
@@ -942,23 +947,22 @@ void World::Impl::BodiesAfter() {
       // The places are claimed first, so that nothing pushed aside lands on one still to come.
       target.resize(count);
       for (size_t k = 0; k < count; ++k) target[k] = claim(to[k], key);
-      Written out;
-      out.box = b->bounds;
-      detail::Rect bounds;
+      Doing doing;
+      doing.box = b->bounds;
       const LiftedCell* const lifted = b->lifted.data();
       std::ptrdiff_t* const at = b->at.data();
       const detail::Rect in = reach[n];
       for (size_t k = 0; k < count; ++k) {
-        const std::ptrdiff_t i = put(lifted[k], to[k], target[k], key, in, bounds, out);
+        const std::ptrdiff_t i = put(lifted[k], to[k], target[k], key, in, doing);
         if (i >= 0) {
           at[k] = i;
           continue;
         }
         if (target[k] >= 0) owners[target[k]] = 0;  // claimed again afterwards
-        out.late.push_back(k);
+        written[n].late.push_back(k);
       }
-      b->bounds = bounds;
-      written[n] = std::move(out);
+      b->bounds = doing.bounds;
+      written[n].done = doing;
     }
   };
   // The biggest groups first, so that no thread is left with a big one at the end.
@@ -975,10 +979,11 @@ void World::Impl::BodiesAfter() {
   }
   for (size_t n = 0; n < moving.size(); ++n) {
     Body* b = moving[n];
-    Written& w = written[n];
-    for (const size_t k : w.late)
-      b->at[k] = put(b->lifted[k], places[n][k], claim(places[n][k], b->key), b->key, everywhere,
-                     b->bounds, w);
+    Doing& w = written[n].done;
+    for (const size_t k : written[n].late)
+      b->at[k] =
+          put(b->lifted[k], places[n][k], claim(places[n][k], b->key), b->key, everywhere, w);
+    b->bounds = w.bounds;
     w.box.Add(b->bounds);
     b->lifted.clear();
     b->placed = bw.physics->State(b->physics).pose;
