@@ -11,6 +11,7 @@
 // world's table of bodies keeps, for each body, where each of its cells is, and a per-cell owner
 // beside the grid (not a plane: nothing the rules do ever moves it).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -795,12 +796,16 @@ void World::Impl::BodiesAfter() {
   SANDFALL_PLANES(SANDFALL_PLANE_EMPTY)
 #undef SANDFALL_PLANE_EMPTY
   uint32_t* const owners = &bw.owner[OwnerIndex(grid, 0)];
-  const Props* const of = props.data();
   const std::ptrdiff_t stride = grid.stride;
   const int gw = grid.w, gh = grid.h;
-  auto charged = [&](std::ptrdiff_t i) {
-    return charge_of[i] != 0 || of[cells[i].material].makes_charge;
-  };
+  // What the write-back asks of a material, a byte each (the props lie far apart): whether it is
+  // static, drives the air (a fan), makes charge (a battery, a spark).
+  constexpr uint8_t kHolds = 1, kFan = 2, kCharges = 4;
+  std::array<uint8_t, 256> what{};
+  for (size_t m = 0; m < props.size() && m < what.size(); ++m)
+    what[m] = static_cast<uint8_t>((props[m].kind == Kind::kStatic ? kHolds : 0) |
+                                   (props[m].fan_speed > 0 ? kFan : 0) |
+                                   (props[m].makes_charge ? kCharges : 0));
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
   // cell; if that grid cell is taken by something solid (the world, or a body) the body's cell
@@ -831,7 +836,8 @@ void World::Impl::BodiesAfter() {
   // (A local of the loop while it is written, kept in registers.)
   struct Doing {
     detail::Rect bounds, box;
-    bool fan = false, charge = false;
+    uint8_t what = 0;     // of its cells' materials, or'd
+    bool charge = false;  // a cell it moved holds charge or makes it
   };
   struct Written {
     Doing done;
@@ -840,9 +846,12 @@ void World::Impl::BodiesAfter() {
   std::vector<Written> written(moving.size());
   // Claims place p for the body `key` if nothing solid is there: its grid index, or -1.
   auto claim = [&](Point p, uint32_t key) -> std::ptrdiff_t {
-    if (p.x < 0 || p.y < 0 || p.x >= gw || p.y >= gh) return -1;
+    // Outside the grid (a negative place is a big unsigned one).
+    if (static_cast<unsigned>(p.x) >= static_cast<unsigned>(gw) ||
+        static_cast<unsigned>(p.y) >= static_cast<unsigned>(gh))
+      return -1;
     const std::ptrdiff_t i = p.y * stride + p.x;
-    if (owners[i] != 0 || of[cells[i].material].kind == Kind::kStatic) return -1;
+    if (owners[i] != 0 || (what[cells[i].material] & kHolds) != 0) return -1;
     owners[i] = key;
     return i;
   };
@@ -862,7 +871,7 @@ void World::Impl::BodiesAfter() {
       // What is there goes to the nearest empty cell; its own is written over just below.
       const std::ptrdiff_t free = nearest_empty(p.x, p.y, in);
       if (free < 0) return -1;
-      out.charge = out.charge || charged(i);
+      out.charge = out.charge || charge_of[i] != 0 || (what[cells[i].material] & kCharges) != 0;
       cells[free] = cells[i];
 #define SANDFALL_PLANE_MOVE(Plane, member) member##_of[free] = member##_of[i];
       SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
@@ -875,8 +884,8 @@ void World::Impl::BodiesAfter() {
     SANDFALL_PLANES(SANDFALL_PLANE_PUT)
 #undef SANDFALL_PLANE_PUT
     out.bounds.Add(p.x, p.y, p.x, p.y);
-    out.fan = out.fan || of[l.cell.material].fan_speed > 0;
-    out.charge = out.charge || charged(i);
+    out.what |= what[l.cell.material];
+    out.charge = out.charge || l.charge != 0;
     return i;
   };
   // The bodies are lifted out and written back in groups, side by side on all the threads. A
@@ -992,11 +1001,11 @@ void World::Impl::BodiesAfter() {
     // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
     // The step looks for charge only while a cell holds some or makes it (Grid::charged): it
     // looks again if the body or what it pushed aside does.
-    if (air.Active() || w.fan)
+    if (air.Active() || (w.what & kFan) != 0)
       DirtyAir(w.box.x0, w.box.y0, w.box.x1, w.box.y1);
     else
       StaleAir(w.box.x0, w.box.y0, w.box.x1, w.box.y1);
-    if (w.charge) grid.charged = true;
+    if (w.charge || (w.what & kCharges) != 0) grid.charged = true;
     bw.written.push_back(w.box);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {
