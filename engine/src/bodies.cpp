@@ -798,14 +798,10 @@ void World::Impl::BodiesAfter() {
   uint32_t* const owners = &bw.owner[OwnerIndex(grid, 0)];
   const std::ptrdiff_t stride = grid.stride;
   const int gw = grid.w, gh = grid.h;
-  // What the write-back asks of a material, a byte each (the props lie far apart): whether it is
-  // static, drives the air (a fan), makes charge (a battery, a spark).
-  constexpr uint8_t kHolds = 1, kFan = 2, kCharges = 4;
-  std::array<uint8_t, 256> what{};
-  for (size_t m = 0; m < props.size() && m < what.size(); ++m)
-    what[m] = static_cast<uint8_t>((props[m].kind == Kind::kStatic ? kHolds : 0) |
-                                   (props[m].fan_speed > 0 ? kFan : 0) |
-                                   (props[m].makes_charge ? kCharges : 0));
+  // What the write-back asks of a material, a byte each (the props lie far apart).
+  using T = detail::Tables;
+  const std::array<uint8_t, 256>& solid_of = tables().body_read;
+  const std::array<uint8_t, 256>& what = tables().body_write;
   // Write the moving bodies back where Box2D put them. A cell lands on the grid cell
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
   // cell; if that grid cell is taken by something solid (the world, or a body) the body's cell
@@ -836,7 +832,7 @@ void World::Impl::BodiesAfter() {
   // (A local of the loop while it is written, kept in registers.)
   struct Doing {
     detail::Rect bounds, box;
-    uint8_t what = 0;     // of its cells' materials, or'd
+    uint8_t what = 0;     // Tables::body_write of its cells' materials, or'd
     bool charge = false;  // a cell it moved holds charge or makes it
   };
   struct Written {
@@ -851,7 +847,7 @@ void World::Impl::BodiesAfter() {
         static_cast<unsigned>(p.y) >= static_cast<unsigned>(gh))
       return -1;
     const std::ptrdiff_t i = p.y * stride + p.x;
-    if (owners[i] != 0 || (what[cells[i].material] & kHolds) != 0) return -1;
+    if (owners[i] != 0 || solid_of[cells[i].material] == T::kBodyStatic) return -1;
     owners[i] = key;
     return i;
   };
@@ -871,7 +867,8 @@ void World::Impl::BodiesAfter() {
       // What is there goes to the nearest empty cell; its own is written over just below.
       const std::ptrdiff_t free = nearest_empty(p.x, p.y, in);
       if (free < 0) return -1;
-      out.charge = out.charge || charge_of[i] != 0 || (what[cells[i].material] & kCharges) != 0;
+      out.charge =
+          out.charge || charge_of[i] != 0 || (what[cells[i].material] & T::kBodyCharges) != 0;
       cells[free] = cells[i];
 #define SANDFALL_PLANE_MOVE(Plane, member) member##_of[free] = member##_of[i];
       SANDFALL_PLANES(SANDFALL_PLANE_MOVE)
@@ -1001,11 +998,11 @@ void World::Impl::BodiesAfter() {
     // moves near them, as where liquid moved (unless the body holds a fan, which drives it).
     // The step looks for charge only while a cell holds some or makes it (Grid::charged): it
     // looks again if the body or what it pushed aside does.
-    if (air.Active() || (w.what & kFan) != 0)
+    if (air.Active() || (w.what & T::kBodyFan) != 0)
       DirtyAir(w.box.x0, w.box.y0, w.box.x1, w.box.y1);
     else
       StaleAir(w.box.x0, w.box.y0, w.box.x1, w.box.y1);
-    if (w.charge || (w.what & kCharges) != 0) grid.charged = true;
+    if (w.charge || (w.what & T::kBodyCharges) != 0) grid.charged = true;
     bw.written.push_back(w.box);
   }
   for (size_t n = 0; n < bw.list.size(); ++n) {

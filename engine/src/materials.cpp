@@ -440,6 +440,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     t.body_read[i] = k == Kind::kStatic   ? detail::Tables::kBodyStatic
                      : k == Kind::kPowder ? detail::Tables::kBodyPowder
                                           : detail::Tables::kBodyNever;
+    t.body_write[i] =
+        static_cast<uint8_t>((t.props[i].fan_speed > 0 ? detail::Tables::kBodyFan : 0) |
+                             (t.props[i].makes_charge ? detail::Tables::kBodyCharges : 0));
   }
   t.mover.fill(Kind::kEmpty);
   for (int i = 1; i < n; ++i) {

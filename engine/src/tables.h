@@ -153,6 +153,10 @@ struct Tables {
   // a body at every step, so a byte a material rather than its Props' cache lines.
   std::array<uint8_t, 256> body_read{};
   static constexpr uint8_t kBodyNever = 0, kBodyStatic = 1, kBodyPowder = 2;
+  // By id, what writing a moved body back asks of its cells (bodies.cpp, BodiesAfter), or'd over
+  // them: kBodyFan (it drives the air) | kBodyCharges (it makes charge).
+  std::array<uint8_t, 256> body_write{};
+  static constexpr uint8_t kBodyFan = 1, kBodyCharges = 2;
   float least_break = kNoPressure;  // the lowest breaks_above of any material
   float least_shatter = 0.0f;       // the lowest shatter_speed of any static material, 0: none
   int reach = 1;  // furthest cell whose contents change what a rule does to the cell it updates
