@@ -13,19 +13,58 @@
 namespace sandfall::detail {
 namespace {
 
+/// The temperature a cell of `m` at `t` passes heat on at (Tables::latent). Past the end of
+/// its change (one that waits for room to give off what it makes) it conducts as it is.
+inline float Conducting(const Tables& tables, uint8_t m, float t) {
+  const Tables::Latent& l = tables.latent[m];
+  if (t > l.hot_from && t < l.hot_to) return l.hot_from;
+  if (t < l.cold_from && t > l.cold_to) return l.cold_from;
+  return t;
+}
+
 /// Evens out the temperatures of (ax, ay) and (bx, by) by their conductance; true if it did.
 inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
   float& ta = c.Temperature(ax, ay);
   float& tb = c.Temperature(bx, by);
-  const float d = ta - tb;
+  if (ta == tb) return false;
+  const uint8_t ma = c.At(ax, ay).material, mb = c.At(bx, by).material;
+  const float d = Conducting(c.tables, ma, ta) - Conducting(c.tables, mb, tb);
   if (d == 0.0f) return false;
-  const size_t k = c.At(ax, ay).material * 256u + c.At(bx, by).material;
+  const size_t k = ma * 256u + mb;
   const float wa = c.tables.heat_a[k], wb = c.tables.heat_b[k];
   if (std::abs(d) * (wa + wb) < kHeatQuantum) return false;
   // A heater or cooler holds its temperature whatever it gives or takes.
-  if (!c.tables.props[c.At(ax, ay).material].holds) ta -= d * wa;
-  if (!c.tables.props[c.At(bx, by).material].holds) tb += d * wb;
+  if (!c.tables.props[ma].holds) ta -= d * wa;
+  if (!c.tables.props[mb].holds) tb += d * wb;
   c.Changed(ax, ay, bx, by);
+  return true;
+}
+
+/// Cells straight above a particle that a gas it gives off may push up to make room for itself.
+constexpr int kBubbleReach = 64;
+
+/// Makes room for a gas given off at (x, y) by a change of phase: a free neighbour (the first
+/// from a random one), or else, above it, the column of loose particles (powder and liquid) up
+/// to the first free cell, which is pushed up by one cell, as a bubble lifts what is over it.
+/// Returns the cell for the gas, or false if there is no room: the change then waits.
+bool RoomToGiveOff(StepContext& c, int x, int y, int& gx, int& gy) {
+  const int start = c.rng.Range(0, 3);
+  for (int i = 0; i < 4; ++i) {
+    const auto& d = kNeighbours[(start + i) & 3];
+    if (c.At(x + d[0], y + d[1]).material != 0) continue;
+    gx = x + d[0], gy = y + d[1];
+    return true;
+  }
+  int top = y - 1;
+  for (; top > y - kBubbleReach; --top) {
+    const Cell& cell = c.At(x, top);
+    if (cell.material == 0) break;
+    const Kind k = c.PropsOf(cell).kind;
+    if (cell.material == kEdge || (k != Kind::kPowder && k != Kind::kLiquid)) return false;
+  }
+  if (c.At(x, top).material != 0) return false;
+  for (int k = top; k < y - 1; ++k) c.Swap(x, k, x, k + 1);
+  gx = x, gy = y - 1;
   return true;
 }
 
@@ -39,17 +78,12 @@ bool HeatRules(StepContext& c, int x, int y) {
   if (t >= p.hot_at) {
     c.BeginHeat(x, y);
     if (p.hot_emits != 0) {
-      // What it gives off goes into a free neighbour (the first from a random one); with no
-      // room beside it, it escapes unseen, as vapour does through sand.
-      const int start = c.rng.Range(0, 3);
-      for (int i = 0; i < 4; ++i) {
-        const auto& d = kNeighbours[(start + i) & 3];
-        const int ex = x + d[0], ey = y + d[1];
-        if (c.At(ex, ey).material != 0) continue;
-        c.Temperature(ex, ey) = t - p.hot_latent;
-        c.Become(ex, ey, p.hot_emits);
-        break;
-      }
+      // What it gives off takes a cell of its own: mass is never lost, so with no room the
+      // change waits.
+      int gx = 0, gy = 0;
+      if (!RoomToGiveOff(c, x, y, gx, gy)) return false;
+      c.Temperature(gx, gy) = t - p.hot_latent;
+      c.Become(gx, gy, p.hot_emits);
     }
     t -= p.hot_latent;
     c.Become(x, y, p.hot_into);
@@ -63,14 +97,15 @@ bool HeatRules(StepContext& c, int x, int y) {
   }
   if (t >= p.ignites_at && !self.Burning() && (p.flammable || p.behavior == Behavior::kExplode)) {
     // Catching fire needs air (or a flame) beside it, or to be a gas: hot wood under water
-    // stays out.
-    // What explodes carries what it burns with.
-    bool air = p.kind == Kind::kGas || p.behavior == Behavior::kExplode;
-    for (const auto& d : kNeighbours) {
-      const Props& n = c.PropsAt(x + d[0], y + d[1]);
-      air = air || n.kind == Kind::kEmpty || n.kind == Kind::kFire;
+    // stays out. What explodes carries what it burns with. Something beside it hotter than its
+    // own flames (lava on a wooden floor) lights it even with no air: it then smoulders, and
+    // sets alight the neighbours that have air.
+    if (p.kind != Kind::kGas && p.behavior != Behavior::kExplode && !HasAir(c, x, y)) {
+      bool aglow = false;
+      for (const auto& d : kNeighbours)
+        aglow = aglow || c.Temperature(x + d[0], y + d[1]) >= p.burn_temperature;
+      if (!aglow) return false;
     }
-    if (!air) return false;
     c.BeginHeat(x, y);
     Kindle(c, x, y);
   }

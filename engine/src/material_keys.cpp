@@ -122,14 +122,18 @@ const MaterialKey kKeys[] = {
      .hi = 1,
      .doc_type = "0..1",
      .doc_default = "0",
-     .doc_meaning = "chance per step, per burning neighbour, of catching fire"},
+     .doc_meaning = "chance per step, per burning neighbour, of catching fire, where it has air "
+                    "beside it (an empty cell, a gas or a flame)"},
     {.name = "burn_time",
      .type = KeyType::kRange,
      .whole = &MaterialDef::burn_time_min,
      .whole_max = &MaterialDef::burn_time_max,
      .doc_type = "steps or `[min, max]`",
      .doc_default = "0",
-     .doc_meaning = "how long a burning particle burns"},
+     .doc_meaning = "how long a burning particle burns with air beside it: on average the middle "
+                    "of the range, as each such step ends it with a chance of one in that many. "
+                    "A burn has no memory, so a particle put out and lit again has no fresh "
+                    "store of heat"},
     {.name = "flames",
      .type = KeyType::kNumber,
      .number = &MaterialDef::flames,
@@ -425,8 +429,36 @@ const MaterialKey kKeys[] = {
      .number = &MaterialDef::burn_temperature,
      .doc_type = "degrees",
      .doc_default = "0",
-     .doc_meaning = "a burning particle (or a living flame) is kept at least this hot: burning "
-                    "gives off heat"},
+     .doc_meaning = "the hottest a burning particle's own burning makes it (a blast's flash is "
+                    "this hot)"},
+    {.name = "burn_heat",
+     .type = KeyType::kNumber,
+     .number = &MaterialDef::burn_heat,
+     .bounded = true,
+     .lo = 0,
+     .hi = 1e6,
+     .doc_type = "0..1000000",
+     .doc_default = "`heat_capacity` x `burn_temperature`",
+     .doc_meaning =
+         "the heat one cell gives off while it burns, in the units of `heat_capacity` x degrees "
+         "(to boil a cell of water from 22 C takes about 400), spread evenly over its burn time "
+         "and given off only while it has air beside it. It warms the particle up to "
+         "`burn_temperature`; each flame it throws is as hot as it is and takes its heat from "
+         "it"},
+    {.name = "quenches",
+     .type = KeyType::kNumber,
+     .number = &MaterialDef::quenches,
+     .bounded = true,
+     .lo = 0,
+     .hi = 1,
+     .doc_type = "0..1",
+     .doc_default = "0",
+     .doc_meaning =
+         "chance per step that it puts out a flame, or a burning solid or powder, that it "
+         "touches (water 0.6). It takes from what it puts out as much heat as would bring it to "
+         "`hot_at + hot_latent`, and boils if that is enough: water on embers hisses into steam "
+         "and leaves them cool. A burning liquid floats free of it (oil burns on a pond) and is "
+         "smothered only when it is under it"},
     {.name = "conducts",
      .type = KeyType::kNumber,
      .number = &MaterialDef::conducts,

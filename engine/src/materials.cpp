@@ -228,10 +228,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (p.flammable && fire < 0)
       Fail(Where::kMaterial, i, "flammability",
            "material \"" + m.name + "\" burns, but no material is of kind fire");
-    int burn_scale = TickScale(m.burn_time_max);
-    p.burn_min = static_cast<uint8_t>(std::max(1, m.burn_time_min / burn_scale));
-    p.burn_max = static_cast<uint8_t>(std::max<int>(p.burn_min, m.burn_time_max / burn_scale));
-    p.burn_tick = ToChance(1.0f / static_cast<float>(burn_scale));
+    // A burn has no memory: each step it burns with air it may end, so that a particle put
+    // out and lit again has no fresh store of heat to give, and on average it burns (and gives
+    // off burn_heat) for the middle of its burn time.
+    const float burn_steps =
+        std::max(1.0f, 0.5f * static_cast<float>(m.burn_time_min + m.burn_time_max));
+    p.burn_out = ToChance(1.0f / burn_steps);
     p.burns_into =
         static_cast<uint8_t>(std::max(product(Where::kMaterial, i, "burns_into", m.burns_into), 0));
     int life_scale = TickScale(m.life_max);
@@ -272,6 +274,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     }
     p.ignites_at = m.ignites_at;
     p.burn_temperature = m.burn_temperature;
+    if (p.flammable) {
+      // What it holds, given off evenly over the mean length of a burn.
+      const float heat = m.burn_heat > 0.0f ? m.burn_heat : m.heat_capacity * m.burn_temperature;
+      p.burn_heat = heat / burn_steps;
+    }
+    p.quenches = ToChance(m.quenches);
     p.conducts = ToChance(m.conducts);
     p.spark_heat = m.spark_heat;
     if (const int from = product(Where::kMaterial, i, "no_spark_from", m.no_spark_from); from >= 0)
@@ -344,6 +352,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     t.heat_lo[static_cast<size_t>(i)] = lo;
     t.heat_hi[static_cast<size_t>(i)] = hi;
   }
+  for (int i = 0; i < n; ++i) {
+    const Props& p = t.props[static_cast<size_t>(i)];
+    detail::Tables::Latent& l = t.latent[static_cast<size_t>(i)];
+    if (p.hot_latent > 0.0f) l.hot_from = p.hot_at - p.hot_latent, l.hot_to = p.hot_at;
+    if (p.cold_latent > 0.0f) l.cold_from = p.cold_at + p.cold_latent, l.cold_to = p.cold_at;
+  }
   t.blasts.assign(11, {});
   for (int r = 1; r <= 10; ++r) {
     auto& cells = t.blasts[static_cast<size_t>(r)];
@@ -357,6 +371,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
   }
 
   auto m_viscosity = [&](int id) { return defs_[static_cast<size_t>(id)].viscosity; };
+  auto m_quenches = [&](int id) { return defs_[static_cast<size_t>(id)].quenches > 0.0f; };
   t.sink.assign(256 * 256, detail::kNever);
   t.rise.assign(256 * 256, detail::kNever);
   for (int a = 0; a < n; ++a) {
@@ -381,6 +396,9 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
         // Flames only move through air and gases, never up through a liquid.
         p_rise = gaslike ? Buoyancy(da, db) : SwapChance(db, da, m_viscosity(b));
       }
+      // What quenches a flame meets it where they touch and puts it out (fire.cpp), and then
+      // falls on into the smoke it leaves: a flame it fell into would ride up through it.
+      if (pb.kind == Kind::kFire && m_quenches(a)) p_sink = p_rise = 0.0f;
       t.sink[static_cast<size_t>(a * 256 + b)] = ToChance(p_sink);
       t.rise[static_cast<size_t>(a * 256 + b)] = ToChance(p_rise);
     }
@@ -421,7 +439,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     list.push_back(rx);
     if (d.at_rest) continue;  // the powder still sinks, and reacts where it settles
     t.props[static_cast<size_t>(a)].reactive = true;
-    // Materials that react meet at their contact; they never pass through each other.
+    // Materials that react meet at their contact; they never pass through each other. But a
+    // flame is a hot gas: what is heavier falls into it (water poured on a fire falls through
+    // the flames and quenches them as it goes).
+    if (t.props[static_cast<size_t>(a)].kind == Kind::kFire ||
+        t.props[static_cast<size_t>(b)].kind == Kind::kFire)
+      continue;
     for (size_t i : {static_cast<size_t>(a * 256 + b), static_cast<size_t>(b * 256 + a)})
       t.sink[i] = t.rise[i] = detail::kNever;
   }

@@ -377,8 +377,10 @@ void UpdateFire(StepContext& c, int x, int y);
 /// The four neighbours, clockwise from the one above.
 inline constexpr int kNeighbours[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
 
-/// Sets the particle at (x, y) burning, for a burn time drawn from its material's (fire.cpp).
+/// Sets the particle at (x, y) burning (fire.cpp).
 void Kindle(StepContext& c, int x, int y);
+/// Whether the cell at (x, y) has air to burn with: an empty cell, a gas or a flame beside it.
+bool HasAir(StepContext& c, int x, int y);
 /// Heat, for the cell at (x, y), empty or not: exchanges heat with the cells to its right and
 /// below, and applies what their temperatures do to them (heat.cpp).
 void UpdateHeat(StepContext& c, int x, int y);

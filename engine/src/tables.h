@@ -27,6 +27,7 @@ inline constexpr int kGravity = 1;
 inline constexpr float kCureChance = 0.02f;
 /// Chance per step that a burning particle with no air beside it goes out.
 inline constexpr float kSmother = 0.2f;
+
 /// Chance per step that a grain with a free diagonal slides into it: grains leave a slope one
 /// by one rather than in rows.
 inline constexpr float kPowderSlide = 0.7f;
@@ -64,9 +65,8 @@ struct Props {
   Chance rate = kNever;  // a source's chance per step per free neighbour
   uint8_t burns_into = 0;
   uint8_t decays_into = 0;
-  uint8_t burn_min = 0, burn_max = 0;  // ticks
   uint8_t life_min = 0, life_max = 0;  // ticks, 0 = forever
-  Chance burn_tick = kAlways;          // chance per step the burn timer drops
+  Chance burn_out = kAlways;           // chance per step of burning with air that it burns out
   Chance life_tick = kAlways;          // chance per step the life timer drops
   Chance viscosity = kNever;           // chance per step a liquid holds still sideways
   Chance slide = kAlways;              // chance per step to take a free diagonal
@@ -86,7 +86,9 @@ struct Props {
   float hot_at = kNoTemperature, hot_latent = 0.0f;  // hot_at includes the latent heat
   float cold_at = -kNoTemperature, cold_latent = 0.0f;
   float ignites_at = kNoTemperature;
-  float burn_temperature = 0.0f;
+  float burn_temperature = 0.0f;  // the hottest its own burning makes it
+  float burn_heat = 0.0f;         // heat it gives off each step it burns with air beside it
+  Chance quenches = kNever;       // chance per step it puts out a burning neighbour
   // Air.
   AirRole air = AirRole::kPasses;
   float drift = 0.0f;                // wind_drift
@@ -129,13 +131,21 @@ struct Tables {
   std::vector<Chance> rise;                      // [a * 256 + b]: a moving up takes b's place
   std::vector<std::vector<Reaction>> reactions;  // by id of `a`
   std::vector<std::vector<Reaction>> at_rest;    // by id of `a`: when it cannot move
-  uint8_t fire = 0;                              // id that burning cells count as in reactions
+  uint8_t fire = 0;                              // the first material of kind fire: flames
   // Heat exchange of a pair (a above or left of b), by a * 256 + b: the share of their
   // difference each one moves, so that capacity x change is equal and opposite.
   std::vector<float> heat_a, heat_b;
   // By id: a cell whose temperature is at or below heat_lo, or at or above heat_hi, has
   // something to do about it (change phase, catch fire, go back to the temperature it holds).
   std::array<float, 256> heat_lo, heat_hi;
+  // By id: where a particle is taking in (or giving up) the latent heat of a change of phase:
+  // water between 100 and 125 C on its way to steam, ice between 0 and 20 C, steam between 95
+  // and 40 C. There it passes heat on as if it were at the temperature of the change.
+  struct Latent {
+    float hot_from = kNoTemperature * 2, hot_to = kNoTemperature * 2;
+    float cold_from = -kNoTemperature * 2, cold_to = -kNoTemperature * 2;
+  };
+  std::array<Latent, 256> latent{};
   // The blast's cells, furthest first, by radius: offsets (dx, dy).
   std::vector<std::vector<std::pair<int8_t, int8_t>>> blasts;
   // By id: kPowder or kLiquid for a powder or liquid whose update, while it is not burning, is

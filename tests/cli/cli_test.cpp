@@ -160,7 +160,7 @@ TEST(Cli, MaterialsListsTheNames) {
           "change b)"),
       std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("fire + water -> empty + steam  (0.6)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("salt + water -> empty + saltwater  (0.05)"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MaterialsKeysPrintsTheTableOfTheDocs) {

@@ -114,22 +114,31 @@ TEST(BodiesStep, ABlockOfIceInWaterRisesToTheSurfaceAndFloatsThere) {
 }
 
 /// A 40x22 block of ice, wide enough to float flat, cut loose at the bottom of a wide, deep tank
-/// of water at `celsius` (ice melts in warm water: a little above 0 C it keeps its cells).
-World WideIceTank(float celsius) {
-  World w = WithBodies(160, 100);
+/// of water, all at 0 C on a frosty day (the open air at -1 C): ice in water any warmer melts,
+/// and in the time the tests watch it this one neither melts nor grows.
+World WideIceTank() {
+  static const std::shared_ptr<const MaterialTable> frosty = [] {
+    const MaterialTable& table = *Materials();
+    std::vector<MaterialDef> defs(table.Defs().begin(), table.Defs().end());
+    defs[0].temperature = -1.0f;
+    return std::make_shared<const MaterialTable>(
+        defs, std::vector<ReactionDef>(table.Reactions().begin(), table.Reactions().end()));
+  }();
+  WorldDef d = DefaultWorldDef();
+  d.width = 160, d.height = 100, d.bodies = true, d.materials = frosty;
+  World w(d);
+  Walls(w);
   Fill(w, 1, 40, 158, 98, "water");
   Fill(w, 60, 70, 99, 91, "ice");
   Fill(w, 79, 92, 80, 98, "ice");    // the stalk, on the floor
   Fill(w, 79, 93, 80, 93, "water");  // cut: the block is loose
   for (int y = 1; y < 99; ++y)
-    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, celsius);
+    for (int x = 1; x < 159; ++x) w.SetTemperature(x, y, 0.0f);
   return w;
 }
 
 TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater) {
-  World w = WideIceTank(0.5f);
-  for (int y = 70; y < 99; ++y)
-    for (int x = 60; x <= 99; ++x) w.SetTemperature(x, y, 0.0f);
+  World w = WideIceTank();
   w.Step(900);
   const auto [top, bottom] = Rows(w, "ice", 92);
   // Water's surface away from the block: the mean of the top water cell's row over the columns
@@ -153,7 +162,7 @@ TEST(BodiesStep, AFloatingBlockOfIceShowsAboutAnEleventhOfItsHeightAboveTheWater
 TEST(BodiesStep, AFloatingBlockOfIceThatKeepsLosingCellsStaysAtTheSurface) {
   // The wide block, afloat; then a cell of it turns to water at every third step, as melting
   // does, and the body is rebuilt each time from the cells it kept.
-  World w = WideIceTank(0.2f);
+  World w = WideIceTank();
   w.Step(400);
   int deepest = -100;  // how far its top came below the water's surface, rows
   for (int i = 1; i <= 500; ++i) {

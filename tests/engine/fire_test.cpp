@@ -33,21 +33,28 @@ TEST(Fire, BurnsOilAwayIntoSmokeAndDiesOut) {
 }
 
 TEST(Fire, IgnitesOilQuicklyAndWoodSlowly) {
-  auto burnt_after = [](const std::string& fuel, int steps) {
+  // A row of flames laid over a pool of oil and over a block of wood, wall to wall: how long
+  // until half the top row has caught (or burnt away)?
+  auto steps_to_catch = [](const std::string& fuel) {
     World w = Empty(60, 40);
     Walls(w);
-    Fill(w, 10, 20, 49, 38, fuel);
-    Fill(w, 10, 19, 49, 19, "fire");
-    w.Step(steps);
-    int64_t burning = 0;
-    CellView cells = w.Cells();
-    for (int y = 0; y < 40; ++y)
-      for (int x = 0; x < 60; ++x) burning += cells.At(x, y).Burning() ? 1 : 0;
-    return burning + (40 * 19 - Count(w, fuel));
+    Fill(w, 1, 20, 58, 38, fuel);
+    Fill(w, 1, 19, 58, 19, "fire");
+    for (int s = 1; s <= 3000; ++s) {
+      w.Step();
+      int caught = 0;
+      for (int x = 1; x < 59; ++x) {
+        const Cell& c = w.At(x, 20);
+        caught += c.Burning() || c.material != Id(fuel) ? 1 : 0;
+      }
+      if (caught >= 29) return s;
+    }
+    return 3000;
   };
-  // Oil is caught (burning or burnt) far faster than wood.
-  EXPECT_GT(burnt_after("oil", 30), 5 * burnt_after("wood", 30));
-  EXPECT_GT(burnt_after("wood", 30), 0);
+  const int oil = steps_to_catch("oil"), wood = steps_to_catch("wood");
+  EXPECT_LT(oil, 30) << "oil catches within half a second";
+  EXPECT_GT(wood, 5 * oil) << "oil " << oil << " steps, wood " << wood;
+  EXPECT_LT(wood, 3000) << "wood catches too, in the end";
 }
 
 TEST(Fire, WoodBurnsOutIntoSmoke) {
@@ -83,7 +90,10 @@ TEST(Fire, WaterPutsFireOutAsSteam) {
   EXPECT_GT(alone, 50);
   EXPECT_LT(doused, alone / 4) << "alone " << alone << ", doused " << doused;
   EXPECT_EQ(steam_alone, 0);
-  EXPECT_GT(steam_doused, 100);
+  // A flame is hot air and holds little heat: a bed of flames boils a few cells of the water
+  // that puts it out, no more.
+  EXPECT_GT(steam_doused, 0);
+  EXPECT_LT(steam_doused, 50);
 }
 
 TEST(Fire, WaterPutsOutBurningWoodAndTheWoodStays) {
@@ -171,7 +181,9 @@ TEST(Fire, ABlockOfWoodLitOnTopBurnsDownIntoIt) {
   Fill(w, 40, 58, 179, 59, "fire");
   const int64_t block = Count(w, "wood");
   w.Step(2400);  // 40 s
-  EXPECT_LT(Count(w, "wood"), block * 3 / 4);
+  // Only what has air beside it burns, so the block burns from its top down, a row in a few
+  // seconds.
+  EXPECT_LT(Count(w, "wood"), block * 4 / 5);
   int lowest_top = 0;  // the top of the wood in the middle of the block has come down
   for (int y = 0; y < 120; ++y)
     if (w.At(110, y).material == Id("wood")) {

@@ -196,7 +196,9 @@ TEST(Heat, OilWarmedPastItsIgnitionPointCatchesFireWithoutASpark) {
 }
 
 TEST(Heat, WoodCatchesFireFromLavaAndBurnsIntoAsh) {
-  World w = Empty(30, 30);
+  // Lava tipped on a block of wood: the wood under it smoulders, and where the air reaches it,
+  // at the lava's edges, it burns, a tenth of it into ash.
+  World w = Empty(60, 30);
   Walls(w);
   Fill(w, 5, 20, 24, 28, "wood");
   Fill(w, 10, 10, 18, 19, "lava");

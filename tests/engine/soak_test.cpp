@@ -40,6 +40,10 @@ void ExpectValid(const World& world, uint64_t step) {
     for (int x = 0; x < v.width; ++x) {
       std::string bad = CheckCell(table, v.At(x, y));
       ASSERT_EQ(bad, "") << "cell (" << x << ", " << y << ") after step " << step;
+      const float t = world.Temperature(x, y);
+      ASSERT_TRUE(t >= kMinTemperature && t <= kMaxTemperature)
+          << table.Def(v.At(x, y).material).name << " at " << t << " C, cell (" << x << ", " << y
+          << ") after step " << step;
     }
   std::vector<int64_t> counts = world.Counts();
   int64_t total = 0;

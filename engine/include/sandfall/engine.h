@@ -140,7 +140,13 @@ struct MaterialDef {
   float cold_latent = 0.0f;
   std::string cold_into;
   float ignites_at = kNoTemperature;  ///< a flammable particle this hot catches fire by itself
-  float burn_temperature = 0.0f;      ///< burning (or fire) stays at least this hot
+  float burn_temperature = 0.0f;      ///< the hottest its own burning makes it
+  /// Heat one cell gives off while it burns (heat_capacity x degrees C), spread over its burn
+  /// time; 0 = heat_capacity x burn_temperature
+  float burn_heat = 0.0f;
+  /// 0..1: chance per step that it puts out a flame or a burning solid or powder beside it,
+  /// taking the heat it takes to boil from it (water)
+  float quenches = 0.0f;
 
   // Air (docs/air.md). Pressure is in air units (0 the open air; a blast makes tens), wind in
   // cells per step. Static materials block the air, but for fans.
