@@ -38,6 +38,7 @@ target_sources(sandfall_engine PRIVATE
   src/bodies/placement.cpp
   src/bodies/physics.cpp
   src/bodies/shatter.cpp
+  src/bodies/search.cpp
   src/bodies.cpp
 )
 target_link_libraries(sandfall_engine PRIVATE box2d::box2d)

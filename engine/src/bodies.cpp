@@ -21,6 +21,7 @@
 #include "bodies/physics.h"
 #include "bodies/pieces.h"
 #include "bodies/placement.h"
+#include "bodies/search.h"
 #include "bodies/shapes.h"
 #include "bodies/shatter.h"
 #include "bodies/trig.h"
@@ -321,48 +322,6 @@ Body MakeBody(BodyWorld& bw, const Grid& grid, std::span<const Props> props,
   return b;
 }
 
-/// The 4-connected parts of a set of cells, each in row order, the parts in the order of their
-/// first cells; with `label`s (one a cell), cells of two labels are never in one part.
-std::vector<std::vector<size_t>> Parts(std::span<const Point> cells,
-                                       std::span<const int32_t> label = {}) {
-  if (!label.empty()) {
-    std::vector<int32_t> labels(label.begin(), label.end());
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    std::vector<std::vector<size_t>> parts;
-    for (const int32_t l : labels) {
-      std::vector<Point> some;
-      std::vector<size_t> of;
-      for (size_t k = 0; k < cells.size(); ++k)
-        if (label[k] == l) some.push_back(cells[k]), of.push_back(k);
-      for (std::vector<size_t>& part : Parts(some)) {
-        for (size_t& k : part) k = of[k];
-        parts.push_back(std::move(part));
-      }
-    }
-    return parts;
-  }
-  int x0 = cells[0].x, y0 = cells[0].y, x1 = x0, y1 = y0;
-  for (const Point& q : cells)
-    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  bodies::Mask mask(x1 - x0 + 1, y1 - y0 + 1);
-  std::vector<size_t> of(mask.flags.size());
-  for (size_t k = 0; k < cells.size(); ++k) {
-    mask.At(cells[k].x - x0, cells[k].y - y0) = bodies::kRigid;
-    of[static_cast<size_t>(cells[k].y - y0) * mask.width + (cells[k].x - x0)] = k;
-  }
-  bodies::PieceLimits whole;
-  whole.min_cells = 1, whole.max_cells = 1 << 30, whole.max_side = 1 << 30;
-  whole.edges_anchor = false;
-  std::vector<std::vector<size_t>> parts;
-  for (const bodies::Piece& piece : bodies::FindPieces(mask.View(), whole).pieces) {
-    parts.emplace_back();
-    for (const Point& q : piece.cells)
-      parts.back().push_back(of[static_cast<size_t>(q.y) * mask.width + q.x]);
-  }
-  return parts;
-}
-
 }  // namespace
 
 bool World::Impl::BodiesBefore() {
@@ -445,7 +404,7 @@ bool World::Impl::BodiesBefore() {
     b.physics = -1;
     for (const std::ptrdiff_t i : at) owner(i) = 0;
     if (local.empty()) continue;
-    for (const std::vector<size_t>& part : Parts(local, crack)) {
+    for (const std::vector<size_t>& part : bodies::ConnectedParts(local, crack)) {
       std::vector<Point> pl;
       std::vector<std::ptrdiff_t> pa;
       for (const size_t k : part) pl.push_back(local[k]), pa.push_back(at[k]);
@@ -476,7 +435,7 @@ bool World::Impl::BodiesBefore() {
     for (const std::ptrdiff_t i : painted)
       if (rigid(i) && owner(i) == 0) cells.push_back(CellOf(grid, i)), at.push_back(i);
     if (!cells.empty())
-      for (const std::vector<size_t>& part : Parts(cells)) {
+      for (const std::vector<size_t>& part : bodies::ConnectedParts(cells)) {
         std::vector<Point> pl;
         std::vector<std::ptrdiff_t> pa;
         for (const size_t k : part) pl.push_back(cells[k]), pa.push_back(at[k]);
@@ -709,7 +668,7 @@ void World::Impl::BodiesAfter() {
   for (Body* b : bw.awake)
     if (!b->damaged) settling.push_back(b), settling_cells += b->at.size();
   std::vector<std::vector<Point>> places(settling.size());
-  std::vector<detail::Rect> reach(settling.size());  // what writing it back may touch (below)
+  std::vector<bodies::Box> reach(settling.size());  // what writing it back may touch (below)
   std::vector<uint8_t> moves(settling.size(), 0);
   auto settle = [&](int n) {
     Body* b = settling[static_cast<size_t>(n)];
@@ -806,27 +765,9 @@ void World::Impl::BodiesAfter() {
   // PlaceCells gives it; what was there, powder, liquid or gas, is pushed to the nearest empty
   // cell; if that grid cell is taken by something solid (the world, or a body) the body's cell
   // takes the nearest empty cell itself. Every cell ends up somewhere, one cell each.
-  // Ring by ring, row by row, left to right; of each ring's rows in between, its two ends. Only
-  // the cells in `in` are looked at: -1 if none of them is empty.
-  auto nearest_empty = [&](int x, int y, const detail::Rect& in) -> std::ptrdiff_t {
-    auto free = [&](std::ptrdiff_t n) { return cells[n].material == 0 && owners[n] == 0; };
-    const int most = std::max({x - in.x0, in.x1 - x, y - in.y0, in.y1 - y});
-    for (int r = 1; r <= most; ++r) {
-      const int left = std::max(x - r, in.x0), right = std::min(x + r, in.x1);
-      for (int ny = std::max(y - r, in.y0); ny <= std::min(y + r, in.y1); ++ny) {
-        const std::ptrdiff_t row = ny * stride;
-        if (ny == y - r || ny == y + r) {
-          for (int nx = left; nx <= right; ++nx)
-            if (free(row + nx)) return row + nx;
-        } else {
-          if (x - r >= in.x0 && free(row + x - r)) return row + x - r;
-          if (x + r <= in.x1 && free(row + x + r)) return row + x + r;
-        }
-      }
-    }
-    return -1;
-  };
-  const detail::Rect everywhere{0, 0, gw - 1, gh - 1};
+  // The cells a pushed cell may go to: empty, and of no body.
+  auto empty = [&](std::ptrdiff_t n) { return cells[n].material == 0 && owners[n] == 0; };
+  const bodies::Box everywhere{0, 0, gw - 1, gh - 1};
   // What writing a body back did: the box of its cells now, and of where it was, what it pushed
   // aside and where it is now; whether a cell it moved drives the air, holds or makes charge.
   // (A local of the loop while it is written, kept in registers.)
@@ -856,16 +797,17 @@ void World::Impl::BodiesAfter() {
   // Returns the grid cell it went to, or -1 if there is no empty cell in `in` (and the place is
   // not taken).
   auto put = [&](const LiftedCell& l, Point p, std::ptrdiff_t target, uint32_t key,
-                 const detail::Rect& in, Doing& out) -> std::ptrdiff_t {
+                 const bodies::Box& in, Doing& out) -> std::ptrdiff_t {
     std::ptrdiff_t i = target;
     if (i < 0) {
-      i = nearest_empty(std::clamp(p.x, 0, gw - 1), std::clamp(p.y, 0, gh - 1), in);
+      i = bodies::NearestEmpty(std::clamp(p.x, 0, gw - 1), std::clamp(p.y, 0, gh - 1), in, stride,
+                               empty);
       if (i < 0) return -1;
       owners[i] = key;
       p = CellOf(grid, i);
     } else if (cells[i].material != 0) {
       // What is there goes to the nearest empty cell; its own is written over just below.
-      const std::ptrdiff_t free = nearest_empty(p.x, p.y, in);
+      const std::ptrdiff_t free = bodies::NearestEmpty(p.x, p.y, in, stride, empty);
       if (free < 0) return -1;
       out.charge =
           out.charge || charge_of[i] != 0 || (what[cells[i].material] & T::kBodyCharges) != 0;
@@ -895,36 +837,11 @@ void World::Impl::BodiesAfter() {
   // in its body's reach (a block sunk in a full tank, pushing water where the cells it left are
   // not near enough) is put afterwards, one body after another in the list's order, with the
   // whole world to look in.
-  // The groups, by union-find over the reaches that meet, found left to right: each group's
-  // root is its first body in the list.
-  std::vector<size_t> up(moving.size()), by_x(moving.size());
-  std::iota(up.begin(), up.end(), size_t{0});
-  std::iota(by_x.begin(), by_x.end(), size_t{0});
-  std::sort(by_x.begin(), by_x.end(), [&](size_t a, size_t b) {
-    return reach[a].x0 != reach[b].x0 ? reach[a].x0 < reach[b].x0 : a < b;
-  });
-  auto root = [&](size_t a) {
-    while (up[a] != a) a = up[a] = up[up[a]];
-    return a;
-  };
-  for (size_t i = 0; i < by_x.size(); ++i) {
-    const detail::Rect& a = reach[by_x[i]];
-    for (size_t j = i + 1; j < by_x.size() && reach[by_x[j]].x0 <= a.x1; ++j) {
-      const detail::Rect& b = reach[by_x[j]];
-      if (a.y0 > b.y1 || b.y0 > a.y1) continue;
-      const size_t ra = root(by_x[i]), rb = root(by_x[j]);
-      up[std::max(ra, rb)] = std::min(ra, rb);
-    }
-  }
-  std::vector<std::vector<size_t>> groups;  // each in the list's order
-  std::vector<size_t> group_of(moving.size()), group_cells;
-  for (size_t n = 0; n < moving.size(); ++n) {
-    const size_t r = root(n);
-    if (r == n) group_of[n] = groups.size(), groups.emplace_back(), group_cells.push_back(0);
-    group_of[n] = group_of[r];
-    groups[group_of[n]].push_back(n);
-    group_cells[group_of[n]] += places[n].size();
-  }
+  // The groups, each in the list's order, the groups in the order of their first bodies.
+  const std::vector<std::vector<size_t>> groups = bodies::GroupOverlapping(reach);
+  std::vector<size_t> group_cells(groups.size(), 0);
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (const size_t n : groups[g]) group_cells[g] += places[n].size();
   auto write_group = [&](const std::vector<size_t>& group) {
     for (const size_t n : group) {
       Body* b = moving[n];
@@ -957,7 +874,7 @@ void World::Impl::BodiesAfter() {
       doing.box = b->bounds;
       const LiftedCell* const lifted = b->lifted.data();
       std::ptrdiff_t* const at = b->at.data();
-      const detail::Rect in = reach[n];
+      const bodies::Box in = reach[n];
       for (size_t k = 0; k < count; ++k) {
         const std::ptrdiff_t i = put(lifted[k], to[k], target[k], key, in, doing);
         if (i >= 0) {
