@@ -27,7 +27,7 @@ target_compile_features(sandfall_engine PUBLIC cxx_std_20)
 # same heat flow, bit for bit.
 target_compile_options(sandfall_engine PRIVATE -ffp-contract=off)
 
-# Rigid bodies (issue 17): pieces, their shapes, placement and the Box2D world. Box2D 2.4 (v3 is
+# Rigid bodies: pieces, their shapes, placement and the Box2D world. Box2D 2.4 (v3 is
 # another, C API), compiled from Debian's source package for every build, with the engine's own
 # sinf, cosf and atan2f (cmake/box2d.cmake). Built like the rest of the engine:
 # -ffp-contract=off, no -march=native.
@@ -40,5 +40,8 @@ target_sources(sandfall_engine PRIVATE
   src/bodies/shatter.cpp
   src/bodies/search.cpp
   src/bodies.cpp
+  src/bodies_write.cpp
+  src/bodies_buoyancy.cpp
+  src/bodies_break.cpp
 )
 target_link_libraries(sandfall_engine PRIVATE box2d::box2d)

@@ -147,13 +147,13 @@ struct Tables {
   // By id, what the air reads of a cell (air_pass.cpp): kAirLiquid | kAirBlocks | kAirFan.
   std::array<uint8_t, 256> air_read{};
   static constexpr uint8_t kAirLiquid = 1, kAirBlocks = 2, kAirFan = 4;
-  // By id, what a cell is to the rigid bodies' outline of the world (bodies.cpp, ReadSolid):
-  // kBodyNever (nothing a body collides with), kBodyStatic (solid unless a body owns it) or
-  // kBodyPowder (solid only at rest on a static or powder cell). Read for every marked cell near
-  // a body at every step, so a byte a material rather than its Props' cache lines.
+  // By id, what a cell is to the rigid bodies' outline of the world (bodies.cpp,
+  // BodySystem::ReadSolid): kBodyNever (nothing a body collides with), kBodyStatic (solid unless a
+  // body owns it) or kBodyPowder (solid only at rest on a static or powder cell). Read for every
+  // marked cell near a body at every step, so a byte a material rather than its Props' cache lines.
   std::array<uint8_t, 256> body_read{};
   static constexpr uint8_t kBodyNever = 0, kBodyStatic = 1, kBodyPowder = 2;
-  // By id, what writing a moved body back asks of its cells (bodies.cpp, BodiesAfter), or'd over
+  // By id, what writing a moved body back asks of its cells (bodies_write.cpp), or'd over
   // them: kBodyFan (it drives the air) | kBodyCharges (it makes charge).
   std::array<uint8_t, 256> body_write{};
   static constexpr uint8_t kBodyFan = 1, kBodyCharges = 2;

@@ -1,6 +1,7 @@
 // World::Impl: what a World holds, shared by the files that each do one part of it: storage,
 // hashing and counts (world.cpp), the step's schedule over threads (schedule.cpp), the sweep of
-// a stripe's bands and rows (sweep.cpp), painting (paint.cpp) and charge (electricity.cpp).
+// a stripe's bands and rows (sweep.cpp), painting (paint.cpp), charge (electricity.cpp) and the
+// rigid bodies' part (bodies.cpp).
 #pragma once
 
 #include <atomic>
@@ -13,11 +14,9 @@
 
 namespace sandfall {
 namespace detail {
-struct BodyWorld;
-struct Body;
+class BodySystem;
 }  // namespace detail
 namespace bodies {
-struct BodyState;
 struct Point;
 }  // namespace bodies
 
@@ -41,40 +40,28 @@ struct World::Impl {
   // By chunk: whether its cells moved since its blocking was last read. Liquids block the air
   // cells they fill and move all the time, so they are read again only where the air is awake.
   std::vector<uint8_t> air_stale;
-  // [SECTION] Rigid bodies (bodies.cpp)
+  // [SECTION] Rigid bodies (bodies.h)
   /// By stripe: where rigid cells stopped being rigid during the step (StepContext::lost).
   std::vector<std::vector<std::ptrdiff_t>> lost;
   /// ... and outside it (painting over them), in grid indices.
   std::vector<std::ptrdiff_t> lost_outside;
+  /// Cells painted with a body brush since the last step (grid indices): they become bodies.
+  std::vector<std::ptrdiff_t> painted_bodies;
   struct BodiesDeleter {
-    void operator()(detail::BodyWorld* b) const;
+    void operator()(detail::BodySystem* b) const;
   };
-  /// The bodies and their Box2D world; null until the first loose piece.
-  std::unique_ptr<detail::BodyWorld, BodiesDeleter> bodies;
-  /// The bodies' step, in three parts. Before the cells' step, on the calling thread (with the
-  /// reading of what bodies collide with shared among the threads): pieces that came loose
-  /// become bodies, and what bodies collide with is read from the grid into a mask; returns
-  /// whether there are bodies for Box2D to step. Then, on one thread beside the cells' step, the
-  /// static outline is traced again from that mask where it changed and Box2D steps: neither
-  /// reads nor writes anything of the grid. After the cells' step, on the calling thread (with
-  /// what is each body's own shared among the threads): the lift for the next step is read from
-  /// the liquid round the bodies, and those that moved are lifted out of the grid and written
-  /// back where Box2D put them.
+  /// The rigid bodies, their Box2D world and their part of the step; null until the first
+  /// loose piece.
+  std::unique_ptr<detail::BodySystem, BodiesDeleter> bodies;
+  /// What the bodies see of this world (bodies.cpp).
+  struct BodiesHost;
+  /// The bodies' step (detail::BodySystem's Before, Physics and After): before the cells' step,
+  /// with what was lost and painted since the last, the bodies made if there is anything for
+  /// them to do, returning whether Box2D steps; beside the cells' step, Box2D's; after it, the
+  /// bodies written back.
   bool BodiesBefore();
   void BodiesPhysics();
   void BodiesAfter();
-  /// A new, empty body world (bodies.cpp), and its static outline traced from every cell.
-  void MakeBodyWorld();
-  void TraceBodyWorld();
-  /// Buoyancy and drag on a body from the liquid round its cells, for the next Box2D step (with
-  /// `push` false, only measured). Returns the mass of the liquid it displaces (cells times
-  /// kg/m^3), 0 out of any liquid.
-  double Float(detail::Body& b, bool push = true);
-  /// Breaks a brittle body that the last Box2D step knocked harder than it takes.
-  void Shatter(detail::Body& b, const bodies::BodyState& before);
-  /// Breaks what is brittle in the static world where the last Box2D step saw a body hit it
-  /// harder than it takes (a glass pane under a falling stone).
-  void BreakStruck(detail::Body& b, const bodies::BodyState& before);
   /// Turns the cell at p into its material's crumbles_into from outside the step (a body's cell
   /// broken off or crumbled, a pane broken), marking its chunk and its air.
   void Crumble(bodies::Point p, uint64_t salt);
@@ -90,8 +77,6 @@ struct World::Impl {
     if (def.bodies && detail::EndsSupport(props[grid.At(x, y).material], props[material]))
       lost_outside.push_back(grid.Index(x, y));
   }
-  /// Cells painted with a body brush since the last step (grid indices): they become bodies.
-  std::vector<std::ptrdiff_t> painted_bodies;
   /// Drops every body (a snapshot replaced the cells): their cells stay, as static cells.
   void ForgetBodies() {
     bodies.reset();

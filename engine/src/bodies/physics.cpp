@@ -378,7 +378,7 @@ void Physics::SetVelocity(int id, float vx, float vy, float spin) {
   body->SetAngularVelocity(spin * sps);
 }
 
-float Physics::Float(int id, float surface, float density, float drag) {
+float Physics::SetBuoyancy(int id, float surface, float density, float drag) {
   Impl& m = *impl_;
   if (id < 0 || id >= Bodies() || m.bodies[static_cast<size_t>(id)] == nullptr) return 0.0f;
   b2Body* body = m.bodies[static_cast<size_t>(id)];

@@ -67,7 +67,7 @@ class Physics {
   /// shapes displace below that, at their pose now, at the centroid of that part of them; and
   /// while it is in the liquid the body loses a share of its speed per step `drag` (0..1) times
   /// the share of its area under the surface. Returns that share.
-  float Float(int id, float surface, float density, float drag);
+  float SetBuoyancy(int id, float surface, float density, float drag);
   /// No liquid round the body: no buoyancy, no drag.
   void Dry(int id);
   /// The blow other bodies gave a body in the last step: the normal impulses of its contacts
