@@ -461,14 +461,15 @@ float Physics::Mass(int id) const {
 int Physics::UpdateStatic(const MaskView& solid, std::span<const uint8_t> changed) {
   Impl& m = *impl_;
   const int cw = m.chunks_x, ch = m.chunks_y;
-  std::vector<uint8_t> look(static_cast<size_t>(cw) * ch, 0);
+  // A changed chunk and its eight neighbours are traced again: their chains meet its own.
+  std::vector<uint8_t> retrace(static_cast<size_t>(cw) * ch, 0);
   for (int cy = 0; cy < ch; ++cy) {
     for (int cx = 0; cx < cw; ++cx) {
       const size_t at = static_cast<size_t>(cy) * cw + cx;
       if (at >= changed.size() || !changed[at]) continue;
       for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ch - 1); ++y) {
         for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, cw - 1); ++x) {
-          look[static_cast<size_t>(y) * cw + x] = 1;
+          retrace[static_cast<size_t>(y) * cw + x] = 1;
         }
       }
     }
@@ -478,7 +479,7 @@ int Physics::UpdateStatic(const MaskView& solid, std::span<const uint8_t> change
   for (int cy = 0; cy < ch; ++cy) {
     for (int cx = 0; cx < cw; ++cx) {
       const size_t at = static_cast<size_t>(cy) * cw + cx;
-      if (!look[at]) continue;
+      if (!retrace[at]) continue;
       auto chains =
           CutChains(ChunkChains(solid, kSolid, cx, cy, m.def.chunk_size, m.def.tolerance, &runs));
       if (chains == m.chunk_chains[at]) continue;
