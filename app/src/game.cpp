@@ -412,28 +412,35 @@ void Game::Started() {
   ++changes;
 }
 
+WorldDef Game::NextWorldDef() const {
+  WorldDef def = DefaultWorldDef();
+  def.threads = options.threads;
+  def.materials = table;
+  def.seed = world->Seed();
+  def.bodies = options.bodies;
+  return def;
+}
+
+void Game::Replace(std::unique_ptr<World> next) {
+  // The old world can be had back with ctrl+z if it had the same size; not while recording,
+  // since a recording begins with the world it opens.
+  if (next->Width() != world->Width() || next->Height() != world->Height() ||
+      !options.record.empty()) {
+    ResetHistory();
+  } else {
+    undo_steps_.push_back(ShownStep());
+    history.Push(*world);
+    redo_steps_.clear();
+    while (undo_steps_.size() > static_cast<size_t>(history.UndoSteps()))
+      undo_steps_.erase(undo_steps_.begin());
+  }
+  world = std::move(next);
+  Started();
+}
+
 bool Game::Open(const std::string& path) {
   try {
-    WorldDef def = DefaultWorldDef();
-    def.threads = options.threads;
-    def.materials = table;
-    def.seed = world->Seed();
-    def.bodies = options.bodies;
-    auto opened = std::make_unique<World>(io::LoadAny(path, def));
-    // The old world can be had back with ctrl+z if it had the same size; not while recording,
-    // since a recording begins with the world it opens.
-    if (opened->Width() != world->Width() || opened->Height() != world->Height() ||
-        !options.record.empty()) {
-      ResetHistory();
-    } else {
-      undo_steps_.push_back(ShownStep());
-      history.Push(*world);
-      redo_steps_.clear();
-      while (undo_steps_.size() > static_cast<size_t>(history.UndoSteps()))
-        undo_steps_.erase(undo_steps_.begin());
-    }
-    world = std::move(opened);
-    Started();
+    Replace(std::make_unique<World>(io::LoadAny(path, NextWorldDef())));
     recording.scene = path;
     Say("opened " + path);
     return true;
@@ -446,11 +453,7 @@ bool Game::Open(const std::string& path) {
 void Game::NewWorld(int width, int height) {
   if (width < 1 || height < 1 || width > kMaxWorldSide || height > kMaxWorldSide)
     return Say("a world is 1 to " + std::to_string(kMaxWorldSide) + " cells each way", 8.0);
-  WorldDef def = DefaultWorldDef();
-  def.threads = options.threads;
-  def.materials = table;
-  def.seed = world->Seed();
-  def.bodies = options.bodies;
+  WorldDef def = NextWorldDef();
   def.width = width, def.height = height;
   std::unique_ptr<World> made;
   try {
@@ -458,17 +461,7 @@ void Game::NewWorld(int width, int height) {
   } catch (const std::exception& e) {
     return Say(e.what(), 8.0);
   }
-  if (width != world->Width() || height != world->Height() || !options.record.empty()) {
-    ResetHistory();
-  } else {
-    undo_steps_.push_back(ShownStep());
-    history.Push(*world);
-    redo_steps_.clear();
-    while (undo_steps_.size() > static_cast<size_t>(history.UndoSteps()))
-      undo_steps_.erase(undo_steps_.begin());
-  }
-  world = std::move(made);
-  Started();
+  Replace(std::move(made));
   Say("new world, " + std::to_string(width) + "x" + std::to_string(height));
 }
 

@@ -173,6 +173,12 @@ struct Game {
   void Apply(const io::ReplayEvent& e);
   void ResetHistory();
   void Started();  // a world was made or opened: its recording begins
+  /// The definition of a world opened or made in place of this one: its threads, materials,
+  /// seed and bodies.
+  WorldDef NextWorldDef() const;
+  /// Puts `next` (opened or made) in place of the world, with its recording begun again; the
+  /// old world goes into the history if it had the same size and nothing is being recorded.
+  void Replace(std::unique_ptr<World> next);
   std::vector<uint64_t> undo_steps_, redo_steps_;  // shown step of each snapshot
 };
 
