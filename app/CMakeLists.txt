@@ -16,7 +16,7 @@ target_compile_options(sandfall_imgui_backends PRIVATE -w)  # not our code
 
 # The game's logic without SDL (tested on its own in tests/app), and the window on top of it.
 add_library(sandfall_game STATIC src/game.cpp src/view.cpp src/settings.cpp src/files.cpp
-                                 src/listen.cpp)
+                                 src/listen.cpp src/clip.cpp)
 target_include_directories(sandfall_game PUBLIC include src)
 target_link_libraries(sandfall_game PUBLIC sandfall_engine sandfall_io sandfall_audio)
 

@@ -38,7 +38,7 @@ endif()
 file(GLOB app_tests CONFIGURE_DEPENDS app/*_test.cpp)
 sandfall_test(app_tests ${app_tests})
 if(TARGET app_tests)
-  target_link_libraries(app_tests PRIVATE sandfall_game)
+  target_link_libraries(app_tests PRIVATE sandfall_game gif)  # gif: to read back the clips
 endif()
 file(GLOB capi_tests CONFIGURE_DEPENDS capi/*_test.cpp)
 sandfall_test(capi_tests ${capi_tests})

@@ -1,20 +1,30 @@
 // The window: SDL2 with its accelerated renderer, Dear ImGui panels, the sound, and the frame
-// loop.
+// loop (App: PollEvents, Advance, Draw, Present).
 //
 // [SECTION] Window and settings
 // [SECTION] Input
-// [SECTION] Frame loop
+// [SECTION] Handles
+// [SECTION] The app
+// [SECTION] Events
+// [SECTION] Steps
+// [SECTION] Drawing
+// [SECTION] Play
 #include <SDL.h>
 #include <limits.h>
 #include <stdlib.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "clip.h"
 #include "game.h"
 #include "imgui.h"
 #include "imgui_impl_sdl.h"
@@ -171,8 +181,8 @@ void ReleaseCanvas(Game& g, Pointer& p, int x, int y, double now) {
   p.down = false;
 }
 
-void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, const Cursor& cursor,
-               bool& quit) {
+void HandleKey(Game& g, View& v, Panels& panels, GifClip& clip, const SDL_KeyboardEvent& k,
+               const Cursor& cursor, bool& quit) {
   const bool ctrl = (k.keysym.mod & KMOD_CTRL) != 0;
   const bool shift = (k.keysym.mod & KMOD_SHIFT) != 0;
   switch (k.keysym.sym) {
@@ -254,7 +264,7 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
       panels.screenshot = true;
       break;
     case SDLK_F9:
-      panels.toggle_gif = true;
+      clip.toggle = true;
       break;
     case SDLK_F5:
       g.ReloadMaterials();
@@ -307,10 +317,651 @@ void HandleKey(Game& g, View& v, Panels& panels, const SDL_KeyboardEvent& k, con
   }
 }
 
+//-----------------------------------------------------------------------------
+// [SECTION] Handles
+//-----------------------------------------------------------------------------
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point t) {
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
+
+const char* const kNoDisplay =
+    "no display to open a window on (is DISPLAY set?); `sandfall run` works without one";
+
+/// SDL's video, from the first window to the last call into SDL.
+class SdlVideo {
+ public:
+  SdlVideo() {
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
+        !std::getenv("SDL_VIDEODRIVER"))
+      throw std::runtime_error(kNoDisplay);
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0)
+      throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError());
+    // Without a display SDL may fall back to a driver that shows nothing; a player would see a
+    // program that hangs. Only use one of those if asked to (SDL_VIDEODRIVER).
+    const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+    if ((driver == "offscreen" || driver == "dummy" || driver == "evdev") &&
+        !SDL_getenv("SDL_VIDEODRIVER")) {
+      SDL_Quit();
+      throw std::runtime_error(kNoDisplay);
+    }
+  }
+  ~SdlVideo() { SDL_Quit(); }
+  SdlVideo(const SdlVideo&) = delete;
+  SdlVideo& operator=(const SdlVideo&) = delete;
+};
+
+struct SdlFree {
+  void operator()(SDL_Window* w) const { SDL_DestroyWindow(w); }
+  void operator()(SDL_Renderer* r) const { SDL_DestroyRenderer(r); }
+  void operator()(SDL_Texture* t) const { SDL_DestroyTexture(t); }
+};
+using WindowHandle = std::unique_ptr<SDL_Window, SdlFree>;
+using RendererHandle = std::unique_ptr<SDL_Renderer, SdlFree>;
+using TextureHandle = std::unique_ptr<SDL_Texture, SdlFree>;
+
+/// A texture the world's pixels are uploaded to at each frame.
+TextureHandle WorldTexture(SDL_Renderer* renderer, const World& world) {
+  return TextureHandle(SDL_CreateTexture(renderer, SDL_PIXELFORMAT_RGBA32,
+                                         SDL_TEXTUREACCESS_STREAMING, world.Width(),
+                                         world.Height()));
+}
+
+/// The game's window, at its first size (FirstWindowSize), kept on the screen.
+WindowHandle OpenWindow(const Settings& settings, const World& world) {
+  SDL_SetHint(SDL_HINT_RENDER_SCALE_QUALITY, "0");  // nearest: sharp cells
+  int ww, wh;
+  FirstWindowSize(settings, world.Width(), world.Height(), ww, wh);
+  WindowHandle window(SDL_CreateWindow("sandfall", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                       ww, wh, SDL_WINDOW_RESIZABLE));
+  if (!window) throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError());
+  SDL_Rect usable{0, 0, 640, 480};
+  SDL_GetDisplayUsableBounds(0, &usable);
+  SDL_SetWindowMinimumSize(window.get(), std::min(640, usable.w), std::min(480, usable.h));
+  KeepOnScreen(window.get());
+  return window;
+}
+
+/// The window's renderer: accelerated, in step with the display, if there is one.
+RendererHandle OpenRenderer(SDL_Window* window) {
+  RendererHandle renderer(
+      SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC));
+  if (!renderer) renderer.reset(SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE));
+  if (!renderer)
+    throw std::runtime_error(std::string("cannot draw in the window: ") + SDL_GetError());
+  return renderer;
+}
+
+/// Dear ImGui's context with its SDL and SDL_Renderer backends, for one window.
+class ImGuiHandle {
+ public:
+  ImGuiHandle(SDL_Window* window, SDL_Renderer* renderer) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the player's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplSDL2_InitForSDLRenderer(window);
+    ImGui_ImplSDLRenderer_Init(renderer);
+  }
+  ~ImGuiHandle() {
+    ImGui_ImplSDLRenderer_Shutdown();
+    ImGui_ImplSDL2_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiHandle(const ImGuiHandle&) = delete;
+  ImGuiHandle& operator=(const ImGuiHandle&) = delete;
+};
+
+/// The player's settings (with `options.settings`), given to the game before any window opens;
+/// a line that cannot be read is said on stderr and left as it was.
+Settings LoadPlayerSettings(const std::string& path, const PlayOptions& options, Game& game) {
+  Settings settings;
+  if (path.empty()) return settings;
+  std::vector<std::string> warnings;
+  settings = LoadSettings(path, &warnings);
+  for (const std::string& w : warnings)
+    std::fprintf(stderr, "sandfall: %s (left as it was)\n", w.c_str());
+  game.brush.radius = settings.brush_radius;
+  game.brush.square = settings.brush_square;
+  game.density = settings.density;
+  if (options.rate < 0) game.rate = settings.rate;
+  if (!options.mute) game.muted = !settings.sound;
+  if (!settings.hotbar.empty()) {
+    game.SetHotbar(settings.hotbar);
+    game.material = game.hotbar[0];
+  }
+  return settings;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] The app
+//-----------------------------------------------------------------------------
+
+/// The game in its window: the handles of SDL, the window, its renderer, ImGui and the sound,
+/// freed in that order's reverse however the game ends, and a frame loop of four parts.
+class App {
+ public:
+  App(const PlayOptions& options, Game& game);
+  /// Saves the recording and the settings if Finish has not: an exception out of Run loses
+  /// neither.
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  /// Runs frames until the player closes the window (or the replay or --measure ends it).
+  void Run();
+  /// Saves the recording, the GIF clip and the settings, once; returns the exit code (1 if the
+  /// recording could not be saved).
+  int Finish();
+
+ private:
+  void PollEvents();
+  void Advance();
+  void Draw();
+  void Present();
+
+  void Layout();
+  void HandleEvent(const SDL_Event& ev);
+  void PressMouse(const SDL_MouseButtonEvent& b);
+  void MoveMouse(const SDL_MouseMotionEvent& m);
+  void ReplayEnded();
+  void RenderWorld();
+  void Hear();
+  void TrackCursor();
+  void BuildPanels();
+  void WriteHudLog();
+  void ReportMeasure();
+  void KeepSettings();
+  void MakeTexture();
+  /// The cells in view (inclusive; the listener clips them to the world).
+  void CellsInView(int& x0, int& y0, int& x1, int& y1) const;
+  /// Adds the time since the last lap to `into`, milliseconds.
+  void Lap(double& into);
+
+  const PlayOptions& options_;
+  Game& game_;
+  const std::string settings_path_;
+  Settings settings_;
+  SdlVideo video_;
+  WindowHandle window_;
+  RendererHandle renderer_;
+  TextureHandle texture_;
+  float texture_scale_ = 0;  // the view scale the texture's filter was chosen for
+  ImGuiHandle imgui_;
+  Sound sound_;
+  GifClip clip_;
+  Panels panels_{clip_};
+  View view_;
+  Pointer pointer_;
+  Cursor cursor_;
+  io::Image pixels_;
+  const World* shown_world_;
+  std::vector<SDL_Event> held_back_;  // key events for the next frame
+  bool quit_ = false, finished_ = false;
+  bool held_ = false;  // a dialog holds the world still in this frame
+  // What the sound heard last, and from which of the player's changes to the world on.
+  Listener listener_;
+  uint64_t changes_heard_ = 0;
+  int blasts_ = 0;
+  audio::Scene heard_;
+  // SANDFALL_HUD_LOG: where the HUD is written for the end-to-end tests, and what was last.
+  std::string log_path_;
+  std::string logged_;
+  int64_t frame_number_ = 0;
+  // The frame's clock: its start, the last lap, and the frames and steps of the fps' half second.
+  Clock::time_point now_, last_, fps_mark_, lap_;
+  int frames_ = 0, steps_ = 0;
+  // --measure: the time of each part of a frame, summed over the frames measured.
+  struct Parts {
+    double events = 0, step = 0, render = 0, upload = 0, ui = 0, present = 0;
+    int frames = 0, steps = 0;
+  } parts_;
+  Clock::time_point measure_start_;
+};
+
+App::App(const PlayOptions& options, Game& game)
+    : options_(options),
+      game_(game),
+      settings_path_(options.settings ? SettingsPath() : ""),
+      settings_(LoadPlayerSettings(settings_path_, options, game)),
+      window_(OpenWindow(settings_, *game.world)),
+      renderer_(OpenRenderer(window_.get())),
+      texture_(WorldTexture(renderer_.get(), *game.world)),
+      imgui_(window_.get(), renderer_.get()),
+      pixels_(game.world->Width(), game.world->Height()),
+      shown_world_(game.world.get()) {
+  if (!settings_.folder.empty() && IsFolder(settings_.folder)) panels_.folder = settings_.folder;
+  // Sound: silent (and saying why once) if there is no audio device.
+  if (options.measure_frames == 0) {
+    std::string why;
+    if (!sound_.Open(why)) game.Say("no sound: " + why, 6.0);
+  }
+  const char* log_env = std::getenv("SANDFALL_HUD_LOG");
+  log_path_ = log_env ? log_env : "";
+  last_ = fps_mark_ = Clock::now();
+  measure_start_ = lap_ = Clock::now();
+}
+
+App::~App() {
+  if (finished_) return;
+  try {
+    Finish();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sandfall: %s\n", e.what());
+  }
+}
+
+void App::Run() {
+  while (!quit_) {
+    lap_ = Clock::now();
+    PollEvents();
+    Lap(parts_.events);
+    Advance();
+    Lap(parts_.step);
+    Draw();
+    Present();
+    Lap(parts_.present);
+    if (options_.measure_frames > 0 && ++parts_.frames >= options_.measure_frames) {
+      ReportMeasure();
+      quit_ = true;
+    }
+  }
+}
+
+int App::Finish() {
+  finished_ = true;
+  int exit_code = 0;
+  try {
+    game_.SaveRecording();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sandfall: %s\n", e.what());
+    exit_code = 1;
+  }
+  clip_.Stop(game_);
+  if (!settings_path_.empty()) KeepSettings();
+  return exit_code;
+}
+
+void App::KeepSettings() {
+  Settings& s = settings_;
+  SDL_GetWindowSize(window_.get(), &s.window_w, &s.window_h);
+  s.brush_radius = game_.brush.radius;
+  s.brush_square = game_.brush.square;
+  s.density = game_.density;
+  if (options_.rate < 0) s.rate = game_.rate;
+  if (!options_.mute || !game_.muted) s.sound = !game_.muted;
+  s.folder = Absolute(panels_.folder);
+  s.hotbar = game_.HotbarNames();
+  try {
+    SaveSettings(settings_path_, s);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sandfall: %s\n", e.what());  // the game itself went well
+  }
+}
+
+void App::MakeTexture() {
+  texture_ = WorldTexture(renderer_.get(), *game_.world);
+  texture_scale_ = 0;
+}
+
+void App::CellsInView(int& x0, int& y0, int& x1, int& y1) const {
+  const Box& c = view_.canvas;
+  x0 = static_cast<int>(std::floor((c.x - view_.world.x) / view_.scale));
+  y0 = static_cast<int>(std::floor((c.y - view_.world.y) / view_.scale));
+  x1 = static_cast<int>(std::ceil((c.Right() - view_.world.x) / view_.scale));
+  y1 = static_cast<int>(std::ceil((c.Bottom() - view_.world.y) / view_.scale));
+}
+
+void App::Lap(double& into) {
+  const auto t = Clock::now();
+  into += std::chrono::duration<double, std::milli>(t - lap_).count();
+  lap_ = t;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Events
+//-----------------------------------------------------------------------------
+
+/// The layout, the player's input, and what the window must follow of the world before it
+/// steps (a new size, a change the sound must not take for a blast).
+void App::PollEvents() {
+  Layout();
+  // This ImGui sees a key only as up or down at each frame, so a key pressed and released in
+  // one frame (a quick tap, or a script's keys) would never reach a dialog's field: a second
+  // change of one key in a frame, and every event after it, waits for the next frame. Keys and
+  // clicks are handled in the order they came.
+  std::vector<SDL_Event> events;
+  events.swap(held_back_);
+  for (SDL_Event e; SDL_PollEvent(&e);) events.push_back(e);
+  std::vector<SDL_Scancode> changed;
+  for (const SDL_Event& ev : events) {
+    const bool key = ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP;
+    const bool again =
+        key && std::find(changed.begin(), changed.end(), ev.key.keysym.scancode) != changed.end();
+    if ((again || !held_back_.empty()) && ev.type != SDL_QUIT) {
+      held_back_.push_back(ev);
+      continue;
+    }
+    if (key) changed.push_back(ev.key.keysym.scancode);
+    HandleEvent(ev);
+  }
+  // The wind brush blows once a frame along the way the mouse went since the last, as fast
+  // as it went: the events of one frame would each be too short a move to time.
+  if (pointer_.down && pointer_.tool == Tool::kWind) {
+    int mx, my, x, y;
+    SDL_GetMouseState(&mx, &my);
+    view_.CellAt(static_cast<float>(mx), static_cast<float>(my), x, y);
+    BlowTo(game_, pointer_, x, y, Seconds(Clock::now()));
+  }
+  if (pixels_.width != game_.world->Width() || pixels_.height != game_.world->Height()) {
+    pixels_ = io::Image(game_.world->Width(), game_.world->Height());
+    MakeTexture();
+  }
+  if (game_.changes != changes_heard_) {
+    // The player changed the world: what was there is no blast, what goes off from here is.
+    int x0, y0, x1, y1;
+    CellsInView(x0, y0, x1, y1);
+    listener_.Rebase(*game_.world, x0, y0, x1, y1, game_.changes);
+    changes_heard_ = game_.changes;
+  }
+}
+
+/// Layout first, so that the mouse maps to cells as the player sees them.
+void App::Layout() {
+  int win_w, win_h;
+  SDL_GetWindowSize(window_.get(), &win_w, &win_h);
+  if (game_.world.get() != shown_world_) {
+    view_.fit = true;  // a world opened or made: fit it
+    shown_world_ = game_.world.get();
+  }
+  view_.Layout(panels_.Canvas(win_w, win_h), game_.world->Width(), game_.world->Height());
+}
+
+void App::HandleEvent(const SDL_Event& ev) {
+  ImGui_ImplSDL2_ProcessEvent(&ev);
+  ImGuiIO& io = ImGui::GetIO();
+  if (ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP) {
+    // The modifiers as they were with this key, not as they are when it is handled.
+    const Uint16 mod = ev.key.keysym.mod;
+    io.KeyCtrl = (mod & KMOD_CTRL) != 0, io.KeyShift = (mod & KMOD_SHIFT) != 0;
+    io.KeyAlt = (mod & KMOD_ALT) != 0, io.KeySuper = (mod & KMOD_GUI) != 0;
+  }
+  switch (ev.type) {
+    case SDL_QUIT:
+      quit_ = true;
+      break;
+    case SDL_KEYDOWN:
+      // ctrl+q quits whatever has the keyboard; other keys go to the panels first.
+      if (ev.key.keysym.sym == SDLK_q && (ev.key.keysym.mod & KMOD_CTRL))
+        quit_ = true;
+      else if (!io.WantCaptureKeyboard && !panels_.Modal())
+        HandleKey(game_, view_, panels_, clip_, ev.key, cursor_, quit_);
+      break;
+    case SDL_MOUSEBUTTONDOWN:
+      if (io.WantCaptureMouse || panels_.Modal()) break;  // the mouse belongs to the panels
+      PressMouse(ev.button);
+      break;
+    case SDL_MOUSEBUTTONUP: {
+      if (ev.button.button == SDL_BUTTON_MIDDLE) {
+        pointer_.panning = false;
+        break;
+      }
+      int x, y;
+      view_.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
+      ReleaseCanvas(game_, pointer_, x, y, Seconds(Clock::now()));
+      break;
+    }
+    case SDL_MOUSEMOTION:
+      MoveMouse(ev.motion);
+      break;
+    case SDL_MOUSEWHEEL:
+      if (io.WantCaptureMouse || panels_.Modal()) break;
+      if (SDL_GetModState() & KMOD_CTRL) {
+        int mx, my;
+        SDL_GetMouseState(&mx, &my);
+        view_.ZoomAt(ev.wheel.y, static_cast<float>(mx), static_cast<float>(my));
+      } else {
+        game_.brush.radius = std::clamp(game_.brush.radius + ev.wheel.y, 0, 64);
+      }
+      break;
+    case SDL_DROPFILE:
+      if (ev.drop.file) {
+        if (game_.Open(ev.drop.file)) panels_.folder = FolderOf(ev.drop.file);
+        SDL_free(ev.drop.file);
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+void App::PressMouse(const SDL_MouseButtonEvent& b) {
+  if (b.button == SDL_BUTTON_MIDDLE) {
+    pointer_.panning = true;
+    pointer_.pan_mx = b.x, pointer_.pan_my = b.y;
+    return;
+  }
+  int x, y;
+  view_.CellAt(static_cast<float>(b.x), static_cast<float>(b.y), x, y);
+  const bool shift = (SDL_GetModState() & KMOD_SHIFT) != 0;
+  PressCanvas(game_, pointer_, x, y, b.button == SDL_BUTTON_RIGHT, shift, Seconds(Clock::now()));
+}
+
+void App::MoveMouse(const SDL_MouseMotionEvent& m) {
+  Pointer& p = pointer_;
+  if (p.panning) {
+    view_.pan_x += static_cast<float>(m.x - p.pan_mx);
+    view_.pan_y += static_cast<float>(m.y - p.pan_my);
+    view_.fit = false;
+    p.pan_mx = m.x, p.pan_my = m.y;
+    view_.Layout(view_.canvas, game_.world->Width(), game_.world->Height());
+    return;
+  }
+  if (!p.down || (p.tool != Tool::kBrush && p.tool != Tool::kSpark && p.tool != Tool::kBody))
+    return;
+  // Every motion event extends the stroke: a fast drag is a continuous line.
+  int x, y;
+  view_.CellAt(static_cast<float>(m.x), static_cast<float>(m.y), x, y);
+  if (x == p.last_x && y == p.last_y) return;
+  if (p.tool == Tool::kSpark)
+    game_.SparkAlong(p.last_x, p.last_y, x, y);
+  else if (p.tool == Tool::kBody)
+    game_.BodyStrokeTo(p.last_x, p.last_y, x, y);
+  else
+    game_.StrokeTo(p.last_x, p.last_y, x, y, p.erase);
+  p.last_x = x, p.last_y = y;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Steps
+//-----------------------------------------------------------------------------
+
+/// The simulation at its own rate, decoupled from the display. A dialog holds it still.
+void App::Advance() {
+  const int steps_before = steps_;
+  now_ = Clock::now();
+  const double dt = std::chrono::duration<double>(now_ - last_).count();
+  last_ = now_;
+  int due = 0;
+  held_ = panels_.Modal();
+  if (!game_.paused && !held_) {
+    if (game_.rate <= 0) {
+      due = 1;
+      for (auto t0 = Clock::now(); Clock::now() - t0 < std::chrono::milliseconds(14);) {
+        if (game_.ReplayDone()) break;
+        game_.Step();
+        ++steps_;
+      }
+    } else {
+      game_.owed = std::min(game_.owed + dt * game_.rate, 8.0);  // never spiral behind
+      due = static_cast<int>(game_.owed);
+      game_.owed -= due;
+    }
+  }
+  if (!held_) {
+    due += game_.single_steps;
+    game_.single_steps = 0;
+  }
+  for (int i = 0; i < due && game_.rate > 0; ++i) {
+    if (game_.ReplayDone()) break;
+    game_.Step();
+    ++steps_;
+  }
+  if (game_.ReplayDone() && !game_.replay_reported) ReplayEnded();
+  parts_.steps += steps_ - steps_before;
+}
+
+void App::ReplayEnded() {
+  game_.ApplyDueReplay();
+  game_.replay_reported = true;
+  if (options_.stats) std::printf("%s\n", game_.StatsJson().c_str());
+  std::fflush(stdout);
+  if (options_.quit_at_end) quit_ = true;
+  game_.Say("replay finished");
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Drawing
+//-----------------------------------------------------------------------------
+
+/// The world through the shared renderer into the window's texture, the HUD's figures, the
+/// sound, and the panels.
+void App::Draw() {
+  RenderWorld();
+  ++frames_;
+  if (now_ - fps_mark_ > std::chrono::milliseconds(500)) {
+    const double s = std::chrono::duration<double>(now_ - fps_mark_).count();
+    game_.fps = frames_ / s, game_.steps_per_s = steps_ / s;
+    game_.census = CountCells(*game_.world);
+    frames_ = steps_ = 0;
+    fps_mark_ = now_;
+  }
+  Hear();
+  TrackCursor();
+  BuildPanels();
+  Lap(parts_.ui);
+}
+
+void App::RenderWorld() {
+  const auto r0 = Clock::now();
+  render::RenderOptions look;
+  switch (view_.look) {
+    case Look::kHeat:
+      look.view = render::View::kHeat;
+      break;
+    case Look::kAir:
+      look.view = render::View::kAir;
+      break;
+    case Look::kElectric:
+      look.view = render::View::kElectric;
+      break;
+    case Look::kMaterials:
+      break;
+  }
+  render::Render(*game_.world, pixels_.rgba, look);
+  Lap(parts_.render);
+  SDL_UpdateTexture(texture_.get(), nullptr, pixels_.rgba.data(), pixels_.width * 4);
+  Lap(parts_.upload);
+  const auto r1 = Clock::now();
+  game_.render_ms.Add(std::chrono::duration<double, std::milli>(r1 - r0).count(), Seconds(r1));
+}
+
+/// The sound hears what is in view, and nothing while the world holds still.
+void App::Hear() {
+  int x0, y0, x1, y1;
+  CellsInView(x0, y0, x1, y1);
+  heard_ = listener_.Listen(*game_.world, x0, y0, x1, y1, game_.changes);
+  if (listener_.blast() > 0) ++blasts_;
+  if (game_.paused || held_) heard_ = audio::Scene{};
+  sound_.Update(heard_, game_.paused || held_ ? 0.0 : listener_.blast(), game_.muted);
+}
+
+void App::TrackCursor() {
+  int mx, my;
+  SDL_GetMouseState(&mx, &my);
+  cursor_.mx = static_cast<float>(mx), cursor_.my = static_cast<float>(my);
+  view_.CellAt(cursor_.mx, cursor_.my, cursor_.cx, cursor_.cy);
+  cursor_.on_canvas = view_.canvas.Contains(cursor_.mx, cursor_.my) &&
+                      !ImGui::GetIO().WantCaptureMouse && !panels_.Modal() &&
+                      (SDL_GetMouseFocus() == window_.get());
+  cursor_.dragging =
+      pointer_.down && (pointer_.tool == Tool::kLine || pointer_.tool == Tool::kRect);
+  cursor_.drag_tool = pointer_.tool;
+  cursor_.start_x = pointer_.start_x, cursor_.start_y = pointer_.start_y;
+}
+
+void App::BuildPanels() {
+  ImGui_ImplSDLRenderer_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGui::NewFrame();
+  panels_.Draw(game_, view_, cursor_);
+  panels_.DrawBrush(game_, view_, cursor_);
+  if (panels_.screenshot) {
+    panels_.screenshot = false;
+    const std::string name = TimestampedName("sandfall-", ".png");
+    try {
+      io::WritePng(name, pixels_);
+      game_.Say("screenshot: " + name);
+    } catch (const std::exception& e) {
+      game_.Say(e.what(), 8.0);
+    }
+  }
+  clip_.Frame(game_, pixels_, Seconds(Clock::now()));
+  ImGui::Render();
+}
+
+/// The frame on screen, the HUD's log, and the wait that keeps the frames to about 60 a second.
+void App::Present() {
+  // Below 1:1 the cells are blended rather than dropped, so thin lines stay in view.
+  if (view_.scale != texture_scale_) {
+    SDL_SetTextureScaleMode(texture_.get(),
+                            view_.scale < 1 ? SDL_ScaleModeLinear : SDL_ScaleModeNearest);
+    texture_scale_ = view_.scale;
+  }
+  SDL_Renderer* r = renderer_.get();
+  SDL_SetRenderDrawColor(r, 12, 12, 16, 255);
+  SDL_RenderClear(r);
+  const SDL_FRect dest{view_.world.x, view_.world.y, view_.world.w, view_.world.h};
+  SDL_RenderCopyF(r, texture_.get(), nullptr, &dest);
+  ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
+  SDL_RenderPresent(r);
+  if (!log_path_.empty()) WriteHudLog();
+  // At most about 60 frames a second, whatever the display does: the simulation keeps its
+  // own rate, and an idle window does not spin a core.
+  if (game_.rate > 0) {
+    const double spent = std::chrono::duration<double, std::milli>(Clock::now() - now_).count();
+    if (spent < 15.5) SDL_Delay(static_cast<Uint32>(15.5 - spent));
+  }
+}
+
+void App::WriteHudLog() {
+  char audio[160];
+  std::snprintf(audio, sizeof audio, "sound=%s\nheard=%.0f %.0f %.0f %.0f\nblasts=%d\nframe=%lld\n",
+                sound_.open() ? "open" : "none", heard_.burning, heard_.flowing, heard_.splashing,
+                heard_.sizzling, blasts_, static_cast<long long>(++frame_number_));
+  std::string text = panels_.Log(game_, view_, cursor_) + audio;
+  if (text != logged_) WriteLog(log_path_, text), logged_ = std::move(text);
+}
+
+void App::ReportMeasure() {
+  const double secs = std::chrono::duration<double>(Clock::now() - measure_start_).count();
+  const double n = parts_.frames;
+  std::printf(
+      "{\"frames\":%d,\"seconds\":%.3f,\"fps\":%.1f,\"steps_per_s\":%.1f,\"width\":%d,"
+      "\"height\":%d,\"threads\":%d,\"ms_per_frame\":{\"events\":%.3f,\"step\":%.3f,"
+      "\"render\":%.3f,\"upload\":%.3f,\"ui\":%.3f,\"present\":%.3f,\"total\":%.3f}}\n",
+      parts_.frames, secs, n / secs, parts_.steps / secs, game_.world->Width(),
+      game_.world->Height(), options_.threads, parts_.events / n, parts_.step / n,
+      parts_.render / n, parts_.upload / n, parts_.ui / n, parts_.present / n, 1000.0 * secs / n);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 //-----------------------------------------------------------------------------
-// [SECTION] Frame loop
+// [SECTION] Play
 //-----------------------------------------------------------------------------
 
 int Play(const PlayOptions& options) {
@@ -320,459 +971,9 @@ int Play(const PlayOptions& options) {
 int Play(const PlayOptions& options, std::unique_ptr<World> start) {
   Game game(options, std::move(start));  // reads the files first: a bad file is an error
                                          // before any window
-  Settings settings;
-  const std::string settings_path = options.settings ? SettingsPath() : "";
-  if (!settings_path.empty()) {
-    std::vector<std::string> warnings;
-    settings = LoadSettings(settings_path, &warnings);
-    for (const std::string& w : warnings)
-      std::fprintf(stderr, "sandfall: %s (left as it was)\n", w.c_str());
-    game.brush.radius = settings.brush_radius;
-    game.brush.square = settings.brush_square;
-    game.density = settings.density;
-    if (options.rate < 0) game.rate = settings.rate;
-    if (!options.mute) game.muted = !settings.sound;
-    if (!settings.hotbar.empty()) {
-      game.SetHotbar(settings.hotbar);
-      game.material = game.hotbar[0];
-    }
-  }
-
-  const char* no_display =
-      "no display to open a window on (is DISPLAY set?); `sandfall run` works without one";
-  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("SDL_VIDEODRIVER"))
-    throw std::runtime_error(no_display);
-  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0)
-    throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError());
-  // Without a display SDL may fall back to a driver that shows nothing; a player would see a
-  // program that hangs. Only use one of those if asked to (SDL_VIDEODRIVER).
-  const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
-  if ((driver == "offscreen" || driver == "dummy" || driver == "evdev") &&
-      !SDL_getenv("SDL_VIDEODRIVER")) {
-    SDL_Quit();
-    throw std::runtime_error(no_display);
-  }
-  SDL_SetHint(SDL_HINT_RENDER_SCALE_QUALITY, "0");  // nearest: sharp cells
-  int ww, wh;
-  FirstWindowSize(settings, game.world->Width(), game.world->Height(), ww, wh);
-  SDL_Window* window = SDL_CreateWindow("sandfall", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                        ww, wh, SDL_WINDOW_RESIZABLE);
-  if (!window) {
-    const std::string why = SDL_GetError();
-    SDL_Quit();
-    throw std::runtime_error("cannot open a window: " + why);
-  }
-  {
-    SDL_Rect usable{0, 0, 640, 480};
-    SDL_GetDisplayUsableBounds(0, &usable);
-    SDL_SetWindowMinimumSize(window, std::min(640, usable.w), std::min(480, usable.h));
-  }
-  KeepOnScreen(window);
-  SDL_Renderer* renderer =
-      SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC);
-  if (!renderer) renderer = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
-  if (!renderer) {
-    const std::string why = SDL_GetError();
-    SDL_DestroyWindow(window);
-    SDL_Quit();
-    throw std::runtime_error("cannot draw in the window: " + why);
-  }
-  SDL_Texture* texture = nullptr;
-  float texture_scale = 0;  // the view scale the texture's filter was chosen for
-  auto make_texture = [&] {
-    if (texture) SDL_DestroyTexture(texture);
-    texture = SDL_CreateTexture(renderer, SDL_PIXELFORMAT_RGBA32, SDL_TEXTUREACCESS_STREAMING,
-                                game.world->Width(), game.world->Height());
-    texture_scale = 0;
-  };
-  make_texture();
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the player's files
-  ImGui::StyleColorsDark();
-  ImGui_ImplSDL2_InitForSDLRenderer(window);
-  ImGui_ImplSDLRenderer_Init(renderer);
-  Panels panels;
-  if (!settings.folder.empty() && IsFolder(settings.folder)) panels.folder = settings.folder;
-
-  // Sound: silent (and saying why once) if there is no audio device.
-  Sound sound;
-  if (options.measure_frames == 0) {
-    std::string why;
-    if (!sound.Open(why)) game.Say("no sound: " + why, 6.0);
-  }
-  Listener listener;
-  uint64_t changes_heard = 0;
-  int blasts = 0;
-  audio::Scene heard;
-
-  const char* log_env = std::getenv("SANDFALL_HUD_LOG");
-  const std::string log_path = log_env ? log_env : "";
-  std::string logged;
-
-  View view;
-  // The cells in view (inclusive; the listener clips them to the world).
-  auto in_view = [&](int& x0, int& y0, int& x1, int& y1) {
-    const Box& c = view.canvas;
-    x0 = static_cast<int>(std::floor((c.x - view.world.x) / view.scale));
-    y0 = static_cast<int>(std::floor((c.y - view.world.y) / view.scale));
-    x1 = static_cast<int>(std::ceil((c.Right() - view.world.x) / view.scale));
-    y1 = static_cast<int>(std::ceil((c.Bottom() - view.world.y) / view.scale));
-  };
-  const World* shown_world = game.world.get();
-  io::Image pixels(game.world->Width(), game.world->Height());
-  Pointer pointer;
-  Cursor cursor;
-  std::vector<SDL_Event> held_back;  // key events for the next frame
-  int64_t frame_number = 0;
-  bool quit = false;
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point t) {
-    return std::chrono::duration<double>(t.time_since_epoch()).count();
-  };
-  auto last = Clock::now();
-  auto fps_mark = last;
-  int frames = 0, steps = 0;
-  int exit_code = 0;
-  // --measure: the time of each part of a frame, summed over the frames measured.
-  struct Parts {
-    double events = 0, step = 0, render = 0, upload = 0, ui = 0, present = 0;
-    int frames = 0, steps = 0;
-  } parts;
-  const auto measure_start = Clock::now();
-  auto lap = Clock::now();
-  auto take = [&](double& into) {
-    const auto t = Clock::now();
-    into += std::chrono::duration<double, std::milli>(t - lap).count();
-    lap = t;
-  };
-
-  while (!quit) {
-    lap = Clock::now();
-    // Layout first, so that the mouse maps to cells as the player sees them.
-    int win_w, win_h;
-    SDL_GetWindowSize(window, &win_w, &win_h);
-    if (game.world.get() != shown_world) {
-      view.fit = true;  // a world opened or made: fit it
-      shown_world = game.world.get();
-    }
-    view.Layout(panels.Canvas(win_w, win_h), game.world->Width(), game.world->Height());
-
-    // Events. This ImGui sees a key only as up or down at each frame, so a key pressed and
-    // released in one frame (a quick tap, or a script's keys) would never reach a dialog's
-    // field: a second change of one key in a frame, and every event after it, waits for the
-    // next frame. Keys and clicks are handled in the order they came.
-    std::vector<SDL_Event> events;
-    events.swap(held_back);
-    for (SDL_Event e; SDL_PollEvent(&e);) events.push_back(e);
-    std::vector<SDL_Scancode> changed;
-    for (const SDL_Event& ev : events) {
-      const bool key = ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP;
-      const bool again =
-          key && std::find(changed.begin(), changed.end(), ev.key.keysym.scancode) != changed.end();
-      if ((again || !held_back.empty()) && ev.type != SDL_QUIT) {
-        held_back.push_back(ev);
-        continue;
-      }
-      if (key) changed.push_back(ev.key.keysym.scancode);
-      ImGui_ImplSDL2_ProcessEvent(&ev);
-      ImGuiIO& io = ImGui::GetIO();
-      if (ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP) {
-        // The modifiers as they were with this key, not as they are when it is handled.
-        const Uint16 mod = ev.key.keysym.mod;
-        io.KeyCtrl = (mod & KMOD_CTRL) != 0, io.KeyShift = (mod & KMOD_SHIFT) != 0;
-        io.KeyAlt = (mod & KMOD_ALT) != 0, io.KeySuper = (mod & KMOD_GUI) != 0;
-      }
-      switch (ev.type) {
-        case SDL_QUIT:
-          quit = true;
-          break;
-        case SDL_KEYDOWN:
-          // ctrl+q quits whatever has the keyboard; other keys go to the panels first.
-          if (ev.key.keysym.sym == SDLK_q && (ev.key.keysym.mod & KMOD_CTRL))
-            quit = true;
-          else if (!io.WantCaptureKeyboard && !panels.Modal())
-            HandleKey(game, view, panels, ev.key, cursor, quit);
-          break;
-        case SDL_MOUSEBUTTONDOWN: {
-          if (io.WantCaptureMouse || panels.Modal()) break;  // the mouse belongs to the panels
-          if (ev.button.button == SDL_BUTTON_MIDDLE) {
-            pointer.panning = true;
-            pointer.pan_mx = ev.button.x, pointer.pan_my = ev.button.y;
-            break;
-          }
-          int x, y;
-          view.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
-          const bool shift = (SDL_GetModState() & KMOD_SHIFT) != 0;
-          PressCanvas(game, pointer, x, y, ev.button.button == SDL_BUTTON_RIGHT, shift,
-                      seconds(Clock::now()));
-          break;
-        }
-        case SDL_MOUSEBUTTONUP: {
-          if (ev.button.button == SDL_BUTTON_MIDDLE) {
-            pointer.panning = false;
-            break;
-          }
-          int x, y;
-          view.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
-          ReleaseCanvas(game, pointer, x, y, seconds(Clock::now()));
-          break;
-        }
-        case SDL_MOUSEMOTION: {
-          if (pointer.panning) {
-            view.pan_x += static_cast<float>(ev.motion.x - pointer.pan_mx);
-            view.pan_y += static_cast<float>(ev.motion.y - pointer.pan_my);
-            view.fit = false;
-            pointer.pan_mx = ev.motion.x, pointer.pan_my = ev.motion.y;
-            view.Layout(view.canvas, game.world->Width(), game.world->Height());
-          } else if (pointer.down &&
-                     (pointer.tool == Tool::kBrush || pointer.tool == Tool::kSpark ||
-                      pointer.tool == Tool::kBody)) {
-            // Every motion event extends the stroke: a fast drag is a continuous line.
-            int x, y;
-            view.CellAt(static_cast<float>(ev.motion.x), static_cast<float>(ev.motion.y), x, y);
-            if (x != pointer.last_x || y != pointer.last_y) {
-              if (pointer.tool == Tool::kSpark)
-                game.SparkAlong(pointer.last_x, pointer.last_y, x, y);
-              else if (pointer.tool == Tool::kBody)
-                game.BodyStrokeTo(pointer.last_x, pointer.last_y, x, y);
-              else
-                game.StrokeTo(pointer.last_x, pointer.last_y, x, y, pointer.erase);
-              pointer.last_x = x, pointer.last_y = y;
-            }
-          }
-          break;
-        }
-        case SDL_MOUSEWHEEL:
-          if (io.WantCaptureMouse || panels.Modal()) break;
-          if (SDL_GetModState() & KMOD_CTRL) {
-            int mx, my;
-            SDL_GetMouseState(&mx, &my);
-            view.ZoomAt(ev.wheel.y, static_cast<float>(mx), static_cast<float>(my));
-          } else {
-            game.brush.radius = std::clamp(game.brush.radius + ev.wheel.y, 0, 64);
-          }
-          break;
-        case SDL_DROPFILE:
-          if (ev.drop.file) {
-            if (game.Open(ev.drop.file)) panels.folder = FolderOf(ev.drop.file);
-            SDL_free(ev.drop.file);
-          }
-          break;
-        default:
-          break;
-      }
-    }
-    // The wind brush blows once a frame along the way the mouse went since the last, as fast
-    // as it went: the events of one frame would each be too short a move to time.
-    if (pointer.down && pointer.tool == Tool::kWind) {
-      int mx, my, x, y;
-      SDL_GetMouseState(&mx, &my);
-      view.CellAt(static_cast<float>(mx), static_cast<float>(my), x, y);
-      BlowTo(game, pointer, x, y, seconds(Clock::now()));
-    }
-    if (pixels.width != game.world->Width() || pixels.height != game.world->Height()) {
-      pixels = io::Image(game.world->Width(), game.world->Height());
-      make_texture();
-    }
-    if (game.changes != changes_heard) {
-      // The player changed the world: what was there is no blast, what goes off from here is.
-      int x0, y0, x1, y1;
-      in_view(x0, y0, x1, y1);
-      listener.Rebase(*game.world, x0, y0, x1, y1, game.changes);
-      changes_heard = game.changes;
-    }
-    take(parts.events);
-    const int steps_before = steps;
-
-    // Simulation at its own rate, decoupled from the display. A dialog holds it still.
-    const auto now = Clock::now();
-    const double dt = std::chrono::duration<double>(now - last).count();
-    last = now;
-    int due = 0;
-    const bool held = panels.Modal();
-    if (!game.paused && !held) {
-      if (game.rate <= 0) {
-        due = 1;
-        for (auto t0 = Clock::now(); Clock::now() - t0 < std::chrono::milliseconds(14);) {
-          if (game.ReplayDone()) break;
-          game.Step();
-          ++steps;
-        }
-      } else {
-        game.owed = std::min(game.owed + dt * game.rate, 8.0);  // never spiral behind
-        due = static_cast<int>(game.owed);
-        game.owed -= due;
-      }
-    }
-    if (!held) {
-      due += game.single_steps;
-      game.single_steps = 0;
-    }
-    for (int i = 0; i < due && game.rate > 0; ++i) {
-      if (game.ReplayDone()) break;
-      game.Step();
-      ++steps;
-    }
-    if (game.ReplayDone() && !game.replay_reported) {
-      game.ApplyDueReplay();
-      game.replay_reported = true;
-      if (options.stats) std::printf("%s\n", game.StatsJson().c_str());
-      std::fflush(stdout);
-      if (options.quit_at_end) quit = true;
-      game.Say("replay finished");
-    }
-
-    parts.steps += steps - steps_before;
-    take(parts.step);
-
-    // Draw the world through the shared renderer.
-    const auto r0 = Clock::now();
-    render::RenderOptions look;
-    switch (view.look) {
-      case Look::kHeat:
-        look.view = render::View::kHeat;
-        break;
-      case Look::kAir:
-        look.view = render::View::kAir;
-        break;
-      case Look::kElectric:
-        look.view = render::View::kElectric;
-        break;
-      case Look::kMaterials:
-        break;
-    }
-    render::Render(*game.world, pixels.rgba, look);
-    take(parts.render);
-    SDL_UpdateTexture(texture, nullptr, pixels.rgba.data(), pixels.width * 4);
-    take(parts.upload);
-    const auto r1 = Clock::now();
-    game.render_ms.Add(std::chrono::duration<double, std::milli>(r1 - r0).count(), seconds(r1));
-
-    ++frames;
-    if (now - fps_mark > std::chrono::milliseconds(500)) {
-      const double s = std::chrono::duration<double>(now - fps_mark).count();
-      game.fps = frames / s, game.steps_per_s = steps / s;
-      game.census = CountCells(*game.world);
-      frames = steps = 0;
-      fps_mark = now;
-    }
-
-    // The sound hears what is in view, and nothing while the world holds still.
-    {
-      int x0, y0, x1, y1;
-      in_view(x0, y0, x1, y1);
-      heard = listener.Listen(*game.world, x0, y0, x1, y1, game.changes);
-      if (listener.blast() > 0) ++blasts;
-      if (game.paused || held) heard = audio::Scene{};
-      sound.Update(heard, game.paused || held ? 0.0 : listener.blast(), game.muted);
-    }
-
-    int mx, my;
-    SDL_GetMouseState(&mx, &my);
-    cursor.mx = static_cast<float>(mx), cursor.my = static_cast<float>(my);
-    view.CellAt(cursor.mx, cursor.my, cursor.cx, cursor.cy);
-    cursor.on_canvas = view.canvas.Contains(cursor.mx, cursor.my) &&
-                       !ImGui::GetIO().WantCaptureMouse && !panels.Modal() &&
-                       (SDL_GetMouseFocus() == window);
-    cursor.dragging = pointer.down && (pointer.tool == Tool::kLine || pointer.tool == Tool::kRect);
-    cursor.drag_tool = pointer.tool;
-    cursor.start_x = pointer.start_x, cursor.start_y = pointer.start_y;
-
-    ImGui_ImplSDLRenderer_NewFrame();
-    ImGui_ImplSDL2_NewFrame();
-    ImGui::NewFrame();
-    panels.Draw(game, view, cursor);
-    panels.DrawBrush(game, view, cursor);
-    if (panels.screenshot) {
-      panels.screenshot = false;
-      const std::string name = TimestampedName("sandfall-", ".png");
-      try {
-        io::WritePng(name, pixels);
-        game.Say("screenshot: " + name);
-      } catch (const std::exception& e) {
-        game.Say(e.what(), 8.0);
-      }
-    }
-    panels.FrameGif(game, pixels, seconds(Clock::now()));
-    ImGui::Render();
-    take(parts.ui);
-
-    // Below 1:1 the cells are blended rather than dropped, so thin lines stay in view.
-    if (view.scale != texture_scale) {
-      SDL_SetTextureScaleMode(texture, view.scale < 1 ? SDL_ScaleModeLinear : SDL_ScaleModeNearest);
-      texture_scale = view.scale;
-    }
-    SDL_SetRenderDrawColor(renderer, 12, 12, 16, 255);
-    SDL_RenderClear(renderer);
-    const SDL_FRect dest{view.world.x, view.world.y, view.world.w, view.world.h};
-    SDL_RenderCopyF(renderer, texture, nullptr, &dest);
-    ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
-    SDL_RenderPresent(renderer);
-
-    if (!log_path.empty()) {
-      char audio[160];
-      std::snprintf(audio, sizeof audio,
-                    "sound=%s\nheard=%.0f %.0f %.0f %.0f\nblasts=%d\nframe=%lld\n",
-                    sound.open() ? "open" : "none", heard.burning, heard.flowing, heard.splashing,
-                    heard.sizzling, blasts, static_cast<long long>(++frame_number));
-      std::string text = panels.Log(game, view, cursor) + audio;
-      if (text != logged) WriteLog(log_path, text), logged = std::move(text);
-    }
-    // At most about 60 frames a second, whatever the display does: the simulation keeps its
-    // own rate, and an idle window does not spin a core.
-    if (game.rate > 0) {
-      const double spent = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
-      if (spent < 15.5) SDL_Delay(static_cast<Uint32>(15.5 - spent));
-    }
-    take(parts.present);
-    if (options.measure_frames > 0 && ++parts.frames >= options.measure_frames) {
-      const double secs = std::chrono::duration<double>(Clock::now() - measure_start).count();
-      const double n = parts.frames;
-      std::printf(
-          "{\"frames\":%d,\"seconds\":%.3f,\"fps\":%.1f,\"steps_per_s\":%.1f,\"width\":%d,"
-          "\"height\":%d,\"threads\":%d,\"ms_per_frame\":{\"events\":%.3f,\"step\":%.3f,"
-          "\"render\":%.3f,\"upload\":%.3f,\"ui\":%.3f,\"present\":%.3f,\"total\":%.3f}}\n",
-          parts.frames, secs, n / secs, parts.steps / secs, game.world->Width(),
-          game.world->Height(), options.threads, parts.events / n, parts.step / n, parts.render / n,
-          parts.upload / n, parts.ui / n, parts.present / n, 1000.0 * secs / n);
-      std::fflush(stdout);
-      quit = true;
-    }
-  }
-
-  try {
-    game.SaveRecording();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sandfall: %s\n", e.what());
-    exit_code = 1;
-  }
-  panels.StopGif(game);
-  if (!settings_path.empty()) {
-    SDL_GetWindowSize(window, &settings.window_w, &settings.window_h);
-    settings.brush_radius = game.brush.radius;
-    settings.brush_square = game.brush.square;
-    settings.density = game.density;
-    if (options.rate < 0) settings.rate = game.rate;
-    if (!options.mute || !game.muted) settings.sound = !game.muted;
-    settings.folder = Absolute(panels.folder);
-    settings.hotbar = game.HotbarNames();
-    try {
-      SaveSettings(settings_path, settings);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "sandfall: %s\n", e.what());  // the game itself went well
-    }
-  }
-  sound.Close();
-  ImGui_ImplSDLRenderer_Shutdown();
-  ImGui_ImplSDL2_Shutdown();
-  ImGui::DestroyContext();
-  SDL_DestroyTexture(texture);
-  SDL_DestroyRenderer(renderer);
-  SDL_DestroyWindow(window);
-  SDL_Quit();
-  return exit_code;
+  App app(options, game);
+  app.Run();
+  return app.Finish();
 }
 
 }  // namespace sandfall::app

@@ -6,7 +6,6 @@
 // [SECTION] Tools and palette
 // [SECTION] HUD, brush outline and messages
 // [SECTION] Dialogs
-// [SECTION] GIF clips
 // [SECTION] Log
 #include "panels.h"
 
@@ -20,7 +19,6 @@
 #include <sstream>
 
 #include "imgui.h"
-#include "sandfall/gif.h"
 #include "sandfall/save.h"
 
 namespace sandfall::app {
@@ -132,7 +130,7 @@ std::string Grouped(int64_t n) {
 
 }  // namespace
 
-Panels::Panels() = default;
+Panels::Panels(const GifClip& clip) : clip_(clip) {}
 Panels::~Panels() = default;
 
 Box Panels::Canvas(int window_w, int window_h) const {
@@ -378,7 +376,7 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
                             g.steps_per_s, g.step_ms.value(), g.render_ms.value());
   std::string flags;
   if (view.look != Look::kMaterials) flags += std::string("   ") + LookName(view.look);
-  if (gif_) flags += "   recording GIF";
+  if (clip_.Recording()) flags += "   recording GIF";
   if (g.muted) flags += "   muted";
   if (g.replaying && !g.replay_reported) flags += "   replaying";
   lines.push_back(figures + flags);
@@ -733,62 +731,6 @@ void Panels::Dialogs(Game& g) {
 }
 
 //-----------------------------------------------------------------------------
-// [SECTION] GIF clips
-//-----------------------------------------------------------------------------
-
-void Panels::FrameGif(Game& g, const io::Image& pixels, double now) {
-  if (gif_ && (pixels.width != gif_w_ || pixels.height != gif_h_)) StopGif(g);  // a new world
-  if (toggle_gif) {
-    toggle_gif = false;
-    if (gif_) {
-      StopGif(g);
-    } else {
-      char buf[64];
-      const std::time_t t = std::time(nullptr);
-      std::strftime(buf, sizeof buf, "sandfall-%Y%m%d-%H%M%S.gif", std::localtime(&t));
-      gif_name_ = buf;
-      try {
-        gif_ = std::make_unique<io::GifWriter>(gif_name_, pixels.width, pixels.height, 3);
-        gif_w_ = pixels.width, gif_h_ = pixels.height;
-        gif_->Add(pixels, kGifInterval);
-        gif_last_ = now;
-        g.Say("recording " + gif_name_ + " (F9 stops)");
-      } catch (const std::exception& e) {
-        gif_.reset();
-        g.Say(e.what(), 8.0);
-      }
-    }
-    return;
-  }
-  // About 30 frames a second of the window, each shown for as long as it was on screen, so
-  // the clip plays at the speed it was recorded whatever the window's frame rate.
-  if (gif_ && now - gif_last_ >= kGifInterval - 0.004) {
-    try {
-      if (!gif_->Add(pixels, now - gif_last_)) {  // at its bound: keep what it holds
-        StopGif(g);
-        g.Say("the clip is full: saved " + gif_name_, 8.0);
-        return;
-      }
-      gif_last_ = now;
-    } catch (const std::exception& e) {
-      gif_.reset();
-      g.Say(e.what(), 8.0);
-    }
-  }
-}
-
-void Panels::StopGif(Game& g) {
-  if (!gif_) return;
-  try {
-    gif_->Finish();
-    g.Say("saved " + gif_name_);
-  } catch (const std::exception& e) {
-    g.Say(e.what(), 8.0);
-  }
-  gif_.reset();
-}
-
-//-----------------------------------------------------------------------------
 // [SECTION] Log
 //-----------------------------------------------------------------------------
 
@@ -817,7 +759,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "rate=" << g.rate << "\n";
   box("rate_slider", rate_slider_);
   box("bodies_button", bodies_button_);
-  o << "gif=" << (gif_ ? 1 : 0) << "\n";
+  o << "gif=" << (clip_.Recording() ? 1 : 0) << "\n";
   o << "scale=" << view.scale << "\nfit=" << (view.fit ? 1 : 0) << "\nfitted=" << view.Fitted()
     << "\n";
   box("window", window_);

@@ -6,16 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "clip.h"
 #include "files.h"
 #include "game.h"
 #include "sandfall/io.h"
 #include "view.h"
 
 struct ImGuiInputTextCallbackData;
-
-namespace sandfall::io {
-class GifWriter;
-}
 
 namespace sandfall::app {
 
@@ -36,7 +33,8 @@ struct Cursor {
 
 class Panels {
  public:
-  Panels();
+  /// Panels that show whether `clip` is recording.
+  explicit Panels(const GifClip& clip);
   ~Panels();
   /// The part of a window of this size the world is drawn in: right of the panels, above the
   /// HUD.
@@ -49,16 +47,11 @@ class Panels {
   /// A dialog is open: the simulation holds still, so a save holds the world as it was asked.
   bool Modal() const { return dialog_ != Dialog::kNone; }
   void FocusSearch() { focus_search_ = true; }
-  /// Adds a frame to the GIF clip being recorded, and starts or stops it on request; `now` in
-  /// seconds.
-  void FrameGif(Game& g, const io::Image& pixels, double now);
-  void StopGif(Game& g);
   /// What the panels show, as "key=value" lines (SANDFALL_HUD_LOG, for the end-to-end tests).
   std::string Log(const Game& g, const View& view, const Cursor& cursor) const;
 
   bool show_help = false;
   bool screenshot = false;
-  bool toggle_gif = false;
   std::string folder = ".";  // where the open dialog lists files and saves go
 
  private:
@@ -86,11 +79,7 @@ class Panels {
   std::vector<WorldFile> files_;
   int file_choice_ = -1;
   std::string listed_;  // the folder files_ came from
-  std::unique_ptr<io::GifWriter> gif_;
-  std::string gif_name_;
-  int gif_w_ = 0, gif_h_ = 0;
-  double gif_last_ = 0;  // when the last frame was added, seconds
-  static constexpr double kGifInterval = 1.0 / 30;
+  const GifClip& clip_;
   // The last frame's layout, for Canvas() and the log.
   Box window_, tools_, materials_, hud_, message_, help_, rate_slider_, bodies_button_;
   float hud_reserve_ = 84, tools_scroll_ = 0, help_content_ = 0;
