@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "sandfall/io.h"
 #include "sandfall/render.h"
@@ -46,6 +47,24 @@ void Render(benchmark::State& state) {
   sandfall::io::Image image(world->Width(), world->Height());
   for (auto _ : state) sandfall::render::Render(*world, image.rgba);
   state.SetItemsProcessed(state.iterations() * world->Width() * world->Height());
+}
+
+/// Two worlds of two tables drawn in turn, as two views of a program are: each keeps its palette.
+void RenderTwoInTurn(benchmark::State& state) {
+  auto world = Scene("busy", 1);
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  const auto builtin = sandfall::io::DefaultMaterials();
+  def.materials = std::make_shared<const sandfall::MaterialTable>(
+      std::vector<sandfall::MaterialDef>(builtin->Defs().begin(), builtin->Defs().end()),
+      std::vector<sandfall::ReactionDef>(builtin->Reactions().begin(), builtin->Reactions().end()));
+  def.width = world->Width(), def.height = world->Height();
+  World other(def);
+  sandfall::io::Image image(world->Width(), world->Height());
+  for (auto _ : state) {
+    sandfall::render::Render(*world, image.rgba);
+    sandfall::render::Render(other, image.rgba);
+  }
+  state.SetItemsProcessed(state.iterations() * 2 * world->Width() * world->Height());
 }
 
 /// A full world: every cell a particle of one of the non-empty materials, at random, which is
@@ -102,6 +121,7 @@ BENCHMARK_CAPTURE(Step, busy, "busy", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, busy_2_threads, "busy", 2)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, settled, "settled", 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Render)->Unit(benchmark::kMillisecond);
+BENCHMARK(RenderTwoInTurn)->Unit(benchmark::kMillisecond);
 BENCHMARK(Save)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
 BENCHMARK(Load)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
 // Last and apart: the seed's step is a historical reference, not a figure to set beside Step's.

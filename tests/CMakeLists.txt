@@ -29,6 +29,8 @@ sandfall_test(io_tests ${io_tests})
 if(TARGET io_tests)
   target_link_libraries(io_tests PRIVATE gif)  # to read back the GIFs written
 endif()
+file(GLOB render_tests CONFIGURE_DEPENDS render/*_test.cpp)
+sandfall_test(render_tests ${render_tests})
 file(GLOB audio_tests CONFIGURE_DEPENDS audio/*_test.cpp)
 sandfall_test(audio_tests ${audio_tests})
 if(TARGET audio_tests)

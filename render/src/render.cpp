@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,23 @@ struct Palette {
     }
   }
 };
+
+/// The palette of `table`, built the first time this thread draws with it and kept while the
+/// table lives. A palette is known by its table itself (a weak_ptr to it), not by its address,
+/// which a table made after another was freed may take again; and each live table keeps its
+/// own, so worlds of different tables drawn in turn do not build theirs at every frame.
+const Palette& PaletteOf(const std::shared_ptr<const MaterialTable>& table) {
+  struct Kept {
+    std::weak_ptr<const MaterialTable> table;
+    std::unique_ptr<Palette> palette;
+  };
+  static thread_local std::vector<Kept> kept;
+  for (const Kept& k : kept)
+    if (k.table.lock() == table) return *k.palette;
+  std::erase_if(kept, [](const Kept& k) { return k.table.expired(); });
+  kept.push_back({table, std::make_unique<Palette>(*table)});
+  return *kept.back().palette;
+}
 
 }  // namespace
 
@@ -325,15 +343,9 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
     return;
   }
   const MaterialTable& table = world.Materials();
-  // The palette is rebuilt only when the table changes.
-  static thread_local const MaterialTable* cached = nullptr;
-  static thread_local std::unique_ptr<Palette> palette;
-  if (cached != &table) {
-    palette = std::make_unique<Palette>(table);
-    cached = &table;
-  }
+  const Palette& palette = PaletteOf(world.MaterialsPtr());
   if (options.view == View::kElectric) {
-    RenderElectric(world, *palette, rgba);
+    RenderElectric(world, palette, rgba);
     return;
   }
   const uint32_t frame = static_cast<uint32_t>(world.StepCount());
@@ -359,30 +371,30 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
         color = sky;
       } else {
         const MaterialDef& m = table.Def(c.material);
-        color = palette->colors[c.material][static_cast<size_t>(c.shade >> 4)];
+        color = palette.colors[c.material][static_cast<size_t>(c.shade >> 4)];
         const uint32_t flicker = Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * w + x));
         if (m.kind == Kind::kFire) {
           const float age = LifeLeft(m, c.timer);
           const float heat =
               0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
           color = FlameColor(heat);
-          emit = palette->glow[c.material];
+          emit = palette.glow[c.material];
         } else if (c.Burning()) {
           const float heat = 0.35f + 0.5f * static_cast<float>(flicker & 0xFF) / 255.0f;
           color = Lerp(color, FlameColor(heat), 0.7f);
           emit = 0.6f;
-        } else if (palette->glow[c.material] > 0.0f) {
-          emit = palette->glow[c.material];
+        } else if (palette.glow[c.material] > 0.0f) {
+          emit = palette.glow[c.material];
         }
         // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
-        if (palette->conducts[c.material] != 0) {
+        if (palette.conducts[c.material] != 0) {
           const Charge q = world.ChargeAt(x, y);
           if (q == Charge::kPulse) {
             color = Lerp(color, {255, 240, 130}, 0.85f);
             emit = std::max(emit, 0.5f);
           }
-          if (q != Charge::kNone && palette->powered_glow[c.material] > 0.0f) {
-            const float lit = palette->powered_glow[c.material];
+          if (q != Charge::kNone && palette.powered_glow[c.material] > 0.0f) {
+            const float lit = palette.powered_glow[c.material];
             color = Lerp(color, {255, 236, 170}, lit);
             emit = std::max(emit, lit);
           }
