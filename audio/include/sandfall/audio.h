@@ -49,7 +49,7 @@ class Synth {
   float gain_ = 1.0f;    // master: 0 when muted
   float smooth_, fade_;  // per-sample smoothing coefficients
   // Fire: a rumble of low-passed noise with a slow flicker, and crackles.
-  float roar_lp1_ = 0, roar_lp2_ = 0, flicker_ = 0, flicker_lp_ = 0;
+  float roar_lp1_ = 0, roar_lp2_ = 0, flicker_lp_ = 0;
   float crackle_env_ = 0, crackle_hp_ = 0, crackle_prev_ = 0;
   // Water: band-passed noise and bubbles (short rising tones); splashes.
   float flow_low_ = 0, flow_band_ = 0;
