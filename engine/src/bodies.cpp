@@ -19,12 +19,12 @@ using bodies::Point;
 
 constexpr bodies::PieceLimits kLimits{};
 /// The most bodies the static world lets loose (docs/bodies.md): every awake body costs Box2D
-/// its contacts at each step, so a world painted full of small pieces that all came loose
-/// would spend its steps on them; 64 is more than a player drops at once.
+/// its contacts at each step, and a world painted full of small rigid pieces (as the soak test
+/// paints) would else hold hundreds.
 constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below): Box2D does
-/// not look at it until the body wakes, and 8 steps (an eighth of a second) is as late as a
-/// sleeper may see its ground go.
+/// not look at it until the body wakes, and 8 steps (about an eighth of a second) is as late as
+/// a sleeper may see its ground go.
 constexpr uint64_t kSleeperRefresh = 8;
 /// Steps between two refreshes of the outline where only powder came to rest or went (below):
 /// a body lying on a pile that is washed away follows it down at most this late, a quarter of
@@ -34,12 +34,13 @@ constexpr uint64_t kLooseRefresh = 16;
 /// Cells: powder come to rest or gone in a tile (`unread_`) new to the bodies' reach that makes
 /// its chunk due at once: a pile that settled while no body was near is traced before the body
 /// coming to it lands on it (it would else fall through it). An eighth of a tile's 256 cells is
-/// a pile, where fewer are grains in flight; what powder does in a tile that stays within reach
-/// (grains sliding on a pile a body pushes into) waits for the refresh.
+/// a pile come or gone; fewer are grains settling at a pile's edge, which a body landing there
+/// does not feel. What powder does in a tile that stays within reach (grains sliding on a pile
+/// a body pushes into) waits for the refresh.
 constexpr int kLooseMany = 32;
 /// A floating body put to sleep wakes when the liquid it displaces changes by more than this
-/// share of it (the liquid drained, a wave), as well as when touched: a tenth is more than the
-/// liquid's shuffling round a body at rest, less than a wave that moves it.
+/// share of it (the liquid drained, a wave), as well as when touched: a tenth, so that the
+/// liquid's cells shuffling round it, a cell or two of a row at a time, do not wake it.
 constexpr double kDisplacedChange = 0.1;
 /// Marked cells to be read in a step from which the reading is shared out among the threads: a
 /// few instructions a cell, 8192 of them take about as long as waking another thread does.

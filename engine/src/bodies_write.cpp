@@ -16,9 +16,9 @@ using bodies::Point;
 
 /// A floating body never quite comes to rest by Box2D's measure: the liquid round it shuffles
 /// by a cell from step to step, and its buoyancy with it, so it bobs by about a cell for ever.
-/// One that has stayed within kCalmBand cells of where it was for kCalmSteps steps (two
-/// seconds; more than a bob takes, so a body still sinking or rising is never stopped) is put to
-/// sleep; it wakes when the liquid it displaces changes, as well as when touched.
+/// One that has stayed within kCalmBand cells of where it was (the bob and half as much again)
+/// for kCalmSteps steps (two seconds, many bobs) is put to sleep; it wakes when the liquid it
+/// displaces changes, as well as when touched.
 constexpr float kCalmBand = 1.5f;
 constexpr uint64_t kCalmSteps = 120;
 /// Cells: a body none of whose cells has moved this far since they were written is left where
