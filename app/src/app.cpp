@@ -510,7 +510,8 @@ class App {
   std::string log_path_;
   std::string logged_;
   int64_t frame_number_ = 0;
-  // The frame's clock: its start, the last lap, and the frames and steps of the fps' half second.
+  // When this frame's and the last frame's steps began, when the fps' half second began (and its
+  // frames and steps so far), and the last lap of the frame's parts.
   Clock::time_point now_, last_, fps_mark_, lap_;
   int frames_ = 0, steps_ = 0;
   // --measure: the time of each part of a frame, summed over the frames measured.
