@@ -100,6 +100,7 @@ class Script {
     e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
     e.brush.radius = radius;
     e.brush.density = density;
+    e.brush.only_over = 0;  // pouring and rain fall through the air, over nothing else
     events_.push_back(e);
   }
 
@@ -170,8 +171,9 @@ io::Replay SaltwaterBoils(const Setup& s) {
   Script p(s);
   const int cx = p.w / 2, floor = p.h - 4;
   p.Rect(0, "wall", 0, floor, p.w - 1, p.h - 1);
-  p.Rect(0, "heater", cx - 32, floor - 2, cx + 32, floor - 1);
+  // A glass basin whose floor is a heater.
   p.Tank(cx - 32, cx + 32, floor - p.d - 14, floor - 1, 2, "glass");
+  p.Rect(0, "heater", cx - 30, floor - 2, cx + 30, floor - 1);
   p.Rect(0, "saltwater", cx - 30, floor - 2 - p.d, cx + 30, floor - 3);
   return p.Done(3600);
 }
@@ -236,7 +238,8 @@ io::Replay MethaneInASealedRoom(const Setup& s) {
   p.Rect(0, "wall", x0, y0, x1, y0 + 2);
   p.Tank(x0, x1, y0, y1, 3);
   p.Pour(0, 120, 2, "methane", p.w / 2, y1 - 5, 3, 0.8f);
-  p.Rect(300, "fire", x0 + 6, y1 - 5, x0 + 8, y1 - 3);
+  // Five seconds later, once the gas has spread under the ceiling, a spark up there.
+  p.Rect(300, "fire", p.w / 2 - 1, y0 + 4, p.w / 2 + 1, y0 + 6);
   return p.Done(3600);
 }
 
@@ -274,19 +277,18 @@ io::Replay LayersSettle(const Setup& s) {
   return p.Done(3600);
 }
 
-io::Replay PotOverCoalFire(const Setup& s) {
+io::Replay CampfireUnderARoof(const Setup& s) {
   Script p(s);
   const int floor = p.h - 4, cx = p.w / 2;
   p.Rect(0, "wall", 0, floor, p.w - 1, p.h - 1);
-  // A bed of coal on a stone hearth, lit along its top; a metal pot on two posts over it.
-  p.Rect(0, "coal", cx - 24, floor - 6, cx + 24, floor - 1);
-  p.Rect(0, "fire", cx - 24, floor - 8, cx + 24, floor - 7);
-  p.Rect(0, "wall", cx - 30, floor - 16, cx - 27, floor - 1);
-  p.Rect(0, "wall", cx + 27, floor - 16, cx + 30, floor - 1);
-  const int bottom = floor - 17;
-  p.Tank(cx - 30, cx + 30, bottom - p.d - 8, bottom, 2, "metal");
-  p.Rect(0, "water", cx - 28, bottom - 1 - p.d, cx + 28, bottom - 2);
-  return p.Done(7200);
+  // Logs lit along their top, under a wooden roof on two stone posts `depth` rows above them.
+  p.Rect(0, "wood", cx - 12, floor - 5, cx + 12, floor - 1);
+  p.Rect(0, "fire", cx - 12, floor - 7, cx + 12, floor - 6);
+  const int roof = floor - 5 - p.d;
+  p.Rect(0, "wall", cx - 40, roof + 3, cx - 37, floor - 1);
+  p.Rect(0, "wall", cx + 37, roof + 3, cx + 40, floor - 1);
+  p.Rect(0, "wood", cx - 40, roof, cx + 40, roof + 2);
+  return p.Done(3600);
 }
 
 constexpr std::array kCatalogue = {
@@ -307,9 +309,10 @@ constexpr std::array kCatalogue = {
                "A pot of water on a heater boils down within two minutes; its steam rises away "
                "and gathers under the ceiling.",
                200, 200, 30, PotOnHeater},
-    Experiment{"pot_over_coal_fire", "pot over a coal fire",
-               "A pot of water over a coal fire comes to the boil and boils down.", 200, 160, 20,
-               PotOverCoalFire},
+    Experiment{"campfire_under_a_roof", "campfire under a roof",
+               "A campfire sets the low wooden roof over it alight; the roof burns through and "
+               "falls.",
+               200, 120, 14, CampfireUnderARoof},
     Experiment{"saltwater_boils", "salt water boils",
                "Salt water on a heater boils into steam and leaves its salt; no water is lost.",
                160, 120, 20, SaltwaterBoils},

@@ -18,8 +18,9 @@ void JustFell(Cell& self) {
 }
 
 /// Spreads sideways; returns true if the particle moved or is held by its viscosity. It goes
-/// to the nearest drop (a free cell with a free cell below) within its dispersion, or, while
-/// it wanders, as far as it can in the direction it last took.
+/// to the nearest drop (a free cell with a free cell below; free is empty, a gas or a flame, so
+/// a pool levels out under smoke and steam as under air) within its dispersion, or, while it
+/// wanders, as far as it can in the direction it last took.
 bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   const int pref = self.Right() ? 1 : -1;
   int free[2] = {0, 0}, drop[2] = {0, 0};
@@ -29,7 +30,7 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
       const Cell& side = c.At(x + dx * k, y);
       if (c.tables.stops_spread[side.material]) break;
       free[i] = k;
-      if (c.At(x + dx * k, y + 1).material == 0) {
+      if (!c.tables.stops_spread[c.At(x + dx * k, y + 1).material]) {
         drop[i] = k;
         break;
       }

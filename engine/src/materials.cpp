@@ -449,8 +449,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
       t.sink[i] = t.rise[i] = detail::kNever;
   }
   for (int i = 0; i < 256; ++i)
-    t.stops_spread[static_cast<size_t>(i)] =
-        i != 0 && t.props[static_cast<size_t>(i)].kind != Kind::kGas;
+    t.stops_spread[static_cast<size_t>(i)] = !t.props[static_cast<size_t>(i)].airy;
   for (size_t i = 0; i < 256; ++i) {
     const Props& p = t.props[i];
     t.air_read[i] =

@@ -152,7 +152,8 @@ struct Tables {
   // its kind's motion alone (no behaviour, no reactions, and it falls into empty cells without
   // a roll); else kEmpty. The step updates these without the rules' dispatch.
   std::array<Kind, 256> mover{};
-  // By id: 1 for what a liquid spreading sideways stops at (anything but empty and gases).
+  // By id: 1 for what a liquid spreading sideways stops at (anything but empty, gases and
+  // flames).
   std::array<uint8_t, 256> stops_spread{};
   // By id, what the air reads of a cell (air_pass.cpp): kAirLiquid | kAirBlocks | kAirFan.
   std::array<uint8_t, 256> air_read{};

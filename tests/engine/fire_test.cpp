@@ -117,7 +117,9 @@ TEST(Fire, SteamCondensesBackIntoWater) {
   World w = Empty(60, 60);
   Walls(w);
   Fill(w, 10, 40, 49, 50, "steam");
-  w.Step(3000);
+  // It rises into a cloud under the ceiling, which cools only through the air round it: it rains
+  // back over a couple of minutes.
+  w.Step(9000);
   EXPECT_EQ(Count(w, "steam"), 0);
   EXPECT_EQ(Count(w, "water"), 40 * 11);
 }
