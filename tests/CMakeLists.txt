@@ -14,7 +14,9 @@ function(sandfall_test name)
   target_link_libraries(${name} PRIVATE sandfall_test_support sandfall_render GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SANDFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SANDFALL_BINARY="$<TARGET_FILE:sandfall>")
+    SANDFALL_BINARY="$<TARGET_FILE:sandfall>"
+    # The long runs take fewer steps under the sanitizers (each says why).
+    $<$<BOOL:${SANDFALL_SANITIZE}>:SANDFALL_SANITIZED>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -2,6 +2,8 @@
 // whether chunks sleep and whether the sweep takes its fast paths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "grid.h"
@@ -55,27 +57,49 @@ TEST(Determinism, ThreadCountNeverChangesTheResult) {
   }
 }
 
-TEST(Determinism, SleepingChunksNeverChangeTheResult) {
-  // Every scene, stepped with sleeping chunks and with every chunk updated every step.
-  for (const std::string& name : SceneNames()) {
-    World lazy = LoadDemo(name, 5, 1, true), busy = LoadDemo(name, 5, 1, false);
-    for (int i = 0; i < 1200; ++i) {
-      lazy.Step(), busy.Step();
-      ASSERT_EQ(lazy.Hash(), busy.Hash()) << name << " step " << i;
-    }
+// Every scene, stepped two ways that must give the same world, compared after every step: a
+// test for each scene, so that each stays well within its time limit on a busy machine. The
+// release suite steps each scene 1200 steps (20 s of game time: fires burn down, piles and pools
+// settle, chunks fall asleep). Under the sanitizers a step costs five to ten times as much, and
+// what they look for (a read or write out of bounds, undefined arithmetic) is in the code a step
+// runs, not in how long the two runs agree, which the release suite shows: there each scene takes
+// its first 300 steps (5 s, when most of what moves in it moves), still compared after every one.
+#ifdef SANDFALL_SANITIZED
+constexpr int kSceneSteps = 300;
+#else
+constexpr int kSceneSteps = 1200;
+#endif
+
+class EveryScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScene, SleepingChunksNeverChangeTheResult) {
+  // Stepped with sleeping chunks and with every chunk updated every step.
+  World lazy = LoadDemo(GetParam(), 5, 1, true), busy = LoadDemo(GetParam(), 5, 1, false);
+  for (int i = 0; i < kSceneSteps; ++i) {
+    lazy.Step(), busy.Step();
+    ASSERT_EQ(lazy.Hash(), busy.Hash()) << GetParam() << " step " << i;
   }
 }
 
-TEST(Determinism, TheRowLoopsFastPathsNeverChangeTheResult) {
-  // Every scene, stepped with the sweep's fast paths and with every particle through its rule.
-  for (const std::string& name : SceneNames()) {
-    World fast = LoadDemo(name, 5, 1, true, true), ruled = LoadDemo(name, 5, 1, true, false);
-    for (int i = 0; i < 1200; ++i) {
-      fast.Step(), ruled.Step();
-      ASSERT_EQ(fast.Hash(), ruled.Hash()) << name << " step " << i;
-    }
+TEST_P(EveryScene, TheRowLoopsFastPathsNeverChangeTheResult) {
+  // Stepped with the sweep's fast paths and with every particle through its rule.
+  World fast = LoadDemo(GetParam(), 5, 1, true, true),
+        ruled = LoadDemo(GetParam(), 5, 1, true, false);
+  for (int i = 0; i < kSceneSteps; ++i) {
+    fast.Step(), ruled.Step();
+    ASSERT_EQ(fast.Hash(), ruled.Hash()) << GetParam() << " step " << i;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Determinism, EveryScene, ::testing::ValuesIn(SceneNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param.substr(0, info.param.find('.'));
+                           std::replace_if(
+                               name.begin(), name.end(),
+                               [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+                               '_');
+                           return name;
+                         });
 
 TEST(Determinism, SleepingChunksNeverChangeABlast) {
   // A blast reads and writes further than any rule's reach; what it changes must still wake,

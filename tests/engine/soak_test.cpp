@@ -1,7 +1,7 @@
 // Soak: random painting of random materials with random brushes, over worlds from 1x1 up to
-// a few chunks, for thousands of steps each. After every step every cell must be a valid
-// particle, the materials that nothing creates or destroys must keep their counts, and two
-// worlds with the same seed (one on one thread with sleeping chunks, one on two threads
+// a few chunks, for thousands of steps each, in runs of a thousand. After every step every cell
+// must be a valid particle, the materials that nothing creates or destroys must keep their counts,
+// and two worlds with the same seed (one on one thread with sleeping chunks, one on two threads
 // without) must agree. Now and then one of them goes through a save and a load.
 #include <gtest/gtest.h>
 
@@ -18,9 +18,6 @@ namespace {
 struct Size {
   int w, h;
 };
-void PrintTo(const Size& s, std::ostream* os) {
-  *os << s.w << "x" << s.h;
-}
 
 /// What a cell may hold; the empty string if it is a valid particle.
 std::string CheckCell(const MaterialTable& table, const Cell& c) {
@@ -172,18 +169,42 @@ const Size kSizes[] = {{1, 1}, {1, 40},   {40, 1},   {2, 150},  {150, 2},
 const std::vector<std::string> kConserved = {"empty", "wall", "wet_sand", "stone",
                                              "water", "oil",  "wood"};
 
+// Each size soaks in kParts runs of kPartSteps steps, each its own test with its own seed: as
+// many edits as one long run, in tests short enough to stay well within their time limit under
+// the sanitizers of a busy machine. A long run is no more thorough: the world is cleared every
+// 1500 steps or so, and every run has its save and load and its quiet stretch.
+constexpr int kParts = 3;
+constexpr int kPartSteps = 1000;
+
+struct Part {
+  Size size;
+  int part;  // 0 .. kParts - 1
+};
+void PrintTo(const Part& p, std::ostream* os) {
+  *os << p.size.w << "x" << p.size.h << " part " << p.part;
+}
+
+std::vector<Part> Parts() {
+  std::vector<Part> parts;
+  for (const Size& size : kSizes)
+    for (int part = 0; part < kParts; ++part) parts.push_back({size, part});
+  return parts;
+}
+
 // The sizes soak without rigid bodies (the soak of each size would take several times as long
 // with them, under the sanitizers of the full CI too long); the soak below has them.
-class Soak : public ::testing::TestWithParam<Size> {};
+class Soak : public ::testing::TestWithParam<Part> {};
 
 TEST_P(Soak, ConservedMaterialsKeepTheirCountsAndBothRunsAgree) {
-  RunSoak(GetParam(), kConserved, 3000, 11, true, /*bodies=*/false);
+  const uint64_t seed = 11 + 100 * static_cast<uint64_t>(GetParam().part);
+  RunSoak(GetParam().size, kConserved, kPartSteps, seed, true, /*bodies=*/false);
 }
 
 TEST_P(Soak, EveryMaterialLeavesValidCellsAndBothRunsAgree) {
   std::vector<std::string> all;
   for (const MaterialDef& m : Materials()->Defs()) all.push_back(m.name);
-  RunSoak(GetParam(), all, 3000, 12, false, /*bodies=*/false);
+  const uint64_t seed = 12 + 100 * static_cast<uint64_t>(GetParam().part);
+  RunSoak(GetParam().size, all, kPartSteps, seed, false, /*bodies=*/false);
 }
 
 // Wood painted into water, oil, wet sand and stone, with rigid bodies: the pieces that come
@@ -195,9 +216,11 @@ TEST(SoakWithBodies, ConservedMaterialsKeepTheirCountsAndBothRunsAgree) {
   EXPECT_GT(most, 0u) << "no piece came loose";
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, Soak, ::testing::ValuesIn(kSizes),
-                         [](const ::testing::TestParamInfo<Size>& info) {
-                           return std::to_string(info.param.w) + "x" + std::to_string(info.param.h);
+INSTANTIATE_TEST_SUITE_P(Sizes, Soak, ::testing::ValuesIn(Parts()),
+                         [](const ::testing::TestParamInfo<Part>& info) {
+                           const Part& p = info.param;
+                           return std::to_string(p.size.w) + "x" + std::to_string(p.size.h) +
+                                  "_part" + std::to_string(p.part);
                          });
 
 }  // namespace
