@@ -16,7 +16,9 @@ start_x 1280x1024
 
 # [1] A charge of gunpowder 40 steps after it went off, in the air view.
 "$sandfall" run "$source_dir/scenes/air_blast.png" --steps 40 --save blast.sand > /dev/null
-start_game blast.sand
+# At one step a second until paused: the wave passes the cell looked at below by step 72 (its
+# pressure under 1), which at 60 a second a loaded machine reached before the pause took.
+start_game blast.sand --rate 1
 press space
 wait_hud paused 1
 read -r cl ct cr cb <<< "$(world_on_screen)"
