@@ -398,6 +398,8 @@ void Game::Step() {
   const auto t0 = std::chrono::steady_clock::now();
   world->Step();
   const auto t1 = std::chrono::steady_clock::now();
+  if (const int refused = world->LastStepStats().bodies_refused; refused > 0)
+    Say(io::BodiesRefused(*world, refused), 8.0);
   step_ms.Add(std::chrono::duration<double, std::milli>(t1 - t0).count(),
               std::chrono::duration<double>(t1.time_since_epoch()).count());
 }

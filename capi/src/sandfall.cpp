@@ -35,7 +35,8 @@ struct sf_world {
   sandfall::io::History history;
   std::unique_ptr<sandfall::io::ReplayPlayer> player;
   std::vector<uint8_t> pixels;
-  std::string text;  // the last string handed out
+  std::string text;        // the last string handed out
+  int bodies_refused = 0;  // in the last sf_world_step (StepStats::bodies_refused, summed)
 };
 
 struct sf_buffer {
@@ -332,12 +333,22 @@ uint64_t sf_world_steps(const sf_world* world) {
 
 void sf_world_step(sf_world* world, int steps) {
   if (world == nullptr) return;
+  world->bodies_refused = 0;
   for (int i = 0; i < steps; ++i) {
     if (world->player) world->player->ApplyDue(world->world, world->history);
     world->world.Step();
+    world->bodies_refused += world->world.LastStepStats().bodies_refused;
   }
   // Events due at the step just reached show at once, as at the end of a replay.
   if (world->player) world->player->ApplyDue(world->world, world->history);
+}
+
+const char* sf_world_step_note(sf_world* world) {
+  if (world == nullptr) return "";
+  world->text = world->bodies_refused > 0
+                    ? sandfall::io::BodiesRefused(world->world, world->bodies_refused)
+                    : "";
+  return world->text.c_str();
 }
 
 //-----------------------------------------------------------------------------

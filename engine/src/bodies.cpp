@@ -115,10 +115,6 @@ using detail::Props;
 constexpr bodies::PieceLimits kLimits{};
 /// Share of its speed a body wholly in a liquid loses per step (and its spin): water is thick.
 constexpr float kLiquidDrag = 0.05f;
-/// The most bodies the static world lets loose (docs/bodies.md): every awake body costs Box2D
-/// its contacts at each step, and a world painted full of small pieces (the soak test) would
-/// else hold hundreds.
-constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below).
 constexpr uint64_t kSleeperRefresh = 8;
 /// Steps between two refreshes of the outline where only powder came to rest or went (below):
@@ -378,7 +374,9 @@ bool World::Impl::BodiesBefore() {
   std::sort(gone.begin(), gone.end());
   gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
   std::vector<std::ptrdiff_t> painted = std::move(painted_bodies);
-  painted_bodies.clear();
+  const bool too_big = painted_too_big;
+  ForgetPaintedBodies();
+  bodies_refused = too_big ? 1 : 0;
   std::sort(painted.begin(), painted.end());
   painted.erase(std::unique(painted.begin(), painted.end()), painted.end());
   if (!bodies && gone.empty() && painted.empty()) return false;
@@ -469,20 +467,29 @@ bool World::Impl::BodiesBefore() {
   std::erase_if(bw.list, [](const Body& b) { return b.physics < 0; });
   auto still = [](float, float, float& vx, float& vy, float& spin) { vx = vy = spin = 0; };
 
-  // What the body brush painted: each 4-connected part of it still rigid and of no body is one.
+  // What the body brush painted: each 4-connected part of it still rigid and of no body is one,
+  // if it is no bigger than a loose piece may be and there is room; else it stays where it was
+  // painted, static, as such a loose piece does.
   {
     std::vector<Point> cells;
     std::vector<std::ptrdiff_t> at;
     for (const std::ptrdiff_t i : painted)
       if (rigid(i) && owner(i) == 0) cells.push_back(CellOf(grid, i)), at.push_back(i);
-    if (!cells.empty())
-      for (const std::vector<size_t>& part : Parts(cells)) {
-        std::vector<Point> pl;
-        std::vector<std::ptrdiff_t> pa;
-        for (const size_t k : part) pl.push_back(cells[k]), pa.push_back(at[k]);
-        made.push_back(
-            MakeBody(bw, grid, props, std::move(pl), std::move(pa), bodies::Pose{}, still));
+    for (const std::vector<size_t>& part : bodies::SparseParts(at, grid.stride)) {
+      detail::Rect box;
+      for (const size_t k : part) box.Add(cells[k].x, cells[k].y, cells[k].x, cells[k].y);
+      if (static_cast<int>(part.size()) > kLimits.max_cells ||
+          box.x1 - box.x0 + 1 > kLimits.max_side || box.y1 - box.y0 + 1 > kLimits.max_side ||
+          bw.list.size() + made.size() >= size_t{kMaxBodies}) {
+        ++bodies_refused;
+        continue;
       }
+      std::vector<Point> pl;
+      std::vector<std::ptrdiff_t> pa;
+      for (const size_t k : part) pl.push_back(cells[k]), pa.push_back(at[k]);
+      made.push_back(
+          MakeBody(bw, grid, props, std::move(pl), std::move(pa), bodies::Pose{}, still));
+    }
   }
 
   // Pieces of the static world that nothing holds up any more: each is flooded from a rigid cell
@@ -516,7 +523,7 @@ bool World::Impl::BodiesBefore() {
     if (crumble(piece)) continue;
     // Past the most bodies there may be, a loose piece stays where it is, as one too big does,
     // until it or a cell beside it goes once there is room.
-    if (bw.list.size() + made.size() >= kMaxBodies) continue;
+    if (bw.list.size() + made.size() >= size_t{kMaxBodies}) continue;
     std::vector<Point> local;
     for (const std::ptrdiff_t i : piece) local.push_back(CellOf(grid, i));
     made.push_back(

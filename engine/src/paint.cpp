@@ -60,7 +60,10 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
   x0 = std::max(x0, 0), y0 = std::max(y0, 0);
   x1 = std::min(x1, grid.w - 1), y1 = std::min(y1, grid.h - 1);
   const uint64_t salt = ++paints;
-  const uint32_t keep = detail::ToChance(brush.density);
+  // The body brush lays a rigid solid down whole: sprinkled, a stroke would be as many bodies
+  // as specks.
+  const bool body = brush.body && def.bodies && tables().props[static_cast<size_t>(material)].rigid;
+  const uint32_t keep = body ? detail::kAlways : detail::ToChance(brush.density);
   int64_t changed = 0;
   int bx0 = grid.w, by0 = grid.h, bx1 = -1, by1 = -1;
   // A fan keeps the way it was painted to blow in its timer; painting fans over fans turns them.
@@ -86,8 +89,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
       cell = FreshOutside(x, y, material, salt);
       FreshPlanes(grid.Index(x, y), static_cast<uint8_t>(material));
       if (fan) cell.timer = direction;
-      if (brush.body && def.bodies && tables().props[static_cast<size_t>(material)].rigid)
-        painted_bodies.push_back(grid.Index(x, y));
+      if (body) PaintedBody(x, y);
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);

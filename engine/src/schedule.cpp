@@ -110,6 +110,7 @@ void World::Impl::StepOnce() {
   air.TakeGains();  // what the particles gave the air, in it before the step ends
   stats = StepStats{};
   stats.air_chunks_awake = air.ChunksUpdated();
+  stats.bodies_refused = bodies_refused;  // counted by BodiesBefore
   for (const StepStats& s : stripe_stats) {
     stats.chunks_awake += s.chunks_awake;
     stats.cells_visited += s.cells_visited;

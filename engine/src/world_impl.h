@@ -90,14 +90,32 @@ struct World::Impl {
     if (def.bodies && detail::EndsSupport(props[grid.At(x, y).material], props[material]))
       lost_outside.push_back(grid.Index(x, y));
   }
-  /// Cells painted with a body brush since the last step (grid indices): they become bodies.
+  /// What the body brush painted since the last step (one stroke), which becomes bodies: its
+  /// cells (grid indices); past kMaxBodies bodies of kMaxBodyCells cells, only that there was
+  /// more, and the whole stroke stays static. So a stroke over the whole world lists few cells.
   std::vector<std::ptrdiff_t> painted_bodies;
+  bool painted_too_big = false;
+  /// Notes cell (x, y) painted with the body brush.
+  void PaintedBody(int x, int y) {
+    if (painted_too_big) return;
+    painted_too_big = painted_bodies.size() >= size_t{kMaxBodies} * kMaxBodyCells;
+    if (painted_too_big)
+      painted_bodies = {};
+    else
+      painted_bodies.push_back(grid.Index(x, y));
+  }
+  /// Pieces the body brush painted that the last BodiesBefore left static (StepStats).
+  int bodies_refused = 0;
   /// Drops every body (a snapshot replaced the cells): their cells stay, as static cells.
   void ForgetBodies() {
     bodies.reset();
     for (auto& l : lost) l.clear();
     lost_outside.clear();
+    ForgetPaintedBodies();
+  }
+  void ForgetPaintedBodies() {
     painted_bodies.clear();
+    painted_too_big = false;
   }
   /// The bodies as World::Bodies gives them, and World::RestoreBodies (bodies.cpp).
   std::vector<BodyInfo> BodyList() const;

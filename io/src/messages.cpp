@@ -1,5 +1,5 @@
-// Messages that quote input: nothing in them may move the cursor, change colours, hide text or
-// cut the message short.
+// Messages: input they quote made printable (nothing in them may move the cursor, change
+// colours, hide text or cut the message short), and the words shared by the window and the page.
 #include <cstdio>
 
 #include "sandfall/io.h"
@@ -68,6 +68,16 @@ std::string Printable(std::string_view text) {
     i += static_cast<size_t>(n);
   }
   return out;
+}
+
+std::string BodiesRefused(const World& world, int pieces) {
+  const std::string what =
+      pieces == 1 ? "this piece stays" : std::to_string(pieces) + " pieces of it stay";
+  if (world.Bodies().size() >= static_cast<size_t>(kMaxBodies))
+    return "a world holds at most " + std::to_string(kMaxBodies) + " bodies: " + what +
+           " put, static";
+  return "a body is at most " + std::to_string(kMaxBodyCells) + " cells and " +
+         std::to_string(kMaxBodySide) + " a side: " + what + " put, static";
 }
 
 }  // namespace sandfall::io

@@ -554,6 +554,10 @@ void ReplayPlayer::PlayToEnd(World& world, History& history) {
   ApplyDue(world, history);
 }
 
+/// What making a rigid body costs a cell of it, in cells painted: 64 bodies of 3969 cells took
+/// 0.05 s to paint and 0.6 s to make (their outlines traced, and each one's shapes in Box2D).
+constexpr uint64_t kBodyCellWork = 16;
+
 uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
   const uint64_t cells = static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
   // The part of a box that lies in the world, in cells.
@@ -574,7 +578,12 @@ uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
       const uint64_t swept = static_cast<uint64_t>(side * side + (dx + dy) * side);
       const int64_t x0 = std::min(e.x0, e.x1) - r, x1 = std::max(e.x0, e.x1) + r;
       const int64_t y0 = std::min(e.y0, e.y1) - r, y1 = std::max(e.y0, e.y1) + r;
-      return std::min(swept, clipped(x0, y0, x1, y1)) + static_cast<uint64_t>(height);
+      const uint64_t painted = std::min(swept, clipped(x0, y0, x1, y1));
+      if (e.type == ReplayEvent::Type::kLine) return painted + static_cast<uint64_t>(height);
+      // The bodies made of them at the next step: no more cells than a stroke's bodies can
+      // hold, each costing as much as painting kBodyCellWork cells.
+      const uint64_t most = uint64_t{kMaxBodies} * kMaxBodyCells;
+      return painted + std::min(painted, most) * kBodyCellWork + static_cast<uint64_t>(height);
     }
     case ReplayEvent::Type::kBlow: {
       // One look at each air cell of the box around the stroke.

@@ -395,6 +395,31 @@ TEST(Game, TheBodyBrushWithBodiesOffPaintsAPieceThatStaysAndSaysWhy) {
   EXPECT_TRUE(g.world->Bodies().empty());
 }
 
+TEST(Game, ABodyStrokeTooBigForABodyStaysAndSaysWhy) {
+  Game g(WithBodies(300, 200));
+  g.material = g.table->Find("wood");
+  g.brush.radius = 4;
+  g.BodyStrokeTo(20, 50, 280, 50);  // 269 cells long: a body is at most 128 a side
+  g.DropBody();
+  Steps(g, 1);
+  EXPECT_TRUE(g.world->Bodies().empty());
+  EXPECT_NE(g.message.find("at most 4096 cells and 128 a side"), std::string::npos) << g.message;
+  Steps(g, 30);
+  EXPECT_EQ(g.world->At(150, 50).material, g.table->Find("wood")) << "it stays where it is";
+}
+
+TEST(Game, ABodyStrokePastTheWorldsBoundStaysAndSaysWhy) {
+  Game g(WithBodies(600, 200));
+  g.material = g.table->Find("wood");
+  g.brush.radius = 1;
+  for (int i = 0; i < 70; ++i) g.BodyStrokeTo(8 + i * 8, 20, 8 + i * 8, 20);  // 70 dots
+  g.DropBody();
+  Steps(g, 1);
+  EXPECT_EQ(g.world->Bodies().size(), size_t{kMaxBodies});
+  EXPECT_NE(g.message.find("at most 64 bodies: 6 pieces of it stay put"), std::string::npos)
+      << g.message;
+}
+
 TEST(Game, ARecordedBodyStrokeReplaysToTheSameWorldWithBodiesOn) {
   test::TempDir dir;
   PlayOptions o = WithBodies(120, 80);

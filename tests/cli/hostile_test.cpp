@@ -586,5 +586,70 @@ TEST(CliHostile, AMissingSceneOfAReplayNamesTheReplayAndItsLine) {
                 replay + ":3: scene: ", "gone.png");
 }
 
+// [SECTION] Round three (issue 37): bodies, saves of version 6, replays
+
+/// The bodies of the world a run saved to `save`.
+size_t SavedBodies(const std::string& save) {
+  WorldDef def = DefaultWorldDef();
+  def.materials = io::DefaultMaterials();
+  return io::LoadWorld(save, def).Bodies().size();
+}
+
+TEST(CliHostile, ABodyBrushDabSprinkledOverTheWholeWorldIsLaidDownWholeAndStaysStatic) {
+  // Sprinkled, it was 23,970 bodies, one per speck, and still running after 240 s.
+  TempDir dir;
+  const std::string replay = dir.Write("specks.replay",
+                                       "sandfall-replay 1\nsize 600 600\nbodies on\n0 begin\n"
+                                       "0 body wood 300 300 300 300 300 square 0.5 any\nend 60\n");
+  const json j = Stats(Sandfall({"run", "--replay", replay, "--stats", "--save", dir / "s.sand"}));
+  EXPECT_EQ(j["counts"]["wood"], 600 * 600) << "laid down whole";
+  EXPECT_EQ(SavedBodies(dir / "s.sand"), 0u) << "too big for a body";
+}
+
+TEST(CliHostile, ThousandsOfBodyDabsMakeAtMostSixtyFourBodies) {
+  // 14,400 dabs, each its own part: 60 steps took over 120 s.
+  TempDir dir;
+  std::string text = "sandfall-replay 1\nsize 600 600\nbodies on\n0 begin\n";
+  for (int y = 2; y < 600; y += 5)
+    for (int x = 2; x < 600; x += 5) {
+      const std::string at = std::to_string(x) + " " + std::to_string(y);
+      text += "0 body wood " + at + " " + at + " 1 square 1 any\n";
+    }
+  const std::string replay = dir.Write("dabs.replay", text + "end 60\n");
+  const json j = Stats(Sandfall({"run", "--replay", replay, "--stats", "--save", dir / "d.sand"}));
+  EXPECT_EQ(j["counts"]["wood"], 120 * 120 * 9);
+  EXPECT_EQ(SavedBodies(dir / "d.sand"), size_t{kMaxBodies});
+}
+
+TEST(CliHostile, BodyStrokesOverTheLargestWorldKeepToTheWorldsMemory) {
+  // Sixteen body lines over a 4096x4096 world: one body of the whole world took 4.75 GB at
+  // 8192x8192 (the world itself, 1.03 GB there, is 0.26 GB here; more under AddressSanitizer).
+  TempDir dir;
+  std::string text = "sandfall-replay 1\nsize 4096 4096\nbodies on\n0 begin\n";
+  for (int i = 0; i < 16; ++i)
+    text += "0 body wood 0 " + std::to_string(128 + 256 * i) + " 4095 " +
+            std::to_string(128 + 256 * i) + " 128 square 1 any\n";
+  const std::string replay = dir.Write("lines.replay", text + "end 3\n");
+  const Outcome r = Sandfall({"run", "--replay", replay, "--stats"});
+  EXPECT_EQ(Stats(r)["counts"]["wood"], 4096 * 4096);
+  EXPECT_LT(r.max_rss_kb, 1024 * 1024) << "peak memory, KB";
+}
+
+TEST(CliHostile, TheWorkOfAReplayCountsTheBodiesItMakes) {
+  // Each of these dabs can become a body of 3969 cells: 64 of them are made at most, but each
+  // asks for the work of making one, 16 times its cells.
+  TempDir dir;
+  const std::string line = "0 body wood 100 100 100 100 31 square 1 any\n";
+  const std::string body = dir.Write(
+      "bodies.replay", "sandfall-replay 1\nsize 2048 2048\n" + Repeat(line, 200000) + "end 0\n");
+  ExpectRefused(Sandfall({"run", "--replay", body, "--stats"}), body + ":",
+                "asks for too much work");
+  const std::string painted =
+      dir.Write("lines.replay",
+                "sandfall-replay 1\nsize 2048 2048\n" +
+                    Repeat("0 line wood 100 100 100 100 31 square 1 any\n", 200000) + "end 0\n");
+  EXPECT_EQ(Stats(Sandfall({"run", "--replay", painted, "--stats"}))["counts"]["wood"], 3969);
+}
+
 }  // namespace
 }  // namespace sandfall

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "bodies_masks.h"
 
 namespace sandfall::bodies {
@@ -125,6 +128,32 @@ TEST(BodiesPieces, AnAnchoredPieceStaysWhateverItsSize) {
   PieceLimits limits;
   limits.min_cells = 4;
   EXPECT_EQ(FindPieces(m.View(), limits).pieces.at(0).fate, Fate::kAnchored);
+}
+
+TEST(BodiesPieces, SparsePartsFindTheSamePartsAsTheMaskHoweverFarApartTheCellsAre) {
+  // Indices into a grid 8200 wide (rows with a border): a 2x2 square and an L at the top left,
+  // cells touching at a corner, and a cell 8000 rows and columns away.
+  const std::ptrdiff_t stride = 8200;
+  auto at = [&](std::ptrdiff_t x, std::ptrdiff_t y) { return y * stride + x; };
+  std::vector<std::ptrdiff_t> cells = {at(1, 1),      at(2, 1), at(1, 2), at(2, 2),  // the square
+                                       at(5, 1),      at(5, 2), at(6, 2),            // the L
+                                       at(8, 3),      at(9, 4),  // two cells at a corner: two parts
+                                       at(8001, 8001)};
+  std::sort(cells.begin(), cells.end());
+  const std::vector<std::vector<size_t>> parts = SparseParts(cells, stride);
+  ASSERT_EQ(parts.size(), 5u);
+  auto indices = [&](const std::vector<size_t>& part) {
+    std::vector<std::ptrdiff_t> out;
+    for (const size_t k : part) out.push_back(cells[k]);
+    return out;
+  };
+  EXPECT_EQ(indices(parts[0]),
+            (std::vector<std::ptrdiff_t>{at(1, 1), at(2, 1), at(1, 2), at(2, 2)}));
+  EXPECT_EQ(indices(parts[1]), (std::vector<std::ptrdiff_t>{at(5, 1), at(5, 2), at(6, 2)}));
+  EXPECT_EQ(indices(parts[2]), (std::vector<std::ptrdiff_t>{at(8, 3)}));
+  EXPECT_EQ(indices(parts[3]), (std::vector<std::ptrdiff_t>{at(9, 4)}));
+  EXPECT_EQ(indices(parts[4]), (std::vector<std::ptrdiff_t>{at(8001, 8001)}));
+  EXPECT_TRUE(SparseParts({}, stride).empty());
 }
 
 TEST(BodiesPieces, APieceMaskHoldsThePieceAloneInItsBoundingBox) {

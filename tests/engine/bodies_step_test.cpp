@@ -321,6 +321,70 @@ TEST(BodiesStep, WhatTheBodyBrushPaintsFallsAsOneBody) {
   EXPECT_EQ(Count(w, "wood"), painted + 78);
 }
 
+TEST(BodiesStep, ABodyBrushStrokeAtLowDensityIsLaidDownWholeAsOneBody) {
+  // Sprinkled, a stroke would be as many bodies as specks (a 300-radius dab: 23,970).
+  World w = WithBodies(80, 80);
+  Brush brush;
+  brush.body = true, brush.radius = 6, brush.density = 0.3f;
+  const int64_t painted = w.Paint(40, 20, Id("wood"), brush);
+  Brush whole = brush;
+  whole.body = false, whole.density = 1.0f;
+  World solid = WithBodies(80, 80);
+  EXPECT_EQ(painted, solid.Paint(40, 20, Id("wood"), whole));
+  w.Step();
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  EXPECT_EQ(static_cast<int64_t>(w.Bodies()[0].cells.size()), painted);
+  EXPECT_EQ(w.LastStepStats().bodies_refused, 0);
+}
+
+TEST(BodiesStep, AStrokeTooBigForABodyStaysWhereItWasPainted) {
+  // 201 cells a side (a body is at most 128) and 40,401 cells (at most 4096).
+  World w = WithBodies(300, 300);
+  Brush brush;
+  brush.body = true, brush.square = true, brush.radius = 100;
+  const int64_t painted = w.Paint(150, 120, Id("wood"), brush);
+  w.Step();
+  EXPECT_TRUE(w.Bodies().empty());
+  EXPECT_EQ(w.LastStepStats().bodies_refused, 1);
+  const auto rows = Rows(w, "wood");
+  w.Step(30);
+  EXPECT_EQ(Rows(w, "wood"), rows) << "it stays put, static";
+  EXPECT_EQ(Count(w, "wood"), painted);
+  EXPECT_EQ(w.LastStepStats().bodies_refused, 0) << "said once, at the step after the stroke";
+}
+
+TEST(BodiesStep, AStrokeOverTheWholeWorldListsNoCellsAndStaysStatic) {
+  // 600x600 cells painted with the body brush in one step, more than 64 bodies of 4096 cells
+  // hold: no body is made of it, and the stroke keeps no list of its cells.
+  World w = WithBodies(600, 600);
+  Brush brush;
+  brush.body = true, brush.square = true, brush.radius = 300, brush.density = 0.5f;
+  const int64_t painted = w.Paint(300, 300, Id("wood"), brush);
+  EXPECT_EQ(painted, 600 * 600) << "every cell, laid down whole";
+  w.Step(3);
+  EXPECT_TRUE(w.Bodies().empty());
+  EXPECT_EQ(Count(w, "wood"), painted);
+}
+
+TEST(BodiesStep, AWorldHoldsAtMostSixtyFourBodiesAndTheRestOfAStrokeStaysStatic) {
+  World w = WithBodies(400, 200);
+  Brush brush;
+  brush.body = true, brush.square = true, brush.radius = 1;
+  int64_t painted = 0;
+  for (int i = 0; i < 100; ++i)  // 100 separate 3x3 dabs in one stroke: 100 parts
+    painted += w.Paint(10 + (i % 50) * 7, 20 + (i / 50) * 10, Id("wood"), brush);
+  w.Step();
+  EXPECT_EQ(w.Bodies().size(), size_t{kMaxBodies});
+  EXPECT_EQ(w.LastStepStats().bodies_refused, 100 - kMaxBodies);
+  w.Step(200);
+  EXPECT_EQ(Count(w, "wood"), painted);
+  // A later stroke finds no room either.
+  w.Paint(200, 100, Id("wood"), brush);
+  w.Step();
+  EXPECT_EQ(w.Bodies().size(), size_t{kMaxBodies});
+  EXPECT_EQ(w.LastStepStats().bodies_refused, 1);
+}
+
 TEST(BodiesStep, AMetalBarSparkedAsItFallsCarriesItsPulseAlongIt) {
   // The step looks for charge only while some cell holds it: a body that moves charged cells
   // keeps it looking, and the pulse runs along the falling bar, a cell a step, as along a wire.

@@ -340,6 +340,13 @@ function stepsAllowed(n) {
   return Math.max(0, Math.min(n, game.replayEnd - world.steps));
 }
 
+/** Steps the world `k` steps, and says what the step has to tell (a body stroke left static). */
+function stepWorld(k) {
+  world.step(k);
+  const note = world.stepNote;
+  if (note) say(note);
+}
+
 function frame(now) {
   const dt = Math.min(now - last, 250);
   last = now;
@@ -348,7 +355,7 @@ function frame(now) {
     if (game.rate === 0) {
       // As fast as it goes: steps for most of a frame at 60 Hz.
       const until = performance.now() + 12;
-      do { const k = stepsAllowed(1); if (k === 0) break; world.step(k); n += k; }
+      do { const k = stepsAllowed(1); if (k === 0) break; stepWorld(k); n += k; }
       while (performance.now() < until);
     } else {
       owed += dt * game.rate / 1000;
@@ -357,14 +364,14 @@ function frame(now) {
       // Behind by more than a few frames (a busy world): drop the debt rather than stall.
       if (k > Math.max(8, game.rate / 15)) { k = Math.ceil(game.rate / 60); owed = 0; }
       k = stepsAllowed(k);
-      if (k > 0) world.step(k);
+      if (k > 0) stepWorld(k);
       n += k;
     }
   }
   if (game.singleSteps > 0) {
     const k = stepsAllowed(game.singleSteps);
     game.singleSteps = 0;
-    if (k > 0) world.step(k);
+    if (k > 0) stepWorld(k);
     n += k;
   }
   if (game.replayEnd >= 0 && world.steps >= game.replayEnd) replayFinished();

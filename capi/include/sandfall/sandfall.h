@@ -112,6 +112,10 @@ uint64_t sf_world_seed(const sf_world* world);
 uint64_t sf_world_steps(const sf_world* world); /**< steps taken since the world began */
 /** Advances the world by `steps` steps, doing first any replay events due before each. */
 void sf_world_step(sf_world* world, int steps);
+/** What the player should be told of the last sf_world_step, or "": the pieces of a body brush's
+ *  stroke it left where they were painted, static, and why (a body is at most 4096 cells and 128
+ *  a side; a world holds at most 64 bodies). Valid until the next call on this world. */
+const char* sf_world_step_note(sf_world* world);
 
 /*-----------------------------------------------------------------------------
  * [SECTION] Painting and history
@@ -150,10 +154,12 @@ sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float w
  *  stroke from (x0, y0) to (x1, y1) that are ready for a pulse; part of the stroke
  *  sf_world_begin_stroke began. */
 sf_status sf_world_spark(sf_world* world, int x0, int y0, int x1, int y1, const sf_brush* brush);
-/** The body brush: paints as sf_world_line does, but what this paints until the next step (in
- *  any number of calls) is one loose rigid body of each 4-connected part, not joined to what it
- *  touches; part of the stroke sf_world_begin_stroke began. With a material that is not rigid,
- *  or in a world without bodies, it paints as sf_world_line. */
+/** The body brush: paints as sf_world_line does, but whole (at any density), and what this
+ *  paints until the next step (in any number of calls) is one loose rigid body of each
+ *  4-connected part, not joined to what it touches; part of the stroke sf_world_begin_stroke
+ *  began. A part too big for a body, or past the bodies a world holds, stays static
+ *  (sf_world_step_note says so). With a material that is not rigid, or in a world without
+ *  bodies, it paints as sf_world_line. */
 sf_status sf_world_body(sf_world* world, int x0, int y0, int x1, int y1, int material,
                         const sf_brush* brush);
 /** Puts the world back as it was before the last edit; 0 if there was none. */

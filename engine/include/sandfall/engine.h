@@ -35,6 +35,14 @@ inline constexpr float kMaxTemperature = 9999.0f;  ///< hottest a cell can be, d
 inline constexpr float kNoTemperature = 1e9f;      ///< "never" for the temperature thresholds
 inline constexpr float kNoPressure = 1e9f;         ///< "never" for breaks_above, air units
 inline constexpr int kAirCell = 4;                 ///< world cells along each side of an air cell
+/// Most rigid bodies a world lets loose, from its static pieces and the body brush
+/// (docs/bodies.md): every awake body costs Box2D its contacts with the others at each step, so the
+/// cost of n of them grows faster than n; a world painted full of pieces would else hold thousands.
+/// Past it a piece stays where it is, static. (A body that breaks may still come apart into
+/// several.)
+inline constexpr int kMaxBodies = 64;
+inline constexpr int kMaxBodyCells = 4096;  ///< most cells of one rigid body; a bigger piece stays
+inline constexpr int kMaxBodySide = 128;    ///< widest and tallest a rigid body is, cells
 
 //-----------------------------------------------------------------------------
 // [SECTION] Cells
@@ -306,9 +314,12 @@ struct Brush {
   float density = 1.0f;  ///< 0..1: share of the cells painted, so a stroke of sand is poured
   int only_over = -1;    ///< paint only over cells of this material (0: only over empty); -1 any
   int direction = 0;     ///< a fan's: the way it blows, eighths of a turn clockwise from up (0..7)
-  /// With a rigid material (wood, ice, ...): what is painted until the next step is one loose
-  /// piece, a rigid body of its own (each 4-connected part of it one), not joined to what it
-  /// touches. Without WorldDef::bodies, or with a material that is not rigid, it paints as usual.
+  /// With a rigid material (wood, ice, ...): what is painted until the next step (one stroke) is
+  /// laid down whole, whatever the density, and is one loose piece, a rigid body of its own (each
+  /// 4-connected part of it one), not joined to what it touches. A stroke that does not fit in a
+  /// body (kMaxBodyCells cells, kMaxBodySide a side), or a part past kMaxBodies, stays where it was
+  /// painted, static (StepStats::bodies_refused). Without WorldDef::bodies, or with a material
+  /// that is not rigid, it paints as usual.
   bool body = false;
 };
 
@@ -337,6 +348,9 @@ struct StepStats {
   int64_t cells_visited = 0;  ///< cells inside the updated rectangles
   int air_chunks_awake = 0;   ///< chunks of the air field that were updated (64x64 cells each)
   int64_t charges = 0;        ///< cells that held electric charge (batteries too), and sparks made
+  /// Pieces the body brush painted before the step that stayed static: a stroke too big for a
+  /// body, or parts past kMaxBodies.
+  int bodies_refused = 0;
 };
 
 /// What a cell's electric charge is doing (docs/electricity.md).

@@ -74,6 +74,27 @@ Pieces FindPieces(const MaskView& mask, const PieceLimits& limits) {
   return out;
 }
 
+std::vector<std::vector<size_t>> SparseParts(std::span<const std::ptrdiff_t> cells,
+                                             std::ptrdiff_t stride) {
+  std::vector<uint8_t> seen(cells.size(), 0);
+  std::vector<std::vector<size_t>> parts;
+  for (size_t first = 0; first < cells.size(); ++first) {
+    if (seen[first]) continue;
+    seen[first] = 1;
+    std::vector<size_t> part{first};
+    for (size_t k = 0; k < part.size(); ++k)
+      for (const std::ptrdiff_t d : {-stride, std::ptrdiff_t{-1}, std::ptrdiff_t{1}, stride}) {
+        const auto it = std::lower_bound(cells.begin(), cells.end(), cells[part[k]] + d);
+        if (it == cells.end() || *it != cells[part[k]] + d) continue;
+        const size_t at = static_cast<size_t>(it - cells.begin());
+        if (!seen[at]) seen[at] = 1, part.push_back(at);
+      }
+    std::sort(part.begin(), part.end());  // positions in sorted indices: row order
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
 Mask PieceMask(const Piece& piece) {
   Mask mask(piece.Width(), piece.Height());
   for (Point c : piece.cells) mask.At(c.x - piece.x0, c.y - piece.y0) = kRigid;

@@ -20,6 +20,11 @@ namespace sandfall::io {
 /// bidirectional overrides as \uHHHH. For messages that quote input.
 std::string Printable(std::string_view text);
 
+/// What the player is told when a step left `pieces` of a body brush's stroke static
+/// (StepStats::bodies_refused): why, and that they stay where they were painted. The window's
+/// and the page's words.
+std::string BodiesRefused(const World& world, int pieces);
+
 /// A problem with a file or its contents. The message is one line that names the file; what
 /// it quotes of the input is made Printable.
 class Error : public std::runtime_error {

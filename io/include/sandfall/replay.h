@@ -72,8 +72,9 @@ struct Replay {
 inline constexpr size_t kMaxReplayBytes = 64u << 20;
 /// The most steps a run may take, and the latest step a replay's events and end may name.
 inline constexpr uint64_t kMaxSteps = 100000000;
-/// The most work a replay may ask for: cells painted, filled, cleared, and kept or put back by
-/// undo, summed over its events (about a minute of work; 128 undo steps of an 8192x8192 world).
+/// The most work a replay may ask for: cells painted, filled, cleared, kept or put back by undo,
+/// and made into rigid bodies (each as dear as 16 painted), summed over its events (about a
+/// minute of work; 128 undo steps of an 8192x8192 world).
 inline constexpr uint64_t kMaxReplayWork = uint64_t{1} << 33;
 /// The strongest wind a `blow` event may name, cells per step each way (the air holds no more).
 inline constexpr float kMaxReplayWind = 16.0f;
