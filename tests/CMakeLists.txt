@@ -29,7 +29,10 @@ endif()
 file(GLOB io_tests CONFIGURE_DEPENDS io/*_test.cpp)
 sandfall_test(io_tests ${io_tests})
 if(TARGET io_tests)
-  target_link_libraries(io_tests PRIVATE gif)  # to read back the GIFs written
+  # To read back the GIFs written, and to make saves whose payload is crafted.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+  target_link_libraries(io_tests PRIVATE gif PkgConfig::ZSTD)
 endif()
 file(GLOB audio_tests CONFIGURE_DEPENDS audio/*_test.cpp)
 sandfall_test(audio_tests ${audio_tests})

@@ -102,9 +102,8 @@ void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
   fill(bodies_size, sizeof bodies_size);
   uint64_t size = 0;
   for (int b = 0; b < 8; ++b) size |= uint64_t{bodies_size[b]} << (8 * b);
-  // Each cell of the world is in one body at most, and a body has at least one cell.
-  if (size > uint64_t{4} + static_cast<uint64_t>(world.Width()) * world.Height() * 37)
-    UndoFailed("a snapshot does not fit this world");
+  const uint64_t cells = static_cast<uint64_t>(world.Width()) * world.Height();
+  if (size > MaxBodiesBytes(cells)) UndoFailed("a snapshot does not fit this world");
   std::vector<uint8_t> bodies(static_cast<size_t>(size));
   if (!bodies.empty()) fill(bodies.data(), bodies.size());
   // The frame may still have its end to read; it must give no more bytes.
@@ -118,7 +117,7 @@ void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
   }
   if (in.pos != in.size) UndoFailed("a snapshot does not fit this world");
   for (size_t i = 0; i < layers.size(); ++i) world.RestoreLayer(layers[i].name, contents[i]);
-  world.RestoreBodies(DecodeBodies(bodies, "an undo snapshot"));
+  world.RestoreBodies(DecodeBodies(bodies, "an undo snapshot", cells));
 }
 
 // Over the bound, the oldest undo steps go first, then the redo steps furthest away.

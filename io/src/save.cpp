@@ -86,10 +86,13 @@ class Reader {
 
 }  // namespace
 
-/// The most cells the bodies of one save can hold: each is a cell of the world, once.
-constexpr uint64_t kMaxBodyCells = uint64_t{kMaxWorldSide} * kMaxWorldSide;
 constexpr size_t kBodyHeaderBytes = 6 * 4 + 1 + 4;  // pose, velocities, awake, cell count
 constexpr size_t kBodyCellBytes = 4 * 2;            // local x, y, grid x, y
+
+uint64_t MaxBodiesBytes(uint64_t cells) {
+  // Each cell of the world is in one body at most, and a body has at least one cell.
+  return 4 + cells * (kBodyHeaderBytes + kBodyCellBytes);
+}
 
 uint32_t FloatBits(float f) {
   uint32_t u;
@@ -119,13 +122,20 @@ std::vector<uint8_t> EncodeBodies(const World& world) {
   return std::move(w.out);
 }
 
-std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name) {
+std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name,
+                                   uint64_t world_cells) {
   Reader r(bytes, name);
   const uint64_t n = r.Le(4, "the bodies");
   if (n > r.left() / kBodyHeaderBytes) r.Fail("the bodies section is cut short");
-  std::vector<BodyInfo> list(static_cast<size_t>(n));
+  if (n > world_cells)
+    r.Fail("the bodies section holds " + std::to_string(n) + " bodies, more than the world's " +
+           std::to_string(world_cells) + " cells");
+  // Grown as the bodies are read, each checked as it comes: a section that claims more than
+  // it holds fails before it is given room.
+  std::vector<BodyInfo> list;
   uint64_t cells = 0;
-  for (BodyInfo& b : list) {
+  for (uint64_t k = 0; k < n; ++k) {
+    BodyInfo& b = list.emplace_back();
     r.Need(kBodyHeaderBytes, "the bodies");
     for (float* f : {&b.x, &b.y, &b.angle, &b.vx, &b.vy, &b.spin})
       *f = BitsFloat(r.Le(4, "the bodies"));
@@ -133,9 +143,11 @@ std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::st
     if (awake > 1) r.Fail("a body's awake flag is " + std::to_string(awake) + ", not 0 or 1");
     b.awake = awake == 1;
     const uint64_t count = r.Le(4, "the bodies");
+    if (count == 0) r.Fail("body " + std::to_string(k) + " has no cells");
     cells += count;
-    if (count > r.left() / kBodyCellBytes || cells > kMaxBodyCells)
-      r.Fail("the bodies section is cut short");
+    if (count > r.left() / kBodyCellBytes) r.Fail("the bodies section is cut short");
+    if (cells > world_cells)
+      r.Fail("the bodies hold more cells than the world's " + std::to_string(world_cells));
     b.cells.resize(static_cast<size_t>(count));
     for (BodyCell& c : b.cells) {
       c.local_x = static_cast<int32_t>(r.Le(2, "the bodies"));
@@ -327,7 +339,10 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     r.Fail("the payload holds " + std::to_string(layers_size) + " bytes, not the " +
            std::to_string(want_size) + " a " + std::to_string(width) + "x" +
            std::to_string(height) + " world needs");
-  if (bodies_size > kMaxSaveBytes) r.Fail("the bodies section is larger than a save can be");
+  if (bodies_size > MaxBodiesBytes(width * height))
+    r.Fail("the bodies section's " + std::to_string(bodies_size) + " bytes are more than the " +
+           "bodies of a " + std::to_string(width) + "x" + std::to_string(height) +
+           " world can take (" + std::to_string(MaxBodiesBytes(width * height)) + ")");
   const uint64_t raw_size = layers_size + bodies_size;
   if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
   if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
@@ -409,8 +424,8 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   const std::vector<BodyInfo> bodies =
       bodies_size == 0
           ? std::vector<BodyInfo>{}
-          : DecodeBodies(std::span(raw.get() + layers_size, static_cast<size_t>(bodies_size)),
-                         name);
+          : DecodeBodies(std::span(raw.get() + layers_size, static_cast<size_t>(bodies_size)), name,
+                         width * height);
   // The other layers, each checked by the engine; one the save lacks is as in a new world under
   // these cells (before version 3, every temperature its material's own).
   for (const LayerView& have : world.Layers()) {

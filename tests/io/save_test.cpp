@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zstd.h>
 
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <thread>
 
@@ -144,9 +147,9 @@ TEST(Save, ABodyOnACellThatIsNotRigidIsRefused) {
   bodies[0].cells[0].x = 50, bodies[0].cells[0].y = 50;
   EXPECT_THROW(moved.RestoreBodies(bodies), std::invalid_argument);
   const std::vector<uint8_t> section = io::EncodeBodies(w);
-  EXPECT_EQ(io::DecodeBodies(section, "w.sand"), w.Bodies());
+  EXPECT_EQ(io::DecodeBodies(section, "w.sand", 100 * 70), w.Bodies());
   std::vector<uint8_t> cut(section.begin(), section.end() - 3);
-  EXPECT_THROW(io::DecodeBodies(cut, "w.sand"), io::Error);
+  EXPECT_THROW(io::DecodeBodies(cut, "w.sand", 100 * 70), io::Error);
 }
 
 TEST(Save, MaterialsAreFoundByNameWhenIdsChange) {
@@ -508,6 +511,105 @@ TEST(Save, ALayerThisSandfallDoesNotKnowIsRefusedByName) {
   EXPECT_NE(LoadError(b).find("layer \"temperaturx\" is not one this sandfall knows"),
             std::string::npos)
       << LoadError(b);
+}
+
+}  // namespace sandfall::test
+
+// [SECTION] Round three (issue 37): saves of version 6 made to do harm
+
+namespace sandfall::test {
+namespace {
+
+/// `good` with its payload replaced by `layers` zero bytes and a bodies section of `bytes` bytes
+/// that says it holds `bodies` bodies (all its other bytes zero), resealed: compressed a piece at
+/// a time, so a payload of a gigabyte costs the test a few megabytes.
+std::vector<uint8_t> WithBodiesSection(const std::vector<uint8_t>& good, uint32_t bodies,
+                                       uint64_t bytes) {
+  const size_t at = Payload(good).first;
+  uint64_t layers = 0;
+  for (int i = 0; i < 8; ++i) layers |= uint64_t{good[at - 24 + static_cast<size_t>(i)]} << (8 * i);
+  std::vector<uint8_t> out(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(at));
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  EXPECT_FALSE(ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), layers + bytes)));
+  std::vector<uint8_t> piece(1 << 20, 0), packed(ZSTD_compressBound(piece.size()));
+  auto feed = [&](uint64_t n, ZSTD_EndDirective end) {
+    ZSTD_inBuffer in{piece.data(), static_cast<size_t>(n), 0};
+    for (;;) {
+      ZSTD_outBuffer o{packed.data(), packed.size(), 0};
+      const size_t left = ZSTD_compressStream2(cctx.get(), &o, &in, end);
+      EXPECT_FALSE(ZSTD_isError(left));
+      out.insert(out.end(), packed.begin(), packed.begin() + static_cast<std::ptrdiff_t>(o.pos));
+      if (end == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
+    }
+  };
+  auto zeros = [&](uint64_t n) {
+    for (; n > piece.size(); n -= piece.size()) feed(piece.size(), ZSTD_e_continue);
+    feed(n, ZSTD_e_continue);
+  };
+  zeros(layers);
+  for (int i = 0; i < 4; ++i)
+    piece[static_cast<size_t>(i)] = static_cast<uint8_t>(bodies >> (8 * i));
+  feed(4, ZSTD_e_continue);
+  std::fill_n(piece.begin(), 4, 0);
+  zeros(bytes - 4);
+  feed(0, ZSTD_e_end);
+  const uint64_t frame = out.size() - at;
+  for (int i = 0; i < 8; ++i) {
+    out[at - 16 + static_cast<size_t>(i)] = static_cast<uint8_t>(bytes >> (8 * i));
+    out[at - 8 + static_cast<size_t>(i)] = static_cast<uint8_t>(frame >> (8 * i));
+  }
+  out.resize(out.size() + 8);
+  Reseal(out);
+  return out;
+}
+
+/// The most memory this process has held, bytes.
+uint64_t PeakBytes() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return static_cast<uint64_t>(u.ru_maxrss) * 1024;
+}
+
+}  // namespace
+
+TEST(Save, ABodiesSectionTooBigForTheWorldIsRefusedBeforeItIsUnpacked) {
+  // 37 million bodies of no cells in a 200x150 world, a gigabyte that packs into a few dozen
+  // KB: it took 3.0 GB to find that body 0 has no cells.
+  WorldDef def = Def();
+  def.width = 200, def.height = 150;
+  const std::vector<uint8_t> b =
+      WithBodiesSection(io::EncodeWorld(World(def)), 37000000, uint64_t{37000000} * 29 + 4);
+  EXPECT_LT(b.size(), 200u * 1024);
+  const uint64_t before = PeakBytes();
+  EXPECT_NE(LoadError(b).find("the bodies section's 1073000004 bytes are more than the bodies of "
+                              "a 200x150 world can take (1110004)"),
+            std::string::npos)
+      << LoadError(b);
+  EXPECT_LT(PeakBytes(), before + (64u << 20)) << "nothing unpacked";
+}
+
+TEST(Save, ABodiesSectionThatClaimsMoreThanItHoldsFailsAtItsFirstBadBody) {
+  // Within the world's bound: 1000 bodies named in 30 KB of zeros, as many as the world could
+  // hold, the first of them with no cells.
+  WorldDef def = Def();
+  def.width = 200, def.height = 150;
+  const std::vector<uint8_t> b =
+      WithBodiesSection(io::EncodeWorld(World(def)), 1000, 1000 * 29 + 4);
+  EXPECT_EQ(LoadError(b), "w.sand: body 0 has no cells");
+  std::vector<uint8_t> many(4 + 29 * 31000, 0);
+  many[0] = 31000 & 0xff, many[1] = 31000 >> 8;
+  EXPECT_THROW(
+      {
+        try {
+          io::DecodeBodies(many, "w.sand", 200 * 150);
+        } catch (const io::Error& e) {
+          EXPECT_STREQ(e.what(),
+                       "w.sand: the bodies section holds 31000 bodies, more than the world's "
+                       "30000 cells");
+          throw;
+        }
+      },
+      io::Error);
 }
 
 }  // namespace sandfall::test

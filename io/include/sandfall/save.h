@@ -43,9 +43,14 @@ uint64_t SaveChecksum(std::span<const uint8_t> bytes);
 
 /// The rigid bodies of `world` as a save's bodies section holds them (docs/save-format.md).
 std::vector<uint8_t> EncodeBodies(const World& world);
-/// The bodies of a bodies section; throws io::Error (kInput) naming `name` if it is cut short
-/// or runs on past its bodies.
-std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name);
+/// The bodies of a bodies section of a world of `world_cells` cells; throws io::Error (kInput)
+/// naming `name` if it is cut short, runs on past its bodies, has a body of no cells or more
+/// bodies or cells than the world has cells: each is checked as it is read, before room is made
+/// for the next.
+std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name,
+                                   uint64_t world_cells);
+/// The most bytes the bodies section of a world of `cells` cells can take.
+uint64_t MaxBodiesBytes(uint64_t cells);
 
 /// Whether a path names a save (ends in .sand) rather than a scene PNG.
 bool IsSaveFile(const std::string& path);
