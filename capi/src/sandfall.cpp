@@ -45,6 +45,8 @@ struct sf_buffer {
 
 struct sf_replay {
   sandfall::io::Replay replay;
+  std::string name;                                      // for messages
+  std::shared_ptr<const sandfall::MaterialTable> table;  // its names were read with
 };
 
 namespace {
@@ -610,7 +612,8 @@ sf_status sf_replay_parse(const sf_materials* materials, const char* text, size_
   return Guard([&] {
     auto table = materials != nullptr ? materials->table : sandfall::io::DefaultMaterials();
     *out = new sf_replay{
-        sandfall::io::ParseReplay(std::string_view(text == nullptr ? "" : text, size), n, *table)};
+        sandfall::io::ParseReplay(std::string_view(text == nullptr ? "" : text, size), n, *table),
+        n, table};
   });
 }
 
@@ -651,6 +654,11 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
                                       std::to_string(r.seed) + ") and not yet stepped");
   }
   return Guard([&] {
+    // The work it asks for is bounded as the command line bounds it, before anything is made.
+    if (r.scene.empty())
+      sandfall::io::CheckReplayWork(r, r.width, r.height, replay->name);
+    else
+      sandfall::io::CheckReplayWork(r, scene->world.Width(), scene->world.Height(), replay->name);
     std::unique_ptr<sf_world> w;
     if (r.scene.empty()) {
       sandfall::WorldDef def = Def(nullptr, r.seed);
