@@ -53,10 +53,14 @@ namespace {
 
 using sandfall::io::Error;
 
-thread_local std::string last_error;
+// A plain array, not a std::string: a thread_local with a destructor has it registered when the
+// thread first uses it, which takes memory, and a first failure for want of memory would abort.
+thread_local char last_error[2048];
 
-sf_status Fail(sf_status status, std::string message) {
-  last_error = std::move(message);
+sf_status Fail(sf_status status, const std::string& message) {
+  const size_t n = std::min(message.size(), sizeof last_error - 1);
+  std::memcpy(last_error, message.data(), n);
+  last_error[n] = '\0';
   return status;
 }
 
@@ -78,6 +82,17 @@ sf_status Guard(Body&& body) {
   } catch (const std::exception& e) {
     return Fail(SF_ERROR_SYSTEM, e.what());
   }
+}
+
+// The string `make` gives, kept in the world until the next call on it; "" if making it fails
+// (sf_last_error says why).
+template <typename Make>
+const char* Text(sf_world* w, Make&& make) {
+  if (Guard([&] { w->text = make(); }) != SF_OK) {
+    w->text.clear();
+    return "";
+  }
+  return w->text.c_str();
 }
 
 sf_status NeedOut(const void* out, const char* what) {
@@ -148,7 +163,7 @@ extern "C" {
 //-----------------------------------------------------------------------------
 
 const char* sf_last_error(void) {
-  return last_error.c_str();
+  return last_error;
 }
 
 const char* sf_version(void) {
@@ -309,7 +324,9 @@ int sf_world_bodies(const sf_world* world) {
 
 int sf_world_body_count(const sf_world* world) {
   if (world == nullptr) return 0;
-  return static_cast<int>(world->world.Bodies().size());
+  int n = -1;
+  Guard([&] { n = static_cast<int>(world->world.Bodies().size()); });
+  return n;
 }
 
 const sf_materials* sf_world_materials(const sf_world* world) {
@@ -333,24 +350,27 @@ uint64_t sf_world_steps(const sf_world* world) {
   return world->world.StepCount();
 }
 
-void sf_world_step(sf_world* world, int steps) {
-  if (world == nullptr) return;
+sf_status sf_world_step(sf_world* world, int steps) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   world->bodies_refused = 0;
-  for (int i = 0; i < steps; ++i) {
+  return Guard([&] {
+    for (int i = 0; i < steps; ++i) {
+      if (world->player) world->player->ApplyDue(world->world, world->history);
+      world->world.Step();
+      world->bodies_refused += world->world.LastStepStats().bodies_refused;
+    }
+    // Events due at the step just reached show at once, as at the end of a replay.
     if (world->player) world->player->ApplyDue(world->world, world->history);
-    world->world.Step();
-    world->bodies_refused += world->world.LastStepStats().bodies_refused;
-  }
-  // Events due at the step just reached show at once, as at the end of a replay.
-  if (world->player) world->player->ApplyDue(world->world, world->history);
+  });
 }
 
 const char* sf_world_step_note(sf_world* world) {
   if (world == nullptr) return "";
-  world->text = world->bodies_refused > 0
-                    ? sandfall::io::BodiesRefused(world->world, world->bodies_refused)
-                    : "";
-  return world->text.c_str();
+  return Text(world, [&] {
+    return world->bodies_refused > 0
+               ? sandfall::io::BodiesRefused(world->world, world->bodies_refused)
+               : std::string();
+  });
 }
 
 //-----------------------------------------------------------------------------
@@ -464,8 +484,10 @@ int sf_world_redo_steps(const sf_world* world) {
 // [SECTION] Pixels and figures
 //-----------------------------------------------------------------------------
 
-const uint8_t* sf_world_render(sf_world* world, int view) {
-  if (world == nullptr) return nullptr;
+namespace {
+
+/// Draws `view` into the world's pixels; false for no such view.
+bool Draw(sf_world* world, int view) {
   const sandfall::World& w = world->world;
   world->pixels.resize(static_cast<size_t>(w.Width()) * w.Height() * 4);
   switch (view) {
@@ -490,8 +512,20 @@ const uint8_t* sf_world_render(sf_world* world, int view) {
       break;
     }
     default:
-      Fail(SF_ERROR_INPUT, "render: " + std::to_string(view) + " is no view");
-      return nullptr;
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const uint8_t* sf_world_render(sf_world* world, int view) {
+  if (world == nullptr) return nullptr;
+  bool drawn = false;
+  if (Guard([&] { drawn = Draw(world, view); }) != SF_OK) return nullptr;
+  if (!drawn) {
+    Fail(SF_ERROR_INPUT, "render: " + std::to_string(view) + " is no view");
+    return nullptr;
   }
   return world->pixels.data();
 }
@@ -533,7 +567,9 @@ int sf_world_charge_at(const sf_world* world, int x, int y) {
 int64_t sf_world_count(const sf_world* world, int id) {
   if (world == nullptr) return 0;
   if (!ValidMaterial(world, id)) return 0;
-  return world->world.Counts()[static_cast<size_t>(id)];
+  int64_t n = -1;
+  Guard([&] { n = world->world.Counts()[static_cast<size_t>(id)]; });
+  return n;
 }
 
 int64_t sf_world_particles(const sf_world* world) {
@@ -548,14 +584,12 @@ uint64_t sf_world_hash(const sf_world* world) {
 
 const char* sf_world_hash_hex(sf_world* world) {
   if (world == nullptr) return "";
-  world->text = sandfall::io::HashHex(world->world.Hash());
-  return world->text.c_str();
+  return Text(world, [&] { return sandfall::io::HashHex(world->world.Hash()); });
 }
 
 const char* sf_world_stats_json(sf_world* world) {
   if (world == nullptr) return "";
-  world->text = sandfall::io::StatsJson(world->world);
-  return world->text.c_str();
+  return Text(world, [&] { return sandfall::io::StatsJson(world->world); });
 }
 
 //-----------------------------------------------------------------------------
@@ -693,9 +727,10 @@ uint64_t sf_world_replay_finish(sf_world* world) {
   const uint64_t end = world->player->replay().end;
   // In chunks an int can count.
   while (world->world.StepCount() < end)
-    sf_world_step(world,
-                  static_cast<int>(std::min<uint64_t>(end - world->world.StepCount(), 1 << 20)));
-  world->player->ApplyDue(world->world, world->history);
+    if (sf_world_step(world, static_cast<int>(std::min<uint64_t>(end - world->world.StepCount(),
+                                                                 1 << 20))) != SF_OK)
+      return world->world.StepCount() - from;
+  Guard([&] { world->player->ApplyDue(world->world, world->history); });
   return world->world.StepCount() - from;
 }
 

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
+#include <cstdlib>
+#include <string>
 
 #include "sandfall/io.h"
 
@@ -31,18 +32,34 @@ std::string HashHex(uint64_t hash) {
   return buf;
 }
 
+namespace {
+
+/// The shortest decimal that reads back as exactly `v` (a finite float), as JSON writes it.
+std::string ShortestFloat(float v) {
+  char buf[32];
+  for (int digits = 1; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+}  // namespace
+
+// Written out by hand rather than built as a JSON value: the C API hands it out, and must be able
+// to fail for want of memory without aborting, which a JSON library's value cannot promise (its
+// destructor may take memory: nlohmann/json#5135). Material names are lower-case letters, digits
+// and _, so need no escaping.
 std::string StatsJson(const World& world) {
-  nlohmann::ordered_json j;
-  j["width"] = world.Width();
-  j["height"] = world.Height();
-  j["steps"] = world.StepCount();
-  j["seed"] = world.Seed();
-  j["hash"] = HashHex(world.Hash());
-  nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+  std::string j = "{\"width\":" + std::to_string(world.Width()) +
+                  ",\"height\":" + std::to_string(world.Height()) +
+                  ",\"steps\":" + std::to_string(world.StepCount()) +
+                  ",\"seed\":" + std::to_string(world.Seed()) + ",\"hash\":\"" +
+                  HashHex(world.Hash()) + "\",\"counts\":{";
   const std::vector<int64_t> n = world.Counts();
   for (int id = 0; id < world.Materials().Size(); ++id)
-    counts[world.Materials().Def(id).name] = n[static_cast<size_t>(id)];
-  j["counts"] = counts;
+    j += (id == 0 ? "\"" : ",\"") + world.Materials().Def(id).name +
+         "\":" + std::to_string(n[static_cast<size_t>(id)]);
   // The air (docs/air.md): the chunks its last step updated, and its strongest pressure and
   // wind, read at each air cell (a sixteenth of the cells).
   float pressure = 0.0f, wind = 0.0f;
@@ -52,9 +69,8 @@ std::string StatsJson(const World& world) {
       pressure = std::max(pressure, std::abs(a.pressure));
       wind = std::max(wind, std::sqrt(a.wind_x * a.wind_x + a.wind_y * a.wind_y));
     }
-  j["air"] = {{"chunks_awake", world.LastStepStats().air_chunks_awake},
-              {"max_pressure", pressure},
-              {"max_wind", wind}};
+  j += "},\"air\":{\"chunks_awake\":" + std::to_string(world.LastStepStats().air_chunks_awake) +
+       ",\"max_pressure\":" + ShortestFloat(pressure) + ",\"max_wind\":" + ShortestFloat(wind);
   // Cells carrying a pulse, and cells resting after one (docs/electricity.md).
   int64_t pulse = 0, resting = 0;
   for (int y = 0; y < world.Height(); ++y)
@@ -63,8 +79,8 @@ std::string StatsJson(const World& world) {
       pulse += q == Charge::kPulse;
       resting += q == Charge::kResting;
     }
-  j["charge"] = {{"pulse", pulse}, {"resting", resting}};
-  return j.dump();
+  return j + "},\"charge\":{\"pulse\":" + std::to_string(pulse) +
+         ",\"resting\":" + std::to_string(resting) + "}}";
 }
 
 }  // namespace sandfall::io

@@ -3,7 +3,16 @@
 // crash, an abort or a hang. The inputs are made here. Runs natively and under node (tests/web).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <string>
+
+#if !defined(__EMSCRIPTEN__)
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
 
 #include "handles.h"
 #include "sandfall/sandfall.h"
@@ -75,3 +84,83 @@ TEST(CApiHostile, AReplayThatAsksForTooMuchWorkIsRefusedAtItsLineAsTheCommandLin
 }
 
 }  // namespace
+
+// Under a limit on memory: forked children, natively and without the sanitizers (which reserve
+// terabytes of address space of their own), never on the web (no fork).
+#if !defined(__EMSCRIPTEN__) && !defined(SANDFALL_SANITIZED)
+
+namespace {
+
+/// Runs `call` in a child process held to the address space it has now and `room` bytes more;
+/// with `room` 0, also with its heap used up. Gives the child's exit code, or 128 and the
+/// signal that ended it (an abort is 134).
+int UnderLimit(size_t room, const std::function<int()>& call) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    long pages = 0;
+    if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+      if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+      std::fclose(f);
+    }
+    const rlim_t now = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+    const rlimit limit{now + room, now + room};
+    if (pages == 0 || ::setrlimit(RLIMIT_AS, &limit) != 0) ::_exit(100);
+    // What the heap still has free, taken (and held to the end: the child exits): in blocks
+    // of halving size, then of every size of small block the allocator keeps lists of. (Kept
+    // in a volatile, so that the compiler cannot take the calls away.)
+    void* volatile taken = nullptr;
+    auto take = [&](size_t size) {
+      taken = std::malloc(size);
+      return taken != nullptr;
+    };
+    for (size_t size = 1 << 20; room == 0 && size > 1024; size /= 2)
+      while (take(size)) {
+      }
+    for (size_t size = 1024; room == 0 && size >= 8; size -= 8)
+      while (take(size)) {
+      }
+    ::_exit(call());
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+/// 0 if `failed` and the last error says memory ran out, else 1.
+int OutOfMemory(bool failed) {
+  return failed && std::string(sf_last_error()) == "out of memory" ? 0 : 1;
+}
+
+TEST(CApiHostile, RenderingAndSteppingWithoutTheMemoryForItFailsWithAMessageNotAnAbort) {
+  Materials m;
+  World big = Empty(m.p, 4096, 4096);  // its pixels are 64 MB
+  EXPECT_EQ(
+      UnderLimit(16 << 20,
+                 [&] { return OutOfMemory(sf_world_render(big.p, SF_VIEW_MATERIALS) == nullptr); }),
+      0);
+  // The first body of a world makes room for the bodies' table of every cell (64 MB here).
+  const sf_brush dab{3, 0, 1.0f, -1};
+  ASSERT_EQ(sf_world_body(big.p, 100, 100, 100, 100, sf_materials_find(m.p, "wood"), &dab), SF_OK);
+  EXPECT_EQ(UnderLimit(16 << 20, [&] { return OutOfMemory(sf_world_step(big.p, 1) != SF_OK); }), 0);
+}
+
+TEST(CApiHostile, FiguresAndTextWithoutTheMemoryForThemFailWithAMessageNotAnAbort) {
+  Materials m;
+  World w = Empty(m.p, 200, 100);
+  const int sand = sf_materials_find(m.p, "sand");
+  EXPECT_EQ(
+      UnderLimit(0, [&] { return OutOfMemory(std::string(sf_world_stats_json(w.p)).empty()); }), 0);
+  EXPECT_EQ(UnderLimit(0, [&] { return OutOfMemory(sf_world_count(w.p, sand) == -1); }), 0);
+  const sf_brush dab{3, 0, 1.0f, -1};
+  ASSERT_EQ(sf_world_body(w.p, 50, 20, 50, 20, sf_materials_find(m.p, "wood"), &dab), SF_OK);
+  ASSERT_EQ(sf_world_step(w.p, 1), SF_OK);
+  ASSERT_EQ(sf_world_body_count(w.p), 1);
+  EXPECT_EQ(UnderLimit(0, [&] { return OutOfMemory(sf_world_body_count(w.p) == -1); }), 0);
+  // With room, each gives its figure.
+  EXPECT_EQ(sf_world_count(w.p, sand), 0);
+  EXPECT_EQ(std::string(sf_world_hash_hex(w.p)).size(), 16u);
+}
+
+}  // namespace
+
+#endif

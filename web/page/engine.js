@@ -183,7 +183,7 @@ export class World {
   stats() { return JSON.parse(this.m.UTF8ToString(this.m._sf_world_stats_json(this.p))); }
   count(id) { return Number(this.m._sf_world_count(this.p, id)); }
 
-  step(n = 1) { this.m._sf_world_step(this.p, n); }
+  step(n = 1) { this.engine.check(this.m._sf_world_step(this.p, n)); }
   /** What the player should be told of the last step(), or '' (a body stroke left static). */
   get stepNote() { return this.m.UTF8ToString(this.m._sf_world_step_note(this.p)); }
   finishReplay() { return Number(this.m._sf_world_replay_finish(this.p)); }

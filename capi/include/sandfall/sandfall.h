@@ -2,8 +2,9 @@
  *
  * Worlds, materials tables, replays and byte buffers are opaque handles; every function that
  * can fail returns an sf_status and leaves one line saying what went wrong in
- * sf_last_error(). Nothing here throws, aborts or exits on bad input; a NULL handle is
- * refused (SF_ERROR_INPUT, or 0, -1, NULL or "" from a function that gives a value). The desktop
+ * sf_last_error(). Nothing here throws, aborts or exits, on bad input or when memory runs out
+ * (SF_ERROR_SYSTEM, or -1, NULL or "", with "out of memory"); a NULL handle is refused
+ * (SF_ERROR_INPUT, or 0, -1, NULL or "" from a function that gives a value). The desktop
  * app and the command line use the C++ API (sandfall/engine.h, sandfall/io.h) instead; both give
  * the same worlds, to the hash.
  *
@@ -102,7 +103,7 @@ void sf_set_bodies(int on);
 int sf_bodies(void);
 /** Whether this world has rigid bodies: 1 on, 0 off (or no world). */
 int sf_world_bodies(const sf_world* world);
-/** Its rigid bodies now; 0 without them. */
+/** Its rigid bodies now; 0 without them, -1 if memory runs out. */
 int sf_world_body_count(const sf_world* world);
 /** The world's materials table, valid as long as the world. */
 const sf_materials* sf_world_materials(const sf_world* world);
@@ -110,8 +111,9 @@ int sf_world_width(const sf_world* world);  /**< cells */
 int sf_world_height(const sf_world* world); /**< cells */
 uint64_t sf_world_seed(const sf_world* world);
 uint64_t sf_world_steps(const sf_world* world); /**< steps taken since the world began */
-/** Advances the world by `steps` steps, doing first any replay events due before each. */
-void sf_world_step(sf_world* world, int steps);
+/** Advances the world by `steps` steps, doing first any replay events due before each.
+ *  SF_ERROR_SYSTEM if memory runs out: the world is then as far as it got, and is best freed. */
+sf_status sf_world_step(sf_world* world, int steps);
 /** What the player should be told of the last sf_world_step, or "": the pieces of a body brush's
  *  stroke it left where they were painted, static, and why (a body is at most 4096 cells and 128
  *  a side; a world holds at most 64 bodies). Valid until the next call on this world. */
@@ -183,7 +185,8 @@ typedef enum sf_view {
 } sf_view;
 
 /** Draws the world as RGBA (width * height * 4 bytes, rows from the top) into a buffer the
- *  world owns, valid until the next call on this world; NULL for a bad view. */
+ *  world owns, valid until the next call on this world; NULL for a bad view or if memory runs
+ *  out. */
 const uint8_t* sf_world_render(sf_world* world, int view);
 /** The material id at (x, y), or -1 outside the world. */
 int sf_world_material_at(const sf_world* world, int x, int y);
@@ -195,13 +198,14 @@ float sf_world_pressure_at(const sf_world* world, int x, int y);
 float sf_world_wind_at(const sf_world* world, int x, int y, int axis);
 /** A cell's electric charge: 1 a pulse, 2 resting after one, 0 none, -1 outside the world. */
 int sf_world_charge_at(const sf_world* world, int x, int y);
-/** Cells of material `id`; 0 for a bad id. */
+/** Cells of material `id`; 0 for a bad id, -1 if memory runs out. */
 int64_t sf_world_count(const sf_world* world, int id);
 /** Cells that are not empty. */
 int64_t sf_world_particles(const sf_world* world);
 /** 64-bit hash of every cell and the world size, as `sandfall run --stats` prints it. */
 uint64_t sf_world_hash(const sf_world* world);
-/** The same as 16 hex digits, valid until the next call on this world. */
+/** The same as 16 hex digits, valid until the next call on this world ("" if memory runs out,
+ *  as for every string a world hands out). */
 const char* sf_world_hash_hex(sf_world* world);
 /** `sandfall run --stats`'s JSON object, valid until the next call on this world. */
 const char* sf_world_stats_json(sf_world* world);
@@ -245,7 +249,7 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
 /** Whether the world plays a replay that has reached its end (or plays none). */
 int sf_world_replay_done(const sf_world* world);
 /** Steps the world to the end of its replay and does the events due there, as
- *  `sandfall run --replay FILE` does; returns the steps taken. */
+ *  `sandfall run --replay FILE` does; returns the steps taken (fewer if memory runs out). */
 uint64_t sf_world_replay_finish(sf_world* world);
 
 #ifdef __cplusplus
