@@ -94,14 +94,18 @@ int Run(const RunOptions& o) {
     made = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
   } else {
     if (o.steps < 0) throw UsageError("run: --steps is required");
-    int64_t dropped = 0;
+    int64_t dropped = 0, bodies_dropped = 0;
     io::LoadOptions load;
     load.drop_unknown = o.drop_unknown;
     load.dropped = &dropped;
+    load.bodies_dropped = &bodies_dropped;
     made = std::make_unique<World>(io::LoadAny(o.scene, def, load));
     if (dropped > 0)
       std::fprintf(stderr, "sandfall: %s: emptied %lld cells of materials the table lacks\n",
                    io::Printable(o.scene).c_str(), static_cast<long long>(dropped));
+    if (bodies_dropped > 0)
+      std::fprintf(stderr, "sandfall: %s: %s\n", io::Printable(o.scene).c_str(),
+                   io::BodiesDropped(bodies_dropped).c_str());
   }
   World& world = *made;
   // A replay ends at its step count, counted from the world's own: a save it began from may

@@ -421,7 +421,10 @@ bool Game::Open(const std::string& path) {
     def.materials = table;
     def.seed = world->Seed();
     def.bodies = options.bodies;
-    auto opened = std::make_unique<World>(io::LoadAny(path, def));
+    int64_t bodies_dropped = 0;
+    io::LoadOptions load;
+    load.bodies_dropped = &bodies_dropped;
+    auto opened = std::make_unique<World>(io::LoadAny(path, def, load));
     // The old world can be had back with ctrl+z if it had the same size; not while recording,
     // since a recording begins with the world it opens.
     if (opened->Width() != world->Width() || opened->Height() != world->Height() ||
@@ -437,7 +440,10 @@ bool Game::Open(const std::string& path) {
     world = std::move(opened);
     Started();
     recording.scene = path;
-    Say("opened " + path);
+    if (bodies_dropped > 0)
+      Say("opened " + path + "; " + io::BodiesDropped(bodies_dropped), 10.0);
+    else
+      Say("opened " + path);
     return true;
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);  // the world stays as it was
@@ -511,8 +517,9 @@ void Game::ReloadMaterials() {
     def.threads = options.threads;
     def.materials = io::LoadMaterials(options.materials);
     def.bodies = options.bodies;
-    int64_t dropped = 0;
-    auto changed = std::make_unique<World>(io::WithMaterials(*world, def, &dropped));
+    int64_t dropped = 0, bodies_dropped = 0;
+    auto changed =
+        std::make_unique<World>(io::WithMaterials(*world, def, &dropped, &bodies_dropped));
     const std::string selected = table->Def(material).name;
     const std::string over_name = table->Def(over_material).name;
     const std::vector<std::string> keys = HotbarNames();
@@ -529,7 +536,8 @@ void Game::ReloadMaterials() {
     if (dropped > 0)
       said += "; warning: " + std::to_string(dropped) +
               " cells of materials no longer in the file are now empty";
-    Say(said, dropped > 0 ? 10.0 : 4.0);
+    if (bodies_dropped > 0) said += "; " + io::BodiesDropped(bodies_dropped);
+    Say(said, dropped > 0 || bodies_dropped > 0 ? 10.0 : 4.0);
   } catch (const std::exception& e) {
     Say(e.what(), 10.0);  // the world and its materials stay as they were
   }

@@ -80,4 +80,10 @@ std::string BodiesRefused(const World& world, int pieces) {
          std::to_string(kMaxBodySide) + " a side: " + what + " put, static";
 }
 
+std::string BodiesDropped(int64_t bodies) {
+  return "warning: " + std::to_string(bodies) + (bodies == 1 ? " body holds" : " bodies hold") +
+         " materials that are no longer rigid (or no longer in the table): " +
+         (bodies == 1 ? "its" : "their") + " cells stay where they are, as cells";
+}
+
 }  // namespace sandfall::io

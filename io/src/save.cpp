@@ -256,6 +256,25 @@ void SaveWorld(const std::string& path, const World& world) {
   WriteFileAtomic(path, EncodeWorld(world));
 }
 
+namespace {
+
+/// The bodies all of whose cells in `world` are of rigid materials; counts the others in
+/// `dropped` (if given). A cell outside the world is left for World::RestoreBodies to refuse.
+std::vector<BodyInfo> StillRigid(const World& world, std::vector<BodyInfo> bodies,
+                                 int64_t* dropped) {
+  auto rigid = [&](const BodyCell& c) {
+    return !world.Inside(c.x, c.y) || world.Materials().Def(world.At(c.x, c.y).material).rigid;
+  };
+  const size_t before = bodies.size();
+  std::erase_if(bodies, [&](const BodyInfo& b) {
+    return !std::all_of(b.cells.begin(), b.cells.end(), rigid);
+  });
+  if (dropped != nullptr) *dropped = static_cast<int64_t>(before - bodies.size());
+  return bodies;
+}
+
+}  // namespace
+
 World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, WorldDef def,
                   const LoadOptions& options) {
   Reader r(bytes, name);
@@ -447,19 +466,22 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     }
   }
   try {
-    world.RestoreBodies(bodies);
+    // Without bodies the world keeps every body's cells as static cells.
+    world.RestoreBodies(def.bodies ? StillRigid(world, bodies, options.bodies_dropped) : bodies);
   } catch (const std::invalid_argument& e) {
     r.Fail(e.what());
   }
   return world;
 }
 
-World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped) {
+World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped,
+                    int64_t* bodies_dropped) {
   // A save and a load, without the file: the load already maps materials by name and checks
   // every cell against the table it is given.
   LoadOptions o;
   o.drop_unknown = true;
   o.dropped = dropped;
+  o.bodies_dropped = bodies_dropped;
   return DecodeWorld(EncodeWorld(world), "the world", def, o);
 }
 

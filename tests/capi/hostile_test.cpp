@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <vector>
 
 #if !defined(__EMSCRIPTEN__)
 #include <sys/resource.h>
@@ -81,6 +82,39 @@ TEST(CApiHostile, AReplayThatAsksForTooMuchWorkIsRefusedAtItsLineAsTheCommandLin
   EXPECT_EQ(w, nullptr);
   const std::string s = sf_last_error();
   EXPECT_EQ(s.rfind("r.replay:4297: the replay asks for too much work", 0), 0u) << s;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CApiHostile, AWorldWithABodyOfAMaterialNoLongerRigidTakesTheNewMaterials) {
+  // The page's reload of a materials file: "body 0's cell ... is not of a rigid material".
+  Materials m;
+  World w = Empty(m.p, 100, 80);
+  const sf_brush dab{3, 0, 1.0f, -1};
+  sf_world_begin_stroke(w.p);
+  ASSERT_EQ(sf_world_body(w.p, 50, 20, 50, 20, sf_materials_find(m.p, "wood"), &dab), SF_OK);
+  ASSERT_EQ(sf_world_step(w.p, 3), SF_OK);
+  ASSERT_EQ(sf_world_body_count(w.p), 1);
+  const std::vector<uint8_t> file = capi_test::ReadFile(capi_test::Source("data/materials.toml"));
+  std::string text(file.begin(), file.end());
+  const size_t wood = text.find("name = \"wood\"");
+  const size_t rigid = text.find("rigid = true", wood);
+  ASSERT_NE(rigid, std::string::npos);
+  text.replace(rigid, 12, "rigid = false");
+  sf_materials* plain = nullptr;
+  ASSERT_EQ(sf_materials_parse(text.data(), text.size(), "m.toml", &plain), SF_OK)
+      << sf_last_error();
+  World reloaded;
+  int64_t dropped = -1;
+  EXPECT_EQ(sf_world_with_materials(w.p, plain, &dropped, &reloaded.p), SF_OK) << sf_last_error();
+  sf_materials_free(plain);
+  EXPECT_EQ(dropped, 0);
+  EXPECT_EQ(sf_world_body_count(reloaded.p), 0);
+  EXPECT_EQ(sf_world_count(reloaded.p, sf_materials_find(m.p, "wood")),
+            sf_world_count(w.p, sf_materials_find(m.p, "wood")))
+      << "its cells stay, static wood";
 }
 
 }  // namespace

@@ -613,3 +613,73 @@ TEST(Save, ABodiesSectionThatClaimsMoreThanItHoldsFailsAtItsFirstBadBody) {
 }
 
 }  // namespace sandfall::test
+
+namespace sandfall::test {
+
+TEST(Save, ABodyOfAMaterialDroppedOrNoLongerRigidLoadsAsCellsAndIsCounted) {
+  // A falling plank of wood, saved; loaded under tables where wood is gone, static but not
+  // rigid, and a powder: "body 1's cell (58, 40) is not of a rigid material", even with
+  // --drop-unknown, and the window's reload of the materials (F5) failed the same way.
+  auto def_of = [](const std::string& name, Kind kind, bool rigid, bool anchored) {
+    MaterialDef m;
+    m.name = name, m.kind = kind, m.rigid = rigid, m.anchored = anchored;
+    m.color = kind == Kind::kEmpty ? 0 : static_cast<uint32_t>(name.back());
+    return m;
+  };
+  const MaterialDef empty = def_of("empty", Kind::kEmpty, false, false),
+                    wall = def_of("wall", Kind::kStatic, false, true);
+  auto table = [&](std::vector<MaterialDef> defs) {
+    return std::make_shared<const MaterialTable>(std::move(defs), std::vector<ReactionDef>{});
+  };
+  WorldDef def = Def(true);
+  def.width = 100, def.height = 70;
+  def.materials = table({empty, wall, def_of("wood", Kind::kStatic, true, false)});
+  World w(def);
+  const int wood = w.Materials().Find("wood");
+  for (int x = 0; x < 100; ++x) w.Set(x, 69, 1);  // a floor of wall
+  for (int y = 20; y <= 24; ++y)
+    for (int x = 20; x <= 45; ++x) w.Set(x, y, wood);  // a block of static wood
+  Brush dab;
+  dab.body = true, dab.radius = 0;
+  w.Paint(60, 30, wood, dab);
+  w.Paint(61, 30, wood, dab);
+  w.Step(1);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  w.Step(5);
+  const std::vector<uint8_t> bytes = io::EncodeWorld(w);
+  struct Case {
+    const char* what;
+    std::vector<MaterialDef> defs;
+    int wood;  // the material of the body's cells after the load, or -1: empty
+  };
+  const Case cases[] = {
+      {"dropped", {empty, wall}, -1},
+      {"no longer rigid", {empty, wall, def_of("wood", Kind::kStatic, false, false)}, 2},
+      {"a powder", {empty, wall, def_of("wood", Kind::kPowder, false, false)}, 2},
+  };
+  for (const Case& c : cases) {
+    WorldDef after = def;
+    after.materials = table(c.defs);
+    int64_t dropped = -1, bodies = -1;
+    io::LoadOptions o;
+    o.drop_unknown = true, o.dropped = &dropped, o.bodies_dropped = &bodies;
+    const World loaded = io::DecodeWorld(bytes, "w.sand", after, o);
+    EXPECT_EQ(bodies, 1) << c.what;
+    EXPECT_TRUE(loaded.Bodies().empty()) << c.what;
+    const BodyCell cell = w.Bodies()[0].cells[0];
+    EXPECT_EQ(loaded.At(cell.x, cell.y).material, c.wood < 0 ? 0 : c.wood) << c.what;
+    EXPECT_EQ(dropped, c.wood < 0 ? 26 * 5 + 2 : 0) << c.what;
+    // The same through a reload of the materials, as the window's F5 and the page do it.
+    int64_t reloaded = -1;
+    EXPECT_TRUE(io::WithMaterials(w, after, nullptr, &reloaded).Bodies().empty()) << c.what;
+    EXPECT_EQ(reloaded, 1) << c.what;
+  }
+  // Without --drop-unknown, a dropped material is still an error, but the others load.
+  WorldDef after = def;
+  after.materials = table(cases[0].defs);
+  EXPECT_THROW(io::DecodeWorld(bytes, "w.sand", after), io::Error);
+  after.materials = table(cases[1].defs);
+  EXPECT_TRUE(io::DecodeWorld(bytes, "w.sand", after).Bodies().empty());
+}
+
+}  // namespace sandfall::test

@@ -90,7 +90,8 @@ sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba,
                              int height, const char* name, uint64_t seed, sf_world** out);
 /** The same world under another materials table (a reloaded materials file): materials are
  *  matched by name, and cells of those the new table lacks become empty; `dropped` (if not
- *  NULL) counts them. Size, seed, steps and every other cell go on exactly. */
+ *  NULL) counts them. A rigid body a cell of which is no longer of a rigid material is given
+ *  up: its cells stay as they are. Size, seed, steps and every other cell go on exactly. */
 sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
                                   int64_t* dropped, sf_world** out);
 void sf_world_free(sf_world* world);

@@ -24,6 +24,9 @@ std::string Printable(std::string_view text);
 /// (StepStats::bodies_refused): why, and that they stay where they were painted. The window's
 /// and the page's words.
 std::string BodiesRefused(const World& world, int pieces);
+/// What the player is told when a load gave up `bodies` bodies whose materials are no longer all
+/// rigid (LoadOptions::bodies_dropped).
+std::string BodiesDropped(int64_t bodies);
 
 /// A problem with a file or its contents. The message is one line that names the file; what
 /// it quotes of the input is made Printable.

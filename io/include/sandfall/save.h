@@ -24,6 +24,10 @@ struct LoadOptions {
   /// instead of failing the load.
   bool drop_unknown = false;
   int64_t* dropped = nullptr;
+  /// Counts the bodies given up because a cell of theirs is no longer of a rigid material (the
+  /// materials changed since the save: one was dropped, or is rigid no more): their cells stay
+  /// as they are, static, or loose if their material now moves.
+  int64_t* bodies_dropped = nullptr;
 };
 
 /// Checks a save completely before building the world from it; `def` gives the materials and
@@ -35,8 +39,10 @@ World LoadWorld(const std::string& path, const WorldDef& def, const LoadOptions&
 /// The same world under another materials table, `def.materials` (a reloaded materials file),
 /// and `def`'s threads: materials are matched by name, and the cells of materials the new
 /// table lacks become empty air at their temperature; `dropped` (if given) counts them. Size,
-/// seed, steps and every other cell go on exactly.
-World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped = nullptr);
+/// seed, steps and every other cell go on exactly; `bodies_dropped` (if given) counts the bodies
+/// given up as LoadOptions::bodies_dropped says.
+World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped = nullptr,
+                    int64_t* bodies_dropped = nullptr);
 
 /// The checksum a save ends with: of every byte before it.
 uint64_t SaveChecksum(std::span<const uint8_t> bytes);
