@@ -285,7 +285,11 @@ const MaterialKey kKeys[] = {
     {.name = "breaks_above",
      .type = KeyType::kNumber,
      .number = &MaterialDef::breaks_above,
-     .doc_type = "air units",
+     .bounded = true,
+     .lo = 1,
+     .hi = 256,
+     .unit = " air units",
+     .doc_type = "1..256 air units",
      .doc_default = "never",
      .doc_meaning = "a static particle with air this pressed beside it (either way: a blast's "
                     "wave or the suction behind it) becomes `breaks_into`"},

@@ -114,9 +114,12 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
     if (i > 0 && m.kind == Kind::kEmpty) fail("kind", "only the first material may be empty");
     if (!(m.density > 0.0f) || !std::isfinite(m.density) || m.density > 1e6f)
       fail("density", "density must be above 0 and at most 1000000 kg/m^3");
-    // The bounds of the key list (sandfall/material_keys.h).
+    // The bounds of the key list (sandfall/material_keys.h). A key left at its default needs
+    // none: breaks_above's is "never", far past its bounds.
+    static const MaterialDef kDefaults;
     for (const MaterialKey& k : MaterialKeys()) {
       if (!k.bounded) continue;
+      if (k.number && m.*k.number == kDefaults.*k.number) continue;
       const double v = k.number ? static_cast<double>(m.*k.number) : m.*k.whole;
       if (!(v >= k.lo && v <= k.hi))
         fail(k.name.data(), std::string(k.name) + " must be between " + Decimal(k.lo) + " and " +

@@ -177,12 +177,18 @@ class Reader {
         Fail(*n, key, "\"" + out + "\" holds a control character");
     return true;
   }
-  void Number(const char* key, float& out) const {
+  /// A number of key `k`; `range` says what it may be ("between 0 and 1"), for a message.
+  void Number(const char* key, float& out, const std::string& range) const {
     const toml::node* n = Get(key);
     if (!n) return;
     if (!n->is_number()) Fail(*n, key, "must be a number");
-    const double v = n->value<double>().value_or(0.0);
-    if (!std::isfinite(v) || std::abs(v) > 1e9) Fail(*n, key, "must be a finite number");
+    // A whole number a double cannot hold exactly is read as the nearest one, not as none.
+    const double v = n->is_integer() ? static_cast<double>(n->as_integer()->get())
+                                     : n->as_floating_point()->get();
+    if (!std::isfinite(v)) Fail(*n, key, "must be a finite number, " + range);
+    // At 1e9 and past it the engine reads "never" (kNoTemperature, kNoPressure): refused, as
+    // every value past a key's range is.
+    if (std::abs(v) >= 1e9) Fail(*n, key, std::string(key) + " must be " + range);
     out = static_cast<float>(v);
   }
   void Bool(const char* key, bool& out) const {
@@ -255,6 +261,19 @@ Kind ParseKind(const Reader& r) {
          "unknown kind \"" + s + "\" (empty, static, powder, liquid, gas or fire)");
 }
 
+/// What a number key may be, as its errors say it: the engine's bounds (MaterialTable), or a
+/// temperature's.
+std::string RangeOf(const MaterialKey& k) {
+  auto decimal = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  if (k.bounded) return "between " + decimal(k.lo) + " and " + decimal(k.hi) + std::string(k.unit);
+  if (k.type == KeyType::kDegrees) return "between -273 and 9999 degrees C";
+  return "less than 1e9 either way";
+}
+
 /// Reads key `k` of a [[material]] into `m`, as its type says.
 void ReadKey(const Reader& r, const MaterialKey& k, MaterialDef& m, int line,
              const std::string& label) {
@@ -274,7 +293,7 @@ void ReadKey(const Reader& r, const MaterialKey& k, MaterialDef& m, int line,
       break;
     case KeyType::kNumber:
     case KeyType::kDegrees:
-      r.Number(key.c_str(), m.*k.number);
+      r.Number(key.c_str(), m.*k.number, RangeOf(k));
       break;
     case KeyType::kWhole:
       r.Int(key.c_str(), m.*k.whole);
@@ -379,10 +398,10 @@ std::shared_ptr<const MaterialTable> ParseMaterials(std::string_view text,
       if (!r.String("b", d.b)) r.Fail(line, "reaction: missing key b");
       r.String("a_into", d.a_into);
       r.String("b_into", d.b_into);
-      r.Number("chance", d.chance);
-      r.Number("b_into_chance", d.b_into_chance);
-      r.Number("min_temperature", d.min_temperature);
-      r.Number("max_temperature", d.max_temperature);
+      r.Number("chance", d.chance, "between 0 and 1");
+      r.Number("b_into_chance", d.b_into_chance, "between 0 and 1");
+      r.Number("min_temperature", d.min_temperature, "between -273 and 9999 degrees C");
+      r.Number("max_temperature", d.max_temperature, "between -273 and 9999 degrees C");
       r.Bool("at_rest", d.at_rest);
       Record(reaction_lines, t, line);
       reactions.push_back(std::move(d));

@@ -484,4 +484,47 @@ TEST(MaterialsFile, AStringWithAControlCharacterIsRefusedAndShownWhole) {
   EXPECT_NE(e.find("a\\x07b"), std::string::npos) << e;
 }
 
+// [SECTION] Round three (issue 37): numbers that were misread or let through
+
+TEST(MaterialsFile, AWholeNumberADoubleCannotHoldIsRefusedWithTheKeysRange) {
+  // It read as 0: glass breaking above 0 broke whenever any air moved, and --json showed 0.
+  ExpectError(std::string(kBase) + "shade = 9007199254740993\n", 11,
+              {"sand", "shade must be between 0 and 1"});
+  ExpectError(std::string(kBase) + "heat_capacity = 9007199254740993\n", 11,
+              {"heat_capacity must be less than 1e9 either way"});
+  const auto table = ParseMaterials(std::string(kBase) + "terminal_speed = 3\n", "ok.toml");
+  EXPECT_EQ(table->Def(1).terminal_speed, 3.0f) << "a whole number as it is";
+}
+
+TEST(MaterialsFile, BreaksAboveHasARange) {
+  // 0 or below broke the material whenever any air moved at all.
+  const std::string pane = std::string(kBase) +
+                           "\n[[material]]\nname = \"pane\"\ncolor = \"#a0c0e0\"\n"
+                           "kind = \"static\"\n";  // lines 11-15
+  for (const char* v : {"0", "-5", "0.5", "300", "9007199254740993"})
+    ExpectError(pane + "breaks_above = " + v + "\n", 16,
+                {"pane", "breaks_above must be between 1 and 256 air units"});
+  const auto table = ParseMaterials(pane + "breaks_above = 6\n", "ok.toml");
+  EXPECT_EQ(table->Def(2).breaks_above, 6.0f);
+  EXPECT_EQ(table->Def(1).breaks_above, kNoPressure) << "left out, never";
+}
+
+TEST(MaterialsFile, ANumberPastItsRangeSaysTheRangeNotThatItIsInfinite) {
+  ExpectError(std::string(kBase) + "shade = 2000000000\n", 11, {"shade must be between 0 and 1"});
+  ExpectError(std::string(kBase) + "shade = inf\n", 11,
+              {"shade: must be a finite number, between 0 and 1"});
+  ExpectError(std::string(kBase) + "terminal_speed = -1e12\n", 11,
+              {"terminal_speed must be between 0 and 15.75 cells per step"});
+}
+
+TEST(MaterialsFile, ATemperatureOfNeverIsRefusedRatherThanReadAsNever) {
+  // 1e9 is what the engine means by "never": written in the file, it was taken as that.
+  const std::string wood = std::string(kBase) + "flammability = 0.5\nburn_time = 10\n";
+  ExpectError(wood + "ignites_at = 1e9\n", 13,
+              {"ignites_at must be between -273 and 9999 degrees C"});
+  ExpectError(wood + "ignites_at = 5e9\n", 13, {"ignites_at must be between -273 and 9999"});
+  ExpectError(std::string(kBase) + "cold_at = -1e9\ncold_into = \"sand\"\n", 11,
+              {"cold_at must be between -273 and 9999 degrees C"});
+}
+
 }  // namespace sandfall::io
