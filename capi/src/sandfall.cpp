@@ -693,18 +693,18 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
       sandfall::io::CheckReplayWork(r, r.width, r.height, replay->name);
     else
       sandfall::io::CheckReplayWork(r, scene->world.Width(), scene->world.Height(), replay->name);
+    // Under the materials the replay was read with, whose ids its events hold: a scene's world
+    // is matched to them by name.
+    sandfall::WorldDef def = Def(nullptr, r.seed);
+    def.materials = replay->table;
+    def.bodies = r.bodies.value_or(def.bodies);
     std::unique_ptr<sf_world> w;
     if (r.scene.empty()) {
-      sandfall::WorldDef def = Def(nullptr, r.seed);
-      def.materials = scene != nullptr ? scene->world.MaterialsPtr() : def.materials;
       def.width = r.width;
       def.height = r.height;
-      def.bodies = r.bodies.value_or(def.bodies);
       w = std::make_unique<sf_world>(sandfall::World(def), def.bodies);
     } else {
       // A save and its load are exact: the copy goes on as the scene's world would.
-      sandfall::WorldDef def = Def(&scene->materials, r.seed);
-      def.bodies = r.bodies.value_or(def.bodies);
       w = std::make_unique<sf_world>(
           sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, def),
           def.bodies);

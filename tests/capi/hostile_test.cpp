@@ -119,6 +119,34 @@ TEST(CApiHostile, AWorldWithABodyOfAMaterialNoLongerRigidTakesTheNewMaterials) {
 
 }  // namespace
 
+namespace {
+
+TEST(CApiHostile, AReplayOfAnEmptyWorldStartsUnderTheMaterialsItWasReadWith) {
+  // The page's openReplay after a materials file was loaded: the replay says sand2, and the
+  // world was made under the built-in table, where that id is another material.
+  const std::vector<uint8_t> file = capi_test::ReadFile(capi_test::Source("data/materials.toml"));
+  std::string text(file.begin(), file.end());
+  for (size_t at = text.find("\"sand\""); at != std::string::npos; at = text.find("\"sand\"", at))
+    text.replace(at, 6, "\"sand2\"");
+  sf_materials* renamed = nullptr;
+  ASSERT_EQ(sf_materials_parse(text.data(), text.size(), "m.toml", &renamed), SF_OK)
+      << sf_last_error();
+  const int sand2 = sf_materials_find(renamed, "sand2");
+  ASSERT_GT(sand2, 0);
+  Replay r(renamed,
+           "sandfall-replay 1\nsize 60 40\n0 begin\n0 line sand2 10 5 50 5 2 round 1 any\n"
+           "end 5\n");
+  sf_materials_free(renamed);  // the replay keeps its own reference
+  World w;
+  ASSERT_EQ(sf_replay_start(r.p, nullptr, &w.p), SF_OK) << sf_last_error();
+  sf_world_replay_finish(w.p);
+  EXPECT_EQ(sf_materials_find(sf_world_materials(w.p), "sand2"), sand2);
+  EXPECT_GT(sf_world_count(w.p, sand2), 100);
+  EXPECT_EQ(std::string(sf_materials_name(sf_world_materials(w.p), sand2)), "sand2");
+}
+
+}  // namespace
+
 // Under a limit on memory: forked children, natively and without the sanitizers (which reserve
 // terabytes of address space of their own), never on the web (no fork).
 #if !defined(__EMSCRIPTEN__) && !defined(SANDFALL_SANITIZED)

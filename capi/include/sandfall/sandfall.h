@@ -245,7 +245,9 @@ uint64_t sf_replay_seed(const sf_replay* replay);
 uint64_t sf_replay_end(const sf_replay* replay); /**< the step count it was recorded to */
 /** The world a replay begins from, set to play the replay as it steps: an empty world of the
  *  replay's size or, for a replay that names a scene, a copy of `scene`: a world the caller
- *  made from that scene file with the replay's seed, not yet stepped. */
+ *  made from that scene file with the replay's seed, not yet stepped. Either is under the
+ *  materials the replay was parsed with (a scene's cells matched to them by name). A replay
+ *  that asks for more work than the command line allows is refused, naming its line. */
 sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out);
 /** Whether the world plays a replay that has reached its end (or plays none). */
 int sf_world_replay_done(const sf_world* world);
