@@ -1317,6 +1317,13 @@ void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
     if (!std::isfinite(list[n].x) || !std::isfinite(list[n].y) || !std::isfinite(list[n].angle) ||
         !std::isfinite(list[n].vx) || !std::isfinite(list[n].vy) || !std::isfinite(list[n].spin))
       throw std::invalid_argument(which + " has a position or velocity that is not a number");
+    // Its origin is within reach of its cells (each less than kMaxWorldSide along each axis
+    // from it), so within that of the world: far from overflowing where its cells are placed.
+    const float reach = 2.0f * kMaxWorldSide;
+    if (!(list[n].x >= -reach && list[n].x <= static_cast<float>(grid.w) + reach &&
+          list[n].y >= -reach && list[n].y <= static_cast<float>(grid.h) + reach))
+      throw std::invalid_argument(which + "'s position (" + std::to_string(list[n].x) + ", " +
+                                  std::to_string(list[n].y) + ") is too far outside the world");
     for (const BodyCell& c : list[n].cells) {
       const std::string cell =
           which + "'s cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";

@@ -450,6 +450,30 @@ TEST(BodiesStep, BadBodiesAreRefusedByName) {
   EXPECT_THROW(w.RestoreBodies(air), std::invalid_argument);
 }
 
+TEST(BodiesStep, ABodyPositionedFarOutsideTheWorldIsRefused) {
+  // At x = 2^31 its placement overflowed (-2147483648 - 6).
+  World w = CutBeam();
+  w.Step(30);
+  const std::vector<BodyInfo> bodies = w.Bodies();
+  ASSERT_FALSE(bodies.empty());
+  for (const float far : {2147483648.0f, -2147483648.0f, 3.0f * kMaxWorldSide}) {
+    for (const bool along_x : {true, false}) {
+      std::vector<BodyInfo> moved = bodies;
+      (along_x ? moved[0].x : moved[0].y) = far;
+      try {
+        w.RestoreBodies(moved);
+        ADD_FAILURE() << "a body at " << far << " was restored";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("body 0's position"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("is too far outside the world"), std::string::npos);
+      }
+    }
+  }
+  w.RestoreBodies(bodies);  // where it was, it goes on
+  w.Step(5);
+  EXPECT_EQ(w.Bodies().size(), bodies.size());
+}
+
 TEST(BodiesStep, WithoutBodiesACutPieceStaysWhereItIs) {
   WorldDef d = DefaultWorldDef();
   d.width = 120, d.height = 80, d.bodies = false;
