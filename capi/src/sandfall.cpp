@@ -9,6 +9,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sandfall/engine.h"
@@ -120,7 +121,7 @@ bool ValidMaterial(const sf_world* w, int material) {
 // The engine's Brush from the caller's; fails on one out of range.
 sf_status ToBrush(const sf_world* w, const sf_brush* in, sandfall::Brush& out) {
   if (in == nullptr) return Fail(SF_ERROR_INPUT, "paint: no brush");
-  if (in->radius < 0 || in->radius > 1024)
+  if (in->radius < 0 || in->radius > sandfall::io::kMaxReplayRadius)
     return Fail(SF_ERROR_INPUT, "paint: brush radius " + std::to_string(in->radius) +
                                     " is not within 0 to 1024 cells");
   if (!(in->density >= 0.0f && in->density <= 1.0f))
@@ -143,6 +144,14 @@ sf_status CheckMaterial(const sf_world* w, int material) {
 // One edit, done as the replay event it is, so that the page's edits undo and replay exactly
 // as the window's do.
 sf_status Edit(sf_world* w, const sandfall::io::ReplayEvent& e) {
+  // Coordinates as far out as a replay's may go, so that the edit can be recorded and replayed,
+  // and no stroke runs for billions of cells outside the world.
+  constexpr int most = sandfall::io::kMaxReplayCoordinate;
+  for (const auto& [name, v] : {std::pair{"x", e.x0}, {"y", e.y0}, {"x", e.x1}, {"y", e.y1}})
+    if (v < -most || v > most)
+      return Fail(SF_ERROR_INPUT, std::string(name) + " " + std::to_string(v) + " is not within " +
+                                      std::to_string(-most) + " to " + std::to_string(most) +
+                                      " cells (as far as a replay goes)");
   return Guard([&] { sandfall::io::Apply(w->world, w->history, e); });
 }
 
@@ -425,7 +434,7 @@ sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float w
   const float most = sandfall::io::kMaxReplayWind;
   if (!(wind_x >= -most && wind_x <= most && wind_y >= -most && wind_y <= most))
     return Fail(SF_ERROR_INPUT, "blow: a wind is -16 to 16 cells per step each way");
-  if (radius < 0 || radius > 1024)
+  if (radius < 0 || radius > sandfall::io::kMaxReplayRadius)
     return Fail(SF_ERROR_INPUT,
                 "blow: radius " + std::to_string(radius) + " is not within 0 to 1024 cells");
   sandfall::io::ReplayEvent e = Event(Type::kBlow);

@@ -121,7 +121,11 @@ Charge World::ChargeAt(int x, int y) const {
 int64_t World::Spark(int cx, int cy, const Brush& brush) {
   detail::Grid& g = impl_->grid;
   const detail::Tables& t = impl_->tables();
-  const int r = std::max(0, brush.radius);
+  const int r = std::clamp(brush.radius, 0, kMaxWorldSide);
+  // A dab that misses the world sparks nothing; one that meets it is near enough for ints.
+  if (int64_t{cx} + r < 0 || int64_t{cx} - r >= g.w || int64_t{cy} + r < 0 ||
+      int64_t{cy} - r >= g.h)
+    return 0;
   int64_t sparked = 0;
   for (int y = std::max(0, cy - r); y <= std::min(g.h - 1, cy + r); ++y) {
     for (int x = std::max(0, cx - r); x <= std::min(g.w - 1, cx + r); ++x) {

@@ -164,8 +164,8 @@ bool ReplayEvent::operator==(const ReplayEvent& o) const {
 
 namespace {
 
-constexpr int kMaxCoordinate = 100000;
-constexpr int kMaxRadius = 1024;
+constexpr int kMaxCoordinate = kMaxReplayCoordinate;
+constexpr int kMaxRadius = kMaxReplayRadius;
 
 struct Kind {
   ReplayEvent::Type type;

@@ -3,6 +3,7 @@
 // crash, an abort or a hang. The inputs are made here. Runs natively and under node (tests/web).
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -143,6 +144,33 @@ TEST(CApiHostile, AReplayOfAnEmptyWorldStartsUnderTheMaterialsItWasReadWith) {
   EXPECT_EQ(sf_materials_find(sf_world_materials(w.p), "sand2"), sand2);
   EXPECT_GT(sf_world_count(w.p, sand2), 100);
   EXPECT_EQ(std::string(sf_materials_name(sf_world_materials(w.p), sand2)), "sand2");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CApiHostile, EditsFarOutsideTheWorldAreRefusedAsAReplayRefusesThem) {
+  // sf_world_spark(w, INT_MAX, INT_MAX, INT_MAX, INT_MAX, 1024) overflowed in the engine, and
+  // from INT_MIN to INT_MAX with radius 0 took 21 s (a dab a cell along the stroke).
+  Materials m;
+  World w = Empty(m.p, 60, 40);
+  const int copper = sf_materials_find(m.p, "copper");
+  const sf_brush dot{0, 0, 1.0f, -1}, wide{1024, 0, 1.0f, -1};
+  ASSERT_EQ(sf_world_line(w.p, 0, 20, 59, 20, copper, &dot), SF_OK);
+  EXPECT_EQ(sf_world_spark(w.p, INT_MAX, INT_MAX, INT_MAX, INT_MAX, &wide), SF_ERROR_INPUT);
+  EXPECT_EQ(std::string(sf_last_error()),
+            "x 2147483647 is not within -100000 to 100000 cells (as far as a replay goes)");
+  EXPECT_EQ(sf_world_spark(w.p, INT_MIN, INT_MIN, INT_MAX, INT_MAX, &dot), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_line(w.p, 0, 0, 0, 100001, copper, &dot), SF_ERROR_INPUT);
+  EXPECT_EQ(std::string(sf_last_error()).rfind("y 100001 is not within", 0), 0u);
+  EXPECT_EQ(sf_world_body(w.p, -100001, 0, 0, 0, copper, &dot), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_rect(w.p, 0, 0, 200000, 5, copper, &dot), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_fill(w.p, 0, -300000, copper), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_blow(w.p, 0, 0, 1000000, 0, 1.0f, 0.0f, 3), SF_ERROR_INPUT);
+  // As far as a replay goes is taken: the part in the world is sparked.
+  EXPECT_EQ(sf_world_spark(w.p, -100000, 20, 100000, 20, &dot), SF_OK) << sf_last_error();
+  EXPECT_EQ(sf_world_charge_at(w.p, 30, 20), 1);
 }
 
 }  // namespace

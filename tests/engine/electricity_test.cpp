@@ -2,6 +2,8 @@
 // distance, a loop that keeps a pulse going, and the same result however the step is run.
 #include <gtest/gtest.h>
 
+#include <climits>
+
 #include "grid.h"
 
 namespace sandfall::test {
@@ -283,6 +285,20 @@ TEST(Electricity, AChargedWorldRestoredFromItsLayersGoesOnTheSame) {
   a.Step(100);
   b.Step(100);
   EXPECT_EQ(a.Hash(), b.Hash());
+}
+
+TEST(Electricity, ASparkAtTheFarthestCoordinatesSparksNothingAndOverflowsNothing) {
+  // INT_MAX with a radius of 1024 overflowed (cy + r).
+  World w = Wire(40, 0, 39);
+  Brush wide;
+  wide.radius = 1024;
+  for (const int far : {INT_MAX, INT_MIN}) {
+    EXPECT_EQ(w.Spark(far, far, wide), 0);
+    EXPECT_EQ(w.Spark(far, 5, wide), 0);
+    EXPECT_EQ(w.Spark(20, far, wide), 0);
+  }
+  wide.radius = INT_MAX;  // the largest brush: as wide as the largest world
+  EXPECT_EQ(w.Spark(20, 5, wide), 40);
 }
 
 }  // namespace sandfall::test

@@ -132,6 +132,9 @@ typedef struct sf_brush {
   int only_over; /**< paint only over this material (0: only over empty); -1 over anything */
 } sf_brush;
 
+/** Every edit below takes coordinates from -100000 to 100000 cells, as a replay does (the part
+ *  outside the world is not painted); others are refused (SF_ERROR_INPUT). */
+
 /** Starts one undoable stroke: the lines up to the next edit are undone together. */
 void sf_world_begin_stroke(sf_world* world);
 /** Paints the brush swept from (x0, y0) to (x1, y1) with `material` (0 erases); cells outside

@@ -76,6 +76,10 @@ inline constexpr uint64_t kMaxSteps = 100000000;
 /// and made into rigid bodies (each as dear as 16 painted), summed over its events (about a
 /// minute of work; 128 undo steps of an 8192x8192 world).
 inline constexpr uint64_t kMaxReplayWork = uint64_t{1} << 33;
+/// The furthest from the world's corner a replay's coordinates go, cells either way, and the
+/// largest brush it names: the C API's edits keep to them too.
+inline constexpr int kMaxReplayCoordinate = 100000;
+inline constexpr int kMaxReplayRadius = 1024;
 /// The strongest wind a `blow` event may name, cells per step each way (the air holds no more).
 inline constexpr float kMaxReplayWind = 16.0f;
 
