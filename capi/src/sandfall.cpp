@@ -29,7 +29,10 @@ bool bodies_on = sandfall::DefaultWorldDef().bodies;
 
 struct sf_world {
   explicit sf_world(sandfall::World w, bool with_bodies = bodies_on)
-      : world(std::move(w)), materials{world.MaterialsPtr()}, bodies(with_bodies) {}
+      : world(std::move(w)),
+        materials{world.MaterialsPtr()},
+        bodies(with_bodies),
+        made_at(world.StepCount()) {}
   sandfall::World world;
   sf_materials materials;
   bool bodies;  // made with WorldDef::bodies
@@ -38,6 +41,7 @@ struct sf_world {
   std::vector<uint8_t> pixels;
   std::string text;        // the last string handed out
   int bodies_refused = 0;  // in the last sf_world_step (StepStats::bodies_refused, summed)
+  uint64_t made_at;        // its step count when made or loaded (a save's own)
 };
 
 struct sf_buffer {
@@ -692,11 +696,12 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
   if (!r.scene.empty()) {
     if (scene == nullptr)
       return Fail(SF_ERROR_INPUT, "the replay begins from the scene " + r.scene + ": open it too");
-    if (scene->world.Seed() != r.seed || scene->world.StepCount() != 0)
-      return Fail(SF_ERROR_INPUT, r.scene + ": the replay's scene must be made with its seed (" +
-                                      std::to_string(r.seed) + ") and not yet stepped");
+    if (scene->world.StepCount() != scene->made_at)
+      return Fail(SF_ERROR_INPUT, r.scene + ": the replay's scene must not have been stepped " +
+                                      "since it was made or loaded");
   }
   return Guard([&] {
+    if (!r.scene.empty()) sandfall::io::CheckReplaySeed(r, scene->world, replay->name);
     // The work it asks for is bounded as the command line bounds it, before anything is made.
     if (r.scene.empty())
       sandfall::io::CheckReplayWork(r, r.width, r.height, replay->name);

@@ -317,6 +317,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
       in.End(3);
     } else if (head == "seed") {
       r.seed = in.Seed(1);
+      r.seed_line = number;
       in.End(2);
     } else if (head == "bodies") {
       if (in.Word(1) != "on" && in.Word(1) != "off")
@@ -625,6 +626,15 @@ void CheckReplayWork(const Replay& replay, int width, int height, const std::str
   }
 }
 
+void CheckReplaySeed(const Replay& replay, const World& scene, const std::string& name) {
+  if (replay.seed_line == 0 || scene.Seed() == replay.seed) return;
+  throw Error(Error::Kind::kInput, name + ":" + std::to_string(replay.seed_line) + ": seed " +
+                                       std::to_string(replay.seed) +
+                                       " is not the seed of its scene " + replay.scene + " (" +
+                                       std::to_string(scene.Seed()) +
+                                       "): a replay of a save goes on with the save's seed");
+}
+
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def) {
   def.seed = replay.seed;
   if (replay.bodies) def.bodies = *replay.bodies;
@@ -647,6 +657,7 @@ World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef
                   replay_path + ":" + std::to_string(replay.scene_line) + ": scene: " + e.what());
     }
   }();
+  CheckReplaySeed(replay, world, replay_path);
   CheckReplayWork(replay, world.Width(), world.Height(), replay_path);
   return world;
 }

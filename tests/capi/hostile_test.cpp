@@ -175,6 +175,42 @@ TEST(CApiHostile, EditsFarOutsideTheWorldAreRefusedAsAReplayRefusesThem) {
 
 }  // namespace
 
+namespace {
+
+TEST(CApiHostile, AReplayOfASaveMayNameOnlyTheSavesSeedAsOnTheCommandLine) {
+  Materials m;
+  World original = Empty(m.p, 80, 60, 5);
+  const sf_brush brush{3, 0, 1.0f, -1};
+  ASSERT_EQ(sf_world_line(original.p, 10, 5, 70, 5, sf_materials_find(m.p, "sand"), &brush), SF_OK);
+  ASSERT_EQ(sf_world_step(original.p, 10), SF_OK);
+  sf_buffer* bytes = nullptr;
+  ASSERT_EQ(sf_world_save(original.p, &bytes), SF_OK);
+  World scene;
+  ASSERT_EQ(sf_world_load(m.p, sf_buffer_data(bytes), sf_buffer_size(bytes), "s.sand", &scene.p),
+            SF_OK);
+  sf_buffer_free(bytes);
+  const std::string tail = "10 begin\n10 line water 30 10 50 10 2 round 1 any\nend 40\n";
+  Replay other(m.p, "sandfall-replay 1\nscene s.sand\nseed 7\n" + tail);
+  World w;
+  EXPECT_EQ(sf_replay_start(other.p, scene.p, &w.p), SF_ERROR_INPUT);
+  EXPECT_EQ(std::string(sf_last_error()),
+            "r.replay:3: seed 7 is not the seed of its scene s.sand (5): a replay of a save goes "
+            "on with the save's seed");
+  // Its own seed, or none: and the save's step count is where it begins (not 0).
+  for (const std::string seed : {"seed 5\n", ""}) {
+    Replay own(m.p, "sandfall-replay 1\nscene s.sand\n" + seed + tail);
+    World played;
+    ASSERT_EQ(sf_replay_start(own.p, scene.p, &played.p), SF_OK) << sf_last_error();
+    EXPECT_EQ(sf_world_replay_finish(played.p), 30u);
+    EXPECT_EQ(sf_world_seed(played.p), 5u);
+  }
+  ASSERT_EQ(sf_world_step(scene.p, 1), SF_OK);
+  Replay own(m.p, "sandfall-replay 1\nscene s.sand\nseed 5\n" + tail);
+  EXPECT_EQ(sf_replay_start(own.p, scene.p, &w.p), SF_ERROR_INPUT) << "stepped since it was loaded";
+}
+
+}  // namespace
+
 // Under a limit on memory: forked children, natively and without the sanitizers (which reserve
 // terabytes of address space of their own), never on the web (no fork).
 #if !defined(__EMSCRIPTEN__) && !defined(SANDFALL_SANITIZED)

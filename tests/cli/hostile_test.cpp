@@ -651,5 +651,27 @@ TEST(CliHostile, TheWorkOfAReplayCountsTheBodiesItMakes) {
   EXPECT_EQ(Stats(Sandfall({"run", "--replay", painted, "--stats"}))["counts"]["wood"], 3969);
 }
 
+TEST(CliHostile, AReplayOfASaveMayNameOnlyTheSavesSeed) {
+  // Its seed line was ignored (the save's seed went on), where the C API refused the replay.
+  TempDir dir;
+  ASSERT_EQ(Sandfall({"run", Scene("hourglass"), "--seed", "5", "--steps", "10", "--save",
+                      dir / "s.sand"})
+                .code,
+            0);
+  auto replay = [&](const std::string& name, const std::string& seed) {
+    return dir.Write(name, "sandfall-replay 1\nscene s.sand\n" + seed +
+                               "10 begin\n10 line sand 100 20 140 20 3 round 1 any\nend 30\n");
+  };
+  const std::string other = replay("other.replay", "seed 7\n");
+  ExpectRefused(Sandfall({"run", "--replay", other, "--stats"}), other + ":3: ",
+                "seed 7 is not the seed of its scene s.sand (5): a replay of a save goes on with "
+                "the save's seed");
+  for (const std::string seed : {"seed 5\n", ""}) {
+    const json j = Stats(Sandfall({"run", "--replay", replay("own.replay", seed), "--stats"}));
+    EXPECT_EQ(j["seed"], 5);
+    EXPECT_EQ(j["steps"], 30);
+  }
+}
+
 }  // namespace
 }  // namespace sandfall

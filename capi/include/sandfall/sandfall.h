@@ -248,7 +248,9 @@ uint64_t sf_replay_seed(const sf_replay* replay);
 uint64_t sf_replay_end(const sf_replay* replay); /**< the step count it was recorded to */
 /** The world a replay begins from, set to play the replay as it steps: an empty world of the
  *  replay's size or, for a replay that names a scene, a copy of `scene`: a world the caller
- *  made from that scene file with the replay's seed, not yet stepped. Either is under the
+ *  made from that scene file (a PNG with the replay's seed, or a save loaded), not stepped
+ *  since; a replay that names a seed other than the scene's is refused (a save goes on with
+ *  its own seed), as the command line refuses it. Either is under the
  *  materials the replay was parsed with (a scene's cells matched to them by name). A replay
  *  that asks for more work than the command line allows is refused, naming its line. */
 sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out);

@@ -62,6 +62,7 @@ struct Replay {
   int scene_line = 0;  ///< the line of the file that names the scene
   int width = 600, height = 600;
   uint64_t seed = 1;
+  int seed_line = 0;  ///< the line that names the seed; 0 if none does (then a saved scene's own)
   /// Whether its world has rigid bodies (WorldDef::bodies), if the file says (`bodies on|off`);
   /// unsaid, the world is made as the caller's WorldDef says.
   std::optional<bool> bodies;
@@ -117,6 +118,11 @@ uint64_t ReplayWork(const ReplayEvent& event, int width, int height);
 /// Throws an Error naming `name` and the line by which a replay in a world of this size asks
 /// for more than kMaxReplayWork.
 void CheckReplayWork(const Replay& replay, int width, int height, const std::string& name);
+
+/// Throws an Error naming `name` and the seed's line if the replay names a seed that its scene's
+/// world, made from a PNG with the replay's seed or loaded from a save with its own, does not
+/// have: a replay of a save goes on with the save's seed, so it may name only that one.
+void CheckReplaySeed(const Replay& replay, const World& scene, const std::string& name);
 
 /// The world a replay begins from: its scene (a PNG or a .sand save; a path relative to the
 /// replay's folder if it is not found as given) or an empty world of its size, with its seed
