@@ -43,13 +43,21 @@ void RestorePlane(detail::Grid& g, detail::PlaneStore<typename Plane::Value>& pl
                   std::span<const uint8_t> bytes) {
   using Value = typename Plane::Value;
   CheckSize(Plane::kName, g, sizeof(Value), bytes.size());
-  std::vector<Value> values(static_cast<size_t>(g.w) * g.h);
-  std::memcpy(values.data(), bytes.data(), bytes.size());
-  for (size_t i = 0; i < values.size(); ++i)
-    if (const std::string bad = Plane::Invalid(values[i]); !bad.empty())
+  // Every value is checked before any is written, read from the bytes where they are: no copy
+  // of a plane of the largest world (256 MB) is made beside it.
+  auto value = [&](size_t i) {
+    Value v;
+    std::memcpy(&v, bytes.data() + i * sizeof(Value), sizeof(Value));
+    return v;
+  };
+  const size_t n = static_cast<size_t>(g.w) * g.h;
+  for (size_t i = 0; i < n; ++i)
+    if (const std::string bad = Plane::Invalid(value(i)); !bad.empty())
       Refuse("cell " + std::to_string(i) + " has " + bad);
   for (int y = 0; y < g.h; ++y)
-    std::copy_n(values.data() + static_cast<size_t>(y) * g.w, g.w, plane.origin + g.Index(0, y));
+    std::memcpy(plane.origin + g.Index(0, y),
+                bytes.data() + static_cast<size_t>(y) * g.w * sizeof(Value),
+                static_cast<size_t>(g.w) * sizeof(Value));
 }
 
 /// The bytes of one cell, gathered into words of 8 for the hash: the cell's, then each plane's.

@@ -2,7 +2,6 @@
 #include "sandfall/replay.h"
 
 #include <unistd.h>
-#include <zstd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -12,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "packing.h"
 #include "sandfall/io.h"
 #include "sandfall/save.h"
 
@@ -24,9 +24,6 @@ namespace sandfall::io {
 // the bound counts the bytes the snapshots really hold.
 
 namespace {
-
-using CCtx = std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)>;
-using DCtx = std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)>;
 
 [[noreturn]] void UndoFailed(const char* what) {
   throw Error(Error::Kind::kSystem, std::string("undo: ") + what);
@@ -53,69 +50,35 @@ std::vector<uint8_t> History::Snapshot(const World& world) const {
     bodies_size[b] = static_cast<uint8_t>(uint64_t{bodies.size()} >> (8 * b));
   size_t total = sizeof bodies_size + bodies.size();
   for (const LayerView& l : layers) total += l.Row(0).size() * static_cast<size_t>(l.height);
-  CCtx cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
-  if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 1)) ||
-      ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), total)))
-    UndoFailed("compression failed");
-  std::vector<uint8_t> out(ZSTD_CStreamOutSize());
-  size_t used = 0;
-  auto feed = [&](const void* data, size_t size, ZSTD_EndDirective mode) {
-    ZSTD_inBuffer in{data, size, 0};
-    for (;;) {
-      if (out.size() - used < ZSTD_CStreamOutSize()) out.resize(out.size() * 2);
-      ZSTD_outBuffer o{out.data() + used, out.size() - used, 0};
-      const size_t left = ZSTD_compressStream2(cctx.get(), &o, &in, mode);
-      if (ZSTD_isError(left)) UndoFailed("compression failed");
-      used += o.pos;
-      if (mode == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
-    }
-  };
+  std::vector<uint8_t> out;
+  detail::Packer packer(out, total, 1, false,
+                        [](const std::string&) { UndoFailed("compression failed"); });
   for (const LayerView& l : layers)
-    for (int y = 0; y < l.height; ++y) feed(l.Row(y).data(), l.Row(y).size(), ZSTD_e_continue);
-  feed(bodies_size, sizeof bodies_size, ZSTD_e_continue);
-  feed(bodies.data(), bodies.size(), ZSTD_e_continue);
-  feed(nullptr, 0, ZSTD_e_end);
-  return std::vector<uint8_t>(out.begin(), out.begin() + static_cast<ptrdiff_t>(used));
+    for (int y = 0; y < l.height; ++y) packer.Put(l.Row(y).data(), l.Row(y).size());
+  packer.Put(bodies_size, sizeof bodies_size);
+  packer.Put(bodies.data(), bodies.size());
+  packer.End();
+  return std::vector<uint8_t>(out.begin(), out.end());
 }
 
 void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
   const std::vector<LayerView> layers = world.Layers();
   std::vector<std::vector<uint8_t>> contents;
-  DCtx dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
-  if (!dctx) UndoFailed("decompression failed");
-  ZSTD_inBuffer in{snapshot.data(), snapshot.size(), 0};
-  size_t left = 1;  // what zstd still expects of the frame; 0 once it is whole
-  auto fill = [&](void* data, size_t size) {
-    ZSTD_outBuffer o{data, size, 0};
-    while (o.pos < o.size) {
-      const size_t before = o.pos + in.pos;
-      left = ZSTD_decompressStream(dctx.get(), &o, &in);
-      if (ZSTD_isError(left) || (left == 0 && o.pos < o.size) || o.pos + in.pos == before)
-        UndoFailed("a snapshot does not fit this world");
-    }
-  };
+  detail::Unpacker unpacker(
+      snapshot, [](const std::string&) { UndoFailed("a snapshot does not fit this world"); });
   for (const LayerView& l : layers) {
     contents.emplace_back(l.Row(0).size() * static_cast<size_t>(l.height));
-    fill(contents.back().data(), contents.back().size());
+    unpacker.Read(contents.back().data(), contents.back().size());
   }
   uint8_t bodies_size[8];
-  fill(bodies_size, sizeof bodies_size);
+  unpacker.Read(bodies_size, sizeof bodies_size);
   uint64_t size = 0;
   for (int b = 0; b < 8; ++b) size |= uint64_t{bodies_size[b]} << (8 * b);
   const uint64_t cells = static_cast<uint64_t>(world.Width()) * world.Height();
   if (size > MaxBodiesBytes(cells)) UndoFailed("a snapshot does not fit this world");
   std::vector<uint8_t> bodies(static_cast<size_t>(size));
-  if (!bodies.empty()) fill(bodies.data(), bodies.size());
-  // The frame may still have its end to read; it must give no more bytes.
-  while (left != 0) {
-    uint8_t spare = 0;
-    ZSTD_outBuffer o{&spare, 1, 0};
-    const size_t before = in.pos;
-    left = ZSTD_decompressStream(dctx.get(), &o, &in);
-    if (ZSTD_isError(left) || o.pos != 0 || (left != 0 && in.pos == before))
-      UndoFailed("a snapshot does not fit this world");
-  }
-  if (in.pos != in.size) UndoFailed("a snapshot does not fit this world");
+  unpacker.Read(bodies.data(), bodies.size());
+  unpacker.End();
   for (size_t i = 0; i < layers.size(); ++i) world.RestoreLayer(layers[i].name, contents[i]);
   world.RestoreBodies(DecodeBodies(bodies, "an undo snapshot", cells));
 }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "packing.h"
 #include "sandfall/io.h"
 
 namespace sandfall::io {
@@ -168,47 +169,16 @@ bool IsSaveFile(const std::string& path) {
   return path.size() >= 5 && path.compare(path.size() - 5, 5, ".sand") == 0;
 }
 
-/// The bytes of a layer as a save keeps them: byte 0 of every element, then byte 1 of every
-/// element, and so on, row by row. Materials come in long runs and most timers, states and the
-/// high bytes of temperatures repeat, so each byte plane packs far better than the elements
-/// interleaved would.
-void SplitBytes(const LayerView& layer, uint8_t* out) {
-  const size_t n = static_cast<size_t>(layer.width) * layer.height;
-  const size_t e = static_cast<size_t>(layer.element_bytes);
-  size_t i = 0;
-  for (int y = 0; y < layer.height; ++y) {
-    const std::span<const uint8_t> row = layer.Row(y);
-    for (size_t x = 0; x < static_cast<size_t>(layer.width); ++x, ++i)
-      for (size_t b = 0; b < e; ++b) out[b * n + i] = row[x * e + b];
-  }
-}
-
-/// The elements of a layer from its byte planes (SplitBytes), packed row after row.
-std::vector<uint8_t> JoinBytes(const uint8_t* planes, size_t n, size_t e) {
-  std::vector<uint8_t> out(n * e);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t b = 0; b < e; ++b) out[i * e + b] = planes[b * n + i];
-  return out;
-}
-
 std::vector<uint8_t> EncodeWorld(const World& world) {
   const MaterialTable& table = world.Materials();
   const std::vector<LayerView> layers = world.Layers();
-  size_t raw_size = 0;
+  size_t layers_size = 0;
   for (const LayerView& l : layers)
-    raw_size += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
+    layers_size += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
   const std::vector<uint8_t> bodies = EncodeBodies(world);
-  const size_t layers_size = raw_size;
-  raw_size += bodies.size();
-  auto raw = std::make_unique<uint8_t[]>(raw_size);
-  size_t at = 0;
-  for (const LayerView& l : layers) {
-    SplitBytes(l, raw.get() + at);
-    at += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
-  }
-  std::copy(bodies.begin(), bodies.end(), raw.get() + at);
 
   Writer w;
+  w.out.reserve(ZSTD_CStreamOutSize());  // the header, and the frame's first output
   w.Bytes(kSaveMagic, sizeof kSaveMagic);
   w.U32(kSaveVersion);
   w.U32(static_cast<uint32_t>(world.Width()));
@@ -235,17 +205,17 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
   const size_t size_at = w.out.size();
   w.U64(0);
   const size_t header = w.out.size();
-  w.out.resize(header + ZSTD_compressBound(raw_size));
-  // With zstd's own checksum of the content at the end of the frame, which decompressing
-  // checks: a payload damaged under a recomputed outer checksum is refused, not loaded.
-  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
-  if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 3)) ||
-      ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1)))
+  // Each layer packed from the world as it is, a block at a time, so that saving takes little
+  // more memory than the world and its file; with zstd's own checksum of the content at the end
+  // of the frame, which loading checks: a payload damaged under a recomputed outer checksum is
+  // refused, not loaded.
+  detail::Packer packer(w.out, layers_size + bodies.size(), 3, true, [](const std::string&) {
     throw Error(Error::Kind::kSystem, "compressing the world failed");
-  const size_t n =
-      ZSTD_compress2(cctx.get(), w.out.data() + header, w.out.size() - header, raw.get(), raw_size);
-  if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
-  w.out.resize(header + n);
+  });
+  for (const LayerView& l : layers) packer.PutPlanes(l);
+  packer.Put(bodies.data(), bodies.size());
+  packer.End();
+  const size_t n = w.out.size() - header;
   for (int b = 0; b < 8; ++b)
     w.out[size_at + static_cast<size_t>(b)] = static_cast<uint8_t>(n >> (8 * b));
   w.U64(Checksum(w.out));
@@ -271,6 +241,55 @@ std::vector<BodyInfo> StillRigid(const World& world, std::vector<BodyInfo> bodie
   });
   if (dropped != nullptr) *dropped = static_cast<int64_t>(before - bodies.size());
   return bodies;
+}
+
+/// The saved cells as the current table has them: materials found by name, the saved ids
+/// becoming the table's. What a cell's other fields may hold depends on its material in the
+/// current table; what it may not is cleared. Cells of materials the table lacks are emptied
+/// and counted (the first one's name in `unknown`).
+int64_t MapCells(const Reader& r, const std::vector<std::string>& names, const MaterialTable& table,
+                 std::vector<Cell>& cells, std::string& unknown) {
+  struct Saved {
+    int id;         // in the current table, or -1
+    bool source;    // its timer is a saved material id
+    bool can_burn;  // the burning flag means something
+    bool still;     // empty or static: no speed, no state
+  };
+  std::vector<Saved> saved(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    const int id = table.Find(names[i]);
+    saved[i].id = id;
+    if (id < 0) continue;
+    const MaterialDef& d = table.Def(id);
+    saved[i].source = d.behavior == "source";
+    saved[i].can_burn = d.flammability > 0.0f;
+    saved[i].still = d.kind == Kind::kEmpty || d.kind == Kind::kStatic;
+  }
+  if (saved[0].id != 0) r.Fail("the first saved material is not empty");
+  int64_t dropped = 0;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    Cell& c = cells[i];
+    if (c.material >= names.size())
+      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(c.material) +
+             ", but the save names only " + std::to_string(names.size()));
+    const Saved& sm = saved[c.material];
+    if (sm.id <= 0) {
+      if (sm.id < 0) {
+        if (unknown.empty()) unknown = names[c.material];
+        ++dropped;
+      }
+      c = Cell{};  // empty, all zero
+      continue;
+    }
+    c.material = static_cast<uint8_t>(sm.id);
+    // A source keeps the material it pours in its timer: that is a saved id too.
+    if (sm.source && c.timer != 0)
+      c.timer = static_cast<uint8_t>(
+          c.timer < names.size() && saved[c.timer].id > 0 ? saved[c.timer].id : 0);
+    if (!sm.can_burn) c.state &= static_cast<uint8_t>(~Cell::kBurning);
+    if (sm.still) c.SetSpeed(0);
+  }
+  return dropped;
 }
 
 }  // namespace
@@ -310,7 +329,7 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   // is allocated. Versions 1 to 3 name none: theirs were the cells and (from 3) temperatures.
   struct Layer {
     std::string name;
-    uint64_t element_bytes, scale, count, at;  // count: elements; at: where its bytes begin
+    uint64_t element_bytes, scale, count;  // count: elements
   };
   const uint64_t cells_count = width * height;
   std::vector<Layer> layers;
@@ -320,8 +339,8 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     // Versions 1 and 2 had no temperatures.
     const uint64_t want_per_cell = version < 3 ? 4 : 8;
     if (per_cell != want_per_cell) r.Fail("bad cell size " + std::to_string(per_cell));
-    layers.push_back({"cells", 4, 1, cells_count, 0});
-    if (version == 3) layers.push_back({"temperature", 4, 1, cells_count, 4 * cells_count});
+    layers.push_back({"cells", 4, 1, cells_count});
+    if (version == 3) layers.push_back({"temperature", 4, 1, cells_count});
     want_size = cells_count * per_cell;
   } else {
     WorldDef shape = def;
@@ -331,7 +350,7 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     for (uint64_t i = 0; i < n; ++i) {
       const size_t len = r.Le(1, "the layers");
       std::span<const uint8_t> s = r.Take(len, "the layers");
-      Layer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0, 0};
+      Layer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0};
       auto it = std::find_if(known.begin(), known.end(),
                              [&](const LayerInfo& k) { return k.name == l.name; });
       if (it == known.end())
@@ -344,7 +363,6 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
       for (const Layer& other : layers)
         if (other.name == l.name) r.Fail("layer \"" + l.name + "\" is saved twice");
       l.count = ((width + l.scale - 1) / l.scale) * ((height + l.scale - 1) / l.scale);
-      l.at = want_size;
       want_size += l.count * l.element_bytes;
       layers.push_back(std::move(l));
     }
@@ -371,65 +389,21 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   const uint64_t stored = r.Le(8, "the checksum");
   if (stored != Checksum(bytes.first(body))) r.Fail("checksum mismatch: the file is damaged");
 
-  // The frame says what it holds: check it before making room for it.
+  // The frame says what it holds: check it before unpacking it. The payload is unpacked a
+  // layer at a time into the world, so that loading takes little more memory than the world.
   const unsigned long long content = ZSTD_getFrameContentSize(packed.data(), packed.size());
   if (content != raw_size) r.Fail("the payload does not hold the world's cells");
+  detail::Unpacker unpacker(packed, [&](const std::string& what) { r.Fail(what); });
   const size_t cell_count = static_cast<size_t>(width * height);
-  auto raw = std::make_unique_for_overwrite<uint8_t[]>(static_cast<size_t>(raw_size));
-  const size_t got =
-      ZSTD_decompress(raw.get(), static_cast<size_t>(raw_size), packed.data(), packed.size());
-  if (ZSTD_isError(got) && ZSTD_getErrorCode(got) == ZSTD_error_checksum_wrong)
-    r.Fail("the payload's own checksum does not match: the file is damaged");
-  if (ZSTD_isError(got) || got != raw_size) r.Fail("the payload does not decompress");
-
-  // Materials by name: the saved ids become the current table's. What a cell's other fields
-  // may hold depends on its material in the current table; what it may not is cleared.
-  const MaterialTable& table = *def.materials;
-  struct Saved {
-    int id;         // in the current table, or -1
-    bool source;    // its timer is a saved material id
-    bool can_burn;  // the burning flag means something
-    bool still;     // empty or static: no speed, no state
-  };
-  std::vector<Saved> saved(names.size());
-  for (size_t i = 0; i < names.size(); ++i) {
-    const int id = table.Find(names[i]);
-    saved[i].id = id;
-    if (id < 0) continue;
-    const MaterialDef& d = table.Def(id);
-    saved[i].source = d.behavior == "source";
-    saved[i].can_burn = d.flammability > 0.0f;
-    saved[i].still = d.kind == Kind::kEmpty || d.kind == Kind::kStatic;
-  }
-  if (saved[0].id != 0) r.Fail("the first saved material is not empty");
-  // Version 1 kept each cell's four bytes together; later versions keep four byte planes.
-  const size_t stride = version == 1 ? 4 : 1, plane = version == 1 ? 1 : cell_count;
   std::vector<Cell> cells(cell_count);
-  int64_t dropped = 0;
+  static_assert(sizeof(Cell) == 4, "a cell's four bytes, in order, as the save keeps them");
+  // Version 1 kept each cell's four bytes together; later versions keep four byte planes.
+  if (version == 1)
+    unpacker.Read(cells.data(), cell_count * sizeof(Cell));
+  else
+    unpacker.ReadPlanes(reinterpret_cast<uint8_t*>(cells.data()), cell_count, sizeof(Cell));
   std::string unknown;
-  for (size_t i = 0; i < cell_count; ++i) {
-    const uint8_t* p = &raw[i * stride];
-    const uint8_t m = p[0];
-    if (m >= names.size())
-      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(m) +
-             ", but the save names only " + std::to_string(names.size()));
-    const Saved& sm = saved[m];
-    if (sm.id <= 0) {
-      if (sm.id < 0) {
-        if (unknown.empty()) unknown = names[m];
-        ++dropped;
-      }
-      continue;  // stays empty, all zero
-    }
-    Cell c{static_cast<uint8_t>(sm.id), p[plane], p[2 * plane], p[3 * plane]};
-    // A source keeps the material it pours in its timer: that is a saved id too.
-    if (sm.source && c.timer != 0)
-      c.timer = static_cast<uint8_t>(
-          c.timer < names.size() && saved[c.timer].id > 0 ? saved[c.timer].id : 0);
-    if (!sm.can_burn) c.state &= static_cast<uint8_t>(~Cell::kBurning);
-    if (sm.still) c.SetSpeed(0);
-    cells[i] = c;
-  }
+  const int64_t dropped = MapCells(r, names, *def.materials, cells, unknown);
   if (dropped > 0 && !options.drop_unknown)
     r.Fail(std::to_string(dropped) + " cells are of material \"" + unknown +
            "\", which the materials lack (--drop-unknown empties them)");
@@ -440,31 +414,31 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   def.seed = seed;
   World world(def);
   world.Restore(cells, step, edits);
-  const std::vector<BodyInfo> bodies =
-      bodies_size == 0
-          ? std::vector<BodyInfo>{}
-          : DecodeBodies(std::span(raw.get() + layers_size, static_cast<size_t>(bodies_size)), name,
-                         width * height);
-  // The other layers, each checked by the engine; one the save lacks is as in a new world under
-  // these cells (before version 3, every temperature its material's own).
-  for (const LayerView& have : world.Layers()) {
-    if (have.name == "cells") continue;
-    auto it = std::find_if(layers.begin(), layers.end(),
-                           [&](const Layer& l) { return l.name == have.name; });
-    if (it == layers.end()) {
-      world.ResetLayer(have.name);
-      continue;
-    }
+  std::vector<Cell>().swap(cells);  // its memory given back before the next layer's is taken
+  // The other layers, in the order saved, each checked by the engine; one the save lacks is as
+  // in a new world under these cells (before version 3, every temperature its material's own).
+  for (const Layer& l : std::span(layers).subspan(1)) {
+    std::vector<uint8_t> elements(static_cast<size_t>(l.count * l.element_bytes));
+    if (version < 4)
+      unpacker.Read(elements.data(), elements.size());
+    else
+      unpacker.ReadPlanes(elements.data(), static_cast<size_t>(l.count),
+                          static_cast<size_t>(l.element_bytes));
     try {
-      if (version < 4) {
-        world.RestoreLayer(it->name, std::span(&raw[it->at], it->count * it->element_bytes));
-      } else {
-        world.RestoreLayer(it->name, JoinBytes(&raw[it->at], it->count, it->element_bytes));
-      }
+      world.RestoreLayer(l.name, elements);
     } catch (const std::invalid_argument& e) {
       r.Fail(e.what());
     }
   }
+  for (const LayerView& have : world.Layers())
+    if (std::none_of(layers.begin(), layers.end(),
+                     [&](const Layer& l) { return l.name == have.name; }))
+      world.ResetLayer(have.name);
+  std::vector<uint8_t> section(static_cast<size_t>(bodies_size));
+  unpacker.Read(section.data(), section.size());
+  unpacker.End();
+  const std::vector<BodyInfo> bodies =
+      bodies_size == 0 ? std::vector<BodyInfo>{} : DecodeBodies(section, name, width * height);
   try {
     // Without bodies the world keeps every body's cells as static cells.
     world.RestoreBodies(def.bodies ? StillRigid(world, bodies, options.bodies_dropped) : bodies);

@@ -673,5 +673,24 @@ TEST(CliHostile, AReplayOfASaveMayNameOnlyTheSavesSeed) {
   }
 }
 
+TEST(CliHostile, SavingAndLoadingALargeWorldTakeLittleMoreMemoryThanTheWorld) {
+  // Saving or loading an 8192x8192 world peaked at 2.6 times the world: the whole payload was
+  // made (or unpacked) beside it, and each layer copied again. It is packed and unpacked a layer
+  // at a time. (AddressSanitizer's quarantine would keep what is freed: not here.)
+  TempDir dir;
+  Options o;
+  o.env = {{"ASAN_OPTIONS", "detect_leaks=0:quarantine_size_mb=0"}};
+  const std::string fill = dir.Write(
+      "fill.replay", "sandfall-replay 1\nsize 4096 4096\n0 rect sand 0 0 4095 4095 1 any\nend 0\n");
+  const Outcome world = Sandfall({"run", "--replay", fill, "--stats"}, o);
+  ASSERT_EQ(world.code, 0) << world.err;
+  const Outcome save = Sandfall({"run", "--replay", fill, "--save", dir / "big.sand"}, o);
+  ASSERT_EQ(save.code, 0) << save.err;
+  const Outcome load = Sandfall({"run", dir / "big.sand", "--steps", "0", "--stats"}, o);
+  EXPECT_EQ(Stats(load)["counts"]["sand"], 4096 * 4096);
+  EXPECT_LT(save.max_rss_kb, world.max_rss_kb * 13 / 10) << "the world alone: " << world.max_rss_kb;
+  EXPECT_LT(load.max_rss_kb, world.max_rss_kb * 15 / 10) << "the world alone: " << world.max_rss_kb;
+}
+
 }  // namespace
 }  // namespace sandfall
