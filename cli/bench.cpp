@@ -122,7 +122,7 @@ int Bench(const BenchOptions& o) {
   def.seed = o.seed;
   def.threads = o.threads;
   def.fast_paths = !o.no_fast_paths;
-  def.bodies = !o.no_bodies;  // --bodies is the default and changes nothing
+  def.bodies = BodiesFlag("bench", o.bodies, o.no_bodies, true);
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   int warmup = 0;
   std::unique_ptr<World> world = StartWorld(o, def, warmup);

@@ -70,10 +70,14 @@ struct PlayCliOptions {
   int threads = 0;
   int rate = -1;  // not given: the player's setting
   bool stats = false, quit_at_end = false, mute = false;
-  bool bodies = false;  // AddPlay sets the engine's default
+  bool bodies = false, no_bodies = false;  // neither: the engine's default
 };
 void AddPlay(CLI::App& app, PlayCliOptions& o);
 int Play(const PlayCliOptions& o);
+
+/// Whether the world has rigid bodies, from `--bodies` and `--no-bodies` (neither: `otherwise`);
+/// throws UsageError if both are given, naming `command`.
+bool BodiesFlag(const char* command, bool bodies, bool no_bodies, bool otherwise);
 
 /// Parses "WxH" into a size of 1..8192 each way; throws UsageError.
 void ParseSize(const std::string& text, int& width, int& height);

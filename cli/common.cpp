@@ -45,6 +45,13 @@ void CheckWritable(const std::string& path) {
     throw UsageError(path + ": cannot write into folder " + dir);
 }
 
+bool BodiesFlag(const char* command, bool bodies, bool no_bodies, bool otherwise) {
+  if (bodies && no_bodies)
+    throw UsageError(std::string(command) +
+                     ": --bodies and --no-bodies say opposite things: give one");
+  return bodies || (otherwise && !no_bodies);
+}
+
 void ParseSize(const std::string& text, int& width, int& height) {
   const size_t x = text.find('x');
   auto number = [&](const std::string& s) {

@@ -20,10 +20,11 @@ void AddPlay(CLI::App& app, PlayCliOptions& o) {
   cmd->add_flag("--mute", o.mute, "no sound this time (m turns it on)");
   // The window's worlds have bodies as the engine's WorldDef does by default, so that a world
   // played here and one run headless are the same kind of world.
-  o.bodies = DefaultWorldDef().bodies;
-  cmd->add_flag("--bodies,!--no-bodies", o.bodies,
-                std::string("rigid bodies on or off (the body brush, d, needs them; default ") +
-                    (o.bodies ? "on" : "off") + "): solids cut loose fall (docs/bodies.md)");
+  const std::string otherwise = DefaultWorldDef().bodies ? "on" : "off";
+  cmd->add_flag("--bodies", o.bodies,
+                "rigid bodies on (the body brush, d, needs them; default " + otherwise +
+                    "): solids cut loose fall (docs/bodies.md)");
+  cmd->add_flag("--no-bodies", o.no_bodies, "rigid bodies off (default " + otherwise + ")");
 }
 
 int Play(const PlayCliOptions& o) {
@@ -49,7 +50,7 @@ int Play(const PlayCliOptions& o) {
   p.stats = o.stats;
   p.quit_at_end = o.quit_at_end;
   p.mute = o.mute;
-  p.bodies = o.bodies;
+  p.bodies = BodiesFlag("play", o.bodies, o.no_bodies, DefaultWorldDef().bodies);
   // A replay plays as it was recorded, whatever the player's settings, and leaves them alone.
   p.settings = o.replay.empty();
   return app::Play(p);

@@ -34,13 +34,15 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--threads", o.threads, "threads, 0 = one per core; never changes the result")
       ->transform(Decimal(0, 64));
   cmd->add_option("--materials", o.materials, "materials file to use instead of the built-in one");
-  cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
+  CLI::Option* out =
+      cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
   cmd->add_option("--view", o.view,
                   "what --out shows: materials, heat (temperature: " + render::HeatLegendText() +
                       "; legend at the bottom), air (pressure red above the open air's, blue "
                       "below, full at +-20; wind as short lines, brightest at their far end), or "
                       "electric (pulses yellow, conductors resting after one blue)")
-      ->check(CLI::IsMember({"materials", "heat", "air", "electric"}));
+      ->check(CLI::IsMember({"materials", "heat", "air", "electric"}))
+      ->needs(out);
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);
   cmd->add_flag("--stats", o.stats,
@@ -55,9 +57,11 @@ void AddRun(CLI::App& app, RunOptions& o) {
       ->check(file_name);
   cmd->add_flag("--drop-unknown", o.drop_unknown,
                 "loading a save: empty the cells of materials the table lacks, and say how many");
-  cmd->add_option("--gif", o.gif, "write a GIF clip of the run to this file")->check(file_name);
+  CLI::Option* gif =
+      cmd->add_option("--gif", o.gif, "write a GIF clip of the run to this file")->check(file_name);
   cmd->add_option("--every", o.every, "with --gif: one frame every K steps (default 4)")
-      ->transform(Decimal(1, 1000000));
+      ->transform(Decimal(1, 1000000))
+      ->needs(gif);
 }
 
 namespace {
@@ -81,7 +85,7 @@ int Run(const RunOptions& o) {
   def.threads = o.threads;
   def.sleep = !o.no_sleep;
   def.fast_paths = !o.no_fast_paths;
-  def.bodies = !o.no_bodies;  // --bodies is the default and changes nothing
+  def.bodies = BodiesFlag("run", o.bodies, o.no_bodies, true);
   def.materials = o.materials.empty() ? io::DefaultMaterials() : io::LoadMaterials(o.materials);
   if (o.replay.empty() && o.scene.empty()) throw UsageError("run: a SCENE or --replay is needed");
   if (!o.replay.empty() && !o.scene.empty())

@@ -405,10 +405,18 @@ std::string Air::RestoreField(int field, std::span<const float> values) {
   if (values.size() != static_cast<size_t>(w_) * static_cast<size_t>(h_))
     return std::to_string(values.size()) + " values do not fit an air field of " +
            std::to_string(w_) + "x" + std::to_string(h_);
-  for (size_t k = 0; k < values.size(); ++k)
-    if (!std::isfinite(values[k])) return "air cell " + std::to_string(k) + " is not a number";
-  std::vector<float>& f = Field(field);
   const float limit = field == 0 ? kAirMaxPressure : kAirMaxWind;
+  for (size_t k = 0; k < values.size(); ++k)
+    if (!std::isfinite(values[k])) {
+      // A finite value past the limit is held at it; these have no place to be held at.
+      const std::string most = std::to_string(static_cast<int>(limit));
+      const std::string range = field == 0
+                                    ? " (a pressure is -" + most + " to " + most + " air units)"
+                                    : " (a wind is -" + most + " to " + most + " cells per step)";
+      return "air cell " + std::to_string(k) + " is " +
+             (std::isnan(values[k]) ? "not a number" : "infinite") + range;
+    }
+  std::vector<float>& f = Field(field);
   const float still = field == 0 ? kAirStillPressure : kAirStillWind;
   for (int ay = 0; ay < h_; ++ay) {
     for (int ax = 0; ax < w_; ++ax) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "packing.h"
@@ -248,6 +249,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
     throw Error(Error::Kind::kInput, name + ": replay is larger than 64 MiB");
   Replay r;
   bool header = false, ended = false;
+  std::set<std::string> said;  // the lines of the world's description given
   int number = 0;
   size_t pos = 0;
   while (pos < text.size()) {
@@ -270,6 +272,17 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
       continue;
     }
     if (ended) in.Fail("nothing may follow \"end\"");
+    // What the world is (its scene or size, seed and bodies) is said once, before what is done
+    // to it: a second line, or one among the events, would change it under them.
+    if (head == "scene" || head == "size" || head == "seed" || head == "bodies") {
+      if (!r.events.empty())
+        in.Fail("\"" + head + "\" must come before the events (line " +
+                std::to_string(r.events.front().line) + " is the first)");
+      const bool size = head == "size" || head == "scene";  // the same question
+      if (!said.insert(size ? "scene" : head).second)
+        in.Fail(size ? "the world's scene or size is said twice"
+                     : "\"" + head + "\" is said twice");
+    }
     if (head == "scene") {
       r.scene = in.Word(1);
       r.scene_line = number;

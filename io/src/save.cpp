@@ -324,6 +324,9 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     const size_t len = r.Le(1, "the material names");
     std::span<const uint8_t> s = r.Take(len, "the material names");
     names.emplace_back(s.begin(), s.end());
+    // Two ids of one name: which of them would a source's timer, or a cell, mean?
+    if (std::find(names.begin(), names.end() - 1, names.back()) != names.end() - 1)
+      r.Fail("material \"" + names.back() + "\" is named twice");
   }
   // The layers the payload holds, in order, each checked against this sandfall's before anything
   // is allocated. Versions 1 to 3 name none: theirs were the cells and (from 3) temperatures.
@@ -369,8 +372,11 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     if (layers.empty() || layers[0].name != "cells") r.Fail("the first layer is not the cells");
   }
   const uint64_t layers_size = r.Le(8, "the header");
-  // From version 6, the rigid bodies follow the layers in the payload.
+  // From version 6, the rigid bodies follow the layers in the payload: their count at least.
   const uint64_t bodies_size = version < 6 ? 0 : r.Le(8, "the header");
+  if (version >= 6 && bodies_size < 4)
+    r.Fail("the bodies section has " + std::to_string(bodies_size) +
+           " bytes: it holds its count of bodies (4 bytes) at least");
   const uint64_t packed_size = r.Le(8, "the header");
   if (layers_size != want_size)
     r.Fail("the payload holds " + std::to_string(layers_size) + " bytes, not the " +
@@ -438,7 +444,7 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   unpacker.Read(section.data(), section.size());
   unpacker.End();
   const std::vector<BodyInfo> bodies =
-      bodies_size == 0 ? std::vector<BodyInfo>{} : DecodeBodies(section, name, width * height);
+      version < 6 ? std::vector<BodyInfo>{} : DecodeBodies(section, name, width * height);
   try {
     // Without bodies the world keeps every body's cells as static cells.
     world.RestoreBodies(def.bodies ? StillRigid(world, bodies, options.bodies_dropped) : bodies);

@@ -439,8 +439,9 @@ TEST(CliHostile, ASignalDuringAWriteRemovesTheTemporaryAndKeepsTheOldFile) {
         EXPECT_EQ(dir.Files().size(), 2u) << "the temporary is there";
         ::kill(pid, sig);
       };
-      const Outcome r =
-          Sandfall({"run", Scene("campfire"), "--steps", "60", "--every", "1", flag, target}, o);
+      std::vector<std::string> args = {"run", Scene("campfire"), "--steps", "60", flag, target};
+      if (flag == "--gif") args.insert(args.end(), {"--every", "1"});
+      const Outcome r = Sandfall(args, o);
       EXPECT_TRUE(stopped) << flag;
       EXPECT_EQ(r.signal, sig) << flag << ": ended by the signal, as without a handler";
       EXPECT_EQ(ReadText(target), "old contents") << flag;
@@ -690,6 +691,26 @@ TEST(CliHostile, SavingAndLoadingALargeWorldTakeLittleMoreMemoryThanTheWorld) {
   EXPECT_EQ(Stats(load)["counts"]["sand"], 4096 * 4096);
   EXPECT_LT(save.max_rss_kb, world.max_rss_kb * 13 / 10) << "the world alone: " << world.max_rss_kb;
   EXPECT_LT(load.max_rss_kb, world.max_rss_kb * 15 / 10) << "the world alone: " << world.max_rss_kb;
+}
+
+TEST(CliHostile, OptionsThatContradictOrNeedAnotherAreRefused) {
+  // Each was taken without a word: the last of --bodies and --no-bodies won, and --view and
+  // --every did nothing.
+  TempDir dir;
+  const std::string scene = Scene("hourglass");
+  ExpectRefused(Sandfall({"run", scene, "--steps", "1", "--no-bodies", "--bodies"}),
+                "run: --bodies and --no-bodies say opposite things: give one");
+  ExpectRefused(Sandfall({"bench", "--steps", "1", "--bodies", "--no-bodies"}),
+                "bench: --bodies and --no-bodies say opposite things: give one");
+  ExpectRefused(Sandfall({"play", "--bodies", "--no-bodies"}, NoDisplay()),
+                "play: --bodies and --no-bodies say opposite things: give one");
+  ExpectRefused(Sandfall({"run", scene, "--steps", "1", "--view", "heat"}),
+                "--view requires --out");
+  ExpectRefused(Sandfall({"run", scene, "--steps", "1", "--every", "2", "--out", dir / "a.png"}),
+                "--every requires --gif");
+  EXPECT_EQ(dir.Files(), std::set<std::string>{});
+  EXPECT_EQ(Sandfall({"run", scene, "--steps", "1", "--view", "heat", "--out", dir / "b.png"}).code,
+            0);
 }
 
 }  // namespace

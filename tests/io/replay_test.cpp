@@ -457,6 +457,21 @@ TEST(Replay, BadBodyFieldsNameTheLineAndTheField) {
   ExpectErrors(cases);
 }
 
+TEST(Replay, WhatTheWorldIsIsSaidOnceAndBeforeTheEvents) {
+  // A second `bodies` line, or one after the events, was taken without a word: the world the
+  // events were made in was not the one they were played in.
+  const std::pair<const char*, const char*> cases[] = {
+      {"bodies on\nbodies off\n", "r.replay:3: \"bodies\" is said twice"},
+      {"0 begin\nbodies off\n", "r.replay:3: \"bodies\" must come before the events (line 2 is"},
+      {"seed 1\nsize 9 9\nseed 2\n", "r.replay:4: \"seed\" is said twice"},
+      {"size 9 9\n0 clear\nseed 2\n", "r.replay:4: \"seed\" must come before the events"},
+      {"size 9 9\nscene a.png\n", "r.replay:3: the world's scene or size is said twice"},
+      {"0 clear\nsize 9 9\n", "r.replay:3: \"size\" must come before the events"},
+  };
+  ExpectErrors(cases);
+  EXPECT_EQ(ParseError("sandfall-replay 1\nbodies off\nseed 3\nsize 9 9\n0 clear\nend 1\n"), "");
+}
+
 TEST(Replay, TheBodyEventsOfOneStepPaintOneLoosePieceThatFalls) {
   io::Replay r;
   r.width = 100, r.height = 80, r.end = 200, r.bodies = true;

@@ -11,6 +11,9 @@
 #include <zstd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
 #include <memory>
 #include <random>
 #include <thread>
@@ -680,6 +683,88 @@ TEST(Save, ABodyOfAMaterialDroppedOrNoLongerRigidLoadsAsCellsAndIsCounted) {
   EXPECT_THROW(io::DecodeWorld(bytes, "w.sand", after), io::Error);
   after.materials = table(cases[1].defs);
   EXPECT_TRUE(io::DecodeWorld(bytes, "w.sand", after).Bodies().empty());
+}
+
+}  // namespace sandfall::test
+
+namespace sandfall::test {
+namespace {
+
+/// `good` with its payload unpacked, changed by `edit` (the bodies section is what follows the
+/// layers, so a change of length changes it), and packed and sealed again.
+std::vector<uint8_t> Repacked(const std::vector<uint8_t>& good,
+                              const std::function<void(std::vector<uint8_t>&)>& edit) {
+  const auto [at, size] = Payload(good);
+  uint64_t layers = 0;
+  for (int i = 0; i < 8; ++i) layers |= uint64_t{good[at - 24 + static_cast<size_t>(i)]} << (8 * i);
+  std::vector<uint8_t> raw(ZSTD_getFrameContentSize(good.data() + at, size));
+  EXPECT_EQ(ZSTD_decompress(raw.data(), raw.size(), good.data() + at, size), raw.size());
+  edit(raw);
+  std::vector<uint8_t> out(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(at));
+  std::vector<uint8_t> frame(ZSTD_compressBound(raw.size()));
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
+  frame.resize(ZSTD_compress2(cctx.get(), frame.data(), frame.size(), raw.data(), raw.size()));
+  out.insert(out.end(), frame.begin(), frame.end());
+  const uint64_t bodies = raw.size() - layers, packed = frame.size();
+  for (int i = 0; i < 8; ++i) {
+    out[at - 16 + static_cast<size_t>(i)] = static_cast<uint8_t>(bodies >> (8 * i));
+    out[at - 8 + static_cast<size_t>(i)] = static_cast<uint8_t>(packed >> (8 * i));
+  }
+  out.resize(out.size() + 8);
+  Reseal(out);
+  return out;
+}
+
+}  // namespace
+
+TEST(Save, AnInfiniteAirPressureIsRefusedSayingSoAndTheRange) {
+  // "air cell 100 is not a number", for a value that is a number, and no word of the range.
+  WorldDef def = Def();
+  def.width = 40, def.height = 20;
+  World w(def);
+  w.Blow(20, 10, 2.0f, 0.0f, 6);
+  w.Step(2);
+  ASSERT_FALSE(w.AirStill());
+  const std::vector<uint8_t> good = io::EncodeWorld(w);
+  // The air's pressure is the layer after the cells, temperatures and charges: its byte planes
+  // from there, one value per 4x4 cells.
+  const size_t cells = 40 * 20, air = 10 * 5, pressure = cells * (4 + 4 + 4);
+  auto with = [&](float v) {
+    return Repacked(good, [&](std::vector<uint8_t>& raw) {
+      uint32_t bits;
+      std::memcpy(&bits, &v, 4);
+      for (size_t b = 0; b < 4; ++b)
+        raw[pressure + b * air + 7] = static_cast<uint8_t>(bits >> (8 * b));
+    });
+  };
+  EXPECT_EQ(
+      LoadError(with(INFINITY)),
+      "w.sand: layer air_pressure: air cell 7 is infinite (a pressure is -256 to 256 air units)");
+  EXPECT_EQ(LoadError(with(NAN)),
+            "w.sand: layer air_pressure: air cell 7 is not a number (a "
+            "pressure is -256 to 256 air units)");
+  EXPECT_EQ(io::DecodeWorld(with(1e6f), "w.sand", Def()).AirAt(29, 1).pressure, 256.0f)
+      << "a finite one past the limit is held at it";
+}
+
+TEST(Save, AMaterialNamedTwiceOrAnEmptyBodiesSectionIsRefused) {
+  WorldDef def = Def();
+  def.width = def.height = 8;
+  const std::vector<uint8_t> good = io::EncodeWorld(World(def));
+  std::vector<uint8_t> twice = good;
+  const std::string wall = "\x04wall", sand = "\x04sand";
+  const auto at = std::search(twice.begin(), twice.end(), wall.begin(), wall.end());
+  ASSERT_NE(at, twice.end());
+  std::copy(sand.begin(), sand.end(), at);
+  Reseal(twice);
+  EXPECT_EQ(LoadError(twice), "w.sand: material \"sand\" is named twice");
+  // A version 6 save's bodies section is its count of bodies at least.
+  const std::vector<uint8_t> none =
+      Repacked(good, [](std::vector<uint8_t>& raw) { raw.resize(raw.size() - 4); });
+  EXPECT_EQ(
+      LoadError(none),
+      "w.sand: the bodies section has 0 bytes: it holds its count of bodies (4 bytes) at least");
 }
 
 }  // namespace sandfall::test
