@@ -106,7 +106,8 @@ int sf_bodies(void);
 int sf_world_bodies(const sf_world* world);
 /** Its rigid bodies now; 0 without them, -1 if memory runs out. */
 int sf_world_body_count(const sf_world* world);
-/** The world's materials table, valid as long as the world. */
+/** The world's materials table, valid as long as the world: the world owns it, so it must not be
+ *  passed to sf_materials_free (sf_world_free frees it with the world). */
 const sf_materials* sf_world_materials(const sf_world* world);
 int sf_world_width(const sf_world* world);  /**< cells */
 int sf_world_height(const sf_world* world); /**< cells */
