@@ -14,7 +14,9 @@ function(sandfall_test name)
   target_link_libraries(${name} PRIVATE sandfall_test_support sandfall_render GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SANDFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SANDFALL_BINARY="$<TARGET_FILE:sandfall>")
+    SANDFALL_BINARY="$<TARGET_FILE:sandfall>"
+    # The long runs take fewer steps under the sanitizers (each says why).
+    $<$<BOOL:${SANDFALL_SANITIZE}>:SANDFALL_SANITIZED>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -27,7 +29,10 @@ endif()
 file(GLOB io_tests CONFIGURE_DEPENDS io/*_test.cpp)
 sandfall_test(io_tests ${io_tests})
 if(TARGET io_tests)
-  target_link_libraries(io_tests PRIVATE gif)  # to read back the GIFs written
+  # To read back the GIFs written, and to make saves whose payload is crafted.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+  target_link_libraries(io_tests PRIVATE gif PkgConfig::ZSTD)
 endif()
 file(GLOB render_tests CONFIGURE_DEPENDS render/*_test.cpp)
 sandfall_test(render_tests ${render_tests})

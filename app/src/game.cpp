@@ -398,6 +398,8 @@ void Game::Step() {
   const auto t0 = std::chrono::steady_clock::now();
   world->Step();
   const auto t1 = std::chrono::steady_clock::now();
+  if (const int refused = world->LastStepStats().bodies_refused; refused > 0)
+    Say(io::BodiesRefused(*world, refused), 8.0);
   step_ms.Add(std::chrono::duration<double, std::milli>(t1 - t0).count(),
               std::chrono::duration<double>(t1.time_since_epoch()).count());
 }
@@ -440,9 +442,15 @@ void Game::Replace(std::unique_ptr<World> next) {
 
 bool Game::Open(const std::string& path) {
   try {
-    Replace(std::make_unique<World>(io::LoadAny(path, NextWorldDef())));
+    int64_t bodies_dropped = 0;
+    io::LoadOptions load;
+    load.bodies_dropped = &bodies_dropped;
+    Replace(std::make_unique<World>(io::LoadAny(path, NextWorldDef(), load)));
     recording.scene = path;
-    Say("opened " + path);
+    if (bodies_dropped > 0)
+      Say("opened " + path + "; " + io::BodiesDropped(bodies_dropped), 10.0);
+    else
+      Say("opened " + path);
     return true;
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);  // the world stays as it was
@@ -502,8 +510,9 @@ void Game::ReloadMaterials() {
     def.threads = options.threads;
     def.materials = io::LoadMaterials(options.materials);
     def.bodies = options.bodies;
-    int64_t dropped = 0;
-    auto changed = std::make_unique<World>(io::WithMaterials(*world, def, &dropped));
+    int64_t dropped = 0, bodies_dropped = 0;
+    auto changed =
+        std::make_unique<World>(io::WithMaterials(*world, def, &dropped, &bodies_dropped));
     const std::string selected = table->Def(material).name;
     const std::string over_name = table->Def(over_material).name;
     const std::vector<std::string> keys = HotbarNames();
@@ -520,7 +529,8 @@ void Game::ReloadMaterials() {
     if (dropped > 0)
       said += "; warning: " + std::to_string(dropped) +
               " cells of materials no longer in the file are now empty";
-    Say(said, dropped > 0 ? 10.0 : 4.0);
+    if (bodies_dropped > 0) said += "; " + io::BodiesDropped(bodies_dropped);
+    Say(said, dropped > 0 || bodies_dropped > 0 ? 10.0 : 4.0);
   } catch (const std::exception& e) {
     Say(e.what(), 10.0);  // the world and its materials stay as they were
   }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sandfall/engine.h"
@@ -28,14 +29,19 @@ bool bodies_on = sandfall::DefaultWorldDef().bodies;
 
 struct sf_world {
   explicit sf_world(sandfall::World w, bool with_bodies = bodies_on)
-      : world(std::move(w)), materials{world.MaterialsPtr()}, bodies(with_bodies) {}
+      : world(std::move(w)),
+        materials{world.MaterialsPtr()},
+        bodies(with_bodies),
+        made_at(world.StepCount()) {}
   sandfall::World world;
   sf_materials materials;
   bool bodies;  // made with WorldDef::bodies
   sandfall::io::History history;
   std::unique_ptr<sandfall::io::ReplayPlayer> player;
   std::vector<uint8_t> pixels;
-  std::string text;  // the last string handed out
+  std::string text;        // the last string handed out
+  int bodies_refused = 0;  // in the last sf_world_step (StepStats::bodies_refused, summed)
+  uint64_t made_at;        // its step count when made or loaded (a save's own)
 };
 
 struct sf_buffer {
@@ -44,16 +50,22 @@ struct sf_buffer {
 
 struct sf_replay {
   sandfall::io::Replay replay;
+  std::string name;                                      // for messages
+  std::shared_ptr<const sandfall::MaterialTable> table;  // its names were read with
 };
 
 namespace {
 
 using sandfall::io::Error;
 
-thread_local std::string last_error;
+// A plain array, not a std::string: a thread_local with a destructor has it registered when the
+// thread first uses it, which takes memory, and a first failure for want of memory would abort.
+thread_local char last_error[2048];
 
-sf_status Fail(sf_status status, std::string message) {
-  last_error = std::move(message);
+sf_status Fail(sf_status status, const std::string& message) {
+  const size_t n = std::min(message.size(), sizeof last_error - 1);
+  std::memcpy(last_error, message.data(), n);
+  last_error[n] = '\0';
   return status;
 }
 
@@ -75,6 +87,17 @@ sf_status Guard(Body&& body) {
   } catch (const std::exception& e) {
     return Fail(SF_ERROR_SYSTEM, e.what());
   }
+}
+
+// The string `make` gives, kept in the world until the next call on it; "" if making it fails
+// (sf_last_error says why).
+template <typename Make>
+const char* Text(sf_world* w, Make&& make) {
+  if (Guard([&] { w->text = make(); }) != SF_OK) {
+    w->text.clear();
+    return "";
+  }
+  return w->text.c_str();
 }
 
 sf_status NeedOut(const void* out, const char* what) {
@@ -102,7 +125,7 @@ bool ValidMaterial(const sf_world* w, int material) {
 // The engine's Brush from the caller's; fails on one out of range.
 sf_status ToBrush(const sf_world* w, const sf_brush* in, sandfall::Brush& out) {
   if (in == nullptr) return Fail(SF_ERROR_INPUT, "paint: no brush");
-  if (in->radius < 0 || in->radius > 1024)
+  if (in->radius < 0 || in->radius > sandfall::io::kMaxReplayRadius)
     return Fail(SF_ERROR_INPUT, "paint: brush radius " + std::to_string(in->radius) +
                                     " is not within 0 to 1024 cells");
   if (!(in->density >= 0.0f && in->density <= 1.0f))
@@ -125,6 +148,14 @@ sf_status CheckMaterial(const sf_world* w, int material) {
 // One edit, done as the replay event it is, so that the page's edits undo and replay exactly
 // as the window's do.
 sf_status Edit(sf_world* w, const sandfall::io::ReplayEvent& e) {
+  // Coordinates as far out as a replay's may go, so that the edit can be recorded and replayed,
+  // and no stroke runs for billions of cells outside the world.
+  constexpr int most = sandfall::io::kMaxReplayCoordinate;
+  for (const auto& [name, v] : {std::pair{"x", e.x0}, {"y", e.y0}, {"x", e.x1}, {"y", e.y1}})
+    if (v < -most || v > most)
+      return Fail(SF_ERROR_INPUT, std::string(name) + " " + std::to_string(v) + " is not within " +
+                                      std::to_string(-most) + " to " + std::to_string(most) +
+                                      " cells (as far as a replay goes)");
   return Guard([&] { sandfall::io::Apply(w->world, w->history, e); });
 }
 
@@ -145,7 +176,7 @@ extern "C" {
 //-----------------------------------------------------------------------------
 
 const char* sf_last_error(void) {
-  return last_error.c_str();
+  return last_error;
 }
 
 const char* sf_version(void) {
@@ -306,7 +337,9 @@ int sf_world_bodies(const sf_world* world) {
 
 int sf_world_body_count(const sf_world* world) {
   if (world == nullptr) return 0;
-  return static_cast<int>(world->world.Bodies().size());
+  int n = -1;
+  Guard([&] { n = static_cast<int>(world->world.Bodies().size()); });
+  return n;
 }
 
 const sf_materials* sf_world_materials(const sf_world* world) {
@@ -330,14 +363,27 @@ uint64_t sf_world_steps(const sf_world* world) {
   return world->world.StepCount();
 }
 
-void sf_world_step(sf_world* world, int steps) {
-  if (world == nullptr) return;
-  for (int i = 0; i < steps; ++i) {
+sf_status sf_world_step(sf_world* world, int steps) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  world->bodies_refused = 0;
+  return Guard([&] {
+    for (int i = 0; i < steps; ++i) {
+      if (world->player) world->player->ApplyDue(world->world, world->history);
+      world->world.Step();
+      world->bodies_refused += world->world.LastStepStats().bodies_refused;
+    }
+    // Events due at the step just reached show at once, as at the end of a replay.
     if (world->player) world->player->ApplyDue(world->world, world->history);
-    world->world.Step();
-  }
-  // Events due at the step just reached show at once, as at the end of a replay.
-  if (world->player) world->player->ApplyDue(world->world, world->history);
+  });
+}
+
+const char* sf_world_step_note(sf_world* world) {
+  if (world == nullptr) return "";
+  return Text(world, [&] {
+    return world->bodies_refused > 0
+               ? sandfall::io::BodiesRefused(world->world, world->bodies_refused)
+               : std::string();
+  });
 }
 
 //-----------------------------------------------------------------------------
@@ -392,7 +438,7 @@ sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float w
   const float most = sandfall::io::kMaxReplayWind;
   if (!(wind_x >= -most && wind_x <= most && wind_y >= -most && wind_y <= most))
     return Fail(SF_ERROR_INPUT, "blow: a wind is -16 to 16 cells per step each way");
-  if (radius < 0 || radius > 1024)
+  if (radius < 0 || radius > sandfall::io::kMaxReplayRadius)
     return Fail(SF_ERROR_INPUT,
                 "blow: radius " + std::to_string(radius) + " is not within 0 to 1024 cells");
   sandfall::io::ReplayEvent e = Event(Type::kBlow);
@@ -451,8 +497,10 @@ int sf_world_redo_steps(const sf_world* world) {
 // [SECTION] Pixels and figures
 //-----------------------------------------------------------------------------
 
-const uint8_t* sf_world_render(sf_world* world, int view) {
-  if (world == nullptr) return nullptr;
+namespace {
+
+/// Draws `view` into the world's pixels; false for no such view.
+bool Draw(sf_world* world, int view) {
   const sandfall::World& w = world->world;
   world->pixels.resize(static_cast<size_t>(w.Width()) * w.Height() * 4);
   switch (view) {
@@ -477,8 +525,20 @@ const uint8_t* sf_world_render(sf_world* world, int view) {
       break;
     }
     default:
-      Fail(SF_ERROR_INPUT, "render: " + std::to_string(view) + " is no view");
-      return nullptr;
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const uint8_t* sf_world_render(sf_world* world, int view) {
+  if (world == nullptr) return nullptr;
+  bool drawn = false;
+  if (Guard([&] { drawn = Draw(world, view); }) != SF_OK) return nullptr;
+  if (!drawn) {
+    Fail(SF_ERROR_INPUT, "render: " + std::to_string(view) + " is no view");
+    return nullptr;
   }
   return world->pixels.data();
 }
@@ -520,7 +580,9 @@ int sf_world_charge_at(const sf_world* world, int x, int y) {
 int64_t sf_world_count(const sf_world* world, int id) {
   if (world == nullptr) return 0;
   if (!ValidMaterial(world, id)) return 0;
-  return world->world.Counts()[static_cast<size_t>(id)];
+  int64_t n = -1;
+  Guard([&] { n = world->world.Counts()[static_cast<size_t>(id)]; });
+  return n;
 }
 
 int64_t sf_world_particles(const sf_world* world) {
@@ -535,14 +597,12 @@ uint64_t sf_world_hash(const sf_world* world) {
 
 const char* sf_world_hash_hex(sf_world* world) {
   if (world == nullptr) return "";
-  world->text = sandfall::io::HashHex(world->world.Hash());
-  return world->text.c_str();
+  return Text(world, [&] { return sandfall::io::HashHex(world->world.Hash()); });
 }
 
 const char* sf_world_stats_json(sf_world* world) {
   if (world == nullptr) return "";
-  world->text = sandfall::io::StatsJson(world->world);
-  return world->text.c_str();
+  return Text(world, [&] { return sandfall::io::StatsJson(world->world); });
 }
 
 //-----------------------------------------------------------------------------
@@ -599,7 +659,8 @@ sf_status sf_replay_parse(const sf_materials* materials, const char* text, size_
   return Guard([&] {
     auto table = materials != nullptr ? materials->table : sandfall::io::DefaultMaterials();
     *out = new sf_replay{
-        sandfall::io::ParseReplay(std::string_view(text == nullptr ? "" : text, size), n, *table)};
+        sandfall::io::ParseReplay(std::string_view(text == nullptr ? "" : text, size), n, *table),
+        n, table};
   });
 }
 
@@ -635,23 +696,29 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
   if (!r.scene.empty()) {
     if (scene == nullptr)
       return Fail(SF_ERROR_INPUT, "the replay begins from the scene " + r.scene + ": open it too");
-    if (scene->world.Seed() != r.seed || scene->world.StepCount() != 0)
-      return Fail(SF_ERROR_INPUT, r.scene + ": the replay's scene must be made with its seed (" +
-                                      std::to_string(r.seed) + ") and not yet stepped");
+    if (scene->world.StepCount() != scene->made_at)
+      return Fail(SF_ERROR_INPUT, r.scene + ": the replay's scene must not have been stepped " +
+                                      "since it was made or loaded");
   }
   return Guard([&] {
+    if (!r.scene.empty()) sandfall::io::CheckReplaySeed(r, scene->world, replay->name);
+    // The work it asks for is bounded as the command line bounds it, before anything is made.
+    if (r.scene.empty())
+      sandfall::io::CheckReplayWork(r, r.width, r.height, replay->name);
+    else
+      sandfall::io::CheckReplayWork(r, scene->world.Width(), scene->world.Height(), replay->name);
+    // Under the materials the replay was read with, whose ids its events hold: a scene's world
+    // is matched to them by name.
+    sandfall::WorldDef def = Def(nullptr, r.seed);
+    def.materials = replay->table;
+    def.bodies = r.bodies.value_or(def.bodies);
     std::unique_ptr<sf_world> w;
     if (r.scene.empty()) {
-      sandfall::WorldDef def = Def(nullptr, r.seed);
-      def.materials = scene != nullptr ? scene->world.MaterialsPtr() : def.materials;
       def.width = r.width;
       def.height = r.height;
-      def.bodies = r.bodies.value_or(def.bodies);
       w = std::make_unique<sf_world>(sandfall::World(def), def.bodies);
     } else {
       // A save and its load are exact: the copy goes on as the scene's world would.
-      sandfall::WorldDef def = Def(&scene->materials, r.seed);
-      def.bodies = r.bodies.value_or(def.bodies);
       w = std::make_unique<sf_world>(
           sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, def),
           def.bodies);
@@ -674,9 +741,10 @@ uint64_t sf_world_replay_finish(sf_world* world) {
   const uint64_t end = world->player->replay().end;
   // In chunks an int can count.
   while (world->world.StepCount() < end)
-    sf_world_step(world,
-                  static_cast<int>(std::min<uint64_t>(end - world->world.StepCount(), 1 << 20)));
-  world->player->ApplyDue(world->world, world->history);
+    if (sf_world_step(world, static_cast<int>(std::min<uint64_t>(end - world->world.StepCount(),
+                                                                 1 << 20))) != SF_OK)
+      return world->world.StepCount() - from;
+  Guard([&] { world->player->ApplyDue(world->world, world->history); });
   return world->world.StepCount() - from;
 }
 

@@ -18,10 +18,6 @@ namespace {
 using bodies::Point;
 
 constexpr bodies::PieceLimits kLimits{};
-/// The most bodies the static world lets loose (docs/bodies.md): every awake body costs Box2D
-/// its contacts at each step, and a world painted full of small rigid pieces (as the soak test
-/// paints) would else hold hundreds.
-constexpr size_t kMaxBodies = 64;
 /// Steps between two refreshes of the static outline around sleeping bodies (below): Box2D does
 /// not look at it until the body wakes, and 8 steps (about an eighth of a second) is as late as
 /// a sleeper may see its ground go.
@@ -180,12 +176,12 @@ Body BodySystem::MakeBody(std::vector<Point> local, std::vector<std::ptrdiff_t> 
 // [SECTION] Before: bodies given up, rebuilt and made
 
 bool BodySystem::Before(std::span<const std::ptrdiff_t> gone,
-                        std::span<const std::ptrdiff_t> painted) {
+                        std::span<const std::ptrdiff_t> painted, int& refused) {
   const uint64_t salt = Mix64(host_->step() ^ 0xb0d1e5ULL);
   const std::vector<std::ptrdiff_t> freed = GiveUp(gone);
   std::vector<Body> made;
   RebuildDamaged(salt, made);
-  MakePainted(painted, made);
+  refused = MakePainted(painted, made);
   LetLoose(freed, salt, made);
   for (Body& b : made) list_.push_back(std::move(b));
   GatherMarks();
@@ -279,20 +275,31 @@ void BodySystem::Rebuild(Body& b, uint64_t salt, std::vector<Body>& made) {
   }
 }
 
-/// What the body brush painted: each 4-connected part of it still rigid and of no body is one.
-void BodySystem::MakePainted(std::span<const std::ptrdiff_t> painted, std::vector<Body>& made) {
+/// What the body brush painted: each 4-connected part of it still rigid and of no body is one,
+/// if it is no bigger than a loose piece may be and there is room; else it stays where it was
+/// painted, static, as such a loose piece does. Returns the parts left static.
+int BodySystem::MakePainted(std::span<const std::ptrdiff_t> painted, std::vector<Body>& made) {
   std::vector<Point> cells;
   std::vector<std::ptrdiff_t> at;
   for (const std::ptrdiff_t i : painted)
     if (Rigid(i) && owner_[static_cast<size_t>(i)] == 0)
       cells.push_back(CellOf(i)), at.push_back(i);
-  if (cells.empty()) return;
-  for (const std::vector<size_t>& part : bodies::ConnectedParts(cells)) {
+  int refused = 0;
+  for (const std::vector<size_t>& part : bodies::SparseParts(at, grid_.stride)) {
+    Rect box;
+    for (const size_t k : part) box.Add(cells[k].x, cells[k].y, cells[k].x, cells[k].y);
+    if (static_cast<int>(part.size()) > kLimits.max_cells ||
+        box.x1 - box.x0 + 1 > kLimits.max_side || box.y1 - box.y0 + 1 > kLimits.max_side ||
+        list_.size() + made.size() >= size_t{kMaxBodies}) {
+      ++refused;
+      continue;
+    }
     std::vector<Point> pl;
     std::vector<std::ptrdiff_t> pa;
     for (const size_t k : part) pl.push_back(cells[k]), pa.push_back(at[k]);
     made.push_back(MakeBody(std::move(pl), std::move(pa), bodies::Pose{}, Motionless));
   }
+  return refused;
 }
 
 /// Pieces of the static world that nothing holds up any more: each is flooded from a rigid cell
@@ -306,7 +313,7 @@ void BodySystem::LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt,
     if (piece.empty() || CrumbleIfTooSmall(piece, salt)) continue;
     // Past the most bodies there may be, a loose piece stays where it is, as one too big does,
     // until it or a cell beside it goes once there is room.
-    if (list_.size() + made.size() >= kMaxBodies) continue;
+    if (list_.size() + made.size() >= size_t{kMaxBodies}) continue;
     std::vector<Point> local;
     for (const std::ptrdiff_t i : piece) local.push_back(CellOf(i));
     made.push_back(MakeBody(std::move(local), std::move(piece), bodies::Pose{}, Motionless));
@@ -622,12 +629,17 @@ bool World::Impl::BodiesBefore() {
   std::sort(gone.begin(), gone.end());
   gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
   std::vector<std::ptrdiff_t> painted = std::move(painted_bodies);
-  painted_bodies.clear();
+  const bool too_big = painted_too_big;
+  ForgetPaintedBodies();
+  bodies_refused = too_big ? 1 : 0;
   std::sort(painted.begin(), painted.end());
   painted.erase(std::unique(painted.begin(), painted.end()), painted.end());
   if (!bodies && gone.empty() && painted.empty()) return false;
   if (!bodies) bodies.reset(new detail::BodySystem(std::make_unique<BodiesHost>(*this)));
-  return bodies->Before(gone, painted);
+  int refused = 0;
+  const bool stepping = bodies->Before(gone, painted, refused);
+  bodies_refused += refused;
+  return stepping;
 }
 
 void World::Impl::BodiesPhysics() {
@@ -663,6 +675,13 @@ void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
     if (!std::isfinite(list[n].x) || !std::isfinite(list[n].y) || !std::isfinite(list[n].angle) ||
         !std::isfinite(list[n].vx) || !std::isfinite(list[n].vy) || !std::isfinite(list[n].spin))
       throw std::invalid_argument(which + " has a position or velocity that is not a number");
+    // Its origin is within reach of its cells (each less than kMaxWorldSide along each axis
+    // from it), so within that of the world: far from overflowing where its cells are placed.
+    const float reach = 2.0f * kMaxWorldSide;
+    if (!(list[n].x >= -reach && list[n].x <= static_cast<float>(grid.w) + reach &&
+          list[n].y >= -reach && list[n].y <= static_cast<float>(grid.h) + reach))
+      throw std::invalid_argument(which + "'s position (" + std::to_string(list[n].x) + ", " +
+                                  std::to_string(list[n].y) + ") is too far outside the world");
     for (const BodyCell& c : list[n].cells) {
       const std::string cell =
           which + "'s cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";

@@ -2,7 +2,6 @@
 #include "sandfall/replay.h"
 
 #include <unistd.h>
-#include <zstd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -10,8 +9,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <set>
 #include <sstream>
 
+#include "packing.h"
 #include "sandfall/io.h"
 #include "sandfall/save.h"
 
@@ -24,9 +25,6 @@ namespace sandfall::io {
 // the bound counts the bytes the snapshots really hold.
 
 namespace {
-
-using CCtx = std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)>;
-using DCtx = std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)>;
 
 [[noreturn]] void UndoFailed(const char* what) {
   throw Error(Error::Kind::kSystem, std::string("undo: ") + what);
@@ -53,72 +51,37 @@ std::vector<uint8_t> History::Snapshot(const World& world) const {
     bodies_size[b] = static_cast<uint8_t>(uint64_t{bodies.size()} >> (8 * b));
   size_t total = sizeof bodies_size + bodies.size();
   for (const LayerView& l : layers) total += l.Row(0).size() * static_cast<size_t>(l.height);
-  CCtx cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
-  if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 1)) ||
-      ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), total)))
-    UndoFailed("compression failed");
-  std::vector<uint8_t> out(ZSTD_CStreamOutSize());
-  size_t used = 0;
-  auto feed = [&](const void* data, size_t size, ZSTD_EndDirective mode) {
-    ZSTD_inBuffer in{data, size, 0};
-    for (;;) {
-      if (out.size() - used < ZSTD_CStreamOutSize()) out.resize(out.size() * 2);
-      ZSTD_outBuffer o{out.data() + used, out.size() - used, 0};
-      const size_t left = ZSTD_compressStream2(cctx.get(), &o, &in, mode);
-      if (ZSTD_isError(left)) UndoFailed("compression failed");
-      used += o.pos;
-      if (mode == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
-    }
-  };
+  std::vector<uint8_t> out;
+  detail::Packer packer(out, total, 1, false,
+                        [](const std::string&) { UndoFailed("compression failed"); });
   for (const LayerView& l : layers)
-    for (int y = 0; y < l.height; ++y) feed(l.Row(y).data(), l.Row(y).size(), ZSTD_e_continue);
-  feed(bodies_size, sizeof bodies_size, ZSTD_e_continue);
-  feed(bodies.data(), bodies.size(), ZSTD_e_continue);
-  feed(nullptr, 0, ZSTD_e_end);
-  return std::vector<uint8_t>(out.begin(), out.begin() + static_cast<ptrdiff_t>(used));
+    for (int y = 0; y < l.height; ++y) packer.Put(l.Row(y).data(), l.Row(y).size());
+  packer.Put(bodies_size, sizeof bodies_size);
+  packer.Put(bodies.data(), bodies.size());
+  packer.End();
+  return std::vector<uint8_t>(out.begin(), out.end());
 }
 
 void History::Load(World& world, const std::vector<uint8_t>& snapshot) const {
   const std::vector<LayerView> layers = world.Layers();
   std::vector<std::vector<uint8_t>> contents;
-  DCtx dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
-  if (!dctx) UndoFailed("decompression failed");
-  ZSTD_inBuffer in{snapshot.data(), snapshot.size(), 0};
-  size_t left = 1;  // what zstd still expects of the frame; 0 once it is whole
-  auto fill = [&](void* data, size_t size) {
-    ZSTD_outBuffer o{data, size, 0};
-    while (o.pos < o.size) {
-      const size_t before = o.pos + in.pos;
-      left = ZSTD_decompressStream(dctx.get(), &o, &in);
-      if (ZSTD_isError(left) || (left == 0 && o.pos < o.size) || o.pos + in.pos == before)
-        UndoFailed("a snapshot does not fit this world");
-    }
-  };
+  detail::Unpacker unpacker(
+      snapshot, [](const std::string&) { UndoFailed("a snapshot does not fit this world"); });
   for (const LayerView& l : layers) {
     contents.emplace_back(l.Row(0).size() * static_cast<size_t>(l.height));
-    fill(contents.back().data(), contents.back().size());
+    unpacker.Read(contents.back().data(), contents.back().size());
   }
   uint8_t bodies_size[8];
-  fill(bodies_size, sizeof bodies_size);
+  unpacker.Read(bodies_size, sizeof bodies_size);
   uint64_t size = 0;
   for (int b = 0; b < 8; ++b) size |= uint64_t{bodies_size[b]} << (8 * b);
-  // Each cell of the world is in one body at most, and a body has at least one cell.
-  if (size > uint64_t{4} + static_cast<uint64_t>(world.Width()) * world.Height() * 37)
-    UndoFailed("a snapshot does not fit this world");
+  const uint64_t cells = static_cast<uint64_t>(world.Width()) * world.Height();
+  if (size > MaxBodiesBytes(cells)) UndoFailed("a snapshot does not fit this world");
   std::vector<uint8_t> bodies(static_cast<size_t>(size));
-  if (!bodies.empty()) fill(bodies.data(), bodies.size());
-  // The frame may still have its end to read; it must give no more bytes.
-  while (left != 0) {
-    uint8_t spare = 0;
-    ZSTD_outBuffer o{&spare, 1, 0};
-    const size_t before = in.pos;
-    left = ZSTD_decompressStream(dctx.get(), &o, &in);
-    if (ZSTD_isError(left) || o.pos != 0 || (left != 0 && in.pos == before))
-      UndoFailed("a snapshot does not fit this world");
-  }
-  if (in.pos != in.size) UndoFailed("a snapshot does not fit this world");
+  unpacker.Read(bodies.data(), bodies.size());
+  unpacker.End();
   for (size_t i = 0; i < layers.size(); ++i) world.RestoreLayer(layers[i].name, contents[i]);
-  world.RestoreBodies(DecodeBodies(bodies, "an undo snapshot"));
+  world.RestoreBodies(DecodeBodies(bodies, "an undo snapshot", cells));
 }
 
 // Over the bound, the oldest undo steps go first, then the redo steps furthest away.
@@ -165,8 +128,8 @@ bool ReplayEvent::operator==(const ReplayEvent& o) const {
 
 namespace {
 
-constexpr int kMaxCoordinate = 100000;
-constexpr int kMaxRadius = 1024;
+constexpr int kMaxCoordinate = kMaxReplayCoordinate;
+constexpr int kMaxRadius = kMaxReplayRadius;
 
 struct Kind {
   ReplayEvent::Type type;
@@ -286,6 +249,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
     throw Error(Error::Kind::kInput, name + ": replay is larger than 64 MiB");
   Replay r;
   bool header = false, ended = false;
+  std::set<std::string> said;  // the lines of the world's description given
   int number = 0;
   size_t pos = 0;
   while (pos < text.size()) {
@@ -308,6 +272,17 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
       continue;
     }
     if (ended) in.Fail("nothing may follow \"end\"");
+    // What the world is (its scene or size, seed and bodies) is said once, before what is done
+    // to it: a second line, or one among the events, would change it under them.
+    if (head == "scene" || head == "size" || head == "seed" || head == "bodies") {
+      if (!r.events.empty())
+        in.Fail("\"" + head + "\" must come before the events (line " +
+                std::to_string(r.events.front().line) + " is the first)");
+      const bool size = head == "size" || head == "scene";  // the same question
+      if (!said.insert(size ? "scene" : head).second)
+        in.Fail(size ? "the world's scene or size is said twice"
+                     : "\"" + head + "\" is said twice");
+    }
     if (head == "scene") {
       r.scene = in.Word(1);
       r.scene_line = number;
@@ -318,6 +293,7 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
       in.End(3);
     } else if (head == "seed") {
       r.seed = in.Seed(1);
+      r.seed_line = number;
       in.End(2);
     } else if (head == "bodies") {
       if (in.Word(1) != "on" && in.Word(1) != "off")
@@ -554,6 +530,10 @@ void ReplayPlayer::PlayToEnd(World& world, History& history) {
   ApplyDue(world, history);
 }
 
+/// What making a rigid body costs a cell of it, in cells painted: 64 bodies of 3969 cells took
+/// 0.05 s to paint and 0.6 s to make (their outlines traced, and each one's shapes in Box2D).
+constexpr uint64_t kBodyCellWork = 16;
+
 uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
   const uint64_t cells = static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
   // The part of a box that lies in the world, in cells.
@@ -574,7 +554,12 @@ uint64_t ReplayWork(const ReplayEvent& e, int width, int height) {
       const uint64_t swept = static_cast<uint64_t>(side * side + (dx + dy) * side);
       const int64_t x0 = std::min(e.x0, e.x1) - r, x1 = std::max(e.x0, e.x1) + r;
       const int64_t y0 = std::min(e.y0, e.y1) - r, y1 = std::max(e.y0, e.y1) + r;
-      return std::min(swept, clipped(x0, y0, x1, y1)) + static_cast<uint64_t>(height);
+      const uint64_t painted = std::min(swept, clipped(x0, y0, x1, y1));
+      if (e.type == ReplayEvent::Type::kLine) return painted + static_cast<uint64_t>(height);
+      // The bodies made of them at the next step: no more cells than a stroke's bodies can
+      // hold, each costing as much as painting kBodyCellWork cells.
+      const uint64_t most = uint64_t{kMaxBodies} * kMaxBodyCells;
+      return painted + std::min(painted, most) * kBodyCellWork + static_cast<uint64_t>(height);
     }
     case ReplayEvent::Type::kBlow: {
       // One look at each air cell of the box around the stroke.
@@ -617,6 +602,15 @@ void CheckReplayWork(const Replay& replay, int width, int height, const std::str
   }
 }
 
+void CheckReplaySeed(const Replay& replay, const World& scene, const std::string& name) {
+  if (replay.seed_line == 0 || scene.Seed() == replay.seed) return;
+  throw Error(Error::Kind::kInput, name + ":" + std::to_string(replay.seed_line) + ": seed " +
+                                       std::to_string(replay.seed) +
+                                       " is not the seed of its scene " + replay.scene + " (" +
+                                       std::to_string(scene.Seed()) +
+                                       "): a replay of a save goes on with the save's seed");
+}
+
 World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef def) {
   def.seed = replay.seed;
   if (replay.bodies) def.bodies = *replay.bodies;
@@ -639,6 +633,7 @@ World ReplayWorld(const Replay& replay, const std::string& replay_path, WorldDef
                   replay_path + ":" + std::to_string(replay.scene_line) + ": scene: " + e.what());
     }
   }();
+  CheckReplaySeed(replay, world, replay_path);
   CheckReplayWork(replay, world.Width(), world.Height(), replay_path);
   return world;
 }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "packing.h"
 #include "sandfall/io.h"
 
 namespace sandfall::io {
@@ -86,10 +87,13 @@ class Reader {
 
 }  // namespace
 
-/// The most cells the bodies of one save can hold: each is a cell of the world, once.
-constexpr uint64_t kMaxBodyCells = uint64_t{kMaxWorldSide} * kMaxWorldSide;
 constexpr size_t kBodyHeaderBytes = 6 * 4 + 1 + 4;  // pose, velocities, awake, cell count
 constexpr size_t kBodyCellBytes = 4 * 2;            // local x, y, grid x, y
+
+uint64_t MaxBodiesBytes(uint64_t cells) {
+  // Each cell of the world is in one body at most, and a body has at least one cell.
+  return 4 + cells * (kBodyHeaderBytes + kBodyCellBytes);
+}
 
 uint32_t FloatBits(float f) {
   uint32_t u;
@@ -119,13 +123,20 @@ std::vector<uint8_t> EncodeBodies(const World& world) {
   return std::move(w.out);
 }
 
-std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name) {
+std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::string& name,
+                                   uint64_t world_cells) {
   Reader r(bytes, name);
   const uint64_t n = r.Le(4, "the bodies");
   if (n > r.left() / kBodyHeaderBytes) r.Fail("the bodies section is cut short");
-  std::vector<BodyInfo> list(static_cast<size_t>(n));
+  if (n > world_cells)
+    r.Fail("the bodies section holds " + std::to_string(n) + " bodies, more than the world's " +
+           std::to_string(world_cells) + " cells");
+  // Grown as the bodies are read, each checked as it comes: a section that claims more than
+  // it holds fails before it is given room.
+  std::vector<BodyInfo> list;
   uint64_t cells = 0;
-  for (BodyInfo& b : list) {
+  for (uint64_t k = 0; k < n; ++k) {
+    BodyInfo& b = list.emplace_back();
     r.Need(kBodyHeaderBytes, "the bodies");
     for (float* f : {&b.x, &b.y, &b.angle, &b.vx, &b.vy, &b.spin})
       *f = BitsFloat(r.Le(4, "the bodies"));
@@ -133,9 +144,11 @@ std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::st
     if (awake > 1) r.Fail("a body's awake flag is " + std::to_string(awake) + ", not 0 or 1");
     b.awake = awake == 1;
     const uint64_t count = r.Le(4, "the bodies");
+    if (count == 0) r.Fail("body " + std::to_string(k) + " has no cells");
     cells += count;
-    if (count > r.left() / kBodyCellBytes || cells > kMaxBodyCells)
-      r.Fail("the bodies section is cut short");
+    if (count > r.left() / kBodyCellBytes) r.Fail("the bodies section is cut short");
+    if (cells > world_cells)
+      r.Fail("the bodies hold more cells than the world's " + std::to_string(world_cells));
     b.cells.resize(static_cast<size_t>(count));
     for (BodyCell& c : b.cells) {
       c.local_x = static_cast<int32_t>(r.Le(2, "the bodies"));
@@ -156,47 +169,16 @@ bool IsSaveFile(const std::string& path) {
   return path.size() >= 5 && path.compare(path.size() - 5, 5, ".sand") == 0;
 }
 
-/// The bytes of a layer as a save keeps them: byte 0 of every element, then byte 1 of every
-/// element, and so on, row by row. Materials come in long runs and most timers, states and the
-/// high bytes of temperatures repeat, so each byte plane packs far better than the elements
-/// interleaved would.
-void SplitBytes(const LayerView& layer, uint8_t* out) {
-  const size_t n = static_cast<size_t>(layer.width) * layer.height;
-  const size_t e = static_cast<size_t>(layer.element_bytes);
-  size_t i = 0;
-  for (int y = 0; y < layer.height; ++y) {
-    const std::span<const uint8_t> row = layer.Row(y);
-    for (size_t x = 0; x < static_cast<size_t>(layer.width); ++x, ++i)
-      for (size_t b = 0; b < e; ++b) out[b * n + i] = row[x * e + b];
-  }
-}
-
-/// The elements of a layer from its byte planes (SplitBytes), packed row after row.
-std::vector<uint8_t> JoinBytes(const uint8_t* planes, size_t n, size_t e) {
-  std::vector<uint8_t> out(n * e);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t b = 0; b < e; ++b) out[i * e + b] = planes[b * n + i];
-  return out;
-}
-
 std::vector<uint8_t> EncodeWorld(const World& world) {
   const MaterialTable& table = world.Materials();
   const std::vector<LayerView> layers = world.Layers();
-  size_t raw_size = 0;
+  size_t layers_size = 0;
   for (const LayerView& l : layers)
-    raw_size += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
+    layers_size += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
   const std::vector<uint8_t> bodies = EncodeBodies(world);
-  const size_t layers_size = raw_size;
-  raw_size += bodies.size();
-  auto raw = std::make_unique<uint8_t[]>(raw_size);
-  size_t at = 0;
-  for (const LayerView& l : layers) {
-    SplitBytes(l, raw.get() + at);
-    at += static_cast<size_t>(l.width) * l.height * static_cast<size_t>(l.element_bytes);
-  }
-  std::copy(bodies.begin(), bodies.end(), raw.get() + at);
 
   Writer w;
+  w.out.reserve(ZSTD_CStreamOutSize());  // the header, and the frame's first output
   w.Bytes(kSaveMagic, sizeof kSaveMagic);
   w.U32(kSaveVersion);
   w.U32(static_cast<uint32_t>(world.Width()));
@@ -223,17 +205,17 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
   const size_t size_at = w.out.size();
   w.U64(0);
   const size_t header = w.out.size();
-  w.out.resize(header + ZSTD_compressBound(raw_size));
-  // With zstd's own checksum of the content at the end of the frame, which decompressing
-  // checks: a payload damaged under a recomputed outer checksum is refused, not loaded.
-  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
-  if (!cctx || ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 3)) ||
-      ZSTD_isError(ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1)))
+  // Each layer packed from the world as it is, a block at a time, so that saving takes little
+  // more memory than the world and its file; with zstd's own checksum of the content at the end
+  // of the frame, which loading checks: a payload damaged under a recomputed outer checksum is
+  // refused, not loaded.
+  detail::Packer packer(w.out, layers_size + bodies.size(), 3, true, [](const std::string&) {
     throw Error(Error::Kind::kSystem, "compressing the world failed");
-  const size_t n =
-      ZSTD_compress2(cctx.get(), w.out.data() + header, w.out.size() - header, raw.get(), raw_size);
-  if (ZSTD_isError(n)) throw Error(Error::Kind::kSystem, "compressing the world failed");
-  w.out.resize(header + n);
+  });
+  for (const LayerView& l : layers) packer.PutPlanes(l);
+  packer.Put(bodies.data(), bodies.size());
+  packer.End();
+  const size_t n = w.out.size() - header;
   for (int b = 0; b < 8; ++b)
     w.out[size_at + static_cast<size_t>(b)] = static_cast<uint8_t>(n >> (8 * b));
   w.U64(Checksum(w.out));
@@ -243,6 +225,74 @@ std::vector<uint8_t> EncodeWorld(const World& world) {
 void SaveWorld(const std::string& path, const World& world) {
   WriteFileAtomic(path, EncodeWorld(world));
 }
+
+namespace {
+
+/// The bodies all of whose cells in `world` are of rigid materials; counts the others in
+/// `dropped` (if given). A cell outside the world is left for World::RestoreBodies to refuse.
+std::vector<BodyInfo> StillRigid(const World& world, std::vector<BodyInfo> bodies,
+                                 int64_t* dropped) {
+  auto rigid = [&](const BodyCell& c) {
+    return !world.Inside(c.x, c.y) || world.Materials().Def(world.At(c.x, c.y).material).rigid;
+  };
+  const size_t before = bodies.size();
+  std::erase_if(bodies, [&](const BodyInfo& b) {
+    return !std::all_of(b.cells.begin(), b.cells.end(), rigid);
+  });
+  if (dropped != nullptr) *dropped = static_cast<int64_t>(before - bodies.size());
+  return bodies;
+}
+
+/// The saved cells as the current table has them: materials found by name, the saved ids
+/// becoming the table's. What a cell's other fields may hold depends on its material in the
+/// current table; what it may not is cleared. Cells of materials the table lacks are emptied
+/// and counted (the first one's name in `unknown`).
+int64_t MapCells(const Reader& r, const std::vector<std::string>& names, const MaterialTable& table,
+                 std::vector<Cell>& cells, std::string& unknown) {
+  struct Saved {
+    int id;         // in the current table, or -1
+    bool source;    // its timer is a saved material id
+    bool can_burn;  // the burning flag means something
+    bool still;     // empty or static: no speed, no state
+  };
+  std::vector<Saved> saved(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    const int id = table.Find(names[i]);
+    saved[i].id = id;
+    if (id < 0) continue;
+    const MaterialDef& d = table.Def(id);
+    saved[i].source = d.behavior == "source";
+    saved[i].can_burn = d.flammability > 0.0f;
+    saved[i].still = d.kind == Kind::kEmpty || d.kind == Kind::kStatic;
+  }
+  if (saved[0].id != 0) r.Fail("the first saved material is not empty");
+  int64_t dropped = 0;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    Cell& c = cells[i];
+    if (c.material >= names.size())
+      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(c.material) +
+             ", but the save names only " + std::to_string(names.size()));
+    const Saved& sm = saved[c.material];
+    if (sm.id <= 0) {
+      if (sm.id < 0) {
+        if (unknown.empty()) unknown = names[c.material];
+        ++dropped;
+      }
+      c = Cell{};  // empty, all zero
+      continue;
+    }
+    c.material = static_cast<uint8_t>(sm.id);
+    // A source keeps the material it pours in its timer: that is a saved id too.
+    if (sm.source && c.timer != 0)
+      c.timer = static_cast<uint8_t>(
+          c.timer < names.size() && saved[c.timer].id > 0 ? saved[c.timer].id : 0);
+    if (!sm.can_burn) c.state &= static_cast<uint8_t>(~Cell::kBurning);
+    if (sm.still) c.SetSpeed(0);
+  }
+  return dropped;
+}
+
+}  // namespace
 
 World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, WorldDef def,
                   const LoadOptions& options) {
@@ -274,12 +324,15 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     const size_t len = r.Le(1, "the material names");
     std::span<const uint8_t> s = r.Take(len, "the material names");
     names.emplace_back(s.begin(), s.end());
+    // Two ids of one name: which of them would a source's timer, or a cell, mean?
+    if (std::find(names.begin(), names.end() - 1, names.back()) != names.end() - 1)
+      r.Fail("material \"" + names.back() + "\" is named twice");
   }
   // The layers the payload holds, in order, each checked against this sandfall's before anything
   // is allocated. Versions 1 to 3 name none: theirs were the cells and (from 3) temperatures.
   struct Layer {
     std::string name;
-    uint64_t element_bytes, scale, count, at;  // count: elements; at: where its bytes begin
+    uint64_t element_bytes, scale, count;  // count: elements
   };
   const uint64_t cells_count = width * height;
   std::vector<Layer> layers;
@@ -289,8 +342,8 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     // Versions 1 and 2 had no temperatures.
     const uint64_t want_per_cell = version < 3 ? 4 : 8;
     if (per_cell != want_per_cell) r.Fail("bad cell size " + std::to_string(per_cell));
-    layers.push_back({"cells", 4, 1, cells_count, 0});
-    if (version == 3) layers.push_back({"temperature", 4, 1, cells_count, 4 * cells_count});
+    layers.push_back({"cells", 4, 1, cells_count});
+    if (version == 3) layers.push_back({"temperature", 4, 1, cells_count});
     want_size = cells_count * per_cell;
   } else {
     WorldDef shape = def;
@@ -300,7 +353,7 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     for (uint64_t i = 0; i < n; ++i) {
       const size_t len = r.Le(1, "the layers");
       std::span<const uint8_t> s = r.Take(len, "the layers");
-      Layer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0, 0};
+      Layer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0};
       auto it = std::find_if(known.begin(), known.end(),
                              [&](const LayerInfo& k) { return k.name == l.name; });
       if (it == known.end())
@@ -313,21 +366,26 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
       for (const Layer& other : layers)
         if (other.name == l.name) r.Fail("layer \"" + l.name + "\" is saved twice");
       l.count = ((width + l.scale - 1) / l.scale) * ((height + l.scale - 1) / l.scale);
-      l.at = want_size;
       want_size += l.count * l.element_bytes;
       layers.push_back(std::move(l));
     }
     if (layers.empty() || layers[0].name != "cells") r.Fail("the first layer is not the cells");
   }
   const uint64_t layers_size = r.Le(8, "the header");
-  // From version 6, the rigid bodies follow the layers in the payload.
+  // From version 6, the rigid bodies follow the layers in the payload: their count at least.
   const uint64_t bodies_size = version < 6 ? 0 : r.Le(8, "the header");
+  if (version >= 6 && bodies_size < 4)
+    r.Fail("the bodies section has " + std::to_string(bodies_size) +
+           " bytes: it holds its count of bodies (4 bytes) at least");
   const uint64_t packed_size = r.Le(8, "the header");
   if (layers_size != want_size)
     r.Fail("the payload holds " + std::to_string(layers_size) + " bytes, not the " +
            std::to_string(want_size) + " a " + std::to_string(width) + "x" +
            std::to_string(height) + " world needs");
-  if (bodies_size > kMaxSaveBytes) r.Fail("the bodies section is larger than a save can be");
+  if (bodies_size > MaxBodiesBytes(width * height))
+    r.Fail("the bodies section's " + std::to_string(bodies_size) + " bytes are more than the " +
+           "bodies of a " + std::to_string(width) + "x" + std::to_string(height) +
+           " world can take (" + std::to_string(MaxBodiesBytes(width * height)) + ")");
   const uint64_t raw_size = layers_size + bodies_size;
   if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
   if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
@@ -337,65 +395,21 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   const uint64_t stored = r.Le(8, "the checksum");
   if (stored != Checksum(bytes.first(body))) r.Fail("checksum mismatch: the file is damaged");
 
-  // The frame says what it holds: check it before making room for it.
+  // The frame says what it holds: check it before unpacking it. The payload is unpacked a
+  // layer at a time into the world, so that loading takes little more memory than the world.
   const unsigned long long content = ZSTD_getFrameContentSize(packed.data(), packed.size());
   if (content != raw_size) r.Fail("the payload does not hold the world's cells");
+  detail::Unpacker unpacker(packed, [&](const std::string& what) { r.Fail(what); });
   const size_t cell_count = static_cast<size_t>(width * height);
-  auto raw = std::make_unique_for_overwrite<uint8_t[]>(static_cast<size_t>(raw_size));
-  const size_t got =
-      ZSTD_decompress(raw.get(), static_cast<size_t>(raw_size), packed.data(), packed.size());
-  if (ZSTD_isError(got) && ZSTD_getErrorCode(got) == ZSTD_error_checksum_wrong)
-    r.Fail("the payload's own checksum does not match: the file is damaged");
-  if (ZSTD_isError(got) || got != raw_size) r.Fail("the payload does not decompress");
-
-  // Materials by name: the saved ids become the current table's. What a cell's other fields
-  // may hold depends on its material in the current table; what it may not is cleared.
-  const MaterialTable& table = *def.materials;
-  struct Saved {
-    int id;         // in the current table, or -1
-    bool source;    // its timer is a saved material id
-    bool can_burn;  // the burning flag means something
-    bool still;     // empty or static: no speed, no state
-  };
-  std::vector<Saved> saved(names.size());
-  for (size_t i = 0; i < names.size(); ++i) {
-    const int id = table.Find(names[i]);
-    saved[i].id = id;
-    if (id < 0) continue;
-    const MaterialDef& d = table.Def(id);
-    saved[i].source = d.behavior == "source";
-    saved[i].can_burn = d.flammability > 0.0f;
-    saved[i].still = d.kind == Kind::kEmpty || d.kind == Kind::kStatic;
-  }
-  if (saved[0].id != 0) r.Fail("the first saved material is not empty");
-  // Version 1 kept each cell's four bytes together; later versions keep four byte planes.
-  const size_t stride = version == 1 ? 4 : 1, plane = version == 1 ? 1 : cell_count;
   std::vector<Cell> cells(cell_count);
-  int64_t dropped = 0;
+  static_assert(sizeof(Cell) == 4, "a cell's four bytes, in order, as the save keeps them");
+  // Version 1 kept each cell's four bytes together; later versions keep four byte planes.
+  if (version == 1)
+    unpacker.Read(cells.data(), cell_count * sizeof(Cell));
+  else
+    unpacker.ReadPlanes(reinterpret_cast<uint8_t*>(cells.data()), cell_count, sizeof(Cell));
   std::string unknown;
-  for (size_t i = 0; i < cell_count; ++i) {
-    const uint8_t* p = &raw[i * stride];
-    const uint8_t m = p[0];
-    if (m >= names.size())
-      r.Fail("cell " + std::to_string(i) + " holds material " + std::to_string(m) +
-             ", but the save names only " + std::to_string(names.size()));
-    const Saved& sm = saved[m];
-    if (sm.id <= 0) {
-      if (sm.id < 0) {
-        if (unknown.empty()) unknown = names[m];
-        ++dropped;
-      }
-      continue;  // stays empty, all zero
-    }
-    Cell c{static_cast<uint8_t>(sm.id), p[plane], p[2 * plane], p[3 * plane]};
-    // A source keeps the material it pours in its timer: that is a saved id too.
-    if (sm.source && c.timer != 0)
-      c.timer = static_cast<uint8_t>(
-          c.timer < names.size() && saved[c.timer].id > 0 ? saved[c.timer].id : 0);
-    if (!sm.can_burn) c.state &= static_cast<uint8_t>(~Cell::kBurning);
-    if (sm.still) c.SetSpeed(0);
-    cells[i] = c;
-  }
+  const int64_t dropped = MapCells(r, names, *def.materials, cells, unknown);
   if (dropped > 0 && !options.drop_unknown)
     r.Fail(std::to_string(dropped) + " cells are of material \"" + unknown +
            "\", which the materials lack (--drop-unknown empties them)");
@@ -406,45 +420,48 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
   def.seed = seed;
   World world(def);
   world.Restore(cells, step, edits);
-  const std::vector<BodyInfo> bodies =
-      bodies_size == 0
-          ? std::vector<BodyInfo>{}
-          : DecodeBodies(std::span(raw.get() + layers_size, static_cast<size_t>(bodies_size)),
-                         name);
-  // The other layers, each checked by the engine; one the save lacks is as in a new world under
-  // these cells (before version 3, every temperature its material's own).
-  for (const LayerView& have : world.Layers()) {
-    if (have.name == "cells") continue;
-    auto it = std::find_if(layers.begin(), layers.end(),
-                           [&](const Layer& l) { return l.name == have.name; });
-    if (it == layers.end()) {
-      world.ResetLayer(have.name);
-      continue;
-    }
+  std::vector<Cell>().swap(cells);  // its memory given back before the next layer's is taken
+  // The other layers, in the order saved, each checked by the engine; one the save lacks is as
+  // in a new world under these cells (before version 3, every temperature its material's own).
+  for (const Layer& l : std::span(layers).subspan(1)) {
+    std::vector<uint8_t> elements(static_cast<size_t>(l.count * l.element_bytes));
+    if (version < 4)
+      unpacker.Read(elements.data(), elements.size());
+    else
+      unpacker.ReadPlanes(elements.data(), static_cast<size_t>(l.count),
+                          static_cast<size_t>(l.element_bytes));
     try {
-      if (version < 4) {
-        world.RestoreLayer(it->name, std::span(&raw[it->at], it->count * it->element_bytes));
-      } else {
-        world.RestoreLayer(it->name, JoinBytes(&raw[it->at], it->count, it->element_bytes));
-      }
+      world.RestoreLayer(l.name, elements);
     } catch (const std::invalid_argument& e) {
       r.Fail(e.what());
     }
   }
+  for (const LayerView& have : world.Layers())
+    if (std::none_of(layers.begin(), layers.end(),
+                     [&](const Layer& l) { return l.name == have.name; }))
+      world.ResetLayer(have.name);
+  std::vector<uint8_t> section(static_cast<size_t>(bodies_size));
+  unpacker.Read(section.data(), section.size());
+  unpacker.End();
+  const std::vector<BodyInfo> bodies =
+      version < 6 ? std::vector<BodyInfo>{} : DecodeBodies(section, name, width * height);
   try {
-    world.RestoreBodies(bodies);
+    // Without bodies the world keeps every body's cells as static cells.
+    world.RestoreBodies(def.bodies ? StillRigid(world, bodies, options.bodies_dropped) : bodies);
   } catch (const std::invalid_argument& e) {
     r.Fail(e.what());
   }
   return world;
 }
 
-World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped) {
+World WithMaterials(const World& world, const WorldDef& def, int64_t* dropped,
+                    int64_t* bodies_dropped) {
   // A save and a load, without the file: the load already maps materials by name and checks
   // every cell against the table it is given.
   LoadOptions o;
   o.drop_unknown = true;
   o.dropped = dropped;
+  o.bodies_dropped = bodies_dropped;
   return DecodeWorld(EncodeWorld(world), "the world", def, o);
 }
 

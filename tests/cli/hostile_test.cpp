@@ -439,8 +439,9 @@ TEST(CliHostile, ASignalDuringAWriteRemovesTheTemporaryAndKeepsTheOldFile) {
         EXPECT_EQ(dir.Files().size(), 2u) << "the temporary is there";
         ::kill(pid, sig);
       };
-      const Outcome r =
-          Sandfall({"run", Scene("campfire"), "--steps", "60", "--every", "1", flag, target}, o);
+      std::vector<std::string> args = {"run", Scene("campfire"), "--steps", "60", flag, target};
+      if (flag == "--gif") args.insert(args.end(), {"--every", "1"});
+      const Outcome r = Sandfall(args, o);
       EXPECT_TRUE(stopped) << flag;
       EXPECT_EQ(r.signal, sig) << flag << ": ended by the signal, as without a handler";
       EXPECT_EQ(ReadText(target), "old contents") << flag;
@@ -584,6 +585,132 @@ TEST(CliHostile, AMissingSceneOfAReplayNamesTheReplayAndItsLine) {
       dir.Write("r.replay", "sandfall-replay 1\n# made by hand\nscene gone.png\nend 5\n");
   ExpectRefused(Sandfall({"run", "--replay", replay, "--stats"}),
                 replay + ":3: scene: ", "gone.png");
+}
+
+// [SECTION] Round three (issue 37): bodies, saves of version 6, replays
+
+/// The bodies of the world a run saved to `save`.
+size_t SavedBodies(const std::string& save) {
+  WorldDef def = DefaultWorldDef();
+  def.materials = io::DefaultMaterials();
+  return io::LoadWorld(save, def).Bodies().size();
+}
+
+TEST(CliHostile, ABodyBrushDabSprinkledOverTheWholeWorldIsLaidDownWholeAndStaysStatic) {
+  // Sprinkled, it was 23,970 bodies, one per speck, and still running after 240 s.
+  TempDir dir;
+  const std::string replay = dir.Write("specks.replay",
+                                       "sandfall-replay 1\nsize 600 600\nbodies on\n0 begin\n"
+                                       "0 body wood 300 300 300 300 300 square 0.5 any\nend 60\n");
+  const json j = Stats(Sandfall({"run", "--replay", replay, "--stats", "--save", dir / "s.sand"}));
+  EXPECT_EQ(j["counts"]["wood"], 600 * 600) << "laid down whole";
+  EXPECT_EQ(SavedBodies(dir / "s.sand"), 0u) << "too big for a body";
+}
+
+TEST(CliHostile, ThousandsOfBodyDabsMakeAtMostSixtyFourBodies) {
+  // 14,400 dabs, each its own part: 60 steps took over 120 s.
+  TempDir dir;
+  std::string text = "sandfall-replay 1\nsize 600 600\nbodies on\n0 begin\n";
+  for (int y = 2; y < 600; y += 5)
+    for (int x = 2; x < 600; x += 5) {
+      const std::string at = std::to_string(x) + " " + std::to_string(y);
+      text += "0 body wood " + at + " " + at + " 1 square 1 any\n";
+    }
+  const std::string replay = dir.Write("dabs.replay", text + "end 60\n");
+  const json j = Stats(Sandfall({"run", "--replay", replay, "--stats", "--save", dir / "d.sand"}));
+  EXPECT_EQ(j["counts"]["wood"], 120 * 120 * 9);
+  EXPECT_EQ(SavedBodies(dir / "d.sand"), size_t{kMaxBodies});
+}
+
+TEST(CliHostile, BodyStrokesOverTheLargestWorldKeepToTheWorldsMemory) {
+  // Sixteen body lines over a 4096x4096 world: one body of the whole world took 4.75 GB at
+  // 8192x8192 (the world itself, 1.03 GB there, is 0.26 GB here; more under AddressSanitizer).
+  TempDir dir;
+  std::string text = "sandfall-replay 1\nsize 4096 4096\nbodies on\n0 begin\n";
+  for (int i = 0; i < 16; ++i)
+    text += "0 body wood 0 " + std::to_string(128 + 256 * i) + " 4095 " +
+            std::to_string(128 + 256 * i) + " 128 square 1 any\n";
+  const std::string replay = dir.Write("lines.replay", text + "end 3\n");
+  const Outcome r = Sandfall({"run", "--replay", replay, "--stats"});
+  EXPECT_EQ(Stats(r)["counts"]["wood"], 4096 * 4096);
+  EXPECT_LT(r.max_rss_kb, 1024 * 1024) << "peak memory, KB";
+}
+
+TEST(CliHostile, TheWorkOfAReplayCountsTheBodiesItMakes) {
+  // Each of these dabs can become a body of 3969 cells: 64 of them are made at most, but each
+  // asks for the work of making one, 16 times its cells.
+  TempDir dir;
+  const std::string line = "0 body wood 100 100 100 100 31 square 1 any\n";
+  const std::string body = dir.Write(
+      "bodies.replay", "sandfall-replay 1\nsize 2048 2048\n" + Repeat(line, 200000) + "end 0\n");
+  ExpectRefused(Sandfall({"run", "--replay", body, "--stats"}), body + ":",
+                "asks for too much work");
+  const std::string painted =
+      dir.Write("lines.replay",
+                "sandfall-replay 1\nsize 2048 2048\n" +
+                    Repeat("0 line wood 100 100 100 100 31 square 1 any\n", 200000) + "end 0\n");
+  EXPECT_EQ(Stats(Sandfall({"run", "--replay", painted, "--stats"}))["counts"]["wood"], 3969);
+}
+
+TEST(CliHostile, AReplayOfASaveMayNameOnlyTheSavesSeed) {
+  // Its seed line was ignored (the save's seed went on), where the C API refused the replay.
+  TempDir dir;
+  ASSERT_EQ(Sandfall({"run", Scene("hourglass"), "--seed", "5", "--steps", "10", "--save",
+                      dir / "s.sand"})
+                .code,
+            0);
+  auto replay = [&](const std::string& name, const std::string& seed) {
+    return dir.Write(name, "sandfall-replay 1\nscene s.sand\n" + seed +
+                               "10 begin\n10 line sand 100 20 140 20 3 round 1 any\nend 30\n");
+  };
+  const std::string other = replay("other.replay", "seed 7\n");
+  ExpectRefused(Sandfall({"run", "--replay", other, "--stats"}), other + ":3: ",
+                "seed 7 is not the seed of its scene s.sand (5): a replay of a save goes on with "
+                "the save's seed");
+  for (const std::string seed : {"seed 5\n", ""}) {
+    const json j = Stats(Sandfall({"run", "--replay", replay("own.replay", seed), "--stats"}));
+    EXPECT_EQ(j["seed"], 5);
+    EXPECT_EQ(j["steps"], 30);
+  }
+}
+
+TEST(CliHostile, SavingAndLoadingALargeWorldTakeLittleMoreMemoryThanTheWorld) {
+  // Saving or loading an 8192x8192 world peaked at 2.6 times the world: the whole payload was
+  // made (or unpacked) beside it, and each layer copied again. It is packed and unpacked a layer
+  // at a time. (AddressSanitizer's quarantine would keep what is freed: not here.)
+  TempDir dir;
+  Options o;
+  o.env = {{"ASAN_OPTIONS", "detect_leaks=0:quarantine_size_mb=0"}};
+  const std::string fill = dir.Write(
+      "fill.replay", "sandfall-replay 1\nsize 4096 4096\n0 rect sand 0 0 4095 4095 1 any\nend 0\n");
+  const Outcome world = Sandfall({"run", "--replay", fill, "--stats"}, o);
+  ASSERT_EQ(world.code, 0) << world.err;
+  const Outcome save = Sandfall({"run", "--replay", fill, "--save", dir / "big.sand"}, o);
+  ASSERT_EQ(save.code, 0) << save.err;
+  const Outcome load = Sandfall({"run", dir / "big.sand", "--steps", "0", "--stats"}, o);
+  EXPECT_EQ(Stats(load)["counts"]["sand"], 4096 * 4096);
+  EXPECT_LT(save.max_rss_kb, world.max_rss_kb * 13 / 10) << "the world alone: " << world.max_rss_kb;
+  EXPECT_LT(load.max_rss_kb, world.max_rss_kb * 15 / 10) << "the world alone: " << world.max_rss_kb;
+}
+
+TEST(CliHostile, OptionsThatContradictOrNeedAnotherAreRefused) {
+  // Each was taken without a word: the last of --bodies and --no-bodies won, and --view and
+  // --every did nothing.
+  TempDir dir;
+  const std::string scene = Scene("hourglass");
+  ExpectRefused(Sandfall({"run", scene, "--steps", "1", "--no-bodies", "--bodies"}),
+                "run: --bodies and --no-bodies say opposite things: give one");
+  ExpectRefused(Sandfall({"bench", "--steps", "1", "--bodies", "--no-bodies"}),
+                "bench: --bodies and --no-bodies say opposite things: give one");
+  ExpectRefused(Sandfall({"play", "--bodies", "--no-bodies"}, NoDisplay()),
+                "play: --bodies and --no-bodies say opposite things: give one");
+  ExpectRefused(Sandfall({"run", scene, "--steps", "1", "--view", "heat"}),
+                "--view requires --out");
+  ExpectRefused(Sandfall({"run", scene, "--steps", "1", "--every", "2", "--out", dir / "a.png"}),
+                "--every requires --gif");
+  EXPECT_EQ(dir.Files(), std::set<std::string>{});
+  EXPECT_EQ(Sandfall({"run", scene, "--steps", "1", "--view", "heat", "--out", dir / "b.png"}).code,
+            0);
 }
 
 }  // namespace

@@ -5,10 +5,16 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zstd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <memory>
 #include <random>
 #include <thread>
 
@@ -144,9 +150,9 @@ TEST(Save, ABodyOnACellThatIsNotRigidIsRefused) {
   bodies[0].cells[0].x = 50, bodies[0].cells[0].y = 50;
   EXPECT_THROW(moved.RestoreBodies(bodies), std::invalid_argument);
   const std::vector<uint8_t> section = io::EncodeBodies(w);
-  EXPECT_EQ(io::DecodeBodies(section, "w.sand"), w.Bodies());
+  EXPECT_EQ(io::DecodeBodies(section, "w.sand", 100 * 70), w.Bodies());
   std::vector<uint8_t> cut(section.begin(), section.end() - 3);
-  EXPECT_THROW(io::DecodeBodies(cut, "w.sand"), io::Error);
+  EXPECT_THROW(io::DecodeBodies(cut, "w.sand", 100 * 70), io::Error);
 }
 
 TEST(Save, MaterialsAreFoundByNameWhenIdsChange) {
@@ -508,6 +514,257 @@ TEST(Save, ALayerThisSandfallDoesNotKnowIsRefusedByName) {
   EXPECT_NE(LoadError(b).find("layer \"temperaturx\" is not one this sandfall knows"),
             std::string::npos)
       << LoadError(b);
+}
+
+}  // namespace sandfall::test
+
+// [SECTION] Round three (issue 37): saves of version 6 made to do harm
+
+namespace sandfall::test {
+namespace {
+
+/// `good` with its payload replaced by `layers` zero bytes and a bodies section of `bytes` bytes
+/// that says it holds `bodies` bodies (all its other bytes zero), resealed: compressed a piece at
+/// a time, so a payload of a gigabyte costs the test a few megabytes.
+std::vector<uint8_t> WithBodiesSection(const std::vector<uint8_t>& good, uint32_t bodies,
+                                       uint64_t bytes) {
+  const size_t at = Payload(good).first;
+  uint64_t layers = 0;
+  for (int i = 0; i < 8; ++i) layers |= uint64_t{good[at - 24 + static_cast<size_t>(i)]} << (8 * i);
+  std::vector<uint8_t> out(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(at));
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  EXPECT_FALSE(ZSTD_isError(ZSTD_CCtx_setPledgedSrcSize(cctx.get(), layers + bytes)));
+  std::vector<uint8_t> piece(1 << 20, 0), packed(ZSTD_compressBound(piece.size()));
+  auto feed = [&](uint64_t n, ZSTD_EndDirective end) {
+    ZSTD_inBuffer in{piece.data(), static_cast<size_t>(n), 0};
+    for (;;) {
+      ZSTD_outBuffer o{packed.data(), packed.size(), 0};
+      const size_t left = ZSTD_compressStream2(cctx.get(), &o, &in, end);
+      EXPECT_FALSE(ZSTD_isError(left));
+      out.insert(out.end(), packed.begin(), packed.begin() + static_cast<std::ptrdiff_t>(o.pos));
+      if (end == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
+    }
+  };
+  auto zeros = [&](uint64_t n) {
+    for (; n > piece.size(); n -= piece.size()) feed(piece.size(), ZSTD_e_continue);
+    feed(n, ZSTD_e_continue);
+  };
+  zeros(layers);
+  for (int i = 0; i < 4; ++i)
+    piece[static_cast<size_t>(i)] = static_cast<uint8_t>(bodies >> (8 * i));
+  feed(4, ZSTD_e_continue);
+  std::fill_n(piece.begin(), 4, 0);
+  zeros(bytes - 4);
+  feed(0, ZSTD_e_end);
+  const uint64_t frame = out.size() - at;
+  for (int i = 0; i < 8; ++i) {
+    out[at - 16 + static_cast<size_t>(i)] = static_cast<uint8_t>(bytes >> (8 * i));
+    out[at - 8 + static_cast<size_t>(i)] = static_cast<uint8_t>(frame >> (8 * i));
+  }
+  out.resize(out.size() + 8);
+  Reseal(out);
+  return out;
+}
+
+/// The most memory this process has held, bytes.
+uint64_t PeakBytes() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return static_cast<uint64_t>(u.ru_maxrss) * 1024;
+}
+
+}  // namespace
+
+TEST(Save, ABodiesSectionTooBigForTheWorldIsRefusedBeforeItIsUnpacked) {
+  // 37 million bodies of no cells in a 200x150 world, a gigabyte that packs into a few dozen
+  // KB: it took 3.0 GB to find that body 0 has no cells.
+  WorldDef def = Def();
+  def.width = 200, def.height = 150;
+  const std::vector<uint8_t> b =
+      WithBodiesSection(io::EncodeWorld(World(def)), 37000000, uint64_t{37000000} * 29 + 4);
+  EXPECT_LT(b.size(), 200u * 1024);
+  const uint64_t before = PeakBytes();
+  EXPECT_NE(LoadError(b).find("the bodies section's 1073000004 bytes are more than the bodies of "
+                              "a 200x150 world can take (1110004)"),
+            std::string::npos)
+      << LoadError(b);
+  EXPECT_LT(PeakBytes(), before + (64u << 20)) << "nothing unpacked";
+}
+
+TEST(Save, ABodiesSectionThatClaimsMoreThanItHoldsFailsAtItsFirstBadBody) {
+  // Within the world's bound: 1000 bodies named in 30 KB of zeros, as many as the world could
+  // hold, the first of them with no cells.
+  WorldDef def = Def();
+  def.width = 200, def.height = 150;
+  const std::vector<uint8_t> b =
+      WithBodiesSection(io::EncodeWorld(World(def)), 1000, 1000 * 29 + 4);
+  EXPECT_EQ(LoadError(b), "w.sand: body 0 has no cells");
+  std::vector<uint8_t> many(4 + 29 * 31000, 0);
+  many[0] = 31000 & 0xff, many[1] = 31000 >> 8;
+  EXPECT_THROW(
+      {
+        try {
+          io::DecodeBodies(many, "w.sand", 200 * 150);
+        } catch (const io::Error& e) {
+          EXPECT_STREQ(e.what(),
+                       "w.sand: the bodies section holds 31000 bodies, more than the world's "
+                       "30000 cells");
+          throw;
+        }
+      },
+      io::Error);
+}
+
+}  // namespace sandfall::test
+
+namespace sandfall::test {
+
+TEST(Save, ABodyOfAMaterialDroppedOrNoLongerRigidLoadsAsCellsAndIsCounted) {
+  // A falling plank of wood, saved; loaded under tables where wood is gone, static but not
+  // rigid, and a powder: "body 1's cell (58, 40) is not of a rigid material", even with
+  // --drop-unknown, and the window's reload of the materials (F5) failed the same way.
+  auto def_of = [](const std::string& name, Kind kind, bool rigid, bool anchored) {
+    MaterialDef m;
+    m.name = name, m.kind = kind, m.rigid = rigid, m.anchored = anchored;
+    m.color = kind == Kind::kEmpty ? 0 : static_cast<uint32_t>(name.back());
+    return m;
+  };
+  const MaterialDef empty = def_of("empty", Kind::kEmpty, false, false),
+                    wall = def_of("wall", Kind::kStatic, false, true);
+  auto table = [&](std::vector<MaterialDef> defs) {
+    return std::make_shared<const MaterialTable>(std::move(defs), std::vector<ReactionDef>{});
+  };
+  WorldDef def = Def(true);
+  def.width = 100, def.height = 70;
+  def.materials = table({empty, wall, def_of("wood", Kind::kStatic, true, false)});
+  World w(def);
+  const int wood = w.Materials().Find("wood");
+  for (int x = 0; x < 100; ++x) w.Set(x, 69, 1);  // a floor of wall
+  for (int y = 20; y <= 24; ++y)
+    for (int x = 20; x <= 45; ++x) w.Set(x, y, wood);  // a block of static wood
+  Brush dab;
+  dab.body = true, dab.radius = 0;
+  w.Paint(60, 30, wood, dab);
+  w.Paint(61, 30, wood, dab);
+  w.Step(1);
+  ASSERT_EQ(w.Bodies().size(), 1u);
+  w.Step(5);
+  const std::vector<uint8_t> bytes = io::EncodeWorld(w);
+  struct Case {
+    const char* what;
+    std::vector<MaterialDef> defs;
+    int wood;  // the material of the body's cells after the load, or -1: empty
+  };
+  const Case cases[] = {
+      {"dropped", {empty, wall}, -1},
+      {"no longer rigid", {empty, wall, def_of("wood", Kind::kStatic, false, false)}, 2},
+      {"a powder", {empty, wall, def_of("wood", Kind::kPowder, false, false)}, 2},
+  };
+  for (const Case& c : cases) {
+    WorldDef after = def;
+    after.materials = table(c.defs);
+    int64_t dropped = -1, bodies = -1;
+    io::LoadOptions o;
+    o.drop_unknown = true, o.dropped = &dropped, o.bodies_dropped = &bodies;
+    const World loaded = io::DecodeWorld(bytes, "w.sand", after, o);
+    EXPECT_EQ(bodies, 1) << c.what;
+    EXPECT_TRUE(loaded.Bodies().empty()) << c.what;
+    const BodyCell cell = w.Bodies()[0].cells[0];
+    EXPECT_EQ(loaded.At(cell.x, cell.y).material, c.wood < 0 ? 0 : c.wood) << c.what;
+    EXPECT_EQ(dropped, c.wood < 0 ? 26 * 5 + 2 : 0) << c.what;
+    // The same through a reload of the materials, as the window's F5 and the page do it.
+    int64_t reloaded = -1;
+    EXPECT_TRUE(io::WithMaterials(w, after, nullptr, &reloaded).Bodies().empty()) << c.what;
+    EXPECT_EQ(reloaded, 1) << c.what;
+  }
+  // Without --drop-unknown, a dropped material is still an error, but the others load.
+  WorldDef after = def;
+  after.materials = table(cases[0].defs);
+  EXPECT_THROW(io::DecodeWorld(bytes, "w.sand", after), io::Error);
+  after.materials = table(cases[1].defs);
+  EXPECT_TRUE(io::DecodeWorld(bytes, "w.sand", after).Bodies().empty());
+}
+
+}  // namespace sandfall::test
+
+namespace sandfall::test {
+namespace {
+
+/// `good` with its payload unpacked, changed by `edit` (the bodies section is what follows the
+/// layers, so a change of length changes it), and packed and sealed again.
+std::vector<uint8_t> Repacked(const std::vector<uint8_t>& good,
+                              const std::function<void(std::vector<uint8_t>&)>& edit) {
+  const auto [at, size] = Payload(good);
+  uint64_t layers = 0;
+  for (int i = 0; i < 8; ++i) layers |= uint64_t{good[at - 24 + static_cast<size_t>(i)]} << (8 * i);
+  std::vector<uint8_t> raw(ZSTD_getFrameContentSize(good.data() + at, size));
+  EXPECT_EQ(ZSTD_decompress(raw.data(), raw.size(), good.data() + at, size), raw.size());
+  edit(raw);
+  std::vector<uint8_t> out(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(at));
+  std::vector<uint8_t> frame(ZSTD_compressBound(raw.size()));
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
+  frame.resize(ZSTD_compress2(cctx.get(), frame.data(), frame.size(), raw.data(), raw.size()));
+  out.insert(out.end(), frame.begin(), frame.end());
+  const uint64_t bodies = raw.size() - layers, packed = frame.size();
+  for (int i = 0; i < 8; ++i) {
+    out[at - 16 + static_cast<size_t>(i)] = static_cast<uint8_t>(bodies >> (8 * i));
+    out[at - 8 + static_cast<size_t>(i)] = static_cast<uint8_t>(packed >> (8 * i));
+  }
+  out.resize(out.size() + 8);
+  Reseal(out);
+  return out;
+}
+
+}  // namespace
+
+TEST(Save, AnInfiniteAirPressureIsRefusedSayingSoAndTheRange) {
+  // "air cell 100 is not a number", for a value that is a number, and no word of the range.
+  WorldDef def = Def();
+  def.width = 40, def.height = 20;
+  World w(def);
+  w.Blow(20, 10, 2.0f, 0.0f, 6);
+  w.Step(2);
+  ASSERT_FALSE(w.AirStill());
+  const std::vector<uint8_t> good = io::EncodeWorld(w);
+  // The air's pressure is the layer after the cells, temperatures and charges: its byte planes
+  // from there, one value per 4x4 cells.
+  const size_t cells = 40 * 20, air = 10 * 5, pressure = cells * (4 + 4 + 4);
+  auto with = [&](float v) {
+    return Repacked(good, [&](std::vector<uint8_t>& raw) {
+      uint32_t bits;
+      std::memcpy(&bits, &v, 4);
+      for (size_t b = 0; b < 4; ++b)
+        raw[pressure + b * air + 7] = static_cast<uint8_t>(bits >> (8 * b));
+    });
+  };
+  EXPECT_EQ(
+      LoadError(with(INFINITY)),
+      "w.sand: layer air_pressure: air cell 7 is infinite (a pressure is -256 to 256 air units)");
+  EXPECT_EQ(LoadError(with(NAN)),
+            "w.sand: layer air_pressure: air cell 7 is not a number (a "
+            "pressure is -256 to 256 air units)");
+  EXPECT_EQ(io::DecodeWorld(with(1e6f), "w.sand", Def()).AirAt(29, 1).pressure, 256.0f)
+      << "a finite one past the limit is held at it";
+}
+
+TEST(Save, AMaterialNamedTwiceOrAnEmptyBodiesSectionIsRefused) {
+  WorldDef def = Def();
+  def.width = def.height = 8;
+  const std::vector<uint8_t> good = io::EncodeWorld(World(def));
+  std::vector<uint8_t> twice = good;
+  const std::string wall = "\x04wall", sand = "\x04sand";
+  const auto at = std::search(twice.begin(), twice.end(), wall.begin(), wall.end());
+  ASSERT_NE(at, twice.end());
+  std::copy(sand.begin(), sand.end(), at);
+  Reseal(twice);
+  EXPECT_EQ(LoadError(twice), "w.sand: material \"sand\" is named twice");
+  // A version 6 save's bodies section is its count of bodies at least.
+  const std::vector<uint8_t> none =
+      Repacked(good, [](std::vector<uint8_t>& raw) { raw.resize(raw.size() - 4); });
+  EXPECT_EQ(
+      LoadError(none),
+      "w.sand: the bodies section has 0 bytes: it holds its count of bodies (4 bytes) at least");
 }
 
 }  // namespace sandfall::test

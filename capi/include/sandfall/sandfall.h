@@ -2,8 +2,9 @@
  *
  * Worlds, materials tables, replays and byte buffers are opaque handles; every function that
  * can fail returns an sf_status and leaves one line saying what went wrong in
- * sf_last_error(). Nothing here throws, aborts or exits on bad input; a NULL handle is
- * refused (SF_ERROR_INPUT, or 0, -1, NULL or "" from a function that gives a value). The desktop
+ * sf_last_error(). Nothing here throws, aborts or exits, on bad input or when memory runs out
+ * (SF_ERROR_SYSTEM, or -1, NULL or "", with "out of memory"); a NULL handle is refused
+ * (SF_ERROR_INPUT, or 0, -1, NULL or "" from a function that gives a value). The desktop
  * app and the command line use the C++ API (sandfall/engine.h, sandfall/io.h) instead; both give
  * the same worlds, to the hash.
  *
@@ -89,7 +90,8 @@ sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba,
                              int height, const char* name, uint64_t seed, sf_world** out);
 /** The same world under another materials table (a reloaded materials file): materials are
  *  matched by name, and cells of those the new table lacks become empty; `dropped` (if not
- *  NULL) counts them. Size, seed, steps and every other cell go on exactly. */
+ *  NULL) counts them. A rigid body a cell of which is no longer of a rigid material is given
+ *  up: its cells stay as they are. Size, seed, steps and every other cell go on exactly. */
 sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
                                   int64_t* dropped, sf_world** out);
 void sf_world_free(sf_world* world);
@@ -102,16 +104,22 @@ void sf_set_bodies(int on);
 int sf_bodies(void);
 /** Whether this world has rigid bodies: 1 on, 0 off (or no world). */
 int sf_world_bodies(const sf_world* world);
-/** Its rigid bodies now; 0 without them. */
+/** Its rigid bodies now; 0 without them, -1 if memory runs out. */
 int sf_world_body_count(const sf_world* world);
-/** The world's materials table, valid as long as the world. */
+/** The world's materials table, valid as long as the world: the world owns it, so it must not be
+ *  passed to sf_materials_free (sf_world_free frees it with the world). */
 const sf_materials* sf_world_materials(const sf_world* world);
 int sf_world_width(const sf_world* world);  /**< cells */
 int sf_world_height(const sf_world* world); /**< cells */
 uint64_t sf_world_seed(const sf_world* world);
 uint64_t sf_world_steps(const sf_world* world); /**< steps taken since the world began */
-/** Advances the world by `steps` steps, doing first any replay events due before each. */
-void sf_world_step(sf_world* world, int steps);
+/** Advances the world by `steps` steps, doing first any replay events due before each.
+ *  SF_ERROR_SYSTEM if memory runs out: the world is then as far as it got, and is best freed. */
+sf_status sf_world_step(sf_world* world, int steps);
+/** What the player should be told of the last sf_world_step, or "": the pieces of a body brush's
+ *  stroke it left where they were painted, static, and why (a body is at most 4096 cells and 128
+ *  a side; a world holds at most 64 bodies). Valid until the next call on this world. */
+const char* sf_world_step_note(sf_world* world);
 
 /*-----------------------------------------------------------------------------
  * [SECTION] Painting and history
@@ -124,6 +132,9 @@ typedef struct sf_brush {
   float density; /**< 0..1: share of the cells painted (powders and liquids pour) */
   int only_over; /**< paint only over this material (0: only over empty); -1 over anything */
 } sf_brush;
+
+/** Every edit below takes coordinates from -100000 to 100000 cells, as a replay does (the part
+ *  outside the world is not painted); others are refused (SF_ERROR_INPUT). */
 
 /** Starts one undoable stroke: the lines up to the next edit are undone together. */
 void sf_world_begin_stroke(sf_world* world);
@@ -150,10 +161,12 @@ sf_status sf_world_blow(sf_world* world, int x0, int y0, int x1, int y1, float w
  *  stroke from (x0, y0) to (x1, y1) that are ready for a pulse; part of the stroke
  *  sf_world_begin_stroke began. */
 sf_status sf_world_spark(sf_world* world, int x0, int y0, int x1, int y1, const sf_brush* brush);
-/** The body brush: paints as sf_world_line does, but what this paints until the next step (in
- *  any number of calls) is one loose rigid body of each 4-connected part, not joined to what it
- *  touches; part of the stroke sf_world_begin_stroke began. With a material that is not rigid,
- *  or in a world without bodies, it paints as sf_world_line. */
+/** The body brush: paints as sf_world_line does, but whole (at any density), and what this
+ *  paints until the next step (in any number of calls) is one loose rigid body of each
+ *  4-connected part, not joined to what it touches; part of the stroke sf_world_begin_stroke
+ *  began. A part too big for a body, or past the bodies a world holds, stays static
+ *  (sf_world_step_note says so). With a material that is not rigid, or in a world without
+ *  bodies, it paints as sf_world_line. */
 sf_status sf_world_body(sf_world* world, int x0, int y0, int x1, int y1, int material,
                         const sf_brush* brush);
 /** Puts the world back as it was before the last edit; 0 if there was none. */
@@ -177,7 +190,8 @@ typedef enum sf_view {
 } sf_view;
 
 /** Draws the world as RGBA (width * height * 4 bytes, rows from the top) into a buffer the
- *  world owns, valid until the next call on this world; NULL for a bad view. */
+ *  world owns, valid until the next call on this world; NULL for a bad view or if memory runs
+ *  out. */
 const uint8_t* sf_world_render(sf_world* world, int view);
 /** The material id at (x, y), or -1 outside the world. */
 int sf_world_material_at(const sf_world* world, int x, int y);
@@ -189,13 +203,14 @@ float sf_world_pressure_at(const sf_world* world, int x, int y);
 float sf_world_wind_at(const sf_world* world, int x, int y, int axis);
 /** A cell's electric charge: 1 a pulse, 2 resting after one, 0 none, -1 outside the world. */
 int sf_world_charge_at(const sf_world* world, int x, int y);
-/** Cells of material `id`; 0 for a bad id. */
+/** Cells of material `id`; 0 for a bad id, -1 if memory runs out. */
 int64_t sf_world_count(const sf_world* world, int id);
 /** Cells that are not empty. */
 int64_t sf_world_particles(const sf_world* world);
 /** 64-bit hash of every cell and the world size, as `sandfall run --stats` prints it. */
 uint64_t sf_world_hash(const sf_world* world);
-/** The same as 16 hex digits, valid until the next call on this world. */
+/** The same as 16 hex digits, valid until the next call on this world ("" if memory runs out,
+ *  as for every string a world hands out). */
 const char* sf_world_hash_hex(sf_world* world);
 /** `sandfall run --stats`'s JSON object, valid until the next call on this world. */
 const char* sf_world_stats_json(sf_world* world);
@@ -234,12 +249,16 @@ uint64_t sf_replay_seed(const sf_replay* replay);
 uint64_t sf_replay_end(const sf_replay* replay); /**< the step count it was recorded to */
 /** The world a replay begins from, set to play the replay as it steps: an empty world of the
  *  replay's size or, for a replay that names a scene, a copy of `scene`: a world the caller
- *  made from that scene file with the replay's seed, not yet stepped. */
+ *  made from that scene file (a PNG with the replay's seed, or a save loaded), not stepped
+ *  since; a replay that names a seed other than the scene's is refused (a save goes on with
+ *  its own seed), as the command line refuses it. Either is under the
+ *  materials the replay was parsed with (a scene's cells matched to them by name). A replay
+ *  that asks for more work than the command line allows is refused, naming its line. */
 sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out);
 /** Whether the world plays a replay that has reached its end (or plays none). */
 int sf_world_replay_done(const sf_world* world);
 /** Steps the world to the end of its replay and does the events due there, as
- *  `sandfall run --replay FILE` does; returns the steps taken. */
+ *  `sandfall run --replay FILE` does; returns the steps taken (fewer if memory runs out). */
 uint64_t sf_world_replay_finish(sf_world* world);
 
 #ifdef __cplusplus
