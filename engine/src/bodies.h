@@ -117,8 +117,11 @@ class BodySystem {
   /// shared among the threads): the bodies give up the cells in `gone` (where rigid cells
   /// stopped being rigid since the last step, sorted, each once) and pieces that came loose, and
   /// the cells in `painted` (by the body brush, sorted, each once), become bodies; then what the
-  /// bodies collide with is read from the grid. Returns whether there are bodies for Box2D.
-  bool Before(std::span<const std::ptrdiff_t> gone, std::span<const std::ptrdiff_t> painted);
+  /// bodies collide with is read from the grid. Returns whether there are bodies for Box2D;
+  /// `refused` is set to the painted parts that stay static (too big for a body, or past
+  /// kMaxBodies).
+  bool Before(std::span<const std::ptrdiff_t> gone, std::span<const std::ptrdiff_t> painted,
+              int& refused);
   /// Beside the cells' step, on one thread: the static outline is traced again from what Before
   /// read where it changed, and Box2D steps. Reads and writes nothing of the grid.
   void Physics();
@@ -168,7 +171,7 @@ class BodySystem {
   std::vector<std::ptrdiff_t> GiveUp(std::span<const std::ptrdiff_t> gone);
   void RebuildDamaged(uint64_t salt, std::vector<Body>& made);
   void Rebuild(Body& b, uint64_t salt, std::vector<Body>& made);
-  void MakePainted(std::span<const std::ptrdiff_t> painted, std::vector<Body>& made);
+  int MakePainted(std::span<const std::ptrdiff_t> painted, std::vector<Body>& made);
   void LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt, std::vector<Body>& made);
   std::vector<std::ptrdiff_t> LoosePiece(std::ptrdiff_t seed,
                                          std::unordered_set<std::ptrdiff_t>& seen) const;
