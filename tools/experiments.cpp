@@ -196,8 +196,8 @@ io::Replay CementIntoWater(const Setup& s) {
   const int floor = p.h - 4, half = p.w / 2;
   // Two tanks: a dry one on the left, one of `depth` rows of water on the right; cement poured
   // into both from the same height.
-  p.Tank(0, half - 1, floor - p.d - 10, p.h - 1, 4);
-  p.Tank(half, p.w - 1, floor - p.d - 10, p.h - 1, 4);
+  p.Tank(0, half - 1, floor - p.d - 20, p.h - 1, 4);
+  p.Tank(half, p.w - 1, floor - p.d - 20, p.h - 1, 4);
   p.Rect(0, "water", half + 4, floor - p.d, p.w - 5, floor - 1);
   p.Pour(0, 240, 2, "cement", half / 2, 10, 3, 0.5f);
   p.Pour(0, 240, 2, "cement", half + half / 2, 10, 3, 0.5f);

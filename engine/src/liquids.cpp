@@ -18,9 +18,10 @@ void JustFell(Cell& self) {
 }
 
 /// Spreads sideways; returns true if the particle moved or is held by its viscosity. It goes
-/// to the nearest drop (a free cell with a free cell below; free is empty, a gas or a flame, so
-/// a pool levels out under smoke and steam as under air) within its dispersion, or, while it
-/// wanders, as far as it can in the direction it last took.
+/// to the nearest drop (a cell it spreads into with one below it spreads into as well; so a
+/// pool levels out under smoke and steam as under air) within its dispersion, or, while it
+/// wanders, as far as it can in the direction it last took. Into a lighter liquid it moves as
+/// often as it would sink through it.
 bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
   const int pref = self.Right() ? 1 : -1;
   int free[2] = {0, 0}, drop[2] = {0, 0};
@@ -28,9 +29,9 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
     const int dx = i == 0 ? pref : -pref;
     for (int k = 1; k <= p.dispersion; ++k) {
       const Cell& side = c.At(x + dx * k, y);
-      if (c.tables.stops_spread[side.material]) break;
+      if (!c.tables.SpreadsInto(self.material, side.material)) break;
       free[i] = k;
-      if (!c.tables.stops_spread[c.At(x + dx * k, y + 1).material]) {
+      if (c.tables.SpreadsInto(self.material, c.At(x + dx * k, y + 1).material)) {
         drop[i] = k;
         break;
       }
@@ -67,13 +68,15 @@ bool Spread(StepContext& c, int x, int y, Cell& self, const Props& p) {
     }
     return false;
   }
-  if (p.viscosity != kNever && c.rng.Roll(p.viscosity)) {
-    // Held back by its viscosity, it is still flowing, only slower: the wait is no rest, and it
-    // does not count towards settling.
+  const int dx = side == 0 ? pref : -pref;
+  const uint8_t into = c.At(x + dx * distance, y).material;
+  if ((p.viscosity != kNever && c.rng.Roll(p.viscosity)) ||
+      (c.tables.stops_spread[into] && !c.rng.Roll(c.tables.Sink(self.material, into)))) {
+    // Held back by its viscosity, or by the liquid it pushes aside, it is still flowing, only
+    // slower: the wait is no rest, and it does not count towards settling.
     c.Awake(x, y);
     return true;
   }
-  const int dx = side == 0 ? pref : -pref;
   self.state =
       static_cast<uint8_t>(dx > 0 ? self.state | Cell::kRight : self.state & ~Cell::kRight);
   if (!self.Burning() && self.timer < p.calm_limit) ++self.timer;

@@ -71,8 +71,8 @@ namespace {
   const detail::Props& props = c.tables.props[p->material];
   if (mover == Kind::kLiquid) {
     if (props.cure_time != 0) return false;
-    if (props.dispersion != 0 &&
-        !(c.tables.stops_spread[p[-1].material] & c.tables.stops_spread[p[1].material]))
+    if (props.dispersion != 0 && (c.tables.SpreadsInto(p->material, p[-1].material) ||
+                                  c.tables.SpreadsInto(p->material, p[1].material)))
       return false;
   } else if (detail::RoundGrain(*p, props) || !c.tables.at_rest[p->material].empty() ||
              p->Speed() != 0) {

@@ -177,6 +177,12 @@ struct Tables {
     return celsius > heat_lo[m] && celsius < heat_hi[m];
   }
   Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
+  /// Whether a liquid of material `a` spreads sideways into a cell of `b`: one that is empty, a
+  /// gas or a flame, or a lighter liquid it sinks through, which it spreads under as along a
+  /// floor (wet cement poured into water spreads over the bottom as on a dry floor).
+  bool SpreadsInto(uint8_t a, uint8_t b) const {
+    return !stops_spread[b] || sink[a * 256u + b] != kNever;
+  }
   Chance Rise(uint8_t a, uint8_t b) const { return rise[a * 256u + b]; }
 };
 

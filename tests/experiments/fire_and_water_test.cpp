@@ -290,5 +290,45 @@ TEST(SnowOnHeater, MeltsIntoWaterThatBoilsAwayAndNothingIsLost) {
   EXPECT_EQ(Count(lab.world, "water") + Count(lab.world, "steam") + Count(lab.world, "ice"), snow);
 }
 
+// [SECTION] Cement
+
+/// The pile of cement and concrete between columns x0 and x1 (inclusive): its height above the
+/// floor (rows, the floor's row being `floor`) and how many columns it covers.
+struct Pile {
+  int height = 0, covered = 0;
+};
+Pile PileOf(const World& w, int x0, int x1, int floor) {
+  Pile pile;
+  for (int x = x0; x <= x1; ++x) {
+    int top = floor + 1;
+    for (int y = floor; y >= 0; --y) {
+      const uint8_t m = w.At(x, y).material;
+      if (m == Id("cement") || m == Id("concrete")) top = y;
+    }
+    pile.height = std::max(pile.height, floor + 1 - top);
+    pile.covered += top <= floor ? 1 : 0;
+  }
+  return pile;
+}
+
+TEST(CementIntoWater, SinksAndSpreadsOverTheBottomAsOnADryFloor) {
+  for (const Variant& setup : {Variant{}, Variant{320, 160, 30, 6}}) {
+    Lab lab("cement_into_water", setup);
+    lab.Seconds(60);
+    const int w = lab.setup().width, floor = lab.setup().height - 5, half = w / 2;
+    const Pile dry = PileOf(lab.world, 4, half - 5, floor),
+               wet = PileOf(lab.world, half + 4, w - 5, floor);
+    EXPECT_GT(dry.covered, 0) << Name(lab.setup());
+    EXPECT_LE(wet.height, dry.height * 3 / 2 + 2)
+        << Name(lab.setup()) << ": a low mound, not a spire (" << wet.height << " rows high, "
+        << dry.height << " on the dry floor)";
+    EXPECT_GE(wet.covered, dry.covered * 4 / 5)
+        << Name(lab.setup()) << ": " << wet.covered << " columns covered, " << dry.covered
+        << " on the dry floor";
+    // It has set under the water, and none of it floats.
+    EXPECT_GT(Count(lab.world, "concrete"), 0) << Name(lab.setup());
+  }
+}
+
 }  // namespace
 }  // namespace sandfall::test
