@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, AddressSanitizer, UndefinedBehaviorSanitizer) and runs
-# each for SECONDS (default 60), starting from the seeds in fuzz/corpus/ plus what earlier runs
-# on this machine found (build/fuzz/corpus/), with the words of its format (fuzz/dict/). Fails
+# Builds the libFuzzer targets (clang, AddressSanitizer, UndefinedBehaviorSanitizer: the files
+# sandfall reads, and the C API driven by a stream of calls) and runs each for SECONDS (default
+# 60), starting from the seeds in fuzz/corpus/ plus what earlier runs on this machine found
+# (build/fuzz/corpus/), with the words of its format (fuzz/dict/). Fails
 # on any finding, leaving the input that caused it as build/fuzz/crash-*; fix it and keep that
 # input in fuzz/corpus/TARGET/.
 # A longer hunt: scripts/fuzz.sh 3600
@@ -12,10 +13,11 @@ seconds=${1:-60}
 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DSANDFALL_FUZZ=ON -DSANDFALL_WERROR=ON -DSANDFALL_TESTS=OFF \
   -DSANDFALL_BENCH=OFF >/dev/null
-cmake --build build/fuzz -j"$(nproc)" --target fuzz_scene_png fuzz_sand fuzz_materials fuzz_replay
+cmake --build build/fuzz -j"$(nproc)" --target fuzz_scene_png fuzz_sand fuzz_materials fuzz_replay \
+  fuzz_capi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-for target in scene_png sand materials replay; do
+for target in scene_png sand materials replay capi; do
   corpus=build/fuzz/corpus/$target
   mkdir -p "$corpus"
   cp fuzz/corpus/$target/* "$corpus"/
