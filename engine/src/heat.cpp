@@ -156,7 +156,7 @@ constexpr int kBlastShove = 3;
 /// column of them moves outward by up to kBlastShove cells, as far as the free cells let it, its
 /// grains thrown into flight along the ray (faster the shorter the way out), and the cells it
 /// leaves by the centre fill with flame. A charge under a shallow cover so blows it out in a
-/// crater of flying sand; one buried deeper only opens a cave that the ground then falls into.
+/// crater of flying sand; deeper, the heave (below) lifts and throws it.
 void Push(StepContext& c, int x, int y, int dx, int dy, float d, float heat) {
   int path[kBlastReach][2];
   int n = 0, first_free = -1, room = 0;
@@ -195,6 +195,37 @@ void Push(StepContext& c, int x, int y, int dx, int dy, float d, float heat) {
     c.Spawn(fx, fy, c.tables.fire);
     c.Temperature(fx, fy) = std::max(c.Temperature(fx, fy), heat);
   }
+}
+
+/// Rows of loose cover over a buried blast that its gas heaves, at most.
+constexpr int kHeaveReach = 64;
+
+/// The heave of a blast at (x, y): the gas it burns into wants room, and takes it by lifting the
+/// loose cover over it: the column of powders and liquids above it, with the pockets of gas and
+/// flame trapped in it, up to the first empty cell (within kHeaveReach), is lifted a cell, and
+/// its grains are thrown upward, the faster the thinner the cover. A big charge so lifts a mound,
+/// its gas bubbling up through it, and throws the top of it into the air; under cover deeper
+/// than kHeaveReach, or under anything static, it only opens a cave. Writes only the blast's own
+/// column, within its stripe.
+void Heave(StepContext& c, int x, int y) {
+  int top = y - 1, cover = 0;
+  for (; top > y - kHeaveReach; --top) {
+    const Cell& cell = c.At(x, top);
+    if (cell.material == 0) break;
+    const Props& p = c.PropsOf(cell);
+    if (cell.material == kEdge || (!p.airy && p.kind != Kind::kPowder && p.kind != Kind::kLiquid))
+      return;
+    cover += p.airy ? 0 : 1;
+  }
+  if (cover == 0 || c.At(x, top).material != 0) return;
+  const int s = kMaxFlight * (kHeaveReach - cover) / kHeaveReach;
+  for (int k = top; k < y - 1; ++k) {
+    c.Swap(x, k, x, k + 1);
+    Cell& moved = c.At(x, k);
+    if (c.PropsOf(moved).kind == Kind::kPowder && !moved.Burning())
+      Launch(moved, c.rng.Range(-1, 1), -s);
+  }
+  c.Changed(x, top, x, y);
 }
 
 }  // namespace
@@ -258,12 +289,13 @@ void Explode(StepContext& c, int x, int y) {
       Kindle(c, nx, ny);
     }
   }
-  // The push, along a ray to each cell of the blast's rim.
+  // The push, along a ray to each cell of the blast's rim, and the heave.
   for (const auto& [dx, dy] : c.tables.blasts[static_cast<size_t>(r)]) {
     const int d2 = dx * dx + dy * dy;
     if (d2 <= (r - 1) * (r - 1) + (r - 1)) break;  // the rim comes first: the furthest
     Push(c, x, y, dx, dy, std::sqrt(static_cast<float>(d2)), heat);
   }
+  Heave(c, x, y);
   c.Changed(x - kBlastReach, y - kBlastReach, x + kBlastReach, y + kBlastReach);
 }
 

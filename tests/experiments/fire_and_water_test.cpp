@@ -290,6 +290,47 @@ TEST(SnowOnHeater, MeltsIntoWaterThatBoilsAwayAndNothingIsLost) {
   EXPECT_EQ(Count(lab.world, "water") + Count(lab.world, "steam") + Count(lab.world, "ice"), snow);
 }
 
+// [SECTION] A deep charge
+
+/// The most grains of sand seen above a deep charge's old surface (at least two rows over it)
+/// in its first 10 s, and the highest of them, rows over the surface.
+struct Thrown {
+  int64_t most = 0;
+  int highest = 0;
+};
+Thrown ThrownBy(Lab& lab) {
+  const int surface = lab.setup().height - 4 - lab.setup().depth - 24;
+  Thrown t;
+  for (int step = 1; step <= 600; ++step) {
+    lab.To(static_cast<uint64_t>(step));
+    int64_t n = 0;
+    for (int y = 0; y < surface - 2; ++y)
+      for (int x = 0; x < lab.world.Width(); ++x)
+        if (lab.world.At(x, y).material == Id("sand")) {
+          ++n;
+          t.highest = std::max(t.highest, surface - y);
+        }
+    t.most = std::max(t.most, n);
+  }
+  return t;
+}
+
+TEST(DeepCharge, HeavesItsCoverAndThrowsSandWellAboveTheSurface) {
+  for (const Variant& setup : {Variant{}, Variant{400, 200, 30, 4}}) {
+    Lab lab("deep_charge", setup);
+    const Thrown t = ThrownBy(lab);
+    EXPECT_GT(t.most, 150) << Name(lab.setup()) << ": grains thrown out";
+    EXPECT_GT(t.highest, 20) << Name(lab.setup()) << ": rows high";
+  }
+}
+
+TEST(DeepCharge, ThrowsLessTheDeeperItLies) {
+  Lab shallow("deep_charge", Variant{0, 0, 20, 1}), deep("deep_charge", Variant{0, 0, 50, 1});
+  const Thrown near = ThrownBy(shallow), far = ThrownBy(deep);
+  EXPECT_GT(near.most, far.most) << near.most << " grains under 20 rows, " << far.most
+                                 << " under 50";
+}
+
 // [SECTION] Cement
 
 /// The pile of cement and concrete between columns x0 and x1 (inclusive): its height above the
