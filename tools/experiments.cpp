@@ -75,6 +75,15 @@ class Script {
     events_.push_back(e);
   }
 
+  /// A rectangle of fans (inclusive corners) blowing `direction` (eighths of a turn clockwise
+  /// from up, Brush::direction).
+  void Fans(uint64_t step, int x0, int y0, int x1, int y1, int direction) {
+    ReplayEvent e = Event(step, ReplayEvent::Type::kRect, "fan");
+    e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
+    e.brush.direction = direction;
+    events_.push_back(e);
+  }
+
   /// The replay, its events in the order of their steps, ending at `end`.
   io::Replay Done(uint64_t end) {
     std::stable_sort(events_.begin(), events_.end(),
@@ -291,6 +300,65 @@ io::Replay CampfireUnderARoof(const Setup& s) {
   return p.Done(3600);
 }
 
+// [SECTION] Wind and circuits
+
+io::Replay FansBlowSmoke(const Setup& s) {
+  Script p(s);
+  // Four rooms side by side, walled round, each with a bar of `depth` fans four cells thick and
+  // air behind it, blowing one way, and smoke poured just in front of it: the fan on the left of
+  // its room blows right, the one on the right blows left, the one on the floor blows up and the
+  // one under the ceiling down.
+  const int room = p.w / 4, top = 0, bottom = p.h - 1, mid = p.h / 2, half = p.d / 2;
+  for (int r = 0; r < 4; ++r) {
+    const int x0 = r * room, x1 = x0 + room - 1, cx = (x0 + x1) / 2;
+    p.Rect(0, "wall", x0, top, x1, top + 1);
+    p.Rect(0, "wall", x0, bottom - 1, x1, bottom);
+    p.Rect(0, "wall", x0, top, x0 + 1, bottom);
+    p.Rect(0, "wall", x1 - 1, top, x1, bottom);
+    int sx = cx, sy = mid;  // where the smoke is poured
+    switch (r) {
+      case 0:
+        p.Fans(0, x0 + 12, mid - half, x0 + 15, mid + half, 2);
+        sx = x0 + 21;
+        break;
+      case 1:
+        p.Fans(0, x1 - 15, mid - half, x1 - 12, mid + half, 6);
+        sx = x1 - 21;
+        break;
+      case 2:
+        p.Fans(0, cx - half, bottom - 15, cx + half, bottom - 12, 0);
+        sy = bottom - 21;
+        break;
+      default:
+        p.Fans(0, cx - half, top + 12, cx + half, top + 15, 4);
+        sy = top + 21;
+        break;
+    }
+    p.Pour(10, 600, 10, "smoke", sx, sy, 3, 0.5f);
+  }
+  return p.Done(3600);
+}
+
+io::Replay SwitchOnAndOff(const Setup& s) {
+  Script p(s);
+  // Battery -> copper -> switch -> copper -> lamp along row y (the lamp 20 cells, a third of a
+  // second, after the switch); a cell of pscn over the switch
+  // and one of nscn under it, touching nothing else. The spark brush clicks the pscn at 2 s
+  // (once the battery's current has reached the switch) and 10 s (on), and the nscn at 5.5 s
+  // and 25 s (off).
+  const int y = p.h / 2, cx = p.w / 2, lamp = cx + 22;
+  p.Rect(0, "battery", 8, y - 1, 10, y + 1);
+  p.Rect(0, "copper", 11, y, cx - 2, y);
+  p.Rect(0, "switch", cx - 1, y, cx + 1, y);
+  p.Rect(0, "copper", cx + 2, y, lamp - 1, y);
+  p.Rect(0, "lamp", lamp, y - 2, lamp + 7, y + 2);
+  p.Rect(0, "pscn", cx, y - 1, cx, y - 1);
+  p.Rect(0, "nscn", cx, y + 1, cx, y + 1);
+  for (uint64_t on : {120, 600}) p.Spark(on, cx, y - 1, 0);
+  for (uint64_t off : {330, 1500}) p.Spark(off, cx, y + 1, 0);
+  return p.Done(3600);
+}
+
 constexpr std::array kCatalogue = {
     Experiment{"oil_fire_on_pond", "oil fire on a pond",
                "The oil burns on the pond's surface until it is gone; the water under it stays "
@@ -346,6 +414,15 @@ constexpr std::array kCatalogue = {
     Experiment{"layers_settle", "layers settle",
                "Sand, water and oil stirred together settle into layers: sand, water, oil.", 160,
                120, 60, LayersSettle},
+    // [SECTION] Wind and circuits
+    Experiment{"fans_blow_smoke", "fans blow smoke four ways",
+               "Each fan blows the smoke in front of it the way it was painted: right, left, up "
+               "and down.",
+               320, 120, 30, FansBlowSmoke},
+    Experiment{"switch_on_and_off", "a switch turned on and off twice",
+               "A pulse from pscn turns the switch on and the lamp lights; one from nscn turns it "
+               "off and the lamp goes dark; the current through it never flips it.",
+               160, 60, 0, SwitchOnAndOff},
 };
 
 }  // namespace

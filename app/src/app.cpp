@@ -304,6 +304,9 @@ void HandleKey(Game& g, View& v, Panels& panels, GifClip& clip, const SDL_Keyboa
     case SDLK_r:
       g.tool = Tool::kRect;
       break;
+    case SDLK_t:
+      if (!ctrl) g.TurnFans(shift ? -1 : 1);
+      break;
     case SDLK_f:
       g.tool = Tool::kFill;
       break;
@@ -649,12 +652,14 @@ void App::PollEvents() {
     HandleEvent(ev);
   }
   // The wind brush blows once a frame along the way the mouse went since the last, as fast
-  // as it went: the events of one frame would each be too short a move to time.
-  if (pointer_.down && pointer_.tool == Tool::kWind) {
+  // as it went: the events of one frame would each be too short a move to time. Held still,
+  // the wind and spark brushes go on acting once a step.
+  if (pointer_.down && (pointer_.tool == Tool::kWind || pointer_.tool == Tool::kSpark)) {
     int mx, my, x, y;
     SDL_GetMouseState(&mx, &my);
     view_.CellAt(static_cast<float>(mx), static_cast<float>(my), x, y);
-    BlowTo(game_, pointer_, x, y, Seconds(Clock::now()));
+    if (pointer_.tool == Tool::kWind) BlowTo(game_, pointer_, x, y, Seconds(Clock::now()));
+    if (x == pointer_.last_x && y == pointer_.last_y) game_.Hold(pointer_.tool, x, y);
   }
   if (pixels_.width != game_.world->Width() || pixels_.height != game_.world->Height()) {
     pixels_ = io::Image(game_.world->Width(), game_.world->Height());

@@ -204,8 +204,19 @@ void Game::Say(const std::string& text, double seconds) {
                       std::chrono::duration<double>(seconds));
 }
 
+bool Game::PaintsFan() const {
+  return table->Def(material).behavior == "fan";
+}
+
+void Game::TurnFans(int eighths) {
+  fan_direction = ((fan_direction + eighths) % 8 + 8) % 8;
+  Say(std::string("fans painted blow ") + io::kDirectionNames[fan_direction] +
+      " (painted over a fan, a fan turns it)");
+}
+
 Brush Game::StrokeBrush(int painted) const {
   Brush b = brush;
+  b.direction = table->Def(painted).behavior == "fan" ? fan_direction : 0;
   // Powders, liquids and gases are sprinkled, so a stroke of sand looks poured; solids and
   // erasing are laid down whole.
   const Kind kind = table->Def(painted).kind;
@@ -310,6 +321,7 @@ void Game::Edit(io::ReplayEvent::Type type, bool erase, int x0, int y0, int x1, 
 }
 
 void Game::BeginStroke() {
+  stroke_wind_x_ = stroke_wind_y_ = 0;
   Edit(io::ReplayEvent::Type::kBegin);
 }
 
@@ -332,6 +344,8 @@ void Game::Blow(int x0, int y0, int x1, int y1, float wind_x, float wind_y) {
   e.wind_x = std::clamp(wind_x, -io::kMaxReplayWind, io::kMaxReplayWind);
   e.wind_y = std::clamp(wind_y, -io::kMaxReplayWind, io::kMaxReplayWind);
   e.brush.radius = brush.radius;
+  stroke_wind_x_ = e.wind_x, stroke_wind_y_ = e.wind_y;
+  acted_step_ = world->StepCount();
   Record(e);
 }
 
@@ -341,7 +355,15 @@ void Game::SparkAlong(int x0, int y0, int x1, int y1) {
   e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
   e.brush.radius = brush.radius;
   e.brush.square = brush.square;
+  acted_step_ = world->StepCount();
   Record(e);
+}
+
+void Game::Hold(Tool held, int x, int y) {
+  if (world->StepCount() == acted_step_) return;
+  if (held == Tool::kSpark) SparkAlong(x, y, x, y);
+  if (held == Tool::kWind && (stroke_wind_x_ != 0 || stroke_wind_y_ != 0))
+    Blow(x, y, x, y, stroke_wind_x_, stroke_wind_y_);
 }
 
 void Game::BodyStrokeTo(int x0, int y0, int x1, int y1) {

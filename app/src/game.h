@@ -92,6 +92,11 @@ struct Game {
   float density = 0.6f;  // for powders, liquids and gases; solids are painted whole
   Over over = Over::kAnything;
   int over_material = 0;
+  int fan_direction = 0;  // the way a fan painted blows (Brush::direction): t turns it
+  /// Whether the selected material is a fan, which blows the way fan_direction says.
+  bool PaintsFan() const;
+  /// Turns the way fans are painted to blow by `eighths` of a turn clockwise (negative: back).
+  void TurnFans(int eighths);
   Brush StrokeBrush(int painted) const;
   /// Keys 1..9: materials used recently. A material not on it takes the place of the one used
   /// longest ago, so the others keep their keys.
@@ -137,6 +142,11 @@ struct Game {
   void Blow(int x0, int y0, int x1, int y1, float wind_x, float wind_y);
   /// The spark brush: sparks the conductors under the brush along a stroke, once each.
   void SparkAlong(int x0, int y0, int x1, int y1);
+  /// The spark or wind brush held still at (x, y): once for each step the world takes, it sparks
+  /// there again (the conductors ready for a pulse take one, so a wire under it carries a pulse
+  /// every 8 steps, as from a battery) or blows the stroke's last wind again (so the air under it
+  /// keeps that wind). Nothing while the world is paused.
+  void Hold(Tool held, int x, int y);
   /// The body brush: adds a part of the stroke (x0, y0)-(x1, y1) to the piece being drawn;
   /// nothing is painted until DropBody, so that a stroke drawn over many steps is one piece.
   void BodyStrokeTo(int x0, int y0, int x1, int y1);
@@ -180,6 +190,8 @@ struct Game {
   /// old world goes into the history if it had the same size and nothing is being recorded.
   void Replace(std::unique_ptr<World> next);
   std::vector<uint64_t> undo_steps_, redo_steps_;  // shown step of each snapshot
+  uint64_t acted_step_ = UINT64_MAX;  // the world's step when the brush last sparked or blew
+  float stroke_wind_x_ = 0, stroke_wind_y_ = 0;  // the wind the stroke last blew
 };
 
 }  // namespace sandfall::app

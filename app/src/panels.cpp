@@ -79,8 +79,15 @@ constexpr Key kKeys[] = {
     {"right drag", "erase"},
     {"shift + drag", "a straight line"},
     {"B / L / R / F", "brush, line, rectangle, flood fill"},
-    {"W", "wind brush: drag to blow the air the way and as fast as the mouse goes"},
-    {"S", "spark brush: click or drag to spark the conductors under it once"},
+    {"W",
+     "wind brush: drag to blow the air the way and as fast as the mouse goes; held still, "
+     "it keeps blowing that wind"},
+    {"S",
+     "spark brush: click or drag to spark the conductors under it; held still, it sparks "
+     "them again as soon as they are ready"},
+    {"t / shift+t",
+     "turn the way a fan painted blows (an arrow at the cursor); painting fans "
+     "over fans turns them"},
     {"D",
      "body brush: what one stroke paints of a rigid solid (wood, ice, glass, metal, "
      "concrete) drops as one loose piece, which falls and tumbles (sandfall play --bodies)"},
@@ -204,6 +211,21 @@ void Panels::Tools(Game& g) {
   for (int i = 0; i < 3; ++i) {
     row(i);
     if (Choice(overs[i], static_cast<int>(g.over) == i, split(3))) g.over = static_cast<Over>(i);
+  }
+  if (g.PaintsFan()) {
+    // A fan blows the way it is painted to: eight ways, as the arrow at the cursor shows.
+    ImGui::SetNextItemWidth(full);
+    ImGui::SliderInt(
+        "##fan", &g.fan_direction, 0, 7,
+        Fmt("fan blows %s", io::kDirectionNames[std::clamp(g.fan_direction, 0, 7)]).c_str());
+    {
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      fan_slider_ = Box{a.x, a.y, b.x - a.x, b.y - a.y};
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the way the fans painted blow (t turns it); paint over a fan to turn it");
+  } else {
+    fan_slider_ = Box{};
   }
   const MaterialTable& t = *g.table;
   if (g.over == Over::kMaterial) {
@@ -347,6 +369,8 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
     brush = Fmt("spark brush   size %d %s", g.brush.radius, g.brush.square ? "square" : "round");
   const bool paints = g.tool != Tool::kWind && g.tool != Tool::kSpark;
   if (g.tool == Tool::kBody && !g.options.bodies) brush += "   (bodies are off)";
+  if (paints && g.PaintsFan())
+    brush += std::string("   blows ") + io::kDirectionNames[g.fan_direction];
   if (paints && g.over == Over::kEmpty) brush += "   over empty";
   if (paints && g.over == Over::kMaterial) brush += "   over " + t.Def(g.over_material).name;
   lines.push_back(brush);
@@ -456,6 +480,25 @@ void Panels::DrawBrush(const Game& g, const View& view, const Cursor& c) {
         draw->AddRectFilled(ImVec2(b.x - half, b.y - half), ImVec2(b.x + half, b.y + half), fill);
       else
         draw->AddCircleFilled(b, half, fill);
+    }
+  }
+  const bool fan_tool = g.tool == Tool::kBrush || g.tool == Tool::kLine || g.tool == Tool::kRect;
+  if (fan_tool && g.PaintsFan()) {
+    // The way the fans painted here will blow: an arrow from the middle of the brush.
+    static constexpr float kWays[8][2] = {
+        {0, -1}, {0.7071f, -0.7071f}, {1, 0},  {0.7071f, 0.7071f},
+        {0, 1},  {-0.7071f, 0.7071f}, {-1, 0}, {-0.7071f, -0.7071f}};
+    const float* d = kWays[g.fan_direction & 7];
+    const ImVec2 from(view.ScreenX(static_cast<float>(c.cx) + 0.5f),
+                      view.ScreenY(static_cast<float>(c.cy) + 0.5f));
+    const float len = std::max((r + 0.5f) * s, 6.0f) + 12.0f;
+    const ImVec2 tip(from.x + d[0] * len, from.y + d[1] * len);
+    const ImVec2 l(tip.x - d[0] * 7 - d[1] * 5, tip.y - d[1] * 7 + d[0] * 5);
+    const ImVec2 rr(tip.x - d[0] * 7 + d[1] * 5, tip.y - d[1] * 7 - d[0] * 5);
+    for (const auto& [col, w] : {std::pair{shadow, 4.0f}, std::pair{ink, 2.0f}}) {
+      draw->AddLine(from, tip, col, w);
+      draw->AddLine(tip, l, col, w);
+      draw->AddLine(tip, rr, col, w);
     }
   }
   if (g.tool == Tool::kFill && !c.dragging) {
@@ -749,6 +792,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "view=" << (view.look == Look::kMaterials ? "materials" : LookName(view.look)) << "\n";
   o << "size=" << g.brush.radius << "\n";
   o << "shape=" << (g.brush.square ? "square" : "round") << "\n";
+  o << "fan_direction=" << io::kDirectionNames[g.fan_direction & 7] << "\n";
   o << "hotbar=";
   for (int id : g.hotbar) o << (id > 0 ? t.Def(id).name : "-") << " ";
   o << "\n";
@@ -758,6 +802,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "muted=" << (g.muted ? 1 : 0) << "\n";
   o << "rate=" << g.rate << "\n";
   box("rate_slider", rate_slider_);
+  box("fan_slider", fan_slider_);
   box("bodies_button", bodies_button_);
   o << "gif=" << (clip_.Recording() ? 1 : 0) << "\n";
   o << "scale=" << view.scale << "\nfit=" << (view.fit ? 1 : 0) << "\nfitted=" << view.Fitted()

@@ -81,7 +81,7 @@ class Panels {
   std::string listed_;  // the folder files_ came from
   const GifClip& clip_;
   // The last frame's layout, for Canvas() and the log.
-  Box window_, tools_, materials_, hud_, message_, help_, rate_slider_, bodies_button_;
+  Box window_, tools_, materials_, hud_, message_, help_, rate_slider_, bodies_button_, fan_slider_;
   float hud_reserve_ = 84, tools_scroll_ = 0, help_content_ = 0;
   bool clipped_ = false;  // a label did not fit its button
   bool typing_ = false;   // a text field has the keyboard

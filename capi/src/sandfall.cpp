@@ -133,7 +133,11 @@ sf_status ToBrush(const sf_world* w, const sf_brush* in, sandfall::Brush& out) {
   if (in->only_over != -1 && !ValidMaterial(w, in->only_over))
     return Fail(SF_ERROR_INPUT,
                 "paint: no material " + std::to_string(in->only_over) + " to paint over");
+  if (in->direction < 0 || in->direction > 7)
+    return Fail(SF_ERROR_INPUT, "paint: a fan's direction " + std::to_string(in->direction) +
+                                    " is not within 0 (up) to 7 (up-left)");
   out.radius = in->radius;
+  out.direction = in->direction;
   out.square = in->square != 0;
   out.density = in->density;
   out.only_over = in->only_over;
@@ -232,6 +236,11 @@ const char* sf_materials_name(const sf_materials* materials, int id) {
 const char* sf_materials_description(const sf_materials* materials, int id) {
   const sandfall::MaterialDef* d = DefOf(materials, id);
   return d != nullptr ? d->description.c_str() : "";
+}
+
+const char* sf_materials_behavior(const sf_materials* materials, int id) {
+  const sandfall::MaterialDef* d = DefOf(materials, id);
+  return d != nullptr ? d->behavior.c_str() : "";
 }
 
 const char* sf_materials_kind(const sf_materials* materials, int id) {

@@ -165,6 +165,23 @@ void Air::AddPressure(int ax, int ay, float amount) {
   Wake(ax, ay);
 }
 
+void Air::BlowUpTo(int ax, int ay, float wx, float wy) {
+  const size_t i = Index(ax, ay);
+  const size_t s = static_cast<size_t>(stride_);
+  auto raise = [&](std::vector<float>& face, size_t at, bool open, float to, int ox, int oy) {
+    if (!open || to == 0.0f) return;
+    const float now = face[at];
+    if (to > 0.0f ? now >= to : now <= to) return;
+    face[at] = Settled(Clamp(to, kAirMaxWind), kAirStillWind);
+    Wake(ox, oy);
+  };
+  raise(u_, i - 1, FaceOpenX(i - 1), wx, ax - 1, ay);
+  raise(u_, i, FaceOpenX(i), wx, ax, ay);
+  raise(v_, i - s, FaceOpenY(i - s), wy, ax, ay - 1);
+  raise(v_, i, FaceOpenY(i), wy, ax, ay);
+  Wake(ax, ay);
+}
+
 void Air::AddWind(int ax, int ay, float wx, float wy) {
   const size_t i = Index(ax, ay);
   const size_t s = static_cast<size_t>(stride_);

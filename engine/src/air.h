@@ -107,6 +107,10 @@ class Air {
   /// Adds a wind of (wx, wy) world cells per step to the faces around air cell (ax, ay):
   /// half of it to each face along each axis, only to open faces.
   void AddWind(int ax, int ay, float wx, float wy);
+  /// Brings the wind through the open faces around air cell (ax, ay) up to (wx, wy) along each
+  /// axis it names (not 0): a face blowing that way faster keeps its own, any other takes this.
+  /// Blowing the same again adds nothing, so the overlapping dabs of a stroke leave its wind.
+  void BlowUpTo(int ax, int ay, float wx, float wy);
 
   /// Has air cell (ax, ay) blow a wind of (wx, wy) world cells per step every step, from the next
   /// step on, until driven by (0, 0) (a fan's: set with the blocking, from the cells).

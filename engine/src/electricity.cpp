@@ -28,6 +28,7 @@ void SparkCell(StepContext& c, int nx, int ny, const Props& np) {
 /// Sparks the neighbours of (x, y), a cell of `from`; with `ignites`, also lights what burns.
 int SparkFrom(StepContext& c, int x, int y, uint8_t from, bool ignites) {
   int sparks = 0;
+  const bool from_switch = c.tables.props[from].toggled_by != kEdge;
   for (const auto& d : kAround8) {
     const int nx = x + d[0], ny = y + d[1];
     Cell& n = c.At(nx, ny);
@@ -39,6 +40,7 @@ int SparkFrom(StepContext& c, int x, int y, uint8_t from, bool ignites) {
       continue;
     }
     if (np.conducts != kNever) {
+      if (from_switch && np.flips_switches) continue;
       // Drawn whether or not the cell is ready, so a neighbour sparked first by another pulse
       // changes no other roll.
       const bool passes = c.rng.Roll(np.conducts);

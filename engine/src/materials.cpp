@@ -293,6 +293,7 @@ MaterialTable::MaterialTable(std::vector<MaterialDef> materials, std::vector<Rea
           static_cast<uint8_t>(product(Where::kMaterial, i, "toggles_into", m.toggles_into));
     }
     p.makes_charge = p.behavior == Behavior::kBattery || p.behavior == Behavior::kSpark;
+    if (p.toggled_by != kEdge) t.props[p.toggled_by].flips_switches = true;
     if (p.behavior == Behavior::kExplode) {
       // A blast reads and writes far, but whether it happens depends on the exploding
       // particle alone (it burns), and it marks what it writes itself: it adds nothing to

@@ -105,6 +105,10 @@ struct Props {
   uint8_t no_spark_from = kEdge;  // kEdge = none: nothing beyond the world sparks
   uint8_t toggled_by = kEdge;
   uint8_t toggles_into = 0;
+  // What flips a switch (some material's toggled_by) takes no pulse from a switch: the current a
+  // switch carries never reaches its own controls, so it never flips itself (The Powder Toy's
+  // SWCH gives PSCN and NSCN none either).
+  bool flips_switches = false;
   bool makes_charge = false;  // a battery or a spark: where one is, the step looks for charge
 };
 

@@ -274,7 +274,7 @@ int World::Blow(int cx, int cy, float wind_x, float wind_y, int radius) {
     for (int ax = std::max(0, acx - r); ax <= std::min(a.Width() - 1, acx + r); ++ax) {
       const int dx = ax - acx, dy = ay - acy;
       if (dx * dx + dy * dy > r * r + r || a.Blocked(ax, ay)) continue;
-      a.AddWind(ax, ay, wind_x, wind_y);
+      a.BlowUpTo(ax, ay, wind_x, wind_y);
       ++blown;
     }
   return blown;

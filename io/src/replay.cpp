@@ -123,7 +123,8 @@ bool ReplayEvent::operator==(const ReplayEvent& o) const {
   return step == o.step && type == o.type && material == o.material && x0 == o.x0 && y0 == o.y0 &&
          x1 == o.x1 && y1 == o.y1 && brush.radius == o.brush.radius &&
          brush.square == o.brush.square && brush.density == o.brush.density &&
-         brush.only_over == o.brush.only_over && wind_x == o.wind_x && wind_y == o.wind_y;
+         brush.only_over == o.brush.only_over && brush.direction == o.brush.direction &&
+         wind_x == o.wind_x && wind_y == o.wind_y;
 }
 
 namespace {
@@ -231,6 +232,14 @@ class LineReader {
     return id;
   }
   int Over(size_t i) const { return Word(i) == "any" ? -1 : Material(i); }
+  /// The way a fan painted blows, if the line goes on to name it (up when it does not).
+  int Direction(size_t i) const {
+    if (i >= words_.size()) return 0;
+    for (int d = 0; d < 8; ++d)
+      if (Word(i) == kDirectionNames[d]) return d;
+    Fail("the direction \"" + Word(i) +
+         "\" must be up, up-right, right, down-right, down, down-left, left or up-left");
+  }
   void End(size_t n) const {
     if (words_.size() > n) Fail("unexpected \"" + words_[n] + "\" at the end of the line");
   }
@@ -331,7 +340,8 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
           e.brush.square = in.Square(8);
           e.brush.density = in.Unit(9, "density");
           e.brush.only_over = in.Over(10);
-          in.End(11);
+          e.brush.direction = in.Direction(11);
+          in.End(12);
           break;
         case ReplayEvent::Type::kRect:
           e.material = in.Material(2);
@@ -339,7 +349,8 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
           coords(5, e.x1, e.y1);
           e.brush.density = in.Unit(7, "density");
           e.brush.only_over = in.Over(8);
-          in.End(9);
+          e.brush.direction = in.Direction(9);
+          in.End(10);
           break;
         case ReplayEvent::Type::kFill:
           e.material = in.Material(2);
@@ -377,6 +388,11 @@ Replay ParseReplay(std::string_view text, const std::string& name, const Materia
 std::string FormatReplay(const Replay& r, const MaterialTable& table) {
   std::ostringstream out;
   auto over = [&](int id) { return id < 0 ? std::string("any") : table.Def(id).name; };
+  // A fan's direction, said only where it is not up (so a line without one reads as it was).
+  auto way = [](const ReplayEvent& e) {
+    const int d = e.brush.direction & 7;
+    return d == 0 ? std::string() : std::string(" ") + kDirectionNames[d];
+  };
   out << "sandfall-replay 1\n";
   if (!r.scene.empty())
     out << "scene " << r.scene << "\n";
@@ -394,11 +410,11 @@ std::string FormatReplay(const Replay& r, const MaterialTable& table) {
       case ReplayEvent::Type::kBody:
         out << " " << table.Def(e.material).name << " " << e.x0 << " " << e.y0 << " " << e.x1 << " "
             << e.y1 << " " << e.brush.radius << " " << (e.brush.square ? "square" : "round") << " "
-            << e.brush.density << " " << over(e.brush.only_over);
+            << e.brush.density << " " << over(e.brush.only_over) << way(e);
         break;
       case ReplayEvent::Type::kRect:
         out << " " << table.Def(e.material).name << " " << e.x0 << " " << e.y0 << " " << e.x1 << " "
-            << e.y1 << " " << e.brush.density << " " << over(e.brush.only_over);
+            << e.y1 << " " << e.brush.density << " " << over(e.brush.only_over) << way(e);
         break;
       case ReplayEvent::Type::kFill:
         out << " " << table.Def(e.material).name << " " << e.x0 << " " << e.y0;

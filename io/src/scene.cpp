@@ -1,4 +1,6 @@
-// Scenes: PNGs whose pixels are materials' exact scene colours.
+// Scenes: PNGs whose pixels are materials' exact scene colours. A fan's pixel says the way it
+// blows in its alpha: 255 up, 254 up-right, ... 248 up-left (Brush::direction off 255), so a
+// picture of one looks the same and a scene drawn without it has its fans blow up.
 #include <unordered_map>
 
 #include "sandfall/io.h"
@@ -15,6 +17,7 @@ World SceneFromImage(const Image& image, const WorldDef& def, const std::string&
   for (int i = 0; i < table.Size(); ++i) ids[table.Def(i).color] = i;
 
   std::vector<uint8_t> grid(static_cast<size_t>(image.width) * image.height, 0);
+  std::vector<uint8_t> ways(grid.size(), 0);  // a fan's direction
   int64_t unknown = 0;
   uint32_t first_color = 0;
   int first_x = 0, first_y = 0;
@@ -30,6 +33,8 @@ World SceneFromImage(const Image& image, const WorldDef& def, const std::string&
         continue;
       }
       grid[static_cast<size_t>(y) * image.width + x] = static_cast<uint8_t>(it->second);
+      if (table.Def(it->second).behavior == "fan" && p[3] >= 248)
+        ways[static_cast<size_t>(y) * image.width + x] = static_cast<uint8_t>(255 - p[3]);
     }
   }
   if (unknown > 0)
@@ -39,9 +44,18 @@ World SceneFromImage(const Image& image, const WorldDef& def, const std::string&
                                          std::to_string(unknown) +
                                          " pixels have unknown colours; see `sandfall materials`)");
   World world(d);
+  Brush fan;
+  fan.radius = 0;
   for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      if (uint8_t m = grid[static_cast<size_t>(y) * image.width + x]) world.Set(x, y, m);
+    for (int x = 0; x < image.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * image.width + x;
+      if (ways[i] != 0) {
+        fan.direction = ways[i];
+        world.Paint(x, y, grid[i], fan);
+      } else if (grid[i] != 0) {
+        world.Set(x, y, grid[i]);
+      }
+    }
   return world;
 }
 
@@ -55,10 +69,12 @@ Image SceneImage(const World& world) {
   CellView cells = world.Cells();
   for (int y = 0; y < cells.height; ++y) {
     for (int x = 0; x < cells.width; ++x) {
-      uint32_t rgb = table.Def(cells.At(x, y).material).color;
+      const Cell& cell = cells.At(x, y);
+      const MaterialDef& m = table.Def(cell.material);
       uint8_t* p = &image.rgba[(static_cast<size_t>(y) * image.width + x) * 4];
-      p[0] = static_cast<uint8_t>(rgb >> 16), p[1] = static_cast<uint8_t>(rgb >> 8);
-      p[2] = static_cast<uint8_t>(rgb), p[3] = 255;
+      p[0] = static_cast<uint8_t>(m.color >> 16), p[1] = static_cast<uint8_t>(m.color >> 8);
+      p[2] = static_cast<uint8_t>(m.color);
+      p[3] = static_cast<uint8_t>(m.behavior == "fan" ? 255 - (cell.timer & 7) : 255);
     }
   }
   return image;

@@ -32,7 +32,7 @@ inline World Empty(const sf_materials* m, int w, int h, uint64_t seed = 1) {
 }
 
 inline sf_brush Round(int radius, float density = 1.0f) {
-  return {radius, 0, density, -1};
+  return {radius, 0, density, -1, 0};
 }
 
 inline std::vector<uint8_t> ReadFile(const std::string& path) {

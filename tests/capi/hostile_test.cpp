@@ -30,7 +30,7 @@ TEST(CApiHostile, ABodyStrokeTooBigForABodyStaysAndTheStepSaysWhy) {
   sf_set_bodies(1);
   World w = Empty(m.p, 400, 300);
   const int wood = sf_materials_find(m.p, "wood");
-  const sf_brush brush{150, 1, 0.5f, -1};  // 301 cells a side, sprinkled at half density
+  const sf_brush brush{150, 1, 0.5f, -1, 0};  // 301 cells a side, sprinkled at half density
   sf_world_begin_stroke(w.p);
   ASSERT_EQ(sf_world_body(w.p, 200, 150, 200, 150, wood, &brush), SF_OK) << sf_last_error();
   EXPECT_EQ(sf_world_count(w.p, wood), 301 * 300) << "laid down whole, to the world's bottom";
@@ -93,7 +93,7 @@ TEST(CApiHostile, AWorldWithABodyOfAMaterialNoLongerRigidTakesTheNewMaterials) {
   // The page's reload of a materials file: "body 0's cell ... is not of a rigid material".
   Materials m;
   World w = Empty(m.p, 100, 80);
-  const sf_brush dab{3, 0, 1.0f, -1};
+  const sf_brush dab{3, 0, 1.0f, -1, 0};
   sf_world_begin_stroke(w.p);
   ASSERT_EQ(sf_world_body(w.p, 50, 20, 50, 20, sf_materials_find(m.p, "wood"), &dab), SF_OK);
   ASSERT_EQ(sf_world_step(w.p, 3), SF_OK);
@@ -156,7 +156,7 @@ TEST(CApiHostile, EditsFarOutsideTheWorldAreRefusedAsAReplayRefusesThem) {
   Materials m;
   World w = Empty(m.p, 60, 40);
   const int copper = sf_materials_find(m.p, "copper");
-  const sf_brush dot{0, 0, 1.0f, -1}, wide{1024, 0, 1.0f, -1};
+  const sf_brush dot{0, 0, 1.0f, -1, 0}, wide{1024, 0, 1.0f, -1, 0};
   ASSERT_EQ(sf_world_line(w.p, 0, 20, 59, 20, copper, &dot), SF_OK);
   EXPECT_EQ(sf_world_spark(w.p, INT_MAX, INT_MAX, INT_MAX, INT_MAX, &wide), SF_ERROR_INPUT);
   EXPECT_EQ(std::string(sf_last_error()),
@@ -180,7 +180,7 @@ namespace {
 TEST(CApiHostile, AReplayOfASaveMayNameOnlyTheSavesSeedAsOnTheCommandLine) {
   Materials m;
   World original = Empty(m.p, 80, 60, 5);
-  const sf_brush brush{3, 0, 1.0f, -1};
+  const sf_brush brush{3, 0, 1.0f, -1, 0};
   ASSERT_EQ(sf_world_line(original.p, 10, 5, 70, 5, sf_materials_find(m.p, "sand"), &brush), SF_OK);
   ASSERT_EQ(sf_world_step(original.p, 10), SF_OK);
   sf_buffer* bytes = nullptr;
@@ -265,7 +265,7 @@ TEST(CApiHostile, RenderingAndSteppingWithoutTheMemoryForItFailsWithAMessageNotA
                  [&] { return OutOfMemory(sf_world_render(big.p, SF_VIEW_MATERIALS) == nullptr); }),
       0);
   // The first body of a world makes room for the bodies' table of every cell (64 MB here).
-  const sf_brush dab{3, 0, 1.0f, -1};
+  const sf_brush dab{3, 0, 1.0f, -1, 0};
   ASSERT_EQ(sf_world_body(big.p, 100, 100, 100, 100, sf_materials_find(m.p, "wood"), &dab), SF_OK);
   EXPECT_EQ(UnderLimit(16 << 20, [&] { return OutOfMemory(sf_world_step(big.p, 1) != SF_OK); }), 0);
 }
@@ -277,7 +277,7 @@ TEST(CApiHostile, FiguresAndTextWithoutTheMemoryForThemFailWithAMessageNotAnAbor
   EXPECT_EQ(
       UnderLimit(0, [&] { return OutOfMemory(std::string(sf_world_stats_json(w.p)).empty()); }), 0);
   EXPECT_EQ(UnderLimit(0, [&] { return OutOfMemory(sf_world_count(w.p, sand) == -1); }), 0);
-  const sf_brush dab{3, 0, 1.0f, -1};
+  const sf_brush dab{3, 0, 1.0f, -1, 0};
   ASSERT_EQ(sf_world_body(w.p, 50, 20, 50, 20, sf_materials_find(m.p, "wood"), &dab), SF_OK);
   ASSERT_EQ(sf_world_step(w.p, 1), SF_OK);
   ASSERT_EQ(sf_world_body_count(w.p), 1);

@@ -223,6 +223,31 @@ TEST(Electricity, APscnPulseTurnsASwitchOnAndAnNscnPulseTurnsItOff) {
   EXPECT_FALSE(AnyCharge(w, 31, 70, 5)) << "off again";
 }
 
+TEST(Electricity, ASwitchWithItsControlsBesideItHoldsOnAndOffUnderTheCurrent) {
+  // Battery -> copper -> switch -> copper, the pscn over the switch and the nscn under it left
+  // in place: the current through the switch reaches neither, so it never flips it.
+  World w = Wire(80, 5, 70);
+  Fill(w, 29, 5, 31, 5, "switch_on");
+  Fill(w, 2, 4, 4, 6, "battery");
+  Fill(w, 30, 4, 30, 4, "pscn");
+  Fill(w, 30, 6, 30, 6, "nscn");
+  for (int s = 0; s < 600; ++s) {
+    w.Step();
+    ASSERT_EQ(Count(w, "switch_on"), 3) << "still on at step " << s + 1;
+  }
+  EXPECT_TRUE(AnyCharge(w, 60, 70, 5)) << "on: the current passes";
+  SparkAt(w, 30, 6);  // the nscn: off
+  w.Step(3);
+  EXPECT_EQ(Count(w, "switch"), 3);
+  w.Step(300);
+  EXPECT_EQ(Count(w, "switch"), 3) << "and stays off";
+  EXPECT_FALSE(AnyCharge(w, 32, 70, 5));
+  SparkAt(w, 30, 4);  // the pscn: on again
+  w.Step(300);
+  EXPECT_EQ(Count(w, "switch_on"), 3);
+  EXPECT_TRUE(AnyCharge(w, 60, 70, 5));
+}
+
 TEST(Electricity, SleepingThreadsAndFastPathsChangeNothing) {
   auto make = [](bool sleep, int threads, bool fast) {
     WorldDef def = DefaultWorldDef();

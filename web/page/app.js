@@ -44,6 +44,7 @@ const game = {
   square: false,
   density: 0.6,  // for powders, liquids and gases; solids are painted whole
   over: -1,      // paint only over this material (0: empty); -1: anything
+  fanDirection: 0,  // the way a fan painted blows: eighths of a turn clockwise from up
   paused: false,
   rate: 60,      // steps a second; 0: as fast as it goes
   singleSteps: 0,
@@ -60,7 +61,20 @@ function strokeBrush(material) {
   const kind = world.materials.list[material].kind;
   const sprinkled = material !== 0 && SPRINKLED.has(kind);
   return {radius: game.radius, square: game.square, density: sprinkled ? game.density : 1,
-          onlyOver: game.over};
+          onlyOver: game.over, direction: paintsFan(material) ? game.fanDirection : 0};
+}
+
+const DIRECTIONS = ['up', 'up-right', 'right', 'down-right', 'down', 'down-left', 'left', 'up-left'];
+/** Whether `material` is a fan, which blows the way it was painted to. */
+function paintsFan(material) {
+  return world.materials.list[material].behavior === 'fan';
+}
+
+/** The way fans are painted to blow: 0 up, 2 right, ... 7 up-left. */
+function setFanDirection(d) {
+  game.fanDirection = ((d % 8) + 8) % 8;
+  $('fan').value = game.fanDirection;
+  drawOverlay();
 }
 
 let messageTimer = 0;
@@ -147,6 +161,7 @@ function buildPalette() {
 
 function select(id) {
   game.material = id;
+  $('fan-group').hidden = !paintsFan(id);
   for (const b of $('palette').querySelectorAll('button'))
     b.classList.toggle('on', Number(b.dataset.material) === id);
 }
@@ -202,6 +217,7 @@ for (const b of document.querySelectorAll('[data-tool]'))
 $('size').addEventListener('input', (e) => setRadius(Number(e.target.value)));
 $('shape').addEventListener('click', () => setSquare(!game.square));
 $('over').addEventListener('change', (e) => { game.over = Number(e.target.value); e.target.blur(); });
+$('fan').addEventListener('change', (e) => { setFanDirection(Number(e.target.value)); e.target.blur(); });
 $('pause').addEventListener('click', () => setPaused(!game.paused));
 $('step').addEventListener('click', () => { game.singleSteps++; });
 $('rate').addEventListener('change', (e) => { game.rate = Number(e.target.value); e.target.blur(); });
@@ -231,8 +247,9 @@ $('bodies').addEventListener('click', toggleBodies);
 const KEYS = [
   ['left drag', 'paint the selected material'], ['right drag', 'erase'],
   ['shift + drag', 'a straight line'], ['B / L / R / F', 'brush, line, rectangle, flood fill'],
-  ['W', 'wind brush: drag to blow the air the way and as fast as you drag'],
-  ['S', 'spark brush: click or drag to spark the conductors under it once'],
+  ['W', 'wind brush: drag to blow the air the way and as fast as you drag; held still, it keeps blowing that wind'],
+  ['S', 'spark brush: click or drag to spark the conductors under it; held still, it sparks them again as soon as they are ready'],
+  ['t / shift+t', 'turn the way a fan painted blows (an arrow at the cursor); painting fans over fans turns them'],
   ['D', 'body brush: what one stroke paints of a rigid solid falls as one loose piece (bodies on)'],
   ['wheel, [ ]', 'brush size (0 to 64)'], ['tab', 'round or square brush'],
   ['1 .. 9', 'select the n-th material of the palette'], ['space', 'pause or go on'],
@@ -321,6 +338,23 @@ function drawOverlay() {
     octx.stroke();
     octx.restore();
   }
+  if (hover && ['brush', 'line', 'rect'].includes(game.tool) && paintsFan(game.material)) {
+    // The way the fans painted here will blow: an arrow from the middle of the brush.
+    const a = game.fanDirection * Math.PI / 4, dx = Math.sin(a), dy = -Math.cos(a);
+    const [cx, cy] = centre(hover);
+    const len = Math.max((game.radius + 0.5) * s, 6) + 12, tx = cx + dx * len, ty = cy + dy * len;
+    octx.save();
+    octx.lineWidth = 2 * Math.max(1, window.devicePixelRatio || 1);
+    octx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+    octx.beginPath();
+    octx.moveTo(cx, cy);
+    octx.lineTo(tx, ty);
+    octx.lineTo(tx - dx * 7 - dy * 5, ty - dy * 7 + dx * 5);
+    octx.moveTo(tx, ty);
+    octx.lineTo(tx - dx * 7 + dy * 5, ty - dy * 7 - dx * 5);
+    octx.stroke();
+    octx.restore();
+  }
   if (hover && game.tool !== 'fill' && game.tool !== 'rect') {
     const [cx, cy] = centre(hover);
     const r = (game.radius + 0.5) * s;
@@ -329,6 +363,22 @@ function drawOverlay() {
     else octx.arc(cx, cy, r, 0, 2 * Math.PI);
     octx.stroke();
   }
+}
+
+/** The spark or wind brush held still: once the world has stepped since it last acted, it
+ *  sparks again (what is ready takes a pulse) or blows the stroke's last wind again. */
+function holdBrush() {
+  if (!drag || drag.actedAt === world.steps) return;
+  const c = drag.last;
+  if (drag.tool === 'spark') {
+    paint(() => world.spark(c.x, c.y, c.x, c.y, {radius: game.radius, square: game.square,
+                                                 density: 1, onlyOver: -1}));
+  } else if (drag.tool === 'wind' && drag.wind) {
+    paint(() => world.blow(c.x, c.y, c.x, c.y, drag.wind[0], drag.wind[1], game.radius));
+  } else {
+    return;
+  }
+  drag.actedAt = world.steps;
 }
 
 let last = performance.now(), owed = 0;
@@ -374,6 +424,7 @@ function frame(now) {
     if (k > 0) stepWorld(k);
     n += k;
   }
+  if (n > 0) holdBrush();
   if (game.replayEnd >= 0 && world.steps >= game.replayEnd) replayFinished();
   // A paused world is drawn again only when it changes (painting draws at once).
   if (n > 0) draw();
@@ -452,7 +503,8 @@ canvas.addEventListener('pointerdown', (e) => {
   let tool = e.shiftKey && game.tool === 'brush' ? 'line' : game.tool;
   // The right button erases with the brush.
   if (erase && (tool === 'wind' || tool === 'spark' || tool === 'body')) tool = 'brush';
-  drag = {id: e.pointerId, tool, material, start: c, last: c, at: e.timeStamp, points: [c]};
+  drag = {id: e.pointerId, tool, material, start: c, last: c, at: e.timeStamp, points: [c],
+          actedAt: world.steps, wind: null};
   if (tool === 'wind') {
     paint(() => world.beginStroke());  // it blows once the pointer moves
   } else if (tool === 'spark') {
@@ -492,6 +544,8 @@ canvas.addEventListener('pointermove', (e) => {
       const speed = Math.hypot(wx, wy);
       if (speed > 4) { wx *= 4 / speed; wy *= 4 / speed; }
       paint(() => world.blow(from.x, from.y, c.x, c.y, wx, wy, game.radius));
+      drag.wind = [wx, wy];
+      drag.actedAt = world.steps;
       drag.last = c;
       drag.at = e.timeStamp;
       draw();
@@ -499,6 +553,7 @@ canvas.addEventListener('pointermove', (e) => {
       const from = drag.last;
       paint(() => world.spark(from.x, from.y, c.x, c.y, {radius: game.radius, square: game.square,
                                                          density: 1, onlyOver: -1}));
+      drag.actedAt = world.steps;
       drag.last = c;
       draw();
     } else if (drag.tool === 'body') {
@@ -754,6 +809,10 @@ addEventListener('keydown', (e) => {
   else if (key === 'b') setTool('brush');
   else if (key === 'l') setTool('line');
   else if (key === 'r') setTool('rect');
+  else if (key === 't' || key === 'T') {
+    setFanDirection(game.fanDirection + (e.shiftKey ? -1 : 1));
+    say(`fans painted blow ${DIRECTIONS[game.fanDirection]} (painted over a fan, a fan turns it)`);
+  }
   else if (key === 'f') setTool('fill');
   else if (key === 'Tab') setSquare(!game.square);
   else if (key >= '1' && key <= '9') {

@@ -29,7 +29,7 @@ export class Engine {
   constructor(m) {
     this.m = m;
     this.defaultMaterials = new Materials(this, m._sf_materials_default(), true);
-    this._brush = m._malloc(16);
+    this._brush = m._malloc(20);
     this._out = m._malloc(16);
   }
 
@@ -75,6 +75,7 @@ export class Engine {
     h.i32[i + 1] = b.square ? 1 : 0;
     h.f32[i + 2] = b.density;
     h.i32[i + 3] = b.onlyOver;
+    h.i32[i + 4] = b.direction || 0;  // a fan's: eighths of a turn clockwise from up
     return this._brush;
   }
 
@@ -150,6 +151,7 @@ export class Materials {
         description: m.UTF8ToString(m._sf_materials_description(p, id)),
         kind: m.UTF8ToString(m._sf_materials_kind(p, id)),
         color: m._sf_materials_color(p, id) >>> 0,
+        behavior: m.UTF8ToString(m._sf_materials_behavior(p, id)),
       });
     }
   }

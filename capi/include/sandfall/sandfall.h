@@ -72,6 +72,9 @@ const char* sf_materials_description(const sf_materials* materials, int id);
 const char* sf_materials_kind(const sf_materials* materials, int id);
 /** Its scene colour, 0xRRGGBB. */
 uint32_t sf_materials_color(const sf_materials* materials, int id);
+/** Its behaviour in code as the materials file names it ("fan", "battery", ...; "" for none or
+ *  a bad id). A fan blows the way sf_brush::direction says. */
+const char* sf_materials_behavior(const sf_materials* materials, int id);
 
 /*-----------------------------------------------------------------------------
  * [SECTION] Worlds
@@ -131,6 +134,8 @@ typedef struct sf_brush {
   int square;    /**< non-zero: a square of side 2 * radius + 1 instead of a disc */
   float density; /**< 0..1: share of the cells painted (powders and liquids pour) */
   int only_over; /**< paint only over this material (0: only over empty); -1 over anything */
+  int direction; /**< a fan's: the way it blows, eighths of a turn clockwise from up (0..7); a fan
+                      painted over a fan turns it */
 } sf_brush;
 
 /** Every edit below takes coordinates from -100000 to 100000 cells, as a replay does (the part

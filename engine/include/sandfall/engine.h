@@ -455,7 +455,9 @@ class World {
   /// Whether the air is still everywhere (it then costs nothing per step).
   bool AirStill() const;
   /// Blows a wind of (wind_x, wind_y) cells per step into the air over the cells within
-  /// `radius` of (cx, cy) (a wind brush); walls take none. Returns the air cells blown.
+  /// `radius` of (cx, cy) (a wind brush): the wind there along each axis is brought up to it (a
+  /// stronger one the same way is kept), so blowing the same again adds nothing; walls take none.
+  /// Returns the air cells blown.
   int Blow(int cx, int cy, float wind_x, float wind_y, int radius);
 
   /// 64-bit hash of every layer and the world size; equal worlds hash equal.

@@ -49,8 +49,8 @@ struct ReplayEvent {
   Type type = Type::kLine;
   int material = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< cells: a stroke's ends, a rectangle's corners
-  Brush brush;  ///< a kLine's or kBody's, kRect's (density, only_over), kSpark's (radius, square),
-                ///< kBlow's radius
+  Brush brush;  ///< a kLine's or kBody's, kRect's (density, only_over, direction), kSpark's
+                ///< (radius, square), kBlow's radius
   float wind_x = 0, wind_y = 0;  ///< a kBlow's wind: cells per step, rightward and downward
   int line = 0;  ///< where it stands in its replay file, for messages (not compared)
   bool operator==(const ReplayEvent&) const;
@@ -83,6 +83,11 @@ inline constexpr int kMaxReplayCoordinate = 100000;
 inline constexpr int kMaxReplayRadius = 1024;
 /// The strongest wind a `blow` event may name, cells per step each way (the air holds no more).
 inline constexpr float kMaxReplayWind = 16.0f;
+
+/// The ways a fan blows (Brush::direction 0..7, eighths of a turn clockwise from up), as replays,
+/// the window and the page name them.
+inline constexpr const char* kDirectionNames[8] = {"up",   "up-right",  "right", "down-right",
+                                                   "down", "down-left", "left",  "up-left"};
 
 /// Parses a replay; errors name `name`, the line and what is wrong.
 Replay ParseReplay(std::string_view text, const std::string& name, const MaterialTable& table);
