@@ -143,8 +143,8 @@ struct Game {
   /// The spark brush: sparks the conductors under the brush along a stroke, once each.
   void SparkAlong(int x0, int y0, int x1, int y1);
   /// The spark or wind brush held still at (x, y): once for each step the world takes, it sparks
-  /// there again (the conductors ready for a pulse take one, so a wire under it carries a pulse
-  /// every 8 steps, as from a battery) or blows the stroke's last wind again (so the air under it
+  /// there again (the conductors ready for a pulse take one, so a wire under it carries pulse
+  /// after pulse) or blows the stroke's last wind again (so the air under it
   /// keeps that wind). Nothing while the world is paused.
   void Hold(Tool held, int x, int y);
   /// The body brush: adds a part of the stroke (x0, y0)-(x1, y1) to the piece being drawn;

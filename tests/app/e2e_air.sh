@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End to end, as a player: the air and the electricity in the real window under Xvfb. `v` shows
 # the air view, coloured where a blast went off, and the HUD gives the pressure and wind under
-# the mouse; the wind brush dragged through a cloud of smoke blows it downwind; `e` shows the
+# the mouse; the wind brush dragged into a cloud of smoke and held there blows it downwind; `e` shows the
 # electric view, where a click of the spark brush on a copper wire sends a pulse along it into a
 # lamp, which lights; the recording of it all (blow and spark events) replays to the same world
 # headless and in the window.
@@ -112,17 +112,25 @@ press w bracketright bracketright bracketright bracketright bracketright bracket
   bracketright bracketright bracketright bracketright bracketright bracketright bracketright \
   bracketright bracketright
 wait_hud hud1 'wind brush   size 16'
-points=()
-for i in $(seq 0 24); do points+=("$((90 + 8 * i)),90"); done
-drag_cells 1 "${points[@]}"
+# Dragged quickly rightward into the smoke (the world paused), then held still there while the
+# world runs a second: held, it keeps blowing the drag's wind.
+# The points are found first and moved through in one xdotool call, so the drag is as quick as
+# a player's (the wind is the drag's speed).
+moves=()
+for i in $(seq 0 8); do
+  cell_to_screen $((90 + 8 * i)) 90
+  moves+=(mousemove "$sx" "$sy")
+  [ "$i" = 0 ] && moves+=(mousedown 1)
+  moves+=(sleep 0.02)
+done
+xdotool "${moves[@]}"
 press v
-cell_to_screen 140 90
-xdotool mousemove "$sx" "$sy"
-wait_hud cursor '140 90 1'
-wait_hud hud2 '.*   pressure [-+][0-9.]+, wind [0-9.]+ right( and (up|down))?'
+wait_hud cursor '154 90 1'
 step1=$(hud step)
 press space
 until_true "[ \"\$(hud step)\" -ge $((step1 + 60)) ]"
+wait_hud hud2 '.*   pressure [-+][0-9.]+, wind [0-9.]+ right( and (up|down))?'
+xdotool mouseup 1
 quit_game
 
 # The recording holds the spark and the blow, and replays to the same world headless and in

@@ -334,6 +334,83 @@ TEST(Game, ARecordedBlowAndSparkReplayToTheSameWorld) {
   EXPECT_FALSE(g.world->AirStill()) << "the blow is in both";
 }
 
+TEST(Game, ASlowDragOfTheWindBrushLeavesTheWindOfItsSpeedNotTheSumOfItsFrames) {
+  Game g(Empty(120, 80));
+  g.brush.radius = 8;
+  g.BeginStroke();
+  // Three cells a step for a second, a frame at a time: each frame's dab overlaps the last.
+  float wx = 0, wy = 0;
+  for (int x = 20; x < 80; x += 3) {
+    WindOfDrag(3, 0, 1.0 / 60, wx, wy);
+    g.Blow(x, 40, x + 3, 40, wx, wy);
+  }
+  EXPECT_FLOAT_EQ(wx, 1.5f) << "half a cell a step of wind for each cell a step of the drag";
+  const AirSample a = g.world->AirAt(50, 40);
+  EXPECT_NEAR(a.wind_x, 1.5f, 0.01f) << "not the air's most (16)";
+}
+
+TEST(Game, TheSparkAndWindBrushesHeldStillGoOnOnceAStep) {
+  Game g(Empty(120, 40));
+  g.material = g.table->Find("copper");
+  g.Rect(10, 20, 110, 20, false);
+  g.brush.radius = 0;
+  g.BeginStroke();
+  g.SparkAlong(10, 20, 10, 20);
+  int pulses = 0;
+  for (int s = 0; s < 80; ++s) {
+    g.Hold(Tool::kSpark, 10, 20);
+    g.Hold(Tool::kSpark, 10, 20);  // twice in one frame: once a step
+    Steps(g, 1);
+    pulses +=
+        g.world->ChargeAt(11, 20) == Charge::kPulse && g.world->ChargeAt(12, 20) != Charge::kPulse;
+  }
+  EXPECT_GE(pulses, 5) << "a pulse again and again, as soon as the wire is ready for one";
+  g.brush.radius = 6;
+  g.BeginStroke();
+  g.Hold(Tool::kWind, 60, 10);
+  Steps(g, 1);
+  EXPECT_TRUE(g.world->AirStill()) << "held before it moved, it has no way to blow";
+  g.Blow(50, 10, 60, 10, 2.0f, 0.0f);
+  for (int s = 0; s < 120; ++s) {
+    g.Hold(Tool::kWind, 60, 10);
+    Steps(g, 1);
+  }
+  EXPECT_NEAR(g.world->AirAt(60, 10).wind_x, 2.0f, 0.3f) << "held, it keeps blowing its wind";
+  g.Hold(Tool::kWind, 60, 10);  // the last step's blow
+  const size_t events = g.recording.events.size();
+  g.Hold(Tool::kWind, 60, 10);
+  g.Hold(Tool::kSpark, 10, 20);
+  EXPECT_EQ(g.recording.events.size(), events) << "nothing more until the world steps again";
+}
+
+TEST(Game, FansArePaintedTheWayTheDirectionSaysAndTurnedByPaintingOver) {
+  test::TempDir dir;
+  PlayOptions o = Empty(80, 60);
+  o.record = dir / "r.replay";
+  Game g(o);
+  g.material = g.table->Find("fan");
+  ASSERT_TRUE(g.PaintsFan());
+  g.TurnFans(2);
+  EXPECT_EQ(g.fan_direction, 2);
+  g.Rect(10, 20, 11, 40, false);
+  EXPECT_EQ(g.world->At(10, 30).timer, 2) << "it blows right";
+  Steps(g, 60);
+  EXPECT_GT(g.world->AirAt(20, 30).wind_x, 0.3f) << "and the air goes right";
+  g.TurnFans(-3);
+  EXPECT_EQ(g.fan_direction, 7) << "up-left";
+  g.Rect(10, 20, 11, 40, false);
+  EXPECT_EQ(g.world->At(10, 30).timer, 7) << "painted over, it is turned";
+  g.Undo();
+  EXPECT_EQ(g.world->At(10, 30).timer, 2) << "undone, it blows right again";
+  Steps(g, 10);
+  g.SaveRecording();
+  const std::vector<uint8_t> text = io::ReadFile(dir / "r.replay", 1 << 20);
+  EXPECT_NE(std::string(text.begin(), text.end()).find(" right\n"), std::string::npos);
+  EXPECT_EQ(ReplayedHeadless(g, dir / "r.replay").Hash(), g.world->Hash());
+  g.material = g.table->Find("sand");
+  EXPECT_EQ(g.StrokeBrush(g.material).direction, 0) << "only a fan takes a direction";
+}
+
 }  // namespace
 }  // namespace sandfall::app
 

@@ -54,14 +54,14 @@ World Breeze(bool fans, uint64_t seed = 3, int threads = 1, bool sleep = true) {
 }
 
 /// A walled pool of water 40 cells deep across a 256x128 world; with `wind`, a steady breeze
-/// of about 0.8 cells per step blown over its surface (as the wind brush does) every step.
+/// of 0.8 cells per step blown over its surface every step (the wind brush held still).
 World Pool(bool wind, int steps, int threads = 1) {
   World w = Empty(256, 128, 3, true, threads);
   Walls(w);
   Fill(w, 1, 84, 254, 126, "water");
   for (int i = 0; i < steps; ++i) {
     if (wind)
-      for (int x = 16; x < 240; x += 16) w.Blow(x, 76, 0.02f, 0.0f, 8);
+      for (int x = 16; x < 240; x += 16) w.Blow(x, 76, 0.8f, 0.0f, 8);
     w.Step();
   }
   return w;
@@ -252,7 +252,7 @@ TEST(AirPass, LiftedAshDriftsAsACloudThatSpreadsUpAndDownAndSettlesOnceTheWindDr
   const int64_t ash = Count(w, "ash");
   int highest = 160, rows = 0;
   for (int step = 0; step < 300; ++step) {
-    for (int y = 112; y <= 136; y += 8) w.Blow(24, y, 0.3f, 0.0f, 6);  // a gale from the left
+    for (int y = 112; y <= 136; y += 8) w.Blow(24, y, 1.5f, 0.0f, 6);  // a gale from the left, held
     w.Step();
     // The ash blown off the heap: how high it flies, and over how many rows it is spread.
     int top = 160, bottom = 0;

@@ -6,6 +6,7 @@
 
 #include "grid.h"
 #include "sandfall/io.h"
+#include "sandfall/replay.h"
 
 namespace sandfall::io {
 namespace {
@@ -56,6 +57,23 @@ TEST(Scene, MapsExactColoursToMaterials) {
   EXPECT_EQ(w.At(4, 2).material, Id("wood"));
   EXPECT_EQ(w.Particles(), 5);
   EXPECT_EQ(w.At(4, 0).material, Id("empty"));
+}
+
+TEST(Scene, AFansAlphaSaysTheWayItBlowsAndTheSceneWrittenBackKeepsIt) {
+  Image img(10, 1);
+  for (int d = 0; d < 8; ++d) Put(img, d, 0, Color("fan"), static_cast<uint8_t>(255 - d));
+  Put(img, 8, 0, Color("sand"), 250);  // for any other material the alpha says nothing
+  World w = SceneFromImage(img, Def(), "fans.png");
+  for (int d = 0; d < 8; ++d) {
+    EXPECT_EQ(w.At(d, 0).material, Id("fan"));
+    EXPECT_EQ(w.At(d, 0).timer, d) << "pixel " << d << " blows " << kDirectionNames[d];
+  }
+  EXPECT_EQ(w.At(8, 0).material, Id("sand"));
+  const Image back = SceneImage(w);
+  for (int d = 0; d < 8; ++d) EXPECT_EQ(back.rgba[static_cast<size_t>(d) * 4 + 3], 255 - d);
+  EXPECT_EQ(back.rgba[8 * 4 + 3], 255);
+  const World again = SceneFromImage(back, Def(), "back.png");
+  for (int d = 0; d < 8; ++d) EXPECT_EQ(again.At(d, 0).timer, d);
 }
 
 TEST(Scene, EveryMaterialColourLoads) {
