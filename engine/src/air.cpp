@@ -165,36 +165,31 @@ void Air::AddPressure(int ax, int ay, float amount) {
   Wake(ax, ay);
 }
 
-void Air::BlowUpTo(int ax, int ay, float wx, float wy) {
+template <typename Change>
+void Air::ChangeFaces(int ax, int ay, float wx, float wy, Change change) {
   const size_t i = Index(ax, ay);
   const size_t s = static_cast<size_t>(stride_);
-  auto raise = [&](std::vector<float>& face, size_t at, bool open, float to, int ox, int oy) {
-    if (!open || to == 0.0f) return;
-    const float now = face[at];
-    if (to > 0.0f ? now >= to : now <= to) return;
-    face[at] = Settled(Clamp(to, kAirMaxWind), kAirStillWind);
+  auto face = [&](std::vector<float>& winds, size_t at, bool open, float wind, int ox, int oy) {
+    if (!open) return;
+    winds[at] = Settled(Clamp(change(winds[at], wind), kAirMaxWind), kAirStillWind);
     Wake(ox, oy);
   };
-  raise(u_, i - 1, FaceOpenX(i - 1), wx, ax - 1, ay);
-  raise(u_, i, FaceOpenX(i), wx, ax, ay);
-  raise(v_, i - s, FaceOpenY(i - s), wy, ax, ay - 1);
-  raise(v_, i, FaceOpenY(i), wy, ax, ay);
+  face(u_, i - 1, FaceOpenX(i - 1), wx, ax - 1, ay);
+  face(u_, i, FaceOpenX(i), wx, ax, ay);
+  face(v_, i - s, FaceOpenY(i - s), wy, ax, ay - 1);
+  face(v_, i, FaceOpenY(i), wy, ax, ay);
   Wake(ax, ay);
 }
 
+void Air::BlowUpTo(int ax, int ay, float wx, float wy) {
+  ChangeFaces(ax, ay, wx, wy, [](float now, float to) {
+    const bool faster = to == 0.0f || (to > 0.0f ? now >= to : now <= to);
+    return faster ? now : to;
+  });
+}
+
 void Air::AddWind(int ax, int ay, float wx, float wy) {
-  const size_t i = Index(ax, ay);
-  const size_t s = static_cast<size_t>(stride_);
-  auto add = [&](std::vector<float>& face, size_t at, bool open, float amount, int ox, int oy) {
-    if (!open) return;
-    face[at] = Settled(Clamp(face[at] + 0.5f * amount, kAirMaxWind), kAirStillWind);
-    Wake(ox, oy);
-  };
-  add(u_, i - 1, FaceOpenX(i - 1), wx, ax - 1, ay);
-  add(u_, i, FaceOpenX(i), wx, ax, ay);
-  add(v_, i - s, FaceOpenY(i - s), wy, ax, ay - 1);
-  add(v_, i, FaceOpenY(i), wy, ax, ay);
-  Wake(ax, ay);
+  ChangeFaces(ax, ay, wx, wy, [](float now, float amount) { return now + 0.5f * amount; });
 }
 
 void Air::Clear() {

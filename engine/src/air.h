@@ -168,6 +168,9 @@ class Air {
   bool Restore(std::span<const float> state);
 
  private:
+  /// Sets each open face around air cell (ax, ay) to change(its wind, wx or wy along its axis).
+  template <typename Change>
+  void ChangeFaces(int ax, int ay, float wx, float wy, Change change);
   size_t Index(int ax, int ay) const {
     return static_cast<size_t>(ay + 1) * static_cast<size_t>(stride_) + static_cast<size_t>(ax + 1);
   }
