@@ -382,7 +382,7 @@ std::vector<std::string> Panels::HudLines(const Game& g, const View& view, const
         Fmt("(%d, %d)  %s%s%s, %.0f \xc2\xb0"
             "C",
             c.cx, c.cy, m.name.c_str(), state.c_str(), cell.Burning() ? ", burning" : "",
-            static_cast<double>(g.world->Temperature(c.cx, c.cy)));
+            static_cast<double>(g.world->SensedTemperature(c.cx, c.cy)));
     const std::string charge = ChargeText(*g.world, c.cx, c.cy);
     if (!charge.empty()) under += ", " + charge;
     if (view.look == Look::kAir) under += "   " + AirText(*g.world, c.cx, c.cy);

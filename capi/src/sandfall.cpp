@@ -559,7 +559,7 @@ int sf_world_material_at(const sf_world* world, int x, int y) {
 
 float sf_world_temperature_at(const sf_world* world, int x, int y) {
   if (world == nullptr) return 0;
-  return world->world.Inside(x, y) ? world->world.Temperature(x, y) : 0.0f;
+  return world->world.Inside(x, y) ? world->world.SensedTemperature(x, y) : 0.0f;
 }
 
 float sf_world_pressure_at(const sf_world* world, int x, int y) {

@@ -13,22 +13,13 @@
 namespace sandfall::detail {
 namespace {
 
-/// The temperature a cell of `m` at `t` passes heat on at (Tables::latent). Past the end of
-/// its change (one that waits for room to give off what it makes) it conducts as it is.
-inline float Conducting(const Tables& tables, uint8_t m, float t) {
-  const Tables::Latent& l = tables.latent[m];
-  if (t > l.hot_from && t < l.hot_to) return l.hot_from;
-  if (t < l.cold_from && t > l.cold_to) return l.cold_from;
-  return t;
-}
-
 /// Evens out the temperatures of (ax, ay) and (bx, by) by their conductance; true if it did.
 inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
   float& ta = c.Temperature(ax, ay);
   float& tb = c.Temperature(bx, by);
   if (ta == tb) return false;
   const uint8_t ma = c.At(ax, ay).material, mb = c.At(bx, by).material;
-  const float d = Conducting(c.tables, ma, ta) - Conducting(c.tables, mb, tb);
+  const float d = c.tables.Sensed(ma, ta) - c.tables.Sensed(mb, tb);
   if (d == 0.0f) return false;
   const size_t k = ma * 256u + mb;
   const float wa = c.tables.heat_a[k], wb = c.tables.heat_b[k];

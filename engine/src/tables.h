@@ -180,6 +180,16 @@ struct Tables {
   bool HeatCalm(uint8_t m, float celsius) const {
     return celsius > heat_lo[m] && celsius < heat_hi[m];
   }
+  /// The temperature a cell of material `m` holding `celsius` is at, as it conducts and as a
+  /// thermometer reads it: inside the latent band of a change of phase, the change's own (ice
+  /// taking in the heat to melt is at 0 C); elsewhere, past the band's end too (a change that
+  /// waits for room for what it gives off), `celsius`.
+  float Sensed(uint8_t m, float celsius) const {
+    const Latent& l = latent[m];
+    if (celsius > l.hot_from && celsius < l.hot_to) return l.hot_from;
+    if (celsius < l.cold_from && celsius > l.cold_to) return l.cold_from;
+    return celsius;
+  }
   Chance Sink(uint8_t a, uint8_t b) const { return sink[a * 256u + b]; }
   /// Whether a liquid of material `a` spreads sideways into a cell of `b`: one that is empty, a
   /// gas or a flame, or a lighter liquid it sinks through, which it spreads under as along a

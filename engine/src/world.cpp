@@ -150,6 +150,10 @@ float World::Temperature(int x, int y) const {
   return impl_->grid.Temperature(x, y);
 }
 
+float World::SensedTemperature(int x, int y) const {
+  return impl_->tables().Sensed(impl_->grid.At(x, y).material, impl_->grid.Temperature(x, y));
+}
+
 void World::SetTemperature(int x, int y, float celsius) {
   if (!Inside(x, y) || std::isnan(celsius)) return;
   impl_->grid.Temperature(x, y) = std::clamp(celsius, kMinTemperature, kMaxTemperature);

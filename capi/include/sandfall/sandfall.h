@@ -200,7 +200,8 @@ typedef enum sf_view {
 const uint8_t* sf_world_render(sf_world* world, int view);
 /** The material id at (x, y), or -1 outside the world. */
 int sf_world_material_at(const sf_world* world, int x, int y);
-/** One cell's temperature, degrees C (0 outside). */
+/** The temperature one cell is at as a thermometer reads it, degrees C (0 outside): inside the
+ * latent band of a change of phase, the change's own (World::SensedTemperature). */
 float sf_world_temperature_at(const sf_world* world, int x, int y);
 /** The air's pressure over a cell, air units (0 the open air; 0 outside). */
 float sf_world_pressure_at(const sf_world* world, int x, int y);

@@ -417,6 +417,10 @@ class World {
 
   TemperatureView Temperatures() const;   ///< all temperatures, degrees C
   float Temperature(int x, int y) const;  ///< one cell's; (x, y) must be inside
+  /// The temperature one cell is at, as a thermometer reads it: Temperature, except inside the
+  /// latent band of a change of phase (docs/materials.md), where it is the change's own (ice
+  /// that is melting reads 0 C, water that is boiling 100 C). (x, y) must be inside.
+  float SensedTemperature(int x, int y) const;
   /// Sets one cell's temperature (clamped to kMinTemperature..kMaxTemperature).
   void SetTemperature(int x, int y, float celsius);
   /// Adds `degrees` (negative cools) to the cells of one dab of `brush` around (cx, cy).
