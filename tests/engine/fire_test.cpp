@@ -126,14 +126,6 @@ TEST(Fire, SteamCondensesBackIntoWater) {
 
 namespace {
 
-int64_t Burning(const World& w) {
-  int64_t n = 0;
-  CellView cells = w.Cells();
-  for (int y = 0; y < cells.height; ++y)
-    for (int x = 0; x < cells.width; ++x) n += cells.At(x, y).Burning() ? 1 : 0;
-  return n;
-}
-
 /// Cells of `material` hot enough to glow (480 C, where everything starts to glow dull red).
 int64_t Glowing(const World& w, const std::string& material) {
   int64_t n = 0;

@@ -24,13 +24,6 @@ int Top(const World& w, const std::string& material) {
   return w.Height();
 }
 
-int64_t Burning(const World& w) {
-  int64_t n = 0;
-  for (int y = 0; y < w.Height(); ++y)
-    for (int x = 0; x < w.Width(); ++x) n += w.At(x, y).Burning() ? 1 : 0;
-  return n;
-}
-
 }  // namespace
 
 TEST(Heat, NewParticlesTakeTheirMaterialsTemperature) {

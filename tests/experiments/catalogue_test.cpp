@@ -54,7 +54,7 @@ TEST(MethaneInASealedRoom, RisesToTheCeilingAndBurnsInOneFlash) {
   EXPECT_GT(Count(lab.world, "smoke"), gas / 4);
 }
 
-TEST(AcidInAGlassJar, EatsTheStoneAndIsUsedUpButNotTheJar) {
+TEST(AcidInAGlassJar, EatsTheStoneButNotTheJar) {
   Lab lab("acid_in_a_glass_jar");
   const int64_t glass = Count(lab.world, "glass"), stone = Count(lab.world, "stone");
   lab.Seconds(60);

@@ -14,14 +14,6 @@ namespace {
 using experiments::Lab;
 using Variant = experiments::Setup;  // (gtest's Test has a Setup of its own)
 
-int64_t Burning(const World& w) {
-  int64_t n = 0;
-  CellView cells = w.Cells();
-  for (int y = 0; y < cells.height; ++y)
-    for (int x = 0; x < cells.width; ++x) n += cells.At(x, y).Burning() ? 1 : 0;
-  return n;
-}
-
 /// Flames and burning particles: what a player sees as fire.
 int64_t Fire(const World& w) {
   return Burning(w) + Count(w, "fire");

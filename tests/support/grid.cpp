@@ -92,6 +92,14 @@ int64_t Count(const World& world, const std::string& material) {
   return world.Counts()[static_cast<size_t>(world.Materials().Find(material))];
 }
 
+int64_t Burning(const World& world) {
+  int64_t n = 0;
+  CellView cells = world.Cells();
+  for (int y = 0; y < cells.height; ++y)
+    for (int x = 0; x < cells.width; ++x) n += cells.At(x, y).Burning() ? 1 : 0;
+  return n;
+}
+
 std::string Show(const std::vector<std::string>& rows) {
   std::string s = "\n";
   for (const std::string& r : rows) s += r + "\n";

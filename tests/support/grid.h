@@ -30,6 +30,8 @@ void Fill(World& world, int x0, int y0, int x1, int y1, const std::string& mater
 void Walls(World& world);
 /// Number of cells of a material.
 int64_t Count(const World& world, const std::string& material);
+/// Cells of the world that are burning.
+int64_t Burning(const World& world);
 /// Joined with newlines, for readable failure messages.
 std::string Show(const std::vector<std::string>& rows);
 

@@ -302,6 +302,48 @@ describe('the air and the electricity', () => {
       await b.close();
     }
   });
+
+  test('a fan blows the way it is painted: t turns it, and its wind goes that way', async () => {
+    const b = await open(`${server.url}?size=160x60&paused`);
+    try {
+      const {page} = b;
+      await page.$$eval('#palette button', (bs) =>
+        bs.find((x) => /^\s*fan/.test(x.textContent)).click());
+      assert.equal(await page.$eval('#fan-group', (e) => e.hidden), false, 'the fan control shows');
+      await page.keyboard.press('l');
+      const line = async (x) => {
+        const a = await cellToScreen(page, x, 22), z = await cellToScreen(page, x, 38);
+        await page.mouse.move(a.x, a.y);
+        await page.mouse.down();
+        await page.mouse.move(z.x, z.y, {steps: 5});
+        await page.mouse.up();
+      };
+      await line(110);  // a column of fans blowing up, as painted at first
+      await page.keyboard.press('t');
+      await page.keyboard.press('t');
+      assert.equal(await page.$eval('#fan', (e) => e.value), '2', 'two eighths clockwise: right');
+      await line(20);  // and one blowing right
+      await page.keyboard.press('v');
+      const from = await hudStep(page);
+      for (let i = 0; i < 90; ++i) await page.keyboard.press('.');
+      await waitForStep(page, from + 90);
+      const windAt = async (x) => {
+        const q = await cellToScreen(page, x, 30);
+        await page.mouse.move(q.x, q.y);
+        await page.waitForFunction((x) => new RegExp(`at \\(${x}, 30\\).*wind`).test(
+          document.getElementById('hud').textContent), {timeout: 10000}, x);
+        return page.$eval('#hud', (e) => Number(/wind ([0-9.]+)/.exec(e.textContent)[1]));
+      };
+      // Sixteen cells right of each column: in the jet of the one blowing right, beside the
+      // other's.
+      const right = await windAt(36), up = await windAt(126);
+      assert.ok(right > 0.3 && right > 2 * up,
+                `wind 16 cells right of the fans blowing right ${right}, of those blowing up ${up}`);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
 });
 
 describe('rigid bodies', () => {
