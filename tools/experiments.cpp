@@ -291,6 +291,23 @@ io::Replay CampfireUnderARoof(const Setup& s) {
   return p.Done(3600);
 }
 
+// [SECTION] Rigid bodies among powders and liquids
+
+io::Replay BridgeCutAtBothEnds(const Setup& s) {
+  Script p(s);
+  const int floor = p.h - 4, cx = p.w / 2, half = p.d / 2;
+  p.Rect(0, "wall", 0, floor, p.w - 1, p.h - 1);
+  // A wooden beam 6 thick on two wall pillars `depth` apart, cut through beside both pillars in
+  // the same step: the span between them falls as one.
+  const int deck = floor - 40;
+  p.Rect(0, "wall", cx - half - 12, deck + 6, cx - half - 1, floor - 1);
+  p.Rect(0, "wall", cx + half, deck + 6, cx + half + 11, floor - 1);
+  p.Rect(0, "wood", cx - half - 12, deck, cx + half + 11, deck + 5);
+  p.Rect(60, "empty", cx - half - 1, deck, cx - half - 1, deck + 5);
+  p.Rect(60, "empty", cx + half, deck, cx + half, deck + 5);
+  return p.Done(600);
+}
+
 constexpr std::array kCatalogue = {
     Experiment{"oil_fire_on_pond", "oil fire on a pond",
                "The oil burns on the pond's surface until it is gone; the water under it stays "
@@ -346,6 +363,10 @@ constexpr std::array kCatalogue = {
     Experiment{"layers_settle", "layers settle",
                "Sand, water and oil stirred together settle into layers: sand, water, oil.", 160,
                120, 60, LayersSettle},
+    // Rigid bodies among powders and liquids
+    Experiment{"bridge_cut_at_both_ends", "bridge cut at both ends",
+               "A 300-cell bridge cut at both ends falls as one piece.", 400, 120, 300,
+               BridgeCutAtBothEnds},
 };
 
 }  // namespace

@@ -303,14 +303,19 @@ int BodySystem::MakePainted(std::span<const std::ptrdiff_t> painted, std::vector
 }
 
 /// Pieces of the static world that nothing holds up any more: each is flooded from a rigid cell
-/// beside a lost one (`freed`), at most once a step.
+/// beside a lost one (`freed`), at most once a step. A piece is one piece: once a flood finds its
+/// piece held or too big, every cell it reached is `stuck`, and a flood from another seed that
+/// meets one of them stops there too, rather than tearing off the part it reached first.
 void BodySystem::LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt,
                           std::vector<Body>& made) {
-  std::unordered_set<std::ptrdiff_t> seen;
+  std::unordered_set<std::ptrdiff_t> seen, stuck;
   for (const std::ptrdiff_t seed : freed) {
-    if (!seen.insert(seed).second || owner_[static_cast<size_t>(seed)] != 0) continue;
-    std::vector<std::ptrdiff_t> piece = LoosePiece(seed, seen);
-    if (piece.empty() || CrumbleIfTooSmall(piece, salt)) continue;
+    if (seen.count(seed) != 0 || stuck.count(seed) != 0 || owner_[static_cast<size_t>(seed)] != 0)
+      continue;
+    std::vector<std::ptrdiff_t> piece = LoosePiece(seed, stuck);
+    if (piece.empty()) continue;
+    seen.insert(piece.begin(), piece.end());
+    if (CrumbleIfTooSmall(piece, salt)) continue;
     // Past the most bodies there may be, a loose piece stays where it is, as one too big does,
     // until it or a cell beside it goes once there is room.
     if (list_.size() + made.size() >= size_t{kMaxBodies}) continue;
@@ -320,13 +325,19 @@ void BodySystem::LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt,
   }
 }
 
-/// The piece of rigid cells of no body flooded from `seed` (each cell flooded added to `seen`),
-/// in row order; none if it is held (by an anchored material beside it or the world's edge) or
-/// too big to move, which the flood gives up at as soon as it finds.
-std::vector<std::ptrdiff_t> BodySystem::LoosePiece(std::ptrdiff_t seed,
-                                                   std::unordered_set<std::ptrdiff_t>& seen) const {
+/// The piece of rigid cells of no body flooded from `seed`, in row order; none if it is held (by
+/// an anchored material beside it or the world's edge), too big to move, or meets a cell of
+/// `stuck`, which the flood gives up at as soon as it finds, adding every cell it reached to
+/// `stuck`.
+std::vector<std::ptrdiff_t> BodySystem::LoosePiece(
+    std::ptrdiff_t seed, std::unordered_set<std::ptrdiff_t>& stuck) const {
   const auto& props = tables_.props;
   std::vector<std::ptrdiff_t> piece{seed};
+  std::unordered_set<std::ptrdiff_t> reached{seed};
+  auto give_up = [&] {
+    stuck.insert(piece.begin(), piece.end());
+    return std::vector<std::ptrdiff_t>{};
+  };
   Point lo = CellOf(seed), hi = lo;
   for (size_t k = 0; k < piece.size(); ++k) {
     const Point p = CellOf(piece[k]);
@@ -335,16 +346,15 @@ std::vector<std::ptrdiff_t> BodySystem::LoosePiece(std::ptrdiff_t seed,
     if (p.x == 0 || p.y == 0 || p.x == grid_.w - 1 || p.y == grid_.h - 1 ||
         static_cast<int>(piece.size()) > kLimits.max_cells || hi.x - lo.x + 1 > kLimits.max_side ||
         hi.y - lo.y + 1 > kLimits.max_side)
-      return {};
-    bool held = false;
+      return give_up();
     for (const auto& d : kNeighbours) {
       const std::ptrdiff_t n = grid_.Index(p.x + d[0], p.y + d[1]);
       const uint8_t m = grid_.cells.origin[n].material;
-      if (props[m].anchored) held = true;
-      if (props[m].rigid && owner_[static_cast<size_t>(n)] == 0 && seen.insert(n).second)
-        piece.push_back(n);
+      if (props[m].anchored) return give_up();
+      if (!props[m].rigid || owner_[static_cast<size_t>(n)] != 0) continue;
+      if (stuck.count(n) != 0) return give_up();
+      if (reached.insert(n).second) piece.push_back(n);
     }
-    if (held) return {};
   }
   std::sort(piece.begin(), piece.end());  // row order: the body's cells in a fixed order
   return piece;

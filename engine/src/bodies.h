@@ -174,7 +174,7 @@ class BodySystem {
   int MakePainted(std::span<const std::ptrdiff_t> painted, std::vector<Body>& made);
   void LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt, std::vector<Body>& made);
   std::vector<std::ptrdiff_t> LoosePiece(std::ptrdiff_t seed,
-                                         std::unordered_set<std::ptrdiff_t>& seen) const;
+                                         std::unordered_set<std::ptrdiff_t>& stuck) const;
   bool CrumbleIfTooSmall(std::span<const std::ptrdiff_t> cells, uint64_t salt);
   template <typename Velocity>
   Body MakeBody(std::vector<bodies::Point> local, std::vector<std::ptrdiff_t> at,

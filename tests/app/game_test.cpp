@@ -398,12 +398,12 @@ TEST(Game, TheBodyBrushWithBodiesOffPaintsAPieceThatStaysAndSaysWhy) {
 TEST(Game, ABodyStrokeTooBigForABodyStaysAndSaysWhy) {
   Game g(WithBodies(300, 200));
   g.material = g.table->Find("wood");
-  g.brush.radius = 4;
-  g.BodyStrokeTo(20, 50, 280, 50);  // 269 cells long: a body is at most 128 a side
+  g.brush.radius = 20;
+  g.BodyStrokeTo(20, 50, 280, 50);  // 41 rows of 301 cells: a body is at most 8192 cells
   g.DropBody();
   Steps(g, 1);
   EXPECT_TRUE(g.world->Bodies().empty());
-  EXPECT_NE(g.message.find("at most 4096 cells and 128 a side"), std::string::npos) << g.message;
+  EXPECT_NE(g.message.find("at most 8192 cells and 1024 a side"), std::string::npos) << g.message;
   Steps(g, 30);
   EXPECT_EQ(g.world->At(150, 50).material, g.table->Find("wood")) << "it stays where it is";
 }

@@ -37,7 +37,7 @@ TEST(CApiHostile, ABodyStrokeTooBigForABodyStaysAndTheStepSaysWhy) {
   sf_world_step(w.p, 2);
   EXPECT_EQ(sf_world_body_count(w.p), 0);
   EXPECT_EQ(std::string(sf_world_step_note(w.p)),
-            "a body is at most 4096 cells and 128 a side: this piece stays put, static");
+            "a body is at most 8192 cells and 1024 a side: this piece stays put, static");
   sf_world_step(w.p, 1);
   EXPECT_EQ(std::string(sf_world_step_note(w.p)), "") << "said once";
   EXPECT_EQ(sf_world_material_at(w.p, 200, 150), wood) << "it stays where it was painted";

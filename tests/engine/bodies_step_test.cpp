@@ -42,6 +42,34 @@ double MeanRow(const World& w, const std::string& material) {
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
+TEST(BodiesStep, ABeamTooBigToMoveCutAtBothEndsHangsWhole) {
+  // Wider than a body may be (kMaxBodySide): flooded from either cut, it is too big, and the
+  // flood from the other cut, meeting what the first reached, must not take the rest as a body.
+  for (const int wide : {kMaxBodySide + 20, kMaxBodySide + 200}) {
+    World w = WithBodies(wide + 40, 80);
+    Fill(w, 10, 30, wide + 29, 35, "wood");
+    Fill(w, 10, 36, 19, 78, "wall"), Fill(w, wide + 20, 36, wide + 29, 78, "wall");
+    const int64_t wood = Count(w, "wood");
+    Fill(w, 20, 30, 20, 35, "empty"), Fill(w, wide + 19, 30, wide + 19, 35, "empty");
+    w.Step(30);
+    EXPECT_TRUE(w.Bodies().empty()) << wide << " cells wide";
+    EXPECT_EQ(Count(w, "wood"), wood - 12) << wide;
+    EXPECT_EQ(w.At(wide / 2, 30).material, Id("wood")) << wide << ": it hangs where it was";
+  }
+}
+
+TEST(BodiesStep, ABeamCutAtBothEndsFallsAsOneBody) {
+  for (const int wide : {200, 600}) {
+    World w = WithBodies(wide + 80, 80);
+    Fill(w, 10, 30, wide + 69, 35, "wood");
+    Fill(w, 10, 36, 39, 78, "wall"), Fill(w, wide + 40, 36, wide + 69, 78, "wall");
+    Fill(w, 39, 30, 39, 35, "empty"), Fill(w, wide + 40, 30, wide + 40, 35, "empty");
+    w.Step(2);
+    ASSERT_EQ(w.Bodies().size(), 1u) << wide << " cells wide";
+    EXPECT_EQ(w.Bodies()[0].cells.size(), static_cast<size_t>(wide) * 6) << wide;
+  }
+}
+
 TEST(BodiesStep, APillarCutThroughKeepsEveryCellAndItsLoosePartFallsIntoTheCut) {
   World w = CutBeam();
   const int64_t wood = Count(w, "wood");
@@ -347,7 +375,7 @@ TEST(BodiesStep, ABodyBrushStrokeAtLowDensityIsLaidDownWholeAsOneBody) {
 }
 
 TEST(BodiesStep, AStrokeTooBigForABodyStaysWhereItWasPainted) {
-  // 201 cells a side (a body is at most 128) and 40,401 cells (at most 4096).
+  // 40,401 cells (a body is at most 8192).
   World w = WithBodies(300, 300);
   Brush brush;
   brush.body = true, brush.square = true, brush.radius = 100;

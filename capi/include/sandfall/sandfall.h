@@ -117,7 +117,7 @@ uint64_t sf_world_steps(const sf_world* world); /**< steps taken since the world
  *  SF_ERROR_SYSTEM if memory runs out: the world is then as far as it got, and is best freed. */
 sf_status sf_world_step(sf_world* world, int steps);
 /** What the player should be told of the last sf_world_step, or "": the pieces of a body brush's
- *  stroke it left where they were painted, static, and why (a body is at most 4096 cells and 128
+ *  stroke it left where they were painted, static, and why (a body is at most 8192 cells and 1024
  *  a side; a world holds at most 64 bodies). Valid until the next call on this world. */
 const char* sf_world_step_note(sf_world* world);
 

@@ -41,8 +41,8 @@ inline constexpr int kAirCell = 4;                 ///< world cells along each s
 /// Past it a piece stays where it is, static. (A body that breaks may still come apart into
 /// several.)
 inline constexpr int kMaxBodies = 64;
-inline constexpr int kMaxBodyCells = 4096;  ///< most cells of one rigid body; a bigger piece stays
-inline constexpr int kMaxBodySide = 128;    ///< widest and tallest a rigid body is, cells
+inline constexpr int kMaxBodyCells = 8192;  ///< most cells of one rigid body; a bigger piece stays
+inline constexpr int kMaxBodySide = 1024;   ///< widest and tallest a rigid body is, cells
 
 //-----------------------------------------------------------------------------
 // [SECTION] Cells
