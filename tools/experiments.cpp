@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <stdexcept>
 #include <vector>
 
@@ -65,6 +66,18 @@ class Script {
     Begin(from);
     for (uint64_t s = from; s <= to; s += static_cast<uint64_t>(every))
       Line(s, m, x0, y, x1, y, 0, density);
+  }
+  /// A rigid body painted with the body brush at `step`: bars of `m` between the corners of each
+  /// box (inclusive), all one body if they touch (a stroke's strokes of one step are one piece).
+  void Body(uint64_t step, std::string_view m, std::initializer_list<std::array<int, 4>> boxes) {
+    Begin(step);
+    for (const auto& b : boxes)
+      for (int y = b[1]; y <= b[3]; ++y) {
+        ReplayEvent e = Event(step, ReplayEvent::Type::kBody, m);
+        e.x0 = b[0], e.x1 = b[2], e.y0 = e.y1 = y;
+        e.brush.radius = 0;
+        events_.push_back(e);
+      }
   }
   /// A click of the spark brush at (x, y).
   void Spark(uint64_t step, int x, int y, int radius) {
@@ -308,6 +321,20 @@ io::Replay BridgeCutAtBothEnds(const Setup& s) {
   return p.Done(600);
 }
 
+io::Replay BlockThroughAPane(const Setup& s) {
+  Script p(s);
+  const int floor = p.h - 4, cx = p.w / 2, half = p.d / 2;
+  p.Rect(0, "wall", 0, floor, p.w - 1, p.h - 1);
+  // A pane of glass `depth` wide and 3 rows thick between two wall pillars, 30 rows over the
+  // floor, and a 10x10 block of metal dropped onto it from 60 rows above.
+  const int pane = floor - 30;
+  p.Rect(0, "wall", cx - half - 4, pane, cx - half - 1, floor - 1);
+  p.Rect(0, "wall", cx + half, pane, cx + half + 3, floor - 1);
+  p.Rect(0, "glass", cx - half, pane, cx + half - 1, pane + 2);
+  p.Body(0, "metal", {{cx - 5, pane - 70, cx + 4, pane - 61}});
+  return p.Done(600);
+}
+
 constexpr std::array kCatalogue = {
     Experiment{"oil_fire_on_pond", "oil fire on a pond",
                "The oil burns on the pond's surface until it is gone; the water under it stays "
@@ -367,6 +394,9 @@ constexpr std::array kCatalogue = {
     Experiment{"bridge_cut_at_both_ends", "bridge cut at both ends",
                "A 300-cell bridge cut at both ends falls as one piece.", 400, 120, 300,
                BridgeCutAtBothEnds},
+    Experiment{"block_through_a_pane", "block through a pane",
+               "A metal block dropped onto a glass pane breaks through it and lands on the floor.",
+               160, 160, 40, BlockThroughAPane},
 };
 
 }  // namespace

@@ -218,7 +218,11 @@ class BodySystem {
   std::vector<bodies::Point> StruckCells(const Body& b, std::span<const bodies::Point> cells,
                                          const bodies::Impact& impact,
                                          const bodies::BodyState& before, float& takes) const;
-  void BreakAround(std::span<const bodies::Point> hits, float over, float speed, uint64_t seed);
+  bool BreaksAt(int x, int y, float speed) const;
+  std::vector<bodies::Point> WayThrough(std::span<const bodies::Point> hits,
+                                        const bodies::Impact& impact, float over) const;
+  void BreakAround(std::span<const bodies::Point> hits, std::span<const bodies::Point> way,
+                   float over, float speed, uint64_t seed, float vx, float vy);
 
   bodies::Point CellOf(std::ptrdiff_t i) const {
     return {static_cast<int32_t>(i % grid_.stride), static_cast<int32_t>(i / grid_.stride)};

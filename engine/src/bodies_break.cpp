@@ -10,6 +10,11 @@ namespace {
 
 using bodies::Point;
 
+/// Cells in the order of the grid's rows.
+bool RowOrder(const Point& a, const Point& b) {
+  return a.y != b.y ? a.y < b.y : a.x < b.x;
+}
+
 /// No cell of the body changed speed in the step by more than this (its middle's change, and
 /// its spin's at the furthest cell), not counting gravity: no impact FindImpact sees is harder.
 float ImpactBound(const Body& b, const bodies::BodyState& before, const bodies::BodyState& after) {
@@ -79,12 +84,15 @@ void BodySystem::BreakStruck(Body& b, const bodies::BodyState& before) {
   float takes = 0;
   const std::vector<Point> hits = StruckCells(b, cells, impact, before, takes);
   if (hits.empty()) return;
-  BreakAround(hits, impact.speed / takes, impact.speed,
-              Mix64(host_->seed() ^ Mix64(host_->step() ^ (uint64_t{b.key} << 32) ^ 0x5a11ULL)));
   // Breaking through took the blow that the material takes: the body goes on as it came, that
-  // much slower along the push, instead of bouncing off what is no longer there.
-  physics_->SetVelocity(b.physics, before.vx + impact.nx * takes,
-                        before.vy + gravity + impact.ny * takes, before.spin);
+  // much slower along the push, instead of bouncing off what is no longer there, and so do the
+  // shards of the hole it goes on through.
+  const float vx = before.vx + impact.nx * takes, vy = before.vy + gravity + impact.ny * takes;
+  const float over = impact.speed / takes;
+  const uint64_t seed =
+      Mix64(host_->seed() ^ Mix64(host_->step() ^ (uint64_t{b.key} << 32) ^ 0x5a11ULL));
+  BreakAround(hits, WayThrough(hits, impact, over), over, impact.speed, seed, vx, vy);
+  physics_->SetVelocity(b.physics, vx, vy, before.spin);
 }
 
 /// What the body hit lies behind its cells, against the push: a cell or two past each of them,
@@ -117,11 +125,59 @@ std::vector<Point> BodySystem::StruckCells(const Body& b, std::span<const Point>
   return hits;
 }
 
+/// Whether the cell at (x, y) is a brittle cell of the static world that a blow of `speed` breaks.
+bool BodySystem::BreaksAt(int x, int y, float speed) const {
+  if (x < 0 || y < 0 || x >= grid_.w || y >= grid_.h) return false;
+  const std::ptrdiff_t i = grid_.Index(x, y);
+  const Props& p = tables_.props[grid_.cells.origin[i].material];
+  return owner_[static_cast<size_t>(i)] == 0 && p.kind == Kind::kStatic && p.shatter_speed > 0 &&
+         p.shatter_speed < speed;
+}
+
+/// The way a body goes on through what it broke: from each hit, and from the cells beside it
+/// across the body's way, on along the way (against the push), the brittle static cells a blow
+/// `over` times what they take breaks, as far as they run and at most 1 + over cells from where
+/// the ray starts (the reach of the break round a hit, BreakAround, without its ragged rim). A
+/// pane a few cells thick so breaks through under the whole body and a cell wider on each side:
+/// through a hole just its width, or with what is left under a corner, it would tilt and wedge.
+/// In row order.
+std::vector<Point> BodySystem::WayThrough(std::span<const Point> hits, const bodies::Impact& impact,
+                                          float over) const {
+  const float depth = 1.0f + std::min(6.0f, over);
+  const int sx = static_cast<int>(std::lround(-impact.ny)),
+            sy = static_cast<int>(std::lround(impact.nx));
+  std::vector<Point> way;
+  for (const Point& h : hits) {
+    for (const int side : {-1, 0, 1}) {
+      const Point from{h.x + side * sx, h.y + side * sy};
+      if (!BreaksAt(from.x, from.y, impact.speed)) continue;
+      way.push_back(from);
+      Point last = from;
+      for (float t = 0.5f; t <= depth; t += 0.5f) {
+        const int x =
+            static_cast<int>(std::floor(static_cast<float>(from.x) + 0.5f - impact.nx * t));
+        const int y =
+            static_cast<int>(std::floor(static_cast<float>(from.y) + 0.5f - impact.ny * t));
+        if (x == last.x && y == last.y) continue;
+        if (!BreaksAt(x, y, impact.speed)) break;
+        way.push_back({x, y});
+        last = {x, y};
+      }
+    }
+  }
+  std::sort(way.begin(), way.end(), RowOrder);
+  way.erase(std::unique(way.begin(), way.end()), way.end());
+  return way;
+}
+
 /// Breaks the brittle static cells round `hits` that a blow of `speed` breaks: the harder the
 /// blow (`over`: how many times what the material takes), the wider the break round where the
 /// body met it: a cell at what the material takes, a cell more for each time over, at most six,
-/// and a ragged rim a cell on.
-void BodySystem::BreakAround(std::span<const Point> hits, float over, float speed, uint64_t seed) {
+/// and a ragged rim a cell on; and every cell of `way` (WayThrough), whose shards are thrown on
+/// at (vx, vy), cells/step, ahead of the body: at rest they would be, to the body, the pane they
+/// were.
+void BodySystem::BreakAround(std::span<const Point> hits, std::span<const Point> way, float over,
+                             float speed, uint64_t seed, float vx, float vy) {
   const auto& props = tables_.props;
   const float r = std::min(6.0f, over);
   const int ri = static_cast<int>(std::ceil(r + 1.0f));
@@ -130,19 +186,27 @@ void BodySystem::BreakAround(std::span<const Point> hits, float over, float spee
     x0 = std::min(x0, h.x), y0 = std::min(y0, h.y), x1 = std::max(x1, h.x), y1 = std::max(y1, h.y);
   for (int y = std::max(y0 - ri, 0); y <= std::min(y1 + ri, grid_.h - 1); ++y) {
     for (int x = std::max(x0 - ri, 0); x <= std::min(x1 + ri, grid_.w - 1); ++x) {
+      if (!BreaksAt(x, y, speed)) continue;
+      if (std::binary_search(way.begin(), way.end(), Point{x, y}, RowOrder)) continue;
       const std::ptrdiff_t i = grid_.Index(x, y);
-      if (owner_[static_cast<size_t>(i)] != 0) continue;
-      const Props& p = props[grid_.cells.origin[i].material];
-      if (p.kind != Kind::kStatic || p.shatter_speed <= 0 || p.shatter_speed >= speed) continue;
       int nearest = INT32_MAX;
       for (const Point& h : hits)
         nearest = std::min(nearest, (x - h.x) * (x - h.x) + (y - h.y) * (y - h.y));
       const float d = std::sqrt(static_cast<float>(nearest));
       if (d > r + 1.0f) continue;
       if (d > r && (Mix64(seed ^ static_cast<uint64_t>(i)) & 1) == 0) continue;
-      host_->NoteLost(x, y, p.crumbles_into);
+      host_->NoteLost(x, y, props[grid_.cells.origin[i].material].crumbles_into);
       host_->Crumble({x, y}, seed ^ static_cast<uint64_t>(i));
     }
+  }
+  const int qx = static_cast<int>(std::lround(vx * 4.0f)),
+            qy = static_cast<int>(std::lround(vy * 4.0f));
+  for (const Point& c : way) {
+    const std::ptrdiff_t i = grid_.Index(c.x, c.y);
+    host_->NoteLost(c.x, c.y, props[grid_.cells.origin[i].material].crumbles_into);
+    host_->Crumble(c, seed ^ static_cast<uint64_t>(i));
+    Cell& shard = grid_.cells.origin[i];
+    if (props[shard.material].kind == Kind::kPowder) Launch(shard, qx, qy);
   }
 }
 

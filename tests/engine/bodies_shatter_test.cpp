@@ -87,7 +87,8 @@ TEST(BodiesShatter, AMetalBlockDroppedFromHighBreaksThroughAGlassPaneInTheStatic
   w.Step(400);
   EXPECT_GT(Count(w, "broken_glass"), 10);
   EXPECT_EQ(Count(w, "glass") + Count(w, "broken_glass"), glass);  // nothing lost
-  EXPECT_GT(LowestRow(w, "metal"), pane + 3) << "the block went through the pane";
+  EXPECT_GT(LowestRow(w, "metal") - 9, pane + 2) << "the block went through the pane";
+  EXPECT_EQ(LowestRow(w, "metal"), w.Height() - 2) << "and lies on the floor";
   EXPECT_EQ(Count(w, "metal"), 100);
 }
 

@@ -33,6 +33,13 @@ int TopOf(const BodyInfo& b) {
   return top;
 }
 
+/// The bottom row of a body's cells.
+int BottomOf(const BodyInfo& b) {
+  int bottom = INT_MIN;
+  for (const BodyCell& c : b.cells) bottom = std::max(bottom, c.y);
+  return bottom;
+}
+
 // [SECTION] A bridge cut at both ends
 
 class BridgeCutAtBothEnds : public ::testing::TestWithParam<Variant> {};
@@ -55,6 +62,34 @@ TEST_P(BridgeCutAtBothEnds, TheSpanFallsAsOnePiece) {
 INSTANTIATE_TEST_SUITE_P(Experiments, BridgeCutAtBothEnds,
                          ::testing::Values(Variant{}, Variant{600, 120, 570, 2},
                                            Variant{300, 120, 200, 3}),
+                         Label);
+
+// [SECTION] A block dropped onto a pane of glass
+
+class BlockThroughAPane : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(BlockThroughAPane, ItBreaksThroughAndLandsOnTheFloorWhole) {
+  Lab lab("block_through_a_pane", GetParam());
+  const Variant& s = lab.setup();
+  const int floor = s.height - 4, pane = floor - 30;
+  const int64_t glass = Count(lab.world, "glass");
+  lab.To(600);
+  std::vector<BodyInfo> metal;
+  for (const BodyInfo& b : lab.world.Bodies())
+    if (lab.world.At(b.cells[0].x, b.cells[0].y).material == Id("metal")) metal.push_back(b);
+  ASSERT_EQ(metal.size(), 1u) << Name(s) << ": the block is one body";
+  EXPECT_EQ(metal[0].cells.size(), 100u) << Name(s) << ": the whole block";
+  EXPECT_GT(TopOf(metal[0]), pane + 2) << Name(s) << ": it went through the pane";
+  EXPECT_GE(BottomOf(metal[0]), floor - 2) << Name(s) << ": and lies on the floor";
+  EXPECT_EQ(Count(lab.world, "glass") + Count(lab.world, "broken_glass"), glass)
+      << Name(s) << ": the pane's cells are all there, whole or broken";
+}
+
+INSTANTIATE_TEST_SUITE_P(Experiments, BlockThroughAPane,
+                         ::testing::Values(Variant{}, Variant{160, 160, 40, 4},
+                                           Variant{160, 160, 16, 1}, Variant{160, 160, 16, 2},
+                                           Variant{160, 160, 24, 2}, Variant{160, 160, 24, 5},
+                                           Variant{160, 160, 80, 3}, Variant{160, 160, 80, 6}),
                          Label);
 
 }  // namespace
