@@ -761,7 +761,7 @@ TEST(Save, AMaterialNamedTwiceOrAnEmptyBodiesSectionIsRefused) {
   EXPECT_EQ(LoadError(twice), "w.sand: material \"sand\" is named twice");
   // A version 6 save's bodies section is its count of bodies at least.
   const std::vector<uint8_t> none =
-      Repacked(good, [](std::vector<uint8_t>& raw) { raw.resize(raw.size() - 4); });
+      Repacked(good, [](std::vector<uint8_t>& raw) { raw.erase(raw.end() - 4, raw.end()); });
   EXPECT_EQ(
       LoadError(none),
       "w.sand: the bodies section has 0 bytes: it holds its count of bodies (4 bytes) at least");
