@@ -34,6 +34,24 @@ inline bool Exchange(StepContext& c, int ax, int ay, int bx, int by) {
 /// Cells straight above a particle that a gas it gives off may push up to make room for itself.
 constexpr int kBubbleReach = 64;
 
+/// The row of the first empty cell straight above (x, y), at most `reach` rows up, over nothing but
+/// loose particles (powders and liquids) and, if `through_gas`, gases and flames (airy cells);
+/// `loose` is set to how many loose particles lie between. -1 if there is no such cell.
+int EmptyOverLoose(StepContext& c, int x, int y, int reach, bool through_gas, int& loose) {
+  loose = 0;
+  for (int top = y - 1; top >= y - reach; --top) {
+    const Cell& cell = c.At(x, top);
+    if (cell.material == 0) return top;
+    if (cell.material == kEdge) return -1;
+    const Props& p = c.PropsOf(cell);
+    if (p.kind == Kind::kPowder || p.kind == Kind::kLiquid)
+      ++loose;
+    else if (!(through_gas && p.airy))
+      return -1;
+  }
+  return -1;
+}
+
 /// Makes room for a gas given off at (x, y) by a change of phase: a free neighbour (the first
 /// from a random one), or else, above it, the column of loose particles (powder and liquid) up
 /// to the first free cell, which is pushed up by one cell, as a bubble lifts what is over it.
@@ -46,14 +64,9 @@ bool RoomToGiveOff(StepContext& c, int x, int y, int& gx, int& gy) {
     gx = x + d[0], gy = y + d[1];
     return true;
   }
-  int top = y - 1;
-  for (; top > y - kBubbleReach; --top) {
-    const Cell& cell = c.At(x, top);
-    if (cell.material == 0) break;
-    const Kind k = c.PropsOf(cell).kind;
-    if (cell.material == kEdge || (k != Kind::kPowder && k != Kind::kLiquid)) return false;
-  }
-  if (c.At(x, top).material != 0) return false;
+  int loose = 0;
+  const int top = EmptyOverLoose(c, x, y, kBubbleReach, false, loose);
+  if (top < 0) return false;
   for (int k = top; k < y - 1; ++k) c.Swap(x, k, x, k + 1);
   gx = x, gy = y - 1;
   return true;
@@ -199,16 +212,9 @@ constexpr int kHeaveReach = 64;
 /// than kHeaveReach, or under anything static, it only opens a cave. Writes only the blast's own
 /// column, within its stripe.
 void Heave(StepContext& c, int x, int y) {
-  int top = y - 1, cover = 0;
-  for (; top > y - kHeaveReach; --top) {
-    const Cell& cell = c.At(x, top);
-    if (cell.material == 0) break;
-    const Props& p = c.PropsOf(cell);
-    if (cell.material == kEdge || (!p.airy && p.kind != Kind::kPowder && p.kind != Kind::kLiquid))
-      return;
-    cover += p.airy ? 0 : 1;
-  }
-  if (cover == 0 || c.At(x, top).material != 0) return;
+  int cover = 0;
+  const int top = EmptyOverLoose(c, x, y, kHeaveReach, true, cover);
+  if (top < 0 || cover == 0) return;
   const int s = kMaxFlight * (kHeaveReach - cover) / kHeaveReach;
   for (int k = top; k < y - 1; ++k) {
     c.Swap(x, k, x, k + 1);
