@@ -308,13 +308,13 @@ int BodySystem::MakePainted(std::span<const std::ptrdiff_t> painted, std::vector
 /// meets one of them stops there too, rather than tearing off the part it reached first.
 void BodySystem::LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt,
                           std::vector<Body>& made) {
-  std::unordered_set<std::ptrdiff_t> seen, stuck;
+  seen_.Clear(), stuck_.Clear();
   for (const std::ptrdiff_t seed : freed) {
-    if (seen.count(seed) != 0 || stuck.count(seed) != 0 || owner_[static_cast<size_t>(seed)] != 0)
+    if (seen_.Contains(seed) || stuck_.Contains(seed) || owner_[static_cast<size_t>(seed)] != 0)
       continue;
-    std::vector<std::ptrdiff_t> piece = LoosePiece(seed, stuck);
+    std::vector<std::ptrdiff_t> piece = LoosePiece(seed, stuck_, flooded_);
     if (piece.empty()) continue;
-    seen.insert(piece.begin(), piece.end());
+    seen_.InsertAll(piece);
     if (CrumbleIfTooSmall(piece, salt)) continue;
     // Past the most bodies there may be, a loose piece stays where it is, as one too big does,
     // until it or a cell beside it goes once there is room.
@@ -329,13 +329,14 @@ void BodySystem::LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt,
 /// an anchored material beside it or the world's edge), too big to move, or meets a cell of
 /// `stuck`, which the flood gives up at as soon as it finds, adding every cell it reached to
 /// `stuck`.
-std::vector<std::ptrdiff_t> BodySystem::LoosePiece(
-    std::ptrdiff_t seed, std::unordered_set<std::ptrdiff_t>& stuck) const {
+std::vector<std::ptrdiff_t> BodySystem::LoosePiece(std::ptrdiff_t seed, bodies::CellSet& stuck,
+                                                   bodies::CellSet& reached) const {
   const auto& props = tables_.props;
   std::vector<std::ptrdiff_t> piece{seed};
-  std::unordered_set<std::ptrdiff_t> reached{seed};
+  reached.Clear();
+  reached.Insert(seed);
   auto give_up = [&] {
-    stuck.insert(piece.begin(), piece.end());
+    stuck.InsertAll(piece);
     return std::vector<std::ptrdiff_t>{};
   };
   Point lo = CellOf(seed), hi = lo;
@@ -352,8 +353,8 @@ std::vector<std::ptrdiff_t> BodySystem::LoosePiece(
       const uint8_t m = grid_.cells.origin[n].material;
       if (props[m].anchored) return give_up();
       if (!props[m].rigid || owner_[static_cast<size_t>(n)] != 0) continue;
-      if (stuck.count(n) != 0) return give_up();
-      if (reached.insert(n).second) piece.push_back(n);
+      if (stuck.Contains(n)) return give_up();
+      if (reached.Insert(n)) piece.push_back(n);
     }
   }
   std::sort(piece.begin(), piece.end());  // row order: the body's cells in a fixed order

@@ -20,9 +20,9 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <unordered_set>
 #include <vector>
 
+#include "bodies/cell_set.h"
 #include "bodies/physics.h"
 #include "bodies/placement.h"
 #include "bodies/search.h"
@@ -173,8 +173,8 @@ class BodySystem {
   void Rebuild(Body& b, uint64_t salt, std::vector<Body>& made);
   int MakePainted(std::span<const std::ptrdiff_t> painted, std::vector<Body>& made);
   void LetLoose(std::span<const std::ptrdiff_t> freed, uint64_t salt, std::vector<Body>& made);
-  std::vector<std::ptrdiff_t> LoosePiece(std::ptrdiff_t seed,
-                                         std::unordered_set<std::ptrdiff_t>& stuck) const;
+  std::vector<std::ptrdiff_t> LoosePiece(std::ptrdiff_t seed, bodies::CellSet& stuck,
+                                         bodies::CellSet& reached) const;
   bool CrumbleIfTooSmall(std::span<const std::ptrdiff_t> cells, uint64_t salt);
   template <typename Velocity>
   Body MakeBody(std::vector<bodies::Point> local, std::vector<std::ptrdiff_t> at,
@@ -234,7 +234,8 @@ class BodySystem {
   const Tables& tables_;
   ThreadPool& pool_;
   std::unique_ptr<bodies::Physics> physics_;
-  std::vector<Body> list_;         // in the order they were made: the order of every pass
+  std::vector<Body> list_;                  // in the order they were made: the order of every pass
+  bodies::CellSet seen_, stuck_, flooded_;  // LetLoose's floods, kept to allocate nothing
   std::vector<uint32_t> owner_;    // per world cell (by grid index): the key of its body, or 0
   bodies::Mask solid_;             // per world cell: kSolid where bodies collide with the world
   std::vector<uint8_t> stale_;     // per chunk: its cells in `solid_` changed since it was traced

@@ -1,11 +1,14 @@
-// Searches of the bodies' step: where a pushed cell goes, which cells hang together, and which
-// bodies' reaches are written back together.
+// Searches of the bodies' step: where a pushed cell goes, which cells hang together, which
+// bodies' reaches are written back together, and the set a flood keeps.
 #include "bodies/search.h"
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
+
+#include "bodies/cell_set.h"
 
 namespace sandfall::bodies {
 namespace {
@@ -109,6 +112,27 @@ TEST(BodiesSearch, BoxesAboveOneAnotherInTheSameColumnsAreApartUnlessTheyMeet) {
   EXPECT_EQ(groups[0], (std::vector<size_t>{0}));
   EXPECT_EQ(groups[1], (std::vector<size_t>{1, 2}));
   EXPECT_TRUE(GroupOverlapping({}).empty());
+}
+
+TEST(CellSet, HoldsWhatAnOrderedSetHoldsThroughGrowthAndClears) {
+  // Many cells (past several growths), in the order a flood meets them, with repeats; cleared
+  // between rounds, as a flood's set is between floods.
+  CellSet cells;
+  for (int round = 0; round < 3; ++round) {
+    std::set<std::ptrdiff_t> want;
+    uint64_t r = 12345 + static_cast<uint64_t>(round);
+    for (int k = 0; k < 20000; ++k) {
+      r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+      const auto cell = static_cast<std::ptrdiff_t>((r >> 33) % 30000);
+      EXPECT_EQ(cells.Insert(cell), want.insert(cell).second) << cell;
+    }
+    EXPECT_EQ(cells.size(), want.size());
+    for (std::ptrdiff_t c = 0; c < 30000; ++c)
+      ASSERT_EQ(cells.Contains(c), want.count(c) == 1) << c;
+    cells.Clear();
+    EXPECT_EQ(cells.size(), 0u);
+    EXPECT_FALSE(cells.Contains(*want.begin()));
+  }
 }
 
 }  // namespace
