@@ -26,7 +26,9 @@ limits=$(cd "$build" && ctest --show-only=json-v1 2>/dev/null |
 mv "$saved" "$log"
 
 echo "the $count slowest tests of $build:"
-sort -k1,1 -rn <<<"$times" | head -n "$count" |
+# awk, not head, takes the first COUNT: it reads to the end, so sort never writes into a closed
+# pipe (which, under pipefail, fails the script with SIGPIPE's 141 once the log is long).
+sort -k1,1 -rn <<<"$times" | awk -v n="$count" 'NR <= n' |
   while read -r seconds name; do
     limit=$(awk -v n="$name" '$1 == n { print $2; exit }' <<<"$limits")
     if [ -n "$limit" ]; then
