@@ -41,8 +41,6 @@ void AddBench(CLI::App& app, BenchOptions& o) {
   cmd->add_flag("--seed-reference", o.seed_reference,
                 "also time the seed's naive algorithm on the same start, as a historical "
                 "reference: no ratio, for its bug settles a world in its first step");
-  // The seed's algorithm used to run unless told not to; old commands still work.
-  cmd->add_flag("--no-baseline", o.no_baseline)->group("");
   cmd->add_flag("--no-fast-paths", o.no_fast_paths,
                 "update every particle through its rule: what the row loops' fast paths save");
   cmd->add_flag("--no-bodies", o.no_bodies, "no rigid bodies: what they cost");

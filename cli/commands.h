@@ -54,7 +54,6 @@ struct BenchOptions {
   uint64_t seed = 1;
   bool json = false;
   bool seed_reference = false;
-  bool no_baseline = false;  // accepted and ignored
   bool no_fast_paths = false;
   bool no_bodies = false;
   bool bodies = false;  // accepted and ignored: bodies are on unless --no-bodies

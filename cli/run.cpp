@@ -51,7 +51,7 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--no-fast-paths", o.no_fast_paths,
                 "update every particle through its rule (a check: same result)");
   cmd->add_flag("--no-bodies", o.no_bodies,
-                "rigid solids stay put when cut loose, as before issue 17 (no rigid bodies)");
+                "no rigid bodies: rigid solids cut loose stay where they are");
   cmd->add_flag("--bodies", o.bodies)->group("");  // the default; kept for older scripts
   cmd->add_option("--save", o.save, "save the world at the end to this FILE.sand")
       ->check(file_name);

@@ -420,7 +420,7 @@ TEST(CliBench, FiftyBodiesInTheStreamsEndTheSameAtOneAndTwoThreads) {
   // cells' step, and the reading of what they collide with (tens of thousands of cells, past
   // kReadApart in engine/src/bodies.cpp) and each body's lift, placement and lifting out (past
   // kFloatApart and kPlaceApart) are shared among the threads.
-  const std::string args = "--scene bodies_busy --warmup 120 --steps 20 --no-baseline";
+  const std::string args = "--scene bodies_busy --warmup 120 --steps 20";
   json one = BenchJson(args + " --threads 1");
   json two = BenchJson(args + " --threads 2");
   EXPECT_EQ(one["hash"], two["hash"]);
@@ -481,9 +481,8 @@ TEST(CliBench, TheSeedsAlgorithmIsAHistoricalReferenceWithNoRatio) {
   EXPECT_NE(r.out.find("historical reference"), std::string::npos) << r.out;
   EXPECT_FALSE(PrintsARatio(r.out)) << r.out;
 
-  // The old way to leave it out still runs, and leaves it out.
-  EXPECT_FALSE(
-      BenchJson("--scene mix --size 48x48 --steps 2 --no-baseline").contains("seed_reference"));
+  // Unless asked for, it is left out.
+  EXPECT_FALSE(BenchJson("--scene mix --size 48x48 --steps 2").contains("seed_reference"));
 }
 
 // --- Errors: exit 2, one line "sandfall: ..." naming the file, no output file. ---

@@ -1,4 +1,4 @@
-// Hostile input on the command line (issue 14): each hole a probe found, as the real binary
+// Hostile input on the command line: each hole a probe found, as the real binary
 // meets it. Every bad input is one line on stderr starting `sandfall: ` that names the file
 // (and line), exit 2, no crash, no hang and no file left behind. The inputs are made here.
 #include <fcntl.h>
@@ -587,7 +587,7 @@ TEST(CliHostile, AMissingSceneOfAReplayNamesTheReplayAndItsLine) {
                 replay + ":3: scene: ", "gone.png");
 }
 
-// [SECTION] Round three (issue 37): bodies, saves of version 6, replays
+// [SECTION] Bodies, saves of version 6, replays
 
 /// The bodies of the world a run saved to `save`.
 size_t SavedBodies(const std::string& save) {

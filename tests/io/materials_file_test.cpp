@@ -484,7 +484,7 @@ TEST(MaterialsFile, AStringWithAControlCharacterIsRefusedAndShownWhole) {
   EXPECT_NE(e.find("a\\x07b"), std::string::npos) << e;
 }
 
-// [SECTION] Round three (issue 37): numbers that were misread or let through
+// [SECTION] Numbers that were misread or let through
 
 TEST(MaterialsFile, AWholeNumberADoubleCannotHoldIsRefusedWithTheKeysRange) {
   // It read as 0: glass breaking above 0 broke whenever any air moved, and --json showed 0.

@@ -518,7 +518,7 @@ TEST(Save, ALayerThisSandfallDoesNotKnowIsRefusedByName) {
 
 }  // namespace sandfall::test
 
-// [SECTION] Round three (issue 37): saves of version 6 made to do harm
+// [SECTION] Saves of version 6 made to do harm
 
 namespace sandfall::test {
 namespace {

@@ -166,7 +166,7 @@ struct MaterialDef {
   float fan_speed = 0.0f;       ///< fan: wind it blows in the direction painted, cells per step
   float hot_pressure = 0.0f;    ///< gas or fire: pressure given per step per 100 C above the air's
   float blast_pressure = 0.0f;  ///< explode: pressure each exploding particle gives its air
-  // Rigid bodies (issue 17).
+  // Rigid bodies (docs/bodies.md).
   bool rigid = false;          ///< a static solid whose loose pieces fall as rigid bodies
   bool anchored = false;       ///< holds up the rigid pieces it touches (a wall)
   std::string crumbles_into;   ///< a rigid piece too small to be a body becomes this ("" = a body)
