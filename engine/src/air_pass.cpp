@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "flight.h"
 #include "world_impl.h"
 
 namespace sandfall {

@@ -1,5 +1,7 @@
 // Named behaviours that data cannot express (registered in behaviors.h): sources that pour out
 // what touched them first, and drains that swallow what touches them.
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

@@ -9,6 +9,7 @@
 
 #include "bodies/pieces.h"
 #include "bodies/trig.h"
+#include "flight.h"
 #include "world_impl.h"
 
 namespace sandfall {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bodies.h"
+#include "flight.h"
 
 namespace sandfall::detail {
 namespace {

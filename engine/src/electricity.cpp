@@ -2,6 +2,7 @@
 // and the spark that starts one, and what a pulse does where it passes: it lights what burns
 // beside it, warms its conductor and flips a switch.
 #include "electricity.h"
+#include "rules.h"
 
 #include <algorithm>
 

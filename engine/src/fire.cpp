@@ -9,6 +9,8 @@
 // degree a fire adds to the world comes out of the heat its fuel holds (burn_heat).
 #include <algorithm>
 
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

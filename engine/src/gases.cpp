@@ -1,5 +1,7 @@
 // Gases (smoke, steam): rise by buoyancy with a random sideways flicker, drift sideways when
 // they cannot rise, and turn into their decay product at the end of their life.
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

@@ -8,6 +8,8 @@
 // cells around it like any other change.
 #include <cmath>
 
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

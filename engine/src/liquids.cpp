@@ -1,6 +1,8 @@
 // Liquids (water, oil, cement): fall, slide, then spread sideways up to their dispersion,
 // always towards a nearby drop, and otherwise wander for a while after they last fell. The
 // wandering is what levels a pool; its end is what lets a pool come to rest.
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

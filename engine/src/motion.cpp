@@ -1,4 +1,6 @@
 // Motion shared by powders and liquids: falling under gravity and sliding off diagonals.
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

@@ -7,6 +7,8 @@
 // A grain that cannot move takes part in its material's at-rest reactions (sand soaks where it
 // settles in water). A grain thrown by a blast flies on its own velocity until it hits
 // something.
+#include "motion.h"
+#include "rules.h"
 #include "step.h"
 
 namespace sandfall::detail {

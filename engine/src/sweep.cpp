@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "electricity.h"
+#include "motion.h"
+#include "rules.h"
 #include "world_impl.h"
 
 namespace sandfall {
