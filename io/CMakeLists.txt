@@ -16,7 +16,9 @@ add_library(sandfall_io
   src/messages.cpp
   src/png.cpp
   src/scene.cpp
+  src/history.cpp
   src/replay.cpp
+  src/replay_events.cpp
   src/stats.cpp
   src/gif.cpp
   src/save.cpp

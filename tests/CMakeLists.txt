@@ -33,6 +33,8 @@ if(TARGET io_tests)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
   target_link_libraries(io_tests PRIVATE gif PkgConfig::ZSTD)
+  # The replay format's table of events, whose forms are tested one by one.
+  target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 endif()
 file(GLOB render_tests CONFIGURE_DEPENDS render/*_test.cpp)
 sandfall_test(render_tests ${render_tests})

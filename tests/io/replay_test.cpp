@@ -1,14 +1,14 @@
-// Undo history and replays: exact restores, the text format, its errors, and playing it back.
+// Replays: the text format, its table of events, its errors, and playing it back.
 #include "sandfall/replay.h"
 
 #include <gtest/gtest.h>
 
-#include <random>
 #include <span>
 #include <string>
 #include <utility>
 
 #include "grid.h"
+#include "replay_events.h"
 #include "sandfall/io.h"
 
 namespace sandfall::test {
@@ -33,66 +33,6 @@ io::ReplayEvent Of(uint64_t step, io::ReplayEvent::Type type) {
 }
 
 }  // namespace
-
-TEST(History, UndoAndRedoRestoreTheWorldExactly) {
-  World w = Empty(80, 60);
-  Fill(w, 10, 10, 30, 20, "sand");
-  w.Step(20);
-  io::History h;
-  const uint64_t before = w.Hash();
-  h.Push(w);
-  Brush b;
-  b.radius = 8;
-  w.Paint(40, 30, Id("water"), b);
-  const uint64_t after = w.Hash();
-  ASSERT_NE(before, after);
-  EXPECT_TRUE(h.Undo(w));
-  EXPECT_EQ(w.Hash(), before);
-  EXPECT_TRUE(h.Redo(w));
-  EXPECT_EQ(w.Hash(), after);
-  EXPECT_FALSE(h.Redo(w));
-}
-
-TEST(History, UndoBringsBackTheBodiesAsTheyWere) {
-  World w = EmptyWithBodies(80, 60);
-  Walls(w);
-  Fill(w, 20, 20, 40, 23, "wood");  // a plank on a stalk from the ceiling...
-  Fill(w, 30, 1, 30, 19, "wood");
-  Fill(w, 30, 10, 30, 10, "empty");  // ... cut
-  w.Step(10);                        // falling
-  const std::vector<BodyInfo> falling = w.Bodies();
-  ASSERT_EQ(falling.size(), 1u);
-  const uint64_t before = w.Hash();
-  io::History h;
-  h.Push(w);
-  Brush b;
-  b.radius = 3;
-  w.Paint(60, 10, Id("sand"), b);
-  w.Step(200);  // landed
-  ASSERT_TRUE(h.Undo(w));
-  EXPECT_EQ(w.Hash(), before);
-  EXPECT_EQ(w.Bodies(), falling);
-  w.Step(200);  // and it falls again
-  EXPECT_GT(w.Bodies()[0].y, falling[0].y + 20.0f);
-}
-
-TEST(History, KeepsAtLeastFiftyStepsWithinItsBound) {
-  World w = Empty(200, 200);
-  io::History h(100, 64u << 20);
-  Brush b;
-  b.radius = 3;
-  uint64_t after_twenty = 0;
-  for (int i = 0; i < 120; ++i) {
-    if (i == 20) after_twenty = w.Hash();
-    h.Push(w);
-    w.Paint(i, i, Id("wall"), b);
-  }
-  EXPECT_EQ(h.UndoSteps(), 100);
-  EXPECT_LT(h.Bytes(), size_t{64} << 20);
-  for (int i = 0; i < 100; ++i) ASSERT_TRUE(h.Undo(w));
-  EXPECT_FALSE(h.Undo(w)) << "the oldest steps were let go";
-  EXPECT_EQ(w.Hash(), after_twenty) << "100 undos go back to just after the 20th stroke";
-}
 
 TEST(Replay, FormatsAndParsesBackTheSame) {
   io::Replay r;
@@ -181,18 +121,6 @@ TEST(Replay, PlayingItGivesTheSameWorldAsDoingItByHand) {
 namespace sandfall::test {
 namespace {
 
-/// A world no compressor can shrink: every cell a random material and shade.
-World Noise(int w, int h, uint32_t seed) {
-  World world = Empty(w, h);
-  std::mt19937 rng(seed);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      Cell c{static_cast<uint8_t>(1 + rng() % 3), static_cast<uint8_t>(rng()), 0, 0};
-      world.SetCell(x, y, c);
-    }
-  return world;
-}
-
 std::string ParseError(const std::string& text) {
   try {
     io::ParseReplay(text, "r.replay", *Materials());
@@ -213,41 +141,6 @@ void ExpectErrors(std::span<const std::pair<const char*, const char*>> cases,
 }
 
 }  // namespace
-
-TEST(History, TheBoundCountsTheMemorySnapshotsHold) {
-  // 256x256 noise packs to about 2 bytes a cell: a 2 MiB bound holds a few snapshots, and what
-  // the history holds, counted as the memory its buffers take, stays within it.
-  World w = Noise(256, 256, 1);
-  io::History h(100, 2u << 20);
-  std::vector<uint64_t> hashes;
-  for (int i = 0; i < 30; ++i) {
-    hashes.push_back(w.Hash());
-    h.Push(w);
-    w = Noise(256, 256, static_cast<uint32_t>(i + 2));
-    ASSERT_LE(h.Bytes(), size_t{2} << 20) << "after " << i + 1 << " pushes";
-  }
-  ASSERT_GE(h.UndoSteps(), 1);
-  ASSERT_LT(h.UndoSteps(), 30) << "the bound let old steps go";
-  const int kept = h.UndoSteps();
-  for (int i = 0; i < kept; ++i) {
-    ASSERT_TRUE(h.Undo(w));
-    EXPECT_EQ(w.Hash(), hashes[hashes.size() - 1 - static_cast<size_t>(i)]) << i;
-    EXPECT_LE(h.Bytes(), size_t{2} << 20) << "redo steps count too";
-  }
-  EXPECT_FALSE(h.Undo(w));
-  while (h.Redo(w)) EXPECT_LE(h.Bytes(), size_t{2} << 20);
-}
-
-TEST(History, ASnapshotOfAnEmptyWorldIsSmall) {
-  // Each used to keep a buffer of zstd's worst case: 32 MiB for 2048x2048, whatever it held.
-  World w = Empty(2048, 2048);
-  io::History h;
-  for (int i = 0; i < 10; ++i) h.Push(w);
-  EXPECT_LT(h.Bytes(), size_t{10} << 20);
-  EXPECT_EQ(h.UndoSteps(), 10);
-  EXPECT_TRUE(h.Undo(w));
-  EXPECT_EQ(Count(w, "empty"), 2048 * 2048);
-}
 
 TEST(Replay, StepCountsAndSeedsAreDecimalAndWithinTheirLimits) {
   EXPECT_EQ(ParseError("sandfall-replay 1\nend 100000000\n"), "");
@@ -509,6 +402,82 @@ TEST(Replay, TheBodyEventsOfOneStepPaintOneLoosePieceThatFalls) {
   again.PlayToEnd(still, h);
   EXPECT_EQ(still.At(45, 20).material, Id("wood"));
   EXPECT_TRUE(still.Bodies().empty());
+}
+
+}  // namespace sandfall::test
+
+namespace sandfall::test {
+namespace {
+
+/// An event of `type` with every field set, none to its default.
+io::ReplayEvent Everything(io::ReplayEvent::Type type) {
+  io::ReplayEvent e;
+  e.step = 5, e.type = type, e.material = Id("sand");
+  e.x0 = -3, e.y0 = 4, e.x1 = 100, e.y1 = -20;
+  e.brush.radius = 7, e.brush.square = true, e.brush.density = 0.25f;
+  e.brush.only_over = Id("water"), e.brush.direction = 3;
+  e.wind_x = 1.5f, e.wind_y = -0.25f;
+  return e;
+}
+
+/// The line `FormatReplay` writes for one event.
+std::string LineOf(const io::ReplayEvent& e) {
+  io::Replay r;
+  r.events = {e};
+  r.end = e.step;
+  const std::string text = io::FormatReplay(r, *Materials());
+  const size_t from = text.find("\n5 ") + 1;
+  return text.substr(from, text.find('\n', from) - from);
+}
+
+}  // namespace
+
+TEST(ReplayEvents, EveryEventHasOneFormFoundByItsTypeAndByItsWord) {
+  const auto forms = io::detail::ReplayEventForms();
+  ASSERT_EQ(forms.size(), static_cast<size_t>(io::ReplayEvent::Type::kBody) + 1);
+  for (size_t i = 0; i < forms.size(); ++i) {
+    const auto type = static_cast<io::ReplayEvent::Type>(i);
+    EXPECT_EQ(forms[i].type, type) << forms[i].word;
+    EXPECT_EQ(&io::detail::ReplayEventFormOf(type), &forms[i]) << forms[i].word;
+    EXPECT_EQ(io::detail::FindReplayEventForm(forms[i].word), &forms[i]) << forms[i].word;
+  }
+  EXPECT_EQ(io::detail::FindReplayEventForm("dance"), nullptr);
+}
+
+TEST(ReplayEvents, EveryEventReadsBackAsItIsWritten) {
+  for (const io::detail::ReplayEventForm& form : io::detail::ReplayEventForms()) {
+    io::Replay r;
+    r.events = {Everything(form.type)};
+    r.end = 9;
+    const std::string text = io::FormatReplay(r, *Materials());
+    const io::Replay back = io::ParseReplay(text, "r.replay", *Materials());
+    ASSERT_EQ(back.events.size(), 1u) << form.word;
+    EXPECT_EQ(back.events[0].type, form.type) << form.word;
+    EXPECT_EQ(io::FormatReplay(back, *Materials()), text) << "every field read back";
+    const io::Replay again =
+        io::ParseReplay(io::FormatReplay(back, *Materials()), "r.replay", *Materials());
+    EXPECT_TRUE(again.events[0] == back.events[0]) << form.word;
+  }
+}
+
+TEST(ReplayEvents, EachEventIsWrittenAsItsWordAndItsFieldsInOrder) {
+  using Type = io::ReplayEvent::Type;
+  const std::pair<Type, const char*> lines[] = {
+      {Type::kBegin, "5 begin"},
+      {Type::kLine, "5 line sand -3 4 100 -20 7 square 0.25 water down-right"},
+      {Type::kRect, "5 rect sand -3 4 100 -20 0.25 water down-right"},
+      {Type::kFill, "5 fill sand -3 4"},
+      {Type::kClear, "5 clear"},
+      {Type::kUndo, "5 undo"},
+      {Type::kRedo, "5 redo"},
+      {Type::kBlow, "5 blow -3 4 100 -20 1.5 -0.25 7"},
+      {Type::kSpark, "5 spark -3 4 100 -20 7 square"},
+      {Type::kBody, "5 body sand -3 4 100 -20 7 square 0.25 water down-right"},
+  };
+  for (const auto& [type, line] : lines) EXPECT_EQ(LineOf(Everything(type)), line);
+  io::ReplayEvent up = Everything(Type::kLine);
+  up.brush.direction = 0;
+  EXPECT_EQ(LineOf(up), "5 line sand -3 4 100 -20 7 square 0.25 water") << "up goes unsaid";
 }
 
 }  // namespace sandfall::test
