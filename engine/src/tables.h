@@ -128,6 +128,15 @@ struct Reaction {
   float min_t = -kNoTemperature, max_t = kNoTemperature;
 };
 
+/// The chances per step that a moving `a` (a powder, liquid, gas or flame) takes the place of a
+/// fluid `b` under it (`sink`) or over it (`rise`), as Tables::sink and Tables::rise hold them
+/// before reactions forbid some: by density, a liquid's swap slowed by `b_viscosity`; what
+/// quenches a flame (`a_quenches`) neither sinks nor rises through one.
+struct Displacement {
+  float sink = 0.0f, rise = 0.0f;
+};
+Displacement DisplaceChances(const Props& a, const Props& b, float b_viscosity, bool a_quenches);
+
 struct Tables {
   int count = 0;                                 // materials, without the edge
   std::array<Props, 256> props;                  // by id; 255 is the edge of the world
