@@ -79,7 +79,7 @@ void Replace(sf_world*& w, sf_status s, sf_world* next) {
 }
 
 /// Saves the world and loads it again (and once damaged by the input).
-void SaveAndLoad(sf_world*& w, const sf_materials* m, Bytes& in) {
+void SaveAndLoad(sf_world*& w, const sf_materials* m, const sf_world_def& def, Bytes& in) {
   sf_buffer* b = nullptr;
   Status(sf_world_save(w, &b));
   if (b == nullptr) return;
@@ -91,20 +91,20 @@ void SaveAndLoad(sf_world*& w, const sf_materials* m, Bytes& in) {
   if (damage < 64 && size > 0) bytes[in.U8() * 97u % size] ^= static_cast<char>(in.U8() | 1);
   sf_world* next = nullptr;
   const sf_status s = sf_world_load(m, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(),
-                                    "fuzz.sand", &next);
+                                    "fuzz.sand", &def, &next);
   Replace(w, s, next);
 }
 
 /// A replay made of the input's next bytes, started (in a world as small as this one's) and
 /// played to its end if that is near.
-void Replay(sf_world*& w, const sf_materials* m, Bytes& in) {
+void Replay(sf_world*& w, const sf_materials* m, const sf_world_def& def, Bytes& in) {
   const std::string text = "sandfall-replay 1\nsize 40 30\n" + in.Text(in.U8()) + "\nend 20\n";
   sf_replay* r = nullptr;
   Status(sf_replay_parse(m, text.data(), text.size(), "fuzz.replay", &r));
   if (r == nullptr) return;
   sf_world* next = nullptr;
   if (int64_t{sf_replay_width(r)} * sf_replay_height(r) <= 64 * 64 && sf_replay_end(r) <= 50) {
-    const sf_status s = sf_replay_start(r, w, &next);
+    const sf_status s = sf_replay_start(r, w, &def, &next);
     Status(s);
     if (next != nullptr) Check(sf_world_replay_finish(next) <= 50);
     Replace(w, s, next);
@@ -113,7 +113,7 @@ void Replay(sf_world*& w, const sf_materials* m, Bytes& in) {
 }
 
 /// One call on the world, picked by the next byte.
-void Call(sf_world*& w, const sf_materials* m, Bytes& in, int& steps) {
+void Call(sf_world*& w, const sf_materials* m, const sf_world_def& def, Bytes& in, int& steps) {
   const int material = static_cast<int>(in.U8()) % (sf_materials_count(m) + 2) - 1;
   switch (in.U8() % 20) {
     case 0:
@@ -165,7 +165,7 @@ void Call(sf_world*& w, const sf_materials* m, Bytes& in, int& steps) {
       return;
     }
     case 11:
-      return SaveAndLoad(w, m, in);
+      return SaveAndLoad(w, m, def, in);
     case 12: {
       sf_world* next = nullptr;
       int64_t dropped = -1;
@@ -174,7 +174,7 @@ void Call(sf_world*& w, const sf_materials* m, Bytes& in, int& steps) {
       return Replace(w, s, next);
     }
     case 13:
-      return Replay(w, m, in);
+      return Replay(w, m, def, in);
     case 14: {
       const int x = in.Coordinate(), y = in.Coordinate();
       const int id = sf_world_material_at(w, x, y);
@@ -203,16 +203,17 @@ void Call(sf_world*& w, const sf_materials* m, Bytes& in, int& steps) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Bytes in(data, size);
-  sf_set_bodies(in.U8() & 1);
-  const int width = 1 + in.U8() % 64, height = 1 + in.U8() % 48;
+  sf_world_def def = sf_default_world_def();
+  def.bodies = in.U8() & 1;
+  def.width = 1 + in.U8() % 64, def.height = 1 + in.U8() % 48;
+  def.seed = in.U8();
   sf_materials* m = sf_materials_default();
   sf_world* w = nullptr;
-  Status(sf_world_create(m, width, height, in.U8(), &w));
+  Status(sf_world_create(m, &def, &w));
   Check(w != nullptr);
   int steps = 0;
-  for (int calls = 0; calls < 200 && !in.Done(); ++calls) Call(w, m, in, steps);
+  for (int calls = 0; calls < 200 && !in.Done(); ++calls) Call(w, m, def, in, steps);
   sf_world_free(w);
   sf_materials_free(m);
-  sf_set_bodies(1);
   return 0;
 }

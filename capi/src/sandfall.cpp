@@ -22,13 +22,8 @@ struct sf_materials {
   std::shared_ptr<const sandfall::MaterialTable> table;
 };
 
-namespace {
-// sf_set_bodies: whether worlds made from now on have rigid bodies.
-bool bodies_on = sandfall::DefaultWorldDef().bodies;
-}  // namespace
-
 struct sf_world {
-  explicit sf_world(sandfall::World w, bool with_bodies = bodies_on)
+  sf_world(sandfall::World w, bool with_bodies)
       : world(std::move(w)),
         materials{world.MaterialsPtr()},
         bodies(with_bodies),
@@ -109,13 +104,45 @@ std::string NameOr(const char* name, const char* otherwise) {
   return name != nullptr && name[0] != '\0' ? name : otherwise;
 }
 
-sandfall::WorldDef Def(const sf_materials* materials, uint64_t seed) {
+// Marks a def begun from sf_default_world_def: one that was not is refused, rather than read as
+// whatever its memory held (as Box2D's b2_secretCookie does).
+constexpr int kWorldDefMade = 0x5f646566;
+
+// The engine's defaults as worlds are made here: on the caller's thread alone, under `materials`
+// (the built-in ones for NULL).
+sandfall::WorldDef BaseDef(const sf_materials* materials) {
   sandfall::WorldDef def = sandfall::DefaultWorldDef();
-  def.seed = seed;
   def.threads = 1;
-  def.bodies = bodies_on;
   def.materials = materials != nullptr ? materials->table : sandfall::io::DefaultMaterials();
   return def;
+}
+
+// The engine's WorldDef from the caller's; fails on one that is missing or not begun from
+// sf_default_world_def.
+sf_status ToDef(const sf_materials* materials, const sf_world_def* in, sandfall::WorldDef& out) {
+  if (in == nullptr) return Fail(SF_ERROR_INPUT, "world: no sf_world_def");
+  if (in->internal_value != kWorldDefMade)
+    return Fail(SF_ERROR_INPUT,
+                "world: the sf_world_def was not begun from sf_default_world_def()");
+  out = BaseDef(materials);
+  out.width = in->width;
+  out.height = in->height;
+  out.seed = in->seed;
+  out.bodies = in->bodies != 0;
+  return SF_OK;
+}
+
+// Whether a world may be made of this size; fails if not, naming `name` and saying it is no
+// `kind` size ("world", "scene") of so many `units` ("cells", "pixels") a side.
+sf_status CheckSize(const std::string& name, const sandfall::WorldDef& def, const char* kind,
+                    const char* units) {
+  if (def.width >= 1 && def.height >= 1 && def.width <= sandfall::kMaxWorldSide &&
+      def.height <= sandfall::kMaxWorldSide)
+    return SF_OK;
+  return Fail(SF_ERROR_INPUT, name + ": " + std::to_string(def.width) + "x" +
+                                  std::to_string(def.height) + " is no " + kind + " size (1 to " +
+                                  std::to_string(sandfall::kMaxWorldSide) + " " + units +
+                                  " a side)");
 }
 
 bool ValidMaterial(const sf_world* w, int material) {
@@ -265,50 +292,53 @@ uint32_t sf_materials_color(const sf_materials* materials, int id) {
 // [SECTION] Worlds
 //-----------------------------------------------------------------------------
 
-sf_status sf_world_create(const sf_materials* materials, int width, int height, uint64_t seed,
-                          sf_world** out) {
+sf_world_def sf_default_world_def(void) {
+  const sandfall::WorldDef engine = sandfall::DefaultWorldDef();
+  sf_world_def def{};
+  def.width = engine.width;
+  def.height = engine.height;
+  def.seed = engine.seed;
+  def.bodies = engine.bodies ? 1 : 0;
+  def.internal_value = kWorldDefMade;
+  return def;
+}
+
+sf_status sf_world_create(const sf_materials* materials, const sf_world_def* def, sf_world** out) {
   if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
   *out = nullptr;
-  if (width < 1 || height < 1 || width > sandfall::kMaxWorldSide ||
-      height > sandfall::kMaxWorldSide)
-    return Fail(SF_ERROR_INPUT, "world: " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " is no world size (1 to " +
-                                    std::to_string(sandfall::kMaxWorldSide) + " cells a side)");
-  return Guard([&] {
-    sandfall::WorldDef def = Def(materials, seed);
-    def.width = width;
-    def.height = height;
-    *out = new sf_world(sandfall::World(def));
-  });
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(materials, def, d); s != SF_OK) return s;
+  if (sf_status s = CheckSize("world", d, "world", "cells"); s != SF_OK) return s;
+  return Guard([&] { *out = new sf_world(sandfall::World(d), d.bodies); });
 }
 
 sf_status sf_world_from_png(const sf_materials* materials, const uint8_t* png, size_t size,
-                            const char* name, uint64_t seed, sf_world** out) {
+                            const char* name, const sf_world_def* def, sf_world** out) {
   if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
   *out = nullptr;
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(materials, def, d); s != SF_OK) return s;
   const std::string n = NameOr(name, "scene.png");
   if (png == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
   return Guard([&] {
     sandfall::io::Image image = sandfall::io::DecodePng({png, size}, n);
-    *out = new sf_world(sandfall::io::SceneFromImage(image, Def(materials, seed), n));
+    *out = new sf_world(sandfall::io::SceneFromImage(image, d, n), d.bodies);
   });
 }
 
-sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba, int width,
-                             int height, const char* name, uint64_t seed, sf_world** out) {
+sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba, const char* name,
+                             const sf_world_def* def, sf_world** out) {
   if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
   *out = nullptr;
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(materials, def, d); s != SF_OK) return s;
   const std::string n = NameOr(name, "scene");
-  if (width < 1 || height < 1 || width > sandfall::kMaxWorldSide ||
-      height > sandfall::kMaxWorldSide)
-    return Fail(SF_ERROR_INPUT, n + ": " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " is no scene size (1 to " +
-                                    std::to_string(sandfall::kMaxWorldSide) + " pixels a side)");
+  if (sf_status s = CheckSize(n, d, "scene", "pixels"); s != SF_OK) return s;
   if (rgba == nullptr) return Fail(SF_ERROR_INPUT, n + ": no pixels");
   return Guard([&] {
-    sandfall::io::Image image(width, height);
+    sandfall::io::Image image(d.width, d.height);
     std::memcpy(image.rgba.data(), rgba, image.rgba.size());
-    *out = new sf_world(sandfall::io::SceneFromImage(image, Def(materials, seed), n));
+    *out = new sf_world(sandfall::io::SceneFromImage(image, d, n), d.bodies);
   });
 }
 
@@ -320,7 +350,8 @@ sf_status sf_world_with_materials(const sf_world* world, const sf_materials* mat
   if (materials == nullptr) return Fail(SF_ERROR_INPUT, "world: no materials table");
   return Guard([&] {
     int64_t n = 0;
-    sandfall::WorldDef def = Def(materials, world->world.Seed());
+    sandfall::WorldDef def = BaseDef(materials);
+    def.seed = world->world.Seed();
     def.bodies = world->bodies;  // the same world, with or without bodies as it was
     *out = new sf_world(sandfall::io::WithMaterials(world->world, def, &n), def.bodies);
     if (dropped != nullptr) *dropped = n;
@@ -329,14 +360,6 @@ sf_status sf_world_with_materials(const sf_world* world, const sf_materials* mat
 
 void sf_world_free(sf_world* world) {
   delete world;
-}
-
-void sf_set_bodies(int on) {
-  bodies_on = on != 0;
-}
-
-int sf_bodies(void) {
-  return bodies_on ? 1 : 0;
 }
 
 int sf_world_bodies(const sf_world* world) {
@@ -638,13 +661,15 @@ sf_status sf_world_save(const sf_world* world, sf_buffer** out) {
 }
 
 sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, size_t size,
-                        const char* name, sf_world** out) {
+                        const char* name, const sf_world_def* def, sf_world** out) {
   if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
   *out = nullptr;
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(materials, def, d); s != SF_OK) return s;
   const std::string n = NameOr(name, "world.sand");
   if (bytes == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
   return Guard([&] {
-    *out = new sf_world(sandfall::io::DecodeWorld({bytes, size}, n, Def(materials, 1)));
+    *out = new sf_world(sandfall::io::DecodeWorld({bytes, size}, n, d), d.bodies);
   });
 }
 
@@ -697,10 +722,13 @@ uint64_t sf_replay_end(const sf_replay* replay) {
   return replay->replay.end;
 }
 
-sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out) {
+sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, const sf_world_def* def,
+                          sf_world** out) {
   if (replay == nullptr) return Fail(SF_ERROR_INPUT, "no replay");
   if (sf_status s = NeedOut(out, "replay"); s != SF_OK) return s;
   *out = nullptr;
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(nullptr, def, d); s != SF_OK) return s;
   const sandfall::io::Replay& r = replay->replay;
   if (!r.scene.empty()) {
     if (scene == nullptr)
@@ -718,19 +746,18 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_wor
       sandfall::io::CheckReplayWork(r, scene->world.Width(), scene->world.Height(), replay->name);
     // Under the materials the replay was read with, whose ids its events hold: a scene's world
     // is matched to them by name.
-    sandfall::WorldDef def = Def(nullptr, r.seed);
-    def.materials = replay->table;
-    def.bodies = r.bodies.value_or(def.bodies);
+    d.seed = r.seed;
+    d.materials = replay->table;
+    d.bodies = r.bodies.value_or(d.bodies);
     std::unique_ptr<sf_world> w;
     if (r.scene.empty()) {
-      def.width = r.width;
-      def.height = r.height;
-      w = std::make_unique<sf_world>(sandfall::World(def), def.bodies);
+      d.width = r.width;
+      d.height = r.height;
+      w = std::make_unique<sf_world>(sandfall::World(d), d.bodies);
     } else {
       // A save and its load are exact: the copy goes on as the scene's world would.
       w = std::make_unique<sf_world>(
-          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, def),
-          def.bodies);
+          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, d), d.bodies);
     }
     w->player = std::make_unique<sandfall::io::ReplayPlayer>(r);
     w->player->ApplyDue(w->world, w->history);

@@ -6,8 +6,11 @@
 
 int main(void) {
   sf_materials* m = sf_materials_default();
+  sf_world_def def = sf_default_world_def();
+  def.width = 300;
+  def.height = 200;
   sf_world* w = NULL;
-  if (sf_world_create(m, 300, 200, 1, &w) != SF_OK) {
+  if (sf_world_create(m, &def, &w) != SF_OK) {
     fprintf(stderr, "from_c: %s\n", sf_last_error());
     return 1;
   }

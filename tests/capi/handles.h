@@ -25,10 +25,31 @@ struct World {
   ~World() { sf_world_free(p); }
 };
 
-inline World Empty(const sf_materials* m, int w, int h, uint64_t seed = 1) {
+// The defaults of a world, for the calls whose world takes nothing else from them.
+inline const sf_world_def kDefaults = sf_default_world_def();
+
+// A world definition of this size and seed, the rest as sf_default_world_def gives it.
+inline sf_world_def Def(int w, int h, uint64_t seed = 1) {
+  sf_world_def def = sf_default_world_def();
+  def.width = w, def.height = h, def.seed = seed;
+  return def;
+}
+
+// The defaults with this seed: for the worlds whose size comes from elsewhere (a scene, a save).
+inline sf_world_def Seeded(uint64_t seed) {
+  sf_world_def def = sf_default_world_def();
+  def.seed = seed;
+  return def;
+}
+
+inline World Empty(const sf_materials* m, const sf_world_def& def) {
   World out;
-  EXPECT_EQ(sf_world_create(m, w, h, seed, &out.p), SF_OK) << sf_last_error();
+  EXPECT_EQ(sf_world_create(m, &def, &out.p), SF_OK) << sf_last_error();
   return out;
+}
+
+inline World Empty(const sf_materials* m, int w, int h, uint64_t seed = 1) {
+  return Empty(m, Def(w, h, seed));
 }
 
 inline sf_brush Round(int radius, float density = 1.0f) {

@@ -27,8 +27,9 @@ using capi_test::World;
 
 TEST(CApiHostile, ABodyStrokeTooBigForABodyStaysAndTheStepSaysWhy) {
   Materials m;
-  sf_set_bodies(1);
-  World w = Empty(m.p, 400, 300);
+  sf_world_def def = capi_test::Def(400, 300);
+  def.bodies = 1;
+  World w = Empty(m.p, def);
   const int wood = sf_materials_find(m.p, "wood");
   const sf_brush brush{150, 1, 0.5f, -1, 0};  // 301 cells a side, sprinkled at half density
   sf_world_begin_stroke(w.p);
@@ -70,7 +71,7 @@ TEST(CApiHostile, AReplayThatAsksForTooMuchWorkIsRefusedAtItsLineAsTheCommandLin
   Replay r(m.p, "sandfall-replay 1\nsize 8192 8192\n" + Repeat("0 clear\n", 200) + "end 0\n");
   ASSERT_NE(r.p, nullptr);
   sf_world* w = nullptr;
-  EXPECT_EQ(sf_replay_start(r.p, nullptr, &w), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(r.p, nullptr, &capi_test::kDefaults, &w), SF_ERROR_INPUT);
   EXPECT_EQ(w, nullptr);
   const std::string e = sf_last_error();
   EXPECT_EQ(e.rfind("r.replay:67: the replay asks for too much work", 0), 0u) << e;
@@ -79,7 +80,7 @@ TEST(CApiHostile, AReplayThatAsksForTooMuchWorkIsRefusedAtItsLineAsTheCommandLin
   World scene = Empty(m.p, 1000, 1000);
   Replay of(m.p, "sandfall-replay 1\nscene big.png\n" +
                      Repeat("0 rect sand 0 0 999 999 1 any\n", 5000) + "end 0\n");
-  EXPECT_EQ(sf_replay_start(of.p, scene.p, &w), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(of.p, scene.p, &capi_test::kDefaults, &w), SF_ERROR_INPUT);
   EXPECT_EQ(w, nullptr);
   const std::string s = sf_last_error();
   EXPECT_EQ(s.rfind("r.replay:4297: the replay asks for too much work", 0), 0u) << s;
@@ -139,7 +140,7 @@ TEST(CApiHostile, AReplayOfAnEmptyWorldStartsUnderTheMaterialsItWasReadWith) {
            "end 5\n");
   sf_materials_free(renamed);  // the replay keeps its own reference
   World w;
-  ASSERT_EQ(sf_replay_start(r.p, nullptr, &w.p), SF_OK) << sf_last_error();
+  ASSERT_EQ(sf_replay_start(r.p, nullptr, &capi_test::kDefaults, &w.p), SF_OK) << sf_last_error();
   sf_world_replay_finish(w.p);
   EXPECT_EQ(sf_materials_find(sf_world_materials(w.p), "sand2"), sand2);
   EXPECT_GT(sf_world_count(w.p, sand2), 100);
@@ -186,13 +187,14 @@ TEST(CApiHostile, AReplayOfASaveMayNameOnlyTheSavesSeedAsOnTheCommandLine) {
   sf_buffer* bytes = nullptr;
   ASSERT_EQ(sf_world_save(original.p, &bytes), SF_OK);
   World scene;
-  ASSERT_EQ(sf_world_load(m.p, sf_buffer_data(bytes), sf_buffer_size(bytes), "s.sand", &scene.p),
+  ASSERT_EQ(sf_world_load(m.p, sf_buffer_data(bytes), sf_buffer_size(bytes), "s.sand",
+                          &capi_test::kDefaults, &scene.p),
             SF_OK);
   sf_buffer_free(bytes);
   const std::string tail = "10 begin\n10 line water 30 10 50 10 2 round 1 any\nend 40\n";
   Replay other(m.p, "sandfall-replay 1\nscene s.sand\nseed 7\n" + tail);
   World w;
-  EXPECT_EQ(sf_replay_start(other.p, scene.p, &w.p), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(other.p, scene.p, &capi_test::kDefaults, &w.p), SF_ERROR_INPUT);
   EXPECT_EQ(std::string(sf_last_error()),
             "r.replay:3: seed 7 is not the seed of its scene s.sand (5): a replay of a save goes "
             "on with the save's seed");
@@ -200,13 +202,15 @@ TEST(CApiHostile, AReplayOfASaveMayNameOnlyTheSavesSeedAsOnTheCommandLine) {
   for (const std::string seed : {"seed 5\n", ""}) {
     Replay own(m.p, "sandfall-replay 1\nscene s.sand\n" + seed + tail);
     World played;
-    ASSERT_EQ(sf_replay_start(own.p, scene.p, &played.p), SF_OK) << sf_last_error();
+    ASSERT_EQ(sf_replay_start(own.p, scene.p, &capi_test::kDefaults, &played.p), SF_OK)
+        << sf_last_error();
     EXPECT_EQ(sf_world_replay_finish(played.p), 30u);
     EXPECT_EQ(sf_world_seed(played.p), 5u);
   }
   ASSERT_EQ(sf_world_step(scene.p, 1), SF_OK);
   Replay own(m.p, "sandfall-replay 1\nscene s.sand\nseed 5\n" + tail);
-  EXPECT_EQ(sf_replay_start(own.p, scene.p, &w.p), SF_ERROR_INPUT) << "stepped since it was loaded";
+  EXPECT_EQ(sf_replay_start(own.p, scene.p, &capi_test::kDefaults, &w.p), SF_ERROR_INPUT)
+      << "stepped since it was loaded";
 }
 
 }  // namespace

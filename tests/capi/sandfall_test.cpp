@@ -13,14 +13,17 @@
 #include <vector>
 
 #include "handles.h"
+#include "sandfall/engine.h"
 
 namespace {
 
+using capi_test::Def;
 using capi_test::Empty;
 using capi_test::InRow;
 using capi_test::Materials;
 using capi_test::ReadFile;
 using capi_test::Round;
+using capi_test::Seeded;
 using capi_test::Source;
 using capi_test::World;
 
@@ -40,11 +43,77 @@ TEST(CApi, AnEmptyWorldHasTheSizeAndSeedAskedAndNoParticles) {
 TEST(CApi, ABadSizeIsRefusedWithAMessageAndNoWorld) {
   Materials m;
   sf_world* w = reinterpret_cast<sf_world*>(&m);  // must be overwritten
-  EXPECT_EQ(sf_world_create(m.p, 0, 80, 1, &w), SF_ERROR_INPUT);
+  sf_world_def def = Def(0, 80);
+  EXPECT_EQ(sf_world_create(m.p, &def, &w), SF_ERROR_INPUT);
   EXPECT_EQ(w, nullptr);
   EXPECT_STREQ(sf_last_error(), "world: 0x80 is no world size (1 to 8192 cells a side)");
-  EXPECT_EQ(sf_world_create(m.p, 10, 9000, 1, &w), SF_ERROR_INPUT);
-  EXPECT_EQ(sf_world_create(m.p, 10, 10, 1, nullptr), SF_ERROR_INPUT);
+  def = Def(10, 9000);
+  EXPECT_EQ(sf_world_create(m.p, &def, &w), SF_ERROR_INPUT);
+  def = Def(10, 10);
+  EXPECT_EQ(sf_world_create(m.p, &def, nullptr), SF_ERROR_INPUT);
+}
+
+TEST(CApi, AWorldDefBeginsAtTheEnginesDefaults) {
+  const sf_world_def def = sf_default_world_def();
+  const sandfall::WorldDef engine = sandfall::DefaultWorldDef();
+  EXPECT_EQ(def.width, engine.width);
+  EXPECT_EQ(def.height, engine.height);
+  EXPECT_EQ(def.seed, engine.seed);
+  EXPECT_EQ(def.bodies, engine.bodies ? 1 : 0);
+  Materials m;
+  World w = Empty(m.p, def);
+  EXPECT_EQ(sf_world_width(w.p), 600);
+  EXPECT_EQ(sf_world_seed(w.p), 1u);
+  EXPECT_EQ(sf_world_bodies(w.p), def.bodies);
+}
+
+TEST(CApi, AWorldDefNotBegunFromTheDefaultsIsRefusedRatherThanRead) {
+  Materials m;
+  sf_world_def def{};  // zeroed, as a caller who forgot sf_default_world_def has it
+  def.width = 10, def.height = 10;
+  sf_world* w = reinterpret_cast<sf_world*>(&m);  // must be overwritten
+  EXPECT_EQ(sf_world_create(m.p, &def, &w), SF_ERROR_INPUT);
+  EXPECT_EQ(w, nullptr);
+  EXPECT_STREQ(sf_last_error(),
+               "world: the sf_world_def was not begun from sf_default_world_def()");
+  EXPECT_EQ(sf_world_create(m.p, nullptr, &w), SF_ERROR_INPUT);
+  EXPECT_STREQ(sf_last_error(), "world: no sf_world_def");
+  const std::string text = "sandfall-replay 1\nsize 10 10\nend 0\n";
+  sf_replay* r = nullptr;
+  ASSERT_EQ(sf_replay_parse(m.p, text.data(), text.size(), "r.replay", &r), SF_OK);
+  EXPECT_EQ(sf_replay_start(r, nullptr, &def, &w), SF_ERROR_INPUT);
+  sf_replay_free(r);
+}
+
+TEST(CApi, TheDefSaysWhetherAWorldHasBodiesAndEachWorldKeepsItsOwn) {
+  Materials m;
+  sf_world_def def = Def(40, 30);
+  def.bodies = 1;
+  World with = Empty(m.p, def);
+  def.bodies = 0;
+  World without = Empty(m.p, def);
+  EXPECT_EQ(sf_world_bodies(with.p), 1);
+  EXPECT_EQ(sf_world_bodies(without.p), 0);
+  // A save loaded, and a replay that does not say, take the def's.
+  sf_buffer* save = nullptr;
+  ASSERT_EQ(sf_world_save(without.p, &save), SF_OK);
+  def.bodies = 1;
+  World loaded;
+  ASSERT_EQ(
+      sf_world_load(m.p, sf_buffer_data(save), sf_buffer_size(save), "w.sand", &def, &loaded.p),
+      SF_OK);
+  sf_buffer_free(save);
+  EXPECT_EQ(sf_world_bodies(loaded.p), 1);
+  const std::string text = "sandfall-replay 1\nsize 10 10\nend 0\n";
+  sf_replay* r = nullptr;
+  ASSERT_EQ(sf_replay_parse(m.p, text.data(), text.size(), "r.replay", &r), SF_OK);
+  for (int bodies : {0, 1}) {
+    def.bodies = bodies;
+    World played;
+    ASSERT_EQ(sf_replay_start(r, nullptr, &def, &played.p), SF_OK) << sf_last_error();
+    EXPECT_EQ(sf_world_bodies(played.p), bodies);
+  }
+  sf_replay_free(r);
 }
 
 TEST(CApi, TheBuiltInMaterialsAreListedWithNamesKindsAndColours) {
@@ -228,7 +297,8 @@ TEST(CApi, AWorldFromItsSceneColoursHasTheSameMaterialsInTheSameCells) {
   const uint8_t* scene = sf_world_render(w.p, SF_VIEW_SCENE);
   std::vector<uint8_t> rgba(scene, scene + 30 * 20 * 4);
   World again;
-  ASSERT_EQ(sf_world_from_rgba(m.p, rgba.data(), 30, 20, "s.png", 1, &again.p), SF_OK);
+  const sf_world_def def = Def(30, 20);
+  ASSERT_EQ(sf_world_from_rgba(m.p, rgba.data(), "s.png", &def, &again.p), SF_OK);
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 30; ++x)
       ASSERT_EQ(sf_world_material_at(again.p, x, y), sf_world_material_at(w.p, x, y));
@@ -240,11 +310,12 @@ TEST(CApi, ASceneWithAColourOfNoMaterialIsRefusedNamingThePixel) {
   uint8_t* p = &rgba[(2 * 8 + 5) * 4];
   p[0] = 0x12, p[1] = 0x34, p[2] = 0x56, p[3] = 255;
   World w;
-  EXPECT_EQ(sf_world_from_rgba(m.p, rgba.data(), 8, 4, "odd.png", 1, &w.p), SF_ERROR_INPUT);
+  const sf_world_def def = Def(8, 4);
+  EXPECT_EQ(sf_world_from_rgba(m.p, rgba.data(), "odd.png", &def, &w.p), SF_ERROR_INPUT);
   EXPECT_EQ(w.p, nullptr);
   EXPECT_EQ(std::string(sf_last_error()).rfind("odd.png: colour #123456 at pixel (5, 2)", 0), 0u)
       << sf_last_error();
-  EXPECT_EQ(sf_world_from_rgba(m.p, nullptr, 8, 4, "none.png", 1, &w.p), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_from_rgba(m.p, nullptr, "none.png", &def, &w.p), SF_ERROR_INPUT);
 }
 
 TEST(CApi, AScenePngIsReadNativelyAndLeftToTheBrowserOnTheWeb) {
@@ -252,7 +323,8 @@ TEST(CApi, AScenePngIsReadNativelyAndLeftToTheBrowserOnTheWeb) {
   const std::vector<uint8_t> png = ReadFile(Source("scenes/demo.png"));
   ASSERT_FALSE(png.empty());
   World w;
-  const sf_status s = sf_world_from_png(m.p, png.data(), png.size(), "demo.png", 1, &w.p);
+  const sf_world_def def = sf_default_world_def();
+  const sf_status s = sf_world_from_png(m.p, png.data(), png.size(), "demo.png", &def, &w.p);
 #ifdef __EMSCRIPTEN__
   EXPECT_EQ(s, SF_ERROR_SYSTEM);
   EXPECT_EQ(w.p, nullptr);
@@ -263,7 +335,7 @@ TEST(CApi, AScenePngIsReadNativelyAndLeftToTheBrowserOnTheWeb) {
   EXPECT_GT(sf_world_particles(w.p), 1000);
   const std::vector<uint8_t> junk = {0x89, 'P', 'N', 'G', 1, 2, 3};
   World bad;
-  EXPECT_EQ(sf_world_from_png(m.p, junk.data(), junk.size(), "junk.png", 1, &bad.p),
+  EXPECT_EQ(sf_world_from_png(m.p, junk.data(), junk.size(), "junk.png", &def, &bad.p),
             SF_ERROR_INPUT);
   EXPECT_EQ(std::string(sf_last_error()).rfind("junk.png", 0), 0u) << sf_last_error();
 #endif
@@ -282,8 +354,10 @@ TEST(CApi, ASavedWorldLoadsAndGoesOnAsTheOriginalWould) {
   ASSERT_EQ(sf_world_save(w.p, &save), SF_OK) << sf_last_error();
   EXPECT_TRUE(sf_is_save(sf_buffer_data(save), sf_buffer_size(save)));
   World loaded;
-  ASSERT_EQ(sf_world_load(m.p, sf_buffer_data(save), sf_buffer_size(save), "w.sand", &loaded.p),
-            SF_OK)
+  const sf_world_def def = Seeded(9);  // a save goes on with its own seed
+  ASSERT_EQ(
+      sf_world_load(m.p, sf_buffer_data(save), sf_buffer_size(save), "w.sand", &def, &loaded.p),
+      SF_OK)
       << sf_last_error();
   sf_buffer_free(save);
   EXPECT_EQ(sf_world_hash(loaded.p), sf_world_hash(w.p));
@@ -304,11 +378,13 @@ TEST(CApi, ADamagedSaveIsRefusedWithItsNameAndNoWorld) {
   sf_buffer_free(save);
   bytes[bytes.size() / 2] ^= 0xFF;
   World loaded;
-  EXPECT_EQ(sf_world_load(m.p, bytes.data(), bytes.size(), "hurt.sand", &loaded.p), SF_ERROR_INPUT);
+  const sf_world_def def = sf_default_world_def();
+  EXPECT_EQ(sf_world_load(m.p, bytes.data(), bytes.size(), "hurt.sand", &def, &loaded.p),
+            SF_ERROR_INPUT);
   EXPECT_EQ(loaded.p, nullptr);
   EXPECT_EQ(std::string(sf_last_error()).rfind("hurt.sand: ", 0), 0u) << sf_last_error();
   bytes.resize(10);
-  EXPECT_EQ(sf_world_load(m.p, bytes.data(), bytes.size(), "short.sand", &loaded.p),
+  EXPECT_EQ(sf_world_load(m.p, bytes.data(), bytes.size(), "short.sand", &def, &loaded.p),
             SF_ERROR_INPUT);
   EXPECT_FALSE(sf_is_save(reinterpret_cast<const uint8_t*>("\x89PNG\r\n\x1a\n"), 8));
 }
@@ -349,7 +425,7 @@ TEST(CApi, AReplayStepsItsEventsInAtTheirSteps) {
   EXPECT_EQ(sf_replay_width(r), 120);
   EXPECT_EQ(sf_replay_end(r), 200u);
   World w;
-  ASSERT_EQ(sf_replay_start(r, nullptr, &w.p), SF_OK) << sf_last_error();
+  ASSERT_EQ(sf_replay_start(r, nullptr, &capi_test::kDefaults, &w.p), SF_OK) << sf_last_error();
   EXPECT_EQ(sf_world_seed(w.p), 3u);
   const int wall = sf_materials_find(m.p, "wall");
   EXPECT_GT(sf_world_count(w.p, sf_materials_find(m.p, "sand")), 0);  // due at step 0
@@ -364,7 +440,7 @@ TEST(CApi, AReplayStepsItsEventsInAtTheirSteps) {
 
   // The same replay played again gives the same world.
   World again;
-  ASSERT_EQ(sf_replay_start(r, nullptr, &again.p), SF_OK);
+  ASSERT_EQ(sf_replay_start(r, nullptr, &capi_test::kDefaults, &again.p), SF_OK);
   sf_world_replay_finish(again.p);
   EXPECT_EQ(sf_world_hash(again.p), sf_world_hash(w.p));
   sf_replay_free(r);
@@ -378,14 +454,14 @@ TEST(CApi, AReplayOfASceneNeedsTheSceneMadeWithItsSeed) {
       << sf_last_error();
   EXPECT_STREQ(sf_replay_scene(r), "tiny.png");
   World w;
-  EXPECT_EQ(sf_replay_start(r, nullptr, &w.p), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(r, nullptr, &capi_test::kDefaults, &w.p), SF_ERROR_INPUT);
   EXPECT_STREQ(sf_last_error(), "the replay begins from the scene tiny.png: open it too");
   World wrong = Empty(m.p, 10, 10, 1);
-  EXPECT_EQ(sf_replay_start(r, wrong.p, &w.p), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(r, wrong.p, &capi_test::kDefaults, &w.p), SF_ERROR_INPUT);
   World scene = Empty(m.p, 10, 10, 9);
   const sf_brush brush = Round(1);
   sf_world_line(scene.p, 5, 1, 5, 1, sf_materials_find(m.p, "sand"), &brush);
-  ASSERT_EQ(sf_replay_start(r, scene.p, &w.p), SF_OK) << sf_last_error();
+  ASSERT_EQ(sf_replay_start(r, scene.p, &capi_test::kDefaults, &w.p), SF_OK) << sf_last_error();
   EXPECT_EQ(sf_world_hash(w.p), sf_world_hash(scene.p));
   sf_world_replay_finish(w.p);
   sf_world_step(scene.p, 10);
@@ -438,10 +514,9 @@ TEST(CApi, AWorldUnderANewMaterialsTableKeepsWhatItStillHasByName) {
 
 TEST(CApi, WithBodiesOnTheBodyBrushDropsOnePieceThatFalls) {
   Materials m;
-  const int old = sf_bodies();
-  sf_set_bodies(1);
-  World w = Empty(m.p, 100, 60);
-  sf_set_bodies(old);  // the world keeps what it was made with
+  sf_world_def def = Def(100, 60);
+  def.bodies = 1;
+  World w = Empty(m.p, def);
   EXPECT_EQ(sf_world_bodies(w.p), 1);
   const int wood = sf_materials_find(m.p, "wood");
   const sf_brush brush = Round(2);
@@ -460,9 +535,8 @@ TEST(CApi, WithBodiesOnTheBodyBrushDropsOnePieceThatFalls) {
   EXPECT_EQ(sf_world_body(w.p, 0, 0, 1, 1, wood, nullptr), SF_ERROR_INPUT);
 
   // Without bodies the same stroke stays where it was painted.
-  sf_set_bodies(0);
-  World still = Empty(m.p, 100, 60);
-  sf_set_bodies(old);
+  def.bodies = 0;
+  World still = Empty(m.p, def);
   EXPECT_EQ(sf_world_bodies(still.p), 0);
   sf_world_begin_stroke(still.p);
   ASSERT_EQ(sf_world_body(still.p, 20, 10, 60, 10, wood, &brush), SF_OK);
@@ -480,7 +554,7 @@ TEST(CApi, AReplaySaysWhetherItsWorldHasBodies) {
     ASSERT_EQ(sf_replay_parse(m.p, text.data(), text.size(), "b.replay", &r), SF_OK)
         << sf_last_error();
     World w;
-    ASSERT_EQ(sf_replay_start(r, nullptr, &w.p), SF_OK) << sf_last_error();
+    ASSERT_EQ(sf_replay_start(r, nullptr, &capi_test::kDefaults, &w.p), SF_OK) << sf_last_error();
     sf_replay_free(r);
     EXPECT_EQ(sf_world_bodies(w.p), std::string(on) == "on" ? 1 : 0) << on;
     sf_world_replay_finish(w.p);
@@ -494,7 +568,7 @@ TEST(CApi, NullHandlesAreRefusedRatherThanFollowed) {
   EXPECT_EQ(sf_world_line(nullptr, 0, 0, 1, 1, 1, &brush), SF_ERROR_INPUT);
   EXPECT_STREQ(sf_last_error(), "no world");
   EXPECT_EQ(sf_world_save(nullptr, nullptr), SF_ERROR_INPUT);
-  EXPECT_EQ(sf_replay_start(nullptr, nullptr, &out), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_replay_start(nullptr, nullptr, &capi_test::kDefaults, &out), SF_ERROR_INPUT);
   EXPECT_EQ(out, nullptr);
   sf_world_step(nullptr, 10);
   sf_world_clear(nullptr);

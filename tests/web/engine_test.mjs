@@ -77,10 +77,7 @@ test('scenes/bodies.png with bodies burns and tumbles for 1500 steps to the hash
   const scene = new URL('../../scenes/bodies.png', import.meta.url).pathname;
   const file = join(tmp, 'bodies-scene.sand');
   run(scene, '--bodies', '--steps', '0', '--save', file);
-  const was = engine.bodies;
-  engine.bodies = true;
-  const world = engine.loadWorld(materials, readFileSync(file), 'bodies-scene.sand');
-  engine.bodies = was;
+  const world = engine.loadWorld(materials, readFileSync(file), 'bodies-scene.sand', {bodies: true});
   world.step(700);
   assert.ok(world.bodyCount > 0, 'the bridge has broken into bodies');
   world.step(800);
@@ -95,10 +92,8 @@ test('a world with bodies saved in the web goes on in the desktop program to the
   world.step(300);  // the glass is still falling, the others at rest
   const file = join(tmp, 'bodies.sand');
   writeFileSync(file, world.save());
-  const was = engine.bodies;
-  engine.bodies = true;  // a save keeps its bodies only in a world that has them
-  const loaded = engine.loadWorld(materials, readFileSync(file), 'bodies.sand');
-  engine.bodies = was;
+  // A save keeps its bodies only in a world that has them.
+  const loaded = engine.loadWorld(materials, readFileSync(file), 'bodies.sand', {bodies: true});
   assert.equal(loaded.bodies, true);
   assert.equal(loaded.bodyCount, world.bodyCount);
   loaded.step(200);

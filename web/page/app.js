@@ -18,8 +18,9 @@ const params = new URLSearchParams(location.search);
 //-----------------------------------------------------------------------------
 
 const engine = await Engine.load(window.createSandfall);
-// ?bodies=1 or 0: rigid bodies in the worlds the page makes (else the engine's default).
-if (params.has('bodies')) engine.bodies = params.get('bodies') !== '0';
+// Whether the worlds the page makes have rigid bodies: ?bodies=1 or 0, else the engine's
+// default; the bodies button sets it too.
+let bodies = params.has('bodies') ? params.get('bodies') !== '0' : engine.defaultWorldDef().bodies;
 let table = engine.defaultMaterials;  // for new worlds; a world keeps its own
 let world = null;
 
@@ -200,10 +201,10 @@ function toggleView(v) {
 /** Rigid bodies on or off: the world goes on as it is, now with them or without (its undo
  *  steps are let go). */
 function toggleBodies() {
-  engine.bodies = !world.bodies;
+  bodies = !world.bodies;
   try {
-    setWorld(engine.loadWorld(table, world.save(), 'world.sand'));
-    say(engine.bodies ? 'rigid bodies on: loose pieces of rigid solids fall (the body brush, d, drops one)'
+    setWorld(engine.loadWorld(table, world.save(), 'world.sand', {bodies}));
+    say(bodies ? 'rigid bodies on: loose pieces of rigid solids fall (the body brush, d, drops one)'
                       : 'rigid bodies off: rigid solids stay where they are');
   } catch (e) { fail(e); }
 }
@@ -637,7 +638,8 @@ async function decodePng(bytes, name) {
 
 async function sceneWorld(bytes, name, seed) {
   const png = await decodePng(bytes, name);
-  return engine.worldFromRgba(table, png.rgba, png.width, png.height, name, seed);
+  return engine.worldFromRgba(table, png.rgba, name,
+                              {width: png.width, height: png.height, seed, bodies});
 }
 
 /** What a file is, by its bytes (and, for a materials file, its name). */
@@ -669,7 +671,7 @@ async function openFiles(list) {
 async function openFile(f) {
   switch (f.kind) {
     case 'save':
-      setWorld(engine.loadWorld(table, f.bytes, f.name));
+      setWorld(engine.loadWorld(table, f.bytes, f.name, {bodies}));
       break;
     case 'png':
       setWorld(await sceneWorld(f.bytes, f.name, world.seed));
@@ -707,12 +709,12 @@ async function openReplay(f, files) {
       if (!s)
         throw new SandfallError(`${f.name}: the replay begins from the scene ${replay.scene}: ` +
                                 `open the replay and ${want} together`, 2);
-      scene = s.kind === 'save' ? engine.loadWorld(table, s.bytes, s.name)
+      scene = s.kind === 'save' ? engine.loadWorld(table, s.bytes, s.name, {bodies})
                                 : await sceneWorld(s.bytes, s.name, replay.seed);
     }
     let started;
     try {
-      started = engine.startReplay(replay, scene);
+      started = engine.startReplay(replay, scene, {bodies});
     } finally {
       if (scene) scene.free();
     }
@@ -831,10 +833,10 @@ addEventListener('keydown', (e) => {
   let seed = 1n;
   try {
     seed = BigInt(params.get('seed') || '1');
-    setWorld(engine.createWorld(table, w, h, seed));
+    setWorld(engine.createWorld(table, {width: w, height: h, seed, bodies}));
   } catch (e) {
     fail(e);
-    setWorld(engine.createWorld(table, 600, 600, 1n));
+    setWorld(engine.createWorld(table, {bodies}));
   }
   setRadius(game.radius);
   if (params.get('scene')) await openUrl(params.get('scene'));

@@ -15,8 +15,12 @@ export class SandfallError extends Error {
 
 /** Views of the module's memory; remade after the memory grows. */
 function heap(m) {
-  return {u8: m.HEAPU8, i32: m.HEAP32, f32: m.HEAPF32, u32: m.HEAPU32};
+  return {u8: m.HEAPU8, i32: m.HEAP32, f32: m.HEAPF32, u32: m.HEAPU32, u64: m.HEAPU64};
 }
+
+// sf_world_def's fields, in bytes: int width, int height, uint64_t seed, int bodies, int
+// internal_value (24 bytes with wasm32's alignment).
+const DEF_WIDTH = 0, DEF_HEIGHT = 4, DEF_SEED = 8, DEF_BODIES = 16, DEF_SIZE = 24;
 
 /** The loaded module and its built-in materials. */
 export class Engine {
@@ -31,13 +35,31 @@ export class Engine {
     this.defaultMaterials = new Materials(this, m._sf_materials_default(), true);
     this._brush = m._malloc(20);
     this._out = m._malloc(16);
+    this._def = m._malloc(DEF_SIZE);
   }
 
   version() { return this.m.UTF8ToString(this.m._sf_version()); }
 
-  /** Whether the worlds made from now on have rigid bodies (the engine's default to begin). */
-  get bodies() { return this.m._sf_bodies() !== 0; }
-  set bodies(on) { this.m._sf_set_bodies(on ? 1 : 0); }
+  /** What a world is made with, as sf_default_world_def gives it: {width, height, seed (a
+   *  BigInt), bodies}. */
+  defaultWorldDef() {
+    const h = heap(this.m);
+    const d = this.worldDef({});
+    return {width: h.i32[(d + DEF_WIDTH) >> 2], height: h.i32[(d + DEF_HEIGHT) >> 2],
+            seed: h.u64[(d + DEF_SEED) >> 3], bodies: h.i32[(d + DEF_BODIES) >> 2] !== 0};
+  }
+
+  /** An sf_world_def in the module's memory: the defaults, with what `def` says instead. */
+  worldDef(def) {
+    // A struct returned by value comes back through a pointer passed first (wasm32's C ABI).
+    this.m._sf_default_world_def(this._def);
+    const h = heap(this.m);
+    if (def.width !== undefined) h.i32[(this._def + DEF_WIDTH) >> 2] = def.width;
+    if (def.height !== undefined) h.i32[(this._def + DEF_HEIGHT) >> 2] = def.height;
+    if (def.seed !== undefined) h.u64[(this._def + DEF_SEED) >> 3] = BigInt(def.seed);
+    if (def.bodies !== undefined) h.i32[(this._def + DEF_BODIES) >> 2] = def.bodies ? 1 : 0;
+    return this._def;
+  }
 
   /** Runs `body(pointer)` with `text` as a zero-ended C string in the module's memory. */
   withString(text, body) {
@@ -87,23 +109,23 @@ export class Engine {
     return new Materials(this, p, true);
   }
 
-  /** An empty world. */
-  createWorld(materials, width, height, seed = 1n) {
-    return new World(this, this.check(this.m._sf_world_create(materials.p, width, height,
-                                                               BigInt(seed), this._out)));
+  /** An empty world; `def` as defaultWorldDef gives it, any field left out taking its default. */
+  createWorld(materials, def = {}) {
+    return new World(this, this.check(this.m._sf_world_create(materials.p, this.worldDef(def),
+                                                               this._out)));
   }
 
-  /** A world from scene pixels (RGBA, rows from the top), as the browser decoded them. */
-  worldFromRgba(materials, rgba, width, height, name, seed = 1n) {
+  /** A world from scene pixels (RGBA, rows from the top, def.width x def.height), as the browser
+   *  decoded them. */
+  worldFromRgba(materials, rgba, name, def) {
     return new World(this, this.withBytes(rgba, (p) => this.withString(name, (s) =>
-      this.check(this.m._sf_world_from_rgba(materials.p, p, width, height, s, BigInt(seed),
-                                            this._out)))));
+      this.check(this.m._sf_world_from_rgba(materials.p, p, s, this.worldDef(def), this._out)))));
   }
 
-  /** A world from a .sand save's bytes. */
-  loadWorld(materials, bytes, name) {
+  /** A world from a .sand save's bytes, of its size and seed; `def` gives the rest (bodies). */
+  loadWorld(materials, bytes, name, def = {}) {
     return new World(this, this.withBytes(bytes, (p, n) => this.withString(name, (s) =>
-      this.check(this.m._sf_world_load(materials.p, p, n, s, this._out)))));
+      this.check(this.m._sf_world_load(materials.p, p, n, s, this.worldDef(def), this._out)))));
   }
 
   isSave(bytes) {
@@ -129,10 +151,10 @@ export class Engine {
   }
 
   /** The world a replay begins from (`scene`: its scene's world, made with its seed), set to
-   *  play the replay as it steps. */
-  startReplay(replay, scene = null) {
+   *  play the replay as it steps; `def.bodies` where the replay does not say. */
+  startReplay(replay, scene = null, def = {}) {
     return new World(this, this.check(this.m._sf_replay_start(replay.p, scene ? scene.p : 0,
-                                                              this._out)));
+                                                              this.worldDef(def), this._out)));
   }
 }
 

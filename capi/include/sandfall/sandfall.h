@@ -80,17 +80,37 @@ const char* sf_materials_behavior(const sf_materials* materials, int id);
  * [SECTION] Worlds
  *---------------------------------------------------------------------------*/
 
-/** An empty world of width x height cells (1..8192 each). The world keeps its own reference
- *  to the table: the caller may free `materials` at once. Free with sf_world_free. */
-sf_status sf_world_create(const sf_materials* materials, int width, int height, uint64_t seed,
-                          sf_world** out);
-/** A world from a scene PNG held in memory (each pixel a material's exact scene colour). */
+/** What a world is made with. Begin from sf_default_world_def() and change what you need:
+ *      sf_world_def def = sf_default_world_def();
+ *      def.width = 300, def.height = 200, def.bodies = 0;
+ *  so that options added later keep their defaults in old callers. Every function here that
+ *  makes a world takes one, and reads what the world does not get from elsewhere (a scene's
+ *  size, a save's seed); a NULL def, or one not begun from sf_default_world_def, is refused
+ *  (SF_ERROR_INPUT). */
+typedef struct sf_world_def {
+  int width;          /**< cells, 1..8192 (600): an empty world's, or an RGBA scene's */
+  int height;         /**< cells, 1..8192 (600) */
+  uint64_t seed;      /**< 1 (any): the same seed, scene and step count give the same world */
+  int bodies;         /**< 1: loose pieces of rigid solids fall, tumble and float as rigid bodies
+                           (docs/bodies.md); 0: they stay where they are. The engine's default
+                           (WorldDef::bodies) */
+  int internal_value; /**< set by sf_default_world_def, to tell a def begun from it */
+} sf_world_def;
+
+/** The defaults of a world (as WorldDef in the C++ API). */
+sf_world_def sf_default_world_def(void);
+
+/** An empty world of def->width x def->height cells. The world keeps its own reference to the
+ *  table: the caller may free `materials` at once. Free with sf_world_free. */
+sf_status sf_world_create(const sf_materials* materials, const sf_world_def* def, sf_world** out);
+/** A world from a scene PNG held in memory (each pixel a material's exact scene colour), of the
+ *  picture's size. */
 sf_status sf_world_from_png(const sf_materials* materials, const uint8_t* png, size_t size,
-                            const char* name, uint64_t seed, sf_world** out);
-/** A world from a scene already decoded to RGBA (width * height * 4 bytes, rows from the top):
- *  the web page decodes PNGs with the browser. */
-sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba, int width,
-                             int height, const char* name, uint64_t seed, sf_world** out);
+                            const char* name, const sf_world_def* def, sf_world** out);
+/** A world from a scene already decoded to RGBA (def->width * def->height * 4 bytes, rows from
+ *  the top): the web page decodes PNGs with the browser. */
+sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba, const char* name,
+                             const sf_world_def* def, sf_world** out);
 /** The same world under another materials table (a reloaded materials file): materials are
  *  matched by name, and cells of those the new table lacks become empty; `dropped` (if not
  *  NULL) counts them. A rigid body a cell of which is no longer of a rigid material is given
@@ -98,14 +118,7 @@ sf_status sf_world_from_rgba(const sf_materials* materials, const uint8_t* rgba,
 sf_status sf_world_with_materials(const sf_world* world, const sf_materials* materials,
                                   int64_t* dropped, sf_world** out);
 void sf_world_free(sf_world* world);
-/** Whether the worlds made from now on (by every function here that makes one) have rigid
- *  bodies (docs/bodies.md): loose pieces of rigid solids fall, tumble and float. 1 on, 0 off;
- *  the default is the engine's (WorldDef::bodies). A replay that says `bodies on` or `off`
- *  makes its world as it says. */
-void sf_set_bodies(int on);
-/** The setting sf_set_bodies made: 1 on, 0 off. */
-int sf_bodies(void);
-/** Whether this world has rigid bodies: 1 on, 0 off (or no world). */
+/** Whether this world has rigid bodies (sf_world_def::bodies): 1 on, 0 off (or no world). */
 int sf_world_bodies(const sf_world* world);
 /** Its rigid bodies now; 0 without them, -1 if memory runs out. */
 int sf_world_body_count(const sf_world* world);
@@ -232,9 +245,10 @@ void sf_buffer_free(sf_buffer* buffer);
 
 /** The world as a .sand save (docs/save-format.md): loading it gives the same world. */
 sf_status sf_world_save(const sf_world* world, sf_buffer** out);
-/** A world from a .sand save's bytes, under `materials`; the whole save is checked first. */
+/** A world from a .sand save's bytes, under `materials`, of the save's size and seed (and
+ *  def->bodies); the whole save is checked first. */
 sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, size_t size,
-                        const char* name, sf_world** out);
+                        const char* name, const sf_world_def* def, sf_world** out);
 /** Whether bytes begin as a .sand save does (to tell a dropped save from a PNG). */
 int sf_is_save(const uint8_t* bytes, size_t size);
 
@@ -258,9 +272,12 @@ uint64_t sf_replay_end(const sf_replay* replay); /**< the step count it was reco
  *  made from that scene file (a PNG with the replay's seed, or a save loaded), not stepped
  *  since; a replay that names a seed other than the scene's is refused (a save goes on with
  *  its own seed), as the command line refuses it. Either is under the
- *  materials the replay was parsed with (a scene's cells matched to them by name). A replay
- *  that asks for more work than the command line allows is refused, naming its line. */
-sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, sf_world** out);
+ *  materials the replay was parsed with (a scene's cells matched to them by name). Its world
+ *  has rigid bodies as the replay says (`bodies on` or `off`), or as def->bodies where it does
+ *  not say; its size and seed are the replay's. A replay that asks for more work than the
+ *  command line allows is refused, naming its line. */
+sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, const sf_world_def* def,
+                          sf_world** out);
 /** Whether the world plays a replay that has reached its end (or plays none). */
 int sf_world_replay_done(const sf_world* world);
 /** Steps the world to the end of its replay and does the events due there, as
