@@ -8,4 +8,5 @@ if(SANDFALL_BENCH)
   add_executable(sandfall_bench benchmarks.cpp)
   target_link_libraries(sandfall_bench PRIVATE sandfall_benchlib sandfall_render sandfall_io
                         benchmark::benchmark)
+  target_compile_definitions(sandfall_bench PRIVATE SANDFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

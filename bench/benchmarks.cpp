@@ -49,6 +49,30 @@ void Render(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * world->Width() * world->Height());
 }
 
+/// The demo scene as a newcomer first sees it burn: after 300 steps its fire is lit and glows.
+/// The world holds still while it is drawn, so every iteration draws the same frame.
+void RenderDemo(benchmark::State& state) {
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  def.materials = sandfall::io::DefaultMaterials();
+  World world = sandfall::io::LoadScene(SANDFALL_SOURCE_DIR "/scenes/demo.png", def);
+  world.Step(300);
+  sandfall::io::Image image(world.Width(), world.Height());
+  for (auto _ : state) sandfall::render::Render(world, image.rgba);
+  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+}
+
+/// A busy world of 1920x1080, a full-HD window's worth of cells.
+void RenderBusyFullHd(benchmark::State& state) {
+  const sandfall::bench::SceneInfo* info = sandfall::bench::FindScene("busy");
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  def.materials = sandfall::io::DefaultMaterials();
+  World world = sandfall::bench::MakeScene("busy", 1920, 1080, def);
+  world.Step(info->warmup);
+  sandfall::io::Image image(world.Width(), world.Height());
+  for (auto _ : state) sandfall::render::Render(world, image.rgba);
+  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+}
+
 /// Two worlds of two tables drawn in turn, as two views of a program are: each keeps its palette.
 void RenderTwoInTurn(benchmark::State& state) {
   auto world = Scene("busy", 1);
@@ -121,6 +145,8 @@ BENCHMARK_CAPTURE(Step, busy, "busy", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, busy_2_threads, "busy", 2)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, settled, "settled", 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Render)->Unit(benchmark::kMillisecond);
+BENCHMARK(RenderDemo)->Unit(benchmark::kMillisecond);
+BENCHMARK(RenderBusyFullHd)->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderTwoInTurn)->Unit(benchmark::kMillisecond);
 BENCHMARK(Save)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);
 BENCHMARK(Load)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);

@@ -4,7 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +36,14 @@ uint8_t Byte(float v) {
   return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f));
 }
 
+/// Four bytes R, G, B, A = 255 as they lie in the picture, whatever the machine's byte order.
+uint32_t Pixel(Rgb c) {
+  const uint8_t bytes[4] = {Byte(c.r), Byte(c.g), Byte(c.b), 255};
+  uint32_t p;
+  std::memcpy(&p, bytes, sizeof p);
+  return p;
+}
+
 /// Flame colour by heat 0..1: deep red, orange, yellow, near white.
 Rgb FlameColor(float heat) {
   static const Rgb stops[] = {{90, 10, 4}, {220, 60, 10}, {255, 150, 30}, {255, 230, 150}};
@@ -41,12 +52,15 @@ Rgb FlameColor(float heat) {
   return Lerp(stops[i], stops[i + 1], heat - static_cast<float>(i));
 }
 
-/// Incandescence: what a hot body's own light adds, by temperature. Nothing below about
-/// 480 C (the Draper point, where everything starts to glow dull red), then red, orange,
-/// yellow, and near white by 1500 C. Returns the colour and how much of it shows.
+/// The Draper point, degrees C: where everything starts to glow dull red.
+constexpr float kGlowsAt = 480.0f;
+
+/// Incandescence: what a hot body's own light adds, by temperature. Nothing below kGlowsAt,
+/// then red, orange, yellow, and near white by 1500 C. Returns the colour and how much of it
+/// shows.
 std::pair<Rgb, float> Incandescence(float celsius) {
-  if (celsius < 480.0f) return {{0, 0, 0}, 0.0f};
-  const float heat = std::clamp((celsius - 480.0f) / 1020.0f, 0.0f, 1.0f);
+  if (celsius < kGlowsAt) return {{0, 0, 0}, 0.0f};
+  const float heat = std::clamp((celsius - kGlowsAt) / 1020.0f, 0.0f, 1.0f);
   return {FlameColor(0.15f + 0.85f * heat), std::min(1.0f, 0.35f + 0.9f * heat)};
 }
 
@@ -79,25 +93,36 @@ struct Palette {
   std::vector<float> glow;
   std::vector<float> powered_glow;
   std::vector<uint8_t> conducts;
-  explicit Palette(const MaterialTable& table) {
-    colors.resize(256);
-    glow.assign(256, 0.0f);
-    powered_glow.assign(256, 0.0f);
-    conducts.assign(256, 0);
-    for (int id = 0; id < table.Size(); ++id) {
-      const MaterialDef& m = table.Def(id);
-      Rgb base = Unpack(m.color);
-      for (int s = 0; s < kShades; ++s) {
-        float t = (static_cast<float>(s) / (kShades - 1) - 0.5f) * 2.0f * m.shade;
-        colors[static_cast<size_t>(id)][static_cast<size_t>(s)] = {
-            base.r * (1.0f + t * 1.05f), base.g * (1.0f + t), base.b * (1.0f + t * 0.95f)};
-      }
-      glow[static_cast<size_t>(id)] = m.glow;
-      powered_glow[static_cast<size_t>(id)] = m.powered_glow;
-      conducts[static_cast<size_t>(id)] = m.conducts > 0.0f || !m.toggled_by.empty();
-    }
-  }
+  std::vector<std::array<uint32_t, kShades>> pixels;  // colors as they are written (Pixel)
+  std::vector<uint8_t> plain;                         // drawn as pixels alone unless burning or hot
+  explicit Palette(const MaterialTable& table);
 };
+
+Palette::Palette(const MaterialTable& table) {
+  colors.resize(256);
+  pixels.resize(256);
+  plain.assign(256, 0);
+  glow.assign(256, 0.0f);
+  powered_glow.assign(256, 0.0f);
+  conducts.assign(256, 0);
+  for (int id = 0; id < table.Size(); ++id) {
+    const MaterialDef& m = table.Def(id);
+    Rgb base = Unpack(m.color);
+    for (int s = 0; s < kShades; ++s) {
+      float t = (static_cast<float>(s) / (kShades - 1) - 0.5f) * 2.0f * m.shade;
+      colors[static_cast<size_t>(id)][static_cast<size_t>(s)] = {
+          base.r * (1.0f + t * 1.05f), base.g * (1.0f + t), base.b * (1.0f + t * 0.95f)};
+    }
+    glow[static_cast<size_t>(id)] = m.glow;
+    powered_glow[static_cast<size_t>(id)] = m.powered_glow;
+    conducts[static_cast<size_t>(id)] = m.conducts > 0.0f || !m.toggled_by.empty();
+    for (int s = 0; s < kShades; ++s)
+      pixels[static_cast<size_t>(id)][static_cast<size_t>(s)] =
+          Pixel(colors[static_cast<size_t>(id)][static_cast<size_t>(s)]);
+    plain[static_cast<size_t>(id)] = m.kind != Kind::kFire && m.kind != Kind::kGas &&
+                                     m.glow == 0.0f && conducts[static_cast<size_t>(id)] == 0;
+  }
+}
 
 /// The palette of `table`, built the first time this thread draws with it and kept while the
 /// table lives. A palette is known by its table itself (a weak_ptr to it), not by its address,
@@ -331,6 +356,220 @@ void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions&
 
 }  // namespace
 
+namespace {
+
+/// The light the particles give off, summed over blocks of kGlowScale x kGlowScale cells, and
+/// the rectangle of blocks outside which there is none: the blur and the adding read and write
+/// only that, widened by the blur's reach, so a small fire costs little in a large world.
+class Glow {
+ public:
+  Glow(int w, int h)
+      : w_(w),
+        h_(h),
+        gw_((w + kGlowScale - 1) / kGlowScale),
+        gh_((h + kGlowScale - 1) / kGlowScale),
+        light_(static_cast<size_t>(gw_) * gh_, Rgb{0, 0, 0}) {}
+
+  void Add(int x, int y, Rgb color, float emit) {
+    const int bx = x / kGlowScale, by = y / kGlowScale;
+    Rgb& l = light_[static_cast<size_t>(by) * gw_ + bx];
+    l.r += color.r * emit, l.g += color.g * emit, l.b += color.b * emit;
+    x0_ = std::min(x0_, bx), x1_ = std::max(x1_, bx);
+    y0_ = std::min(y0_, by), y1_ = std::max(y1_, by);
+  }
+  bool Empty() const { return x1_ < 0; }
+  void Blur();
+  void AddTo(std::span<uint8_t> rgba) const;
+
+ private:
+  static constexpr int kReach = 2;  // the box blurred with is 2 * kReach + 1 blocks wide
+  Rgb& At(std::vector<Rgb>& v, int bx, int by) const {
+    return v[static_cast<size_t>(by) * gw_ + bx];
+  }
+  void BlurAcross(std::vector<Rgb>& to);
+  void BlurDown(const std::vector<Rgb>& from);
+  void Across(int by, int px0, int px1, std::span<Rgb> row) const;
+
+  int w_, h_, gw_, gh_;
+  std::vector<Rgb> light_;
+  int x0_ = std::numeric_limits<int>::max(), y0_ = std::numeric_limits<int>::max();
+  int x1_ = -1, y1_ = -1;  // the blocks that may hold light, inclusive
+  // Each pixel's two block columns and its weight between them, for the adding.
+  std::vector<int> col0_, col1_;
+  std::vector<float> col_t_;
+};
+
+/// Box sums across the lit rows into `to`, which widens the lit rectangle by the reach.
+void Glow::BlurAcross(std::vector<Rgb>& to) {
+  x0_ = std::max(0, x0_ - kReach), x1_ = std::min(gw_ - 1, x1_ + kReach);
+  for (int y = y0_; y <= y1_; ++y)
+    for (int x = x0_; x <= x1_; ++x) {
+      Rgb s{0, 0, 0};
+      for (int k = std::max(0, x - kReach); k <= std::min(gw_ - 1, x + kReach); ++k) {
+        const Rgb& v = At(light_, k, y);
+        s.r += v.r, s.g += v.g, s.b += v.b;
+      }
+      At(to, x, y) = s;
+    }
+}
+
+/// Box sums down the columns of `from` back into the light, widening the rectangle the same way.
+void Glow::BlurDown(const std::vector<Rgb>& from) {
+  y0_ = std::max(0, y0_ - kReach), y1_ = std::min(gh_ - 1, y1_ + kReach);
+  for (int y = y0_; y <= y1_; ++y)
+    for (int x = x0_; x <= x1_; ++x) {
+      Rgb s{0, 0, 0};
+      for (int k = std::max(0, y - kReach); k <= std::min(gh_ - 1, y + kReach); ++k) {
+        const Rgb& v = from[static_cast<size_t>(k) * gw_ + x];
+        s.r += v.r, s.g += v.g, s.b += v.b;
+      }
+      At(light_, x, y) = s;
+    }
+}
+
+/// Blurs the light twice with a box of 5 blocks, across then down. Outside the lit rectangle
+/// every sum is of zeros, so leaving it out changes no value.
+void Glow::Blur() {
+  std::vector<Rgb> tmp(light_.size(), Rgb{0, 0, 0});
+  for (int pass = 0; pass < 2; ++pass) {
+    BlurAcross(tmp);
+    BlurDown(tmp);
+  }
+}
+
+/// Block row `by` blended across to every pixel column from px0 to px1, into `row`.
+void Glow::Across(int by, int px0, int px1, std::span<Rgb> row) const {
+  const Rgb* blocks = &light_[static_cast<size_t>(by) * gw_];
+  for (int x = px0; x <= px1; ++x)
+    row[static_cast<size_t>(x)] =
+        Lerp(blocks[col0_[static_cast<size_t>(x)]], blocks[col1_[static_cast<size_t>(x)]],
+             col_t_[static_cast<size_t>(x)]);
+}
+
+/// Adds the blurred light to the picture, bilinear between block centres: across each of the two
+/// block rows about a pixel row, then down between them.
+void Glow::AddTo(std::span<uint8_t> rgba) const {
+  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
+  // into the average light around a cell, times the glow's strength.
+  const float strength = 6.0f;
+  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
+  auto& self = const_cast<Glow&>(*this);
+  self.col0_.resize(static_cast<size_t>(w_)), self.col1_.resize(static_cast<size_t>(w_));
+  self.col_t_.resize(static_cast<size_t>(w_));
+  int px0 = w_, px1 = -1;  // the pixel columns the lit blocks reach
+  for (int x = 0; x < w_; ++x) {
+    const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
+    const int b0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw_ - 1);
+    const int b1 = std::min(b0 + 1, gw_ - 1);
+    self.col0_[static_cast<size_t>(x)] = b0, self.col1_[static_cast<size_t>(x)] = b1;
+    self.col_t_[static_cast<size_t>(x)] = std::clamp(gx - static_cast<float>(b0), 0.0f, 1.0f);
+    if (b1 >= x0_ && b0 <= x1_) px0 = std::min(px0, x), px1 = x;
+  }
+  std::vector<Rgb> rows[2] = {std::vector<Rgb>(static_cast<size_t>(w_)),
+                              std::vector<Rgb>(static_cast<size_t>(w_))};
+  int held[2] = {-1, -1};  // the block row each of `rows` holds
+  auto across = [&](int by, int keep) -> const Rgb* {
+    for (int s = 0; s < 2; ++s)
+      if (held[s] == by) return rows[s].data();
+    const int s = held[0] == keep ? 1 : 0;
+    held[s] = by;
+    Across(by, px0, px1, rows[s]);
+    return rows[s].data();
+  };
+  for (int y = 0; y < h_; ++y) {
+    const float gy = (static_cast<float>(y) + 0.5f) / kGlowScale - 0.5f;
+    const int y0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh_ - 1);
+    const int y1 = std::min(y0 + 1, gh_ - 1);
+    if (y1 < y0_ || y0 > y1_) continue;
+    const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
+    const Rgb* a = across(y0, y1);
+    const Rgb* b = across(y1, y0);
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w_ * 4];
+    for (int x = px0; x <= px1; ++x) {
+      const Rgb l = Lerp(a[x], b[x], ty);
+      out[x * 4 + 0] = Byte(out[x * 4 + 0] + l.r * norm);
+      out[x * 4 + 1] = Byte(out[x * 4 + 1] + l.g * norm);
+      out[x * 4 + 2] = Byte(out[x * 4 + 2] + l.b * norm);
+    }
+  }
+}
+
+/// A particle's colour and the light it gives off, when it is more than its shade's colour: a
+/// flame, a burning or hot particle, a conductor, a light, a gas over the sky behind it.
+std::pair<Rgb, float> Lit(const World& world, const Palette& palette, const Cell& c, int x, int y,
+                          Rgb sky, float celsius) {
+  const MaterialDef& m = world.Materials().Def(c.material);
+  Rgb color = palette.colors[c.material][static_cast<size_t>(c.shade >> 4)];
+  float emit = 0.0f;
+  const uint32_t frame = static_cast<uint32_t>(world.StepCount());
+  const uint32_t flicker =
+      Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * world.Width() + x));
+  if (m.kind == Kind::kFire) {
+    const float age = LifeLeft(m, c.timer);
+    const float heat = 0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
+    color = FlameColor(heat);
+    emit = palette.glow[c.material];
+  } else if (c.Burning()) {
+    const float heat = 0.35f + 0.5f * static_cast<float>(flicker & 0xFF) / 255.0f;
+    color = Lerp(color, FlameColor(heat), 0.7f);
+    emit = 0.6f;
+  } else if (palette.glow[c.material] > 0.0f) {
+    emit = palette.glow[c.material];
+  }
+  // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
+  if (palette.conducts[c.material] != 0) {
+    const Charge q = world.ChargeAt(x, y);
+    if (q == Charge::kPulse) {
+      color = Lerp(color, {255, 240, 130}, 0.85f);
+      emit = std::max(emit, 0.5f);
+    }
+    if (q != Charge::kNone && palette.powered_glow[c.material] > 0.0f) {
+      const float lit = palette.powered_glow[c.material];
+      color = Lerp(color, {255, 236, 170}, lit);
+      emit = std::max(emit, lit);
+    }
+  }
+  // Hot particles glow by their temperature, whatever they are.
+  if (m.kind != Kind::kFire) {
+    const auto [light_color, amount] = Incandescence(celsius);
+    if (amount > 0.0f) {
+      color = Lerp(color, light_color, amount);
+      emit = std::max(emit, 0.5f * amount);
+    }
+  }
+  // Gases are thin: drawn half over what is behind them.
+  if (m.kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
+  return {color, emit};
+}
+
+/// One row of the world as it looks. Most cells are the sky or a plain particle below the heat
+/// at which things glow: one look-up each; the others are worked out by Lit.
+void DrawRow(const World& world, const Palette& palette, int y, uint8_t* out, Glow* glow) {
+  const int w = world.Width(), h = world.Height();
+  // Background: a faint vertical gradient, darker towards the floor.
+  const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
+  const Rgb sky = Lerp({20, 22, 32}, {8, 9, 13}, fy);
+  const uint32_t sky_pixel = Pixel(sky);
+  const Cell* row = world.Cells().Row(y).data();
+  const float* temps = world.Temperatures().Row(y).data();
+  for (int x = 0; x < w; ++x) {
+    const Cell c = row[x];
+    uint32_t pixel = sky_pixel;
+    if (c.material != 0) {
+      if (palette.plain[c.material] != 0 && !c.Burning() && temps[x] < kGlowsAt) {
+        pixel = palette.pixels[c.material][static_cast<size_t>(c.shade >> 4)];
+      } else {
+        const auto [color, emit] = Lit(world, palette, c, x, y, sky, temps[x]);
+        if (emit > 0.0f && glow) glow->Add(x, y, color, emit);
+        pixel = Pixel(color);
+      }
+    }
+    std::memcpy(out + static_cast<size_t>(x) * 4, &pixel, sizeof pixel);
+  }
+}
+
+}  // namespace
+
 void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
   const int w = world.Width(), h = world.Height();
   if (rgba.size() < static_cast<size_t>(w) * h * 4) return;
@@ -342,139 +581,18 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
     RenderAir(world, rgba, options);
     return;
   }
-  const MaterialTable& table = world.Materials();
   const Palette& palette = PaletteOf(world.MaterialsPtr());
   if (options.view == View::kElectric) {
     RenderElectric(world, palette, rgba);
     return;
   }
-  const uint32_t frame = static_cast<uint32_t>(world.StepCount());
-  const CellView cells = world.Cells();
-  const TemperatureView temps = world.Temperatures();
-
-  const int gw = (w + kGlowScale - 1) / kGlowScale, gh = (h + kGlowScale - 1) / kGlowScale;
-  std::vector<Rgb> light;
-  bool any_light = false;
-  if (options.glow) light.assign(static_cast<size_t>(gw) * gh, Rgb{0, 0, 0});
-
-  for (int y = 0; y < h; ++y) {
-    // Background: a faint vertical gradient, darker towards the floor.
-    const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
-    const Rgb sky = Lerp({20, 22, 32}, {8, 9, 13}, fy);
-    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
-    std::span<const Cell> row = cells.Row(y);
-    for (int x = 0; x < w; ++x) {
-      const Cell& c = row[static_cast<size_t>(x)];
-      Rgb color;
-      float emit = 0.0f;
-      if (c.material == 0) {
-        color = sky;
-      } else {
-        const MaterialDef& m = table.Def(c.material);
-        color = palette.colors[c.material][static_cast<size_t>(c.shade >> 4)];
-        const uint32_t flicker = Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * w + x));
-        if (m.kind == Kind::kFire) {
-          const float age = LifeLeft(m, c.timer);
-          const float heat =
-              0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
-          color = FlameColor(heat);
-          emit = palette.glow[c.material];
-        } else if (c.Burning()) {
-          const float heat = 0.35f + 0.5f * static_cast<float>(flicker & 0xFF) / 255.0f;
-          color = Lerp(color, FlameColor(heat), 0.7f);
-          emit = 0.6f;
-        } else if (palette.glow[c.material] > 0.0f) {
-          emit = palette.glow[c.material];
-        }
-        // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
-        if (palette.conducts[c.material] != 0) {
-          const Charge q = world.ChargeAt(x, y);
-          if (q == Charge::kPulse) {
-            color = Lerp(color, {255, 240, 130}, 0.85f);
-            emit = std::max(emit, 0.5f);
-          }
-          if (q != Charge::kNone && palette.powered_glow[c.material] > 0.0f) {
-            const float lit = palette.powered_glow[c.material];
-            color = Lerp(color, {255, 236, 170}, lit);
-            emit = std::max(emit, lit);
-          }
-        }
-        // Hot particles glow by their temperature, whatever they are.
-        if (m.kind != Kind::kFire) {
-          const auto [light_color, amount] = Incandescence(temps.At(x, y));
-          if (amount > 0.0f) {
-            color = Lerp(color, light_color, amount);
-            emit = std::max(emit, 0.5f * amount);
-          }
-        }
-        // Gases are thin: drawn half over what is behind them.
-        if (m.kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
-      }
-      if (emit > 0.0f && options.glow) {
-        Rgb& l = light[static_cast<size_t>(y / kGlowScale) * gw + x / kGlowScale];
-        l.r += color.r * emit, l.g += color.g * emit, l.b += color.b * emit;
-        any_light = true;
-      }
-      out[x * 4 + 0] = Byte(color.r);
-      out[x * 4 + 1] = Byte(color.g);
-      out[x * 4 + 2] = Byte(color.b);
-      out[x * 4 + 3] = 255;
-    }
-  }
-  if (!any_light) return;
-
-  // Blur the light twice with a box of 5 blocks, across then down, then add it.
-  std::vector<Rgb> tmp(light.size());
-  const int r = 2;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int y = 0; y < gh; ++y) {
-      for (int x = 0; x < gw; ++x) {
-        Rgb s{0, 0, 0};
-        for (int k = std::max(0, x - r); k <= std::min(gw - 1, x + r); ++k) {
-          const Rgb& v = light[static_cast<size_t>(y) * gw + k];
-          s.r += v.r, s.g += v.g, s.b += v.b;
-        }
-        tmp[static_cast<size_t>(y) * gw + x] = s;
-      }
-    }
-    for (int y = 0; y < gh; ++y) {
-      for (int x = 0; x < gw; ++x) {
-        Rgb s{0, 0, 0};
-        for (int k = std::max(0, y - r); k <= std::min(gh - 1, y + r); ++k) {
-          const Rgb& v = tmp[static_cast<size_t>(k) * gw + x];
-          s.r += v.r, s.g += v.g, s.b += v.b;
-        }
-        light[static_cast<size_t>(y) * gw + x] = s;
-      }
-    }
-  }
-  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
-  // into the average light around a cell, times the glow's strength.
-  const float strength = 6.0f;
-  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
-  for (int y = 0; y < h; ++y) {
-    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
-    // Bilinear between block centres.
-    const float gy = (static_cast<float>(y) + 0.5f) / kGlowScale - 0.5f;
-    const int y0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh - 1);
-    const int y1 = std::min(y0 + 1, gh - 1);
-    const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
-    for (int x = 0; x < w; ++x) {
-      const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
-      const int x0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw - 1);
-      const int x1 = std::min(x0 + 1, gw - 1);
-      const float tx = std::clamp(gx - static_cast<float>(x0), 0.0f, 1.0f);
-      const Rgb a = Lerp(light[static_cast<size_t>(y0) * gw + x0],
-                         light[static_cast<size_t>(y0) * gw + x1], tx);
-      const Rgb b = Lerp(light[static_cast<size_t>(y1) * gw + x0],
-                         light[static_cast<size_t>(y1) * gw + x1], tx);
-      const Rgb l = Lerp(a, b, ty);
-      if (l.r + l.g + l.b < 0.5f) continue;
-      out[x * 4 + 0] = Byte(out[x * 4 + 0] + l.r * norm);
-      out[x * 4 + 1] = Byte(out[x * 4 + 1] + l.g * norm);
-      out[x * 4 + 2] = Byte(out[x * 4 + 2] + l.b * norm);
-    }
-  }
+  std::optional<Glow> glow;
+  if (options.glow) glow.emplace(w, h);
+  for (int y = 0; y < h; ++y)
+    DrawRow(world, palette, y, &rgba[static_cast<size_t>(y) * w * 4], glow ? &*glow : nullptr);
+  if (!glow || glow->Empty()) return;
+  glow->Blur();
+  glow->AddTo(rgba);
 }
 
 }  // namespace sandfall::render
