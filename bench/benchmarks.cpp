@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -58,6 +59,29 @@ void RenderDemo(benchmark::State& state) {
   world.Step(300);
   sandfall::io::Image image(world.Width(), world.Height());
   for (auto _ : state) sandfall::render::Render(world, image.rgba);
+  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+}
+
+/// A world lit all over: a lake of lava under a wood of trunks it sets alight, after 120 steps
+/// (flames, smoke, glowing lava and burning wood in every part of the picture). The world holds
+/// still while it is drawn.
+World Ablaze() {
+  sandfall::WorldDef def = sandfall::DefaultWorldDef();
+  def.materials = sandfall::io::DefaultMaterials();
+  World world(def);
+  const sandfall::MaterialTable& m = world.Materials();
+  sandfall::Brush brush;
+  world.PaintRect(0, 420, 599, 599, m.Find("lava"), brush);
+  for (int x = 4; x < 600; x += 12) world.PaintRect(x, 150, x + 5, 419, m.Find("wood"), brush);
+  world.Step(120);
+  return world;
+}
+
+void RenderAblaze(benchmark::State& state) {
+  World world = Ablaze();
+  sandfall::io::Image image(world.Width(), world.Height());
+  for (auto _ : state) sandfall::render::Render(world, image.rgba);
+  if (const char* path = std::getenv("SANDFALL_BENCH_PNG")) sandfall::io::WritePng(path, image);
   state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
 }
 
@@ -146,6 +170,7 @@ BENCHMARK_CAPTURE(Step, busy_2_threads, "busy", 2)->Unit(benchmark::kMillisecond
 BENCHMARK_CAPTURE(Step, settled, "settled", 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Render)->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderDemo)->Unit(benchmark::kMillisecond);
+BENCHMARK(RenderAblaze)->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderBusyFullHd)->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderTwoInTurn)->Unit(benchmark::kMillisecond);
 BENCHMARK(Save)->Arg(600)->Arg(4096)->Unit(benchmark::kMillisecond);

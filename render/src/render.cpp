@@ -78,12 +78,17 @@ uint32_t Hash32(uint32_t v) {
   return v ^ (v >> 16);
 }
 
-/// Share of its life a gas or fire particle has left, from its timer (kept in ticks of
-/// ceil(life_max / 255) steps, as the engine does).
-float LifeLeft(const MaterialDef& m, uint8_t timer) {
-  if (m.life_max <= 0) return 1.0f;
+/// The ticks of a full life of a gas or fire particle's timer (kept in ticks of
+/// ceil(life_max / 255) steps, as the engine does); 0 for one that lives forever.
+int LifeTicks(const MaterialDef& m) {
+  if (m.life_max <= 0) return 0;
   const int scale = std::max(1, (m.life_max + 254) / 255);
-  const int ticks = std::max(1, m.life_max / scale);
+  return std::max(1, m.life_max / scale);
+}
+
+/// Share of its life a particle of a material of `ticks` (LifeTicks) has left, from its timer.
+float LifeLeft(int ticks, uint8_t timer) {
+  if (ticks == 0) return 1.0f;
   return std::min(1.0f, static_cast<float>(timer) / static_cast<float>(ticks));
 }
 
@@ -93,8 +98,13 @@ struct Palette {
   std::vector<float> glow;
   std::vector<float> powered_glow;
   std::vector<uint8_t> conducts;
+  std::vector<Kind> kind;
+  std::vector<int> life_ticks;                        // LifeTicks
   std::vector<std::array<uint32_t, kShades>> pixels;  // colors as they are written (Pixel)
-  std::vector<uint8_t> plain;                         // drawn as pixels alone unless burning or hot
+  // kPlain: drawn as its pixels alone unless burning or hot; kPlainUncharged: the same while it
+  // holds no charge (a conductor); 0: worked out cell by cell (Lit).
+  static constexpr uint8_t kPlain = 1, kPlainUncharged = 2;
+  std::vector<uint8_t> plain;
   explicit Palette(const MaterialTable& table);
 };
 
@@ -105,6 +115,8 @@ Palette::Palette(const MaterialTable& table) {
   glow.assign(256, 0.0f);
   powered_glow.assign(256, 0.0f);
   conducts.assign(256, 0);
+  kind.assign(256, Kind::kStatic);
+  life_ticks.assign(256, 0);
   for (int id = 0; id < table.Size(); ++id) {
     const MaterialDef& m = table.Def(id);
     Rgb base = Unpack(m.color);
@@ -115,12 +127,16 @@ Palette::Palette(const MaterialTable& table) {
     }
     glow[static_cast<size_t>(id)] = m.glow;
     powered_glow[static_cast<size_t>(id)] = m.powered_glow;
+    kind[static_cast<size_t>(id)] = m.kind;
+    life_ticks[static_cast<size_t>(id)] = LifeTicks(m);
     conducts[static_cast<size_t>(id)] = m.conducts > 0.0f || !m.toggled_by.empty();
     for (int s = 0; s < kShades; ++s)
       pixels[static_cast<size_t>(id)][static_cast<size_t>(s)] =
           Pixel(colors[static_cast<size_t>(id)][static_cast<size_t>(s)]);
-    plain[static_cast<size_t>(id)] = m.kind != Kind::kFire && m.kind != Kind::kGas &&
-                                     m.glow == 0.0f && conducts[static_cast<size_t>(id)] == 0;
+    const bool shines = m.kind == Kind::kFire || m.kind == Kind::kGas || m.glow != 0.0f;
+    plain[static_cast<size_t>(id)] = shines                                   ? 0
+                                     : conducts[static_cast<size_t>(id)] != 0 ? kPlainUncharged
+                                                                              : kPlain;
   }
 }
 
@@ -494,23 +510,54 @@ void Glow::AddTo(std::span<uint8_t> rgba) const {
   }
 }
 
+/// What drawing the world's rows reads: its cells, their temperatures and their charges.
+struct Frame {
+  const World& world;
+  const Palette& palette;
+  int width;
+  uint32_t step;  // the world's step count, which the flames flicker with
+  CellView cells;
+  TemperatureView temps;
+  const uint8_t* charges;  // the charge plane: 4 bytes a cell, all zero where none ever was
+  std::ptrdiff_t charge_stride;
+  Glow* glow;  // where the light goes, if there is to be glow
+
+  Frame(const World& w, const Palette& p, Glow* g)
+      : world(w),
+        palette(p),
+        width(w.Width()),
+        step(static_cast<uint32_t>(w.StepCount())),
+        cells(w.Cells()),
+        temps(w.Temperatures()),
+        glow(g) {
+    for (const LayerView& layer : w.Layers())
+      if (layer.name == "charge") charges = layer.origin, charge_stride = layer.stride;
+  }
+  bool Uncharged(int x, int y) const {
+    uint32_t v;
+    std::memcpy(&v, charges + y * charge_stride + static_cast<std::ptrdiff_t>(x) * 4, sizeof v);
+    return v == 0;
+  }
+};
+
 /// A particle's colour and the light it gives off, when it is more than its shade's colour: a
 /// flame, a burning or hot particle, a conductor, a light, a gas over the sky behind it.
-std::pair<Rgb, float> Lit(const World& world, const Palette& palette, const Cell& c, int x, int y,
-                          Rgb sky, float celsius) {
-  const MaterialDef& m = world.Materials().Def(c.material);
+std::pair<Rgb, float> Lit(const Frame& f, Cell c, int x, int y, Rgb sky, float celsius) {
+  const Palette& palette = f.palette;
+  const Kind kind = palette.kind[c.material];
   Rgb color = palette.colors[c.material][static_cast<size_t>(c.shade >> 4)];
   float emit = 0.0f;
-  const uint32_t frame = static_cast<uint32_t>(world.StepCount());
-  const uint32_t flicker =
-      Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * world.Width() + x));
-  if (m.kind == Kind::kFire) {
-    const float age = LifeLeft(m, c.timer);
-    const float heat = 0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
+  auto flicker = [&] {
+    const uint32_t v = Hash32(f.step * 0x9e3779b1U ^ static_cast<uint32_t>(y * f.width + x));
+    return static_cast<float>(v & 0xFF);
+  };
+  if (kind == Kind::kFire) {
+    const float age = LifeLeft(palette.life_ticks[c.material], c.timer);
+    const float heat = 0.25f + 0.6f * age + 0.25f * flicker() / 255.0f;
     color = FlameColor(heat);
     emit = palette.glow[c.material];
   } else if (c.Burning()) {
-    const float heat = 0.35f + 0.5f * static_cast<float>(flicker & 0xFF) / 255.0f;
+    const float heat = 0.35f + 0.5f * flicker() / 255.0f;
     color = Lerp(color, FlameColor(heat), 0.7f);
     emit = 0.6f;
   } else if (palette.glow[c.material] > 0.0f) {
@@ -518,7 +565,7 @@ std::pair<Rgb, float> Lit(const World& world, const Palette& palette, const Cell
   }
   // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
   if (palette.conducts[c.material] != 0) {
-    const Charge q = world.ChargeAt(x, y);
+    const Charge q = f.world.ChargeAt(x, y);
     if (q == Charge::kPulse) {
       color = Lerp(color, {255, 240, 130}, 0.85f);
       emit = std::max(emit, 0.5f);
@@ -530,7 +577,7 @@ std::pair<Rgb, float> Lit(const World& world, const Palette& palette, const Cell
     }
   }
   // Hot particles glow by their temperature, whatever they are.
-  if (m.kind != Kind::kFire) {
+  if (kind != Kind::kFire) {
     const auto [light_color, amount] = Incandescence(celsius);
     if (amount > 0.0f) {
       color = Lerp(color, light_color, amount);
@@ -538,29 +585,35 @@ std::pair<Rgb, float> Lit(const World& world, const Palette& palette, const Cell
     }
   }
   // Gases are thin: drawn half over what is behind them.
-  if (m.kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
+  if (kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
   return {color, emit};
 }
 
 /// One row of the world as it looks. Most cells are the sky or a plain particle below the heat
 /// at which things glow: one look-up each; the others are worked out by Lit.
-void DrawRow(const World& world, const Palette& palette, int y, uint8_t* out, Glow* glow) {
-  const int w = world.Width(), h = world.Height();
+void DrawRow(const Frame& f, int y, uint8_t* out) {
+  const int w = f.world.Width(), h = f.world.Height();
   // Background: a faint vertical gradient, darker towards the floor.
   const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
   const Rgb sky = Lerp({20, 22, 32}, {8, 9, 13}, fy);
   const uint32_t sky_pixel = Pixel(sky);
-  const Cell* row = world.Cells().Row(y).data();
-  const float* temps = world.Temperatures().Row(y).data();
+  // Locals, not the frame's members: a store to the picture's bytes may alias any of those, so
+  // the compiler would load them again for every cell.
+  const Cell* row = f.cells.Row(y).data();
+  const float* temps = f.temps.Row(y).data();
+  const uint8_t* plains = f.palette.plain.data();
+  const std::array<uint32_t, kShades>* pixels = f.palette.pixels.data();
   for (int x = 0; x < w; ++x) {
     const Cell c = row[x];
     uint32_t pixel = sky_pixel;
     if (c.material != 0) {
-      if (palette.plain[c.material] != 0 && !c.Burning() && temps[x] < kGlowsAt) {
-        pixel = palette.pixels[c.material][static_cast<size_t>(c.shade >> 4)];
+      const uint8_t plain = plains[c.material];
+      if (plain != 0 && !c.Burning() && temps[x] < kGlowsAt &&
+          (plain == Palette::kPlain || f.Uncharged(x, y))) {
+        pixel = pixels[c.material][static_cast<size_t>(c.shade >> 4)];
       } else {
-        const auto [color, emit] = Lit(world, palette, c, x, y, sky, temps[x]);
-        if (emit > 0.0f && glow) glow->Add(x, y, color, emit);
+        const auto [color, emit] = Lit(f, c, x, y, sky, temps[x]);
+        if (emit > 0.0f && f.glow) f.glow->Add(x, y, color, emit);
         pixel = Pixel(color);
       }
     }
@@ -588,8 +641,8 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
   }
   std::optional<Glow> glow;
   if (options.glow) glow.emplace(w, h);
-  for (int y = 0; y < h; ++y)
-    DrawRow(world, palette, y, &rgba[static_cast<size_t>(y) * w * 4], glow ? &*glow : nullptr);
+  const Frame frame(world, palette, glow ? &*glow : nullptr);
+  for (int y = 0; y < h; ++y) DrawRow(frame, y, &rgba[static_cast<size_t>(y) * w * 4]);
   if (!glow || glow->Empty()) return;
   glow->Blur();
   glow->AddTo(rgba);
