@@ -374,6 +374,20 @@ void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions&
 
 namespace {
 
+/// Four floats worked on at once (GCC's and Clang's vector extension): a colour's red, green
+/// and blue, and a fourth that stays 0 (or a pixel's alpha). Each lane's arithmetic is the
+/// scalar one, so the results are the same to the bit.
+using Float4 = float __attribute__((vector_size(16)));
+using Int4 = int32_t __attribute__((vector_size(16)));
+using Byte4 = uint8_t __attribute__((vector_size(4)));
+
+/// Byte() of each lane: clamped to 0..255 (std::clamp's comparisons), cut to a whole number.
+Byte4 Bytes(Float4 v) {
+  const Float4 lo{0, 0, 0, 0}, hi{255, 255, 255, 255};
+  v = v < lo ? lo : (hi < v ? hi : v);
+  return __builtin_convertvector(__builtin_convertvector(v, Int4), Byte4);
+}
+
 /// The light the particles give off, summed over blocks of kGlowScale x kGlowScale cells, and
 /// the rectangle of blocks outside which there is none: the blur and the adding read and write
 /// only that, widened by the blur's reach, so a small fire costs little in a large world.
@@ -384,12 +398,11 @@ class Glow {
         h_(h),
         gw_((w + kGlowScale - 1) / kGlowScale),
         gh_((h + kGlowScale - 1) / kGlowScale),
-        light_(static_cast<size_t>(gw_) * gh_, Rgb{0, 0, 0}) {}
+        light_(static_cast<size_t>(gw_) * gh_, Float4{0, 0, 0, 0}) {}
 
   void Add(int x, int y, Rgb color, float emit) {
     const int bx = x / kGlowScale, by = y / kGlowScale;
-    Rgb& l = light_[static_cast<size_t>(by) * gw_ + bx];
-    l.r += color.r * emit, l.g += color.g * emit, l.b += color.b * emit;
+    At(light_, bx, by) += Float4{color.r, color.g, color.b, 0} * emit;
     x0_ = std::min(x0_, bx), x1_ = std::max(x1_, bx);
     y0_ = std::min(y0_, by), y1_ = std::max(y1_, by);
   }
@@ -399,46 +412,40 @@ class Glow {
 
  private:
   static constexpr int kReach = 2;  // the box blurred with is 2 * kReach + 1 blocks wide
-  Rgb& At(std::vector<Rgb>& v, int bx, int by) const {
+  Float4& At(std::vector<Float4>& v, int bx, int by) const {
     return v[static_cast<size_t>(by) * gw_ + bx];
   }
-  void BlurAcross(std::vector<Rgb>& to);
-  void BlurDown(const std::vector<Rgb>& from);
-  void Across(int by, int px0, int px1, std::span<Rgb> row) const;
+  void BlurAcross(std::vector<Float4>& to);
+  void BlurDown(const std::vector<Float4>& from);
+  void Columns(std::vector<int>& b0, std::vector<int>& b1, std::vector<float>& t, int& px0,
+               int& px1) const;
 
   int w_, h_, gw_, gh_;
-  std::vector<Rgb> light_;
+  std::vector<Float4> light_;
   int x0_ = std::numeric_limits<int>::max(), y0_ = std::numeric_limits<int>::max();
   int x1_ = -1, y1_ = -1;  // the blocks that may hold light, inclusive
-  // Each pixel's two block columns and its weight between them, for the adding.
-  std::vector<int> col0_, col1_;
-  std::vector<float> col_t_;
 };
 
 /// Box sums across the lit rows into `to`, which widens the lit rectangle by the reach.
-void Glow::BlurAcross(std::vector<Rgb>& to) {
+void Glow::BlurAcross(std::vector<Float4>& to) {
   x0_ = std::max(0, x0_ - kReach), x1_ = std::min(gw_ - 1, x1_ + kReach);
   for (int y = y0_; y <= y1_; ++y)
     for (int x = x0_; x <= x1_; ++x) {
-      Rgb s{0, 0, 0};
-      for (int k = std::max(0, x - kReach); k <= std::min(gw_ - 1, x + kReach); ++k) {
-        const Rgb& v = At(light_, k, y);
-        s.r += v.r, s.g += v.g, s.b += v.b;
-      }
+      Float4 s{0, 0, 0, 0};
+      for (int k = std::max(0, x - kReach); k <= std::min(gw_ - 1, x + kReach); ++k)
+        s += At(light_, k, y);
       At(to, x, y) = s;
     }
 }
 
 /// Box sums down the columns of `from` back into the light, widening the rectangle the same way.
-void Glow::BlurDown(const std::vector<Rgb>& from) {
+void Glow::BlurDown(const std::vector<Float4>& from) {
   y0_ = std::max(0, y0_ - kReach), y1_ = std::min(gh_ - 1, y1_ + kReach);
   for (int y = y0_; y <= y1_; ++y)
     for (int x = x0_; x <= x1_; ++x) {
-      Rgb s{0, 0, 0};
-      for (int k = std::max(0, y - kReach); k <= std::min(gh_ - 1, y + kReach); ++k) {
-        const Rgb& v = from[static_cast<size_t>(k) * gw_ + x];
-        s.r += v.r, s.g += v.g, s.b += v.b;
-      }
+      Float4 s{0, 0, 0, 0};
+      for (int k = std::max(0, y - kReach); k <= std::min(gh_ - 1, y + kReach); ++k)
+        s += from[static_cast<size_t>(k) * gw_ + x];
       At(light_, x, y) = s;
     }
 }
@@ -446,20 +453,38 @@ void Glow::BlurDown(const std::vector<Rgb>& from) {
 /// Blurs the light twice with a box of 5 blocks, across then down. Outside the lit rectangle
 /// every sum is of zeros, so leaving it out changes no value.
 void Glow::Blur() {
-  std::vector<Rgb> tmp(light_.size(), Rgb{0, 0, 0});
+  std::vector<Float4> tmp(light_.size(), Float4{0, 0, 0, 0});
   for (int pass = 0; pass < 2; ++pass) {
     BlurAcross(tmp);
     BlurDown(tmp);
   }
 }
 
-/// Block row `by` blended across to every pixel column from px0 to px1, into `row`.
-void Glow::Across(int by, int px0, int px1, std::span<Rgb> row) const {
-  const Rgb* blocks = &light_[static_cast<size_t>(by) * gw_];
-  for (int x = px0; x <= px1; ++x)
-    row[static_cast<size_t>(x)] =
-        Lerp(blocks[col0_[static_cast<size_t>(x)]], blocks[col1_[static_cast<size_t>(x)]],
-             col_t_[static_cast<size_t>(x)]);
+/// Each pixel column's two block columns and its weight between them (bilinear between block
+/// centres), and the first and last pixel columns the lit blocks reach.
+void Glow::Columns(std::vector<int>& b0, std::vector<int>& b1, std::vector<float>& t, int& px0,
+                   int& px1) const {
+  px0 = w_, px1 = -1;
+  for (int x = 0; x < w_; ++x) {
+    const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
+    const int c0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw_ - 1);
+    const int c1 = std::min(c0 + 1, gw_ - 1);
+    b0[static_cast<size_t>(x)] = c0, b1[static_cast<size_t>(x)] = c1;
+    t[static_cast<size_t>(x)] = std::clamp(gx - static_cast<float>(c0), 0.0f, 1.0f);
+    if (c1 >= x0_ && c0 <= x1_) px0 = std::min(px0, x), px1 = x;
+  }
+}
+
+Float4 Lerp(Float4 a, Float4 b, float t) {
+  return a + (b - a) * t;
+}
+
+/// A pixel's four bytes plus `light`, each clamped to 0..255 and cut to a whole number.
+void AddLight(uint8_t* pixel, Float4 light) {
+  Byte4 bytes;
+  std::memcpy(&bytes, pixel, sizeof bytes);
+  bytes = Bytes(__builtin_convertvector(bytes, Float4) + light);
+  std::memcpy(pixel, &bytes, sizeof bytes);
 }
 
 /// Adds the blurred light to the picture, bilinear between block centres: across each of the two
@@ -469,27 +494,23 @@ void Glow::AddTo(std::span<uint8_t> rgba) const {
   // into the average light around a cell, times the glow's strength.
   const float strength = 6.0f;
   const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
-  auto& self = const_cast<Glow&>(*this);
-  self.col0_.resize(static_cast<size_t>(w_)), self.col1_.resize(static_cast<size_t>(w_));
-  self.col_t_.resize(static_cast<size_t>(w_));
-  int px0 = w_, px1 = -1;  // the pixel columns the lit blocks reach
-  for (int x = 0; x < w_; ++x) {
-    const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
-    const int b0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw_ - 1);
-    const int b1 = std::min(b0 + 1, gw_ - 1);
-    self.col0_[static_cast<size_t>(x)] = b0, self.col1_[static_cast<size_t>(x)] = b1;
-    self.col_t_[static_cast<size_t>(x)] = std::clamp(gx - static_cast<float>(b0), 0.0f, 1.0f);
-    if (b1 >= x0_ && b0 <= x1_) px0 = std::min(px0, x), px1 = x;
-  }
-  std::vector<Rgb> rows[2] = {std::vector<Rgb>(static_cast<size_t>(w_)),
-                              std::vector<Rgb>(static_cast<size_t>(w_))};
-  int held[2] = {-1, -1};  // the block row each of `rows` holds
-  auto across = [&](int by, int keep) -> const Rgb* {
+  const size_t w = static_cast<size_t>(w_);
+  std::vector<int> b0(w), b1(w);
+  std::vector<float> t(w);
+  int px0, px1;
+  Columns(b0, b1, t, px0, px1);
+  std::vector<Float4> rows[2] = {std::vector<Float4>(w), std::vector<Float4>(w)};
+  int held[2] = {-1, -1};  // the block row each of `rows` holds, blended across
+  auto across = [&](int by, int keep) -> const Float4* {
     for (int s = 0; s < 2; ++s)
       if (held[s] == by) return rows[s].data();
     const int s = held[0] == keep ? 1 : 0;
     held[s] = by;
-    Across(by, px0, px1, rows[s]);
+    const Float4* blocks = &light_[static_cast<size_t>(by) * gw_];
+    for (int x = px0; x <= px1; ++x) {
+      const size_t i = static_cast<size_t>(x);
+      rows[s][i] = Lerp(blocks[b0[i]], blocks[b1[i]], t[i]);
+    }
     return rows[s].data();
   };
   for (int y = 0; y < h_; ++y) {
@@ -498,15 +519,10 @@ void Glow::AddTo(std::span<uint8_t> rgba) const {
     const int y1 = std::min(y0 + 1, gh_ - 1);
     if (y1 < y0_ || y0 > y1_) continue;
     const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
-    const Rgb* a = across(y0, y1);
-    const Rgb* b = across(y1, y0);
-    uint8_t* out = &rgba[static_cast<size_t>(y) * w_ * 4];
-    for (int x = px0; x <= px1; ++x) {
-      const Rgb l = Lerp(a[x], b[x], ty);
-      out[x * 4 + 0] = Byte(out[x * 4 + 0] + l.r * norm);
-      out[x * 4 + 1] = Byte(out[x * 4 + 1] + l.g * norm);
-      out[x * 4 + 2] = Byte(out[x * 4 + 2] + l.b * norm);
-    }
+    const Float4* a = across(y0, y1);
+    const Float4* b = across(y1, y0);
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    for (int x = px0; x <= px1; ++x) AddLight(out + x * 4, Lerp(a[x], b[x], ty) * norm);
   }
 }
 
