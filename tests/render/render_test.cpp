@@ -1,9 +1,11 @@
-// The renderer's palettes: each world is drawn in its own table's colours, whatever was drawn
-// before it and wherever its table lies in memory.
+// The renderer: each world drawn in its own table's colours, whatever was drawn before it and
+// wherever its table lies in memory; the light of fire, lava and charge; and a fixed world drawn
+// to the same pixels, whatever the renderer does to be fast.
 #include "sandfall/render.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <new>
 #include <thread>
 #include <vector>
@@ -76,6 +78,100 @@ TEST(Render, WorldsOfTwoTablesDrawnInTurnEachHaveTheirOwnColours) {
     EXPECT_EQ(DrawnWall(red), red_alone);
     EXPECT_EQ(DrawnWall(blue), blue_alone);
   }
+}
+
+/// FNV-1a over the picture's bytes.
+uint64_t PictureHash(const std::vector<uint8_t>& rgba) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (uint8_t b : rgba) h = (h ^ b) * 0x100000001b3ULL;
+  return h;
+}
+
+std::vector<uint8_t> Drawn(const World& world, RenderOptions options = {}) {
+  std::vector<uint8_t> rgba(static_cast<size_t>(world.Width()) * world.Height() * 4);
+  Render(world, rgba, options);
+  return rgba;
+}
+
+/// One pixel's red, green and blue.
+std::array<int, 3> PixelAt(const std::vector<uint8_t>& rgba, const World& world, int x, int y) {
+  const size_t i = (static_cast<size_t>(y) * world.Width() + x) * 4;
+  return {rgba[i], rgba[i + 1], rgba[i + 2]};
+}
+
+/// A world of everything that is drawn more than its colour, made without a step: flames of
+/// every age, burning wood, lava and red-hot stone, methane and smoke over the sky, a copper
+/// wire carrying a pulse and one that carries none, water (which conducts), sand; its size is no
+/// multiple of the glow's blocks, and a flame sits in each corner.
+World Lights() {
+  World world = test::Empty(203, 121);
+  test::Fill(world, 0, 100, 202, 120, "water");
+  test::Fill(world, 20, 80, 60, 99, "sand");
+  test::Fill(world, 70, 90, 110, 99, "lava");
+  test::Fill(world, 120, 70, 140, 99, "stone");
+  for (int y = 70; y < 100; ++y)
+    for (int x = 120; x <= 140; ++x) world.SetTemperature(x, y, 400.0f + 30.0f * (y - 70));
+  test::Fill(world, 150, 40, 154, 99, "wood");
+  for (int y = 40; y < 70; ++y)
+    for (int x = 150; x <= 154; ++x) {
+      Cell c = world.At(x, y);
+      c.state |= Cell::kBurning;
+      c.timer = static_cast<uint8_t>(y);
+      world.SetCell(x, y, c);
+    }
+  const int fire = test::Id("fire");
+  for (int i = 0; i < 60; ++i) {
+    world.Set(160 + i % 20, 50 + i / 20, fire);
+    Cell c = world.At(160 + i % 20, 50 + i / 20);
+    c.timer = static_cast<uint8_t>(4 * i), c.shade = static_cast<uint8_t>(17 * i);
+    world.SetCell(160 + i % 20, 50 + i / 20, c);
+  }
+  for (const auto& [x, y] : {std::pair{0, 0}, {202, 0}, {0, 120}, {202, 120}})
+    world.Set(x, y, fire);
+  test::Fill(world, 10, 10, 40, 30, "methane");
+  test::Fill(world, 50, 10, 80, 30, "smoke");
+  test::Fill(world, 90, 20, 190, 20, "copper");
+  test::Fill(world, 90, 25, 190, 25, "copper");
+  Brush dab;
+  dab.radius = 0;
+  world.Spark(90, 20, dab);
+  return world;
+}
+
+TEST(Render, AFixedWorldOfLightsIsDrawnToTheSamePixels) {
+  // The hashes of the pictures this world has always been drawn as: a change of the renderer
+  // that changes one pixel of them changes what the player sees, and says so in its commit.
+  const World world = Lights();
+  EXPECT_EQ(PictureHash(Drawn(world)), 0x3d43ea29261b956cULL);
+  RenderOptions flat;
+  flat.glow = false;
+  EXPECT_EQ(PictureHash(Drawn(world, flat)), 0xef5bdc9580563da7ULL);
+}
+
+TEST(Render, AFireLightsTheDarkNearItAndNotFarAway) {
+  World world = test::Empty(300, 100);
+  test::Fill(world, 10, 45, 14, 55, "fire");
+  RenderOptions flat;
+  flat.glow = false;
+  const std::vector<uint8_t> lit = Drawn(world), dark = Drawn(world, flat);
+  const auto near_lit = PixelAt(lit, world, 30, 50), near_dark = PixelAt(dark, world, 30, 50);
+  EXPECT_GT(near_lit[0], near_dark[0] + 10) << "red light 16 cells from the flames";
+  EXPECT_EQ(PixelAt(lit, world, 250, 50), PixelAt(dark, world, 250, 50)) << "none 236 cells off";
+}
+
+TEST(Render, ACopperWireShowsAPulseOnlyWhereItIs) {
+  World world = test::Empty(60, 20);
+  test::Fill(world, 5, 10, 54, 10, "copper");
+  const std::vector<uint8_t> before = Drawn(world);
+  Brush dab;
+  dab.radius = 0;
+  ASSERT_EQ(world.Spark(5, 10, dab), 1);
+  const std::vector<uint8_t> after = Drawn(world);
+  const auto pulse = PixelAt(after, world, 5, 10);
+  EXPECT_GT(pulse[0], 200) << "bright yellow where the pulse is";
+  EXPECT_GT(pulse[1], 180);
+  EXPECT_EQ(PixelAt(after, world, 50, 10), PixelAt(before, world, 50, 10))
+      << "the wire far from the pulse as it was";
 }
 
 }  // namespace
