@@ -4,7 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +36,14 @@ uint8_t Byte(float v) {
   return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f));
 }
 
+/// Four bytes R, G, B, A = 255 as they lie in the picture, whatever the machine's byte order.
+uint32_t Pixel(Rgb c) {
+  const uint8_t bytes[4] = {Byte(c.r), Byte(c.g), Byte(c.b), 255};
+  uint32_t p;
+  std::memcpy(&p, bytes, sizeof p);
+  return p;
+}
+
 /// Flame colour by heat 0..1: deep red, orange, yellow, near white.
 Rgb FlameColor(float heat) {
   static const Rgb stops[] = {{90, 10, 4}, {220, 60, 10}, {255, 150, 30}, {255, 230, 150}};
@@ -41,12 +52,15 @@ Rgb FlameColor(float heat) {
   return Lerp(stops[i], stops[i + 1], heat - static_cast<float>(i));
 }
 
-/// Incandescence: what a hot body's own light adds, by temperature. Nothing below about
-/// 480 C (the Draper point, where everything starts to glow dull red), then red, orange,
-/// yellow, and near white by 1500 C. Returns the colour and how much of it shows.
+/// The Draper point, degrees C: where everything starts to glow dull red.
+constexpr float kGlowsAt = 480.0f;
+
+/// Incandescence: what a hot body's own light adds, by temperature. Nothing below kGlowsAt,
+/// then red, orange, yellow, and near white by 1500 C. Returns the colour and how much of it
+/// shows.
 std::pair<Rgb, float> Incandescence(float celsius) {
-  if (celsius < 480.0f) return {{0, 0, 0}, 0.0f};
-  const float heat = std::clamp((celsius - 480.0f) / 1020.0f, 0.0f, 1.0f);
+  if (celsius < kGlowsAt) return {{0, 0, 0}, 0.0f};
+  const float heat = std::clamp((celsius - kGlowsAt) / 1020.0f, 0.0f, 1.0f);
   return {FlameColor(0.15f + 0.85f * heat), std::min(1.0f, 0.35f + 0.9f * heat)};
 }
 
@@ -64,12 +78,17 @@ uint32_t Hash32(uint32_t v) {
   return v ^ (v >> 16);
 }
 
-/// Share of its life a gas or fire particle has left, from its timer (kept in ticks of
-/// ceil(life_max / 255) steps, as the engine does).
-float LifeLeft(const MaterialDef& m, uint8_t timer) {
-  if (m.life_max <= 0) return 1.0f;
+/// The ticks of a full life of a gas or fire particle's timer (kept in ticks of
+/// ceil(life_max / 255) steps, as the engine does); 0 for one that lives forever.
+int LifeTicks(const MaterialDef& m) {
+  if (m.life_max <= 0) return 0;
   const int scale = std::max(1, (m.life_max + 254) / 255);
-  const int ticks = std::max(1, m.life_max / scale);
+  return std::max(1, m.life_max / scale);
+}
+
+/// Share of its life a particle of a material of `ticks` (LifeTicks) has left, from its timer.
+float LifeLeft(int ticks, uint8_t timer) {
+  if (ticks == 0) return 1.0f;
   return std::min(1.0f, static_cast<float>(timer) / static_cast<float>(ticks));
 }
 
@@ -79,25 +98,47 @@ struct Palette {
   std::vector<float> glow;
   std::vector<float> powered_glow;
   std::vector<uint8_t> conducts;
-  explicit Palette(const MaterialTable& table) {
-    colors.resize(256);
-    glow.assign(256, 0.0f);
-    powered_glow.assign(256, 0.0f);
-    conducts.assign(256, 0);
-    for (int id = 0; id < table.Size(); ++id) {
-      const MaterialDef& m = table.Def(id);
-      Rgb base = Unpack(m.color);
-      for (int s = 0; s < kShades; ++s) {
-        float t = (static_cast<float>(s) / (kShades - 1) - 0.5f) * 2.0f * m.shade;
-        colors[static_cast<size_t>(id)][static_cast<size_t>(s)] = {
-            base.r * (1.0f + t * 1.05f), base.g * (1.0f + t), base.b * (1.0f + t * 0.95f)};
-      }
-      glow[static_cast<size_t>(id)] = m.glow;
-      powered_glow[static_cast<size_t>(id)] = m.powered_glow;
-      conducts[static_cast<size_t>(id)] = m.conducts > 0.0f || !m.toggled_by.empty();
-    }
-  }
+  std::vector<Kind> kind;
+  std::vector<int> life_ticks;                        // LifeTicks
+  std::vector<std::array<uint32_t, kShades>> pixels;  // colors as they are written (Pixel)
+  // kPlain: drawn as its pixels alone unless burning or hot; kPlainUncharged: the same while it
+  // holds no charge (a conductor); 0: worked out cell by cell (Lit).
+  static constexpr uint8_t kPlain = 1, kPlainUncharged = 2;
+  std::vector<uint8_t> plain;
+  explicit Palette(const MaterialTable& table);
 };
+
+Palette::Palette(const MaterialTable& table) {
+  colors.resize(256);
+  pixels.resize(256);
+  plain.assign(256, 0);
+  glow.assign(256, 0.0f);
+  powered_glow.assign(256, 0.0f);
+  conducts.assign(256, 0);
+  kind.assign(256, Kind::kStatic);
+  life_ticks.assign(256, 0);
+  for (int id = 0; id < table.Size(); ++id) {
+    const MaterialDef& m = table.Def(id);
+    Rgb base = Unpack(m.color);
+    for (int s = 0; s < kShades; ++s) {
+      float t = (static_cast<float>(s) / (kShades - 1) - 0.5f) * 2.0f * m.shade;
+      colors[static_cast<size_t>(id)][static_cast<size_t>(s)] = {
+          base.r * (1.0f + t * 1.05f), base.g * (1.0f + t), base.b * (1.0f + t * 0.95f)};
+    }
+    glow[static_cast<size_t>(id)] = m.glow;
+    powered_glow[static_cast<size_t>(id)] = m.powered_glow;
+    kind[static_cast<size_t>(id)] = m.kind;
+    life_ticks[static_cast<size_t>(id)] = LifeTicks(m);
+    conducts[static_cast<size_t>(id)] = m.conducts > 0.0f || !m.toggled_by.empty();
+    for (int s = 0; s < kShades; ++s)
+      pixels[static_cast<size_t>(id)][static_cast<size_t>(s)] =
+          Pixel(colors[static_cast<size_t>(id)][static_cast<size_t>(s)]);
+    const bool shines = m.kind == Kind::kFire || m.kind == Kind::kGas || m.glow != 0.0f;
+    plain[static_cast<size_t>(id)] = shines                                   ? 0
+                                     : conducts[static_cast<size_t>(id)] != 0 ? kPlainUncharged
+                                                                              : kPlain;
+  }
+}
 
 /// The palette of `table`, built the first time this thread draws with it and kept while the
 /// table lives. A palette is known by its table itself (a weak_ptr to it), not by its address,
@@ -331,6 +372,273 @@ void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions&
 
 }  // namespace
 
+namespace {
+
+/// Four floats worked on at once (GCC's and Clang's vector extension): a colour's red, green
+/// and blue, and a fourth that stays 0 (or a pixel's alpha). Each lane's arithmetic is the
+/// scalar one, so the results are the same to the bit.
+using Float4 = float __attribute__((vector_size(16)));
+using Int4 = int32_t __attribute__((vector_size(16)));
+using Byte4 = uint8_t __attribute__((vector_size(4)));
+
+/// Byte() of each lane: clamped to 0..255 (std::clamp's comparisons), cut to a whole number.
+Byte4 Bytes(Float4 v) {
+  const Float4 lo{0, 0, 0, 0}, hi{255, 255, 255, 255};
+  v = v < lo ? lo : (hi < v ? hi : v);
+  return __builtin_convertvector(__builtin_convertvector(v, Int4), Byte4);
+}
+
+/// The light the particles give off, summed over blocks of kGlowScale x kGlowScale cells, and
+/// the rectangle of blocks outside which there is none: the blur and the adding read and write
+/// only that, widened by the blur's reach, so a small fire costs little in a large world.
+class Glow {
+ public:
+  Glow(int w, int h)
+      : w_(w),
+        h_(h),
+        gw_((w + kGlowScale - 1) / kGlowScale),
+        gh_((h + kGlowScale - 1) / kGlowScale),
+        light_(static_cast<size_t>(gw_) * gh_, Float4{0, 0, 0, 0}) {}
+
+  void Add(int x, int y, Rgb color, float emit) {
+    const int bx = x / kGlowScale, by = y / kGlowScale;
+    At(light_, bx, by) += Float4{color.r, color.g, color.b, 0} * emit;
+    x0_ = std::min(x0_, bx), x1_ = std::max(x1_, bx);
+    y0_ = std::min(y0_, by), y1_ = std::max(y1_, by);
+  }
+  bool Empty() const { return x1_ < 0; }
+  void Blur();
+  void AddTo(std::span<uint8_t> rgba) const;
+
+ private:
+  static constexpr int kReach = 2;  // the box blurred with is 2 * kReach + 1 blocks wide
+  Float4& At(std::vector<Float4>& v, int bx, int by) const {
+    return v[static_cast<size_t>(by) * gw_ + bx];
+  }
+  void BlurAcross(std::vector<Float4>& to);
+  void BlurDown(const std::vector<Float4>& from);
+  void Columns(std::vector<int>& b0, std::vector<int>& b1, std::vector<float>& t, int& px0,
+               int& px1) const;
+
+  int w_, h_, gw_, gh_;
+  std::vector<Float4> light_;
+  int x0_ = std::numeric_limits<int>::max(), y0_ = std::numeric_limits<int>::max();
+  int x1_ = -1, y1_ = -1;  // the blocks that may hold light, inclusive
+};
+
+/// Box sums across the lit rows into `to`, which widens the lit rectangle by the reach.
+void Glow::BlurAcross(std::vector<Float4>& to) {
+  x0_ = std::max(0, x0_ - kReach), x1_ = std::min(gw_ - 1, x1_ + kReach);
+  for (int y = y0_; y <= y1_; ++y)
+    for (int x = x0_; x <= x1_; ++x) {
+      Float4 s{0, 0, 0, 0};
+      for (int k = std::max(0, x - kReach); k <= std::min(gw_ - 1, x + kReach); ++k)
+        s += At(light_, k, y);
+      At(to, x, y) = s;
+    }
+}
+
+/// Box sums down the columns of `from` back into the light, widening the rectangle the same way.
+void Glow::BlurDown(const std::vector<Float4>& from) {
+  y0_ = std::max(0, y0_ - kReach), y1_ = std::min(gh_ - 1, y1_ + kReach);
+  for (int y = y0_; y <= y1_; ++y)
+    for (int x = x0_; x <= x1_; ++x) {
+      Float4 s{0, 0, 0, 0};
+      for (int k = std::max(0, y - kReach); k <= std::min(gh_ - 1, y + kReach); ++k)
+        s += from[static_cast<size_t>(k) * gw_ + x];
+      At(light_, x, y) = s;
+    }
+}
+
+/// Blurs the light twice with a box of 5 blocks, across then down. Outside the lit rectangle
+/// every sum is of zeros, so leaving it out changes no value.
+void Glow::Blur() {
+  std::vector<Float4> tmp(light_.size(), Float4{0, 0, 0, 0});
+  for (int pass = 0; pass < 2; ++pass) {
+    BlurAcross(tmp);
+    BlurDown(tmp);
+  }
+}
+
+/// Each pixel column's two block columns and its weight between them (bilinear between block
+/// centres), and the first and last pixel columns the lit blocks reach.
+void Glow::Columns(std::vector<int>& b0, std::vector<int>& b1, std::vector<float>& t, int& px0,
+                   int& px1) const {
+  px0 = w_, px1 = -1;
+  for (int x = 0; x < w_; ++x) {
+    const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
+    const int c0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw_ - 1);
+    const int c1 = std::min(c0 + 1, gw_ - 1);
+    b0[static_cast<size_t>(x)] = c0, b1[static_cast<size_t>(x)] = c1;
+    t[static_cast<size_t>(x)] = std::clamp(gx - static_cast<float>(c0), 0.0f, 1.0f);
+    if (c1 >= x0_ && c0 <= x1_) px0 = std::min(px0, x), px1 = x;
+  }
+}
+
+Float4 Lerp(Float4 a, Float4 b, float t) {
+  return a + (b - a) * t;
+}
+
+/// A pixel's four bytes plus `light`, each clamped to 0..255 and cut to a whole number.
+void AddLight(uint8_t* pixel, Float4 light) {
+  Byte4 bytes;
+  std::memcpy(&bytes, pixel, sizeof bytes);
+  bytes = Bytes(__builtin_convertvector(bytes, Float4) + light);
+  std::memcpy(pixel, &bytes, sizeof bytes);
+}
+
+/// Adds the blurred light to the picture, bilinear between block centres: across each of the two
+/// block rows about a pixel row, then down between them.
+void Glow::AddTo(std::span<uint8_t> rgba) const {
+  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
+  // into the average light around a cell, times the glow's strength.
+  const float strength = 6.0f;
+  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
+  const size_t w = static_cast<size_t>(w_);
+  std::vector<int> b0(w), b1(w);
+  std::vector<float> t(w);
+  int px0, px1;
+  Columns(b0, b1, t, px0, px1);
+  std::vector<Float4> rows[2] = {std::vector<Float4>(w), std::vector<Float4>(w)};
+  int held[2] = {-1, -1};  // the block row each of `rows` holds, blended across
+  auto across = [&](int by, int keep) -> const Float4* {
+    for (int s = 0; s < 2; ++s)
+      if (held[s] == by) return rows[s].data();
+    const int s = held[0] == keep ? 1 : 0;
+    held[s] = by;
+    const Float4* blocks = &light_[static_cast<size_t>(by) * gw_];
+    for (int x = px0; x <= px1; ++x) {
+      const size_t i = static_cast<size_t>(x);
+      rows[s][i] = Lerp(blocks[b0[i]], blocks[b1[i]], t[i]);
+    }
+    return rows[s].data();
+  };
+  for (int y = 0; y < h_; ++y) {
+    const float gy = (static_cast<float>(y) + 0.5f) / kGlowScale - 0.5f;
+    const int y0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh_ - 1);
+    const int y1 = std::min(y0 + 1, gh_ - 1);
+    if (y1 < y0_ || y0 > y1_) continue;
+    const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
+    const Float4* a = across(y0, y1);
+    const Float4* b = across(y1, y0);
+    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
+    for (int x = px0; x <= px1; ++x) AddLight(out + x * 4, Lerp(a[x], b[x], ty) * norm);
+  }
+}
+
+/// What drawing the world's rows reads: its cells, their temperatures and their charges.
+struct Frame {
+  const World& world;
+  const Palette& palette;
+  int width;
+  uint32_t step;  // the world's step count, which the flames flicker with
+  CellView cells;
+  TemperatureView temps;
+  const uint8_t* charges;  // the charge plane: 4 bytes a cell, all zero where none ever was
+  std::ptrdiff_t charge_stride;
+  Glow* glow;  // where the light goes, if there is to be glow
+
+  Frame(const World& w, const Palette& p, Glow* g)
+      : world(w),
+        palette(p),
+        width(w.Width()),
+        step(static_cast<uint32_t>(w.StepCount())),
+        cells(w.Cells()),
+        temps(w.Temperatures()),
+        glow(g) {
+    for (const LayerView& layer : w.Layers())
+      if (layer.name == "charge") charges = layer.origin, charge_stride = layer.stride;
+  }
+  bool Uncharged(int x, int y) const {
+    uint32_t v;
+    std::memcpy(&v, charges + y * charge_stride + static_cast<std::ptrdiff_t>(x) * 4, sizeof v);
+    return v == 0;
+  }
+};
+
+/// A particle's colour and the light it gives off, when it is more than its shade's colour: a
+/// flame, a burning or hot particle, a conductor, a light, a gas over the sky behind it.
+std::pair<Rgb, float> Lit(const Frame& f, Cell c, int x, int y, Rgb sky, float celsius) {
+  const Palette& palette = f.palette;
+  const Kind kind = palette.kind[c.material];
+  Rgb color = palette.colors[c.material][static_cast<size_t>(c.shade >> 4)];
+  float emit = 0.0f;
+  auto flicker = [&] {
+    const uint32_t v = Hash32(f.step * 0x9e3779b1U ^ static_cast<uint32_t>(y * f.width + x));
+    return static_cast<float>(v & 0xFF);
+  };
+  if (kind == Kind::kFire) {
+    const float age = LifeLeft(palette.life_ticks[c.material], c.timer);
+    const float heat = 0.25f + 0.6f * age + 0.25f * flicker() / 255.0f;
+    color = FlameColor(heat);
+    emit = palette.glow[c.material];
+  } else if (c.Burning()) {
+    const float heat = 0.35f + 0.5f * flicker() / 255.0f;
+    color = Lerp(color, FlameColor(heat), 0.7f);
+    emit = 0.6f;
+  } else if (palette.glow[c.material] > 0.0f) {
+    emit = palette.glow[c.material];
+  }
+  // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
+  if (palette.conducts[c.material] != 0) {
+    const Charge q = f.world.ChargeAt(x, y);
+    if (q == Charge::kPulse) {
+      color = Lerp(color, {255, 240, 130}, 0.85f);
+      emit = std::max(emit, 0.5f);
+    }
+    if (q != Charge::kNone && palette.powered_glow[c.material] > 0.0f) {
+      const float lit = palette.powered_glow[c.material];
+      color = Lerp(color, {255, 236, 170}, lit);
+      emit = std::max(emit, lit);
+    }
+  }
+  // Hot particles glow by their temperature, whatever they are.
+  if (kind != Kind::kFire) {
+    const auto [light_color, amount] = Incandescence(celsius);
+    if (amount > 0.0f) {
+      color = Lerp(color, light_color, amount);
+      emit = std::max(emit, 0.5f * amount);
+    }
+  }
+  // Gases are thin: drawn half over what is behind them.
+  if (kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
+  return {color, emit};
+}
+
+/// One row of the world as it looks. Most cells are the sky or a plain particle below the heat
+/// at which things glow: one look-up each; the others are worked out by Lit.
+void DrawRow(const Frame& f, int y, uint8_t* out) {
+  const int w = f.world.Width(), h = f.world.Height();
+  // Background: a faint vertical gradient, darker towards the floor.
+  const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
+  const Rgb sky = Lerp({20, 22, 32}, {8, 9, 13}, fy);
+  const uint32_t sky_pixel = Pixel(sky);
+  // Locals, not the frame's members: a store to the picture's bytes may alias any of those, so
+  // the compiler would load them again for every cell.
+  const Cell* row = f.cells.Row(y).data();
+  const float* temps = f.temps.Row(y).data();
+  const uint8_t* plains = f.palette.plain.data();
+  const std::array<uint32_t, kShades>* pixels = f.palette.pixels.data();
+  for (int x = 0; x < w; ++x) {
+    const Cell c = row[x];
+    uint32_t pixel = sky_pixel;
+    if (c.material != 0) {
+      const uint8_t plain = plains[c.material];
+      if (plain != 0 && !c.Burning() && temps[x] < kGlowsAt &&
+          (plain == Palette::kPlain || f.Uncharged(x, y))) {
+        pixel = pixels[c.material][static_cast<size_t>(c.shade >> 4)];
+      } else {
+        const auto [color, emit] = Lit(f, c, x, y, sky, temps[x]);
+        if (emit > 0.0f && f.glow) f.glow->Add(x, y, color, emit);
+        pixel = Pixel(color);
+      }
+    }
+    std::memcpy(out + static_cast<size_t>(x) * 4, &pixel, sizeof pixel);
+  }
+}
+
+}  // namespace
+
 void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
   const int w = world.Width(), h = world.Height();
   if (rgba.size() < static_cast<size_t>(w) * h * 4) return;
@@ -342,139 +650,18 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
     RenderAir(world, rgba, options);
     return;
   }
-  const MaterialTable& table = world.Materials();
   const Palette& palette = PaletteOf(world.MaterialsPtr());
   if (options.view == View::kElectric) {
     RenderElectric(world, palette, rgba);
     return;
   }
-  const uint32_t frame = static_cast<uint32_t>(world.StepCount());
-  const CellView cells = world.Cells();
-  const TemperatureView temps = world.Temperatures();
-
-  const int gw = (w + kGlowScale - 1) / kGlowScale, gh = (h + kGlowScale - 1) / kGlowScale;
-  std::vector<Rgb> light;
-  bool any_light = false;
-  if (options.glow) light.assign(static_cast<size_t>(gw) * gh, Rgb{0, 0, 0});
-
-  for (int y = 0; y < h; ++y) {
-    // Background: a faint vertical gradient, darker towards the floor.
-    const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
-    const Rgb sky = Lerp({20, 22, 32}, {8, 9, 13}, fy);
-    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
-    std::span<const Cell> row = cells.Row(y);
-    for (int x = 0; x < w; ++x) {
-      const Cell& c = row[static_cast<size_t>(x)];
-      Rgb color;
-      float emit = 0.0f;
-      if (c.material == 0) {
-        color = sky;
-      } else {
-        const MaterialDef& m = table.Def(c.material);
-        color = palette.colors[c.material][static_cast<size_t>(c.shade >> 4)];
-        const uint32_t flicker = Hash32(frame * 0x9e3779b1U ^ static_cast<uint32_t>(y * w + x));
-        if (m.kind == Kind::kFire) {
-          const float age = LifeLeft(m, c.timer);
-          const float heat =
-              0.25f + 0.6f * age + 0.25f * static_cast<float>(flicker & 0xFF) / 255.0f;
-          color = FlameColor(heat);
-          emit = palette.glow[c.material];
-        } else if (c.Burning()) {
-          const float heat = 0.35f + 0.5f * static_cast<float>(flicker & 0xFF) / 255.0f;
-          color = Lerp(color, FlameColor(heat), 0.7f);
-          emit = 0.6f;
-        } else if (palette.glow[c.material] > 0.0f) {
-          emit = palette.glow[c.material];
-        }
-        // A pulse shows as a spark's bright yellow; a lamp holding charge is lit.
-        if (palette.conducts[c.material] != 0) {
-          const Charge q = world.ChargeAt(x, y);
-          if (q == Charge::kPulse) {
-            color = Lerp(color, {255, 240, 130}, 0.85f);
-            emit = std::max(emit, 0.5f);
-          }
-          if (q != Charge::kNone && palette.powered_glow[c.material] > 0.0f) {
-            const float lit = palette.powered_glow[c.material];
-            color = Lerp(color, {255, 236, 170}, lit);
-            emit = std::max(emit, lit);
-          }
-        }
-        // Hot particles glow by their temperature, whatever they are.
-        if (m.kind != Kind::kFire) {
-          const auto [light_color, amount] = Incandescence(temps.At(x, y));
-          if (amount > 0.0f) {
-            color = Lerp(color, light_color, amount);
-            emit = std::max(emit, 0.5f * amount);
-          }
-        }
-        // Gases are thin: drawn half over what is behind them.
-        if (m.kind == Kind::kGas) color = Lerp(sky, color, 0.55f);
-      }
-      if (emit > 0.0f && options.glow) {
-        Rgb& l = light[static_cast<size_t>(y / kGlowScale) * gw + x / kGlowScale];
-        l.r += color.r * emit, l.g += color.g * emit, l.b += color.b * emit;
-        any_light = true;
-      }
-      out[x * 4 + 0] = Byte(color.r);
-      out[x * 4 + 1] = Byte(color.g);
-      out[x * 4 + 2] = Byte(color.b);
-      out[x * 4 + 3] = 255;
-    }
-  }
-  if (!any_light) return;
-
-  // Blur the light twice with a box of 5 blocks, across then down, then add it.
-  std::vector<Rgb> tmp(light.size());
-  const int r = 2;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int y = 0; y < gh; ++y) {
-      for (int x = 0; x < gw; ++x) {
-        Rgb s{0, 0, 0};
-        for (int k = std::max(0, x - r); k <= std::min(gw - 1, x + r); ++k) {
-          const Rgb& v = light[static_cast<size_t>(y) * gw + k];
-          s.r += v.r, s.g += v.g, s.b += v.b;
-        }
-        tmp[static_cast<size_t>(y) * gw + x] = s;
-      }
-    }
-    for (int y = 0; y < gh; ++y) {
-      for (int x = 0; x < gw; ++x) {
-        Rgb s{0, 0, 0};
-        for (int k = std::max(0, y - r); k <= std::min(gh - 1, y + r); ++k) {
-          const Rgb& v = tmp[static_cast<size_t>(k) * gw + x];
-          s.r += v.r, s.g += v.g, s.b += v.b;
-        }
-        light[static_cast<size_t>(y) * gw + x] = s;
-      }
-    }
-  }
-  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
-  // into the average light around a cell, times the glow's strength.
-  const float strength = 6.0f;
-  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
-  for (int y = 0; y < h; ++y) {
-    uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
-    // Bilinear between block centres.
-    const float gy = (static_cast<float>(y) + 0.5f) / kGlowScale - 0.5f;
-    const int y0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh - 1);
-    const int y1 = std::min(y0 + 1, gh - 1);
-    const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
-    for (int x = 0; x < w; ++x) {
-      const float gx = (static_cast<float>(x) + 0.5f) / kGlowScale - 0.5f;
-      const int x0 = std::clamp(static_cast<int>(std::floor(gx)), 0, gw - 1);
-      const int x1 = std::min(x0 + 1, gw - 1);
-      const float tx = std::clamp(gx - static_cast<float>(x0), 0.0f, 1.0f);
-      const Rgb a = Lerp(light[static_cast<size_t>(y0) * gw + x0],
-                         light[static_cast<size_t>(y0) * gw + x1], tx);
-      const Rgb b = Lerp(light[static_cast<size_t>(y1) * gw + x0],
-                         light[static_cast<size_t>(y1) * gw + x1], tx);
-      const Rgb l = Lerp(a, b, ty);
-      if (l.r + l.g + l.b < 0.5f) continue;
-      out[x * 4 + 0] = Byte(out[x * 4 + 0] + l.r * norm);
-      out[x * 4 + 1] = Byte(out[x * 4 + 1] + l.g * norm);
-      out[x * 4 + 2] = Byte(out[x * 4 + 2] + l.b * norm);
-    }
-  }
+  std::optional<Glow> glow;
+  if (options.glow) glow.emplace(w, h);
+  const Frame frame(world, palette, glow ? &*glow : nullptr);
+  for (int y = 0; y < h; ++y) DrawRow(frame, y, &rgba[static_cast<size_t>(y) * w * 4]);
+  if (!glow || glow->Empty()) return;
+  glow->Blur();
+  glow->AddTo(rgba);
 }
 
 }  // namespace sandfall::render
