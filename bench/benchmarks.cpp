@@ -43,28 +43,30 @@ void SeedReferenceStep(benchmark::State& state, const std::string& name) {
   for (auto _ : state) naive.Step();
 }
 
+/// Draws `world`, which holds still, at every iteration: the same frame each time. With
+/// SANDFALL_BENCH_PNG set, the frame is written there, to be looked at.
+void DrawStill(benchmark::State& state, const World& world) {
+  sandfall::io::Image image(world.Width(), world.Height());
+  for (auto _ : state) sandfall::render::Render(world, image.rgba);
+  if (const char* path = std::getenv("SANDFALL_BENCH_PNG")) sandfall::io::WritePng(path, image);
+  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+}
+
 void Render(benchmark::State& state) {
-  auto world = Scene("busy", 1);
-  sandfall::io::Image image(world->Width(), world->Height());
-  for (auto _ : state) sandfall::render::Render(*world, image.rgba);
-  state.SetItemsProcessed(state.iterations() * world->Width() * world->Height());
+  DrawStill(state, *Scene("busy", 1));
 }
 
 /// The demo scene as a newcomer first sees it burn: after 300 steps its fire is lit and glows.
-/// The world holds still while it is drawn, so every iteration draws the same frame.
 void RenderDemo(benchmark::State& state) {
   sandfall::WorldDef def = sandfall::DefaultWorldDef();
   def.materials = sandfall::io::DefaultMaterials();
   World world = sandfall::io::LoadScene(SANDFALL_SOURCE_DIR "/scenes/demo.png", def);
   world.Step(300);
-  sandfall::io::Image image(world.Width(), world.Height());
-  for (auto _ : state) sandfall::render::Render(world, image.rgba);
-  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+  DrawStill(state, world);
 }
 
-/// A world lit all over: a lake of lava under a wood of trunks it sets alight, after 120 steps
-/// (flames, smoke, glowing lava and burning wood in every part of the picture). The world holds
-/// still while it is drawn.
+/// A world lit across its lower half: a lake of lava under a wood of trunks it sets alight, after
+/// 120 steps (flames, smoke, glowing lava and burning wood).
 World Ablaze() {
   sandfall::WorldDef def = sandfall::DefaultWorldDef();
   def.materials = sandfall::io::DefaultMaterials();
@@ -78,11 +80,7 @@ World Ablaze() {
 }
 
 void RenderAblaze(benchmark::State& state) {
-  World world = Ablaze();
-  sandfall::io::Image image(world.Width(), world.Height());
-  for (auto _ : state) sandfall::render::Render(world, image.rgba);
-  if (const char* path = std::getenv("SANDFALL_BENCH_PNG")) sandfall::io::WritePng(path, image);
-  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+  DrawStill(state, Ablaze());
 }
 
 /// A busy world of 1920x1080, a full-HD window's worth of cells.
@@ -92,9 +90,7 @@ void RenderBusyFullHd(benchmark::State& state) {
   def.materials = sandfall::io::DefaultMaterials();
   World world = sandfall::bench::MakeScene("busy", 1920, 1080, def);
   world.Step(info->warmup);
-  sandfall::io::Image image(world.Width(), world.Height());
-  for (auto _ : state) sandfall::render::Render(world, image.rgba);
-  state.SetItemsProcessed(state.iterations() * world.Width() * world.Height());
+  DrawStill(state, world);
 }
 
 /// Two worlds of two tables drawn in turn, as two views of a program are: each keeps its palette.
