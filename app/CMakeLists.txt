@@ -18,7 +18,8 @@ target_compile_options(sandfall_imgui_backends PRIVATE -w)  # not our code
 add_library(sandfall_game STATIC src/game.cpp src/view.cpp src/settings.cpp src/files.cpp
                                  src/listen.cpp src/clip.cpp)
 target_include_directories(sandfall_game PUBLIC include src)
-target_link_libraries(sandfall_game PUBLIC sandfall_engine sandfall_io sandfall_audio)
+target_link_libraries(sandfall_game PUBLIC sandfall_engine sandfall_io sandfall_audio
+                      PRIVATE sandfall_render)
 
 add_library(sandfall_app STATIC src/app.cpp src/panels.cpp src/sound.cpp)
 target_include_directories(sandfall_app PUBLIC include PRIVATE src)

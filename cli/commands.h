@@ -36,6 +36,7 @@ struct RunOptions {
   bool bodies = false;  // accepted and ignored: bodies are on unless --no-bodies
   std::string materials;
   std::string out, out_scene, gif, save;
+  std::string out_creation, title;
   std::string view = "materials";  // or "heat", for --out
   bool drop_unknown = false;
   int every = 4;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "sandfall/creation.h"
 #include "sandfall/gif.h"
 #include "sandfall/io.h"
 #include "sandfall/render.h"
@@ -45,6 +46,14 @@ void AddRun(CLI::App& app, RunOptions& o) {
       ->needs(out);
   cmd->add_option("--out-scene", o.out_scene, "write the world in scene colours to this PNG")
       ->check(file_name);
+  CLI::Option* creation =
+      cmd->add_option("--out-creation", o.out_creation,
+                      "write a creation to share: a PNG of the world as drawn with the whole "
+                      "world inside it, which sandfall opens as the world")
+          ->check(file_name);
+  cmd->add_option("--title", o.title,
+                  "the creation's title (default: its scene's, or the scene file's name)")
+      ->needs(creation);
   cmd->add_flag("--stats", o.stats,
                 "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
@@ -73,6 +82,28 @@ uint64_t ClipLimit() {
   return limit;
 }
 
+std::string ToText(const std::vector<uint8_t>& bytes) {
+  return std::string(bytes.begin(), bytes.end());
+}
+
+/// The file's name without its folder and extension: "demo" for scenes/demo.png.
+std::string Stem(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+void WriteCreation(const RunOptions& o, const World& world, io::CreationInfo info) {
+  if (!o.title.empty())
+    info.title = o.title;
+  else if (info.title.empty())
+    info.title = Stem(o.replay.empty() ? o.scene : o.replay).substr(0, io::kMaxTitleBytes);
+  io::Image picture(world.Width(), world.Height());
+  render::Render(world, picture.rgba);
+  io::WriteFileAtomic(o.out_creation, io::EncodeCreation(io::EncodePng(picture), world, info));
+}
+
 }  // namespace
 
 int Run(const RunOptions& o) {
@@ -80,6 +111,9 @@ int Run(const RunOptions& o) {
   if (!o.out_scene.empty()) CheckWritable(o.out_scene);
   if (!o.gif.empty()) CheckWritable(o.gif);
   if (!o.save.empty()) CheckWritable(o.save);
+  if (!o.out_creation.empty()) CheckWritable(o.out_creation);
+  if (o.title.size() > io::kMaxTitleBytes)
+    throw UsageError("run: --title is at most " + std::to_string(io::kMaxTitleBytes) + " bytes");
   WorldDef def = DefaultWorldDef();
   def.seed = o.seed;
   def.threads = o.threads;
@@ -93,6 +127,9 @@ int Run(const RunOptions& o) {
   std::unique_ptr<io::ReplayPlayer> player;
   io::History history;
   std::unique_ptr<World> made;
+  io::CreationInfo carried;  // what a creation opened as the scene says of itself
+  if (!o.materials.empty())
+    carried.materials_text = ToText(io::ReadFile(o.materials, io::kMaxCreationMaterialsBytes));
   if (!o.replay.empty()) {
     player = std::make_unique<io::ReplayPlayer>(io::LoadReplay(o.replay, *def.materials));
     made = std::make_unique<World>(io::ReplayWorld(player->replay(), o.replay, def));
@@ -103,6 +140,8 @@ int Run(const RunOptions& o) {
     load.drop_unknown = o.drop_unknown;
     load.dropped = &dropped;
     load.bodies_dropped = &bodies_dropped;
+    load.creation_materials = o.materials.empty();
+    load.creation = &carried;
     made = std::make_unique<World>(io::LoadAny(o.scene, def, load));
     if (dropped > 0)
       std::fprintf(stderr, "sandfall: %s: emptied %lld cells of materials the table lacks\n",
@@ -172,6 +211,7 @@ int Run(const RunOptions& o) {
   }
   if (!o.out_scene.empty()) io::WritePng(o.out_scene, io::SceneImage(world));
   if (!o.save.empty()) io::SaveWorld(o.save, world);
+  if (!o.out_creation.empty()) WriteCreation(o, world, carried);
   if (o.stats) std::cout << io::StatsJson(world) << "\n";
   return 0;
 }

@@ -20,6 +20,7 @@ add_library(sandfall_io
   src/stats.cpp
   src/gif.cpp
   src/save.cpp
+  src/creation.cpp
   src/packing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp
 )

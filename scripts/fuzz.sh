@@ -13,11 +13,11 @@ seconds=${1:-60}
 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DSANDFALL_FUZZ=ON -DSANDFALL_WERROR=ON -DSANDFALL_TESTS=OFF \
   -DSANDFALL_BENCH=OFF >/dev/null
-cmake --build build/fuzz -j"$(nproc)" --target fuzz_scene_png fuzz_sand fuzz_materials fuzz_replay \
-  fuzz_capi
+cmake --build build/fuzz -j"$(nproc)" --target fuzz_scene_png fuzz_sand fuzz_creation fuzz_materials \
+  fuzz_replay fuzz_capi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-for target in scene_png sand materials replay capi; do
+for target in scene_png sand creation materials replay capi; do
   corpus=build/fuzz/corpus/$target
   mkdir -p "$corpus"
   cp fuzz/corpus/$target/* "$corpus"/

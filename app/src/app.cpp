@@ -202,7 +202,9 @@ void HandleKey(Game& g, View& v, Panels& panels, GifClip& clip, const SDL_Keyboa
       if (ctrl) g.Redo();
       break;
     case SDLK_s:
-      if (ctrl)
+      if (ctrl && shift)
+        g.Share(panels.folder);
+      else if (ctrl)
         panels.Ask(Dialog::kSave, g);
       else
         g.tool = Tool::kSpark;

@@ -2,11 +2,17 @@
 // can take. Each edit is recorded as a replay event, so `sandfall run --replay` can redo it.
 #include "game.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <memory>
 
+#include "sandfall/creation.h"
 #include "sandfall/io.h"
+#include "sandfall/render.h"
 #include "sandfall/save.h"
 
 namespace sandfall::app {
@@ -558,42 +564,88 @@ void Game::ReloadMaterials() {
   }
 }
 
+World Game::Shown() const {
+  WorldDef def = DefaultWorldDef();
+  def.width = world->Width(), def.height = world->Height();
+  def.seed = world->Seed();
+  def.materials = table;
+  def.bodies = options.bodies;
+  World copy(def);
+  const CellView view = world->Cells();
+  const TemperatureView heat = world->Temperatures();
+  std::vector<Cell> cells;
+  std::vector<float> temps;
+  cells.reserve(static_cast<size_t>(view.width) * view.height);
+  temps.reserve(cells.capacity());
+  for (int y = 0; y < view.height; ++y) {
+    cells.insert(cells.end(), view.Row(y).begin(), view.Row(y).end());
+    temps.insert(temps.end(), heat.Row(y).begin(), heat.Row(y).end());
+  }
+  copy.Restore(cells, ShownStep(), world->Edits());
+  copy.RestoreTemperatures(temps);
+  copy.RestoreBodies(world->Bodies());
+  return copy;
+}
+
 bool Game::Save(const std::string& path) {
   try {
-    if (io::IsSaveFile(path)) {
-      if (step_shift == 0) {
-        io::SaveWorld(path, *world);
-      } else {
-        // After an undo the world is saved at the step the player sees.
-        WorldDef def = DefaultWorldDef();
-        def.width = world->Width(), def.height = world->Height();
-        def.seed = world->Seed();
-        def.materials = table;
-        def.bodies = options.bodies;
-        World copy(def);
-        const CellView view = world->Cells();
-        const TemperatureView heat = world->Temperatures();
-        std::vector<Cell> cells;
-        std::vector<float> temps;
-        cells.reserve(static_cast<size_t>(view.width) * view.height);
-        temps.reserve(cells.capacity());
-        for (int y = 0; y < view.height; ++y) {
-          cells.insert(cells.end(), view.Row(y).begin(), view.Row(y).end());
-          temps.insert(temps.end(), heat.Row(y).begin(), heat.Row(y).end());
-        }
-        copy.Restore(cells, ShownStep(), world->Edits());
-        copy.RestoreTemperatures(temps);
-        copy.RestoreBodies(world->Bodies());
-        io::SaveWorld(path, copy);
-      }
-    } else {
+    if (!io::IsSaveFile(path))
       io::WritePng(path, io::SceneImage(*world));
-    }
+    else if (step_shift == 0)
+      io::SaveWorld(path, *world);
+    else
+      io::SaveWorld(path, Shown());  // after an undo, the world at the step the player sees
     Say("saved " + path);
     return true;
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);
     return false;
+  }
+}
+
+namespace {
+
+/// folder/creation-YYYYMMDD-HHMMSS.png, or with -2, -3, ... if that is taken.
+std::string CreationPath(const std::string& folder) {
+  char stamp[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  const std::string base = (folder.empty() ? "." : folder) + "/creation-" + stamp;
+  std::string path = base + ".png";
+  for (int n = 2; ::access(path.c_str(), F_OK) == 0; ++n)
+    path = base + "-" + std::to_string(n) + ".png";
+  return path;
+}
+
+/// "demo" for scenes/demo.png: a world's title from the file it came from.
+std::string TitleOf(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  name = name.substr(0, std::min(name.find_last_of('.'), name.size()));
+  return name.empty() ? "a sandfall world" : name.substr(0, io::kMaxTitleBytes);
+}
+
+}  // namespace
+
+std::string Game::Share(const std::string& folder) {
+  try {
+    const std::unique_ptr<World> copy =
+        step_shift == 0 ? nullptr : std::make_unique<World>(Shown());
+    const World& shown = copy ? *copy : *world;
+    io::Image picture(shown.Width(), shown.Height());
+    render::Render(shown, picture.rgba);
+    io::CreationInfo info{TitleOf(recording.scene), ""};
+    if (!options.materials.empty()) {
+      const std::vector<uint8_t> text =
+          io::ReadFile(options.materials, io::kMaxCreationMaterialsBytes);
+      info.materials_text.assign(text.begin(), text.end());
+    }
+    const std::string path = CreationPath(folder);
+    io::WriteFileAtomic(path, io::EncodeCreation(io::EncodePng(picture), shown, info));
+    Say("shared " + path + ": a picture that opens as this world (sandfall run, ctrl+o)", 8.0);
+    return path;
+  } catch (const std::exception& e) {
+    Say(e.what(), 8.0);
+    return "";
   }
 }
 

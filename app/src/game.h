@@ -164,6 +164,10 @@ struct Game {
   /// Opens a scene PNG (or a world file): the world stays as it was on an error.
   bool Open(const std::string& path);
   bool Save(const std::string& path);
+  /// Writes the world as a creation to share (a PNG of it as drawn, with the whole world
+  /// inside) into `folder`, named by the time and never over another file; says where.
+  /// Returns its path, or "" on an error (said too).
+  std::string Share(const std::string& folder);
   /// A new empty world of this size (the recording starts again with it).
   void NewWorld(int width, int height);
   /// Rigid bodies on or off (the tools' "bodies" button): the world goes on as it is, now with
@@ -178,6 +182,8 @@ struct Game {
   std::string RigidNames() const;
 
  private:
+  /// A copy of the world at the step the player sees (the world's own step less the undos').
+  World Shown() const;
   /// Does one event to the world and the history, and keeps the shown steps of the history's
   /// snapshots beside it.
   void Apply(const io::ReplayEvent& e);

@@ -102,6 +102,7 @@ constexpr Key kKeys[] = {
     {"ctrl+n", "a new world, of any size"},
     {"ctrl+z / ctrl+y", "undo / redo (the step counter goes with them)"},
     {"ctrl+s / ctrl+o", "save / open a world or scene (or drop one on the window)"},
+    {"ctrl+shift+s", "share: a PNG of the world with the world inside, in the folder"},
     {"h", "heat view: temperatures as colours, legend along the bottom"},
     {"v", "air view: pressure as colours (red high, blue low), the wind as white lines"},
     {"e", "electric view: pulses yellow, cells resting after one blue"},
@@ -268,6 +269,9 @@ void Panels::Tools(Game& g) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("sound on or off (m)");
   row(3);
   if (Choice("help", show_help, w4)) show_help = !show_help;
+  if (Choice("share", false, full)) g.Share(folder);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("a PNG of the world that opens as the world, in the folder (ctrl+shift+s)");
 
   // The hotbar: keys 1..9.
   ImGui::Separator();

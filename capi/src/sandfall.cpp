@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "sandfall/creation.h"
 #include "sandfall/engine.h"
 #include "sandfall/io.h"
 #include "sandfall/render.h"
@@ -651,6 +652,45 @@ sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, siz
 int sf_is_save(const uint8_t* bytes, size_t size) {
   return bytes != nullptr && size >= sizeof sandfall::io::kSaveMagic &&
          std::memcmp(bytes, sandfall::io::kSaveMagic, sizeof sandfall::io::kSaveMagic) == 0;
+}
+
+sf_status sf_world_creation(const sf_world* world, const uint8_t* picture, size_t size,
+                            const char* title, sf_buffer** out) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  if (sf_status s = NeedOut(out, "creation"); s != SF_OK) return s;
+  *out = nullptr;
+  if (picture == nullptr && size > 0) return Fail(SF_ERROR_INPUT, "creation: no picture bytes");
+  return Guard([&] {
+    std::vector<uint8_t> drawn;
+    if (picture == nullptr) {
+      sandfall::io::Image image(world->world.Width(), world->world.Height());
+      sandfall::render::Render(world->world, image.rgba);
+      drawn = sandfall::io::EncodePng(image);
+    }
+    const std::span<const uint8_t> png =
+        picture ? std::span<const uint8_t>(picture, size) : std::span<const uint8_t>(drawn);
+    *out = new sf_buffer{sandfall::io::EncodeCreation(png, world->world, {title ? title : "", ""})};
+  });
+}
+
+sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* png, size_t size,
+                                 const char* name, sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  const std::string n = NameOr(name, "creation.png");
+  if (png == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
+  return Guard([&] {
+    *out = new sf_world(sandfall::io::DecodeCreation({png, size}, n, Def(materials, 1)));
+  });
+}
+
+int sf_is_creation(const uint8_t* bytes, size_t size) {
+  if (bytes == nullptr) return 0;
+  try {
+    return sandfall::io::FindCreation({bytes, size}, "creation.png").has_value();
+  } catch (const std::exception&) {
+    return 1;  // one, but damaged or stripped: opening it says how
+  }
 }
 
 //-----------------------------------------------------------------------------

@@ -9,8 +9,6 @@
 namespace sandfall::io {
 namespace {
 
-constexpr size_t kMaxPngFileBytes = 256u << 20;
-
 /// Whether the chunks after the signature, each inside the file, run to an IEND chunk. libpng
 /// reads the pixels without looking for it, so a file cut short after its last pixel chunk
 /// would pass.

@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "packing.h"
+#include "sandfall/creation.h"
 #include "sandfall/io.h"
 
 namespace sandfall::io {
@@ -472,7 +473,8 @@ World LoadWorld(const std::string& path, const WorldDef& def, const LoadOptions&
 }
 
 World LoadAny(const std::string& path, const WorldDef& def, const LoadOptions& options) {
-  return IsSaveFile(path) ? LoadWorld(path, def, options) : LoadScene(path, def);
+  if (IsSaveFile(path)) return LoadWorld(path, def, options);
+  return WorldFromPng(ReadFile(path, kMaxCreationFileBytes), path, def, options);
 }
 
 }  // namespace sandfall::io

@@ -40,7 +40,7 @@ World SceneFromImage(const Image& image, const WorldDef& def, const std::string&
   if (unknown > 0)
     throw Error(Error::Kind::kInput, name + ": colour " + ColorHex(first_color) + " at pixel (" +
                                          std::to_string(first_x) + ", " + std::to_string(first_y) +
-                                         ") is no material's scene colour (" +
+                                         ") " + std::string(kNotASceneColour) + " (" +
                                          std::to_string(unknown) +
                                          " pixels have unknown colours; see `sandfall materials`)");
   World world(d);

@@ -99,6 +99,59 @@ TEST(Game, ASaveAfterUndoHoldsTheStepThePlayerSees) {
   EXPECT_EQ(loaded.Hash(), g.world->Hash()) << "the same cells";
 }
 
+TEST(Game, ShareWritesACreationThatOpensAsTheWorldShownAndSaysWhere) {
+  test::TempDir dir;
+  Game g(Empty());
+  g.BeginStroke();
+  g.StrokeTo(20, 10, 80, 10, false);
+  Steps(g, 30);
+  const std::string path = g.Share(dir.path());
+  ASSERT_NE(path, "") << g.message;
+  EXPECT_EQ(path.rfind(dir.path() + "/creation-", 0), 0u) << path;
+  EXPECT_NE(g.message.find(path), std::string::npos) << g.message;
+  EXPECT_EQ(io::ReadPng(path).width, 120) << "a picture any PNG reader opens";
+  WorldDef def = DefaultWorldDef();
+  def.materials = g.table;
+  const World opened = io::LoadAny(path, def);
+  EXPECT_EQ(opened.Hash(), g.world->Hash());
+  EXPECT_EQ(opened.StepCount(), 30u);
+  Game other(Empty(60, 40));
+  ASSERT_TRUE(other.Open(path)) << other.message;
+  EXPECT_EQ(other.world->Hash(), g.world->Hash()) << "the window opens it as the world";
+}
+
+TEST(Game, ShareAfterUndoHoldsTheStepThePlayerSees) {
+  test::TempDir dir;
+  Game g(Empty());
+  Steps(g, 8);
+  g.Rect(10, 10, 30, 30, false);
+  Steps(g, 20);
+  g.Undo();
+  const std::string path = g.Share(dir.path());
+  ASSERT_NE(path, "") << g.message;
+  WorldDef def = DefaultWorldDef();
+  def.materials = g.table;
+  EXPECT_EQ(io::LoadAny(path, def).StepCount(), 8u);
+}
+
+TEST(Game, SharingTwiceInOneSecondKeepsBoth) {
+  test::TempDir dir;
+  Game g(Empty());
+  const std::string first = g.Share(dir.path()), second = g.Share(dir.path());
+  ASSERT_NE(first, "");
+  ASSERT_NE(second, "");
+  EXPECT_NE(first, second);
+  EXPECT_EQ(dir.Files().size(), 2u);
+}
+
+TEST(Game, ShareIntoAFolderThatIsNotThereSaysSo) {
+  test::TempDir dir;
+  Game g(Empty());
+  EXPECT_EQ(g.Share(dir / "gone"), "");
+  EXPECT_NE(g.message.find("cannot write"), std::string::npos) << g.message;
+  EXPECT_TRUE(dir.Files().empty());
+}
+
 TEST(Game, ARecordingWithUndoReplaysToTheSameWorldHeadless) {
   test::TempDir dir;
   PlayOptions o = Empty();

@@ -313,6 +313,68 @@ TEST(CApi, ADamagedSaveIsRefusedWithItsNameAndNoWorld) {
   EXPECT_FALSE(sf_is_save(reinterpret_cast<const uint8_t*>("\x89PNG\r\n\x1a\n"), 8));
 }
 
+TEST(CApi, ACreationOpensAsTheWorldWithTheSameHash) {
+  Materials m;
+  World w = Empty(m.p, 80, 60, 5);
+  const sf_brush brush = Round(5, 0.6f);
+  sf_world_begin_stroke(w.p);
+  sf_world_line(w.p, 10, 10, 70, 10, sf_materials_find(m.p, "sand"), &brush);
+  sf_world_step(w.p, 30);
+  // Any PNG is a creation's picture: the page gives its own encoding of the world's pixels.
+  const std::vector<uint8_t> picture = ReadFile(Source("scenes/campfire.png"));
+  sf_buffer* made = nullptr;
+  ASSERT_EQ(sf_world_creation(w.p, picture.data(), picture.size(), "sand", &made), SF_OK)
+      << sf_last_error();
+  EXPECT_TRUE(sf_is_creation(sf_buffer_data(made), sf_buffer_size(made)));
+  EXPECT_FALSE(sf_is_save(sf_buffer_data(made), sf_buffer_size(made)));
+  World opened;
+  ASSERT_EQ(
+      sf_world_from_creation(m.p, sf_buffer_data(made), sf_buffer_size(made), "c.png", &opened.p),
+      SF_OK)
+      << sf_last_error();
+  sf_buffer_free(made);
+  EXPECT_EQ(sf_world_hash(opened.p), sf_world_hash(w.p));
+  EXPECT_EQ(sf_world_steps(opened.p), 30u);
+  sf_buffer* drawn = nullptr;
+#ifdef __EMSCRIPTEN__
+  EXPECT_EQ(sf_world_creation(w.p, nullptr, 0, nullptr, &drawn), SF_ERROR_SYSTEM);
+  EXPECT_EQ(drawn, nullptr);
+#else
+  ASSERT_EQ(sf_world_creation(w.p, nullptr, 0, nullptr, &drawn), SF_OK) << sf_last_error();
+  World again;
+  ASSERT_EQ(
+      sf_world_from_creation(m.p, sf_buffer_data(drawn), sf_buffer_size(drawn), "d.png", &again.p),
+      SF_OK)
+      << sf_last_error();
+  sf_buffer_free(drawn);
+  EXPECT_EQ(sf_world_hash(again.p), sf_world_hash(w.p));
+#endif
+}
+
+TEST(CApi, APngWithNoWorldOrADamagedOneIsRefusedSayingSo) {
+  Materials m;
+  const std::vector<uint8_t> scene = ReadFile(Source("scenes/demo.png"));
+  EXPECT_FALSE(sf_is_creation(scene.data(), scene.size())) << "a scene PNG opens as a scene";
+  World none;
+  EXPECT_EQ(sf_world_from_creation(m.p, scene.data(), scene.size(), "demo.png", &none.p),
+            SF_ERROR_INPUT);
+  EXPECT_EQ(none.p, nullptr);
+  EXPECT_EQ(std::string(sf_last_error()).rfind("demo.png: a picture with no sandfall world", 0), 0u)
+      << sf_last_error();
+  World w = Empty(m.p, 30, 30);
+  sf_buffer* made = nullptr;
+  ASSERT_EQ(sf_world_creation(w.p, scene.data(), scene.size(), "t", &made), SF_OK);
+  std::vector<uint8_t> bytes(sf_buffer_data(made), sf_buffer_data(made) + sf_buffer_size(made));
+  sf_buffer_free(made);
+  bytes[120] ^= 0xff;  // inside the world's chunk, past the header, what it is and its title
+  EXPECT_TRUE(sf_is_creation(bytes.data(), bytes.size())) << "a damaged one is still one";
+  EXPECT_EQ(sf_world_from_creation(m.p, bytes.data(), bytes.size(), "hurt.png", &none.p),
+            SF_ERROR_INPUT);
+  EXPECT_NE(std::string(sf_last_error()).find("CRC"), std::string::npos) << sf_last_error();
+  EXPECT_EQ(sf_world_creation(nullptr, nullptr, 0, nullptr, &made), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_creation(w.p, nullptr, 5, nullptr, &made), SF_ERROR_INPUT);
+}
+
 TEST(CApi, AMaterialsFilesTextMakesTheTableAndABrokenOneNamesLineAndKey) {
   const std::vector<uint8_t> text = ReadFile(Source("data/materials.toml"));
   ASSERT_FALSE(text.empty());

@@ -320,6 +320,41 @@ TEST(Cli, OutAndOutSceneTogether) {
   EXPECT_EQ(io::ReadPng(dir / "b.png").height, 260);
 }
 
+TEST(Cli, ACreationWrittenByRunOpensWithTheSameHashAsItsSave) {
+  TempDir dir;
+  const std::string creation = dir / "shared.png", save = dir / "shared.sand";
+  json ran = Stats(Quote(Scene("demo")) + " --steps 40 --save " + Quote(save) + " --out-creation " +
+                   Quote(creation) + " --title 'A hut'");
+  EXPECT_EQ(io::ReadPng(creation).width, ran["width"]) << "a picture any PNG reader opens";
+  json opened = Stats(Quote(creation) + " --steps 0");
+  EXPECT_EQ(opened["hash"], ran["hash"]);
+  EXPECT_EQ(opened["steps"], ran["steps"]);
+  EXPECT_EQ(Stats(Quote(creation) + " --steps 25")["hash"],
+            Stats(Quote(save) + " --steps 25")["hash"])
+      << "it goes on as its save does";
+}
+
+TEST(Cli, ACreationMadeUnderAMaterialsFileCarriesIt) {
+  TempDir dir;
+  std::string toml = dir.Write(
+      "m.toml",
+      "[[material]]\nname = \"empty\"\ncolor = \"#000000\"\nkind = \"empty\"\n"
+      "[[material]]\nname = \"grit\"\ncolor = \"#ff00ff\"\nkind = \"powder\"\ndensity = 1500\n"
+      "terminal_speed = 4\n");
+  io::Image img(20, 20);
+  for (int x = 5; x < 15; ++x) {
+    uint8_t* p = &img.rgba[(static_cast<size_t>(2) * 20 + x) * 4];
+    p[0] = 0xff, p[1] = 0, p[2] = 0xff, p[3] = 255;
+  }
+  const std::string scene = dir / "grit.png", creation = dir / "grit-shared.png";
+  io::WritePng(scene, img);
+  json ran = Stats(Quote(scene) + " --materials " + Quote(toml) + " --steps 10 --out-creation " +
+                   Quote(creation));
+  json opened = Stats(Quote(creation) + " --steps 0");
+  EXPECT_EQ(opened["hash"], ran["hash"]);
+  EXPECT_EQ(opened["counts"]["grit"], 10);
+}
+
 TEST(Cli, CustomMaterialsRunAScene) {
   TempDir dir;
   std::string toml = dir.Write(
@@ -530,6 +565,31 @@ TEST(CliErrors, UnknownColourInScene) {
   EXPECT_NE(r.err.find("#123456"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(3, 5)"), std::string::npos) << r.err;
   EXPECT_EQ(dir.Files(), std::set<std::string>{"odd.png"});
+}
+
+TEST(CliErrors, ACreationStrippedOfItsWorldSaysSoInOneLine) {
+  TempDir dir;
+  const std::string creation = dir / "shared.png", stripped = dir / "stripped.png";
+  Sandfall("run " + Quote(Scene("campfire")) + " --steps 5 --out-creation " + Quote(creation));
+  io::WritePng(stripped, io::ReadPng(creation));  // as a host re-encodes a picture
+  Result r = Sandfall("run " + Quote(stripped) + " --steps 3 --out " + Quote(dir / "out.png"));
+  ExpectUsageError(r, stripped);
+  EXPECT_NE(r.err.find("shared creation"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.Files(), (std::set<std::string>{"shared.png", "stripped.png"}));
+}
+
+TEST(CliErrors, ACreationCutShortSaysSoAndWritesNothing) {
+  TempDir dir;
+  const std::string creation = dir / "shared.png";
+  Sandfall("run " + Quote(Scene("campfire")) + " --steps 5 --out-creation " + Quote(creation));
+  const std::string bytes = ReadText(creation);
+  // Past the PNG's header and the creation's title, inside the world's chunk.
+  const std::string cut = dir.Write("cut.png", bytes.substr(0, 300));
+  Result r =
+      Sandfall("run " + Quote(cut) + " --steps 3 --out-creation " + Quote(dir / "again.png"));
+  ExpectUsageError(r, cut);
+  EXPECT_NE(r.err.find("cut short"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.Files(), (std::set<std::string>{"shared.png", "cut.png"}));
 }
 
 TEST(CliErrors, BrokenMaterialsFile) {

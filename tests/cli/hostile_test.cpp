@@ -351,6 +351,7 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
        {std::vector<std::string>{"--seed", "2", "--threads", "2", "--materials", materials},
         {"--out", dir / "a.png", "--out-scene", dir / "b.png"},
         {"--gif", dir / "c.gif", "--every", "3", "--save", dir / "e.sand"},
+        {"--out-creation", dir / "f.png", "--title", "A campfire"},
         {"--stats", "--no-sleep", "--no-fast-paths", "--no-bodies"}})
     every_run_option.insert(every_run_option.end(), more.begin(), more.end());
   enum class Want { kOk, kNoDisplay };
@@ -378,10 +379,12 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
       {"sandfall --help | --version", {{{"--help"}, Want::kOk}, {{"--version"}, Want::kOk}}},
       {"sandfall run SCENE --steps N [--seed S] [--threads T] [--materials FILE] "
        "[--out IMAGE.png] [--out-scene SCENE.png] [--gif FILE.gif --every K] [--save FILE.sand] "
-       "[--stats] [--no-sleep] [--no-fast-paths] [--no-bodies]",
+       "[--out-creation FILE.png [--title TEXT]] [--stats] [--no-sleep] [--no-fast-paths] "
+       "[--no-bodies]",
        {{{"run", Scene("campfire"), "--steps", "3"}, Want::kOk},
         {every_run_option, Want::kOk},
-        {{"run", dir / "e.sand", "--steps", "2", "--stats"}, Want::kOk}}},
+        {{"run", dir / "e.sand", "--steps", "2", "--stats"}, Want::kOk},
+        {{"run", dir / "f.png", "--steps", "2", "--out-creation", dir / "g.png"}, Want::kOk}}},
       {"sandfall run --replay FILE [--steps N] [...]",
        {{{"run", "--replay", replay}, Want::kOk},
         {{"run", "--replay", replay, "--steps", "5", "--stats", "--out", dir / "d.png"},

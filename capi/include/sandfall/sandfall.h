@@ -238,6 +238,22 @@ sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, siz
 /** Whether bytes begin as a .sand save does (to tell a dropped save from a PNG). */
 int sf_is_save(const uint8_t* bytes, size_t size);
 
+/** The world as a creation to share: a PNG that any viewer shows as the world drawn, with its
+ *  whole save and `title` (NULL: none; at most 200 bytes) inside (docs/save-format.md).
+ *  `picture` is the PNG to put the world in (`size` bytes; the web page encodes
+ *  sf_world_render's pixels itself); NULL draws and encodes the world here, in a build with a
+ *  PNG encoder (not the web's). */
+sf_status sf_world_creation(const sf_world* world, const uint8_t* picture, size_t size,
+                            const char* title, sf_buffer** out);
+/** The world a creation holds, under the materials file it carries, else under `materials`
+ *  (matched by name, as a save's); the whole of it is checked first. A PNG with no world in it
+ *  (a scene, or a creation a host re-encoded) is refused with a message that says so. */
+sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* png, size_t size,
+                                 const char* name, sf_world** out);
+/** Whether PNG bytes are a creation's, sound or damaged (to tell one from a scene PNG): a
+ *  damaged one is then refused by sf_world_from_creation with its reason. */
+int sf_is_creation(const uint8_t* bytes, size_t size);
+
 /*-----------------------------------------------------------------------------
  * [SECTION] Replays
  *---------------------------------------------------------------------------*/

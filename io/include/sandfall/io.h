@@ -60,6 +60,8 @@ std::string ColorHex(uint32_t rgb);
 //-----------------------------------------------------------------------------
 
 inline constexpr int64_t kMaxImagePixels = int64_t{kMaxWorldSide} * kMaxWorldSide;
+/// The largest PNG file read as a scene or picture.
+inline constexpr size_t kMaxPngFileBytes = size_t{256} << 20;
 
 /// 8-bit RGBA pixels, row by row from the top.
 struct Image {
@@ -101,6 +103,8 @@ void RemoveTemporariesOnSignals(std::initializer_list<int> signals);
 /// black or fully transparent is empty). The world takes the image's size; `def` gives the
 /// rest. `name` is used in messages.
 World SceneFromImage(const Image& image, const WorldDef& def, const std::string& name);
+/// What SceneFromImage's message says of a colour that is no material's.
+inline constexpr std::string_view kNotASceneColour = "is no material's scene colour";
 /// Reads a scene PNG into a new world.
 World LoadScene(const std::string& path, const WorldDef& def);
 /// The world in scene colours: loading it again gives the same materials in the same cells.

@@ -19,6 +19,8 @@ std::vector<uint8_t> EncodeWorld(const World& world);
 /// Saves `world` to `path` atomically (a temporary file, flushed, then renamed).
 void SaveWorld(const std::string& path, const World& world);
 
+struct CreationInfo;  // sandfall/creation.h
+
 struct LoadOptions {
   /// Cells of materials the current table lacks become empty (and are counted in `dropped`)
   /// instead of failing the load.
@@ -28,6 +30,12 @@ struct LoadOptions {
   /// materials changed since the save: one was dropped, or is rigid no more): their cells stay
   /// as they are, static, or loose if their material now moves.
   int64_t* bodies_dropped = nullptr;
+  /// A creation that carries its materials file opens under it rather than under the
+  /// definition's materials (which a --materials given on the command line keeps).
+  bool creation_materials = true;
+  /// Receives a creation's title and materials file (its materials only if it opened under
+  /// them), so that sharing the world again keeps them.
+  CreationInfo* creation = nullptr;
 };
 
 /// Checks a save completely before building the world from it; `def` gives the materials and
@@ -58,9 +66,9 @@ std::vector<BodyInfo> DecodeBodies(std::span<const uint8_t> bytes, const std::st
 /// The most bytes the bodies section of a world of `cells` cells can take.
 uint64_t MaxBodiesBytes(uint64_t cells);
 
-/// Whether a path names a save (ends in .sand) rather than a scene PNG.
+/// Whether a path names a save (ends in .sand) rather than a scene PNG or a creation.
 bool IsSaveFile(const std::string& path);
-/// A scene PNG or a save, by its name.
+/// A save, a creation or a scene PNG: a save by its name, a creation by its chunk.
 World LoadAny(const std::string& path, const WorldDef& def, const LoadOptions& options = {});
 
 }  // namespace sandfall::io
