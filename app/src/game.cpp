@@ -163,7 +163,14 @@ Game::Game(const PlayOptions& o, std::unique_ptr<World> start)
     recording = replay;
     recording.events.clear();
   } else if (!o.scene.empty()) {
-    world = std::make_unique<World>(io::LoadAny(o.scene, def));
+    // A creation made under a materials file of its own opens under it, unless --materials.
+    io::CreationInfo carried;
+    io::LoadOptions load;
+    load.creation_materials = o.materials.empty();
+    load.creation = &carried;
+    world = std::make_unique<World>(io::LoadAny(o.scene, def, load));
+    table = world->MaterialsPtr();
+    materials_text_ = carried.materials_text;
     recording.scene = o.scene;
   } else {
     def.width = o.width;
@@ -473,6 +480,7 @@ bool Game::Open(const std::string& path) {
     int64_t bodies_dropped = 0;
     io::LoadOptions load;
     load.bodies_dropped = &bodies_dropped;
+    load.creation_materials = false;  // the palette's table goes on; materials match by name
     Replace(std::make_unique<World>(io::LoadAny(path, NextWorldDef(), load)));
     recording.scene = path;
     if (bodies_dropped > 0)
@@ -633,7 +641,7 @@ std::string Game::Share(const std::string& folder) {
     const World& shown = copy ? *copy : *world;
     io::Image picture(shown.Width(), shown.Height());
     render::Render(shown, picture.rgba);
-    io::CreationInfo info{TitleOf(recording.scene), ""};
+    io::CreationInfo info{TitleOf(recording.scene), materials_text_};
     if (!options.materials.empty()) {
       const std::vector<uint8_t> text =
           io::ReadFile(options.materials, io::kMaxCreationMaterialsBytes);

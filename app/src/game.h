@@ -196,6 +196,7 @@ struct Game {
   /// old world goes into the history if it had the same size and nothing is being recorded.
   void Replace(std::unique_ptr<World> next);
   std::vector<uint64_t> undo_steps_, redo_steps_;  // shown step of each snapshot
+  std::string materials_text_;        // the materials file a creation opened at the start carried
   uint64_t acted_step_ = UINT64_MAX;  // the world's step when the brush last sparked or blew
   float stroke_wind_x_ = 0, stroke_wind_y_ = 0;  // the wind the stroke last blew
 };

@@ -680,7 +680,9 @@ sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* p
   const std::string n = NameOr(name, "creation.png");
   if (png == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
   return Guard([&] {
-    *out = new sf_world(sandfall::io::DecodeCreation({png, size}, n, Def(materials, 1)));
+    sandfall::io::LoadOptions load;
+    load.creation_materials = materials == nullptr;
+    *out = new sf_world(sandfall::io::DecodeCreation({png, size}, n, Def(materials, 1), load));
   });
 }
 

@@ -89,6 +89,15 @@ void EachChunk(std::span<const uint8_t> b, Visit&& visit) {
   throw Error(Error::Kind::kInput, name + ": " + what);
 }
 
+/// A version this sandfall reads: 1 to `newest`.
+void CheckVersion(const std::string& name, const char* what, uint32_t version, uint32_t newest) {
+  if (version == 0) Fail(name, std::string("a creation of an unknown ") + what + " (0)");
+  if (version > newest)
+    Fail(name, std::string("a creation of ") + what + " " + std::to_string(version) +
+                   ", newer than this sandfall reads (1 to " + std::to_string(newest) +
+                   "): open it with a newer one");
+}
+
 CreationChunk ParseCreation(const Chunk& c, const std::string& name) {
   if (!c.whole) Fail(name, "the creation's world chunk is cut short (the file ends inside it)");
   const std::span<const uint8_t> crced(c.data.data() - 4, c.data.size() + 4);
@@ -96,18 +105,10 @@ CreationChunk ParseCreation(const Chunk& c, const std::string& name) {
     Fail(name, "the creation's world chunk is damaged (its CRC does not match)");
   const std::span<const uint8_t> d = c.data;
   if (d.size() < kFixedFields) Fail(name, "the creation's world chunk is too short for its fields");
-  const uint32_t layout = Le(d, 0, 4);
-  if (layout == 0 || layout > kCreationVersion)
-    Fail(name, "a creation of layout " + std::to_string(layout) +
-                   ", newer than this sandfall (it "
-                   "reads 1 to " +
-                   std::to_string(kCreationVersion) + "): open it with a newer one");
+  CheckVersion(name, "layout", Le(d, 0, 4), kCreationVersion);
   CreationChunk out;
   out.save_version = Le(d, 4, 4);
-  if (out.save_version == 0 || out.save_version > kSaveVersion)
-    Fail(name, "a creation of save version " + std::to_string(out.save_version) +
-                   ", newer than this sandfall reads (1 to " + std::to_string(kSaveVersion) +
-                   "): open it with a newer one");
+  CheckVersion(name, "save version", out.save_version, kSaveVersion);
   const size_t title = Le(d, 8, 2);
   if (title > kMaxTitleBytes)
     Fail(name, "the creation's title is " + std::to_string(title) + " bytes, at most " +

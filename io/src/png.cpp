@@ -28,6 +28,11 @@ bool RunsToIend(std::span<const uint8_t> b) {
 }  // namespace
 
 Image DecodePng(std::span<const uint8_t> bytes, const std::string& name) {
+  // Before libpng reads a chunk: it makes room for a chunk's length as the file gives it, and
+  // a text chunk claiming 2 GB in a file of 700 bytes would have it allocate 2 GB.
+  constexpr uint8_t kSignature[4] = {0x89, 'P', 'N', 'G'};
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kSignature, 4) == 0 && !RunsToIend(bytes))
+    throw Error(Error::Kind::kInput, name + ": broken PNG (it has no IEND chunk: cut short?)");
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
@@ -38,10 +43,6 @@ Image DecodePng(std::span<const uint8_t> bytes, const std::string& name) {
     png_image_free(&image);
     throw Error(Error::Kind::kInput,
                 name + ": image is " + size + ", at most 8192x8192 is allowed");
-  }
-  if (!RunsToIend(bytes)) {
-    png_image_free(&image);
-    throw Error(Error::Kind::kInput, name + ": broken PNG (it has no IEND chunk: cut short?)");
   }
   image.format = PNG_FORMAT_RGBA;
   Image out(static_cast<int>(image.width), static_cast<int>(image.height));

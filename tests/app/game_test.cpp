@@ -83,7 +83,7 @@ TEST(Game, UndoingSeveralEditsWalksBackThroughTheirSteps) {
   EXPECT_EQ(g.ShownStep(), 13u);
 }
 
-TEST(Game, ASaveAfterUndoHoldsTheStepThePlayerSees) {
+TEST(Game, ASaveOrAShareAfterUndoHoldsTheStepThePlayerSees) {
   test::TempDir dir;
   Game g(Empty());
   Steps(g, 8);
@@ -92,11 +92,15 @@ TEST(Game, ASaveAfterUndoHoldsTheStepThePlayerSees) {
   g.Undo();
   ASSERT_EQ(g.ShownStep(), 8u);
   ASSERT_TRUE(g.Save(dir / "w.sand"));
+  const std::string shared = g.Share(dir.path());
+  ASSERT_NE(shared, "") << g.message;
   WorldDef def = DefaultWorldDef();
   def.materials = g.table;
-  const World loaded = io::LoadWorld(dir / "w.sand", def);
-  EXPECT_EQ(loaded.StepCount(), 8u);
-  EXPECT_EQ(loaded.Hash(), g.world->Hash()) << "the same cells";
+  for (const std::string& path : {dir / "w.sand", shared}) {
+    const World loaded = io::LoadAny(path, def);
+    EXPECT_EQ(loaded.StepCount(), 8u) << path;
+    EXPECT_EQ(loaded.Hash(), g.world->Hash()) << path << ": the same cells";
+  }
 }
 
 TEST(Game, ShareWritesACreationThatOpensAsTheWorldShownAndSaysWhere) {
@@ -118,20 +122,6 @@ TEST(Game, ShareWritesACreationThatOpensAsTheWorldShownAndSaysWhere) {
   Game other(Empty(60, 40));
   ASSERT_TRUE(other.Open(path)) << other.message;
   EXPECT_EQ(other.world->Hash(), g.world->Hash()) << "the window opens it as the world";
-}
-
-TEST(Game, ShareAfterUndoHoldsTheStepThePlayerSees) {
-  test::TempDir dir;
-  Game g(Empty());
-  Steps(g, 8);
-  g.Rect(10, 10, 30, 30, false);
-  Steps(g, 20);
-  g.Undo();
-  const std::string path = g.Share(dir.path());
-  ASSERT_NE(path, "") << g.message;
-  WorldDef def = DefaultWorldDef();
-  def.materials = g.table;
-  EXPECT_EQ(io::LoadAny(path, def).StepCount(), 8u);
 }
 
 TEST(Game, SharingTwiceInOneSecondKeepsBoth) {

@@ -269,14 +269,24 @@ TEST(CApi, AScenePngIsReadNativelyAndLeftToTheBrowserOnTheWeb) {
 #endif
 }
 
-TEST(CApi, ASavedWorldLoadsAndGoesOnAsTheOriginalWould) {
-  Materials m;
+namespace {
+
+/// An 80x60 world of seed 5 with a stroke of sand over one of water, 30 steps on.
+World SandOverWater(const Materials& m) {
   World w = Empty(m.p, 80, 60, 5);
   const sf_brush brush = Round(5, 0.6f);
   sf_world_begin_stroke(w.p);
   sf_world_line(w.p, 10, 10, 70, 10, sf_materials_find(m.p, "sand"), &brush);
   sf_world_line(w.p, 10, 30, 70, 30, sf_materials_find(m.p, "water"), &brush);
   sf_world_step(w.p, 30);
+  return w;
+}
+
+}  // namespace
+
+TEST(CApi, ASavedWorldLoadsAndGoesOnAsTheOriginalWould) {
+  Materials m;
+  World w = SandOverWater(m);
 
   sf_buffer* save = nullptr;
   ASSERT_EQ(sf_world_save(w.p, &save), SF_OK) << sf_last_error();
@@ -315,11 +325,7 @@ TEST(CApi, ADamagedSaveIsRefusedWithItsNameAndNoWorld) {
 
 TEST(CApi, ACreationOpensAsTheWorldWithTheSameHash) {
   Materials m;
-  World w = Empty(m.p, 80, 60, 5);
-  const sf_brush brush = Round(5, 0.6f);
-  sf_world_begin_stroke(w.p);
-  sf_world_line(w.p, 10, 10, 70, 10, sf_materials_find(m.p, "sand"), &brush);
-  sf_world_step(w.p, 30);
+  World w = SandOverWater(m);
   // Any PNG is a creation's picture: the page gives its own encoding of the world's pixels.
   const std::vector<uint8_t> picture = ReadFile(Source("scenes/campfire.png"));
   sf_buffer* made = nullptr;

@@ -334,22 +334,26 @@ TEST(Cli, ACreationWrittenByRunOpensWithTheSameHashAsItsSave) {
       << "it goes on as its save does";
 }
 
-TEST(Cli, ACreationMadeUnderAMaterialsFileCarriesIt) {
-  TempDir dir;
-  std::string toml = dir.Write(
-      "m.toml",
-      "[[material]]\nname = \"empty\"\ncolor = \"#000000\"\nkind = \"empty\"\n"
-      "[[material]]\nname = \"grit\"\ncolor = \"#ff00ff\"\nkind = \"powder\"\ndensity = 1500\n"
-      "terminal_speed = 4\n");
+/// A materials file of one powder, grit, as dir/m.toml, and dir/grit.png: a row of 10 grit.
+void WriteGrit(const TempDir& dir) {
+  dir.Write("m.toml",
+            "[[material]]\nname = \"empty\"\ncolor = \"#000000\"\nkind = \"empty\"\n"
+            "[[material]]\nname = \"grit\"\ncolor = \"#ff00ff\"\nkind = \"powder\"\n"
+            "density = 1500\nterminal_speed = 4\n");
   io::Image img(20, 20);
   for (int x = 5; x < 15; ++x) {
     uint8_t* p = &img.rgba[(static_cast<size_t>(2) * 20 + x) * 4];
-    p[0] = 0xff, p[1] = 0, p[2] = 0xff, p[3] = 255;
+    p[0] = 255, p[1] = 0, p[2] = 255, p[3] = 255;
   }
-  const std::string scene = dir / "grit.png", creation = dir / "grit-shared.png";
-  io::WritePng(scene, img);
-  json ran = Stats(Quote(scene) + " --materials " + Quote(toml) + " --steps 10 --out-creation " +
-                   Quote(creation));
+  io::WritePng(dir / "grit.png", img);
+}
+
+TEST(Cli, ACreationMadeUnderAMaterialsFileCarriesIt) {
+  TempDir dir;
+  WriteGrit(dir);
+  const std::string creation = dir / "grit-shared.png";
+  json ran = Stats(Quote(dir / "grit.png") + " --materials " + Quote(dir / "m.toml") +
+                   " --steps 10 --out-creation " + Quote(creation));
   json opened = Stats(Quote(creation) + " --steps 0");
   EXPECT_EQ(opened["hash"], ran["hash"]);
   EXPECT_EQ(opened["counts"]["grit"], 10);
@@ -357,18 +361,8 @@ TEST(Cli, ACreationMadeUnderAMaterialsFileCarriesIt) {
 
 TEST(Cli, CustomMaterialsRunAScene) {
   TempDir dir;
-  std::string toml = dir.Write(
-      "m.toml",
-      "[[material]]\nname = \"empty\"\ncolor = \"#000000\"\nkind = \"empty\"\n"
-      "[[material]]\nname = \"grit\"\ncolor = \"#ff00ff\"\nkind = \"powder\"\ndensity = 1500\n"
-      "terminal_speed = 4\n");
-  io::Image img(20, 20);
-  for (int x = 5; x < 15; ++x) {
-    uint8_t* p = &img.rgba[(static_cast<size_t>(2) * 20 + x) * 4];
-    p[0] = 255, p[1] = 0, p[2] = 255, p[3] = 255;
-  }
-  io::WritePng(dir / "grit.png", img);
-  json j = Stats(Quote(dir / "grit.png") + " --steps 30 --materials " + Quote(toml));
+  WriteGrit(dir);
+  json j = Stats(Quote(dir / "grit.png") + " --steps 30 --materials " + Quote(dir / "m.toml"));
   EXPECT_EQ(j["counts"]["grit"], 10);
   EXPECT_EQ(j["counts"]["empty"], 390);
   EXPECT_FALSE(j["counts"].contains("sand"));

@@ -194,6 +194,15 @@ TEST(Png, AHugeHeaderIsRejectedBeforeThePixelsAreRead) {
   EXPECT_NE(m.find("100x20000"), std::string::npos) << m;
 }
 
+TEST(Png, AChunkLongerThanTheFileIsRefusedBeforeRoomIsMadeForIt) {
+  std::vector<uint8_t> png = HeaderOnlyPng(4, 4);
+  png.resize(8 + 25);  // the signature and IHDR, then a text chunk that claims 2 GB
+  Put32(png, 0x7e00001a);
+  png.insert(png.end(), {'t', 'E', 'X', 't', 'S', 'o', 'f', 't'});
+  EXPECT_NE(DecodeError(png, "long.png").find("long.png: broken PNG (it has no IEND chunk"),
+            std::string::npos);
+}
+
 TEST(Png, TheCraftedHeaderIsReadable) {
   // The same crafted file at a small size gets past the header: only the pixels are missing.
   std::string m = DecodeError(HeaderOnlyPng(4, 4), "small.png");

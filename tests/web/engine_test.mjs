@@ -1,6 +1,6 @@
 // The web module under node, through the page's engine.js, against the desktop program: the
-// same replay gives the same hash, and .sand saves cross between them both ways and go on to
-// the same world. Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test
+// same replay gives the same hash, and .sand saves and creations cross between them both ways
+// and go on to the same world. Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
 import {existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
@@ -129,6 +129,35 @@ test('a save from the desktop program loads in the web and goes on to the same w
   world.step(60);
   assert.equal(run(file, '--steps', '60').hash, world.hash);
   world.free();
+});
+
+test('a creation made in the web opens in the desktop program as the world, and back', () => {
+  const replay = engine.parseReplay(materials, REPLAY, 'r.replay');
+  const world = engine.startReplay(replay);
+  replay.free();
+  world.step(120);
+  // The page gives the PNG the browser encoded of the world's pixels; any PNG will do here.
+  const picture = readFileSync(new URL('../../scenes/campfire.png', import.meta.url).pathname);
+  const file = join(tmp, 'web-creation.png');
+  writeFileSync(file, world.creation(picture, 'from the web'));
+  assert.equal(run(file, '--steps', '0').hash, world.hash);
+  const desktop = join(tmp, 'desktop-creation.png');
+  run(file, '--steps', '30', '--out-creation', desktop);
+  const bytes = readFileSync(desktop);
+  assert.ok(engine.isCreation(bytes));
+  const opened = engine.worldFromCreation(materials, bytes, 'desktop-creation.png');
+  world.step(30);
+  assert.equal(opened.hash, world.hash);
+  opened.free();
+  world.free();
+});
+
+test('a PNG with no world is no creation, and a stripped one says so', () => {
+  const scene = readFileSync(new URL('../../scenes/campfire.png', import.meta.url).pathname);
+  assert.ok(!engine.isCreation(scene));
+  assert.throws(() => engine.worldFromCreation(materials, scene, 'campfire.png'),
+                (e) => e instanceof SandfallError &&
+                       e.message.startsWith('campfire.png: a picture with no sandfall world'));
 });
 
 test('a broken materials file is refused with its name and line', () => {

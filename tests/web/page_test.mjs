@@ -1,9 +1,9 @@
 // The page as a player uses it, in Debian's chromium: a stroke of sand painted with the mouse
 // falls to the bottom under it, undo takes it back, a finger paints too, a dropped scene
-// opens, a save made with ctrl+s opens again (and in the desktop program), a bad file shows an
-// error and keeps the world, the body brush drops one rigid body, and replays (with bodies on
-// and off) give the desktop program's hashes. Screenshots go
-// to $SANDFALL_SHOTS (default: a temporary folder).
+// opens, a save made with ctrl+s and a creation shared each open again (and in the desktop
+// program), a bad file shows an error and keeps the world, the body brush drops one rigid body,
+// and replays (with bodies on and off) give the desktop program's hashes. Screenshots go to
+// $SANDFALL_SHOTS (default: a temporary folder).
 // Usage: SANDFALL_SITE=build/web/site SANDFALL_BINARY=.../sandfall node --test page_test.mjs
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
@@ -125,38 +125,63 @@ describe('the page', () => {
     assert.deepEqual(redone.data, fallen.data);
   });
 
+  /** Lets the page download into a new folder `name` of the temporary one; returns its path. */
+  async function downloadsTo(page, name) {
+    const folder = join(tmp, name);
+    mkdirSync(folder);
+    const cdp = await page.createCDPSession();
+    await cdp.send('Browser.setDownloadBehavior', {behavior: 'allow', downloadPath: folder});
+    return folder;
+  }
+
+  /** Waits for the page to say `said` and for `file` to be downloaded. */
+  async function downloaded(page, said, file) {
+    await page.waitForFunction((re) => new RegExp(re).test(
+      document.getElementById('message').textContent), {}, said);
+    for (let i = 0; i < 100 && !existsSync(file); ++i) await new Promise((r) => setTimeout(r, 50));
+    assert.ok(existsSync(file), `${file} was downloaded`);
+  }
+
+  /** Clears the world, opens `file` in the page and expects it drawn as `shown` and, in the
+   *  desktop program, of the hash the page's HUD shows. */
+  async function opensAsShown(page, file, name, shown) {
+    await page.keyboard.press('c');  // clear
+    const cleared = await canvasPixels(page);
+    assert.ok(isDark(cleared, 150, H - 1));
+    await (await page.$('#file')).uploadFile(file);
+    await page.waitForFunction((n) => document.getElementById('message').textContent.includes(
+      `opened ${n}`), {}, name);
+    assert.deepEqual((await canvasPixels(page)).data, shown.data);
+    if (!desktop) return;
+    const stats = JSON.parse(execFileSync(desktop, ['run', file, '--steps', '0', '--stats']));
+    // The HUD is redrawn every 200 ms: wait for the line drawn after the file was opened.
+    const hashOf = () => page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
+    await page.waitForFunction((h) => document.getElementById('hud').textContent.includes(h),
+                               {timeout: 2000}, stats.hash).catch(() => {});
+    assert.equal(await hashOf(), stats.hash);
+  }
+
   test('a save made with ctrl+s opens again, in the page and in the desktop program', async () => {
     const {page} = b;
-    const downloads = join(tmp, 'downloads');
-    mkdirSync(downloads);
-    const cdp = await page.createCDPSession();
-    await cdp.send('Browser.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads});
+    const downloads = await downloadsTo(page, 'downloads');
     const saved = await canvasPixels(page);
     await page.keyboard.down('Control');
     await page.keyboard.press('s');
     await page.keyboard.up('Control');
     const file = join(downloads, 'world.sand');
-    await page.waitForFunction(() => /saved world\.sand/.test(
-      document.getElementById('message').textContent));
-    for (let i = 0; i < 100 && !existsSync(file); ++i) await new Promise((r) => setTimeout(r, 50));
-    assert.ok(existsSync(file), 'world.sand was downloaded');
+    await downloaded(page, 'saved world\\.sand', file);
+    await opensAsShown(page, file, 'world.sand', saved);
+  });
 
-    await page.keyboard.press('c');  // clear
-    const cleared = await canvasPixels(page);
-    assert.ok(isDark(cleared, 150, H - 1));
-    await (await page.$('#file')).uploadFile(file);
-    await page.waitForFunction(() => /opened world\.sand/.test(
-      document.getElementById('message').textContent));
-    assert.deepEqual((await canvasPixels(page)).data, saved.data);
-
-    if (desktop) {
-      const stats = JSON.parse(execFileSync(desktop, ['run', file, '--steps', '0', '--stats']));
-      // The HUD is redrawn every 200 ms: wait for the line drawn after the file was opened.
-      const hashOf = () => page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
-      await page.waitForFunction((h) => document.getElementById('hud').textContent.includes(h),
-                                 {timeout: 2000}, stats.hash).catch(() => {});
-      assert.equal(await hashOf(), stats.hash);
-    }
+  test('share downloads a creation that opens as the world, in the page and the desktop program',
+       async () => {
+    const {page} = b;
+    const downloads = await downloadsTo(page, 'shares');
+    const shown = await canvasPixels(page);
+    await page.click('#share');
+    const file = join(downloads, 'creation.png');
+    await downloaded(page, 'shared creation\\.png', file);
+    await opensAsShown(page, file, 'creation.png', shown);
   });
 
   test('a bad file shows an error and keeps the world', async () => {

@@ -238,6 +238,7 @@ $('file').addEventListener('change', (e) => {
 $('save').addEventListener('click', saveWorld);
 $('save-png').addEventListener('click', saveScenePng);
 $('shot').addEventListener('click', screenshot);
+$('share').addEventListener('click', shareCreation);
 $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
 for (const b of document.querySelectorAll('[data-view]'))
   b.addEventListener('click', () => toggleView(Number(b.dataset.view)));
@@ -643,7 +644,7 @@ async function sceneWorld(bytes, name, seed) {
 /** What a file is, by its bytes (and, for a materials file, its name). */
 function kindOf(file) {
   if (engine.isSave(file.bytes)) return 'save';
-  if (isPng(file.bytes)) return 'png';
+  if (isPng(file.bytes)) return engine.isCreation(file.bytes) ? 'creation' : 'png';
   const head = new TextDecoder().decode(file.bytes.subarray(0, 64));
   if (head.startsWith('sandfall-replay')) return 'replay';
   if (/\.toml$/i.test(file.name)) return 'materials';
@@ -673,6 +674,9 @@ async function openFile(f) {
       break;
     case 'png':
       setWorld(await sceneWorld(f.bytes, f.name, world.seed));
+      break;
+    case 'creation':
+      setWorld(engine.worldFromCreation(table, f.bytes, f.name));
       break;
     case 'materials': {
       const next = engine.parseMaterials(new TextDecoder().decode(f.bytes), f.name);
@@ -759,6 +763,19 @@ function saveScenePng() {
   px.data.set(world.render(2));
   g.putImageData(px, 0, 0);
   c.convertToBlob({type: 'image/png'}).then((b) => download(b, 'scene.png'), fail);
+}
+
+/** Downloads the world as a creation: its picture, with the whole world inside. */
+function shareCreation() {
+  const c = new OffscreenCanvas(world.width, world.height);
+  const px = new ImageData(world.width, world.height);
+  px.data.set(world.render(0));
+  c.getContext('2d').putImageData(px, 0, 0);
+  c.convertToBlob({type: 'image/png'}).then(async (b) => {
+    const bytes = world.creation(new Uint8Array(await b.arrayBuffer()), 'a sandfall world');
+    download(new Blob([bytes], {type: 'image/png'}), 'creation.png');
+    say(`shared creation.png at step ${world.steps}: a picture that opens as this world`);
+  }).catch(fail);
 }
 
 function screenshot() {

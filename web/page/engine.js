@@ -110,6 +110,17 @@ export class Engine {
     return this.withBytes(bytes.subarray(0, 16), (p, n) => this.m._sf_is_save(p, n) !== 0);
   }
 
+  /** Whether PNG bytes are a creation's (a picture with a world inside), sound or damaged. */
+  isCreation(bytes) {
+    return this.withBytes(bytes, (p, n) => this.m._sf_is_creation(p, n) !== 0);
+  }
+
+  /** The world a creation holds. */
+  worldFromCreation(materials, bytes, name) {
+    return new World(this, this.withBytes(bytes, (p, n) => this.withString(name, (s) =>
+      this.check(this.m._sf_world_from_creation(materials.p, p, n, s, this._out)))));
+  }
+
   /** A parsed replay: its scene, size, seed and end. */
   parseReplay(materials, text, name) {
     const bytes = new TextEncoder().encode(text);
@@ -234,7 +245,18 @@ export class World {
 
   /** The world as .sand bytes. */
   save() {
-    const b = this.engine.check(this.m._sf_world_save(this.p, this.engine._out));
+    return this.bytesOf(this.engine.check(this.m._sf_world_save(this.p, this.engine._out)));
+  }
+
+  /** The world as a creation: `picture` (PNG bytes of it drawn) with the world inside. */
+  creation(picture, title) {
+    return this.bytesOf(this.engine.withBytes(picture, (p, n) =>
+      this.engine.withString(title, (t) =>
+        this.engine.check(this.m._sf_world_creation(this.p, p, n, t, this.engine._out)))));
+  }
+
+  /** A copy of a buffer's bytes; frees the buffer. */
+  bytesOf(b) {
     try {
       const p = this.m._sf_buffer_data(b);
       return this.m.HEAPU8.slice(p, p + this.m._sf_buffer_size(b));

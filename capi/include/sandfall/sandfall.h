@@ -245,9 +245,10 @@ int sf_is_save(const uint8_t* bytes, size_t size);
  *  PNG encoder (not the web's). */
 sf_status sf_world_creation(const sf_world* world, const uint8_t* picture, size_t size,
                             const char* title, sf_buffer** out);
-/** The world a creation holds, under the materials file it carries, else under `materials`
- *  (matched by name, as a save's); the whole of it is checked first. A PNG with no world in it
- *  (a scene, or a creation a host re-encoded) is refused with a message that says so. */
+/** The world a creation holds, under `materials` (matched by name, as a save's), or if it is
+ *  NULL under the materials file the creation carries (else the built-in ones); the whole of
+ *  it is checked first. A PNG with no world in it (a scene, or a creation a host re-encoded) is
+ *  refused with a message that says so. */
 sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* png, size_t size,
                                  const char* name, sf_world** out);
 /** Whether PNG bytes are a creation's, sound or damaged (to tell one from a scene PNG): a
