@@ -699,15 +699,17 @@ sf_status sf_world_creation(const sf_world* world, const uint8_t* picture, size_
 }
 
 sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* png, size_t size,
-                                 const char* name, sf_world** out) {
+                                 const char* name, const sf_world_def* def, sf_world** out) {
   if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
   *out = nullptr;
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(materials, def, d); s != SF_OK) return s;
   const std::string n = NameOr(name, "creation.png");
   if (png == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no bytes");
   return Guard([&] {
     sandfall::io::LoadOptions load;
     load.creation_materials = materials == nullptr;
-    *out = new sf_world(sandfall::io::DecodeCreation({png, size}, n, Def(materials, 1), load));
+    *out = new sf_world(sandfall::io::DecodeCreation({png, size}, n, d, load), d.bodies);
   });
 }
 

@@ -401,6 +401,7 @@ TEST(CApi, ADamagedSaveIsRefusedWithItsNameAndNoWorld) {
 
 TEST(CApi, ACreationOpensAsTheWorldWithTheSameHash) {
   Materials m;
+  const sf_world_def def = sf_default_world_def();
   World w = SandOverWater(m);
   // Any PNG is a creation's picture: the page gives its own encoding of the world's pixels.
   const std::vector<uint8_t> picture = ReadFile(Source("scenes/campfire.png"));
@@ -410,9 +411,9 @@ TEST(CApi, ACreationOpensAsTheWorldWithTheSameHash) {
   EXPECT_TRUE(sf_is_creation(sf_buffer_data(made), sf_buffer_size(made)));
   EXPECT_FALSE(sf_is_save(sf_buffer_data(made), sf_buffer_size(made)));
   World opened;
-  ASSERT_EQ(
-      sf_world_from_creation(m.p, sf_buffer_data(made), sf_buffer_size(made), "c.png", &opened.p),
-      SF_OK)
+  ASSERT_EQ(sf_world_from_creation(m.p, sf_buffer_data(made), sf_buffer_size(made), "c.png", &def,
+                                   &opened.p),
+            SF_OK)
       << sf_last_error();
   sf_buffer_free(made);
   EXPECT_EQ(sf_world_hash(opened.p), sf_world_hash(w.p));
@@ -424,9 +425,9 @@ TEST(CApi, ACreationOpensAsTheWorldWithTheSameHash) {
 #else
   ASSERT_EQ(sf_world_creation(w.p, nullptr, 0, nullptr, &drawn), SF_OK) << sf_last_error();
   World again;
-  ASSERT_EQ(
-      sf_world_from_creation(m.p, sf_buffer_data(drawn), sf_buffer_size(drawn), "d.png", &again.p),
-      SF_OK)
+  ASSERT_EQ(sf_world_from_creation(m.p, sf_buffer_data(drawn), sf_buffer_size(drawn), "d.png", &def,
+                                   &again.p),
+            SF_OK)
       << sf_last_error();
   sf_buffer_free(drawn);
   EXPECT_EQ(sf_world_hash(again.p), sf_world_hash(w.p));
@@ -435,10 +436,11 @@ TEST(CApi, ACreationOpensAsTheWorldWithTheSameHash) {
 
 TEST(CApi, APngWithNoWorldOrADamagedOneIsRefusedSayingSo) {
   Materials m;
+  const sf_world_def def = sf_default_world_def();
   const std::vector<uint8_t> scene = ReadFile(Source("scenes/demo.png"));
   EXPECT_FALSE(sf_is_creation(scene.data(), scene.size())) << "a scene PNG opens as a scene";
   World none;
-  EXPECT_EQ(sf_world_from_creation(m.p, scene.data(), scene.size(), "demo.png", &none.p),
+  EXPECT_EQ(sf_world_from_creation(m.p, scene.data(), scene.size(), "demo.png", &def, &none.p),
             SF_ERROR_INPUT);
   EXPECT_EQ(none.p, nullptr);
   EXPECT_EQ(std::string(sf_last_error()).rfind("demo.png: a picture with no sandfall world", 0), 0u)
@@ -450,7 +452,7 @@ TEST(CApi, APngWithNoWorldOrADamagedOneIsRefusedSayingSo) {
   sf_buffer_free(made);
   bytes[120] ^= 0xff;  // inside the world's chunk, past the header, what it is and its title
   EXPECT_TRUE(sf_is_creation(bytes.data(), bytes.size())) << "a damaged one is still one";
-  EXPECT_EQ(sf_world_from_creation(m.p, bytes.data(), bytes.size(), "hurt.png", &none.p),
+  EXPECT_EQ(sf_world_from_creation(m.p, bytes.data(), bytes.size(), "hurt.png", &def, &none.p),
             SF_ERROR_INPUT);
   EXPECT_NE(std::string(sf_last_error()).find("CRC"), std::string::npos) << sf_last_error();
   EXPECT_EQ(sf_world_creation(nullptr, nullptr, 0, nullptr, &made), SF_ERROR_INPUT);

@@ -678,7 +678,7 @@ async function openFile(f) {
       setWorld(await sceneWorld(f.bytes, f.name, world.seed));
       break;
     case 'creation':
-      setWorld(engine.worldFromCreation(table, f.bytes, f.name));
+      setWorld(engine.worldFromCreation(table, f.bytes, f.name, {bodies}));
       break;
     case 'materials': {
       const next = engine.parseMaterials(new TextDecoder().decode(f.bytes), f.name);

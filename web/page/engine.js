@@ -137,10 +137,11 @@ export class Engine {
     return this.withBytes(bytes, (p, n) => this.m._sf_is_creation(p, n) !== 0);
   }
 
-  /** The world a creation holds. */
-  worldFromCreation(materials, bytes, name) {
+  /** The world a creation holds, of its save's size and seed; `def` gives the rest (bodies). */
+  worldFromCreation(materials, bytes, name, def = {}) {
     return new World(this, this.withBytes(bytes, (p, n) => this.withString(name, (s) =>
-      this.check(this.m._sf_world_from_creation(materials.p, p, n, s, this._out)))));
+      this.check(this.m._sf_world_from_creation(materials.p, p, n, s, this.worldDef(def),
+                                                this._out)))));
   }
 
   /** A parsed replay: its scene, size, seed and end. */

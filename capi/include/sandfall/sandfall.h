@@ -261,10 +261,11 @@ sf_status sf_world_creation(const sf_world* world, const uint8_t* picture, size_
                             const char* title, sf_buffer** out);
 /** The world a creation holds, under `materials` (matched by name, as a save's), or if it is
  *  NULL under the materials file the creation carries (else the built-in ones); the whole of
- *  it is checked first. A PNG with no world in it (a scene, or a creation a host re-encoded) is
+ *  it is checked first. Its size and seed are the save's; `def` gives the rest (bodies), as for
+ *  sf_world_load. A PNG with no world in it (a scene, or a creation a host re-encoded) is
  *  refused with a message that says so. */
 sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* png, size_t size,
-                                 const char* name, sf_world** out);
+                                 const char* name, const sf_world_def* def, sf_world** out);
 /** Whether PNG bytes are a creation's, sound or damaged (to tell one from a scene PNG): a
  *  damaged one is then refused by sf_world_from_creation with its reason. */
 int sf_is_creation(const uint8_t* bytes, size_t size);
