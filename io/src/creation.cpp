@@ -7,24 +7,25 @@
 #include <cstring>
 #include <utility>
 
+#include "png_chunks.h"
 #include "sandfall/io.h"
 
 namespace sandfall::io {
 namespace {
 
-constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+using png_chunks::Be32;
+using png_chunks::Chunk;
+using png_chunks::EachChunk;
+using png_chunks::kMaxChunkData;
+using png_chunks::kSignature;
+
 // A tEXt chunk that says what the file is, so that a picture whose world chunk a tool dropped
 // (keeping its text) can say so.
 constexpr std::string_view kSoftwareKey = "Software";
 constexpr std::string_view kSoftwareValue = "sandfall creation";
-constexpr uint32_t kMaxChunkData = 0x7fffffff;  // the PNG format's bound on a chunk's length
 // The chunk's fixed fields: its layout version, the save's version, the title's and the
 // materials' lengths.
 constexpr size_t kFixedFields = 4 + 4 + 2 + 4;
-
-uint32_t Be32(const uint8_t* p) {
-  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
-}
 
 uint32_t Le(std::span<const uint8_t> b, size_t at, int n) {
   uint32_t v = 0;
@@ -53,36 +54,6 @@ std::vector<uint8_t> Text(std::string_view keyword, std::string_view text, bool 
   if (international) data.insert(data.end(), {0, 0, 0, 0});
   data.insert(data.end(), text.begin(), text.end());
   return data;
-}
-
-/// One chunk of a PNG, as found in its bytes.
-struct Chunk {
-  std::string_view type;
-  std::span<const uint8_t> data;
-  uint32_t crc = 0;
-  bool whole = true;  // its data and CRC are inside the file
-};
-
-/// Calls `visit` on each chunk after the signature, up to IEND or the end of the file, until it
-/// returns false. A chunk whose data runs past the end is visited with `whole` false, and last.
-template <typename Visit>
-void EachChunk(std::span<const uint8_t> b, Visit&& visit) {
-  size_t pos = sizeof kSignature;
-  while (b.size() - pos >= 8) {
-    const uint32_t length = Be32(&b[pos]);
-    Chunk c;
-    c.type = std::string_view(reinterpret_cast<const char*>(&b[pos + 4]), 4);
-    c.whole =
-        length <= kMaxChunkData && length <= b.size() - pos - 8 && b.size() - pos - 8 - length >= 4;
-    if (!c.whole) {
-      visit(c);
-      return;
-    }
-    c.data = b.subspan(pos + 8, length);
-    c.crc = Be32(&b[pos + 8 + length]);
-    if (!visit(c) || c.type == "IEND") return;
-    pos += 12 + size_t{length};
-  }
 }
 
 [[noreturn]] void Fail(const std::string& name, const std::string& what) {

@@ -4,34 +4,15 @@
 
 #include <cstring>
 
+#include "png_chunks.h"
 #include "sandfall/io.h"
 
 namespace sandfall::io {
-namespace {
-
-/// Whether the chunks after the signature, each inside the file, run to an IEND chunk. libpng
-/// reads the pixels without looking for it, so a file cut short after its last pixel chunk
-/// would pass.
-bool RunsToIend(std::span<const uint8_t> b) {
-  size_t pos = 8;
-  while (b.size() - pos >= 12) {
-    const uint32_t length = (uint32_t{b[pos]} << 24) | (uint32_t{b[pos + 1]} << 16) |
-                            (uint32_t{b[pos + 2]} << 8) | b[pos + 3];
-    if (length > b.size() - pos - 12) return false;
-    const bool iend = std::memcmp(&b[pos + 4], "IEND", 4) == 0;
-    pos += 12 + size_t{length};
-    if (iend) return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 Image DecodePng(std::span<const uint8_t> bytes, const std::string& name) {
-  // Before libpng reads a chunk: it makes room for a chunk's length as the file gives it, and
-  // a text chunk claiming 2 GB in a file of 700 bytes would have it allocate 2 GB.
-  constexpr uint8_t kSignature[4] = {0x89, 'P', 'N', 'G'};
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kSignature, 4) == 0 && !RunsToIend(bytes))
+  // Before libpng reads a chunk (png_chunks::RunsToIend says why).
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), png_chunks::kSignature, 4) == 0 &&
+      !png_chunks::RunsToIend(bytes))
     throw Error(Error::Kind::kInput, name + ": broken PNG (it has no IEND chunk: cut short?)");
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
