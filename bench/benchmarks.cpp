@@ -60,7 +60,7 @@ void Render(benchmark::State& state) {
 void RenderDemo(benchmark::State& state) {
   sandfall::WorldDef def = sandfall::DefaultWorldDef();
   def.materials = sandfall::io::DefaultMaterials();
-  World world = sandfall::io::LoadScene(SANDFALL_SOURCE_DIR "/scenes/demo.png", def);
+  World world = sandfall::bench::MakeScene("demo", 600, 600, def);
   world.Step(300);
   DrawStill(state, world);
 }
@@ -164,6 +164,8 @@ BENCHMARK_CAPTURE(Step, sinking, "sinking", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, busy, "busy", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, busy_2_threads, "busy", 2)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Step, settled, "settled", 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Step, demo, "demo", 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Step, demo_2_threads, "demo", 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(Render)->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderDemo)->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderAblaze)->Unit(benchmark::kMillisecond);

@@ -6,7 +6,13 @@
 #include <random>
 #include <stdexcept>
 
+#include "sandfall/io.h"
+
 namespace sandfall::bench {
+
+extern const uint8_t kDemoPng[];
+extern const size_t kDemoPngSize;
+
 namespace {
 
 int Need(const World& w, const char* name) {
@@ -177,6 +183,27 @@ void BodiesBusy(World& w) {
   }
 }
 
+/// The demo scene's picture, drawn at 600x600, stretched to width x height by repeating rows and
+/// columns (each cell takes the colour of the pixel its centre falls on), so that every wall,
+/// tank and pool of the picture is there at any size at least the picture's.
+World Demo(int width, int height, const WorldDef& def) {
+  const io::Image picture = io::DecodePng({kDemoPng, kDemoPngSize}, "the demo scene");
+  if (width < picture.width || height < picture.height)
+    throw std::invalid_argument("the demo scene is drawn at " + std::to_string(picture.width) +
+                                "x" + std::to_string(picture.height) +
+                                ": its size may be larger, not smaller");
+  io::Image stretched(width, height);
+  for (int y = 0; y < height; ++y) {
+    const int64_t py = (int64_t{2} * y + 1) * picture.height / (int64_t{2} * height);
+    for (int x = 0; x < width; ++x) {
+      const int64_t px = (int64_t{2} * x + 1) * picture.width / (int64_t{2} * width);
+      std::memcpy(&stretched.rgba[(static_cast<size_t>(y) * width + x) * 4],
+                  &picture.rgba[(static_cast<size_t>(py) * picture.width + px) * 4], 4);
+    }
+  }
+  return io::SceneFromImage(stretched, def, "the demo scene");
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& StandardScenes() {
@@ -189,6 +216,8 @@ const std::vector<SceneInfo>& StandardScenes() {
       {"blast", 600, 600, 0, "six charges go off in the closed rooms of a building with glass"},
       {"bodies_frozen", 600, 600, 0, "the same fifty blocks as bodies, asleep in the air"},
       {"bodies_busy", 600, 600, 1, "fifty blocks fall as bodies into the busy scene's streams"},
+      {"demo", 600, 600, 600,
+       "the scene a player opens first (scenes/demo.png), its hut's fire under way"},
   };
   return scenes;
 }
@@ -203,6 +232,7 @@ World MakeScene(const std::string& name, int width, int height, const WorldDef& 
   WorldDef d = def;
   d.width = width;
   d.height = height;
+  if (name == "demo") return Demo(width, height, d);
   World w(d);
   if (name == "mix")
     Mix(w);

@@ -1,6 +1,6 @@
-// The standard benchmark scenes, made in code at any size, the count of particle updates, and
-// the seed's naive algorithm as a historical reference. Shared by bench/ (Google Benchmark) and
-// `sandfall bench`.
+// The standard benchmark scenes, made in code (the demo from its picture) at any size, the
+// count of particle updates, and the seed's naive algorithm as a historical reference. Shared by
+// bench/ (Google Benchmark) and `sandfall bench`.
 #pragma once
 
 #include <cstdint>
@@ -18,12 +18,13 @@ struct SceneInfo {
   std::string description;
 };
 
-/// mix, sinking, busy, settled, bodies, blast, bodies_frozen, bodies_busy.
+/// mix, sinking, busy, settled, bodies, blast, bodies_frozen, bodies_busy, demo.
 const std::vector<SceneInfo>& StandardScenes();
 /// The scene of that name, or nullptr.
 const SceneInfo* FindScene(const std::string& name);
 /// Builds a standard scene at the given size; `def` gives seed, threads and materials. The
-/// materials must include sand, water, oil and wall (and source and drain for busy).
+/// materials must include sand, water, oil and wall (and source and drain for busy, and every
+/// material of the demo's picture for demo).
 World MakeScene(const std::string& name, int width, int height, const WorldDef& def);
 
 /// What StepCounted() counted.

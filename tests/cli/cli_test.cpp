@@ -455,6 +455,29 @@ TEST(CliBench, FiftyBodiesInTheStreamsEndTheSameAtOneAndTwoThreads) {
   EXPECT_EQ(one["hash"], two["hash"]);
 }
 
+TEST(CliBench, TheDemoSceneIsTheDemoPictureAndStretchesToLargerSizes) {
+  // By name from any folder, it is the world the picture makes.
+  json named = BenchJson("--scene demo --warmup 20 --steps 10 --threads 2");
+  json picture =
+      BenchJson("--scene " + Quote(Scene("demo")) + " --warmup 20 --steps 10 --threads 2");
+  EXPECT_EQ(named["hash"], picture["hash"]);
+  EXPECT_EQ(named["width"], 600);
+
+  // Larger, every part of the picture is there, as much larger: a twice as wide and high world
+  // holds about four times the moving particles.
+  json twice = BenchJson("--scene demo --size 1200x1200 --warmup 0 --steps 1 --threads 2");
+  EXPECT_EQ(twice["width"], 1200);
+  const double ratio =
+      twice["particles"].get<double>() /
+      BenchJson("--scene demo --warmup 0 --steps 1 --threads 2")["particles"].get<double>();
+  EXPECT_NEAR(ratio, 4.0, 0.1);
+
+  Result smaller = Sandfall("bench --scene demo --size 300x300 --steps 1");
+  EXPECT_EQ(smaller.code, 2);
+  EXPECT_NE(smaller.err.find("the demo scene is drawn at 600x600"), std::string::npos)
+      << smaller.err;
+}
+
 TEST(CliBench, SleepingGrainsAreNotCounted) {
   TempDir dir;
   json j = BenchJson("--scene " + Quote(SandBlock(dir)) + " --steps 300 --threads 1");
