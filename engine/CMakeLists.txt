@@ -15,7 +15,8 @@ add_library(sandfall_engine
   src/fire.cpp
   src/heat.cpp
   src/air.cpp
-  src/air_pass.cpp
+  src/air_system.cpp
+  src/world_bodies.cpp
   src/behaviors.cpp
   src/electricity.cpp
   src/thread_pool.cpp

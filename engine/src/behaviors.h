@@ -26,7 +26,7 @@ class StepContext;
   X(kSource, "source", UpdateSource, CheckPourer)         /* behaviors.cpp */   \
   X(kDrain, "drain", UpdateDrain, CheckPourer)            /* behaviors.cpp */   \
   X(kExplode, "explode", UpdateExplosive, CheckExplosive) /* heat.cpp */        \
-  X(kFan, "fan", UpdateFan, CheckFan)                     /* air_pass.cpp */    \
+  X(kFan, "fan", UpdateFan, CheckFan)                     /* air_system.cpp */  \
   X(kBattery, "battery", UpdateBattery, CheckElectric)    /* electricity.cpp */ \
   X(kSpark, "spark", UpdateSpark, CheckElectric)          /* electricity.cpp */
 

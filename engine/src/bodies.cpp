@@ -1,6 +1,6 @@
 // The rigid bodies' system (bodies.h), before the cells' step: the cells the bodies lost given
 // up, bodies rebuilt, painted and let loose, and the outline of what they collide with read; its
-// construction, saving and restoring; and the world's side of it (World::Impl's part).
+// construction, saving and restoring.
 #include "bodies.h"
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include "bodies/pieces.h"
 #include "bodies/trig.h"
 #include "flight.h"
-#include "world_impl.h"
+#include "thread_pool.h"
 
 namespace sandfall {
 namespace detail {
@@ -596,122 +596,5 @@ void BodySystem::Restore(std::span<const BodyInfo> list) {
 }
 
 }  // namespace detail
-
-// [SECTION] The world's side
-
-/// What the bodies see of the world: World::Impl's grid, tables, step and threads, and its marks.
-struct World::Impl::BodiesHost final : detail::BodyHost {
-  explicit BodiesHost(Impl& world) : w(world) {}
-  detail::Grid& grid() override { return w.grid; }
-  const detail::Tables& tables() const override { return w.tables(); }
-  detail::ThreadPool& pool() override { return *w.pool; }
-  uint64_t step() const override { return w.step; }
-  uint64_t seed() const override { return w.def.seed; }
-  void MarkCells(const detail::Rect& r) override {
-    w.MarkCells(r.x0, r.y0, r.x1, r.y1, /*and_next=*/false);
-  }
-  // While all of the air is still, nothing it reads can matter until it stirs, so the chunks
-  // are only marked for it to read once air moves near them, as where liquid moved (unless the
-  // cells drive it).
-  void MarkAir(const detail::Rect& r, bool drives_air) override {
-    if (w.air.Active() || drives_air)
-      w.DirtyAir(r.x0, r.y0, r.x1, r.y1);
-    else
-      w.StaleAir(r.x0, r.y0, r.x1, r.y1);
-  }
-  void Crumble(bodies::Point p, uint64_t salt) override { w.Crumble(p, salt); }
-  void NoteLost(int x, int y, uint8_t material) override { w.NoteLost(x, y, material); }
-  Impl& w;
-};
-
-void World::Impl::BodiesDeleter::operator()(detail::BodySystem* b) const {
-  delete b;
-}
-
-bool World::Impl::BodiesBefore() {
-  if (!def.bodies) return false;
-  std::vector<std::ptrdiff_t> gone;
-  for (auto& l : lost) {
-    gone.insert(gone.end(), l.begin(), l.end());
-    l.clear();
-  }
-  gone.insert(gone.end(), lost_outside.begin(), lost_outside.end());
-  lost_outside.clear();
-  // Stripes run on any thread in any order: sorted, the list is the same whatever ran where.
-  std::sort(gone.begin(), gone.end());
-  gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
-  std::vector<std::ptrdiff_t> painted = std::move(painted_bodies);
-  const bool too_big = painted_too_big;
-  ForgetPaintedBodies();
-  bodies_refused = too_big ? 1 : 0;
-  std::sort(painted.begin(), painted.end());
-  painted.erase(std::unique(painted.begin(), painted.end()), painted.end());
-  if (!bodies && gone.empty() && painted.empty()) return false;
-  if (!bodies) bodies.reset(new detail::BodySystem(std::make_unique<BodiesHost>(*this)));
-  int refused = 0;
-  const bool stepping = bodies->Before(gone, painted, refused);
-  bodies_refused += refused;
-  return stepping;
-}
-
-void World::Impl::BodiesPhysics() {
-  bodies->Physics();
-}
-
-void World::Impl::BodiesAfter() {
-  bodies->After(lost);
-}
-
-void World::Impl::Crumble(bodies::Point p, uint64_t salt) {
-  const std::ptrdiff_t i = grid.Index(p.x, p.y);
-  grid.cells.origin[i] =
-      FreshOutside(p.x, p.y, tables().props[grid.cells.origin[i].material].crumbles_into, salt);
-  if (Charged(i)) grid.charged = true;
-  DirtyAir(p.x, p.y, p.x, p.y);
-  MarkCells(p.x, p.y, p.x, p.y, /*and_next=*/false);
-}
-
-std::vector<BodyInfo> World::Impl::BodyList() const {
-  if (!bodies) return {};
-  return bodies->List();
-}
-
-void World::Impl::RestoreBodies(std::span<const BodyInfo> list) {
-  ForgetBodies();
-  if (!def.bodies || list.empty()) return;
-  const auto& props = tables().props;
-  std::vector<uint32_t> claimed(detail::BodySystem::OwnerSize(grid), 0);
-  for (size_t n = 0; n < list.size(); ++n) {
-    const std::string which = "body " + std::to_string(n);
-    if (list[n].cells.empty()) throw std::invalid_argument(which + " has no cells");
-    if (!std::isfinite(list[n].x) || !std::isfinite(list[n].y) || !std::isfinite(list[n].angle) ||
-        !std::isfinite(list[n].vx) || !std::isfinite(list[n].vy) || !std::isfinite(list[n].spin))
-      throw std::invalid_argument(which + " has a position or velocity that is not a number");
-    // Its origin is within reach of its cells (each less than kMaxWorldSide along each axis
-    // from it), so within that of the world: far from overflowing where its cells are placed.
-    const float reach = 2.0f * kMaxWorldSide;
-    if (!(list[n].x >= -reach && list[n].x <= static_cast<float>(grid.w) + reach &&
-          list[n].y >= -reach && list[n].y <= static_cast<float>(grid.h) + reach))
-      throw std::invalid_argument(which + "'s position (" + std::to_string(list[n].x) + ", " +
-                                  std::to_string(list[n].y) + ") is too far outside the world");
-    for (const BodyCell& c : list[n].cells) {
-      const std::string cell =
-          which + "'s cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-      if (c.x < 0 || c.y < 0 || c.x >= grid.w || c.y >= grid.h)
-        throw std::invalid_argument(cell + " is outside the world");
-      if (c.local_x < 0 || c.local_y < 0 || c.local_x >= kMaxWorldSide ||
-          c.local_y >= kMaxWorldSide)
-        throw std::invalid_argument(cell + " has a place in the body out of range");
-      if (!props[grid.At(c.x, c.y).material].rigid)
-        throw std::invalid_argument(cell + " is not of a rigid material");
-      uint32_t& o = claimed[static_cast<size_t>(grid.Index(c.x, c.y))];
-      if (o != 0) throw std::invalid_argument(cell + " is in a body twice, or in two");
-      o = static_cast<uint32_t>(n + 1);
-    }
-  }
-  // Keys 1..n, as the bodies are made from the list.
-  bodies.reset(new detail::BodySystem(std::make_unique<BodiesHost>(*this), std::move(claimed)));
-  bodies->Restore(list);
-}
 
 }  // namespace sandfall

@@ -1,6 +1,7 @@
-// The world's state as named layers of bytes: the cells, then every plane of SANDFALL_PLANES.
-// Saves, undo and the hash go over these, so a plane declared in planes.h is carried by all of
-// them without a change here.
+// The world's state as named layers of bytes: the cells, then every plane of SANDFALL_PLANES,
+// then the fields of every coarse plane of SANDFALL_COARSE_PLANES.
+// Saves, undo and the hash go over these, so a plane declared in planes.h, or a system of
+// World::Impl registered as a coarse plane, is carried by all of them without a change here.
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -60,6 +61,27 @@ void RestorePlane(detail::Grid& g, detail::PlaneStore<typename Plane::Value>& pl
                 static_cast<size_t>(g.w) * sizeof(Value));
 }
 
+/// Which of a coarse plane's fields is called `name`, or -1.
+template <class System>
+int CoarseField(const System& system, std::string_view name) {
+  const auto names = system.LayerNames();
+  for (size_t f = 0; f < names.size(); ++f)
+    if (name == names[f]) return static_cast<int>(f);
+  return -1;
+}
+
+/// Replaces field `f` of a coarse plane from its packed floats, refusing values it cannot hold.
+template <class System>
+void RestoreCoarse(System& system, int f, std::string_view name, std::span<const uint8_t> bytes) {
+  std::vector<float> values(bytes.size() / sizeof(float));
+  if (values.size() * sizeof(float) != bytes.size())
+    Refuse("a layer " + std::string(name) + " of " + std::to_string(bytes.size()) +
+           " bytes is not of 4-byte values");
+  std::memcpy(values.data(), bytes.data(), bytes.size());
+  if (const std::string bad = system.RestoreLayer(f, values); !bad.empty())
+    Refuse("layer " + std::string(name) + ": " + bad);
+}
+
 /// The bytes of one cell, gathered into words of 8 for the hash: the cell's, then each plane's.
 class Words {
  public:
@@ -97,7 +119,11 @@ std::vector<LayerInfo> WorldLayers(const WorldDef&) {
   layers.push_back({Plane::kName, static_cast<int>(sizeof(Plane::Value)), 1});
   SANDFALL_PLANES(SANDFALL_PLANE_INFO)
 #undef SANDFALL_PLANE_INFO
-  for (const char* name : detail::Air::kFieldNames) layers.push_back({name, 4, kAirCell});
+#define SANDFALL_COARSE_INFO(System, member)    \
+  for (const char* name : System::LayerNames()) \
+    layers.push_back({name, static_cast<int>(sizeof(float)), System::kLayerCell});
+  SANDFALL_COARSE_PLANES(SANDFALL_COARSE_INFO)
+#undef SANDFALL_COARSE_INFO
   return layers;
 }
 
@@ -108,11 +134,11 @@ std::vector<LayerView> World::Layers() const {
   layers.push_back(ViewOf(Plane::kName, g, g.member.origin));
   SANDFALL_PLANES(SANDFALL_PLANE_VIEW)
 #undef SANDFALL_PLANE_VIEW
-  const detail::Air& air = impl_->air;
-  for (int f = 0; f < 3; ++f)
-    layers.push_back(LayerView{detail::Air::kFieldNames[f], 4, kAirCell, air.Width(), air.Height(),
-                               reinterpret_cast<const uint8_t*>(air.FieldOrigin(f)),
-                               static_cast<std::ptrdiff_t>(air.Stride() * sizeof(float))});
+#define SANDFALL_COARSE_VIEW(System, member)                                    \
+  for (int f = 0; f < static_cast<int>(impl_->member.LayerNames().size()); ++f) \
+    layers.push_back(impl_->member.Layer(f));
+  SANDFALL_COARSE_PLANES(SANDFALL_COARSE_VIEW)
+#undef SANDFALL_COARSE_VIEW
   return layers;
 }
 
@@ -133,18 +159,13 @@ void World::RestoreLayer(std::string_view name, std::span<const uint8_t> bytes) 
   }
   SANDFALL_PLANES(SANDFALL_PLANE_RESTORE)
 #undef SANDFALL_PLANE_RESTORE
-  detail::Air& air = impl_->air;
-  for (int f = 0; f < 3; ++f) {
-    if (name != detail::Air::kFieldNames[f]) continue;
-    std::vector<float> values(bytes.size() / sizeof(float));
-    if (values.size() * sizeof(float) != bytes.size())
-      Refuse("a layer " + std::string(name) + " of " + std::to_string(bytes.size()) +
-             " bytes is not of 4-byte values");
-    std::memcpy(values.data(), bytes.data(), bytes.size());
-    if (const std::string bad = air.RestoreField(f, values); !bad.empty())
-      Refuse("layer " + std::string(name) + ": " + bad);
-    return;
+#define SANDFALL_COARSE_RESTORE(System, member)                 \
+  if (const int f = CoarseField(impl_->member, name); f >= 0) { \
+    RestoreCoarse(impl_->member, f, name, bytes);               \
+    return;                                                     \
   }
+  SANDFALL_COARSE_PLANES(SANDFALL_COARSE_RESTORE)
+#undef SANDFALL_COARSE_RESTORE
   Refuse("no layer is called \"" + std::string(name) + "\"");
 }
 
@@ -166,11 +187,13 @@ void World::ResetLayer(std::string_view name) {
   }
   SANDFALL_PLANES(SANDFALL_PLANE_RESET)
 #undef SANDFALL_PLANE_RESET
-  for (int f = 0; f < 3; ++f) {
-    if (name != detail::Air::kFieldNames[f]) continue;
-    impl_->air.ResetField(f);
-    return;
+#define SANDFALL_COARSE_RESET(System, member)                   \
+  if (const int f = CoarseField(impl_->member, name); f >= 0) { \
+    impl_->member.ResetLayer(f);                                \
+    return;                                                     \
   }
+  SANDFALL_COARSE_PLANES(SANDFALL_COARSE_RESET)
+#undef SANDFALL_COARSE_RESET
   Refuse("no layer is called \"" + std::string(name) + "\"");
 }
 
@@ -193,7 +216,10 @@ uint64_t World::Hash() const {
       words.Flush();
     }
   }
-  return detail::Mix64(impl_->HashAir(h));
+#define SANDFALL_COARSE_HASH(System, member) h = impl_->member.Hash(h);
+  SANDFALL_COARSE_PLANES(SANDFALL_COARSE_HASH)
+#undef SANDFALL_COARSE_HASH
+  return detail::Mix64(h);
 }
 
 }  // namespace sandfall

@@ -89,7 +89,7 @@ int64_t World::Impl::PaintWhere(int x0, int y0, int x1, int y1, int material, co
       cell = FreshOutside(x, y, material, salt);
       FreshPlanes(grid.Index(x, y), static_cast<uint8_t>(material));
       if (fan) cell.timer = direction;
-      if (body) PaintedBody(x, y);
+      if (body) bodies.Painted(grid.Index(x, y));
       ++changed;
       bx0 = std::min(bx0, x), by0 = std::min(by0, y);
       bx1 = std::max(bx1, x), by1 = std::max(by1, y);

@@ -15,8 +15,9 @@ using detail::Rect;
 using detail::StepContext;
 
 void World::Impl::StepOnce() {
-  AirPass();
-  const bool bodies_step = BodiesBefore();
+  air.Pass(grid, tables(), step, def.seed, def.sleep,
+           [&](const detail::Rect& r) { MarkCells(r.x0, r.y0, r.x1, r.y1, /*and_next=*/true); });
+  const bool bodies_step = def.bodies && bodies.Before(BodiesHostMaker());
   const uint64_t step_key = detail::Mix64(def.seed ^ detail::Mix64(step + 0x5eedULL));
   // The direction of each row and which stripes go first are drawn anew each step: a fixed
   // alternation would meet events that repeat with the step's parity (particles falling in
@@ -80,13 +81,13 @@ void World::Impl::StepOnce() {
   };
   // Each thread takes stripes of the first pass while there are any, then the busiest stripe
   // of the second whose neighbours are done. No more threads than stripes (and the bodies'
-  // physics): a sleeping world wakes none. The bodies' physics (BodiesPhysics) goes to the first
-  // thread to start, and reads and writes nothing the stripes do: where it runs, and when, never
-  // changes the result.
+  // physics): a sleeping world wakes none. The bodies' physics (WorldBodies::Physics) goes to the
+  // first thread to start, and reads and writes nothing the stripes do: where it runs, and when,
+  // never changes the result.
   std::atomic<bool> physics_taken{!bodies_step};
   const int tasks = static_cast<int>(stripes.size()) + (bodies_step ? 1 : 0);
   pool->Run(std::min(pool->Size(), tasks), [&](int) {
-    if (!physics_taken.exchange(true)) BodiesPhysics();
+    if (!physics_taken.exchange(true)) bodies.Physics();
     for (size_t i = next.fetch_add(1); i < first_pass; i = next.fetch_add(1)) {
       const int j = stripes[i].second;
       UpdateStripe(j, offset, step_key);
@@ -107,10 +108,10 @@ void World::Impl::StepOnce() {
       if (!ran) std::this_thread::yield();
     }
   });
-  air.TakeGains();  // what the particles gave the air, in it before the step ends
+  air.field.TakeGains();  // what the particles gave the air, in it before the step ends
   stats = StepStats{};
-  stats.air_chunks_awake = air.ChunksUpdated();
-  stats.bodies_refused = bodies_refused;  // counted by BodiesBefore
+  stats.air_chunks_awake = air.field.ChunksUpdated();
+  stats.bodies_refused = bodies.Refused();
   for (const StepStats& s : stripe_stats) {
     stats.chunks_awake += s.chunks_awake;
     stats.cells_visited += s.cells_visited;
@@ -125,7 +126,7 @@ void World::Impl::StepOnce() {
   ++step;
   // The bodies are written back after the step's end, so that what they push aside and where
   // they go is marked for the next step, whose cells' step is the first to see them there.
-  if (bodies_step) BodiesAfter();
+  if (bodies_step) bodies.After();
 }
 
 /// After both passes, for chunk row `cy`: forget who moved (every moved flag lies in a chunk

@@ -100,9 +100,9 @@ void World::Impl::UpdateStripe(int j, int offset, uint64_t step_key) {
   const int hi = std::min(grid.w - 1, (j + 1) * detail::kStripeWidth - offset - 1);
   const int slot = (j >> 1) & 1;
   StepContext c(grid, tables(), step, step_key, slot, lo, hi);
-  c.air = &air;
-  c.air_dirty = air_dirty.get();
-  if (def.bodies) c.lost = &lost[static_cast<size_t>(j)];
+  c.air = &air.field;
+  c.air_dirty = air.DirtyFlags();
+  if (def.bodies) c.lost = bodies.LostIn(static_cast<size_t>(j));
   // Counted here and stored once: the stripes' counters share cache lines.
   StepStats st;
   const int here = static_cast<int>(step & 1);

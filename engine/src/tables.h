@@ -168,7 +168,7 @@ struct Tables {
   // By id: 1 for what a liquid spreading sideways stops at (anything but empty, gases and
   // flames).
   std::array<uint8_t, 256> stops_spread{};
-  // By id, what the air reads of a cell (air_pass.cpp): kAirLiquid | kAirBlocks | kAirFan.
+  // By id, what the air reads of a cell (air_system.cpp): kAirLiquid | kAirBlocks | kAirFan.
   std::array<uint8_t, 256> air_read{};
   static constexpr uint8_t kAirLiquid = 1, kAirBlocks = 2, kAirFan = 4;
   // By id, what a cell is to the rigid bodies' outline of the world (bodies.cpp,

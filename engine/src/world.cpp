@@ -52,14 +52,13 @@ World::Impl::Impl(const WorldDef& d) : def(d), materials(d.materials) {
   stripe_stats.resize(static_cast<size_t>(g.w / detail::kStripeWidth + 2));
   stripe_done = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
   stripe_claimed = std::make_unique<std::atomic<uint8_t>[]>(stripe_stats.size());
-  air.Resize(g.w, g.h);
-  air_dirty = std::make_unique<std::atomic<uint8_t>[]>(g.chunks.size());
-  lost.resize(stripe_stats.size());
+  air.Resize(g);
+  bodies.Resize(stripe_stats.size());
 }
 
 /// Marks a box that changed from outside the step (painting), for the next step.
 void World::Impl::MarkOutside(int x0, int y0, int x1, int y1, bool air_too, bool and_next) {
-  if (air_too) DirtyAir(x0, y0, x1, y1);
+  if (air_too) air.Dirty(grid, x0, y0, x1, y1);
   grid.charged = true;  // what changed may hold charge, or make it: the next step looks
   MarkCells(x0, y0, x1, y1, and_next);
 }
@@ -219,7 +218,7 @@ void World::Restore(std::span<const Cell> cells) {
     if (c.material >= Materials().Size())
       throw std::invalid_argument("a snapshot holds unknown material " +
                                   std::to_string(c.material));
-  impl_->ForgetBodies();
+  impl_->bodies.Forget();
   for (int y = 0; y < g.h; ++y)
     std::copy_n(cells.data() + static_cast<size_t>(y) * g.w, g.w, &g.At(0, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
@@ -237,11 +236,15 @@ void World::Restore(std::span<const Cell> cells, uint64_t step, uint64_t edits) 
 }
 
 std::vector<BodyInfo> World::Bodies() const {
-  return impl_->BodyList();
+  return impl_->bodies.List();
 }
 
 void World::RestoreBodies(std::span<const BodyInfo> bodies) {
-  impl_->RestoreBodies(bodies);
+  if (!impl_->def.bodies) {
+    impl_->bodies.Forget();
+    return;
+  }
+  impl_->bodies.Restore(bodies, impl_->BodiesHostMaker());
 }
 
 uint64_t World::Edits() const {
@@ -250,27 +253,27 @@ uint64_t World::Edits() const {
 
 void World::Clear() {
   detail::Grid& g = impl_->grid;
-  impl_->ForgetBodies();
+  impl_->bodies.Forget();
   for (int y = 0; y < g.h; ++y)
     for (int x = 0; x < g.w; ++x) impl_->Empty(g.Index(x, y));
   impl_->MarkOutside(0, 0, g.w - 1, g.h - 1);
-  impl_->air.Clear();
+  impl_->air.field.Clear();
 }
 
 AirSample World::AirAt(int x, int y) const {
-  const detail::Air& a = impl_->air;
+  const detail::Air& a = impl_->air.field;
   const int ax = std::clamp(x, 0, impl_->grid.w - 1) / kAirCell;
   const int ay = std::clamp(y, 0, impl_->grid.h - 1) / kAirCell;
   return AirSample{a.Pressure(ax, ay), a.WindX(ax, ay), a.WindY(ax, ay), a.Blocked(ax, ay)};
 }
 
 bool World::AirStill() const {
-  return impl_->air.Still();
+  return impl_->air.field.Still();
 }
 
 int World::Blow(int cx, int cy, float wind_x, float wind_y, int radius) {
   if (!std::isfinite(wind_x) || !std::isfinite(wind_y)) return 0;
-  detail::Air& a = impl_->air;
+  detail::Air& a = impl_->air.field;
   const int r = std::clamp(radius, 0, kMaxWorldSide) / kAirCell;
   const int acx = cx / kAirCell, acy = cy / kAirCell;
   int blown = 0;

@@ -1,7 +1,8 @@
 // World::Impl: what a World holds, shared by the files that each do one part of it: storage,
 // hashing and counts (world.cpp), the step's schedule over threads (schedule.cpp), the sweep of
-// a stripe's bands and rows (sweep.cpp), painting (paint.cpp), charge (electricity.cpp) and the
-// rigid bodies' part (bodies.cpp).
+// a stripe's bands and rows (sweep.cpp), painting (paint.cpp) and charge (electricity.cpp); and
+// its systems, each a member with its own header: the air (air_system.h) and the rigid bodies
+// (world_bodies.h).
 #pragma once
 
 #include <atomic>
@@ -9,16 +10,20 @@
 #include <memory>
 #include <vector>
 
+#include "air_system.h"
 #include "step.h"
 #include "thread_pool.h"
+#include "world_bodies.h"
 
 namespace sandfall {
-namespace detail {
-class BodySystem;
-}  // namespace detail
 namespace bodies {
 struct Point;
 }  // namespace bodies
+
+/// The systems of World::Impl that the world's layers and hash carry as planes coarser than a
+/// cell: X(type, member). Each gives LayerNames(), kLayerCell, Layer(f), RestoreLayer(f, floats),
+/// ResetLayer(f) and Hash(h) (see detail::AirSystem), and layers.cpp carries them all.
+#define SANDFALL_COARSE_PLANES(X) X(::sandfall::detail::AirSystem, air)
 
 struct World::Impl {
   WorldDef def;
@@ -33,49 +38,12 @@ struct World::Impl {
   std::unique_ptr<std::atomic<uint8_t>[]> stripe_claimed;  // by place in the step's list
   std::vector<uint8_t> rightward;                          // this step's direction of each row
   StepStats stats;
-  // The air (air.h), and by chunk whether its cells may have changed what they do to the air
-  // since its blocking was last read from them.
-  detail::Air air;
-  std::unique_ptr<std::atomic<uint8_t>[]> air_dirty;
-  // By chunk: whether its cells moved since its blocking was last read. Liquids block the air
-  // cells they fill and move all the time, so they are read again only where the air is awake.
-  std::vector<uint8_t> air_stale;
-  // [SECTION] Rigid bodies (bodies.h)
-  /// By stripe: where rigid cells stopped being rigid during the step (StepContext::lost).
-  std::vector<std::vector<std::ptrdiff_t>> lost;
-  /// ... and outside it (painting over them), in grid indices.
-  std::vector<std::ptrdiff_t> lost_outside;
-  /// What the body brush painted since the last step (one stroke), which becomes bodies: its
-  /// cells (grid indices); past kMaxBodies bodies of kMaxBodyCells cells, only that there was
-  /// more, and the whole stroke stays static. So a stroke over the whole world lists few cells.
-  std::vector<std::ptrdiff_t> painted_bodies;
-  bool painted_too_big = false;
-  /// Notes cell (x, y) painted with the body brush.
-  void PaintedBody(int x, int y) {
-    if (painted_too_big) return;
-    painted_too_big = painted_bodies.size() >= size_t{kMaxBodies} * kMaxBodyCells;
-    if (painted_too_big)
-      painted_bodies = {};
-    else
-      painted_bodies.push_back(grid.Index(x, y));
-  }
-  /// Pieces the body brush painted that the last BodiesBefore left static (StepStats).
-  int bodies_refused = 0;
-  struct BodiesDeleter {
-    void operator()(detail::BodySystem* b) const;
-  };
-  /// The rigid bodies, their Box2D world and their part of the step; null until the first
-  /// loose piece.
-  std::unique_ptr<detail::BodySystem, BodiesDeleter> bodies;
-  /// What the bodies see of this world (bodies.cpp).
+  detail::AirSystem air;
+  // [SECTION] Rigid bodies (world_bodies.h)
+  detail::WorldBodies bodies;
+  /// What the bodies see of this world (world_bodies.cpp), made when they need it.
   struct BodiesHost;
-  /// The bodies' step (detail::BodySystem's Before, Physics and After): before the cells' step,
-  /// with what was lost and painted since the last, the bodies made if there is anything for
-  /// them to do, returning whether Box2D steps; beside the cells' step, Box2D's; after it, the
-  /// bodies written back.
-  bool BodiesBefore();
-  void BodiesPhysics();
-  void BodiesAfter();
+  detail::WorldBodies::MakeHost BodiesHostMaker();
   /// Turns the cell at p into its material's crumbles_into from outside the step (a body's cell
   /// broken off or crumbled, a pane broken), marking its chunk and its air.
   void Crumble(bodies::Point p, uint64_t salt);
@@ -89,22 +57,8 @@ struct World::Impl {
   void NoteLost(int x, int y, uint8_t material) {
     const auto& props = tables().props;
     if (def.bodies && detail::EndsSupport(props[grid.At(x, y).material], props[material]))
-      lost_outside.push_back(grid.Index(x, y));
+      bodies.LostOutside(grid.Index(x, y));
   }
-  /// Drops every body (a snapshot replaced the cells): their cells stay, as static cells.
-  void ForgetBodies() {
-    bodies.reset();
-    for (auto& l : lost) l.clear();
-    lost_outside.clear();
-    ForgetPaintedBodies();
-  }
-  void ForgetPaintedBodies() {
-    painted_bodies.clear();
-    painted_too_big = false;
-  }
-  /// The bodies as World::Bodies gives them, and World::RestoreBodies (bodies.cpp).
-  std::vector<BodyInfo> BodyList() const;
-  void RestoreBodies(std::span<const BodyInfo> list);
 
   /// An empty world of `d`'s size (world.cpp); throws std::invalid_argument.
   explicit Impl(const WorldDef& d);
@@ -139,19 +93,6 @@ struct World::Impl {
   void StepOnce();
   /// After both passes, for chunk row `cy`: clears the moved flags and this step's marks.
   void EndStep(int cy);
-
-  // [SECTION] The air (air_pass.cpp)
-  /// At the start of each step: the air's blocking and fans read anew where cells changed, the
-  /// air stepped, and what its wind and pressure do to the particles.
-  void AirPass();
-  /// Mixes the air into a hash `h` of the cells (FNV-1a), if it moves anywhere: a world whose air
-  /// is still hashes as the cells alone.
-  uint64_t HashAir(uint64_t h) const;
-  /// Marks the chunks of a box (world cells, inclusive) for a new read of the air's blocking.
-  void DirtyAir(int x0, int y0, int x1, int y1);
-  /// Marks them to be read once air moves near them (as where liquid moved): for a change that
-  /// matters to still air only when it stirs.
-  void StaleAir(int x0, int y0, int x1, int y1);
 
   // [SECTION] The sweep (sweep.cpp)
   /// Updates stripe `j`: the columns from j * kStripeWidth - offset, kStripeWidth of them,
