@@ -293,31 +293,24 @@ int64_t MapCells(const Reader& r, const std::vector<std::string>& names, const M
   return dropped;
 }
 
-}  // namespace
+/// A layer the payload holds, as its header lists it.
+struct SavedLayer {
+  std::string name;
+  uint64_t element_bytes, scale, count;  // count: elements
+};
 
-World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, WorldDef def,
-                  const LoadOptions& options) {
-  Reader r(bytes, name);
-  if (bytes.size() < sizeof kSaveMagic ||
-      std::memcmp(bytes.data(), kSaveMagic, sizeof kSaveMagic) != 0)
-    r.Fail("not a sandfall save (wrong magic)");
-  r.Take(sizeof kSaveMagic, "the magic");
-  const uint64_t version = r.Le(4, "the version");
-  if (version < 1 || version > kSaveVersion)
-    r.Fail("unknown save version " + std::to_string(version) + " (this sandfall reads 1 to " +
-           std::to_string(kSaveVersion) + ")");
-  const uint64_t width = r.Le(4, "the header"), height = r.Le(4, "the header");
-  if (width < 1 || height < 1 || width > kMaxWorldSide || height > kMaxWorldSide)
-    r.Fail("world size " + std::to_string(width) + "x" + std::to_string(height) +
-           " is outside 1x1 .. 8192x8192");
-  const uint64_t step = r.Le(8, "the header"), seed = r.Le(8, "the header");
-  const uint64_t edits = r.Le(8, "the header");
-  // Counters that could wrap on the next step or edit: no world gets there (2^63 steps are
-  // 4.8 billion years at 60 a second), so they are damage.
-  if (step > kMaxSavedCount)
-    r.Fail("step count " + std::to_string(step) + " is beyond 2^63: the file is damaged");
-  if (edits > kMaxSavedCount)
-    r.Fail("edit count " + std::to_string(edits) + " is beyond 2^63: the file is damaged");
+/// What a save's header says, checked: the world's size and counters, its materials' names,
+/// its layers, and where its payload is.
+struct SaveHeader {
+  uint64_t version = 0, width = 0, height = 0, step = 0, seed = 0, edits = 0;
+  std::vector<std::string> names;
+  std::vector<SavedLayer> layers;
+  uint64_t layers_size = 0, bodies_size = 0;
+  std::span<const uint8_t> packed;
+};
+
+/// The material names of a save, by saved id.
+std::vector<std::string> ReadNames(Reader& r) {
   const uint64_t count = r.Le(2, "the material names");
   if (count < 1 || count > kMaxNames) r.Fail("bad number of materials " + std::to_string(count));
   std::vector<std::string> names;
@@ -329,104 +322,140 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     if (std::find(names.begin(), names.end() - 1, names.back()) != names.end() - 1)
       r.Fail("material \"" + names.back() + "\" is named twice");
   }
-  // The layers the payload holds, in order, each checked against this sandfall's before anything
-  // is allocated. Versions 1 to 3 name none: theirs were the cells and (from 3) temperatures.
-  struct Layer {
-    std::string name;
-    uint64_t element_bytes, scale, count;  // count: elements
-  };
-  const uint64_t cells_count = width * height;
-  std::vector<Layer> layers;
-  uint64_t want_size = 0;
-  if (version < 4) {
+  return names;
+}
+
+/// The layers the payload holds, in order, each checked against this sandfall's before anything
+/// is allocated; the bytes they take, in `size`. Versions 1 to 3 name none: theirs were the
+/// cells and (from 3) temperatures.
+std::vector<SavedLayer> ReadLayers(Reader& r, const SaveHeader& h, const WorldDef& def,
+                                   uint64_t& size) {
+  const uint64_t cells_count = h.width * h.height;
+  std::vector<SavedLayer> layers;
+  size = 0;
+  if (h.version < 4) {
     const uint64_t per_cell = r.Le(4, "the header");
     // Versions 1 and 2 had no temperatures.
-    const uint64_t want_per_cell = version < 3 ? 4 : 8;
+    const uint64_t want_per_cell = h.version < 3 ? 4 : 8;
     if (per_cell != want_per_cell) r.Fail("bad cell size " + std::to_string(per_cell));
     layers.push_back({"cells", 4, 1, cells_count});
-    if (version == 3) layers.push_back({"temperature", 4, 1, cells_count});
-    want_size = cells_count * per_cell;
-  } else {
-    WorldDef shape = def;
-    shape.width = static_cast<int>(width), shape.height = static_cast<int>(height);
-    const std::vector<LayerInfo> known = WorldLayers(shape);
-    const uint64_t n = r.Le(2, "the layers");
-    for (uint64_t i = 0; i < n; ++i) {
-      const size_t len = r.Le(1, "the layers");
-      std::span<const uint8_t> s = r.Take(len, "the layers");
-      Layer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0};
-      auto it = std::find_if(known.begin(), known.end(),
-                             [&](const LayerInfo& k) { return k.name == l.name; });
-      if (it == known.end())
-        r.Fail("layer \"" + l.name + "\" is not one this sandfall knows (saved by a newer one?)");
-      if (l.element_bytes != static_cast<uint64_t>(it->element_bytes) ||
-          l.scale != static_cast<uint64_t>(it->scale))
-        r.Fail("layer \"" + l.name + "\" has " + std::to_string(l.element_bytes) +
-               "-byte elements of " + std::to_string(l.scale) + " cells, not " +
-               std::to_string(it->element_bytes) + " of " + std::to_string(it->scale));
-      for (const Layer& other : layers)
-        if (other.name == l.name) r.Fail("layer \"" + l.name + "\" is saved twice");
-      l.count = ((width + l.scale - 1) / l.scale) * ((height + l.scale - 1) / l.scale);
-      want_size += l.count * l.element_bytes;
-      layers.push_back(std::move(l));
-    }
-    if (layers.empty() || layers[0].name != "cells") r.Fail("the first layer is not the cells");
+    if (h.version == 3) layers.push_back({"temperature", 4, 1, cells_count});
+    size = cells_count * per_cell;
+    return layers;
   }
-  const uint64_t layers_size = r.Le(8, "the header");
+  WorldDef shape = def;
+  shape.width = static_cast<int>(h.width), shape.height = static_cast<int>(h.height);
+  const std::vector<LayerInfo> known = WorldLayers(shape);
+  const uint64_t n = r.Le(2, "the layers");
+  for (uint64_t i = 0; i < n; ++i) {
+    const size_t len = r.Le(1, "the layers");
+    std::span<const uint8_t> s = r.Take(len, "the layers");
+    SavedLayer l{std::string(s.begin(), s.end()), r.Le(1, "the layers"), r.Le(1, "the layers"), 0};
+    auto it = std::find_if(known.begin(), known.end(),
+                           [&](const LayerInfo& k) { return k.name == l.name; });
+    if (it == known.end())
+      r.Fail("layer \"" + l.name + "\" is not one this sandfall knows (saved by a newer one?)");
+    if (l.element_bytes != static_cast<uint64_t>(it->element_bytes) ||
+        l.scale != static_cast<uint64_t>(it->scale))
+      r.Fail("layer \"" + l.name + "\" has " + std::to_string(l.element_bytes) +
+             "-byte elements of " + std::to_string(l.scale) + " cells, not " +
+             std::to_string(it->element_bytes) + " of " + std::to_string(it->scale));
+    for (const SavedLayer& other : layers)
+      if (other.name == l.name) r.Fail("layer \"" + l.name + "\" is saved twice");
+    l.count = ((h.width + l.scale - 1) / l.scale) * ((h.height + l.scale - 1) / l.scale);
+    size += l.count * l.element_bytes;
+    layers.push_back(std::move(l));
+  }
+  if (layers.empty() || layers[0].name != "cells") r.Fail("the first layer is not the cells");
+  return layers;
+}
+
+/// The payload's sizes, checked against the layers and the file, and its checksum.
+void ReadPayload(Reader& r, std::span<const uint8_t> bytes, uint64_t want_size, SaveHeader& h) {
+  h.layers_size = r.Le(8, "the header");
   // From version 6, the rigid bodies follow the layers in the payload: their count at least.
-  const uint64_t bodies_size = version < 6 ? 0 : r.Le(8, "the header");
-  if (version >= 6 && bodies_size < 4)
-    r.Fail("the bodies section has " + std::to_string(bodies_size) +
+  h.bodies_size = h.version < 6 ? 0 : r.Le(8, "the header");
+  if (h.version >= 6 && h.bodies_size < 4)
+    r.Fail("the bodies section has " + std::to_string(h.bodies_size) +
            " bytes: it holds its count of bodies (4 bytes) at least");
   const uint64_t packed_size = r.Le(8, "the header");
-  if (layers_size != want_size)
-    r.Fail("the payload holds " + std::to_string(layers_size) + " bytes, not the " +
-           std::to_string(want_size) + " a " + std::to_string(width) + "x" +
-           std::to_string(height) + " world needs");
-  if (bodies_size > MaxBodiesBytes(width * height))
-    r.Fail("the bodies section's " + std::to_string(bodies_size) + " bytes are more than the " +
-           "bodies of a " + std::to_string(width) + "x" + std::to_string(height) +
-           " world can take (" + std::to_string(MaxBodiesBytes(width * height)) + ")");
-  const uint64_t raw_size = layers_size + bodies_size;
+  const std::string world = std::to_string(h.width) + "x" + std::to_string(h.height) + " world";
+  if (h.layers_size != want_size)
+    r.Fail("the payload holds " + std::to_string(h.layers_size) + " bytes, not the " +
+           std::to_string(want_size) + " a " + world + " needs");
+  if (h.bodies_size > MaxBodiesBytes(h.width * h.height))
+    r.Fail("the bodies section's " + std::to_string(h.bodies_size) + " bytes are more than the " +
+           "bodies of a " + world + " can take (" +
+           std::to_string(MaxBodiesBytes(h.width * h.height)) + ")");
+  const uint64_t raw_size = h.layers_size + h.bodies_size;
   if (r.left() < 8 || packed_size > r.left() - 8) r.Fail("truncated (the payload is cut short)");
   if (packed_size != r.left() - 8) r.Fail("the payload's size does not match the file");
   if (packed_size > ZSTD_compressBound(raw_size)) r.Fail("the payload is larger than it can be");
   const size_t body = r.pos() + static_cast<size_t>(packed_size);
-  std::span<const uint8_t> packed = r.Take(static_cast<size_t>(packed_size), "the payload");
+  h.packed = r.Take(static_cast<size_t>(packed_size), "the payload");
   const uint64_t stored = r.Le(8, "the checksum");
   if (stored != Checksum(bytes.first(body))) r.Fail("checksum mismatch: the file is damaged");
-
-  // The frame says what it holds: check it before unpacking it. The payload is unpacked a
-  // layer at a time into the world, so that loading takes little more memory than the world.
-  const unsigned long long content = ZSTD_getFrameContentSize(packed.data(), packed.size());
+  // The frame says what it holds: check it before unpacking it.
+  const unsigned long long content = ZSTD_getFrameContentSize(h.packed.data(), h.packed.size());
   if (content != raw_size) r.Fail("the payload does not hold the world's cells");
-  detail::Unpacker unpacker(packed, [&](const std::string& what) { r.Fail(what); });
-  const size_t cell_count = static_cast<size_t>(width * height);
+}
+
+SaveHeader ReadHeader(Reader& r, std::span<const uint8_t> bytes, const WorldDef& def) {
+  SaveHeader h;
+  if (bytes.size() < sizeof kSaveMagic ||
+      std::memcmp(bytes.data(), kSaveMagic, sizeof kSaveMagic) != 0)
+    r.Fail("not a sandfall save (wrong magic)");
+  r.Take(sizeof kSaveMagic, "the magic");
+  h.version = r.Le(4, "the version");
+  if (h.version < 1 || h.version > kSaveVersion)
+    r.Fail("unknown save version " + std::to_string(h.version) + " (this sandfall reads 1 to " +
+           std::to_string(kSaveVersion) + ")");
+  h.width = r.Le(4, "the header"), h.height = r.Le(4, "the header");
+  if (h.width < 1 || h.height < 1 || h.width > kMaxWorldSide || h.height > kMaxWorldSide)
+    r.Fail("world size " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+           " is outside 1x1 .. 8192x8192");
+  h.step = r.Le(8, "the header"), h.seed = r.Le(8, "the header");
+  h.edits = r.Le(8, "the header");
+  // Counters that could wrap on the next step or edit: no world gets there (2^63 steps are
+  // 4.8 billion years at 60 a second), so they are damage.
+  if (h.step > kMaxSavedCount)
+    r.Fail("step count " + std::to_string(h.step) + " is beyond 2^63: the file is damaged");
+  if (h.edits > kMaxSavedCount)
+    r.Fail("edit count " + std::to_string(h.edits) + " is beyond 2^63: the file is damaged");
+  h.names = ReadNames(r);
+  uint64_t want_size = 0;
+  h.layers = ReadLayers(r, h, def, want_size);
+  ReadPayload(r, bytes, want_size, h);
+  return h;
+}
+
+/// The world's cells from the payload's first layer, mapped to `def`'s materials by name.
+std::vector<Cell> UnpackCells(Reader& r, const SaveHeader& h, detail::Unpacker& unpacker,
+                              const WorldDef& def, const LoadOptions& options) {
+  const size_t cell_count = static_cast<size_t>(h.width * h.height);
   std::vector<Cell> cells(cell_count);
   static_assert(sizeof(Cell) == 4, "a cell's four bytes, in order, as the save keeps them");
   // Version 1 kept each cell's four bytes together; later versions keep four byte planes.
-  if (version == 1)
+  if (h.version == 1)
     unpacker.Read(cells.data(), cell_count * sizeof(Cell));
   else
     unpacker.ReadPlanes(reinterpret_cast<uint8_t*>(cells.data()), cell_count, sizeof(Cell));
   std::string unknown;
-  const int64_t dropped = MapCells(r, names, *def.materials, cells, unknown);
+  const int64_t dropped = MapCells(r, h.names, *def.materials, cells, unknown);
   if (dropped > 0 && !options.drop_unknown)
     r.Fail(std::to_string(dropped) + " cells are of material \"" + unknown +
            "\", which the materials lack (--drop-unknown empties them)");
   if (options.dropped) *options.dropped = dropped;
+  return cells;
+}
 
-  def.width = static_cast<int>(width);
-  def.height = static_cast<int>(height);
-  def.seed = seed;
-  World world(def);
-  world.Restore(cells, step, edits);
-  std::vector<Cell>().swap(cells);  // its memory given back before the next layer's is taken
-  // The other layers, in the order saved, each checked by the engine; one the save lacks is as
-  // in a new world under these cells (before version 3, every temperature its material's own).
-  for (const Layer& l : std::span(layers).subspan(1)) {
+/// The layers after the cells, in the order saved, each checked by the engine; one the save
+/// lacks is as in a new world under these cells (before version 3, every temperature its
+/// material's own).
+void UnpackLayers(Reader& r, const SaveHeader& h, detail::Unpacker& unpacker, World& world) {
+  for (const SavedLayer& l : std::span(h.layers).subspan(1)) {
     std::vector<uint8_t> elements(static_cast<size_t>(l.count * l.element_bytes));
-    if (version < 4)
+    if (h.version < 4)
       unpacker.Read(elements.data(), elements.size());
     else
       unpacker.ReadPlanes(elements.data(), static_cast<size_t>(l.count),
@@ -438,14 +467,33 @@ World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, World
     }
   }
   for (const LayerView& have : world.Layers())
-    if (std::none_of(layers.begin(), layers.end(),
-                     [&](const Layer& l) { return l.name == have.name; }))
+    if (std::none_of(h.layers.begin(), h.layers.end(),
+                     [&](const SavedLayer& l) { return l.name == have.name; }))
       world.ResetLayer(have.name);
-  std::vector<uint8_t> section(static_cast<size_t>(bodies_size));
+}
+
+}  // namespace
+
+World DecodeWorld(std::span<const uint8_t> bytes, const std::string& name, WorldDef def,
+                  const LoadOptions& options) {
+  Reader r(bytes, name);
+  const SaveHeader h = ReadHeader(r, bytes, def);
+  // The payload is unpacked a layer at a time into the world, so that loading takes little more
+  // memory than the world.
+  detail::Unpacker unpacker(h.packed, [&](const std::string& what) { r.Fail(what); });
+  std::vector<Cell> cells = UnpackCells(r, h, unpacker, def, options);
+  def.width = static_cast<int>(h.width);
+  def.height = static_cast<int>(h.height);
+  def.seed = h.seed;
+  World world(def);
+  world.Restore(cells, h.step, h.edits);
+  std::vector<Cell>().swap(cells);  // its memory given back before the next layer's is taken
+  UnpackLayers(r, h, unpacker, world);
+  std::vector<uint8_t> section(static_cast<size_t>(h.bodies_size));
   unpacker.Read(section.data(), section.size());
   unpacker.End();
   const std::vector<BodyInfo> bodies =
-      version < 6 ? std::vector<BodyInfo>{} : DecodeBodies(section, name, width * height);
+      h.version < 6 ? std::vector<BodyInfo>{} : DecodeBodies(section, name, h.width * h.height);
   try {
     // Without bodies the world keeps every body's cells as static cells.
     world.RestoreBodies(def.bodies ? StillRigid(world, bodies, options.bodies_dropped) : bodies);
