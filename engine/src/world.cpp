@@ -92,6 +92,14 @@ int World::Height() const {
 uint64_t World::Seed() const {
   return impl_->def.seed;
 }
+int World::Threads() const {
+  return impl_->pool->Size();
+}
+
+void World::RunOnThreads(int count, const std::function<void(int)>& task) const {
+  if (count > 0) impl_->pool->Run(count, task);
+}
+
 uint64_t World::StepCount() const {
   return impl_->step;
 }

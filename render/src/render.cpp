@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -388,25 +390,66 @@ Byte4 Bytes(Float4 v) {
   return __builtin_convertvector(__builtin_convertvector(v, Int4), Byte4);
 }
 
+/// Runs draw(y0, y1) over rows [0, rows) cut into bands of whole multiples of `align` rows, on
+/// the world's threads when it has more than one and there are rows enough to share. Each row
+/// is drawn as it would be alone, so the picture does not depend on the threads.
+void InBands(const World& world, bool threads, int rows, int align,
+             const std::function<void(int, int)>& draw) {
+  // A band is at least this many rows: waking a thread costs about as much as drawing them.
+  constexpr int kLeastBand = 32;
+  const int most = threads ? world.Threads() * 4 : 1;
+  const int bands = std::clamp(rows / kLeastBand, 1, most);
+  if (bands == 1) {
+    draw(0, rows);
+    return;
+  }
+  const int per = (rows / bands + align - 1) / align * align;
+  world.RunOnThreads(bands, [&](int b) {
+    const int y0 = std::min(rows, b * per), y1 = b + 1 == bands ? rows : std::min(rows, y0 + per);
+    if (y0 < y1) draw(y0, y1);
+  });
+}
+
+/// The blocks that may hold light, inclusive: empty until a block is added.
+struct LitBlocks {
+  int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max();
+  int x1 = -1, y1 = -1;
+  void Add(int bx, int by) {
+    x0 = std::min(x0, bx), x1 = std::max(x1, bx);
+    y0 = std::min(y0, by), y1 = std::max(y1, by);
+  }
+  void Add(const LitBlocks& o) {
+    if (o.x1 < 0) return;
+    Add(o.x0, o.y0);
+    Add(o.x1, o.y1);
+  }
+};
+
 /// The light the particles give off, summed over blocks of kGlowScale x kGlowScale cells, and
 /// the rectangle of blocks outside which there is none: the blur and the adding read and write
-/// only that, widened by the blur's reach, so a small fire costs little in a large world.
+/// only that, widened by the blur's reach, so a small fire costs little in a large world. Rows
+/// of blocks are independent, so bands of them are drawn, blurred and added on threads of
+/// their own (InBands), each band noting its own lit blocks, merged after.
 class Glow {
  public:
-  Glow(int w, int h)
-      : w_(w),
+  Glow(const World& world, bool threads, int w, int h)
+      : world_(world),
+        threads_(threads),
+        w_(w),
         h_(h),
         gw_((w + kGlowScale - 1) / kGlowScale),
         gh_((h + kGlowScale - 1) / kGlowScale),
         light_(static_cast<size_t>(gw_) * gh_, Float4{0, 0, 0, 0}) {}
 
-  void Add(int x, int y, Rgb color, float emit) {
+  /// Adds a cell's light; `lit` is the drawing band's own.
+  void Add(int x, int y, Rgb color, float emit, LitBlocks& lit) {
     const int bx = x / kGlowScale, by = y / kGlowScale;
     At(light_, bx, by) += Float4{color.r, color.g, color.b, 0} * emit;
-    x0_ = std::min(x0_, bx), x1_ = std::max(x1_, bx);
-    y0_ = std::min(y0_, by), y1_ = std::max(y1_, by);
+    lit.Add(bx, by);
   }
-  bool Empty() const { return x1_ < 0; }
+  /// Takes in a band's lit blocks, once its rows are drawn.
+  void Lit(const LitBlocks& lit) { lit_.Add(lit); }
+  bool Empty() const { return lit_.x1 < 0; }
   void Blur();
   void AddTo(std::span<uint8_t> rgba) const;
 
@@ -419,35 +462,42 @@ class Glow {
   void BlurDown(const std::vector<Float4>& from);
   void Columns(std::vector<int>& b0, std::vector<int>& b1, std::vector<float>& t, int& px0,
                int& px1) const;
+  void AddRows(std::span<uint8_t> rgba, int y0, int y1, const std::vector<int>& b0,
+               const std::vector<int>& b1, const std::vector<float>& t, int px0, int px1) const;
 
+  const World& world_;
+  bool threads_;
   int w_, h_, gw_, gh_;
   std::vector<Float4> light_;
-  int x0_ = std::numeric_limits<int>::max(), y0_ = std::numeric_limits<int>::max();
-  int x1_ = -1, y1_ = -1;  // the blocks that may hold light, inclusive
+  LitBlocks lit_;
 };
 
 /// Box sums across the lit rows into `to`, which widens the lit rectangle by the reach.
 void Glow::BlurAcross(std::vector<Float4>& to) {
-  x0_ = std::max(0, x0_ - kReach), x1_ = std::min(gw_ - 1, x1_ + kReach);
-  for (int y = y0_; y <= y1_; ++y)
-    for (int x = x0_; x <= x1_; ++x) {
-      Float4 s{0, 0, 0, 0};
-      for (int k = std::max(0, x - kReach); k <= std::min(gw_ - 1, x + kReach); ++k)
-        s += At(light_, k, y);
-      At(to, x, y) = s;
-    }
+  lit_.x0 = std::max(0, lit_.x0 - kReach), lit_.x1 = std::min(gw_ - 1, lit_.x1 + kReach);
+  InBands(world_, threads_, lit_.y1 - lit_.y0 + 1, 1, [&](int r0, int r1) {
+    for (int y = lit_.y0 + r0; y < lit_.y0 + r1; ++y)
+      for (int x = lit_.x0; x <= lit_.x1; ++x) {
+        Float4 s{0, 0, 0, 0};
+        for (int k = std::max(0, x - kReach); k <= std::min(gw_ - 1, x + kReach); ++k)
+          s += At(light_, k, y);
+        At(to, x, y) = s;
+      }
+  });
 }
 
 /// Box sums down the columns of `from` back into the light, widening the rectangle the same way.
 void Glow::BlurDown(const std::vector<Float4>& from) {
-  y0_ = std::max(0, y0_ - kReach), y1_ = std::min(gh_ - 1, y1_ + kReach);
-  for (int y = y0_; y <= y1_; ++y)
-    for (int x = x0_; x <= x1_; ++x) {
-      Float4 s{0, 0, 0, 0};
-      for (int k = std::max(0, y - kReach); k <= std::min(gh_ - 1, y + kReach); ++k)
-        s += from[static_cast<size_t>(k) * gw_ + x];
-      At(light_, x, y) = s;
-    }
+  lit_.y0 = std::max(0, lit_.y0 - kReach), lit_.y1 = std::min(gh_ - 1, lit_.y1 + kReach);
+  InBands(world_, threads_, lit_.y1 - lit_.y0 + 1, 1, [&](int r0, int r1) {
+    for (int y = lit_.y0 + r0; y < lit_.y0 + r1; ++y)
+      for (int x = lit_.x0; x <= lit_.x1; ++x) {
+        Float4 s{0, 0, 0, 0};
+        for (int k = std::max(0, y - kReach); k <= std::min(gh_ - 1, y + kReach); ++k)
+          s += from[static_cast<size_t>(k) * gw_ + x];
+        At(light_, x, y) = s;
+      }
+  });
 }
 
 /// Blurs the light twice with a box of 5 blocks, across then down. Outside the lit rectangle
@@ -471,7 +521,7 @@ void Glow::Columns(std::vector<int>& b0, std::vector<int>& b1, std::vector<float
     const int c1 = std::min(c0 + 1, gw_ - 1);
     b0[static_cast<size_t>(x)] = c0, b1[static_cast<size_t>(x)] = c1;
     t[static_cast<size_t>(x)] = std::clamp(gx - static_cast<float>(c0), 0.0f, 1.0f);
-    if (c1 >= x0_ && c0 <= x1_) px0 = std::min(px0, x), px1 = x;
+    if (c1 >= lit_.x0 && c0 <= lit_.x1) px0 = std::min(px0, x), px1 = x;
   }
 }
 
@@ -490,15 +540,24 @@ void AddLight(uint8_t* pixel, Float4 light) {
 /// Adds the blurred light to the picture, bilinear between block centres: across each of the two
 /// block rows about a pixel row, then down between them.
 void Glow::AddTo(std::span<uint8_t> rgba) const {
-  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
-  // into the average light around a cell, times the glow's strength.
-  const float strength = 6.0f;
-  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
   const size_t w = static_cast<size_t>(w_);
   std::vector<int> b0(w), b1(w);
   std::vector<float> t(w);
   int px0, px1;
   Columns(b0, b1, t, px0, px1);
+  InBands(world_, threads_, h_, 1,
+          [&](int y0, int y1) { AddRows(rgba, y0, y1, b0, b1, t, px0, px1); });
+}
+
+/// AddTo's pixel rows y0 .. y1 - 1, with block rows blended across kept for the next row.
+void Glow::AddRows(std::span<uint8_t> rgba, int y0, int y1, const std::vector<int>& b0,
+                   const std::vector<int>& b1, const std::vector<float>& t, int px0,
+                   int px1) const {
+  // Each block summed 16 cells, and the two blurs summed (2r+1)^4 blocks: `norm` turns that
+  // into the average light around a cell, times the glow's strength.
+  const float strength = 6.0f;
+  const float norm = strength / (static_cast<float>(kGlowScale * kGlowScale) * 625.0f);
+  const size_t w = static_cast<size_t>(w_);
   std::vector<Float4> rows[2] = {std::vector<Float4>(w), std::vector<Float4>(w)};
   int held[2] = {-1, -1};  // the block row each of `rows` holds, blended across
   auto across = [&](int by, int keep) -> const Float4* {
@@ -513,14 +572,14 @@ void Glow::AddTo(std::span<uint8_t> rgba) const {
     }
     return rows[s].data();
   };
-  for (int y = 0; y < h_; ++y) {
+  for (int y = y0; y < y1; ++y) {
     const float gy = (static_cast<float>(y) + 0.5f) / kGlowScale - 0.5f;
-    const int y0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh_ - 1);
-    const int y1 = std::min(y0 + 1, gh_ - 1);
-    if (y1 < y0_ || y0 > y1_) continue;
-    const float ty = std::clamp(gy - static_cast<float>(y0), 0.0f, 1.0f);
-    const Float4* a = across(y0, y1);
-    const Float4* b = across(y1, y0);
+    const int by0 = std::clamp(static_cast<int>(std::floor(gy)), 0, gh_ - 1);
+    const int by1 = std::min(by0 + 1, gh_ - 1);
+    if (by1 < lit_.y0 || by0 > lit_.y1) continue;
+    const float ty = std::clamp(gy - static_cast<float>(by0), 0.0f, 1.0f);
+    const Float4* a = across(by0, by1);
+    const Float4* b = across(by1, by0);
     uint8_t* out = &rgba[static_cast<size_t>(y) * w * 4];
     for (int x = px0; x <= px1; ++x) AddLight(out + x * 4, Lerp(a[x], b[x], ty) * norm);
   }
@@ -607,7 +666,7 @@ std::pair<Rgb, float> Lit(const Frame& f, Cell c, int x, int y, Rgb sky, float c
 
 /// One row of the world as it looks. Most cells are the sky or a plain particle below the heat
 /// at which things glow: one look-up each; the others are worked out by Lit.
-void DrawRow(const Frame& f, int y, uint8_t* out) {
+void DrawRow(const Frame& f, int y, uint8_t* out, LitBlocks& lit) {
   const int w = f.world.Width(), h = f.world.Height();
   // Background: a faint vertical gradient, darker towards the floor.
   const float fy = static_cast<float>(y) / static_cast<float>(std::max(1, h - 1));
@@ -629,7 +688,7 @@ void DrawRow(const Frame& f, int y, uint8_t* out) {
         pixel = pixels[c.material][static_cast<size_t>(c.shade >> 4)];
       } else {
         const auto [color, emit] = Lit(f, c, x, y, sky, temps[x]);
-        if (emit > 0.0f && f.glow) f.glow->Add(x, y, color, emit);
+        if (emit > 0.0f && f.glow) f.glow->Add(x, y, color, emit, lit);
         pixel = Pixel(color);
       }
     }
@@ -656,9 +715,17 @@ void Render(const World& world, std::span<uint8_t> rgba, const RenderOptions& op
     return;
   }
   std::optional<Glow> glow;
-  if (options.glow) glow.emplace(w, h);
+  if (options.glow) glow.emplace(world, options.threads, w, h);
   const Frame frame(world, palette, glow ? &*glow : nullptr);
-  for (int y = 0; y < h; ++y) DrawRow(frame, y, &rgba[static_cast<size_t>(y) * w * 4]);
+  // Bands of whole block rows: no two bands add light to one block.
+  std::mutex lit_mutex;
+  InBands(world, options.threads, h, kGlowScale, [&](int y0, int y1) {
+    LitBlocks lit;
+    for (int y = y0; y < y1; ++y) DrawRow(frame, y, &rgba[static_cast<size_t>(y) * w * 4], lit);
+    if (!glow) return;
+    const std::lock_guard<std::mutex> hold(lit_mutex);
+    glow->Lit(lit);
+  });
   if (!glow || glow->Empty()) return;
   glow->Blur();
   glow->AddTo(rgba);

@@ -1,6 +1,6 @@
 // The renderer: each world drawn in its own table's colours, whatever was drawn before it and
 // wherever its table lies in memory; the light of fire, lava and charge; and a fixed world drawn
-// to the same pixels, whatever the renderer does to be fast.
+// to the same pixels, whatever the renderer does to be fast and on however many threads.
 #include "sandfall/render.h"
 
 #include <gtest/gtest.h>
@@ -102,9 +102,10 @@ std::array<int, 3> PixelAt(const std::vector<uint8_t>& rgba, const World& world,
 /// A world of everything that is drawn more than its colour, made without a step: flames of
 /// every age, burning wood, lava and red-hot stone, methane and smoke over the sky, a copper
 /// wire carrying a pulse and one that carries none, water (which conducts), sand; its size is no
-/// multiple of the glow's blocks, and a flame sits in each corner.
-World Lights() {
-  World world = test::Empty(203, 121);
+/// multiple of the glow's blocks, and a flame sits in each corner. `threads`: the world's, which
+/// the picture is drawn on.
+World Lights(int threads = 1) {
+  World world = test::Empty(203, 121, 1, true, threads);
   test::Fill(world, 0, 100, 202, 120, "water");
   test::Fill(world, 20, 80, 60, 99, "sand");
   test::Fill(world, 70, 90, 110, 99, "lava");
@@ -146,6 +147,32 @@ TEST(Render, AFixedWorldOfLightsIsDrawnToTheSamePixels) {
   RenderOptions flat;
   flat.glow = false;
   EXPECT_EQ(PictureHash(Drawn(world, flat)), 0xef5bdc9580563da7ULL);
+}
+
+TEST(Render, APictureIsTheSameDrawnOnAnyNumberOfThreads) {
+  // Drawn in bands of rows on the world's threads (the glow's blocks summed, blurred and added
+  // band by band), or on the calling thread alone: the same pixels.
+  for (int threads = 1; threads <= 5; ++threads) {
+    const World world = Lights(threads);
+    EXPECT_EQ(PictureHash(Drawn(world)), 0x3d43ea29261b956cULL) << threads << " threads";
+    RenderOptions alone;
+    alone.threads = false;
+    EXPECT_EQ(PictureHash(Drawn(world, alone)), 0x3d43ea29261b956cULL) << threads << " threads";
+  }
+  // A taller world ablaze in many bands: lava under trunks of wood it sets alight.
+  std::vector<uint64_t> hashes;
+  for (int threads : {1, 2, 3}) {
+    World world = test::Empty(257, 450, 7, true, threads);
+    test::Fill(world, 0, 380, 256, 449, "lava");
+    for (int x = 3; x < 257; x += 11) test::Fill(world, x, 60, x + 4, 379, "wood");
+    world.Step(90);
+    RenderOptions alone;
+    alone.threads = false;
+    hashes.push_back(PictureHash(Drawn(world)));
+    EXPECT_EQ(hashes.back(), PictureHash(Drawn(world, alone))) << threads << " threads";
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+  EXPECT_EQ(hashes[0], hashes[2]);
 }
 
 TEST(Render, AFireLightsTheDarkNearItAndNotFarAway) {

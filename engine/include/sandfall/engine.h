@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -381,6 +382,12 @@ class World {
   uint64_t StepCount() const;  ///< steps taken since creation
   const MaterialTable& Materials() const;
   const std::shared_ptr<const MaterialTable>& MaterialsPtr() const;
+  /// The threads the world steps on (WorldDef::threads; the calling thread counts).
+  int Threads() const;
+  /// Runs task(0) .. task(count - 1) on the world's threads and returns when all are done: for
+  /// work that reads the world between its steps, as drawing it does. Never while it steps, and
+  /// from one thread at a time.
+  void RunOnThreads(int count, const std::function<void(int)>& task) const;
 
   /// Advances the world by one step (1/60 s of game time).
   void Step();

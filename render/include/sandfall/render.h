@@ -23,6 +23,9 @@ enum class View {
 struct RenderOptions {
   bool glow = true;  ///< light from fire and burning cells spills onto their surroundings
   View view = View::kMaterials;
+  /// Drawn on the world's threads (World::RunOnThreads), in bands of rows: the same picture.
+  /// The world must not step meanwhile.
+  bool threads = true;
 };
 
 /// One stop of the heat view's colour map: a temperature and its colour (0xRRGGBB).
