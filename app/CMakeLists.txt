@@ -25,3 +25,5 @@ add_library(sandfall_app STATIC src/app.cpp src/panels.cpp src/sound.cpp)
 target_include_directories(sandfall_app PUBLIC include PRIVATE src)
 target_link_libraries(sandfall_app PUBLIC sandfall_engine PRIVATE sandfall_game sandfall_render
                       sandfall_io sandfall_imgui_backends)
+# The open dialog lists sandfall's own scenes after the folder's worlds.
+target_compile_definitions(sandfall_app PRIVATE SANDFALL_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <span>
 
 #include "commands.h"
 #include "sandfall/creation.h"
@@ -39,8 +40,11 @@ void AddRun(CLI::App& app, RunOptions& o) {
       cmd->add_option("--out", o.out, "write the world as drawn to this PNG")->check(file_name);
   cmd->add_option("--view", o.view,
                   "what --out shows: materials, heat (temperature: " + render::HeatLegendText() +
-                      "; legend at the bottom), air (pressure red above the open air's, blue "
-                      "below, full at +-20; wind as short lines, brightest at their far end), or "
+                      "; its legend in a strip under the world), air (pressure red above the open "
+                      "air's, blue "
+                      "below, full at +-20, its legend under the world; wind as short lines, "
+                      "brightest at their "
+                      "far end), or "
                       "electric (pulses yellow, conductors resting after one blue)")
       ->check(CLI::IsMember({"materials", "heat", "air", "electric"}))
       ->needs(out);
@@ -102,6 +106,27 @@ void WriteCreation(const RunOptions& o, const World& world, io::CreationInfo inf
   io::Image picture(world.Width(), world.Height());
   render::Render(world, picture.rgba);
   io::WriteFileAtomic(o.out_creation, io::EncodeCreation(io::EncodePng(picture), world, info));
+}
+
+/// --out: the world as drawn in the view asked for; a view with a legend has it in a strip of
+/// its own under the world, so that no cell is hidden by it.
+void WriteView(const RunOptions& o, const World& world) {
+  render::RenderOptions view;
+  if (o.view == "heat") view.view = render::View::kHeat;
+  if (o.view == "air") view.view = render::View::kAir;
+  if (o.view == "electric") view.view = render::View::kElectric;
+  const int w = world.Width(), h = world.Height();
+  const int legend = render::HasLegend(view.view) ? render::kLegendRows + 2 : 0;
+  io::Image image(w, h + legend);
+  const size_t world_bytes = static_cast<size_t>(w) * h * 4;
+  render::Render(world, std::span(image.rgba).first(world_bytes), view);
+  if (legend > 0) {
+    // Two black rows between the world and its legend.
+    std::span<uint8_t> under = std::span(image.rgba).subspan(world_bytes);
+    for (size_t i = 0; i < under.size(); i += 4) under[i + 3] = 255;
+    render::RenderLegend(view.view, w, under.subspan(static_cast<size_t>(w) * 2 * 4));
+  }
+  io::WritePng(o.out, image);
 }
 
 }  // namespace
@@ -200,15 +225,7 @@ int Run(const RunOptions& o) {
   if (player) player->ApplyDue(world, history);
   if (gif) gif->Finish();
 
-  if (!o.out.empty()) {
-    io::Image image(world.Width(), world.Height());
-    render::RenderOptions view;
-    if (o.view == "heat") view.view = render::View::kHeat;
-    if (o.view == "air") view.view = render::View::kAir;
-    if (o.view == "electric") view.view = render::View::kElectric;
-    render::Render(world, image.rgba, view);
-    io::WritePng(o.out, image);
-  }
+  if (!o.out.empty()) WriteView(o, world);
   if (!o.out_scene.empty()) io::WritePng(o.out_scene, io::SceneImage(world));
   if (!o.save.empty()) io::SaveWorld(o.save, world);
   if (!o.out_creation.empty()) WriteCreation(o, world, carried);

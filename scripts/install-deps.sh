@@ -9,7 +9,7 @@ packages=(
   libpng-dev libzstd-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgif-dev
   libsdl2-dev libimgui-dev
   dpkg-dev
-  xvfb xdotool imagemagick
+  xvfb xdotool x11-utils imagemagick openbox
 )
 
 missing=()

@@ -82,12 +82,26 @@ foreach(file IN LISTS page_files)
                      DEPENDS ${file})
   list(APPEND page_copies ${site}/${name})
 endforeach()
-foreach(scene IN ITEMS demo.png)
+# Every scene (and creation) beside them, with the list the page's scene picker reads.
+file(GLOB_RECURSE scenes CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/scenes
+     ${PROJECT_SOURCE_DIR}/scenes/*.png)
+list(FILTER scenes EXCLUDE REGEX "^experiments/")
+list(SORT scenes)
+set(scene_names)
+foreach(scene IN LISTS scenes)
   add_custom_command(OUTPUT ${site}/scenes/${scene}
                      COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/scenes/${scene}
                              ${site}/scenes/${scene}
                      DEPENDS ${PROJECT_SOURCE_DIR}/scenes/${scene})
   list(APPEND page_copies ${site}/scenes/${scene})
+  list(APPEND scene_names "\"${scene}\"")
 endforeach()
+list(JOIN scene_names ", " scene_names)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/scenes-index.json "[${scene_names}]\n")
+add_custom_command(OUTPUT ${site}/scenes/index.json
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different
+                           ${CMAKE_CURRENT_BINARY_DIR}/scenes-index.json ${site}/scenes/index.json
+                   DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/scenes-index.json)
+list(APPEND page_copies ${site}/scenes/index.json)
 add_custom_target(sandfall_page ALL DEPENDS ${page_copies})
 add_dependencies(sandfall_web sandfall_page)

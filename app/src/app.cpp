@@ -14,6 +14,7 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "clip.h"
+#include "files.h"
 #include "game.h"
 #include "imgui.h"
 #include "imgui_impl_sdl.h"
@@ -253,6 +255,9 @@ void HandleKey(Game& g, View& v, Panels& panels, GifClip& clip, const SDL_Keyboa
     case SDLK_F1:
       panels.show_help = !panels.show_help;
       break;
+    case SDLK_ESCAPE:
+      panels.show_help = false;  // the dialogs and the combo close themselves on Esc
+      break;
     case SDLK_SLASH:
       if (shift)
         panels.show_help = !panels.show_help;
@@ -473,8 +478,12 @@ class App {
   void MoveMouse(const SDL_MouseMotionEvent& m);
   void ReplayEnded();
   void RenderWorld();
+  void ShowLegend(render::View view);
   void Hear();
   void TrackCursor();
+  /// Whether ImGui's last frame saw the mouse where this press is.
+  bool ImGuiSawMouseAt(const SDL_MouseButtonEvent& b) const;
+  void FeedMouse();
   void BuildPanels();
   void WriteHudLog();
   void ReportMeasure();
@@ -494,6 +503,11 @@ class App {
   RendererHandle renderer_;
   TextureHandle texture_;
   float texture_scale_ = 0;  // the view scale the texture's filter was chosen for
+  TextureHandle legend_;     // the heat or air view's legend, for the HUD
+  // The panels' pictures (the open dialog's thumbnails), and those given up, freed once the
+  // frame that may still draw them is done.
+  std::vector<TextureHandle> pictures_, retired_;
+  render::View legend_view_ = render::View::kMaterials;
   ImGuiHandle imgui_;
   Sound sound_;
   GifClip clip_;
@@ -503,7 +517,8 @@ class App {
   Cursor cursor_;
   io::Image pixels_;
   const World* shown_world_;
-  std::vector<SDL_Event> held_back_;  // key events for the next frame
+  std::vector<SDL_Event> held_back_;     // events for the next frame
+  ImVec2 press_at_{-FLT_MAX, -FLT_MAX};  // a press held back, for ImGui to see the mouse at
   bool quit_ = false, finished_ = false;
   bool held_ = false;  // a dialog holds the world still in this frame
   // What the sound heard last, and from which of the player's changes to the world on.
@@ -539,6 +554,18 @@ App::App(const PlayOptions& options, Game& game)
       pixels_(game.world->Width(), game.world->Height()),
       shown_world_(game.world.get()) {
   if (!settings_.folder.empty() && IsFolder(settings_.folder)) panels_.folder = settings_.folder;
+  panels_.make_texture = [this](const io::Image& image) -> void* {
+    TextureHandle t(SDL_CreateTexture(renderer_.get(), SDL_PIXELFORMAT_RGBA32,
+                                      SDL_TEXTUREACCESS_STATIC, image.width, image.height));
+    if (!t) return nullptr;
+    SDL_UpdateTexture(t.get(), nullptr, image.rgba.data(), image.width * 4);
+    pictures_.push_back(std::move(t));
+    return pictures_.back().get();
+  };
+  panels_.free_textures = [this] {
+    for (TextureHandle& t : pictures_) retired_.push_back(std::move(t));
+    pictures_.clear();
+  };
   // Sound: silent (and saying why once) if there is no audio device.
   if (options.measure_frames == 0) {
     std::string why;
@@ -638,15 +665,23 @@ void App::PollEvents() {
   // one frame (a quick tap, or a script's keys) would never reach a dialog's field: a second
   // change of one key in a frame, and every event after it, waits for the next frame. Keys and
   // clicks are handled in the order they came.
+  // A click is the panels' or the world's by where ImGui last saw the mouse, so a press where it
+  // has not seen the mouse yet (moved and pressed in one frame) waits a frame too, and ImGui
+  // sees the mouse at the press first.
   std::vector<SDL_Event> events;
   events.swap(held_back_);
+  const size_t waited = events.size();
   for (SDL_Event e; SDL_PollEvent(&e);) events.push_back(e);
   std::vector<SDL_Scancode> changed;
-  for (const SDL_Event& ev : events) {
+  for (size_t i = 0; i < events.size(); ++i) {
+    const SDL_Event& ev = events[i];
     const bool key = ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP;
     const bool again =
         key && std::find(changed.begin(), changed.end(), ev.key.keysym.scancode) != changed.end();
-    if ((again || !held_back_.empty()) && ev.type != SDL_QUIT) {
+    const bool unseen =
+        i >= waited && ev.type == SDL_MOUSEBUTTONDOWN && !ImGuiSawMouseAt(ev.button);
+    if ((again || unseen || !held_back_.empty()) && ev.type != SDL_QUIT) {
+      if (unseen && held_back_.empty()) press_at_ = ImVec2(ev.button.x, ev.button.y);
       held_back_.push_back(ev);
       continue;
     }
@@ -869,11 +904,30 @@ void App::RenderWorld() {
       break;
   }
   render::Render(*game_.world, pixels_.rgba, look);
+  ShowLegend(look.view);
   Lap(parts_.render);
   SDL_UpdateTexture(texture_.get(), nullptr, pixels_.rgba.data(), pixels_.width * 4);
   Lap(parts_.upload);
   const auto r1 = Clock::now();
   game_.render_ms.Add(std::chrono::duration<double, std::milli>(r1 - r0).count(), Seconds(r1));
+}
+
+/// The view's legend, drawn once into a texture of its own for the HUD.
+void App::ShowLegend(render::View view) {
+  constexpr int kWidth = static_cast<int>(kLegendWidth);
+  if (!render::HasLegend(view)) {
+    panels_.SetLegend(nullptr);
+    return;
+  }
+  if (!legend_ || legend_view_ != view) {
+    std::vector<uint8_t> strip(kWidth * render::kLegendRows * 4);
+    render::RenderLegend(view, kWidth, strip);
+    legend_.reset(SDL_CreateTexture(renderer_.get(), SDL_PIXELFORMAT_RGBA32,
+                                    SDL_TEXTUREACCESS_STATIC, kWidth, render::kLegendRows));
+    if (legend_) SDL_UpdateTexture(legend_.get(), nullptr, strip.data(), kWidth * 4);
+    legend_view_ = view;
+  }
+  panels_.SetLegend(legend_.get());
 }
 
 /// The sound hears what is in view, and nothing while the world holds still.
@@ -884,6 +938,30 @@ void App::Hear() {
   if (listener_.blast() > 0) ++blasts_;
   if (game_.paused || held_) heard_ = audio::Scene{};
   sound_.Update(heard_, game_.paused || held_ ? 0.0 : listener_.blast(), game_.muted);
+}
+
+bool App::ImGuiSawMouseAt(const SDL_MouseButtonEvent& b) const {
+  const ImVec2 seen = ImGui::GetIO().MousePos;
+  return seen.x == static_cast<float>(b.x) && seen.y == static_cast<float>(b.y);
+}
+
+/// The mouse for ImGui where SDL's events put it. The SDL backend asks X for the pointer's
+/// place on the screen (SDL_GetGlobalMouseState), and SDL on X11 (2.26, XInput2) answers from a
+/// cache that only a button press or release refreshes: ImGui would go on seeing the mouse
+/// where it was last clicked (over the button just clicked, so the next press on the world
+/// went to the panels, the button's tooltip stayed, and a slider did not follow a drag).
+/// A press held back for ImGui to see first is seen where it was pressed.
+void App::FeedMouse() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.MousePos.x == -FLT_MAX) return;  // the mouse is in no window of the game
+  if (press_at_.x != -FLT_MAX) {
+    io.MousePos = press_at_;
+    press_at_ = ImVec2(-FLT_MAX, -FLT_MAX);
+    return;
+  }
+  int mx, my;
+  SDL_GetMouseState(&mx, &my);
+  io.MousePos = ImVec2(static_cast<float>(mx), static_cast<float>(my));
 }
 
 void App::TrackCursor() {
@@ -901,14 +979,18 @@ void App::TrackCursor() {
 }
 
 void App::BuildPanels() {
+  retired_.clear();
+  clip_.folder = panels_.folder;
   ImGui_ImplSDLRenderer_NewFrame();
   ImGui_ImplSDL2_NewFrame();
+  FeedMouse();
   ImGui::NewFrame();
   panels_.Draw(game_, view_, cursor_);
   panels_.DrawBrush(game_, view_, cursor_);
   if (panels_.screenshot) {
     panels_.screenshot = false;
-    const std::string name = TimestampedName("sandfall-", ".png");
+    const std::string name =
+        ShotsFolder(panels_.folder) + "/" + TimestampedName("sandfall-", ".png");
     try {
       io::WritePng(name, pixels_);
       game_.Say("screenshot: " + name);

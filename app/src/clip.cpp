@@ -4,6 +4,7 @@
 #include <ctime>
 #include <exception>
 
+#include "files.h"
 #include "sandfall/gif.h"
 
 namespace sandfall::app {
@@ -42,7 +43,7 @@ void GifClip::Start(Game& g, const io::Image& pixels, double now) {
   char buf[64];
   const std::time_t t = std::time(nullptr);
   std::strftime(buf, sizeof buf, "sandfall-%Y%m%d-%H%M%S.gif", std::localtime(&t));
-  name_ = buf;
+  name_ = ShotsFolder(folder) + "/" + buf;
   try {
     gif_ = std::make_unique<io::GifWriter>(name_, pixels.width, pixels.height, 3);
     w_ = pixels.width, h_ = pixels.height;

@@ -21,7 +21,7 @@ class GifClip {
   GifClip(const GifClip&) = delete;
   GifClip& operator=(const GifClip&) = delete;
 
-  /// The frame shown at `now` (seconds): starts a clip named by the time in the working folder,
+  /// The frame shown at `now` (seconds): starts a clip named by the time in `folder`'s shots,
   /// or stops and saves the one recording, if `toggle` asks; else adds the frame if one is due.
   /// A world of another size ends the clip. What happens is said through `g`.
   void Frame(Game& g, const io::Image& pixels, double now);
@@ -29,7 +29,8 @@ class GifClip {
   void Stop(Game& g);
   bool Recording() const { return gif_ != nullptr; }
 
-  bool toggle = false;  // start or stop at the next frame (F9)
+  bool toggle = false;       // start or stop at the next frame (F9)
+  std::string folder = ".";  // clips go to ShotsFolder(folder)
 
  private:
   void Start(Game& g, const io::Image& pixels, double now);

@@ -1,4 +1,5 @@
-// Folder listing: readdir and stat, and the headers of PNG (IHDR) and .sand files.
+// Folder listing: readdir and stat, the headers of PNG (IHDR) and .sand files, each file
+// opened as a world to know it is one, and its thumbnail.
 #include "files.h"
 
 #include <dirent.h>
@@ -7,8 +8,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 
+#include "sandfall/render.h"
 #include "sandfall/save.h"
 
 namespace sandfall::app {
@@ -52,9 +55,31 @@ bool PeekWorldSize(const std::string& path, int& width, int& height) {
   return true;
 }
 
-std::vector<WorldFile> ListWorlds(const std::string& folder, size_t limit) {
+io::Image Thumbnail(const World& world) {
+  const int w = world.Width(), h = world.Height();
+  if (static_cast<int64_t>(w) * h > int64_t{4096} * 4096) return {};
+  std::vector<uint8_t> full(static_cast<size_t>(w) * h * 4);
+  render::Render(world, full);
+  const int k = std::max(1, (std::max(w, h) + kThumbnailSide - 1) / kThumbnailSide);
+  io::Image t((w + k - 1) / k, (h + k - 1) / k);
+  for (int ty = 0; ty < t.height; ++ty)
+    for (int tx = 0; tx < t.width; ++tx) {
+      int sum[3] = {0, 0, 0}, n = 0;
+      for (int y = ty * k; y < std::min(h, ty * k + k); ++y)
+        for (int x = tx * k; x < std::min(w, tx * k + k); ++x, ++n)
+          for (int c = 0; c < 3; ++c) sum[c] += full[(static_cast<size_t>(y) * w + x) * 4 + c];
+      uint8_t* o = &t.rgba[(static_cast<size_t>(ty) * t.width + tx) * 4];
+      for (int c = 0; c < 3; ++c) o[c] = static_cast<uint8_t>(sum[c] / n);
+      o[3] = 255;
+    }
+  return t;
+}
+
+namespace {
+
+/// The .png and .sand files of `dir`, not hidden ones, with their times.
+std::vector<WorldFile> Candidates(const std::string& dir) {
   std::vector<WorldFile> files;
-  const std::string dir = folder.empty() ? "." : folder;
   DIR* d = ::opendir(dir.c_str());
   if (!d) return files;
   while (const dirent* e = ::readdir(d)) {
@@ -70,12 +95,35 @@ std::vector<WorldFile> ListWorlds(const std::string& folder, size_t limit) {
     files.push_back(std::move(f));
   }
   ::closedir(d);
+  return files;
+}
+
+}  // namespace
+
+std::vector<WorldFile> ListWorlds(const std::string& folder,
+                                  std::shared_ptr<const MaterialTable> table, size_t limit) {
+  std::vector<WorldFile> files = Candidates(folder.empty() ? "." : folder);
   std::sort(files.begin(), files.end(), [](const WorldFile& a, const WorldFile& b) {
     return a.modified != b.modified ? a.modified > b.modified : a.name < b.name;
   });
   if (files.size() > limit) files.resize(limit);
-  for (WorldFile& f : files) PeekWorldSize(f.path, f.width, f.height);
-  return files;
+  WorldDef def = DefaultWorldDef();
+  def.materials = std::move(table);
+  def.bodies = false;  // a thumbnail needs no rigid bodies
+  std::vector<WorldFile> worlds;
+  for (WorldFile& f : files) {
+    int w = 0, h = 0;
+    if (!PeekWorldSize(f.path, w, h)) continue;
+    try {
+      const World world = io::LoadAny(f.path, def);
+      f.width = world.Width(), f.height = world.Height();
+      f.thumbnail = Thumbnail(world);
+    } catch (const std::exception&) {
+      continue;  // a picture that is no world: a screenshot, a GIF's frame, a damaged file
+    }
+    worlds.push_back(std::move(f));
+  }
+  return worlds;
 }
 
 bool IsFolder(const std::string& path) {
@@ -87,6 +135,16 @@ std::string FolderOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
   return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace sandfall::app
+
+namespace sandfall::app {
+
+std::string ShotsFolder(const std::string& folder) {
+  const std::string shots = (folder.empty() ? std::string(".") : folder) + "/shots";
+  if (::mkdir(shots.c_str(), 0777) != 0 && errno != EEXIST) return folder.empty() ? "." : folder;
+  return shots;
 }
 
 }  // namespace sandfall::app

@@ -9,6 +9,9 @@
 // [SECTION] Log
 #include "panels.h"
 
+#include <limits.h>
+#include <stdlib.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cfloat>
@@ -19,6 +22,7 @@
 #include <sstream>
 
 #include "imgui.h"
+#include "sandfall/render.h"
 #include "sandfall/save.h"
 
 namespace sandfall::app {
@@ -103,7 +107,7 @@ constexpr Key kKeys[] = {
     {"ctrl+z / ctrl+y", "undo / redo (the step counter goes with them)"},
     {"ctrl+s / ctrl+o", "save / open a world or scene (or drop one on the window)"},
     {"ctrl+shift+s", "share: a PNG of the world with the world inside, in the folder"},
-    {"h", "heat view: temperatures as colours, legend along the bottom"},
+    {"h", "heat view: temperatures as colours, their legend under the world"},
     {"v", "air view: pressure as colours (red high, blue low), the wind as white lines"},
     {"e", "electric view: pulses yellow, cells resting after one blue"},
     {"m", "sound on or off"},
@@ -113,7 +117,7 @@ constexpr Key kKeys[] = {
     {"+ / - / 0", "zoom in, out, back to fit the window"},
     {"ctrl + wheel", "zoom at the mouse"},
     {"middle drag", "pan"},
-    {"F1 or ?", "this help"},
+    {"F1 or ?", "this help (Esc closes it, and any dialog)"},
     {"ctrl+q", "quit"},
 };
 
@@ -232,6 +236,7 @@ void Panels::Tools(Game& g) {
   if (g.over == Over::kMaterial) {
     ImGui::SetNextItemWidth(full);
     if (ImGui::BeginCombo("##over", t.Def(g.over_material).name.c_str())) {
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
       for (int id = 0; id < t.Size(); ++id)
         if (ImGui::Selectable(t.Def(id).name.c_str(), g.over_material == id)) g.over_material = id;
       ImGui::EndCombo();
@@ -420,6 +425,19 @@ void Panels::Hud(Game& g, const View& view, const Cursor& cursor) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  // The heat and air views' legend, under the world and never over it: twice its pixels when
+  // the HUD is wide enough. Its room is kept in every view, so the world does not move when a
+  // view with a legend is shown.
+  legend_box_ = Box{};
+  const float k = std::clamp(std::floor((w - 16) / kLegendWidth), 1.0f, 2.0f);
+  const ImVec2 size(kLegendWidth * k, render::kLegendRows * k);
+  if (legend_) {
+    ImGui::Image(legend_, size);
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    legend_box_ = Box{a.x, a.y, b.x - a.x, b.y - a.y};
+  } else {
+    ImGui::Dummy(size);
+  }
   ImGui::PushTextWrapPos(0.0f);  // wrap at the window's edge
   for (const std::string& line : HudLines(g, view, cursor)) ImGui::TextUnformatted(line.c_str());
   ImGui::PopTextWrapPos();
@@ -605,7 +623,7 @@ void Panels::Ask(Dialog kind, const Game& g) {
     std::snprintf(path_, sizeof path_, "%s%s", prefix.c_str(), name);
   } else if (kind == Dialog::kOpen) {
     path_[0] = 0;
-    ListFolder();
+    ListFolder(g);
   } else if (kind == Dialog::kNew) {
     std::snprintf(size_, sizeof size_, "%dx%d", g.world->Width(), g.world->Height());
   }
@@ -621,10 +639,33 @@ std::string Panels::InFolder(const std::string& path) const {
   return listed_ + "/" + path;
 }
 
-void Panels::ListFolder() {
+void Panels::ListFolder(const Game& g) {
   listed_ = folder.empty() ? "." : folder;
-  files_ = ListWorlds(listed_);
+  files_ = ListWorlds(listed_, g.table);
+  in_folder_ = files_.size();
+  // Then sandfall's own scenes (and creations), unless they are the folder listed.
+  char here[PATH_MAX], there[PATH_MAX];
+  const bool listed_real = ::realpath(listed_.c_str(), here) != nullptr;
+  for (const char* sub : {"", "/creations"}) {
+    const std::string dir = std::string(SANDFALL_SCENES_DIR) + sub;
+    if (!IsFolder(dir) ||
+        (listed_real && ::realpath(dir.c_str(), there) && std::string(here) == there))
+      continue;
+    for (WorldFile& f : ListWorlds(dir, g.table)) {
+      f.name = std::string("scenes") + sub + "/" + f.name;
+      files_.push_back(std::move(f));
+    }
+  }
+  if (free_textures) free_textures();
+  thumbnails_.clear();
+  for (const WorldFile& f : files_)
+    thumbnails_.push_back(make_texture && f.thumbnail.width > 0 ? make_texture(f.thumbnail)
+                                                                : nullptr);
   file_choice_ = -1;
+}
+
+std::string Panels::PathOfFile(size_t i) const {
+  return i < in_folder_ ? files_[i].name : files_[i].path;
 }
 
 int Panels::PathCallback(ImGuiInputTextCallbackData* data) {
@@ -636,8 +677,37 @@ int Panels::PathCallback(ImGuiInputTextCallbackData* data) {
   if (data->EventKey == ImGuiKey_UpArrow) i = i <= 0 ? 0 : i - 1;
   if (data->EventKey == ImGuiKey_DownArrow) i = std::min(i + 1, n - 1);
   data->DeleteChars(0, data->BufTextLen);
-  data->InsertChars(0, self->files_[static_cast<size_t>(i)].name.c_str());
+  data->InsertChars(0, self->PathOfFile(static_cast<size_t>(i)).c_str());
   return 0;
+}
+
+/// One world of the open dialog's list: its thumbnail, name, size and time.
+void Panels::FileRow(size_t i, bool enter, bool& go) {
+  const WorldFile& f = files_[i];
+  ImGui::TableNextRow(0, kThumbnailSide + 4);
+  ImGui::TableNextColumn();
+  if (void* t = thumbnails_[i])
+    ImGui::Image(
+        t, ImVec2(static_cast<float>(f.thumbnail.width), static_cast<float>(f.thumbnail.height)));
+  ImGui::TableNextColumn();
+  ImGui::PushID(static_cast<int>(i));
+  const bool chosen = file_choice_ == static_cast<int>(i);
+  if (ImGui::Selectable(f.name.c_str(), chosen,
+                        ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick,
+                        ImVec2(0, kThumbnailSide))) {
+    file_choice_ = static_cast<int>(i);
+    std::snprintf(path_, sizeof path_, "%s", PathOfFile(i).c_str());
+    if (ImGui::IsMouseDoubleClicked(0)) go = true;
+  }
+  if (chosen && enter) ImGui::SetScrollHereY();
+  ImGui::PopID();
+  ImGui::TableNextColumn();
+  ImGui::Text("%dx%d", f.width, f.height);
+  ImGui::TableNextColumn();
+  char when[32];
+  const std::time_t t = static_cast<std::time_t>(f.modified);
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M", std::localtime(&t));
+  ImGui::TextUnformatted(when);
 }
 
 void Panels::OpenDialog(Game& g) {
@@ -652,42 +722,20 @@ void Panels::OpenDialog(Game& g) {
       &Panels::PathCallback, this);
   Typed();
   bool go = enter;
-  ImGui::TextDisabled("%s: %zu scenes and saves, newest first (up/down to pick)", listed_.c_str(),
-                      files_.size());
-  const float list_h = std::clamp(vp->Size.y - 220, 60.0f, 300.0f);
+  ImGui::TextDisabled(
+      "%s: %zu worlds (saves, creations, scenes), newest first; then sandfall's "
+      "scenes (up/down to pick)",
+      listed_.c_str(), in_folder_);
+  const float list_h = std::clamp(vp->Size.y - 220, 60.0f, 360.0f);
   if (ImGui::BeginTable(
-          "files", 3,
+          "files", 4,
           ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersOuter,
           ImVec2(w, list_h))) {
+    ImGui::TableSetupColumn("picture", ImGuiTableColumnFlags_WidthFixed, kThumbnailSide);
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("size", ImGuiTableColumnFlags_WidthFixed, 80);
     ImGui::TableSetupColumn("saved", ImGuiTableColumnFlags_WidthFixed, 110);
-    for (size_t i = 0; i < files_.size(); ++i) {
-      const WorldFile& f = files_[i];
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::PushID(static_cast<int>(i));
-      const bool chosen = file_choice_ == static_cast<int>(i);
-      if (ImGui::Selectable(
-              f.name.c_str(), chosen,
-              ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick)) {
-        file_choice_ = static_cast<int>(i);
-        std::snprintf(path_, sizeof path_, "%s", f.name.c_str());
-        if (ImGui::IsMouseDoubleClicked(0)) go = true;
-      }
-      if (chosen && enter) ImGui::SetScrollHereY();
-      ImGui::PopID();
-      ImGui::TableNextColumn();
-      if (f.width > 0)
-        ImGui::Text("%dx%d", f.width, f.height);
-      else
-        ImGui::TextDisabled("?");
-      ImGui::TableNextColumn();
-      char when[32];
-      const std::time_t t = static_cast<std::time_t>(f.modified);
-      std::strftime(when, sizeof when, "%Y-%m-%d %H:%M", std::localtime(&t));
-      ImGui::TextUnformatted(when);
-    }
+    for (size_t i = 0; i < files_.size(); ++i) FileRow(i, enter, go);
     ImGui::EndTable();
   }
   if (ImGui::Button("open")) go = true;
@@ -695,7 +743,7 @@ void Panels::OpenDialog(Game& g) {
     const std::string path = InFolder(path_);
     if (IsFolder(path)) {
       folder = path;  // a folder typed in: list it
-      ListFolder();
+      ListFolder(g);
       path_[0] = 0;
       ++field_serial_;
       focus_path_ = true;
@@ -818,6 +866,7 @@ std::string Panels::Log(const Game& g, const View& view, const Cursor& c) const 
   o << "tools_scroll=" << tools_scroll_ << "\ntools_clipped=" << (clipped_ ? 1 : 0) << "\n";
   box("materials", materials_);
   box("hud", hud_);
+  box("legend", legend_box_);
   const std::vector<std::string> lines = HudLines(g, view, c);
   for (size_t i = 0; i < lines.size(); ++i) o << "hud" << i + 1 << "=" << lines[i] << "\n";
   box("message", message_);

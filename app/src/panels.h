@@ -2,6 +2,7 @@
 // brush's outline over it, help, the open/save/new-world dialogs and messages.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ enum class Dialog { kNone, kOpen, kSave, kNew };
 
 /// Width of the panels on the left, pixels.
 inline constexpr int kSidebar = 250;
+/// Width of the heat and air views' legend strip, pixels (drawn at up to twice that).
+inline constexpr float kLegendWidth = 400;
 
 /// Where the mouse is and what it is dragging, for the brush's outline and the HUD.
 struct Cursor {
@@ -47,8 +50,16 @@ class Panels {
   /// A dialog is open: the simulation holds still, so a save holds the world as it was asked.
   bool Modal() const { return dialog_ != Dialog::kNone; }
   void FocusSearch() { focus_search_ = true; }
+  /// The view's legend (an SDL texture kLegendWidth x render::kLegendRows), shown in the HUD
+  /// under the world; nullptr: none.
+  void SetLegend(void* texture) { legend_ = texture; }
   /// What the panels show, as "key=value" lines (SANDFALL_HUD_LOG, for the end-to-end tests).
   std::string Log(const Game& g, const View& view, const Cursor& cursor) const;
+
+  /// The window's textures of pictures the panels draw: made from an image, and all freed
+  /// (once the frame that may still draw them is done).
+  std::function<void*(const io::Image&)> make_texture;
+  std::function<void()> free_textures;
 
   bool show_help = false;
   bool screenshot = false;
@@ -63,7 +74,11 @@ class Panels {
   void OpenDialog(Game& g);
   void NewDialog(Game& g);
   void Message(Game& g);
-  void ListFolder();
+  void ListFolder(const Game& g);
+  void FileRow(size_t i, bool enter, bool& go);
+  /// What picking the i-th file puts in the path field: a name in the folder listed, or the
+  /// whole path of one of sandfall's scenes.
+  std::string PathOfFile(size_t i) const;
   std::vector<std::string> HudLines(const Game& g, const View& view, const Cursor& c) const;
   bool Choice(const char* label, bool selected, float width);
   static int PathCallback(ImGuiInputTextCallbackData* data);
@@ -77,11 +92,15 @@ class Panels {
   char search_[64] = "";
   bool focus_path_ = false, focus_search_ = false;
   std::vector<WorldFile> files_;
+  size_t in_folder_ = 0;           // files_ of the folder listed; then sandfall's scenes
+  std::vector<void*> thumbnails_;  // a texture of each file's thumbnail, or nullptr
   int file_choice_ = -1;
   std::string listed_;  // the folder files_ came from
   const GifClip& clip_;
   // The last frame's layout, for Canvas() and the log.
-  Box window_, tools_, materials_, hud_, message_, help_, rate_slider_, bodies_button_, fan_slider_;
+  Box window_, tools_, materials_, hud_, message_, help_, rate_slider_, bodies_button_, fan_slider_,
+      legend_box_;
+  void* legend_ = nullptr;
   float hud_reserve_ = 84, tools_scroll_ = 0, help_content_ = 0;
   bool clipped_ = false;  // a label did not fit its button
   bool typing_ = false;   // a text field has the keyboard

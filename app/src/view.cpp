@@ -10,9 +10,11 @@ namespace sandfall::app {
 namespace {
 
 // Zoom levels, window pixels a cell: the steps of + and -, besides the fit itself.
-constexpr float kLevels[] = {1.0f / 16, 1.0f / 12, 1.0f / 8, 1.0f / 6, 1.0f / 4, 1.0f / 3, 1.0f / 2,
-                             2.0f / 3,  1,         1.5f,     2,        3,        4,        6,
-                             8,         12,        16,       24,       32};
+// From 1:1 up they are whole numbers of pixels a cell, as the fit is, so every cell is a sharp
+// square of one size.
+constexpr float kLevels[] = {1.0f / 16, 1.0f / 12, 1.0f / 8, 1.0f / 6, 1.0f / 4, 1.0f / 3,
+                             1.0f / 2,  2.0f / 3,  1,        2,        3,        4,
+                             6,         8,         12,       16,       24,       32};
 
 }  // namespace
 
@@ -34,9 +36,7 @@ float FitScale(float avail_w, float avail_h, int world_w, int world_h) {
   if (world_w <= 0 || world_h <= 0 || avail_w <= 1 || avail_h <= 1) return 1.0f;
   const float fit =
       std::min(avail_w / static_cast<float>(world_w), avail_h / static_cast<float>(world_h));
-  if (fit < 1.0f) return fit;
-  const float whole = std::floor(fit);
-  return whole >= 0.75f * fit ? whole : fit;
+  return fit < 1.0f ? fit : std::floor(fit);
 }
 
 void View::Layout(const Box& c, int world_w, int world_h) {

@@ -13,8 +13,8 @@ struct Box {
 };
 
 /// The scale at which a world of `world_w` x `world_h` cells fits `avail` as large as it can:
-/// a whole number of pixels a cell when the world is smaller than the space (sharp cells) unless
-/// that would leave a quarter of it unused, and a fraction of a pixel when it is larger.
+/// the largest whole number of pixels a cell that fits (every cell a sharp square of one size),
+/// and, for a world larger than the space, the fraction of a pixel that shows all of it.
 float FitScale(float avail_w, float avail_h, int world_w, int world_h);
 
 /// What the world is drawn as: as it looks, or one of the views of its heat, air or charge.

@@ -212,8 +212,7 @@ void Label(std::span<uint8_t> rgba, int w, int h, int x, int y, const std::strin
   }
 }
 
-/// The heat view: each cell's temperature (air dimmer than particles), and along the bottom a
-/// legend bar from the coldest stop to the hottest, with a tick at each stop.
+/// The heat view: each cell's temperature (air dimmer than particles).
 void RenderHeat(const World& world, std::span<uint8_t> rgba) {
   const int w = world.Width(), h = world.Height();
   const CellView cells = world.Cells();
@@ -226,36 +225,6 @@ void RenderHeat(const World& world, std::span<uint8_t> rgba) {
       out[x * 4 + 0] = Byte(c.r), out[x * 4 + 1] = Byte(c.g), out[x * 4 + 2] = Byte(c.b);
       out[x * 4 + 3] = 255;
     }
-  }
-  const int bar = std::min(6, h / 8);
-  if (bar < 2 || w < 16) return;
-  const auto& s = kHeatStops;
-  const size_t n = std::size(s);
-  for (int x = 0; x < w; ++x) {
-    // Evenly spaced stops along the bar, so the cold end is as readable as the hot one.
-    const float pos = static_cast<float>(x) / static_cast<float>(w - 1) * static_cast<float>(n - 1);
-    const size_t i = std::min(n - 2, static_cast<size_t>(pos));
-    const float t =
-        s[i].celsius + (s[i + 1].celsius - s[i].celsius) * (pos - static_cast<float>(i));
-    const Rgb c = Unpack(HeatColor(t));
-    const bool tick =
-        std::abs(pos - std::round(pos)) * static_cast<float>(w) / static_cast<float>(n - 1) < 0.5f;
-    for (int y = h - bar; y < h; ++y) {
-      uint8_t* out = &rgba[(static_cast<size_t>(y) * w + x) * 4];
-      const bool edge = y == h - bar;
-      const Rgb v = tick || edge ? Rgb{255, 255, 255} : c;
-      out[0] = Byte(v.r), out[1] = Byte(v.g), out[2] = Byte(v.b), out[3] = 255;
-    }
-  }
-  // Each stop's temperature above its tick, when there is room for the labels.
-  if (h < 24 || w < 7 * 24) return;
-  for (size_t i = 0; i < n; ++i) {
-    const std::string text = std::to_string(static_cast<int>(s[i].celsius));
-    const int width = static_cast<int>(text.size()) * 4 - 1;
-    const int tick = static_cast<int>(
-        std::lround(static_cast<float>(i) * static_cast<float>(w - 1) / static_cast<float>(n - 1)));
-    const int x = std::clamp(tick - width / 2, 0, w - width);
-    Label(rgba, w, h, x, h - bar - 7, text);
   }
 }
 
@@ -304,8 +273,7 @@ namespace {
 
 /// The air view: the world as drawn, dimmed; over it each air cell's pressure as a colour, and
 /// every other air cell's wind as a short line from its centre, longer and brighter the
-/// stronger, its far end brightest (the way the wind blows); a legend bar along the bottom
-/// from -kAirViewFull (left) to +kAirViewFull.
+/// stronger, its far end brightest (the way the wind blows).
 void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions& options) {
   const int w = world.Width(), h = world.Height();
   RenderOptions plain = options;
@@ -349,8 +317,53 @@ void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions&
       }
     }
   }
-  const int bar = std::min(6, h / 8);
-  if (bar < 2 || w < 16) return;
+}
+
+}  // namespace
+
+namespace {
+
+// The legends: a strip of kLegendRows rows, the labels (3x5 digits) above a bar 6 rows tall.
+
+/// The heat view's legend: a bar from the coldest stop to the hottest, a tick and its
+/// temperature at each stop.
+void DrawHeatLegend(std::span<uint8_t> rgba, int w) {
+  const int h = kLegendRows, bar = 6;
+  if (w < 16) return;
+  const auto& s = kHeatStops;
+  const size_t n = std::size(s);
+  for (int x = 0; x < w; ++x) {
+    // Evenly spaced stops along the bar, so the cold end is as readable as the hot one.
+    const float pos = static_cast<float>(x) / static_cast<float>(w - 1) * static_cast<float>(n - 1);
+    const size_t i = std::min(n - 2, static_cast<size_t>(pos));
+    const float t =
+        s[i].celsius + (s[i + 1].celsius - s[i].celsius) * (pos - static_cast<float>(i));
+    const Rgb c = Unpack(HeatColor(t));
+    const bool tick =
+        std::abs(pos - std::round(pos)) * static_cast<float>(w) / static_cast<float>(n - 1) < 0.5f;
+    for (int y = h - bar; y < h; ++y) {
+      uint8_t* out = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+      const bool edge = y == h - bar;
+      const Rgb v = tick || edge ? Rgb{255, 255, 255} : c;
+      out[0] = Byte(v.r), out[1] = Byte(v.g), out[2] = Byte(v.b), out[3] = 255;
+    }
+  }
+  // Each stop's temperature above its tick, when there is room for the labels.
+  if (w < 7 * 24) return;
+  for (size_t i = 0; i < n; ++i) {
+    const std::string text = std::to_string(static_cast<int>(s[i].celsius));
+    const int width = static_cast<int>(text.size()) * 4 - 1;
+    const int tick = static_cast<int>(
+        std::lround(static_cast<float>(i) * static_cast<float>(w - 1) / static_cast<float>(n - 1)));
+    const int x = std::clamp(tick - width / 2, 0, w - width);
+    Label(rgba, w, h, x, h - bar - 7, text);
+  }
+}
+
+/// The air view's legend: a bar of pressure from -kAirViewFull (left) to +kAirViewFull.
+void DrawAirLegend(std::span<uint8_t> rgba, int w) {
+  const int h = kLegendRows, bar = 6;
+  if (w < 16) return;
   for (int x = 0; x < w; ++x) {
     const float p =
         kAirViewFull * (2.0f * static_cast<float>(x) / static_cast<float>(w - 1) - 1.0f);
@@ -363,7 +376,7 @@ void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions&
       out[0] = Byte(v.r), out[1] = Byte(v.g), out[2] = Byte(v.b), out[3] = 255;
     }
   }
-  if (h < 24 || w < 48) return;
+  if (w < 48) return;
   const std::string full = std::to_string(static_cast<int>(kAirViewFull));
   Label(rgba, w, h, 1, h - bar - 7, "-" + full);
   Label(rgba, w, h, (w - 1) / 2 - 1, h - bar - 7, "0");
@@ -371,6 +384,17 @@ void RenderAir(const World& world, std::span<uint8_t> rgba, const RenderOptions&
 }
 
 }  // namespace
+
+bool HasLegend(View view) {
+  return view == View::kHeat || view == View::kAir;
+}
+
+void RenderLegend(View view, int width, std::span<uint8_t> rgba) {
+  for (size_t i = 0; i < rgba.size(); i += 4)
+    rgba[i] = rgba[i + 1] = rgba[i + 2] = 0, rgba[i + 3] = 255;
+  if (view == View::kHeat) DrawHeatLegend(rgba, width);
+  if (view == View::kAir) DrawAirLegend(rgba, width);
+}
 
 namespace {
 

@@ -1,11 +1,13 @@
-// GIF clips of the window: F9 starts one named by the time, frames are added about 30 times a
-// second whatever the window's frame rate, and F9 again, or a world of another size, saves it.
+// GIF clips of the window: F9 starts one named by the time in the shots folder, frames are added
+// about 30 times a second whatever the window's frame rate, and F9 again, or a world of another
+// size, saves it.
 #include "clip.h"
 
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <string>
 
 #include "temp_dir.h"
@@ -36,13 +38,15 @@ PlayOptions Small() {
   return o;
 }
 
-/// The one GIF in `dir` and its frames read back with giflib, or -1 if there is none.
-int FramesOfTheClip(const test::TempDir& dir, std::string* name = nullptr) {
-  for (const std::string& f : dir.Files()) {
+/// The one GIF in `folder` and its frames read back with giflib, or -1 if there is none.
+int FramesOfTheClip(const std::string& folder, std::string* name = nullptr) {
+  std::error_code error_code;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error_code)) {
+    const std::string f = entry.path().string();
     if (f.size() < 4 || f.substr(f.size() - 4) != ".gif") continue;
     if (name) *name = f;
     int error = 0;
-    GifFileType* gif = DGifOpenFileName((dir / f).c_str(), &error);
+    GifFileType* gif = DGifOpenFileName(f.c_str(), &error);
     if (!gif) return -1;
     const int frames = DGifSlurp(gif) == GIF_OK ? gif->ImageCount : -1;
     DGifCloseFile(gif, &error);
@@ -55,11 +59,13 @@ TEST(GifClip, F9RecordsAboutThirtyFramesASecondAndF9AgainSavesThem) {
   InTempDir here;
   Game g(Small());
   GifClip clip;
+  clip.folder = here.dir().path();
   const io::Image pixels(16, 12);
   clip.toggle = true;
   clip.Frame(g, pixels, 10.0);
   ASSERT_TRUE(clip.Recording());
-  EXPECT_NE(g.message.find("recording sandfall-"), std::string::npos) << g.message;
+  EXPECT_NE(g.message.find("recording " + (here.dir() / "shots/sandfall-")), std::string::npos)
+      << g.message;
   clip.Frame(g, pixels, 10.01);  // a frame of a fast window: too soon for the clip
   clip.Frame(g, pixels, 10.04);
   clip.Frame(g, pixels, 10.05);
@@ -68,7 +74,7 @@ TEST(GifClip, F9RecordsAboutThirtyFramesASecondAndF9AgainSavesThem) {
   clip.Frame(g, pixels, 10.09);
   EXPECT_FALSE(clip.Recording());
   std::string name;
-  EXPECT_EQ(FramesOfTheClip(here.dir(), &name), 3);
+  EXPECT_EQ(FramesOfTheClip(here.dir() / "shots", &name), 3);
   EXPECT_EQ(g.message, "saved " + name);
 }
 
@@ -76,12 +82,13 @@ TEST(GifClip, AWorldOfAnotherSizeSavesTheClip) {
   InTempDir here;
   Game g(Small());
   GifClip clip;
+  clip.folder = here.dir().path();
   clip.toggle = true;
   clip.Frame(g, io::Image(16, 12), 1.0);
   ASSERT_TRUE(clip.Recording());
   clip.Frame(g, io::Image(30, 20), 1.1);
   EXPECT_FALSE(clip.Recording());
-  EXPECT_EQ(FramesOfTheClip(here.dir()), 1);
+  EXPECT_EQ(FramesOfTheClip(here.dir() / "shots"), 1);
 }
 
 TEST(GifClip, StoppingWhenNothingIsRecordedSaysNothing) {

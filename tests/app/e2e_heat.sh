@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End to end, as a player: a world with a pool of lava in the real window under Xvfb. `h` shows
-# the heat view (its legend bar appears along the bottom of the world); after lava is taken out
+# the heat view (its legend bar under the world, in the HUD, never over it); after lava is taken out
 # of the materials file, F5 reloads it and the lava is gone from the world, which is then saved.
 # Usage: e2e_heat.sh SANDFALL SHOTCHECK SOURCE_DIR
 set -euo pipefail
@@ -24,7 +24,11 @@ press h
 wait_hud message_text 'heat view: .*'
 # The legend's long message is wrapped inside the canvas, not cut off at the window's edges.
 read -r mx my mw mh <<< "$(hud message)"
+until_true '[ "$(hud legend)" != "0 0 0 0" ]'
 shot heat.png
+geometry
+read -r lx ly lw lh <<< "$(hud legend)"
+legend_box="$((X + lx)) $((Y + ly)) $((X + lx + lw - 1)) $((Y + ly + lh - 1))"
 geometry
 [ "$mx" -ge 250 ] && [ $((mx + mw)) -le "$WIDTH" ] ||
   die "the heat view's message reaches past the canvas: $mx..$((mx + mw)) of 250..$WIDTH"
@@ -45,11 +49,14 @@ wait_hud dialog none
 quit_game
 
 # The heat view's legend starts with the colour of -60 C (#2030c0): a flat band of it at the
-# left of the bottom of the world, which the materials view does not have.
-read -r cold x0 y0 x1 y1 < <("$shotcheck" heat.png 2030c0 24 "$cl" "$ct" "$cr" "$cb")
+# left of the legend, under the world; nothing in this world is that cold, so the world itself
+# has none of it (the legend is not over it), as the materials view has none.
+[ "$ly" -ge $((cb - Y)) ] || die "the legend (from y=$ly) is over the world (to y=$((cb - Y)))"
+read -r cold x0 y0 x1 y1 < <("$shotcheck" heat.png 2030c0 24 $legend_box)
 [ "$cold" -gt 100 ] || die "no legend in the heat view ($cold pixels of its coldest colour)"
 [ $((x1 - x0)) -gt $((y1 - y0)) ] || die "the legend's cold end is not a bar ($x0,$y0 - $x1,$y1)"
-[ "$y0" -gt $(((ct + cb) / 2)) ] || die "the legend is not along the bottom (y=$y0)"
+read -r over _ < <("$shotcheck" heat.png 2030c0 24 "$cl" "$ct" "$cr" "$cb")
+[ "$over" -lt 20 ] || die "the legend's colour is over the world ($over px)"
 read -r before _ < <("$shotcheck" materials.png 2030c0 24 "$cl" "$ct" "$cr" "$cb")
 [ "$before" -lt 20 ] || die "the materials view already shows the legend's colour ($before)"
 

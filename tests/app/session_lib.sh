@@ -45,6 +45,7 @@ x_pid=""
 cleanup() {
   if [ -n "$game_pid" ] && kill -0 "$game_pid" 2>/dev/null; then kill "$game_pid" 2>/dev/null || true; fi
   if [ -n "$game_pid" ]; then wait "$game_pid" 2>/dev/null || true; fi
+  if [ -n "${wm_pid:-}" ]; then kill "$wm_pid" 2>/dev/null || true; fi
   if [ -n "$x_pid" ]; then
     kill "$x_pid" 2>/dev/null || true
     wait "$x_pid" 2>/dev/null || true
@@ -103,11 +104,32 @@ start_game() {
   geometry
 }
 
-# X Y WIDTH HEIGHT of the window, on the screen.
+# X Y WIDTH HEIGHT of the window, on the screen. From xwininfo: under a window manager that
+# puts the window in a frame, xdotool's geometry adds the window's place in its frame twice.
 geometry() {
-  local g
-  g=$(xdotool getwindowgeometry --shell "$win") || die "window $win is gone"
-  eval "$g"
+  local info
+  info=$(xwininfo -id "$win" 2>/dev/null) || die "window $win is gone"
+  X=$(sed -n 's/^ *Absolute upper-left X: *//p' <<< "$info")
+  Y=$(sed -n 's/^ *Absolute upper-left Y: *//p' <<< "$info")
+  WIDTH=$(sed -n 's/^ *Width: *//p' <<< "$info")
+  HEIGHT=$(sed -n 's/^ *Height: *//p' <<< "$info")
+}
+
+# Starts openbox on the X server and waits until it manages windows; sets wm_pid.
+start_wm() {
+  openbox > "$work/wm.log" 2>&1 &
+  wm_pid=$!
+  until_wm '[ -n "$(xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -o "0x[0-9a-f]*")" ]'
+}
+
+until_wm() {
+  local i
+  for i in $(seq 1 $((E2E_TIMEOUT * 10))); do
+    eval "$1" && return 0
+    kill -0 "$wm_pid" 2>/dev/null || die "openbox did not start: $(cat "$work/wm.log")"
+    sleep 0.1
+  done
+  die "openbox did not take the screen in $E2E_TIMEOUT s"
 }
 
 # The value of KEY in the window's log.

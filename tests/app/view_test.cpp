@@ -22,9 +22,23 @@ TEST(View, AWorldLargerThanTheWindowIsScaledDownToShowAllOfIt) {
   EXPECT_GT(1500 * s, 730.0f) << "as large as fits";
 }
 
-TEST(View, AFractionalFitIsKeptWhenAWholeScaleWouldWasteAQuarter) {
-  // 1.9x fits; 1x would leave almost half of the canvas empty.
-  EXPECT_NEAR(FitScale(1140, 1140, 600, 600), 1.9f, 1e-4);
+TEST(View, AWorldThatFitsOneToOneIsFittedAtAWholeScaleWhateverTheWindow) {
+  // 1.9x would fit: the cells stay sharp squares of one pixel rather than blurred 1.9 px ones.
+  EXPECT_EQ(FitScale(1140, 1140, 600, 600), 1.0f);
+  // The 600x600 world in the canvases of a 1200x860 and a 1500x950 window: one rule for both.
+  EXPECT_EQ(FitScale(942, 768, 600, 600), 1.0f);
+  EXPECT_EQ(FitScale(1242, 858, 600, 600), 1.0f);
+  EXPECT_EQ(FitScale(1250, 1210, 600, 600), 2.0f);
+}
+
+TEST(View, ZoomingInFromTheFitGoesByWholeScales) {
+  View v;
+  v.Layout(Box{250, 0, 710, 640}, 600, 600);
+  ASSERT_EQ(v.scale, 1.0f);
+  for (float want : {2.0f, 3.0f, 4.0f, 6.0f}) {
+    v.ZoomIn();
+    EXPECT_EQ(v.scale, want);
+  }
 }
 
 TEST(View, LayoutCentresTheFittedWorldInTheCanvas) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <new>
 #include <thread>
 #include <vector>
@@ -172,6 +173,64 @@ TEST(Render, ACopperWireShowsAPulseOnlyWhereItIs) {
   EXPECT_GT(pulse[1], 180);
   EXPECT_EQ(PixelAt(after, world, 50, 10), PixelAt(before, world, 50, 10))
       << "the wire far from the pulse as it was";
+}
+
+/// The pixel (x, y) of an RGBA picture `w` wide, as 0xRRGGBB.
+uint32_t Pixel(const std::vector<uint8_t>& rgba, int w, int x, int y) {
+  const uint8_t* p = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+  return (uint32_t{p[0]} << 16) | (uint32_t{p[1]} << 8) | p[2];
+}
+
+TEST(Render, TheHeatAndAirViewsDrawTheWorldAloneWithNoLegendOverIt) {
+  // An empty world at room temperature and no wind is dark in both views, its bottom rows too:
+  // no bar of colours, no white ticks or digits.
+  WorldDef def = DefaultWorldDef();
+  def.width = 240, def.height = 120;
+  def.materials = io::DefaultMaterials();
+  World world(def);
+  for (View view : {View::kHeat, View::kAir}) {
+    std::vector<uint8_t> rgba(240 * 120 * 4);
+    Render(world, rgba, RenderOptions{.view = view});
+    for (int y = 100; y < 120; ++y)
+      for (int x = 0; x < 240; ++x) {
+        const uint32_t p = Pixel(rgba, 240, x, y);
+        ASSERT_TRUE((p >> 16) < 100 && ((p >> 8) & 255) < 100 && (p & 255) < 100)
+            << "(" << x << ", " << y << ") is #" << std::hex << p;
+      }
+  }
+}
+
+TEST(Render, TheHeatLegendRunsFromColdToHotUnderItsLabels) {
+  ASSERT_TRUE(HasLegend(View::kHeat));
+  const int w = 300;
+  std::vector<uint8_t> strip(w * kLegendRows * 4);
+  RenderLegend(View::kHeat, w, strip);
+  const int bar = kLegendRows - 3;  // a row inside the bar
+  auto near = [](uint32_t a, uint32_t b) {
+    for (int shift : {0, 8, 16})
+      if (std::abs(static_cast<int>((a >> shift) & 255) - static_cast<int>((b >> shift) & 255)) >
+          16)
+        return false;
+    return true;
+  };
+  EXPECT_TRUE(near(Pixel(strip, w, 2, bar), HeatLegend().front().rgb)) << "coldest at the left";
+  EXPECT_TRUE(near(Pixel(strip, w, w - 3, bar), HeatLegend().back().rgb)) << "hottest at the right";
+  int label = 0;
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < w; ++x) label += Pixel(strip, w, x, y) == 0xffffff;
+  EXPECT_GT(label, 7 * 8) << "each stop's temperature, in white digits above the bar";
+}
+
+TEST(Render, TheAirLegendRunsFromSuctionToPressure) {
+  ASSERT_TRUE(HasLegend(View::kAir));
+  EXPECT_FALSE(HasLegend(View::kMaterials));
+  const int w = 200;
+  std::vector<uint8_t> strip(w * kLegendRows * 4);
+  RenderLegend(View::kAir, w, strip);
+  const uint32_t low = Pixel(strip, w, 3, kLegendRows - 3),
+                 high = Pixel(strip, w, w - 4, kLegendRows - 3);
+  EXPECT_GT(low & 0xff, low >> 16) << "blue at the left";
+  EXPECT_GT(high >> 16, high & 0xff) << "red at the right";
 }
 
 }  // namespace

@@ -38,3 +38,9 @@ add_test(NAME Web.PageInChromium
          COMMAND ${NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/page_test.mjs)
 set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
   ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY};SANDFALL_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")
+
+# The site: its scenes, its address, a phone's layout.
+add_test(NAME Web.TheSiteItsScenesItsAddressAndAPhone
+         COMMAND ${NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/site_test.mjs)
+set_tests_properties(Web.TheSiteItsScenesItsAddressAndAPhone PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+  ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")

@@ -26,7 +26,8 @@ export function serve(site) {
 }
 
 /** Chromium with a page open on `url`; `close()` ends both and removes the profile. */
-export async function open(url, {width = 1200, height = 800, touch = false} = {}) {
+/** `onDialog(dialog)` answers the page's alert and confirm boxes (puppeteer's Dialog). */
+export async function open(url, {width = 1200, height = 800, touch = false, onDialog = null} = {}) {
   const profile = mkdtempSync(join(tmpdir(), 'sandfall-chromium-'));
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -40,6 +41,7 @@ export async function open(url, {width = 1200, height = 800, touch = false} = {}
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  if (onDialog) page.on('dialog', onDialog);
   await page.goto(url, {waitUntil: 'load'});
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true',
                              {timeout: 30000});

@@ -9,6 +9,7 @@
 // [SECTION] Files
 // [SECTION] Keys
 import {Engine, SandfallError} from './engine.js';
+import {buildScenePicker, firstWorld, slowWarning} from './start.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -241,6 +242,12 @@ $('save-png').addEventListener('click', saveScenePng);
 $('shot').addEventListener('click', screenshot);
 $('share').addEventListener('click', shareCreation);
 $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
+// On a phone the bar shows the tools alone until unfolded.
+$('fold').addEventListener('click', () => {
+  const open = $('bar').classList.toggle('open');
+  $('fold').setAttribute('aria-expanded', open);
+  $('fold').textContent = open ? 'fewer' : 'more';
+});
 for (const b of document.querySelectorAll('[data-view]'))
   b.addEventListener('click', () => toggleView(Number(b.dataset.view)));
 $('help').addEventListener('click', () => $('keys').showModal());
@@ -298,7 +305,6 @@ function draw() {
   image.data.set(world.render(game.view));
   ctx.putImageData(image, 0, 0);
   drawOverlay();
-  frames++;
   if (firstFrame) {
     firstFrame = false;
     const ms = Math.round(performance.now());
@@ -430,6 +436,7 @@ function frame(now) {
   if (game.replayEnd >= 0 && world.steps >= game.replayEnd) replayFinished();
   // A paused world is drawn again only when it changes (painting draws at once).
   if (n > 0) draw();
+  frames++;  // the frames the page runs, drawn anew or not: a paused world is still 60 fps
   stepsThisSecond += n;
   if (now - secondAt >= 1000) {
     fps = Math.round(frames * 1000 / (now - secondAt));
@@ -844,19 +851,27 @@ addEventListener('keydown', (e) => {
   }
 });
 
-// The first world: ?scene=URL, ?size=WxH and ?seed=S as on the command line; 600x600 empty.
+// The first world: ?scene=URL, ?size=WxH and ?seed=S as on the command line; 600x600 empty. A
+// size or seed that is refused is said, and the default is made; a size too large to play is
+// said before it is made.
 {
-  const [w, h] = (params.get('size') || '600x600').split('x').map(Number);
-  let seed = 1n;
+  const start = firstWorld(params);
+  const slow = slowWarning(start.width, start.height);
+  if (slow && !confirm(slow)) {
+    start.errors.push(`${start.width}x${start.height} not made: 600x600 instead`);
+    start.width = start.height = 600;
+  }
   try {
-    seed = BigInt(params.get('seed') || '1');
-    setWorld(engine.createWorld(table, {width: w, height: h, seed, bodies}));
+    setWorld(engine.createWorld(table, {width: start.width, height: start.height,
+                                        seed: start.seed, bodies}));
   } catch (e) {
-    fail(e);
+    start.errors.push(e.message);
     setWorld(engine.createWorld(table, {bodies}));
   }
+  if (start.errors.length) say(`sandfall: ${start.errors.join('; ')}`, true);
   setRadius(game.radius);
   if (params.get('scene')) await openUrl(params.get('scene'));
+  buildScenePicker($('scene'), openUrl, params.get('scene'));
   if (params.get('paused') !== null) setPaused(true);
   requestAnimationFrame(frame);
   document.documentElement.dataset.ready = 'true';

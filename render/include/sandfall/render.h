@@ -13,7 +13,7 @@ namespace sandfall::render {
 /// What a picture shows.
 enum class View {
   kMaterials,  ///< the world as it looks: colours, flames, glow and incandescence
-  kHeat,       ///< every cell's temperature as a colour (HeatColor), with a legend bar
+  kHeat,       ///< every cell's temperature as a colour (HeatColor); its legend: RenderLegend
   kAir,        ///< the air over the dimmed world: pressure as colour (AirColor), wind as lines
   /// Electricity: the world dimmed, what conducts drawn plain, pulses bright yellow and the
   /// cells resting after one blue (docs/electricity.md)
@@ -43,6 +43,14 @@ inline constexpr float kAirViewFull = 20.0f;
 /// The air view's colour for a pressure, 0xRRGGBB, and how much of it covers the world (0..1):
 /// red-orange above the open air's, blue below, none at 0, full at +-kAirViewFull.
 std::pair<uint32_t, float> AirColor(float pressure);
+
+/// Rows of a view's legend strip: labels above a colour bar.
+inline constexpr int kLegendRows = 13;
+/// Whether a view has a legend (the heat and air views do).
+bool HasLegend(View view);
+/// A view's legend, drawn beside the world, never over it: a strip `width` pixels wide and
+/// kLegendRows tall into `rgba` (width * kLegendRows * 4 bytes; black for a view without one).
+void RenderLegend(View view, int width, std::span<uint8_t> rgba);
 
 /// Draws `world` into `rgba`: width * height * 4 bytes, row by row from the top. Each particle
 /// gets its material's colour varied by its shade; fire flickers with the step.
