@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# End to end, as a player: files and settings. ctrl+o lists the folder's scenes and saves,
-# newest first, with their sizes; the arrow keys and Return open one, a typed path still works
-# and a typed folder is listed. The brush, the window's size, the rate, the folder, the hotbar
+# End to end, as a player: files and settings. ctrl+o lists the folder's worlds (saves and
+# scenes; not a picture that is no world, nor the screenshots, which go to a folder of their
+# own), newest first, with their sizes and thumbnails, then sandfall's own scenes; the arrow keys
+# and Return open one, a typed path still works and a typed folder is listed. The brush, the window's size, the rate, the folder, the hotbar
 # and the sound are kept in the XDG config folder between runs; a broken settings line is
 # named on stderr and costs only itself.
 # Usage: e2e_files.sh SANDFALL SHOTCHECK
@@ -24,19 +25,25 @@ world old.sand 200 100 30
 world scene.png 120 90 20
 world newest.sand 80 60 10
 echo "not a world" > worlds/notes.txt
+convert -size 64x48 xc:'#0cc84d' worlds/picture.png   # a picture, no world: not listed
 
 start_game
 open_dialog ctrl+o open
 type_text "$work/worlds"
 focus=$(hud focus)
 press Return                   # a folder: it is listed, and the field is ready for a name
-wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 '
+wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 scenes/air_blast.png:256x160 .*'
+[[ "$(hud files)" == *" scenes/demo.png:600x600 "* ]] || die "sandfall's scenes are not listed: $(hud files)"
 took_keyboard "$focus"
+shot open.png
 press Down Return              # the first, newest
 wait_hud world '80 60'
 wait_hud dialog none
+press F12                      # a screenshot: into worlds/shots, not among the worlds
+wait_hud message_text "screenshot: .*/worlds/shots/sandfall-[0-9-]*\.png"
+ls worlds/shots/sandfall-*.png > /dev/null || die "no screenshot in worlds/shots: $(ls -R worlds)"
 open_dialog ctrl+o open        # the folder it came from
-wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 '
+wait_hud files 'newest.sand:80x60 scene.png:120x90 old.sand:200x100 scenes/air_blast.png:256x160 .*'
 press Down Down Return
 wait_hud world '120 90'
 open_dialog ctrl+o open        # a name typed: in the folder listed
@@ -44,6 +51,10 @@ type_text old.sand
 press Return
 wait_hud world '200 100'
 wait_hud message_text "opened .*/worlds/old.sand"
+open_dialog ctrl+o open        # the first of sandfall's scenes, after the folder's three
+press Down Down Down Down Return
+wait_hud world '256 160'
+wait_hud message_text "opened .*/scenes/air_blast.png"
 open_dialog ctrl+o open        # a whole path typed
 type_text "$work/worlds/newest.sand"
 press Return
