@@ -722,10 +722,8 @@ void Panels::OpenDialog(Game& g) {
       &Panels::PathCallback, this);
   Typed();
   bool go = enter;
-  ImGui::TextDisabled(
-      "%s: %zu worlds (saves, creations, scenes), newest first; then sandfall's "
-      "scenes (up/down to pick)",
-      listed_.c_str(), in_folder_);
+  ImGui::TextDisabled("%s: %zu worlds, newest first; then sandfall's scenes (up/down)",
+                      listed_.c_str(), in_folder_);
   const float list_h = std::clamp(vp->Size.y - 220, 60.0f, 360.0f);
   if (ImGui::BeginTable(
           "files", 4,
