@@ -182,6 +182,8 @@ describe('on a phone', () => {
         const all = await page.$$eval('#bar button, #bar select', (es) =>
           es.filter((e) => e.offsetParent === null && !e.hidden && e.closest('[hidden]') === null).map((e) => e.id || e.textContent));
         assert.deepEqual(all, [], 'unfolded, every tool is shown');
+        assert.equal(await page.$eval('#fan-group', (g) => g.offsetParent), null,
+                     'the fans\' way only with a fan');
         assert.deepEqual(b.errors, []);
       } finally {
         await b.close();
