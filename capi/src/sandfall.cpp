@@ -8,6 +8,7 @@
 #include <exception>
 #include <memory>
 #include <new>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -574,6 +575,22 @@ const uint8_t* sf_world_render(sf_world* world, int view) {
     return nullptr;
   }
   return world->pixels.data();
+}
+
+sf_status sf_render_legend(int view, int width, uint8_t* out) {
+  static_assert(SF_LEGEND_ROWS == sandfall::render::kLegendRows);
+  if (out == nullptr) return Fail(SF_ERROR_INPUT, "legend: no buffer");
+  if (view != SF_VIEW_HEAT && view != SF_VIEW_AIR)
+    return Fail(SF_ERROR_INPUT, "legend: view " + std::to_string(view) + " has none");
+  if (width < 16 || width > sandfall::kMaxWorldSide)
+    return Fail(SF_ERROR_INPUT,
+                "legend: a width is 16 to 8192 pixels, not " + std::to_string(width));
+  const auto v =
+      view == SF_VIEW_HEAT ? sandfall::render::View::kHeat : sandfall::render::View::kAir;
+  return Guard([&] {
+    sandfall::render::RenderLegend(v, width,
+                                   std::span(out, static_cast<size_t>(width) * SF_LEGEND_ROWS * 4));
+  });
 }
 
 int sf_world_material_at(const sf_world* world, int x, int y) {

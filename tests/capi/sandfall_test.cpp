@@ -235,6 +235,19 @@ TEST(CApi, RenderGivesTheWorldAsRgbaAndTheSceneViewItsExactColours) {
   EXPECT_STREQ(sf_last_error(), "render: 7 is no view");
 }
 
+TEST(CApi, TheHeatAndAirViewsLegendsAreStripsOfTheirOwn) {
+  std::vector<uint8_t> strip(200 * SF_LEGEND_ROWS * 4, 7);
+  ASSERT_EQ(sf_render_legend(SF_VIEW_HEAT, 200, strip.data()), SF_OK);
+  const uint8_t* cold = &strip[((SF_LEGEND_ROWS - 3) * 200 + 3) * 4];
+  EXPECT_GT(cold[2], cold[0]) << "blue at the cold end";
+  EXPECT_EQ(cold[3], 255);
+  ASSERT_EQ(sf_render_legend(SF_VIEW_AIR, 200, strip.data()), SF_OK);
+  EXPECT_EQ(sf_render_legend(SF_VIEW_MATERIALS, 200, strip.data()), SF_ERROR_INPUT);
+  EXPECT_STREQ(sf_last_error(), "legend: view 0 has none");
+  EXPECT_EQ(sf_render_legend(SF_VIEW_HEAT, 8, strip.data()), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_render_legend(SF_VIEW_HEAT, 200, nullptr), SF_ERROR_INPUT);
+}
+
 TEST(CApi, TheSparkBrushSendsAPulseTheElectricViewShowsAndTheAirViewDraws) {
   Materials m;
   World w = Empty(m.p, 60, 10);

@@ -1,7 +1,8 @@
 // The site as a player reaches it, in Debian's chromium: every scene ships and the picker opens
 // each; the address's ?size and ?seed are checked and a refused one is said; a world too large
-// to play is said before it is made; the fps counts the page's frames; on a phone (320 px wide,
-// 390x844) the world comes first, the tools wrap in a bar that folds, every control is 40 px.
+// to play is said before it is made; the fps counts the page's frames; the heat and air views'
+// legend is under the world; on a phone (320 px wide, 390x844) the world comes first, the tools
+// wrap in a bar that folds, every control is 40 px.
 // Usage: SANDFALL_SITE=build/web/site node --test site_test.mjs (screenshots to $SANDFALL_SHOTS)
 import assert from 'node:assert/strict';
 import {existsSync, mkdirSync, mkdtempSync, readdirSync} from 'node:fs';
@@ -133,6 +134,41 @@ describe('the address', () => {
       }, {timeout: 20000, polling: 100});
       const steps = await b.page.$eval('#hud', (e) => Number(/(\d+) steps\/s/.exec(e.textContent)[1]));
       assert.equal(steps, 0, 'paused: no steps');
+    } finally {
+      await b.close();
+    }
+  });
+});
+
+describe('the heat and air views', () => {
+  test('their legend is under the world, never over it', async () => {
+    const b = await open(`${server.url}?size=200x150&paused`);
+    try {
+      const {page} = b;
+      assert.equal(await page.$eval('#legend', (c) => c.hidden), true, 'no legend in the materials view');
+      for (const [key, left] of [['h', 'blue'], ['v', 'blue']]) {
+        await page.keyboard.press(key);
+        const r = await page.evaluate(() => {
+          const box = (id) => document.getElementById(id).getBoundingClientRect();
+          const l = document.getElementById('legend');
+          const p = l.getContext('2d').getImageData(3, l.height - 3, 1, 1).data;
+          // The world's own bottom row: an empty world at room temperature is dark there.
+          const w = document.getElementById('world');
+          const q = w.getContext('2d').getImageData(0, w.height - 3, w.width, 1).data;
+          let bright = 0;
+          for (let i = 0; i < q.length; i += 4) bright = Math.max(bright, q[i], q[i + 1], q[i + 2]);
+          return {hidden: l.hidden, top: box('legend').top, worldBottom: box('world').bottom,
+                  rgb: [p[0], p[1], p[2]], bright};
+        });
+        assert.equal(r.hidden, false, `${key}: a legend`);
+        assert.ok(r.top >= r.worldBottom, `${key}: the legend (${r.top}) under the world (${r.worldBottom})`);
+        assert.ok(left === 'blue' && r.rgb[2] > r.rgb[0], `${key}: its left end is blue: ${r.rgb}`);
+        assert.ok(r.bright < 100, `${key}: nothing bright along the world's bottom (${r.bright})`);
+        await page.screenshot({path: join(shots, `web-legend-${key}.png`)});
+        await page.keyboard.press(key);
+      }
+      assert.equal(await page.$eval('#legend', (c) => c.hidden), true);
+      assert.deepEqual(b.errors, []);
     } finally {
       await b.close();
     }

@@ -8,7 +8,7 @@
 // [SECTION] Painting with the mouse, pen or finger
 // [SECTION] Files
 // [SECTION] Keys
-import {Engine, SandfallError} from './engine.js';
+import {Engine, LEGEND_ROWS, SandfallError} from './engine.js';
 import {buildScenePicker, firstWorld, slowWarning} from './start.js';
 
 const $ = (id) => document.getElementById(id);
@@ -196,7 +196,21 @@ function toggleView(v) {
   game.view = game.view === v ? 0 : v;
   for (const b of document.querySelectorAll('[data-view]'))
     b.classList.toggle('on', Number(b.dataset.view) === game.view);
+  showLegend();
   draw();
+}
+
+/** The heat and air views' legend, in the footer under the world, never over it. */
+function showLegend() {
+  const c = $('legend');
+  c.hidden = game.view !== 1 && game.view !== 3;
+  if (c.hidden) return;
+  const width = 400;
+  c.width = width;
+  c.height = LEGEND_ROWS;
+  const px = new ImageData(width, LEGEND_ROWS);
+  px.data.set(engine.legend(game.view, width));
+  c.getContext('2d').putImageData(px, 0, 0);
 }
 
 /** Rigid bodies on or off: the world goes on as it is, now with them or without (its undo

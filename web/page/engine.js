@@ -23,6 +23,9 @@ function heap(m) {
 const DEF_WIDTH = 0, DEF_HEIGHT = 4, DEF_SEED = 8, DEF_BODIES = 16, DEF_SIZE = 24;
 
 /** The loaded module and its built-in materials. */
+/** Rows of a view's legend strip (SF_LEGEND_ROWS). */
+export const LEGEND_ROWS = 13;
+
 export class Engine {
   /** createSandfall: the module factory that sandfall.js defines. */
   static async load(createSandfall, options = {}) {
@@ -79,6 +82,17 @@ export class Engine {
     try {
       heap(this.m).u8.set(bytes, p);
       return body(p, bytes.length);
+    } finally {
+      this.m._free(p);
+    }
+  }
+
+  /** The heat (1) or air (3) view's legend: RGBA of a strip `width` x LEGEND_ROWS pixels. */
+  legend(view, width) {
+    const n = width * LEGEND_ROWS * 4, p = this.m._malloc(n);
+    try {
+      this.check(this.m._sf_render_legend(view, width, p));
+      return this.m.HEAPU8.slice(p, p + n);
     } finally {
       this.m._free(p);
     }

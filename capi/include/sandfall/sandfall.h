@@ -211,6 +211,12 @@ typedef enum sf_view {
  *  world owns, valid until the next call on this world; NULL for a bad view or if memory runs
  *  out. */
 const uint8_t* sf_world_render(sf_world* world, int view);
+/** Rows of a view's legend strip (sf_render_legend). */
+#define SF_LEGEND_ROWS 13
+/** Draws the heat or air view's legend, to be shown beside the world (sf_world_render draws no
+ *  legend over it): a strip `width` pixels wide (16..8192) and SF_LEGEND_ROWS tall, RGBA, into
+ *  `out` (width * SF_LEGEND_ROWS * 4 bytes). SF_ERROR_INPUT for another view or width. */
+sf_status sf_render_legend(int view, int width, uint8_t* out);
 /** The material id at (x, y), or -1 outside the world. */
 int sf_world_material_at(const sf_world* world, int x, int y);
 /** The temperature one cell is at as a thermometer reads it, degrees C (0 outside): inside the
