@@ -2,7 +2,8 @@
 # End to end, as a player: a click on the panels leaves the mouse to the world. After a click on
 # a palette item, a hotbar square or a tool button, the first drag on the world paints, the
 # brush's ring is drawn at the mouse and the button's tooltip is gone; a slider dragged follows
-# the mouse. Run without a window manager and, when openbox is installed, under one.
+# the mouse; Esc closes the keys and a dialog. Run without a window manager and, when openbox is
+# installed, under one.
 # Usage: e2e_panels.sh SANDFALL SHOTCHECK
 set -euo pipefail
 sandfall=$(realpath "$1")
@@ -75,6 +76,14 @@ session() {
   echo "the rate slider dragged to its right end:" >&2
   until_true '[ "$(hud rate)" = 0 ]'
   xdotool mouseup 1
+  # Esc closes the keys and a dialog.
+  press F1
+  until_true '[ "$(hud help)" != "0 0 0 0" ]'
+  press Escape
+  wait_hud help '0 0 0 0'
+  open_dialog ctrl+o open
+  press Escape
+  wait_hud dialog none
   quit_game
 }
 

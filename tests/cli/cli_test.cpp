@@ -20,6 +20,7 @@
 
 #include "sandfall/io.h"
 #include "sandfall/material_keys.h"
+#include "sandfall/render.h"
 #include "temp_dir.h"
 
 namespace sandfall {
@@ -297,6 +298,25 @@ TEST(Cli, OutWritesAPngOfTheScenesSize) {
   EXPECT_EQ(img.width, 300);
   EXPECT_EQ(img.height, 240);
   EXPECT_EQ(dir.Files(), std::set<std::string>{"render.png"}) << "no temporary file left";
+}
+
+TEST(Cli, TheHeatAndAirViewsHaveTheirLegendUnderTheWorldNotOverIt) {
+  TempDir dir;
+  for (const char* view : {"heat", "air"}) {
+    const std::string out = dir / (std::string(view) + ".png");
+    Result r = Sandfall("run " + Quote(Scene("oil_on_water")) + " --steps 5 --view " + view +
+                        " --out " + Quote(out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    io::Image img = io::ReadPng(out);
+    EXPECT_EQ(img.width, 300);
+    ASSERT_EQ(img.height, 240 + 2 + render::kLegendRows) << "the world, two black rows, the legend";
+    std::vector<uint8_t> legend(300 * render::kLegendRows * 4);
+    render::RenderLegend(std::string(view) == "heat" ? render::View::kHeat : render::View::kAir,
+                         300, legend);
+    EXPECT_TRUE(std::equal(legend.begin(), legend.end(),
+                           img.rgba.end() - static_cast<std::ptrdiff_t>(legend.size())))
+        << view << ": the legend is the last rows";
+  }
 }
 
 TEST(Cli, OutSceneLoadsBackWithTheSameCounts) {
