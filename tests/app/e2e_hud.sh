@@ -94,7 +94,7 @@ until_true "[ \$(( (\$(date +%s%N) - $t0) / 1000000 )) -ge 6000 ]"
 press F9
 wait_hud gif 0
 t1=$(date +%s%N)
-clip=$(ls sandfall-*.gif | head -1)
+clip=$(ls shots/sandfall-*.gif | head -1)   # clips go to shots/ of the folder, not among the worlds
 read -r frames hundredths < <("$shotcheck" --gif "$clip")
 wall=$(((t1 - t0) / 10000000))
 [ "$frames" -ge 3 ] || die "the clip has only $frames frames"

@@ -54,8 +54,12 @@ wait_hud window '0 0 900 600'
 until_true '[ "$(hud fitted)" != "'"$fit"'" ] && [ "$(hud scale)" = "$(hud fitted)" ]'
 read -r cx cy cw ch <<< "$(hud canvas)"
 read -r wx wy ww wh <<< "$(hud world_rect)"
-[ "$wy" -ge "$cy" ] && [ $((wy + wh)) -le $((cy + ch)) ] && [ "$wh" -ge $((ch - 20)) ] ||
-  die "after resizing, the world ($wy+$wh) does not fit the canvas ($cy+$ch) snugly"
+# One rule: the largest whole scale that fits (sharp cells), whatever the window's size.
+scale=$(hud scale)
+[[ "$scale" =~ ^[0-9]+$ ]] || die "after resizing, the world is drawn at $scale, not a whole scale"
+[ "$wy" -ge "$cy" ] && [ $((wy + wh)) -le $((cy + ch)) ] && [ "$wh" = $((360 * scale)) ] &&
+  { [ $((360 * (scale + 1))) -gt $((ch - 8)) ] || [ $((240 * (scale + 1))) -gt $((cw - 8)) ]; } ||
+  die "after resizing, the world ($wy+$wh at ${scale}x) is not the largest whole scale in the canvas ($cy+$ch)"
 # - zooms out below 1:1 and 0 fits again.
 press minus minus
 wait_hud fit 0
