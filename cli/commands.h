@@ -37,6 +37,7 @@ struct RunOptions {
   std::string materials;
   std::string out, out_scene, gif, save;
   std::string out_creation, title;
+  std::string out_link;
   std::string view = "materials";  // or "heat", for --out
   bool drop_unknown = false;
   int every = 4;
@@ -81,6 +82,15 @@ bool BodiesFlag(const char* command, bool bodies, bool no_bodies, bool otherwise
 
 /// Parses "WxH" into a size of 1..8192 each way; throws UsageError.
 void ParseSize(const std::string& text, int& width, int& height);
+
+struct GalleryOptions {
+  std::string dir, out;
+  std::string page = "../index.html";
+  std::string base;  // "": OUT's own name
+  int thumb = 160;
+};
+void AddGallery(CLI::App& app, GalleryOptions& o);
+int Gallery(const GalleryOptions& o);
 
 struct MaterialsOptions {
   bool keys = false;

@@ -29,7 +29,7 @@ std::vector<char*> WithCommand(int argc, char** argv) {
   if (argc > 1) {
     const std::string first = argv[1];
     const bool top = first == "run" || first == "materials" || first == "bench" ||
-                     first == "play" || first == "--help" || first == "-h" ||
+                     first == "gallery" || first == "play" || first == "--help" || first == "-h" ||
                      first == "--help-all" || first == "--version";
     if (!top) args.insert(args.begin() + 1, play);
   }
@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
   cli::AddMaterials(app, materials);
   cli::BenchOptions bench;
   cli::AddBench(app, bench);
+  cli::GalleryOptions gallery;
+  cli::AddGallery(app, gallery);
   cli::PlayCliOptions play;
   cli::AddPlay(app, play);
 
@@ -77,7 +79,8 @@ int main(int argc, char** argv) {
   // window (play, bench --app) handles SIGINT and SIGTERM itself, as a request to close.
   const bool window = app.got_subcommand("bench")
                           ? bench.app_frames > 0
-                          : !app.got_subcommand("run") && !app.got_subcommand("materials");
+                          : !app.got_subcommand("run") && !app.got_subcommand("materials") &&
+                                !app.got_subcommand("gallery");
   if (window)
     io::RemoveTemporariesOnSignals({SIGHUP});
   else
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return cli::Run(run);
     if (app.got_subcommand("materials")) return cli::Materials(materials);
     if (app.got_subcommand("bench")) return cli::Bench(bench);
+    if (app.got_subcommand("gallery")) return cli::Gallery(gallery);
     return cli::Play(play);  // `sandfall` alone opens the game
   } catch (const cli::UsageError& e) {
     return Fail(2, e.what());

@@ -12,6 +12,7 @@
 #include "sandfall/creation.h"
 #include "sandfall/gif.h"
 #include "sandfall/io.h"
+#include "sandfall/link.h"
 #include "sandfall/render.h"
 #include "sandfall/replay.h"
 #include "sandfall/save.h"
@@ -54,6 +55,10 @@ void AddRun(CLI::App& app, RunOptions& o) {
   cmd->add_option("--title", o.title,
                   "the creation's title (default: its scene's, or the scene file's name)")
       ->needs(creation);
+  cmd->add_option("--out-link", o.out_link,
+                  "write the world's link text to this file: the page opens PAGE#w=TEXT as the "
+                  "world (a world too large for a URL is refused: share a creation)")
+      ->check(file_name);
   cmd->add_flag("--stats", o.stats,
                 "print one JSON object on stdout: size, steps, seed, hash, counts");
   cmd->add_flag("--no-sleep", o.no_sleep, "update every chunk every step (a check: same result)");
@@ -104,6 +109,18 @@ void WriteCreation(const RunOptions& o, const World& world, io::CreationInfo inf
   io::WriteFileAtomic(o.out_creation, io::EncodeCreation(io::EncodePng(picture), world, info));
 }
 
+/// The link text, if it fits the page's URL.
+void WriteLink(const std::string& path, const World& world) {
+  const std::string text = io::EncodeLink(world) + "\n";
+  if (text.size() - 1 > io::kLinkTextChars)
+    throw io::Error(io::Error::Kind::kInput,
+                    path + ": the world's link would be " + std::to_string(text.size() - 1) +
+                        " characters, more than a URL of " + std::to_string(io::kLinkUrlChars) +
+                        " holds with the page's address (" + std::to_string(io::kLinkTextChars) +
+                        "): share it as a creation (--out-creation)");
+  io::WriteFileAtomic(path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
 }  // namespace
 
 int Run(const RunOptions& o) {
@@ -112,6 +129,7 @@ int Run(const RunOptions& o) {
   if (!o.gif.empty()) CheckWritable(o.gif);
   if (!o.save.empty()) CheckWritable(o.save);
   if (!o.out_creation.empty()) CheckWritable(o.out_creation);
+  if (!o.out_link.empty()) CheckWritable(o.out_link);
   if (o.title.size() > io::kMaxTitleBytes)
     throw UsageError("run: --title is at most " + std::to_string(io::kMaxTitleBytes) + " bytes");
   WorldDef def = DefaultWorldDef();
@@ -212,6 +230,7 @@ int Run(const RunOptions& o) {
   if (!o.out_scene.empty()) io::WritePng(o.out_scene, io::SceneImage(world));
   if (!o.save.empty()) io::SaveWorld(o.save, world);
   if (!o.out_creation.empty()) WriteCreation(o, world, carried);
+  if (!o.out_link.empty()) WriteLink(o.out_link, world);
   if (o.stats) std::cout << io::StatsJson(world) << "\n";
   return 0;
 }

@@ -23,6 +23,7 @@ add_library(sandfall_io
   src/gif.cpp
   src/save.cpp
   src/creation.cpp
+  src/link.cpp
   src/packing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_materials.cpp
 )

@@ -91,3 +91,21 @@ foreach(scene IN ITEMS demo.png)
 endforeach()
 add_custom_target(sandfall_page ALL DEPENDS ${page_copies})
 add_dependencies(sandfall_web sandfall_page)
+
+# [SECTION] The starter gallery (scenes/creations) as the site's gallery/, made by the desktop
+# sandfall of the ci preset (a gallery is thumbnails decoded from PNGs, which the web's io
+# cannot decode).
+set(SANDFALL_DESKTOP_BINARY ${PROJECT_SOURCE_DIR}/build/release/cli/sandfall
+    CACHE FILEPATH "The desktop sandfall whose hashes the page must give")
+file(GLOB creations CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/creations/*.png)
+if(EXISTS ${SANDFALL_DESKTOP_BINARY})
+  add_custom_command(OUTPUT ${site}/gallery/gallery.json
+                     COMMAND ${SANDFALL_DESKTOP_BINARY} gallery
+                             ${PROJECT_SOURCE_DIR}/scenes/creations ${site}/gallery
+                     DEPENDS ${creations} ${SANDFALL_DESKTOP_BINARY})
+  add_custom_target(sandfall_gallery ALL DEPENDS ${site}/gallery/gallery.json)
+  add_dependencies(sandfall_web sandfall_gallery)
+else()
+  message(STATUS "No desktop sandfall at ${SANDFALL_DESKTOP_BINARY}: the site has no gallery "
+                 "(build the ci preset, then this one)")
+endif()

@@ -15,6 +15,7 @@
 #include "sandfall/creation.h"
 #include "sandfall/engine.h"
 #include "sandfall/io.h"
+#include "sandfall/link.h"
 #include "sandfall/render.h"
 #include "sandfall/replay.h"
 #include "sandfall/save.h"
@@ -720,6 +721,29 @@ int sf_is_creation(const uint8_t* bytes, size_t size) {
   } catch (const std::exception&) {
     return 1;  // one, but damaged or stripped: opening it says how
   }
+}
+
+sf_status sf_world_link(const sf_world* world, sf_buffer** out) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  if (sf_status s = NeedOut(out, "link"); s != SF_OK) return s;
+  *out = nullptr;
+  return Guard([&] {
+    const std::string text = sandfall::io::EncodeLink(world->world);
+    *out = new sf_buffer{std::vector<uint8_t>(text.begin(), text.end())};
+  });
+}
+
+sf_status sf_world_from_link(const sf_materials* materials, const char* text, size_t size,
+                             const char* name, const sf_world_def* def, sf_world** out) {
+  if (sf_status s = NeedOut(out, "world"); s != SF_OK) return s;
+  *out = nullptr;
+  sandfall::WorldDef d;
+  if (sf_status s = ToDef(materials, def, d); s != SF_OK) return s;
+  const std::string n = NameOr(name, "link");
+  if (text == nullptr && size > 0) return Fail(SF_ERROR_INPUT, n + ": no text");
+  return Guard([&] {
+    *out = new sf_world(sandfall::io::DecodeLink({text, size}, n, d), d.bodies);
+  });
 }
 
 //-----------------------------------------------------------------------------

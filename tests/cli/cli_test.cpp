@@ -359,6 +359,98 @@ TEST(Cli, ACreationMadeUnderAMaterialsFileCarriesIt) {
   EXPECT_EQ(opened["counts"]["grit"], 10);
 }
 
+TEST(Cli, OutLinkWritesALinkTextOnlyForAWorldThatFitsAUrl) {
+  TempDir dir;
+  const std::string link = dir / "world.link";
+  Result r =
+      Sandfall("run --replay " + Quote(kSource + "/scenes/experiments/switch_on_and_off.replay") +
+               " --steps 10 --out-link " + Quote(link));
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string text = ReadText(link);
+  ASSERT_GT(text.size(), 100u);
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_EQ(
+      text.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_"),
+      text.size() - 1);
+  r = Sandfall("run " + Quote(Scene("demo")) + " --steps 5 --out-link " + Quote(dir / "big.link"));
+  ExpectUsageError(r, "big.link");
+  EXPECT_NE(r.err.find("--out-creation"), std::string::npos) << "it offers the picture";
+  EXPECT_EQ(dir.Files(), (std::set<std::string>{"world.link"}));
+}
+
+/// A folder removed with everything in it when the test ends.
+struct Tree {
+  std::string path;
+  ~Tree() { std::filesystem::remove_all(path); }
+};
+
+/// dir/in with two creations: a campfire titled `title` and sand over water.
+std::string TwoCreations(const TempDir& dir, const std::string& title) {
+  const std::string in = dir / "in";
+  ::mkdir(in.c_str(), 0755);
+  Sandfall("run " + Quote(Scene("campfire")) + " --steps 5 --out-creation " +
+           Quote(in + "/b-fire.png") + " --title " + Quote(title));
+  Sandfall("run " + Quote(Scene("sand_and_water")) + " --steps 5 --out-creation " +
+           Quote(in + "/a-sand.png"));
+  return in;
+}
+
+TEST(CliGallery, AFolderOfCreationsBecomesAnIndexOfThumbnailsOpeningInThePage) {
+  TempDir dir;
+  Tree site{dir / "site"}, inputs{dir / "in"};
+  const std::string in = TwoCreations(dir, "Fire & <roof>");
+  Result r = Sandfall("gallery " + Quote(in) + " " + Quote(dir / "site"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const std::string html = ReadText(dir / "site/index.html");
+  EXPECT_NE(html.find("Fire &amp; &lt;roof&gt;"), std::string::npos) << "its title, escaped";
+  EXPECT_NE(html.find("href=\"../index.html?open=site/b-fire.png\""), std::string::npos) << html;
+  EXPECT_NE(html.find("a-sand"), std::string::npos) << "an untitled one under its file's name";
+  EXPECT_LT(html.find("a-sand"), html.find("b-fire")) << "in name order";
+  json list = json::parse(ReadText(dir / "site/gallery.json"));
+  ASSERT_EQ(list["creations"].size(), 2u);
+  EXPECT_EQ(list["creations"][1]["title"], "Fire & <roof>");
+  EXPECT_EQ(list["creations"][1]["width"], 320);
+  for (const std::string name : {"a-sand.png", "b-fire.png"}) {
+    EXPECT_EQ(ReadText(dir / "site/" + name), ReadText(in + "/" + name)) << "the creation itself";
+    const io::Image thumb = io::ReadPng(dir / "site/thumbs/" + name);
+    EXPECT_EQ(std::max(thumb.width, thumb.height), 160) << name;
+  }
+  EXPECT_EQ(Stats(Quote(dir / "site/b-fire.png") + " --steps 0")["hash"],
+            Stats(Quote(in + "/b-fire.png") + " --steps 0")["hash"]);
+}
+
+TEST(CliGallery, ABadCreationIsNamedAndTheOldGalleryStaysWhole) {
+  TempDir dir;
+  Tree site{dir / "site"}, inputs{dir / "in"};
+  const std::string in = TwoCreations(dir, "fire");
+  ASSERT_EQ(Sandfall("gallery " + Quote(in) + " " + Quote(dir / "site")).code, 0);
+  const std::string before = ReadText(dir / "site/index.html");
+  std::filesystem::copy_file(Scene("electric"), in + "/c-scene.png");
+  Result r = Sandfall("gallery " + Quote(in) + " " + Quote(dir / "site"));
+  ExpectUsageError(r, "c-scene.png");
+  EXPECT_NE(r.err.find("not a creation"), std::string::npos) << r.err;
+  const std::string cut = ReadText(in + "/b-fire.png");
+  std::filesystem::remove(in + "/c-scene.png");
+  dir.Write("in/b-fire.png", cut.substr(0, cut.size() / 2));
+  r = Sandfall("gallery " + Quote(in) + " " + Quote(dir / "site"));
+  ExpectUsageError(r, "b-fire.png");
+  EXPECT_EQ(ReadText(dir / "site/index.html"), before);
+  EXPECT_EQ(dir.Files(), (std::set<std::string>{"in", "site"})) << "no temporary folder left";
+}
+
+TEST(CliGallery, AFolderItDidNotMakeIsNotReplaced) {
+  TempDir dir;
+  Tree inputs{dir / "in"};
+  const std::string in = TwoCreations(dir, "fire");
+  dir.Write("notes.txt", "mine");
+  ExpectUsageError(Sandfall("gallery " + Quote(in) + " " + Quote(dir / "notes.txt")), "notes.txt");
+  EXPECT_EQ(ReadText(dir / "notes.txt"), "mine");
+  ExpectUsageError(Sandfall("gallery " + Quote(dir / "missing") + " " + Quote(dir / "out")),
+                   "missing");
+  EXPECT_EQ(dir.Files(), (std::set<std::string>{"in", "notes.txt"}));
+}
+
 TEST(Cli, CustomMaterialsRunAScene) {
   TempDir dir;
   WriteGrit(dir);

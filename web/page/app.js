@@ -9,6 +9,7 @@
 // [SECTION] Files
 // [SECTION] Keys
 import {Engine, SandfallError} from './engine.js';
+import {Sharing} from './share.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -239,7 +240,9 @@ $('file').addEventListener('change', (e) => {
 $('save').addEventListener('click', saveWorld);
 $('save-png').addEventListener('click', saveScenePng);
 $('shot').addEventListener('click', screenshot);
-$('share').addEventListener('click', shareCreation);
+const sharing = new Sharing({engine, world: () => world, table: () => table, bodies: () => bodies,
+                             setWorld, openFiles, say, fail, sharePicture: shareCreation});
+$('share').addEventListener('click', () => sharing.show());
 $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
 for (const b of document.querySelectorAll('[data-view]'))
   b.addEventListener('click', () => toggleView(Number(b.dataset.view)));
@@ -857,6 +860,7 @@ addEventListener('keydown', (e) => {
   }
   setRadius(game.radius);
   if (params.get('scene')) await openUrl(params.get('scene'));
+  await sharing.openFromLocation();
   if (params.get('paused') !== null) setPaused(true);
   requestAnimationFrame(frame);
   document.documentElement.dataset.ready = 'true';

@@ -144,6 +144,14 @@ export class Engine {
                                                 this._out)))));
   }
 
+  /** The world of a link's text (what follows `#w=` in its URL), of its save's size and seed;
+   *  `def` gives the rest (bodies). */
+  worldFromLink(materials, text, name, def = {}) {
+    const bytes = new TextEncoder().encode(text);
+    return new World(this, this.withBytes(bytes, (p, n) => this.withString(name, (s) =>
+      this.check(this.m._sf_world_from_link(materials.p, p, n, s, this.worldDef(def), this._out)))));
+  }
+
   /** A parsed replay: its scene, size, seed and end. */
   parseReplay(materials, text, name) {
     const bytes = new TextEncoder().encode(text);
@@ -276,6 +284,12 @@ export class World {
     return this.bytesOf(this.engine.withBytes(picture, (p, n) =>
       this.engine.withString(title, (t) =>
         this.engine.check(this.m._sf_world_creation(this.p, p, n, t, this.engine._out)))));
+  }
+
+  /** The world as a link's text, for the fragment of the page's URL (`#w=TEXT`). */
+  link() {
+    const b = this.engine.check(this.m._sf_world_link(this.p, this.engine._out));
+    return new TextDecoder().decode(this.bytesOf(b));
   }
 
   /** A copy of a buffer's bytes; frees the buffer. */

@@ -270,6 +270,16 @@ sf_status sf_world_from_creation(const sf_materials* materials, const uint8_t* p
  *  damaged one is then refused by sf_world_from_creation with its reason. */
 int sf_is_creation(const uint8_t* bytes, size_t size);
 
+/** The world as a link's text for the page's URL (`PAGE#w=TEXT`): its save packed as one zstd
+ *  frame, in base64url (docs/save-format.md); its buffer holds the text, not zero-ended. A
+ *  world of a few thousand particles fits a URL of 8 KB; check the URL's length. */
+sf_status sf_world_link(const sf_world* world, sf_buffer** out);
+/** The world of a link's text (`size` characters, at most 16384), under `materials`, checked
+ *  as a save is; a text cut short, changed, or of a newer layout is refused with one line that
+ *  says which. Its size and seed are the save's; `def` gives the rest (bodies). */
+sf_status sf_world_from_link(const sf_materials* materials, const char* text, size_t size,
+                             const char* name, const sf_world_def* def, sf_world** out);
+
 /*-----------------------------------------------------------------------------
  * [SECTION] Replays
  *---------------------------------------------------------------------------*/
