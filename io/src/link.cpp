@@ -17,8 +17,12 @@ namespace {
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
 // zstd's strongest level short of --ultra: slow for large worlds, but a link's world is small.
 constexpr int kLinkLevel = 19;
-// The link's own fields before its frame: its layout, the save's version, the header's length.
-constexpr size_t kLinkFields = 1 + 1 + 4;
+// The link's own fields before its frame: its layout, the save's version, the header's length,
+// whether the empty cells' bytes are left out.
+constexpr size_t kLinkFields = 1 + 1 + 4 + 1;
+// The cells' planes after the first (shade, timer, state) hold only the non-empty cells' bytes:
+// an empty cell's are zero, and a shade is a random byte a particle, what most fills a link.
+constexpr int kCellPlanes = 4;
 
 [[noreturn]] void Fail(const std::string& name, const std::string& what) {
   throw Error(Error::Kind::kInput, name + ": " + what);
@@ -74,6 +78,51 @@ std::vector<uint8_t> Unpack(std::span<const uint8_t> frame, const std::string& n
   return plain;
 }
 
+/// The cells' planes of `plain` (a save's header of `head` bytes, then its payload) with the
+/// empty cells' bytes of all but the first left out; false if an empty cell has other bytes.
+bool DropEmpty(std::vector<uint8_t>& plain, size_t head) {
+  const size_t cells = Le(plain, 12, 4) * Le(plain, 16, 4);
+  const uint8_t* material = plain.data() + head;
+  size_t to = head + cells;
+  for (int p = 1; p < kCellPlanes; ++p) {
+    const uint8_t* from = material + static_cast<size_t>(p) * cells;
+    for (size_t i = 0; i < cells; ++i) {
+      if (material[i] != 0)
+        plain[to++] = from[i];
+      else if (from[i] != 0)
+        return false;
+    }
+  }
+  plain.erase(plain.begin() + static_cast<std::ptrdiff_t>(to),
+              plain.begin() + static_cast<std::ptrdiff_t>(head + kCellPlanes * cells));
+  return true;
+}
+
+/// DropEmpty undone: the empty cells' bytes put back as zeros.
+void RestoreEmpty(std::vector<uint8_t>& plain, size_t head, const std::string& name) {
+  if (head < 20) Fail(name, "the link is damaged (its save's header does not match it)");
+  const uint64_t width = Le(plain, 12, 4), height = Le(plain, 16, 4);
+  if (width > kMaxWorldSide || height > kMaxWorldSide)
+    Fail(name, "the link is damaged (its world's size is not possible)");
+  const size_t cells = static_cast<size_t>(width * height);
+  if (plain.size() - head < cells) Fail(name, "the link is damaged (its cells are cut short)");
+  const uint8_t* material = plain.data() + head;
+  size_t full = 0;
+  for (size_t i = 0; i < cells; ++i) full += material[i] != 0;
+  const size_t kept = cells + (kCellPlanes - 1) * full;
+  if (plain.size() - head < kept) Fail(name, "the link is damaged (its cells are cut short)");
+  if (plain.size() + (kCellPlanes - 1) * (cells - full) > kMaxLinkContentBytes)
+    Fail(name, "the link's world is larger than a link may hold");
+  std::vector<uint8_t> out(plain.begin(),
+                           plain.begin() + static_cast<std::ptrdiff_t>(head + cells));
+  out.reserve(plain.size() + (kCellPlanes - 1) * (cells - full));
+  size_t from = head + cells;
+  for (int p = 1; p < kCellPlanes; ++p)
+    for (size_t i = 0; i < cells; ++i) out.push_back(plain[head + i] != 0 ? plain[from++] : 0);
+  out.insert(out.end(), plain.begin() + static_cast<std::ptrdiff_t>(head + kept), plain.end());
+  plain.swap(out);
+}
+
 }  // namespace
 
 std::string Base64Url(std::span<const uint8_t> bytes) {
@@ -97,7 +146,6 @@ bool FromBase64Url(std::string_view text, std::vector<uint8_t>& out) {
     for (int i = 0; i < 64; ++i) v[static_cast<uint8_t>(kAlphabet[i])] = static_cast<int8_t>(i);
     return v;
   }();
-  if (text.size() % 4 == 1) return false;  // no whole byte ends there
   out.clear();
   out.reserve(text.size() * 3 / 4);
   uint32_t bits = 0;
@@ -109,8 +157,9 @@ bool FromBase64Url(std::string_view text, std::vector<uint8_t>& out) {
     have += 6;
     if (have >= 8) out.push_back(static_cast<uint8_t>(bits >> (have -= 8)));
   }
-  // The bits left over are zero in text made by Base64Url: others mean it was changed.
-  return (bits & ((1u << have) - 1)) == 0;
+  // Bits left over make no whole byte: a text cut short gives the bytes it holds, and what they
+  // lack is found by what reads them.
+  return true;
 }
 
 std::string EncodeLink(const World& world) {
@@ -124,10 +173,12 @@ std::string EncodeLink(const World& world) {
   if (ZSTD_isError(got) || got != content)
     throw Error(Error::Kind::kSystem, "making a link failed");
 
+  const bool dropped = DropEmpty(plain, head);
   std::vector<uint8_t> bytes;
   PutLe(bytes, kLinkVersion, 1);
   PutLe(bytes, kSaveVersion, 1);
   PutLe(bytes, head, 4);
+  PutLe(bytes, dropped ? 1 : 0, 1);
   detail::Packer packer(bytes, plain.size(), kLinkLevel, true, [](const std::string&) {
     throw Error(Error::Kind::kSystem, "making a link failed");
   });
@@ -150,8 +201,9 @@ World DecodeLink(std::string_view text, const std::string& name, WorldDef def,
   CheckVersion(name, "save version", bytes[1], kSaveVersion);
   const uint64_t head = Le(bytes, 2, 4);
   std::vector<uint8_t> plain = Unpack(std::span(bytes).subspan(kLinkFields), name);
-  if (head < 12 || head > plain.size() || Le(plain, 8, 4) != bytes[1])
+  if (head < 12 || head > plain.size() || Le(plain, 8, 4) != bytes[1] || bytes[6] > 1)
     Fail(name, "the link is damaged (its save's header does not match it)");
+  if (bytes[6] == 1) RestoreEmpty(plain, static_cast<size_t>(head), name);
 
   // The save again: its header, the payload packed as a save packs it, and the checksum.
   std::vector<uint8_t> save(plain.begin(), plain.begin() + static_cast<std::ptrdiff_t>(head));

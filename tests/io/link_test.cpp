@@ -17,7 +17,8 @@ WorldDef Def() {
   return def;
 }
 
-/// A sketch as a player paints one in the page: a wall, strokes of sand, water and oil, run on.
+/// A sketch as a player paints one in the page: a wall and strokes of sand, water and oil (the
+/// page's brush: radius 4, 60 % poured), run on.
 World Sketch(int width = 300, int height = 200) {
   WorldDef def = Def();
   def.width = width, def.height = height;
@@ -27,10 +28,10 @@ World Sketch(int width = 300, int height = 200) {
   solid.radius = 2;
   Brush poured;
   poured.density = 0.6f;
-  w.PaintRect(40, height - 30, width - 40, height - 27, m.Find("wall"), solid);
-  w.PaintLine(60, 40, 180, 40, m.Find("sand"), poured);
-  w.PaintLine(100, 60, 220, 60, m.Find("water"), poured);
-  w.PaintLine(120, 80, 240, 80, m.Find("oil"), poured);
+  w.PaintLine(width / 4, height * 3 / 4, width * 3 / 4, height * 3 / 4, m.Find("wall"), solid);
+  w.PaintLine(width / 3, height / 6, width / 3 + 100, height / 6, m.Find("sand"), poured);
+  w.PaintLine(width / 3 + 50, height / 3, width / 3 + 150, height / 3, m.Find("water"), poured);
+  w.PaintLine(width / 2, height * 5 / 12, width / 2 + 100, height * 5 / 12, m.Find("oil"), poured);
   w.Step(120);
   return w;
 }
@@ -111,8 +112,8 @@ TEST(Links, Base64UrlGivesBackTheBytesAndRefusesOtherText) {
   }
   EXPECT_EQ(io::Base64Url(std::vector<uint8_t>{0xfb, 0xff}), "-_8");
   EXPECT_FALSE(io::FromBase64Url("AB=C", bytes));
-  EXPECT_FALSE(io::FromBase64Url("A", bytes)) << "no byte ends after one character";
-  EXPECT_FALSE(io::FromBase64Url("AB", bytes)) << "its spare bits are not zero";
+  ASSERT_TRUE(io::FromBase64Url("AQI", bytes)) << "a text cut short gives the bytes it holds";
+  EXPECT_EQ(bytes, (std::vector<uint8_t>{1, 2}));
 }
 
 }  // namespace

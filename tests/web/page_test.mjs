@@ -179,6 +179,7 @@ describe('the page', () => {
     const downloads = await downloadsTo(page, 'shares');
     const shown = await canvasPixels(page);
     await page.click('#share');
+    await page.click('#share-picture');
     const file = join(downloads, 'creation.png');
     await downloaded(page, 'shared creation\\.png', file);
     await opensAsShown(page, file, 'creation.png', shown);
@@ -210,6 +211,128 @@ describe('the page', () => {
     await page.waitForFunction(() => /odd\.png/.test(document.getElementById('message').textContent));
     assert.match((await message(page)).text, /^sandfall: odd\.png: not a PNG image/);
     assert.deepEqual((await canvasPixels(page)).data, before.data);
+  });
+});
+
+describe('sharing: links and the gallery', () => {
+  const hudHash = (page) => page.$eval('#hud', (e) => /hash ([0-9a-f]{16})/.exec(e.textContent)[1]);
+  /** Waits for the footer to say what `said` matches, then for the HUD to show `hash`. */
+  async function opened(page, said, hash) {
+    await page.waitForFunction((re) => new RegExp(re).test(
+      document.getElementById('message').textContent), {timeout: 30000}, said);
+    await page.waitForFunction((h) => document.getElementById('hud').textContent.includes(h),
+                               {timeout: 2000}, hash).catch(() => {});
+    assert.equal(await hudHash(page), hash);
+  }
+
+  test('a creation made by sandfall run opens from its PNG and from its link with its save\'s hash',
+       async () => {
+    assert.ok(desktop && existsSync(desktop), 'SANDFALL_BINARY: the desktop sandfall');
+    const replay = new URL('../../scenes/experiments/switch_on_and_off.replay', import.meta.url).pathname;
+    const creation = join(tmp, 'switch.png'), save = join(tmp, 'switch.sand');
+    const link = join(tmp, 'switch.link');
+    const ran = JSON.parse(execFileSync(desktop, ['run', '--replay', replay, '--steps', '150',
+      '--save', save, '--out-creation', creation, '--out-link', link, '--stats']));
+    const saved = JSON.parse(execFileSync(desktop, ['run', save, '--steps', '0', '--stats']));
+    assert.equal(saved.hash, ran.hash);
+
+    const b = await open(`${server.url}?paused`);
+    try {
+      await (await b.page.$('#file')).uploadFile(creation);
+      await opened(b.page, 'opened switch\\.png', ran.hash);
+      await b.page.click('#share');
+      const url = await b.page.$eval('#share-link', (e) => e.value);
+      assert.match(url, /#w=[A-Za-z0-9_-]+$/);
+      assert.ok(url.length <= 8192, `a link of ${url.length} characters`);
+      await b.page.goto(url);  // the same page, at the link: the hash changes, not the page
+      await opened(b.page, "opened the link's world", ran.hash);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+    // The desktop's link text, after the page's address.
+    const c = await open(`${server.url}?paused#w=${readFileSync(link, 'utf8').trim()}`);
+    try {
+      await opened(c.page, "opened the link's world", ran.hash);
+      await c.page.screenshot({path: join(shots, 'web-link.png')});
+      assert.deepEqual(c.errors, []);
+    } finally {
+      await c.close();
+    }
+  });
+
+  test('a world too large for a link offers the picture and says why', async () => {
+    const b = await open(`${server.url}?scene=scenes/demo.png&paused`);
+    try {
+      await b.page.click('#share');
+      assert.equal(await b.page.$eval('#share-link', (e) => e.hidden), true);
+      assert.match(await b.page.$eval('#share-why', (e) => e.textContent),
+                   /link would be \d+ characters, more than a URL of 8192 holds: share the picture/);
+      assert.equal(await b.page.$eval('#share-picture', (e) => e.hidden), false);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('a broken or newer link says so in the footer and the page goes on', async () => {
+    for (const [fragment, said] of [
+      ['AQYMAAAAKLUv_WA', /^sandfall: link: the link is cut short or damaged/],
+      ['AQY$$$', /^sandfall: link: the link is damaged \(it is not base64url/],
+      ['AgYAAAAA', /^sandfall: link: a link of layout 2, newer than this sandfall reads/]]) {
+      const b = await open(`${server.url}?size=${W}x${H}&paused#w=${fragment}`);
+      try {
+        const m = await message(b.page);
+        assert.ok(m.error, fragment);
+        assert.match(m.text, said);
+        assert.equal(m.text.split('\n').length, 1);
+        assert.equal((await canvasPixels(b.page)).width, W, 'the page goes on with its own world');
+        assert.deepEqual(b.errors, []);
+      } finally {
+        await b.close();
+      }
+    }
+  });
+
+  test('a gallery entry opens from the gallery index, and the menu lists the gallery', async () => {
+    assert.ok(existsSync(join(site, 'gallery', 'gallery.json')), 'the web build made the gallery');
+    const {creations} = JSON.parse(readFileSync(join(site, 'gallery', 'gallery.json'), 'utf8'));
+    assert.ok(creations.length >= 12, `${creations.length} creations`);
+    const b = await open(`${server.url}?paused`);
+    try {
+      const {page} = b;
+      await page.click('#gallery');
+      await page.waitForFunction((n) => document.querySelectorAll('#gallery-list button').length === n,
+                                 {timeout: 10000}, creations.length);
+      await page.screenshot({path: join(shots, 'web-gallery-menu.png')});
+      await page.goto(`${server.url}gallery/index.html`);
+      await page.screenshot({path: join(shots, 'web-gallery.png')});
+      const entry = creations.find((c) => c.file === 'switch.png');
+      assert.ok(entry, 'the starter gallery has the switch');
+      const stats = JSON.parse(execFileSync(desktop, ['run', join(site, 'gallery', entry.file),
+                                                      '--steps', '0', '--stats']));
+      await Promise.all([page.waitForNavigation(), page.click(`a[href$="open=gallery/${entry.file}"]`)]);
+      await page.waitForFunction(() => document.documentElement.dataset.ready === 'true',
+                                 {timeout: 30000});
+      await opened(page, `opened ${entry.file.replace('.', '\\.')}`, stats.hash);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('?open= takes files of the page\'s own site only, and says what is wrong', async () => {
+    const b = await open(`${server.url}?paused&open=${encodeURIComponent('http://example.com/x.png')}`);
+    try {
+      assert.match((await message(b.page)).text, /^sandfall: http:\/\/example\.com\/x\.png: the page opens files of its own site only$/);
+    } finally {
+      await b.close();
+    }
+    const c = await open(`${server.url}?paused&open=gallery/none.png`);
+    try {
+      assert.match((await message(c.page)).text, /^sandfall: gallery\/none\.png: 404/);
+    } finally {
+      await c.close();
+    }
   });
 });
 

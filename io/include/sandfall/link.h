@@ -36,7 +36,8 @@ std::string EncodeLink(const World& world);
 World DecodeLink(std::string_view text, const std::string& name, WorldDef def,
                  const LoadOptions& options = {});
 
-/// `bytes` as base64url without padding, and back (nothing if `text` is not that).
+/// `bytes` as base64url without padding, and back (false if `text` has other characters; the
+/// bits of a last character that make no whole byte are dropped).
 std::string Base64Url(std::span<const uint8_t> bytes);
 bool FromBase64Url(std::string_view text, std::vector<uint8_t>& out);
 
