@@ -151,7 +151,7 @@ std::string IndexHtml(const std::vector<Entry>& entries, const std::string& page
       "<!doctype html>\n<!-- A gallery of sandfall creations, made by sandfall gallery. -->\n"
       "<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>sandfall gallery</title>\n<style>\n"
+      "<title>sandfall gallery</title>\n<link rel=\"icon\" href=\"data:,\">\n<style>\n"
       "body{background:#14141c;color:#e0e0e0;font:15px system-ui,sans-serif;margin:1.5em}\n"
       "ul{list-style:none;padding:0;display:grid;gap:1em;"
       "grid-template-columns:repeat(auto-fill,minmax(180px,1fr))}\n"

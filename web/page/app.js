@@ -241,7 +241,8 @@ $('save').addEventListener('click', saveWorld);
 $('save-png').addEventListener('click', saveScenePng);
 $('shot').addEventListener('click', screenshot);
 const sharing = new Sharing({engine, world: () => world, table: () => table, bodies: () => bodies,
-                             setWorld, openFiles, say, fail, sharePicture: shareCreation});
+                             setWorld, openFiles, say, fail, sharePicture: shareCreation,
+                             pause: () => setPaused(true)});
 $('share').addEventListener('click', () => sharing.show());
 $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
 for (const b of document.querySelectorAll('[data-view]'))

@@ -50,7 +50,7 @@ async function fetchBounded(path) {
 
 /** The share dialog, the gallery and the page's address, on the page's own calls:
  *  {engine, world(), table(), bodies(), setWorld(w), openFiles([File]), say(text), fail(e),
- *  sharePicture()}. */
+ *  sharePicture(), pause()}. A world shared opens paused, as it was when it was shared. */
 export class Sharing {
   constructor(page) {
     this.page = page;
@@ -110,7 +110,9 @@ export class Sharing {
     if (location.hash.startsWith(LINK_PREFIX)) {
       try {
         const text = decodeURIComponent(location.hash.slice(LINK_PREFIX.length));
-        p.setWorld(p.engine.worldFromLink(p.table(), text, 'link', {bodies: p.bodies()}));
+        const world = p.engine.worldFromLink(p.table(), text, 'link', {bodies: p.bodies()});
+        p.pause();
+        p.setWorld(world);
         p.say(`opened the link's world at step ${p.world().steps}`);
       } catch (e) {
         p.fail(e instanceof URIError ? new SandfallError('link: the link is damaged', 2) : e);
@@ -121,11 +123,13 @@ export class Sharing {
     if (starting && open) await this.openPath(open);
   }
 
-  /** Opens the file at `path` of this site as if it were dropped on the page. */
+  /** Opens the file at `path` of this site as if it were dropped on the page, paused. */
   async openPath(path) {
     try {
       const name = decodeURIComponent(new URL(path, location.href).pathname.split('/').pop());
-      await this.page.openFiles([new File([await fetchBounded(path)], name)]);
+      const file = new File([await fetchBounded(path)], name);
+      this.page.pause();
+      await this.page.openFiles([file]);
     } catch (e) {
       this.page.fail(e);
     }
