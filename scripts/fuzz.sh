@@ -17,7 +17,7 @@ cmake --build build/fuzz -j"$(nproc)" --target fuzz_scene_png fuzz_sand fuzz_cre
   fuzz_replay fuzz_capi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-for target in scene_png sand creation materials replay capi; do
+for target in scene_png sand creation link materials replay capi; do
   corpus=build/fuzz/corpus/$target
   mkdir -p "$corpus"
   cp fuzz/corpus/$target/* "$corpus"/

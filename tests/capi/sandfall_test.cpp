@@ -459,6 +459,29 @@ TEST(CApi, APngWithNoWorldOrADamagedOneIsRefusedSayingSo) {
   EXPECT_EQ(sf_world_creation(w.p, nullptr, 5, nullptr, &made), SF_ERROR_INPUT);
 }
 
+TEST(CApi, ALinkOpensAsTheWorldWithTheSameHashAndADamagedOneSaysSo) {
+  Materials m;
+  const sf_world_def def = sf_default_world_def();
+  World w = SandOverWater(m);
+  sf_buffer* made = nullptr;
+  ASSERT_EQ(sf_world_link(w.p, &made), SF_OK) << sf_last_error();
+  std::string text(reinterpret_cast<const char*>(sf_buffer_data(made)), sf_buffer_size(made));
+  sf_buffer_free(made);
+  World opened;
+  ASSERT_EQ(sf_world_from_link(m.p, text.data(), text.size(), "link", &def, &opened.p), SF_OK)
+      << sf_last_error();
+  EXPECT_EQ(sf_world_hash(opened.p), sf_world_hash(w.p));
+  World none;
+  text.resize(text.size() / 2);
+  EXPECT_EQ(sf_world_from_link(m.p, text.data(), text.size(), "cut", &def, &none.p),
+            SF_ERROR_INPUT);
+  EXPECT_EQ(none.p, nullptr);
+  EXPECT_EQ(std::string(sf_last_error()).rfind("cut: the link is cut short", 0), 0u)
+      << sf_last_error();
+  EXPECT_EQ(sf_world_from_link(m.p, nullptr, 5, "none", &def, &none.p), SF_ERROR_INPUT);
+  EXPECT_EQ(sf_world_link(nullptr, &made), SF_ERROR_INPUT);
+}
+
 TEST(CApi, AMaterialsFilesTextMakesTheTableAndABrokenOneNamesLineAndKey) {
   const std::vector<uint8_t> text = ReadFile(Source("data/materials.toml"));
   ASSERT_FALSE(text.empty());
