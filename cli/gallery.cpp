@@ -218,11 +218,12 @@ int Gallery(const GalleryOptions& o) {
     throw UsageError(out + ": is not a gallery sandfall made (no " + kList +
                      "): give a new folder, or remove it");
   const std::string name = std::filesystem::path(out).filename().string();
-  const std::string base = o.base.empty() ? name + "/" : o.base;
-  const size_t slash = out.find_last_of('/');
-  const std::string parent = slash == std::string::npos ? "./" : out.substr(0, slash + 1);
   if (name.empty() || name == "." || name == "..")
     throw UsageError(out + ": name the gallery's own folder");
+  std::string base = o.base.empty() ? name : o.base;
+  if (base.back() != '/') base += '/';
+  const size_t slash = out.find_last_of('/');
+  const std::string parent = slash == std::string::npos ? "./" : out.substr(0, slash + 1);
   if (::access(parent.c_str(), W_OK) != 0)
     throw UsageError(out + ": cannot write into folder " + parent);
 

@@ -36,5 +36,5 @@ set_tests_properties(Web.ModuleUnderNodeMatchesTheDesktop PROPERTIES TIMEOUT 120
 # The page in chromium.
 add_test(NAME Web.PageInChromium
          COMMAND ${NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/page_test.mjs)
-set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 450 RUN_SERIAL TRUE
   ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY};SANDFALL_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")

@@ -275,21 +275,24 @@ describe('sharing: links and the gallery', () => {
   });
 
   test('a broken or newer link says so in the footer and the page goes on', async () => {
-    for (const [fragment, said] of [
-      ['AQYMAAAAKLUv_WA', /^sandfall: link: the link is cut short or damaged/],
-      ['AQY$$$', /^sandfall: link: the link is damaged \(it is not base64url/],
-      ['AgYAAAAA', /^sandfall: link: a link of layout 2, newer than this sandfall reads/]]) {
-      const b = await open(`${server.url}?size=${W}x${H}&paused#w=${fragment}`);
-      try {
+    const b = await open(`${server.url}?size=${W}x${H}&paused`);
+    try {
+      // Each link opened in the same tab: the page reads the address's new fragment.
+      for (const [fragment, said] of [
+        ['AQYMAAAAKLUv_WA', /^sandfall: link: the link is cut short or damaged/],
+        ['AQY$$$', /^sandfall: link: the link is damaged \(it is not base64url/],
+        ['AgYAAAAA', /^sandfall: link: a link of layout 2, newer than this sandfall reads/]]) {
+        await b.page.goto(`${server.url}?size=${W}x${H}&paused#w=${fragment}`);
+        await b.page.waitForFunction((re) => new RegExp(re).test(
+          document.getElementById('message').textContent), {timeout: 10000}, said.source);
         const m = await message(b.page);
         assert.ok(m.error, fragment);
-        assert.match(m.text, said);
         assert.equal(m.text.split('\n').length, 1);
         assert.equal((await canvasPixels(b.page)).width, W, 'the page goes on with its own world');
-        assert.deepEqual(b.errors, []);
-      } finally {
-        await b.close();
       }
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
     }
   });
 
@@ -324,14 +327,11 @@ describe('sharing: links and the gallery', () => {
     const b = await open(`${server.url}?paused&open=${encodeURIComponent('http://example.com/x.png')}`);
     try {
       assert.match((await message(b.page)).text, /^sandfall: http:\/\/example\.com\/x\.png: the page opens files of its own site only$/);
+      await b.page.goto(`${server.url}?paused&open=gallery/none.png`);
+      await b.page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+      assert.match((await message(b.page)).text, /^sandfall: gallery\/none\.png: 404/);
     } finally {
       await b.close();
-    }
-    const c = await open(`${server.url}?paused&open=gallery/none.png`);
-    try {
-      assert.match((await message(c.page)).text, /^sandfall: gallery\/none\.png: 404/);
-    } finally {
-      await c.close();
     }
   });
 });
