@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -344,6 +345,18 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
                                        "sandfall-replay 1\nsize 64 48\nseed 2\n0 begin\n"
                                        "0 line sand 5 5 50 5 2 round 1 any\nend 20\n");
   const std::string rec = dir / "rec.replay";
+  // A folder of one creation for the gallery; the folders are removed with what they hold.
+  struct Folders {
+    std::vector<std::string> paths;
+    ~Folders() {
+      for (const std::string& p : paths) std::filesystem::remove_all(p);
+    }
+  } folders{{dir / "shared", dir / "site"}};
+  ::mkdir((dir / "shared").c_str(), 0755);
+  ASSERT_EQ(
+      Sandfall({"run", Scene("electric"), "--steps", "1", "--out-creation", dir / "shared/x.png"})
+          .code,
+      0);
   // What each form must do: `ok` exits 0; a window without a display says so (exit 1), which
   // shows the arguments were taken.
   std::vector<std::string> every_run_option = {"run", Scene("campfire"), "--steps", "6"};
@@ -379,15 +392,21 @@ TEST(CliHostile, EveryUsageLineOfTheReadmeWorks) {
       {"sandfall --help | --version", {{{"--help"}, Want::kOk}, {{"--version"}, Want::kOk}}},
       {"sandfall run SCENE --steps N [--seed S] [--threads T] [--materials FILE] "
        "[--out IMAGE.png] [--out-scene SCENE.png] [--gif FILE.gif --every K] [--save FILE.sand] "
-       "[--out-creation FILE.png [--title TEXT]] [--stats] [--no-sleep] [--no-fast-paths] "
-       "[--no-bodies]",
+       "[--out-creation FILE.png [--title TEXT]] [--out-link FILE] [--stats] [--no-sleep] "
+       "[--no-fast-paths] [--no-bodies]",
        {{{"run", Scene("campfire"), "--steps", "3"}, Want::kOk},
+        {{"run", Scene("electric"), "--steps", "2", "--out-link", dir / "h.link"}, Want::kOk},
         {every_run_option, Want::kOk},
         {{"run", dir / "e.sand", "--steps", "2", "--stats"}, Want::kOk},
         {{"run", dir / "f.png", "--steps", "2", "--out-creation", dir / "g.png"}, Want::kOk}}},
       {"sandfall run --replay FILE [--steps N] [...]",
        {{{"run", "--replay", replay}, Want::kOk},
         {{"run", "--replay", replay, "--steps", "5", "--stats", "--out", dir / "d.png"},
+         Want::kOk}}},
+      {"sandfall gallery DIR OUT [--page URL] [--base PATH] [--thumb N]",
+       {{{"gallery", dir / "shared", dir / "site"}, Want::kOk},
+        {{"gallery", dir / "shared", dir / "site", "--page", "https://example.org/sandfall/",
+          "--base", "gallery", "--thumb", "64"},
          Want::kOk}}},
       {"sandfall materials [--json] [--keys] [--materials FILE]",
        {{{"materials"}, Want::kOk},
