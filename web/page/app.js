@@ -9,6 +9,7 @@
 // [SECTION] Files
 // [SECTION] Keys
 import {Engine, LEGEND_ROWS, SandfallError} from './engine.js';
+import {Sharing} from './share.js';
 import {buildScenePicker, firstWorld, slowWarning} from './start.js';
 
 const $ = (id) => document.getElementById(id);
@@ -254,7 +255,10 @@ $('file').addEventListener('change', (e) => {
 $('save').addEventListener('click', saveWorld);
 $('save-png').addEventListener('click', saveScenePng);
 $('shot').addEventListener('click', screenshot);
-$('share').addEventListener('click', shareCreation);
+const sharing = new Sharing({engine, world: () => world, table: () => table, bodies: () => bodies,
+                             setWorld, openFiles, say, fail, sharePicture: shareCreation,
+                             pause: () => setPaused(true)});
+$('share').addEventListener('click', () => sharing.show());
 $('demo').addEventListener('click', () => openUrl('scenes/demo.png'));
 // On a phone the bar shows the tools alone until unfolded.
 $('fold').addEventListener('click', () => {
@@ -886,6 +890,7 @@ addEventListener('keydown', (e) => {
   setRadius(game.radius);
   if (params.get('scene')) await openUrl(params.get('scene'));
   buildScenePicker($('scene'), openUrl, params.get('scene'));
+  await sharing.openFromLocation();
   if (params.get('paused') !== null) setPaused(true);
   requestAnimationFrame(frame);
   document.documentElement.dataset.ready = 'true';
