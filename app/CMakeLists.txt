@@ -14,12 +14,13 @@ target_include_directories(sandfall_imgui_backends PUBLIC ${IMGUI_INCLUDE} ${IMG
 target_link_libraries(sandfall_imgui_backends PUBLIC PkgConfig::IMGUI SDL2::SDL2)
 target_compile_options(sandfall_imgui_backends PRIVATE -w)  # not our code
 
-# The game's logic without SDL (tested on its own in tests/app), and the window on top of it.
+# The window's game without SDL: the shared game (game/) with its files, the view, the settings,
+# the sound's listener, the clips (tested on their own in tests/app); the window on top of it.
 add_library(sandfall_game STATIC src/game.cpp src/view.cpp src/settings.cpp src/files.cpp
                                  src/listen.cpp src/clip.cpp)
 target_include_directories(sandfall_game PUBLIC include src)
-target_link_libraries(sandfall_game PUBLIC sandfall_engine sandfall_io sandfall_audio
-                      PRIVATE sandfall_render)
+target_link_libraries(sandfall_game PUBLIC sandfall_game_core sandfall_engine sandfall_io
+                      sandfall_audio PRIVATE sandfall_render)
 
 add_library(sandfall_app STATIC src/app.cpp src/panels.cpp src/sound.cpp)
 target_include_directories(sandfall_app PUBLIC include PRIVATE src)

@@ -10,3 +10,7 @@ target_compile_definitions(sandfall_experiments PRIVATE
   SANDFALL_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/scenes/experiments")
 add_executable(make_experiments make_experiments.cpp)
 target_link_libraries(make_experiments PRIVATE sandfall_experiments)
+
+# The README's table of keys, from the keymap both front ends read.
+add_executable(keys_table keys_table.cpp)
+target_link_libraries(keys_table PRIVATE sandfall_game_core)

@@ -109,217 +109,81 @@ void WriteLog(const std::string& path, const std::string& text) {
 // [SECTION] Input
 //-----------------------------------------------------------------------------
 
-/// What the mouse is doing on the canvas.
-struct Pointer {
-  bool down = false, erase = false;
-  int last_x = 0, last_y = 0;    // cell of the previous frame's stroke point
-  int start_x = 0, start_y = 0;  // where a line or rectangle began
-  Tool tool = Tool::kBrush;      // the tool of the current drag
-  double blown_at = 0;           // when the wind brush last blew, seconds (for the drag's speed)
-  bool panning = false;
-  int pan_mx = 0, pan_my = 0;
+/// The middle button's pan of the view (the game has the drag of the other buttons).
+struct Pan {
+  bool on = false;
+  int mx = 0, my = 0;
 };
 
-void PressCanvas(Game& g, Pointer& p, int x, int y, bool erase, bool shift, double now) {
-  p.down = true;
-  p.erase = erase;
-  p.start_x = p.last_x = x, p.start_y = p.last_y = y;
-  p.tool = shift ? Tool::kLine : g.tool;
-  // The right button erases with the brush whatever blows, sparks or drops a body.
-  if (erase && (p.tool == Tool::kWind || p.tool == Tool::kSpark || p.tool == Tool::kBody))
-    p.tool = Tool::kBrush;
-  switch (p.tool) {
-    case Tool::kBrush:
-      g.BeginStroke();
-      g.StrokeTo(x, y, x, y, erase);
-      break;
-    case Tool::kWind:
-      g.BeginStroke();  // it blows once the mouse moves: a wind needs a way to blow
-      p.blown_at = now;
-      break;
-    case Tool::kSpark:
-      g.BeginStroke();
-      g.SparkAlong(x, y, x, y);
-      break;
-    case Tool::kBody:
-      g.body_stroke.clear();  // drawn as dragged, painted as one piece on release
-      g.BodyStrokeTo(x, y, x, y);
-      break;
-    case Tool::kFill:
-      g.FloodFill(x, y, erase);
-      p.down = false;
-      break;
+/// A key as the keymap names it (sandfall/keymap.h): the character a printable key types
+/// unshifted, or "space", "tab", "escape", "f1".."f12"; the keypad's +, - and 0 as the others.
+std::string KeyName(SDL_Keycode sym) {
+  switch (sym) {
+    case SDLK_SPACE:
+      return "space";
+    case SDLK_TAB:
+      return "tab";
+    case SDLK_ESCAPE:
+      return "escape";
+    case SDLK_KP_PLUS:
+      return "+";
+    case SDLK_KP_MINUS:
+      return "-";
+    case SDLK_KP_0:
+      return "0";
     default:
-      break;  // lines and rectangles are painted on release
+      break;
+  }
+  if (sym >= SDLK_F1 && sym <= SDLK_F12) return "f" + std::to_string(sym - SDLK_F1 + 1);
+  if (sym > ' ' && sym < 127) return std::string(1, static_cast<char>(sym));
+  return "";
+}
+
+/// A view's key: that view, or back to the materials if it is the one shown, and what it shows.
+void ToggleLook(Game& g, View& v, Look look) {
+  v.Toggle(look);
+  if (v.look == Look::kMaterials) return g.Say("materials view");
+  switch (look) {
+    case Look::kElectric:
+      return g.Say(
+          "electric view: pulses yellow, cells resting after one blue, what conducts at "
+          "half its colour");
+    case Look::kAir:
+      return g.Say(
+          "air view: pressure red above the open air's, blue below (full at 20 air "
+          "units); the wind as white lines",
+          8.0);
+    case Look::kHeat:
+      return g.Say("heat view: " + render::HeatLegendText(), 8.0);
+    case Look::kMaterials:
+      break;
   }
 }
 
-/// The wind brush's drag from where it last blew to cell (x, y) at `now` (seconds): a wind the
-/// way it went, as fast as it went.
-void BlowTo(Game& g, Pointer& p, int x, int y, double now) {
-  if (x == p.last_x && y == p.last_y) return;
-  float wind_x, wind_y;
-  WindOfDrag(static_cast<float>(x - p.last_x), static_cast<float>(y - p.last_y), now - p.blown_at,
-             wind_x, wind_y);
-  g.Blow(p.last_x, p.last_y, x, y, wind_x, wind_y);
-  p.last_x = x, p.last_y = y, p.blown_at = now;
-}
-
-void ReleaseCanvas(Game& g, Pointer& p, int x, int y, double now) {
-  if (!p.down) return;
-  if (p.tool == Tool::kWind) {
-    BlowTo(g, p, x, y, now);  // the last of the drag, since the frame before
-  } else if (p.tool == Tool::kLine) {
-    g.BeginStroke();
-    g.StrokeTo(p.start_x, p.start_y, x, y, p.erase);
-  } else if (p.tool == Tool::kRect) {
-    g.Rect(p.start_x, p.start_y, x, y, p.erase);
-  } else if (p.tool == Tool::kBody) {
-    if (x != p.last_x || y != p.last_y) g.BodyStrokeTo(p.last_x, p.last_y, x, y);
-    g.DropBody();
-  }
-  p.down = false;
-}
-
+/// The keys: the game does its own (the keymap's tools, time, undo, hotbar, ...), and the
+/// window what is left: views, zoom, files, help.
 void HandleKey(Game& g, View& v, Panels& panels, GifClip& clip, const SDL_KeyboardEvent& k,
-               const Cursor& cursor, bool& quit) {
+               bool& quit) {
   const bool ctrl = (k.keysym.mod & KMOD_CTRL) != 0;
   const bool shift = (k.keysym.mod & KMOD_SHIFT) != 0;
-  switch (k.keysym.sym) {
-    case SDLK_SPACE:
-      g.paused = !g.paused;
-      break;
-    case SDLK_PERIOD:
-      g.single_steps++;
-      break;
-    case SDLK_c:
-      if (!ctrl) g.Clear();
-      break;
-    case SDLK_z:
-      if (ctrl) shift ? g.Redo() : g.Undo();
-      break;
-    case SDLK_y:
-      if (ctrl) g.Redo();
-      break;
-    case SDLK_s:
-      if (ctrl && shift)
-        g.Share(panels.folder);
-      else if (ctrl)
-        panels.Ask(Dialog::kSave, g);
-      else
-        g.tool = Tool::kSpark;
-      break;
-    case SDLK_o:
-      if (ctrl) panels.Ask(Dialog::kOpen, g);
-      break;
-    case SDLK_n:
-      if (ctrl) panels.Ask(Dialog::kNew, g);
-      break;
-    case SDLK_q:
-      if (ctrl) quit = true;
-      break;
-    case SDLK_i:
-      if (!ctrl) g.Pick(cursor.cx, cursor.cy);
-      break;
-    case SDLK_e:
-      if (!ctrl) {
-        v.Toggle(Look::kElectric);
-        g.Say(v.look == Look::kElectric ? "electric view: pulses yellow, cells resting after one "
-                                          "blue, what conducts at half its colour"
-                                        : "materials view");
-      }
-      break;
-    case SDLK_v:
-      if (!ctrl) {
-        v.Toggle(Look::kAir);
-        g.Say(v.look == Look::kAir ? "air view: pressure red above the open air's, blue below "
-                                     "(full at 20 air units); the wind as white lines"
-                                   : "materials view",
-              8.0);
-      }
-      break;
-    case SDLK_w:
-      if (!ctrl) g.tool = Tool::kWind;
-      break;
-    case SDLK_d:
-      if (!ctrl) g.tool = Tool::kBody;
-      break;
-    case SDLK_m:
-      if (!ctrl) {
-        g.muted = !g.muted;
-        g.Say(g.muted ? "sound off (m turns it on)" : "sound on");
-      }
-      break;
-    case SDLK_F1:
-      panels.show_help = !panels.show_help;
-      break;
-    case SDLK_SLASH:
-      if (shift)
-        panels.show_help = !panels.show_help;
-      else
-        panels.FocusSearch();
-      break;
-    case SDLK_QUESTION:
-      panels.show_help = !panels.show_help;
-      break;
-    case SDLK_F12:
-      panels.screenshot = true;
-      break;
-    case SDLK_F9:
-      clip.toggle = true;
-      break;
-    case SDLK_F5:
-      g.ReloadMaterials();
-      break;
-    case SDLK_h:
-      if (!ctrl) {
-        v.Toggle(Look::kHeat);
-        g.Say(v.look == Look::kHeat ? "heat view: " + render::HeatLegendText() : "materials view",
-              8.0);
-      }
-      break;
-    case SDLK_LEFTBRACKET:
-      g.brush.radius = std::max(0, g.brush.radius - 1);
-      break;
-    case SDLK_RIGHTBRACKET:
-      g.brush.radius = std::min(64, g.brush.radius + 1);
-      break;
-    case SDLK_PLUS:
-    case SDLK_EQUALS:
-    case SDLK_KP_PLUS:
-      v.ZoomIn();
-      break;
-    case SDLK_MINUS:
-    case SDLK_KP_MINUS:
-      v.ZoomOut();
-      break;
-    case SDLK_0:
-    case SDLK_KP_0:
-      v.FitToCanvas();
-      break;
-    case SDLK_b:
-      g.tool = Tool::kBrush;
-      break;
-    case SDLK_l:
-      g.tool = Tool::kLine;
-      break;
-    case SDLK_r:
-      g.tool = Tool::kRect;
-      break;
-    case SDLK_t:
-      if (!ctrl) g.TurnFans(shift ? -1 : 1);
-      break;
-    case SDLK_f:
-      g.tool = Tool::kFill;
-      break;
-    case SDLK_TAB:
-      g.brush.square = !g.brush.square;
-      break;
-    default:
-      if (k.keysym.sym >= SDLK_1 && k.keysym.sym <= SDLK_9)
-        g.SelectSlot(static_cast<int>(k.keysym.sym - SDLK_1));
-      break;
-  }
+  const std::string name = k.keysym.sym == SDLK_QUESTION ? "?" : KeyName(k.keysym.sym);
+  const std::string a = g.Key(name, ctrl, shift);
+  if (a == "save") panels.Ask(Dialog::kSave, g);
+  if (a == "open") panels.Ask(Dialog::kOpen, g);
+  if (a == "new") panels.Ask(Dialog::kNew, g);
+  if (a == "share") g.Share(panels.folder);
+  if (a == "quit") quit = true;
+  if (a == "heat") ToggleLook(g, v, Look::kHeat);
+  if (a == "air") ToggleLook(g, v, Look::kAir);
+  if (a == "electric") ToggleLook(g, v, Look::kElectric);
+  if (a == "help") panels.show_help = !panels.show_help;
+  if (a == "search") panels.FocusSearch();
+  if (a == "screenshot") panels.screenshot = true;
+  if (a == "clip") clip.toggle = true;
+  if (a == "reload") g.ReloadMaterials();
+  if (a == "zoom-in") v.ZoomIn();
+  if (a == "zoom-out") v.ZoomOut();
+  if (a == "fit") v.FitToCanvas();
 }
 
 //-----------------------------------------------------------------------------
@@ -499,7 +363,7 @@ class App {
   GifClip clip_;
   Panels panels_{clip_};
   View view_;
-  Pointer pointer_;
+  Pan pan_;
   Cursor cursor_;
   io::Image pixels_;
   const World* shown_world_;
@@ -653,16 +517,8 @@ void App::PollEvents() {
     if (key) changed.push_back(ev.key.keysym.scancode);
     HandleEvent(ev);
   }
-  // The wind brush blows once a frame along the way the mouse went since the last, as fast
-  // as it went: the events of one frame would each be too short a move to time. Held still,
-  // the wind and spark brushes go on acting once a step.
-  if (pointer_.down && (pointer_.tool == Tool::kWind || pointer_.tool == Tool::kSpark)) {
-    int mx, my, x, y;
-    SDL_GetMouseState(&mx, &my);
-    view_.CellAt(static_cast<float>(mx), static_cast<float>(my), x, y);
-    if (pointer_.tool == Tool::kWind) BlowTo(game_, pointer_, x, y, Seconds(Clock::now()));
-    if (x == pointer_.last_x && y == pointer_.last_y) game_.Hold(pointer_.tool, x, y);
-  }
+  // The wind brush blows once a frame, the way the mouse went since the last.
+  game_.PointerFrame(Seconds(Clock::now()));
   if (pixels_.width != game_.world->Width() || pixels_.height != game_.world->Height()) {
     pixels_ = io::Image(game_.world->Width(), game_.world->Height());
     MakeTexture();
@@ -705,7 +561,7 @@ void App::HandleEvent(const SDL_Event& ev) {
       if (ev.key.keysym.sym == SDLK_q && (ev.key.keysym.mod & KMOD_CTRL))
         quit_ = true;
       else if (!io.WantCaptureKeyboard && !panels_.Modal())
-        HandleKey(game_, view_, panels_, clip_, ev.key, cursor_, quit_);
+        HandleKey(game_, view_, panels_, clip_, ev.key, quit_);
       break;
     case SDL_MOUSEBUTTONDOWN:
       if (io.WantCaptureMouse || panels_.Modal()) break;  // the mouse belongs to the panels
@@ -713,12 +569,12 @@ void App::HandleEvent(const SDL_Event& ev) {
       break;
     case SDL_MOUSEBUTTONUP: {
       if (ev.button.button == SDL_BUTTON_MIDDLE) {
-        pointer_.panning = false;
+        pan_.on = false;
         break;
       }
       int x, y;
       view_.CellAt(static_cast<float>(ev.button.x), static_cast<float>(ev.button.y), x, y);
-      ReleaseCanvas(game_, pointer_, x, y, Seconds(Clock::now()));
+      game_.PointerUp(x, y, Seconds(Clock::now()));
       break;
     }
     case SDL_MOUSEMOTION:
@@ -747,39 +603,29 @@ void App::HandleEvent(const SDL_Event& ev) {
 
 void App::PressMouse(const SDL_MouseButtonEvent& b) {
   if (b.button == SDL_BUTTON_MIDDLE) {
-    pointer_.panning = true;
-    pointer_.pan_mx = b.x, pointer_.pan_my = b.y;
+    pan_.on = true;
+    pan_.mx = b.x, pan_.my = b.y;
     return;
   }
   int x, y;
   view_.CellAt(static_cast<float>(b.x), static_cast<float>(b.y), x, y);
   const bool shift = (SDL_GetModState() & KMOD_SHIFT) != 0;
-  PressCanvas(game_, pointer_, x, y, b.button == SDL_BUTTON_RIGHT, shift, Seconds(Clock::now()));
+  game_.PointerDown(x, y, b.button == SDL_BUTTON_RIGHT, shift, Seconds(Clock::now()));
 }
 
 void App::MoveMouse(const SDL_MouseMotionEvent& m) {
-  Pointer& p = pointer_;
-  if (p.panning) {
-    view_.pan_x += static_cast<float>(m.x - p.pan_mx);
-    view_.pan_y += static_cast<float>(m.y - p.pan_my);
+  if (pan_.on) {
+    view_.pan_x += static_cast<float>(m.x - pan_.mx);
+    view_.pan_y += static_cast<float>(m.y - pan_.my);
     view_.fit = false;
-    p.pan_mx = m.x, p.pan_my = m.y;
+    pan_.mx = m.x, pan_.my = m.y;
     view_.Layout(view_.canvas, game_.world->Width(), game_.world->Height());
     return;
   }
-  if (!p.down || (p.tool != Tool::kBrush && p.tool != Tool::kSpark && p.tool != Tool::kBody))
-    return;
   // Every motion event extends the stroke: a fast drag is a continuous line.
   int x, y;
   view_.CellAt(static_cast<float>(m.x), static_cast<float>(m.y), x, y);
-  if (x == p.last_x && y == p.last_y) return;
-  if (p.tool == Tool::kSpark)
-    game_.SparkAlong(p.last_x, p.last_y, x, y);
-  else if (p.tool == Tool::kBody)
-    game_.BodyStrokeTo(p.last_x, p.last_y, x, y);
-  else
-    game_.StrokeTo(p.last_x, p.last_y, x, y, p.erase);
-  p.last_x = x, p.last_y = y;
+  game_.PointerMove(x, y, Seconds(Clock::now()));
 }
 
 //-----------------------------------------------------------------------------
@@ -891,13 +737,14 @@ void App::TrackCursor() {
   SDL_GetMouseState(&mx, &my);
   cursor_.mx = static_cast<float>(mx), cursor_.my = static_cast<float>(my);
   view_.CellAt(cursor_.mx, cursor_.my, cursor_.cx, cursor_.cy);
+  game_.hover_x = cursor_.cx, game_.hover_y = cursor_.cy;  // for the eyedropper
   cursor_.on_canvas = view_.canvas.Contains(cursor_.mx, cursor_.my) &&
                       !ImGui::GetIO().WantCaptureMouse && !panels_.Modal() &&
                       (SDL_GetMouseFocus() == window_.get());
-  cursor_.dragging =
-      pointer_.down && (pointer_.tool == Tool::kLine || pointer_.tool == Tool::kRect);
-  cursor_.drag_tool = pointer_.tool;
-  cursor_.start_x = pointer_.start_x, cursor_.start_y = pointer_.start_y;
+  const Drag& d = game_.drag;
+  cursor_.dragging = d.down && (d.tool == Tool::kLine || d.tool == Tool::kRect);
+  cursor_.drag_tool = d.tool;
+  cursor_.start_x = d.start_x, cursor_.start_y = d.start_y;
 }
 
 void App::BuildPanels() {

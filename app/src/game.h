@@ -1,204 +1,40 @@
-// The game's state, shared by the frame loop (app.cpp) and the panels (panels.cpp). Nothing
-// here knows SDL: the loop turns SDL events into calls on Game.
+// The window's game: the game both front ends play (sandfall/game.h), with what the window adds
+// to it: the files it opens and saves, the materials file it reloads, the recording it writes.
 #pragma once
 
-#include <array>
-#include <chrono>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "sandfall/app.h"
 #include "sandfall/engine.h"
-#include "sandfall/replay.h"
+#include "sandfall/game.h"
 
 namespace sandfall::app {
 
-enum class Tool { kBrush, kLine, kRect, kFill, kWind, kSpark, kBody };
-const char* ToolName(Tool t);
+using namespace sandfall::game;  // the window's code speaks of the game's tools and figures
 
-/// The wind brush blows this many cells per step for each cell a step the mouse is dragged.
-inline constexpr float kWindPerDrag = 0.5f;
-/// The strongest wind the wind brush blows, cells per step (a fan blows 2).
-inline constexpr float kMaxBrushWind = 4.0f;
-/// The wind of a drag of (dx, dy) cells in `seconds` of the player's time: its direction, and its
-/// speed (at 60 steps a second) times kWindPerDrag, at most kMaxBrushWind.
-void WindOfDrag(float dx, float dy, double seconds, float& wind_x, float& wind_y);
-
-/// What a conducting cell's charge is doing, in words for the HUD: "pulse", "resting" or (for a
-/// solid conductor) "no charge"; "" for a cell that does not conduct, or conducting water at rest.
-std::string ChargeText(const World& world, int x, int y);
-/// The air over a cell in words for the HUD: its pressure, and its wind's speed and way
-/// ("pressure +3.2, wind 1.40 right and up"), or that a wall there holds none.
-std::string AirText(const World& world, int x, int y);
-
-/// What painting may paint over.
-enum class Over { kAnything, kEmpty, kMaterial };
-
-/// Cells that move (powders, liquids, gases, fire) and cells that stay (solids), and the rigid
-/// bodies.
-struct Census {
-  int64_t moving = 0, fixed = 0, bodies = 0;
-};
-Census CountCells(const World& world);
-
-/// A figure averaged over a span of time (the HUD's timings): samples are summed, and the mean
-/// is published once the span is over, so the number holds still long enough to be read.
-class Average {
- public:
-  explicit Average(double span_seconds = 0.5) : span_(span_seconds) {}
-  /// Adds a sample taken at `now` (seconds, any origin).
-  void Add(double value, double now);
-  double value() const { return value_; }
-
- private:
-  double span_, start_ = -1, sum_ = 0, value_ = 0;
-  int count_ = 0;
-  bool published_ = false;  // until the first span is over, the running mean
-};
-
-/// The player's word for how a material behaves: solid, powder, liquid, gas, flame (or empty).
-const char* StateName(Kind kind);
-/// Materials in palette order: by kind, then as in the file; empty (the eraser) is left out.
-std::vector<int> PaletteOrder(const MaterialTable& t);
-
-struct Game {
+struct Game : game::Game {
   explicit Game(const PlayOptions& options, std::unique_ptr<World> start = nullptr);
 
-  // [SECTION] World
-  PlayOptions options;
-  std::shared_ptr<const MaterialTable> table;
-  std::unique_ptr<World> world;
-  io::History history;
-  io::Replay recording;  // what the player did, for --record
-  io::Replay replay;     // --replay: what is played into the world
-  bool replaying = false;
-  size_t replay_next = 0;
-  bool replay_reported = false;
-  uint64_t changes = 0;  // counts every change the player makes to the world (not steps)
-  bool ReplayDone() const { return replaying && world->StepCount() >= replay.end; }
-  void ApplyDueReplay();  // the replay's events due at this step
-
-  // [SECTION] The step counter the player sees: the world's step when each undo snapshot was
-  // taken is kept beside it, so that undo and redo take the counter back with the world. The
-  // world's own count (which keys the random numbers and times a recording) runs on.
-  int64_t step_shift = 0;
-  uint64_t ShownStep() const { return world->StepCount() - static_cast<uint64_t>(step_shift); }
-
-  // [SECTION] Brush
-  int material = 0;  // selected
-  Tool tool = Tool::kBrush;
-  Brush brush;           // radius, shape; density and filter are set per stroke
-  float density = 0.6f;  // for powders, liquids and gases; solids are painted whole
-  Over over = Over::kAnything;
-  int over_material = 0;
-  int fan_direction = 0;  // the way a fan painted blows (Brush::direction): t turns it
-  /// Whether the selected material is a fan, which blows the way fan_direction says.
-  bool PaintsFan() const;
-  /// Turns the way fans are painted to blow by `eighths` of a turn clockwise (negative: back).
-  void TurnFans(int eighths);
-  Brush StrokeBrush(int painted) const;
-  /// Keys 1..9: materials used recently. A material not on it takes the place of the one used
-  /// longest ago, so the others keep their keys.
-  std::array<int, 9> hotbar{};
-  std::array<uint64_t, 9> hotbar_used{};
-  uint64_t selections = 0;
-  void Select(int id);
-  /// Fills keys 1..9 with these materials (names the table lacks are skipped), then the palette's.
-  void SetHotbar(const std::vector<std::string>& names);
-  std::vector<std::string> HotbarNames() const;
-  void SelectSlot(int slot);
-  /// The eyedropper: selects the material of the cell (x, y).
-  void Pick(int x, int y);
-
-  // [SECTION] Simulation
-  bool paused = false;
-  int rate = 60;         // steps per second; 0 = as fast as it goes
-  double owed = 0.0;     // steps owed to the clock
-  int single_steps = 0;  // '.' presses waiting
-  bool muted = false;
-
-  // [SECTION] Figures for the HUD
-  double fps = 0, steps_per_s = 0;
-  Average step_ms, render_ms;
-  Census census;
-
-  // [SECTION] Messages
-  std::string message;  // shown for a few seconds: errors and confirmations
-  std::chrono::steady_clock::time_point message_until{};
-  void Say(const std::string& text, double seconds = 4.0);
-
-  // [SECTION] Actions: each edit is one undo step and one recorded event
-  void Record(io::ReplayEvent e);
-  /// Records and does one event of the selected material (or empty, erasing).
-  void Edit(io::ReplayEvent::Type type, bool erase = false, int x0 = 0, int y0 = 0, int x1 = 0,
-            int y1 = 0);
-  void BeginStroke();
-  void StrokeTo(int x0, int y0, int x1, int y1, bool erase);
-  void Rect(int x0, int y0, int x1, int y1, bool erase);
-  void FloodFill(int x, int y, bool erase);
-  /// The wind brush: blows (wind_x, wind_y) cells per step along the stroke (x0, y0)-(x1, y1),
-  /// as far as the brush's radius reaches; part of the stroke BeginStroke started.
-  void Blow(int x0, int y0, int x1, int y1, float wind_x, float wind_y);
-  /// The spark brush: sparks the conductors under the brush along a stroke, once each.
-  void SparkAlong(int x0, int y0, int x1, int y1);
-  /// The spark or wind brush held still at (x, y): once for each step the world takes, it sparks
-  /// there again (the conductors ready for a pulse take one, so a wire under it carries pulse
-  /// after pulse) or blows the stroke's last wind again (so the air under it
-  /// keeps that wind). Nothing while the world is paused.
-  void Hold(Tool held, int x, int y);
-  /// The body brush: adds a part of the stroke (x0, y0)-(x1, y1) to the piece being drawn;
-  /// nothing is painted until DropBody, so that a stroke drawn over many steps is one piece.
-  void BodyStrokeTo(int x0, int y0, int x1, int y1);
-  /// Paints the piece drawn since the last drop, of the selected material, as one loose rigid
-  /// body (one undo step; recorded as `body` events of one step); it falls from the next step.
-  void DropBody();
-  struct Segment {
-    int x0, y0, x1, y1;
-  };
-  std::vector<Segment> body_stroke;  // the piece being drawn, in cells
-  void Clear();
-  void Undo();
-  void Redo();
-  void Step();  // one simulation step, with any replay events due
-  /// Opens a scene PNG (or a world file): the world stays as it was on an error.
+  PlayOptions play;  // as the command line gave them
+  /// Opens a scene PNG (or a world file) in the world's place, as an undo step: the world
+  /// stays as it was on an error.
   bool Open(const std::string& path);
   bool Save(const std::string& path);
   /// Writes the world as a creation to share (a PNG of it as drawn, with the whole world
   /// inside) into `folder`, named by the time and never over another file; says where.
   /// Returns its path, or "" on an error (said too).
   std::string Share(const std::string& folder);
-  /// A new empty world of this size (the recording starts again with it).
-  void NewWorld(int width, int height);
-  /// Rigid bodies on or off (the tools' "bodies" button): the world goes on as it is, now with
-  /// them or without (its undo steps are let go). Refused while recording or replaying, since a
-  /// recording's world keeps the bodies it began with.
-  void SetBodies(bool on);
   /// Re-reads the materials file (F5) and carries the world over to it by material name.
   void ReloadMaterials();
   void SaveRecording() const;
-  std::string StatsJson() const;
-  /// The materials whose loose pieces are rigid bodies (wood, ice, ...), named for messages.
-  std::string RigidNames() const;
 
  private:
-  /// A copy of the world at the step the player sees (the world's own step less the undos').
-  World Shown() const;
-  /// Does one event to the world and the history, and keeps the shown steps of the history's
-  /// snapshots beside it.
-  void Apply(const io::ReplayEvent& e);
-  void ResetHistory();
-  void Started();  // a world was made or opened: its recording begins
-  /// The definition of a world opened or made in place of this one: its threads, materials,
-  /// seed and bodies.
-  WorldDef NextWorldDef() const;
-  /// Puts `next` (opened or made) in place of the world, with its recording begun again; the
-  /// old world goes into the history if it had the same size and nothing is being recorded.
-  void Replace(std::unique_ptr<World> next);
-  std::vector<uint64_t> undo_steps_, redo_steps_;  // shown step of each snapshot
-  std::string materials_text_;        // the materials file a creation opened at the start carried
-  uint64_t acted_step_ = UINT64_MAX;  // the world's step when the brush last sparked or blew
-  float stroke_wind_x_ = 0, stroke_wind_y_ = 0;  // the wind the stroke last blew
+  struct Opening;
+  /// What the command line names to start with: its files read, or `start` as it is.
+  static Opening Read(const PlayOptions& options, std::unique_ptr<World> start);
+  Game(const PlayOptions& options, Opening opening);
+  std::string materials_text_;  // the materials file a creation opened at the start carried
 };
 
 }  // namespace sandfall::app

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "imgui.h"
+#include "sandfall/keymap.h"
 #include "sandfall/save.h"
 
 namespace sandfall::app {
@@ -50,12 +51,6 @@ const char* KindTitle(Kind k) {
   }
 }
 
-bool Matches(const std::string& name, const char* search) {
-  std::string s = search;
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s.empty() || name.find(s) != std::string::npos;
-}
-
 Box BoxOfWindow() {
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
   return Box{p.x, p.y, s.x, s.y};
@@ -69,53 +64,6 @@ bool ParseWxH(const char* text, int& w, int& h) {
   char x = 0, rest = 0;
   return std::sscanf(text, "%d %c %d %c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X');
 }
-
-struct Key {
-  const char* keys;
-  const char* what;
-};
-constexpr Key kKeys[] = {
-    {"left drag", "paint the selected material"},
-    {"right drag", "erase"},
-    {"shift + drag", "a straight line"},
-    {"B / L / R / F", "brush, line, rectangle, flood fill"},
-    {"W",
-     "wind brush: drag to blow the air the way and as fast as the mouse goes; held still, "
-     "it keeps blowing that wind"},
-    {"S",
-     "spark brush: click or drag to spark the conductors under it; held still, it sparks "
-     "them again as soon as they are ready"},
-    {"t / shift+t",
-     "turn the way a fan painted blows (an arrow at the cursor); painting fans "
-     "over fans turns them"},
-    {"D",
-     "body brush: what one stroke paints of a rigid solid (wood, ice, glass, metal, "
-     "concrete) drops as one loose piece, which falls and tumbles (sandfall play --bodies)"},
-    {"wheel, [ ]", "brush size (0 to 64)"},
-    {"tab", "round or square brush"},
-    {"1 .. 9", "the materials on the keys (the last nine used)"},
-    {"i", "eyedropper: take the material under the mouse"},
-    {"/", "search the materials (Enter takes the first)"},
-    {"space", "pause or go on"},
-    {".", "one step"},
-    {"c", "clear the world (keeps its size)"},
-    {"ctrl+n", "a new world, of any size"},
-    {"ctrl+z / ctrl+y", "undo / redo (the step counter goes with them)"},
-    {"ctrl+s / ctrl+o", "save / open a world or scene (or drop one on the window)"},
-    {"ctrl+shift+s", "share: a PNG of the world with the world inside, in the folder"},
-    {"h", "heat view: temperatures as colours, legend along the bottom"},
-    {"v", "air view: pressure as colours (red high, blue low), the wind as white lines"},
-    {"e", "electric view: pulses yellow, cells resting after one blue"},
-    {"m", "sound on or off"},
-    {"F5", "reload the materials file (--materials), keeping the world"},
-    {"F12", "screenshot (PNG)"},
-    {"F9", "start or stop recording a GIF clip"},
-    {"+ / - / 0", "zoom in, out, back to fit the window"},
-    {"ctrl + wheel", "zoom at the mouse"},
-    {"middle drag", "pan"},
-    {"F1 or ?", "this help"},
-    {"ctrl+q", "quit"},
-};
 
 std::string Fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string Fmt(const char* format, ...) {
@@ -319,7 +267,7 @@ void Panels::Palette(Game& g) {
   ImGui::PopAllowKeyboardFocus();
   if (searched) {
     for (int id : ids)
-      if (Matches(t.Def(id).name, search_)) {
+      if (NameMatches(t.Def(id).name, search_)) {
         g.Select(id);
         break;
       }
@@ -330,7 +278,7 @@ void Panels::Palette(Game& g) {
   Kind group = Kind::kEmpty;
   for (int id : ids) {
     const MaterialDef& m = t.Def(id);
-    if (!Matches(m.name, search_)) continue;
+    if (!NameMatches(m.name, search_)) continue;
     if (m.kind != group) {
       group = m.kind;
       ImGui::TextDisabled("%s", KindTitle(group));
@@ -559,12 +507,13 @@ void Panels::Help() {
     ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed,
                             ImGui::CalcTextSize("ctrl+z / ctrl+y").x);
     ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
-    for (const Key& k : kKeys) {
+    for (const KeyBinding& k : Keymap()) {
+      if (k.words[0] == '\0') continue;  // another binding's words say it
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(k.keys);
+      ImGui::TextUnformatted(KeyLabel(k).c_str());
       ImGui::TableNextColumn();
-      ImGui::TextWrapped("%s", k.what);
+      ImGui::TextWrapped("%s", k.words);
     }
     ImGui::EndTable();
   }

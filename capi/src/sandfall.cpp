@@ -14,7 +14,9 @@
 
 #include "sandfall/creation.h"
 #include "sandfall/engine.h"
+#include "sandfall/game.h"
 #include "sandfall/io.h"
+#include "sandfall/keymap.h"
 #include "sandfall/render.h"
 #include "sandfall/replay.h"
 #include "sandfall/save.h"
@@ -25,23 +27,36 @@ struct sf_materials {
 
 struct sf_world {
   sf_world(sandfall::World w, bool with_bodies)
-      : world(std::move(w)),
-        materials{world.MaterialsPtr()},
+      : own(std::make_unique<sandfall::World>(std::move(w))),
+        materials{own->MaterialsPtr()},
         bodies(with_bodies),
-        made_at(world.StepCount()) {}
-  sandfall::World world;
-  sf_materials materials;
+        made_at(own->StepCount()) {}
+  /// A view of a game's world, whichever world the game has at the time.
+  explicit sf_world(sandfall::game::Game& g)
+      : game(&g), materials{g.table}, bodies(g.options.bodies) {}
+  sandfall::World& W() const { return game ? *game->world : *own; }
+  std::unique_ptr<sandfall::World> own;  // null in a game's view
+  sandfall::game::Game* game = nullptr;  // the game whose world this is
+  mutable sf_materials materials;
   bool bodies;  // made with WorldDef::bodies
   sandfall::io::History history;
   std::unique_ptr<sandfall::io::ReplayPlayer> player;
   std::vector<uint8_t> pixels;
   std::string text;        // the last string handed out
   int bodies_refused = 0;  // in the last sf_world_step (StepStats::bodies_refused, summed)
-  uint64_t made_at;        // its step count when made or loaded (a save's own)
+  uint64_t made_at = 0;    // its step count when made or loaded (a save's own)
 };
 
 struct sf_buffer {
   std::vector<uint8_t> bytes;
+};
+
+struct sf_game {
+  sf_game(std::unique_ptr<sandfall::World> w, const sandfall::game::GameOptions& o)
+      : game(std::move(w), o), view(game) {}
+  sandfall::game::Game game;
+  sf_world view;     // the game's world, for drawing and reading
+  std::string text;  // the last string handed out
 };
 
 struct sf_replay {
@@ -147,7 +162,7 @@ sf_status CheckSize(const std::string& name, const sandfall::WorldDef& def, cons
 }
 
 bool ValidMaterial(const sf_world* w, int material) {
-  return material >= 0 && material < w->world.Materials().Size();
+  return material >= 0 && material < w->W().Materials().Size();
 }
 
 // The engine's Brush from the caller's; fails on one out of range.
@@ -188,7 +203,7 @@ sf_status Edit(sf_world* w, const sandfall::io::ReplayEvent& e) {
       return Fail(SF_ERROR_INPUT, std::string(name) + " " + std::to_string(v) + " is not within " +
                                       std::to_string(-most) + " to " + std::to_string(most) +
                                       " cells (as far as a replay goes)");
-  return Guard([&] { sandfall::io::Apply(w->world, w->history, e); });
+  return Guard([&] { sandfall::io::Apply(w->W(), w->history, e); });
 }
 
 sandfall::io::ReplayEvent Event(sandfall::io::ReplayEvent::Type type) {
@@ -352,9 +367,9 @@ sf_status sf_world_with_materials(const sf_world* world, const sf_materials* mat
   return Guard([&] {
     int64_t n = 0;
     sandfall::WorldDef def = BaseDef(materials);
-    def.seed = world->world.Seed();
+    def.seed = world->W().Seed();
     def.bodies = world->bodies;  // the same world, with or without bodies as it was
-    *out = new sf_world(sandfall::io::WithMaterials(world->world, def, &n), def.bodies);
+    *out = new sf_world(sandfall::io::WithMaterials(world->W(), def, &n), def.bodies);
     if (dropped != nullptr) *dropped = n;
   });
 }
@@ -365,35 +380,36 @@ void sf_world_free(sf_world* world) {
 
 int sf_world_bodies(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->bodies ? 1 : 0;
+  return (world->game ? world->game->options.bodies : world->bodies) ? 1 : 0;
 }
 
 int sf_world_body_count(const sf_world* world) {
   if (world == nullptr) return 0;
   int n = -1;
-  Guard([&] { n = static_cast<int>(world->world.Bodies().size()); });
+  Guard([&] { n = static_cast<int>(world->W().Bodies().size()); });
   return n;
 }
 
 const sf_materials* sf_world_materials(const sf_world* world) {
   if (world == nullptr) return nullptr;
+  world->materials.table = world->W().MaterialsPtr();  // a game's world may be another by now
   return &world->materials;
 }
 int sf_world_width(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->world.Width();
+  return world->W().Width();
 }
 int sf_world_height(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->world.Height();
+  return world->W().Height();
 }
 uint64_t sf_world_seed(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->world.Seed();
+  return world->W().Seed();
 }
 uint64_t sf_world_steps(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->world.StepCount();
+  return world->W().StepCount();
 }
 
 sf_status sf_world_step(sf_world* world, int steps) {
@@ -401,12 +417,12 @@ sf_status sf_world_step(sf_world* world, int steps) {
   world->bodies_refused = 0;
   return Guard([&] {
     for (int i = 0; i < steps; ++i) {
-      if (world->player) world->player->ApplyDue(world->world, world->history);
-      world->world.Step();
-      world->bodies_refused += world->world.LastStepStats().bodies_refused;
+      if (world->player) world->player->ApplyDue(world->W(), world->history);
+      world->W().Step();
+      world->bodies_refused += world->W().LastStepStats().bodies_refused;
     }
     // Events due at the step just reached show at once, as at the end of a replay.
-    if (world->player) world->player->ApplyDue(world->world, world->history);
+    if (world->player) world->player->ApplyDue(world->W(), world->history);
   });
 }
 
@@ -414,7 +430,7 @@ const char* sf_world_step_note(sf_world* world) {
   if (world == nullptr) return "";
   return Text(world, [&] {
     return world->bodies_refused > 0
-               ? sandfall::io::BodiesRefused(world->world, world->bodies_refused)
+               ? sandfall::io::BodiesRefused(world->W(), world->bodies_refused)
                : std::string();
   });
 }
@@ -534,7 +550,7 @@ namespace {
 
 /// Draws `view` into the world's pixels; false for no such view.
 bool Draw(sf_world* world, int view) {
-  const sandfall::World& w = world->world;
+  const sandfall::World& w = world->W();
   world->pixels.resize(static_cast<size_t>(w.Width()) * w.Height() * 4);
   switch (view) {
     case SF_VIEW_MATERIALS:
@@ -578,28 +594,28 @@ const uint8_t* sf_world_render(sf_world* world, int view) {
 
 int sf_world_material_at(const sf_world* world, int x, int y) {
   if (world == nullptr) return -1;
-  return world->world.Inside(x, y) ? world->world.At(x, y).material : -1;
+  return world->W().Inside(x, y) ? world->W().At(x, y).material : -1;
 }
 
 float sf_world_temperature_at(const sf_world* world, int x, int y) {
   if (world == nullptr) return 0;
-  return world->world.Inside(x, y) ? world->world.SensedTemperature(x, y) : 0.0f;
+  return world->W().Inside(x, y) ? world->W().SensedTemperature(x, y) : 0.0f;
 }
 
 float sf_world_pressure_at(const sf_world* world, int x, int y) {
-  if (world == nullptr || !world->world.Inside(x, y)) return 0;
-  return world->world.AirAt(x, y).pressure;
+  if (world == nullptr || !world->W().Inside(x, y)) return 0;
+  return world->W().AirAt(x, y).pressure;
 }
 
 float sf_world_wind_at(const sf_world* world, int x, int y, int axis) {
-  if (world == nullptr || !world->world.Inside(x, y)) return 0;
-  const sandfall::AirSample a = world->world.AirAt(x, y);
+  if (world == nullptr || !world->W().Inside(x, y)) return 0;
+  const sandfall::AirSample a = world->W().AirAt(x, y);
   return axis == 0 ? a.wind_x : axis == 1 ? a.wind_y : 0.0f;
 }
 
 int sf_world_charge_at(const sf_world* world, int x, int y) {
-  if (world == nullptr || !world->world.Inside(x, y)) return -1;
-  switch (world->world.ChargeAt(x, y)) {
+  if (world == nullptr || !world->W().Inside(x, y)) return -1;
+  switch (world->W().ChargeAt(x, y)) {
     case sandfall::Charge::kPulse:
       return 1;
     case sandfall::Charge::kResting:
@@ -614,28 +630,28 @@ int64_t sf_world_count(const sf_world* world, int id) {
   if (world == nullptr) return 0;
   if (!ValidMaterial(world, id)) return 0;
   int64_t n = -1;
-  Guard([&] { n = world->world.Counts()[static_cast<size_t>(id)]; });
+  Guard([&] { n = world->W().Counts()[static_cast<size_t>(id)]; });
   return n;
 }
 
 int64_t sf_world_particles(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->world.Particles();
+  return world->W().Particles();
 }
 
 uint64_t sf_world_hash(const sf_world* world) {
   if (world == nullptr) return 0;
-  return world->world.Hash();
+  return world->W().Hash();
 }
 
 const char* sf_world_hash_hex(sf_world* world) {
   if (world == nullptr) return "";
-  return Text(world, [&] { return sandfall::io::HashHex(world->world.Hash()); });
+  return Text(world, [&] { return sandfall::io::HashHex(world->W().Hash()); });
 }
 
 const char* sf_world_stats_json(sf_world* world) {
   if (world == nullptr) return "";
-  return Text(world, [&] { return sandfall::io::StatsJson(world->world); });
+  return Text(world, [&] { return sandfall::io::StatsJson(world->W()); });
 }
 
 //-----------------------------------------------------------------------------
@@ -658,7 +674,7 @@ sf_status sf_world_save(const sf_world* world, sf_buffer** out) {
   if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
   if (sf_status s = NeedOut(out, "save"); s != SF_OK) return s;
   *out = nullptr;
-  return Guard([&] { *out = new sf_buffer{sandfall::io::EncodeWorld(world->world)}; });
+  return Guard([&] { *out = new sf_buffer{sandfall::io::EncodeWorld(world->W())}; });
 }
 
 sf_status sf_world_load(const sf_materials* materials, const uint8_t* bytes, size_t size,
@@ -688,13 +704,13 @@ sf_status sf_world_creation(const sf_world* world, const uint8_t* picture, size_
   return Guard([&] {
     std::vector<uint8_t> drawn;
     if (picture == nullptr) {
-      sandfall::io::Image image(world->world.Width(), world->world.Height());
-      sandfall::render::Render(world->world, image.rgba);
+      sandfall::io::Image image(world->W().Width(), world->W().Height());
+      sandfall::render::Render(world->W(), image.rgba);
       drawn = sandfall::io::EncodePng(image);
     }
     const std::span<const uint8_t> png =
         picture ? std::span<const uint8_t>(picture, size) : std::span<const uint8_t>(drawn);
-    *out = new sf_buffer{sandfall::io::EncodeCreation(png, world->world, {title ? title : "", ""})};
+    *out = new sf_buffer{sandfall::io::EncodeCreation(png, world->W(), {title ? title : "", ""})};
   });
 }
 
@@ -777,17 +793,17 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, const 
   if (!r.scene.empty()) {
     if (scene == nullptr)
       return Fail(SF_ERROR_INPUT, "the replay begins from the scene " + r.scene + ": open it too");
-    if (scene->world.StepCount() != scene->made_at)
+    if (scene->W().StepCount() != scene->made_at)
       return Fail(SF_ERROR_INPUT, r.scene + ": the replay's scene must not have been stepped " +
                                       "since it was made or loaded");
   }
   return Guard([&] {
-    if (!r.scene.empty()) sandfall::io::CheckReplaySeed(r, scene->world, replay->name);
+    if (!r.scene.empty()) sandfall::io::CheckReplaySeed(r, scene->W(), replay->name);
     // The work it asks for is bounded as the command line bounds it, before anything is made.
     if (r.scene.empty())
       sandfall::io::CheckReplayWork(r, r.width, r.height, replay->name);
     else
-      sandfall::io::CheckReplayWork(r, scene->world.Width(), scene->world.Height(), replay->name);
+      sandfall::io::CheckReplayWork(r, scene->W().Width(), scene->W().Height(), replay->name);
     // Under the materials the replay was read with, whose ids its events hold: a scene's world
     // is matched to them by name.
     d.seed = r.seed;
@@ -801,31 +817,328 @@ sf_status sf_replay_start(const sf_replay* replay, const sf_world* scene, const 
     } else {
       // A save and its load are exact: the copy goes on as the scene's world would.
       w = std::make_unique<sf_world>(
-          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->world), r.scene, d), d.bodies);
+          sandfall::io::DecodeWorld(sandfall::io::EncodeWorld(scene->W()), r.scene, d), d.bodies);
     }
     w->player = std::make_unique<sandfall::io::ReplayPlayer>(r);
-    w->player->ApplyDue(w->world, w->history);
+    w->player->ApplyDue(w->W(), w->history);
     *out = w.release();
   });
 }
 
 int sf_world_replay_done(const sf_world* world) {
   if (world == nullptr) return 1;
-  return world->player == nullptr || world->player->Done(world->world) ? 1 : 0;
+  return world->player == nullptr || world->player->Done(world->W()) ? 1 : 0;
 }
 
 uint64_t sf_world_replay_finish(sf_world* world) {
   if (world == nullptr) return 0;
   if (world->player == nullptr) return 0;
-  const uint64_t from = world->world.StepCount();
+  const uint64_t from = world->W().StepCount();
   const uint64_t end = world->player->replay().end;
   // In chunks an int can count.
-  while (world->world.StepCount() < end)
-    if (sf_world_step(world, static_cast<int>(std::min<uint64_t>(end - world->world.StepCount(),
+  while (world->W().StepCount() < end)
+    if (sf_world_step(world, static_cast<int>(std::min<uint64_t>(end - world->W().StepCount(),
                                                                  1 << 20))) != SF_OK)
-      return world->world.StepCount() - from;
-  Guard([&] { world->player->ApplyDue(world->world, world->history); });
-  return world->world.StepCount() - from;
+      return world->W().StepCount() - from;
+  Guard([&] { world->player->ApplyDue(world->W(), world->history); });
+  return world->W().StepCount() - from;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Games
+//-----------------------------------------------------------------------------
+
+}  // extern "C"
+
+namespace {
+
+// The game's world from a world handle the caller gives up (freed here whatever happens): a
+// replay it plays goes on, with the undo steps its events so far made.
+sf_status TakeWorld(sf_world* world, std::unique_ptr<sandfall::World>& into,
+                    std::unique_ptr<sandfall::io::ReplayPlayer>& player,
+                    sandfall::io::History& history) {
+  if (world == nullptr) return Fail(SF_ERROR_INPUT, "no world");
+  if (world->game != nullptr) return Fail(SF_ERROR_INPUT, "that world is a game's already");
+  std::unique_ptr<sf_world> owned(world);
+  into = std::move(owned->own);
+  player = std::move(owned->player);
+  history = std::move(owned->history);
+  return SF_OK;
+}
+
+// What a replay's world brought with it: the game plays it on, from the events already done.
+void GoOnPlaying(sandfall::game::Game& g, std::unique_ptr<sandfall::io::ReplayPlayer> player,
+                 sandfall::io::History history) {
+  if (!player) return;
+  const sandfall::io::Replay& r = player->replay();
+  size_t done = 0;
+  while (done < r.events.size() && r.events[done].step <= g.world->StepCount()) ++done;
+  g.PlayReplay(r, done, std::move(history));
+}
+
+// A pointer's cell, kept to where a replay's coordinates may go.
+int Cell(int v) {
+  return std::clamp(v, -sandfall::io::kMaxReplayCoordinate, sandfall::io::kMaxReplayCoordinate);
+}
+
+template <typename Body>
+sf_status OnGame(sf_game* game, Body&& body) {
+  if (game == nullptr) return Fail(SF_ERROR_INPUT, "no game");
+  return Guard([&] { body(game->game); });
+}
+
+const sandfall::game::KeyBinding* Binding(int index) {
+  const auto map = sandfall::game::Keymap();
+  if (index < 0 || static_cast<size_t>(index) >= map.size()) return nullptr;
+  return &map[static_cast<size_t>(index)];
+}
+
+}  // namespace
+
+extern "C" {
+
+sf_status sf_game_create(sf_world* world, sf_game** out) {
+  if (sf_status s = NeedOut(out, "game"); s != SF_OK) {
+    if (world && !world->game) sf_world_free(world);
+    return s;
+  }
+  *out = nullptr;
+  std::unique_ptr<sandfall::World> w;
+  std::unique_ptr<sandfall::io::ReplayPlayer> player;
+  sandfall::io::History history;
+  const bool bodies = world != nullptr && world->bodies;
+  if (sf_status s = TakeWorld(world, w, player, history); s != SF_OK) return s;
+  return Guard([&] {
+    sandfall::game::GameOptions o;
+    o.threads = 1;
+    o.bodies = bodies;
+    auto g = std::make_unique<sf_game>(std::move(w), o);
+    GoOnPlaying(g->game, std::move(player), std::move(history));
+    *out = g.release();
+  });
+}
+
+void sf_game_free(sf_game* game) {
+  delete game;
+}
+
+sf_world* sf_game_world(sf_game* game) {
+  return game == nullptr ? nullptr : &game->view;
+}
+
+uint64_t sf_game_worlds(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.worlds;
+}
+
+sf_status sf_game_open_world(sf_game* game, sf_world* world, const char* name) {
+  if (game == nullptr) {
+    if (world && !world->game) sf_world_free(world);
+    return Fail(SF_ERROR_INPUT, "no game");
+  }
+  std::unique_ptr<sandfall::World> w;
+  std::unique_ptr<sandfall::io::ReplayPlayer> player;
+  sandfall::io::History history;
+  if (world == &game->view) return Fail(SF_ERROR_INPUT, "that world is the game's own");
+  if (sf_status s = TakeWorld(world, w, player, history); s != SF_OK) return s;
+  return OnGame(game, [&](sandfall::game::Game& g) {
+    const std::string n = NameOr(name, "a world");
+    g.OpenWorld(std::move(w), n);
+    GoOnPlaying(g, std::move(player), std::move(history));
+    g.Say("opened " + n + (g.options.recording ? "" : " (ctrl+z brings the last one back)"));
+  });
+}
+
+sf_status sf_game_new_world(sf_game* game, int width, int height) {
+  if (game == nullptr) return Fail(SF_ERROR_INPUT, "no game");
+  if (width < 1 || height < 1 || width > sandfall::kMaxWorldSide ||
+      height > sandfall::kMaxWorldSide)
+    return Fail(SF_ERROR_INPUT, std::to_string(width) + "x" + std::to_string(height) +
+                                    " is no world size: 1 to " +
+                                    std::to_string(sandfall::kMaxWorldSide) + " cells each way");
+  return OnGame(game, [&](sandfall::game::Game& g) { g.NewWorld(width, height); });
+}
+
+sf_status sf_game_save(const sf_game* game, sf_buffer** out) {
+  if (game == nullptr) return Fail(SF_ERROR_INPUT, "no game");
+  if (sf_status s = NeedOut(out, "save"); s != SF_OK) return s;
+  *out = nullptr;
+  return Guard([&] {
+    const sandfall::game::Game& g = game->game;
+    *out = new sf_buffer{g.step_shift == 0 ? sandfall::io::EncodeWorld(*g.world)
+                                           : sandfall::io::EncodeWorld(g.Shown())};
+  });
+}
+
+void sf_game_set_bodies(sf_game* game, int on) {
+  OnGame(game, [&](sandfall::game::Game& g) { g.SetBodies(on != 0); });
+}
+
+sf_status sf_game_set_tool(sf_game* game, const char* tool) {
+  if (game == nullptr) return Fail(SF_ERROR_INPUT, "no game");
+  const std::string name = NameOr(tool, "");
+  if (!sandfall::game::ToolByName(name, game->game.tool))
+    return Fail(SF_ERROR_INPUT, "no tool called \"" + name + "\"");
+  return SF_OK;
+}
+
+const char* sf_game_tool(const sf_game* game) {
+  return game == nullptr ? "" : sandfall::game::ToolName(game->game.tool);
+}
+
+void sf_game_set_material(sf_game* game, int id) {
+  if (game != nullptr) game->game.Select(id);
+}
+int sf_game_material(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.material;
+}
+int sf_game_hotbar(const sf_game* game, int slot) {
+  if (game == nullptr || slot < 0 || slot >= static_cast<int>(game->game.hotbar.size())) return 0;
+  return game->game.hotbar[static_cast<size_t>(slot)];
+}
+void sf_game_pick(sf_game* game, int x, int y) {
+  if (game != nullptr) game->game.Pick(x, y);
+}
+int sf_game_search(const sf_game* game, const char* text) {
+  return game == nullptr ? 0 : game->game.Search(NameOr(text, ""));
+}
+
+void sf_game_set_brush(sf_game* game, int radius, int square) {
+  if (game == nullptr) return;
+  game->game.brush.radius = std::clamp(radius, 0, 64);
+  game->game.brush.square = square != 0;
+}
+int sf_game_brush_radius(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.brush.radius;
+}
+int sf_game_brush_square(const sf_game* game) {
+  return game != nullptr && game->game.brush.square ? 1 : 0;
+}
+void sf_game_set_density(sf_game* game, float density) {
+  if (game != nullptr && density >= 0 && density <= 1) game->game.density = density;
+}
+float sf_game_density(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.density;
+}
+void sf_game_set_over(sf_game* game, int only_over) {
+  if (game == nullptr || only_over >= game->game.table->Size()) return;
+  using sandfall::game::Over;
+  game->game.over = only_over < 0    ? Over::kAnything
+                    : only_over == 0 ? Over::kEmpty
+                                     : Over::kMaterial;
+  game->game.over_material = std::max(0, only_over);
+}
+int sf_game_over(const sf_game* game) {
+  if (game == nullptr) return -1;
+  return game->game.StrokeBrush(0).only_over;
+}
+void sf_game_set_fan_direction(sf_game* game, int direction) {
+  if (game != nullptr) game->game.fan_direction = ((direction % 8) + 8) % 8;
+}
+int sf_game_fan_direction(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.fan_direction;
+}
+
+sf_status sf_game_pointer_down(sf_game* game, int x, int y, int erase, int shift, double seconds) {
+  return OnGame(game, [&](sandfall::game::Game& g) {
+    g.PointerDown(Cell(x), Cell(y), erase != 0, shift != 0, seconds);
+  });
+}
+sf_status sf_game_pointer_move(sf_game* game, int x, int y, double seconds) {
+  return OnGame(game, [&](sandfall::game::Game& g) { g.PointerMove(Cell(x), Cell(y), seconds); });
+}
+sf_status sf_game_pointer_up(sf_game* game, int x, int y, double seconds) {
+  return OnGame(game, [&](sandfall::game::Game& g) { g.PointerUp(Cell(x), Cell(y), seconds); });
+}
+sf_status sf_game_pointer_frame(sf_game* game, double seconds) {
+  return OnGame(game, [&](sandfall::game::Game& g) { g.PointerFrame(seconds); });
+}
+void sf_game_wind_of_drag(float dx, float dy, double seconds, float* wind_x, float* wind_y) {
+  float wx = 0, wy = 0;
+  sandfall::game::WindOfDrag(dx, dy, seconds, wx, wy);
+  if (wind_x) *wind_x = wx;
+  if (wind_y) *wind_y = wy;
+}
+
+sf_status sf_game_step(sf_game* game, int steps) {
+  return OnGame(game, [&](sandfall::game::Game& g) {
+    for (int i = 0; i < steps && !g.ReplayDone(); ++i) g.Step();
+    g.ApplyDueReplay();  // events due at the step just reached show at once
+  });
+}
+int sf_game_paused(const sf_game* game) {
+  return game != nullptr && game->game.paused ? 1 : 0;
+}
+void sf_game_set_paused(sf_game* game, int paused) {
+  if (game != nullptr) game->game.paused = paused != 0;
+}
+int sf_game_take_single_steps(sf_game* game) {
+  if (game == nullptr) return 0;
+  return std::exchange(game->game.single_steps, 0);
+}
+int sf_game_muted(const sf_game* game) {
+  return game != nullptr && game->game.muted ? 1 : 0;
+}
+uint64_t sf_game_shown_step(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.ShownStep();
+}
+int sf_game_replay_done(const sf_game* game) {
+  return game == nullptr || !game->game.replaying || game->game.ReplayDone() ? 1 : 0;
+}
+
+const char* sf_game_key(sf_game* game, const char* key, int mods) {
+  if (game == nullptr) return "";
+  if (OnGame(game, [&](sandfall::game::Game& g) {
+        game->text = g.Key(NameOr(key, ""), (mods & SF_KEY_CTRL) != 0, (mods & SF_KEY_SHIFT) != 0);
+      }) != SF_OK)
+    game->text.clear();
+  return game->text.c_str();
+}
+int sf_game_undo(sf_game* game) {
+  if (game == nullptr) return 0;
+  const int before = game->game.UndoSteps();
+  OnGame(game, [&](sandfall::game::Game& g) { g.Undo(); });
+  return game->game.UndoSteps() < before ? 1 : 0;
+}
+int sf_game_redo(sf_game* game) {
+  if (game == nullptr) return 0;
+  const int before = game->game.RedoSteps();
+  OnGame(game, [&](sandfall::game::Game& g) { g.Redo(); });
+  return game->game.RedoSteps() < before ? 1 : 0;
+}
+int sf_game_undo_steps(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.UndoSteps();
+}
+int sf_game_redo_steps(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.RedoSteps();
+}
+void sf_game_clear(sf_game* game) {
+  OnGame(game, [&](sandfall::game::Game& g) { g.Clear(); });
+}
+
+const char* sf_game_message(const sf_game* game) {
+  return game == nullptr ? "" : game->game.message.c_str();
+}
+uint64_t sf_game_messages(const sf_game* game) {
+  return game == nullptr ? 0 : game->game.messages;
+}
+
+int sf_keymap_count(void) {
+  return static_cast<int>(sandfall::game::Keymap().size());
+}
+const char* sf_keymap_label(int index) {
+  thread_local std::string label;  // the keys as the help writes them
+  const sandfall::game::KeyBinding* b = Binding(index);
+  if (b == nullptr) return "";
+  label = sandfall::game::KeyLabel(*b);
+  return label.c_str();
+}
+const char* sf_keymap_words(int index) {
+  const sandfall::game::KeyBinding* b = Binding(index);
+  return b == nullptr ? "" : b->words;
+}
+const char* sf_keymap_action(int index) {
+  const sandfall::game::KeyBinding* b = Binding(index);
+  return b == nullptr ? "" : b->action;
 }
 
 }  // extern "C"

@@ -5,11 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 #include "grid.h"
 #include "sandfall/io.h"
+#include "sandfall/keymap.h"
 #include "sandfall/save.h"
 #include "temp_dir.h"
 
@@ -608,4 +613,164 @@ TEST(Game, TheBodiesButtonTurnsBodiesOnForTheWorldAsItIs) {
 }
 
 }  // namespace
+TEST(Game, UndoMidDragTakesTheStrokeSoFarAndTheRestOfTheDragIsAStepOfItsOwn) {
+  Game g(Empty());
+  g.material = g.table->Find("wall");
+  g.brush.radius = 1;
+  g.Rect(0, 70, 119, 70, false);  // a step before the stroke
+  const int64_t floor = g.world->Particles();
+  g.PointerDown(10, 20, false, false, 0.0);
+  g.PointerMove(30, 20, 0.1);
+  g.Undo();  // mid-drag: the stroke so far goes
+  EXPECT_EQ(g.world->Particles(), floor);
+  g.PointerMove(30, 40, 0.2);
+  g.PointerMove(50, 40, 0.3);
+  g.PointerUp(50, 40, 0.4);
+  const int64_t rest = g.world->Particles();
+  EXPECT_GT(rest, floor) << "the rest of the drag is painted";
+  g.Undo();
+  EXPECT_EQ(g.world->Particles(), floor) << "one undo takes the rest of the drag, and only it";
+  g.Undo();
+  EXPECT_EQ(g.world->Particles(), 0) << "the next takes the step before the stroke";
+  g.Redo();
+  EXPECT_EQ(g.world->Particles(), floor);
+  g.Redo();
+  EXPECT_EQ(g.world->Particles(), rest) << "redo goes forward in order";
+  EXPECT_EQ(g.RedoSteps(), 0);
+}
+
+TEST(Game, TheBrushHeldStillKeepsPouringAtItsDensityEachStep) {
+  Game g(Empty(120, 120));
+  g.material = g.table->Find("sand");
+  g.brush.radius = 4;
+  g.density = 0.3f;
+  g.PointerDown(60, 10, false, false, 0.0);
+  const int64_t first = g.world->Particles();
+  EXPECT_GT(first, 0);
+  EXPECT_LT(first, 81 * 6 / 10) << "a stamp pours at the brush's density, not whole";
+  Steps(g, 60);  // a second held still
+  const int64_t held = g.world->Particles();
+  EXPECT_GT(held, 10 * first) << "it keeps pouring while held";
+  g.PointerUp(60, 10, 1.0);
+  Steps(g, 30);
+  EXPECT_EQ(g.world->Particles(), held) << "let go, it stops";
+  g.Undo();
+  EXPECT_EQ(g.world->Particles(), 0) << "what one press poured is one undo step";
+}
+
+TEST(Game, TheBrushHeldStillPoursTheSameInAReplay) {
+  test::TempDir dir;
+  PlayOptions o = Empty(100, 100);
+  o.record = dir / "held.replay";
+  Game g(o);
+  g.material = g.table->Find("water");
+  g.PointerDown(50, 10, false, false, 0.0);
+  Steps(g, 25);
+  g.PointerUp(50, 10, 0.5);
+  Steps(g, 10);
+  g.SaveRecording();
+  EXPECT_EQ(ReplayedHeadless(g, o.record).Hash(), g.world->Hash());
+}
+
+TEST(Game, ANewWorldOfAnotherSizeAndAnOpenedOneAreUndoneAndRedone) {
+  test::TempDir dir;
+  Game g(Empty(120, 80));
+  g.material = g.table->Find("wall");
+  g.Rect(0, 0, 9, 9, false);
+  Steps(g, 5);
+  const uint64_t before = g.world->Hash();
+  g.NewWorld(200, 50);
+  EXPECT_EQ(g.world->Width(), 200);
+  g.Rect(0, 0, 4, 4, false);
+  const uint64_t made = g.world->Hash();
+  // A scene of another size, opened in its place.
+  ASSERT_TRUE(g.Save(dir / "other.sand"));
+  g.NewWorld(30, 30);
+  ASSERT_TRUE(g.Open(dir / "other.sand"));
+  EXPECT_EQ(g.world->Width(), 200);
+  g.Undo();
+  EXPECT_EQ(g.world->Width(), 30) << "undo takes the open back";
+  g.Undo();
+  EXPECT_EQ(g.world->Hash(), made) << "and the new world";
+  g.Undo();
+  g.Undo();
+  EXPECT_EQ(g.world->Width(), 120);
+  EXPECT_EQ(g.world->Hash(), before) << "back to the world before ctrl+n, its step and all";
+  EXPECT_EQ(g.ShownStep(), 5u);
+  g.Undo();
+  EXPECT_EQ(g.world->Particles(), 0) << "and its own undo steps go on";
+  g.Redo(), g.Redo(), g.Redo();
+  EXPECT_EQ(g.world->Hash(), made) << "redo comes forward again";
+  g.Clear();
+  g.Redo();
+  EXPECT_EQ(g.world->Width(), 200) << "an edit forgets the worlds ahead";
+  EXPECT_EQ(g.world->Particles(), 0);
+}
+
+TEST(Game, KeysDoWhatTheKeymapSaysForTheWindowAndThePageAlike) {
+  Game g(Empty());
+  EXPECT_EQ(g.Key("l", false, false), "line");
+  EXPECT_EQ(g.tool, Tool::kLine);
+  EXPECT_EQ(g.Key("space", false, false), "pause");
+  EXPECT_TRUE(g.paused);
+  g.Select(g.table->Find("salt"));
+  const int salt = g.material;
+  g.Key("1", false, false);
+  EXPECT_NE(g.material, salt);
+  g.Key("9", false, false);
+  EXPECT_EQ(g.material, salt) << "the last used is on a key of its own";
+  EXPECT_EQ(g.Key("/", false, false), "search") << "the front end opens its search";
+  EXPECT_EQ(g.Key("/", false, true), "help");
+  EXPECT_EQ(g.Key("+", false, true), "zoom-in") << "shift+= is +, which zooms";
+  EXPECT_EQ(g.Key("T", false, true), "turn-fans-back");
+  EXPECT_EQ(g.fan_direction, 7);
+  EXPECT_EQ(g.Key("n", true, false), "new");
+  g.Key("m", false, false);
+  EXPECT_TRUE(g.muted);
+  g.material = g.table->Find("wall");
+  g.Rect(5, 5, 6, 6, false);
+  g.PointerMove(5, 5, 0);
+  g.Key("1", false, false);
+  EXPECT_EQ(g.Key("i", false, false), "pick");
+  EXPECT_EQ(g.material, g.table->Find("wall")) << "the eyedropper takes what is under the pointer";
+  EXPECT_EQ(g.Key("z", true, false), "undo");
+  EXPECT_EQ(g.world->Particles(), 0);
+  EXPECT_EQ(g.Key("z", true, true), "redo");
+  EXPECT_EQ(g.Key("x", false, false), "");
+}
+
+TEST(Game, EmptyIsAMaterialToPaintWithTheEraser) {
+  Game g(Empty());
+  g.material = g.table->Find("wall");
+  g.Rect(0, 0, 119, 79, false);
+  g.Select(0);
+  EXPECT_EQ(g.material, 0);
+  g.PointerDown(60, 40, false, false, 0);
+  g.PointerUp(60, 40, 0);
+  EXPECT_EQ(g.world->At(60, 40).material, 0) << "a finger erases with empty selected";
+  EXPECT_EQ(std::count(g.hotbar.begin(), g.hotbar.end(), 0), 0) << "empty takes no key";
+}
+
+TEST(Keymap, TheReadmesTableOfKeysIsTheKeymap) {
+  std::ifstream in(std::string(SANDFALL_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  const std::string begin = "<!-- keys: scripts/keys-table.sh -->\n", end = "<!-- /keys -->";
+  const size_t a = readme.find(begin), b = readme.find(end);
+  ASSERT_NE(a, std::string::npos) << "README.md marks its table of keys";
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), KeymapMarkdown())
+      << "scripts/keys-table.sh prints the table again from the keymap";
+}
+
+TEST(Keymap, EveryKeyIsBoundOnceForEachModifier) {
+  std::set<std::string> seen;
+  for (const KeyBinding& b : Keymap()) {
+    std::istringstream keys(b.keys);
+    for (std::string k; keys >> k;)
+      EXPECT_TRUE(seen.insert(k + "/" + std::to_string(b.mods)).second) << k << " twice";
+  }
+}
+
 }  // namespace sandfall::app

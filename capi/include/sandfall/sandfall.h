@@ -18,6 +18,7 @@
  * [SECTION] Pixels and figures
  * [SECTION] Save files
  * [SECTION] Replays
+ * [SECTION] Games
  */
 #ifndef SANDFALL_SANDFALL_H_
 #define SANDFALL_SANDFALL_H_
@@ -49,6 +50,7 @@ typedef struct sf_materials sf_materials;
 typedef struct sf_world sf_world;
 typedef struct sf_buffer sf_buffer;
 typedef struct sf_replay sf_replay;
+typedef struct sf_game sf_game;
 
 /*-----------------------------------------------------------------------------
  * [SECTION] Materials
@@ -301,6 +303,125 @@ int sf_world_replay_done(const sf_world* world);
 /** Steps the world to the end of its replay and does the events due there, as
  *  `sandfall run --replay FILE` does; returns the steps taken (fewer if memory runs out). */
 uint64_t sf_world_replay_finish(sf_world* world);
+
+/*-----------------------------------------------------------------------------
+ * [SECTION] Games
+ *
+ * The game the desktop window plays, for a front end of its own (the web page): tools, brush,
+ * the hotbar, strokes made of pointer events, undo steps (a stroke, a clear, a new world, a
+ * world opened), keys as the window's keymap binds them, and the messages a player is shown.
+ * The same input gives the same world as in the window, to the hash. Pointer positions are
+ * cells of the world (any number: off the world is not painted); times are seconds, from any
+ * origin, as the pointer events were made.
+ *---------------------------------------------------------------------------*/
+
+/** A game over `world`, which the game takes over: the handle is freed by this call whatever it
+ *  returns (a world playing a replay, from sf_replay_start, goes on playing it in the game).
+ *  Free with sf_game_free. */
+sf_status sf_game_create(sf_world* world, sf_game** out);
+void sf_game_free(sf_game* game);
+/** The game's world, to draw and read (sf_world_render, sf_world_hash, ...; edit it through the
+ *  game): valid as long as the game, and always the world the game has now, whose size changes
+ *  with a new world or one opened. Not to be freed. */
+sf_world* sf_game_world(sf_game* game);
+/** Counts the worlds put in the place of the game's (new, opened, or back with undo): the
+ *  world's size and materials may have changed when it grows. */
+uint64_t sf_game_worlds(const sf_game* game);
+/** Puts `world` (opened by the caller: a scene, a save, a creation, a replay's start) in the
+ *  place of the game's, as one undo step; `name` (its file) is used in messages. The game takes
+ *  `world` over, as sf_game_create does. */
+sf_status sf_game_open_world(sf_game* game, sf_world* world, const char* name);
+/** A new empty world of width x height cells (1..8192 each) in the place of the game's, as one
+ *  undo step; SF_ERROR_INPUT for a bad size (the world stays). */
+sf_status sf_game_new_world(sf_game* game, int width, int height);
+/** The world as the player sees it (after an undo, at the step shown) as a .sand save. */
+sf_status sf_game_save(const sf_game* game, sf_buffer** out);
+/** Rigid bodies on or off for the world as it is (its undo steps are let go). */
+void sf_game_set_bodies(sf_game* game, int on);
+
+/** The tool: "brush", "line", "rect", "fill", "wind", "spark" or "body"; SF_ERROR_INPUT for
+ *  another name. */
+sf_status sf_game_set_tool(sf_game* game, const char* tool);
+const char* sf_game_tool(const sf_game* game);
+/** Selects a material to paint (and puts it on the hotbar); 0 selects empty, the eraser. */
+void sf_game_set_material(sf_game* game, int id);
+int sf_game_material(const sf_game* game);
+/** The material on hotbar key `slot` + 1 (slot 0..8: the last nine used), 0 for none. */
+int sf_game_hotbar(const sf_game* game, int slot);
+/** Selects the material under cell (x, y), as the eyedropper does (a message says what). */
+void sf_game_pick(sf_game* game, int x, int y);
+/** The first material in palette order whose name holds `text` (any case), or 0. */
+int sf_game_search(const sf_game* game, const char* text);
+/** The brush: radius 0..64 cells, round or square (non-zero). */
+void sf_game_set_brush(sf_game* game, int radius, int square);
+int sf_game_brush_radius(const sf_game* game);
+int sf_game_brush_square(const sf_game* game);
+/** The share of cells a stroke of a powder, liquid or gas paints, 0..1 (0.6). */
+void sf_game_set_density(sf_game* game, float density);
+float sf_game_density(const sf_game* game);
+/** Paint only over this material (0: only over empty); -1 over anything. */
+void sf_game_set_over(sf_game* game, int only_over);
+int sf_game_over(const sf_game* game);
+/** The way fans painted blow: eighths of a turn clockwise from up, 0..7. */
+void sf_game_set_fan_direction(sf_game* game, int direction);
+int sf_game_fan_direction(const sf_game* game);
+
+/** The pointer pressed on cell (x, y): `erase` non-zero for the erasing button (the right),
+ *  `shift` for a straight line. Starts the tool's stroke. */
+sf_status sf_game_pointer_down(sf_game* game, int x, int y, int erase, int shift, double seconds);
+/** The pointer moved to (x, y), pressed or not (the eyedropper's cell): extends the stroke. */
+sf_status sf_game_pointer_move(sf_game* game, int x, int y, double seconds);
+/** The pointer let go at (x, y): ends the stroke (a line, rectangle or body is painted now). */
+sf_status sf_game_pointer_up(sf_game* game, int x, int y, double seconds);
+/** Once a frame: the wind brush blows the way the pointer went since it last blew, as fast as
+ *  it went. */
+sf_status sf_game_pointer_frame(sf_game* game, double seconds);
+/** The wind a drag of (dx, dy) cells in `seconds` blows, cells per step, as the wind brush
+ *  blows it. */
+void sf_game_wind_of_drag(float dx, float dy, double seconds, float* wind_x, float* wind_y);
+
+/** Advances the world `steps` steps as the game does: a replay's events due, and the brush held
+ *  still acting again each step (pouring, sparking, blowing). */
+sf_status sf_game_step(sf_game* game, int steps);
+/** Whether the game is paused (space); set by the caller's own button too. */
+int sf_game_paused(const sf_game* game);
+void sf_game_set_paused(sf_game* game, int paused);
+/** Steps asked for one at a time (.) since the last call, which takes them. */
+int sf_game_take_single_steps(sf_game* game);
+/** Whether the sound is off (m). */
+int sf_game_muted(const sf_game* game);
+/** The step counter the player sees: undo and redo take it back with the world. */
+uint64_t sf_game_shown_step(const sf_game* game);
+/** Whether the world plays a replay that has reached its end (or plays none). */
+int sf_game_replay_done(const sf_game* game);
+
+/** A key pressed: `key` as the keymap names it (the character a printable key types unshifted,
+ *  or "space", "tab", "escape", "f1".."f12"; a browser's KeyboardEvent.key does), `mods` the
+ *  SF_KEY_* held. The game does what is its own (tools, brush, time, undo, the hotbar, the
+ *  eyedropper, sound) and returns the action's name for the caller to do the rest ("heat",
+ *  "zoom-in", "save", "open", "new", "search", "help", ...), or "" for an unbound key. Valid
+ *  until the next call on this game. */
+const char* sf_game_key(sf_game* game, const char* key, int mods);
+enum { SF_KEY_CTRL = 1, SF_KEY_SHIFT = 2 };
+/** Undoes the last undo step (a stroke, a clear, a new or opened world); 0 if there is none. */
+int sf_game_undo(sf_game* game);
+int sf_game_redo(sf_game* game);
+int sf_game_undo_steps(const sf_game* game); /**< steps that can be undone */
+int sf_game_redo_steps(const sf_game* game); /**< steps that can be redone */
+void sf_game_clear(sf_game* game);           /**< empties the world; one undo step */
+
+/** The last message for the player ("picked sand", "nothing to undo", ...), or "". */
+const char* sf_game_message(const sf_game* game);
+/** How many messages have been said: a new one when it grows. */
+uint64_t sf_game_messages(const sf_game* game);
+
+/** The keymap the window and sf_game_key read: `count` bindings, each with the keys the help
+ *  writes ("ctrl+z", "1 .. 9", "left drag"), its words, and its action ("" for a gesture);
+ *  bindings with no words are left out of the help. "" for a bad index. */
+int sf_keymap_count(void);
+const char* sf_keymap_label(int index);
+const char* sf_keymap_words(int index);
+const char* sf_keymap_action(int index);
 
 #ifdef __cplusplus
 }

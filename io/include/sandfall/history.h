@@ -20,6 +20,8 @@ class History {
   bool Undo(World& world);
   /// Does again what was undone; false if there is nothing to redo.
   bool Redo(World& world);
+  /// Forgets what could be redone (the world was put in another's place).
+  void ForgetRedo() { redo_.clear(); }
   int UndoSteps() const { return static_cast<int>(undo_.size()); }
   int RedoSteps() const { return static_cast<int>(redo_.size()); }
   size_t Bytes() const;  ///< compressed snapshots held
