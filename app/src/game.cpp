@@ -80,11 +80,10 @@ bool Game::Open(const std::string& path) {
     load.bodies_dropped = &bodies_dropped;
     load.creation_materials = false;  // the palette's table goes on; materials match by name
     OpenWorld(std::make_unique<World>(io::LoadAny(path, NextWorldDef(), load)), path);
-    const std::string back = options.recording ? "" : " (ctrl+z brings the last one back)";
     if (bodies_dropped > 0)
-      Say("opened " + path + back + "; " + io::BodiesDropped(bodies_dropped), 10.0);
+      Say("opened " + path + "; " + io::BodiesDropped(bodies_dropped), 10.0);
     else
-      Say("opened " + path + back);
+      Say("opened " + path);
     return true;
   } catch (const std::exception& e) {
     Say(e.what(), 8.0);  // the world stays as it was

@@ -375,6 +375,7 @@ sf_status sf_world_with_materials(const sf_world* world, const sf_materials* mat
 }
 
 void sf_world_free(sf_world* world) {
+  if (world != nullptr && world->game != nullptr) return;  // a game's world goes with the game
   delete world;
 }
 
@@ -944,7 +945,7 @@ sf_status sf_game_open_world(sf_game* game, sf_world* world, const char* name) {
     const std::string n = NameOr(name, "a world");
     g.OpenWorld(std::move(w), n);
     GoOnPlaying(g, std::move(player), std::move(history));
-    g.Say("opened " + n + (g.options.recording ? "" : " (ctrl+z brings the last one back)"));
+    g.Say("opened " + n);
   });
 }
 

@@ -2,7 +2,8 @@
 # End to end, as a player: seeing what you paint. At the default window size the tools are all
 # in view (no scrolling, no label cut short); the brush's outline follows the mouse at its size,
 # the line and the rectangle being dragged are drawn before they are painted; the HUD says what
-# the brush holds; keys 1..9, the search and the eyedropper reach the materials.
+# the brush holds; keys 1..9, the search and the eyedropper reach the materials; held still,
+# the brush keeps pouring, and undo in the middle of a drag takes the stroke so far.
 # Usage: e2e_brush.sh SANDFALL SHOTCHECK
 set -euo pipefail
 sandfall=$(realpath "$1")
@@ -107,5 +108,26 @@ wait_hud material water
 press i
 wait_hud material wall
 wait_hud message_text 'picked wall'
+
+# Held still, the brush keeps pouring at its density (as in The Powder Toy), and ctrl+z in the
+# middle of the drag takes what was poured so far; the rest of the drag is a step of its own.
+press b 1 space
+wait_hud paused 0
+wait_hud tool brush
+moving=$(hud moving)
+cell_to_screen 150 20
+xdotool mousemove "$sx" "$sy" mousedown 1
+sleep 2
+until_true "[ \"\$(hud moving)\" -gt $((moving + 600)) ]"
+poured=$(($(hud moving) - moving))
+press ctrl+z  # the pour so far goes; still held, the brush pours on as a stroke of its own
+until_true "[ \"\$(hud moving)\" -lt $((moving + poured / 2)) ]"
+cell_to_screen 200 20
+xdotool mousemove "$sx" "$sy"
+sleep 0.5
+xdotool mouseup 1
+until_true "[ \"\$(hud moving)\" -gt $moving ]"
+press ctrl+z
+until_true "[ \"\$(hud moving)\" = $moving ]"
 quit_game
-echo "e2e_brush: ok (ring ${x0}..${x1}, line ${lx0}..${lx1}, rect ${rx0}..${rx1})"
+echo "e2e_brush: ok (ring ${x0}..${x1}, line ${lx0}..${lx1}, rect ${rx0}..${rx1}, held 2 s: $poured grains)"

@@ -1,6 +1,8 @@
 // The game without its window: undo and redo take the step counter back with the world, the
 // HUD's figures (moving and static cells, averaged timings), the hotbar and the eyedropper,
-// a new world of any size, the wind and spark brushes and what the HUD says of air and charge.
+// a new world of any size, the wind and spark brushes and what the HUD says of air and charge;
+// the pointer's strokes (held still they pour on; undone mid-drag, the rest is a step of its
+// own), new and opened worlds undone, and the keys as the one keymap (and the README) binds them.
 #include "game.h"
 
 #include <gtest/gtest.h>

@@ -42,6 +42,10 @@ TEST(SfGame, ADragPaintsAStrokeThatOneUndoTakesBack) {
   EXPECT_EQ(sf_world_particles(g.world()), 0);
   EXPECT_EQ(sf_game_undo(g.p), 0);
   EXPECT_STREQ(sf_game_message(g.p), "nothing to undo");
+  sf_world_free(g.world());  // the game's world goes with the game, not before
+  EXPECT_EQ(sf_world_width(g.world()), 120);
+  sf_world* mine = g.world();
+  EXPECT_EQ(sf_game_open_world(g.p, mine, "itself"), SF_ERROR_INPUT);
 }
 
 TEST(SfGame, TheBrushHeldStillKeepsPouringAsTheWorldSteps) {

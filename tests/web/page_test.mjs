@@ -507,3 +507,172 @@ describe('the same world as the desktop', () => {
     assert.equal(hash, stats.hash);
   });
 });
+
+describe('the one game in the page', () => {
+  const particles = (page) => page.$eval('#hud', (e) => Number(/(\d+) particles/.exec(e.textContent)[1]));
+  /** Waits until the HUD's particle count makes `ok` true. */
+  const untilParticles = (page, ok) => page.waitForFunction(
+    (f) => new Function('n', `return ${f}`)(
+      Number(/(\d+) particles/.exec(document.getElementById('hud').textContent)[1])),
+    {timeout: 30000, polling: 50}, ok);
+  async function ctrl(page, key) {
+    await page.keyboard.down('Control');
+    await page.keyboard.press(key);
+    await page.keyboard.up('Control');
+  }
+
+  test('the mouse held still keeps pouring, and undo mid-drag makes the rest a step of its own',
+       async () => {
+    const b = await open(`${server.url}?size=200x150`);
+    try {
+      const {page} = b;
+      await page.keyboard.press('1');  // sand
+      const a = await cellToScreen(page, 100, 20);
+      await page.mouse.move(a.x, a.y);
+      await page.mouse.down();
+      const first = await particles(page);
+      await waitForStep(page, (await hudStep(page)) + 90);
+      await untilParticles(page, `n > ${10 * Math.max(1, first)}`);
+      const held = await particles(page);
+      await ctrl(page, 'z');  // mid-drag: the pour so far goes (and the held brush pours on)
+      await untilParticles(page, `n < ${held / 2}`);
+      const z = await cellToScreen(page, 150, 20);
+      for (let i = 1; i <= 10; ++i) await page.mouse.move(a.x + (z.x - a.x) * i / 10, a.y);
+      await page.mouse.up();
+      await page.keyboard.press('Space');
+      await untilParticles(page, 'n > 0');  // the rest of the drag poured
+      await ctrl(page, 'z');
+      await untilParticles(page, 'n === 0');  // one undo takes the rest of the drag
+      await ctrl(page, 'z');
+      assert.match((await message(page)).text, /nothing to undo/);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('ctrl+n makes a new world and ctrl+z brings the last one back', async () => {
+    const b = await open(`${server.url}?size=120x80&paused`);
+    try {
+      const {page} = b;
+      await page.keyboard.press('3');  // wall
+      await drag(page, 10, 100, 40);
+      await untilParticles(page, 'n > 100');
+      const painted = await particles(page);
+      await ctrl(page, 'n');
+      assert.match((await message(page)).text, /new world, 120x80/);
+      await untilParticles(page, 'n === 0');
+      await ctrl(page, 'z');
+      await untilParticles(page, `n === ${painted}`);
+      await ctrl(page, 'y');
+      await untilParticles(page, 'n === 0');
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('/ searches the palette without running tool keys, i picks, 1-9 are the hotbar',
+       async () => {
+    const b = await open(`${server.url}?size=120x80&paused`);
+    try {
+      const {page} = b;
+      const selected = () => page.$eval('#palette button.on', (e) => e.textContent.replace(/\d+$/, ''));
+      const tool = () => page.$eval('[data-tool].on', (e) => e.dataset.tool);
+      await page.keyboard.press('/');
+      await page.keyboard.type('oil');  // o, i, l: none of them a tool here
+      await page.keyboard.press('Enter');
+      assert.equal(await selected(), 'oil');
+      assert.equal(await tool(), 'brush');
+      await page.keyboard.press('3');  // wall, on the hotbar from the start
+      await drag(page, 10, 100, 40);
+      await page.keyboard.press('5');
+      const c = await cellToScreen(page, 50, 40);
+      await page.mouse.move(c.x, c.y);
+      await page.keyboard.press('i');
+      assert.equal(await selected(), 'wall');
+      assert.match((await message(page)).text, /picked wall/);
+      await page.keyboard.press('m');
+      assert.match((await message(page)).text, /no sound/);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('zoomed in, the brush ring and previews lie over the canvas, zoomed about the middle',
+       async () => {
+    const b = await open(`${server.url}?size=200x150&paused`);
+    try {
+      const {page} = b;
+      const rects = () => page.evaluate(() => ['world', 'overlay'].map((id) => {
+        const r = document.getElementById(id).getBoundingClientRect();
+        return [r.left, r.top, r.width, r.height].map(Math.round);
+      }));
+      const middle = await cellToScreen(page, 100, 75);
+      await page.keyboard.press('+');
+      await page.keyboard.press('+');
+      const [world, overlay] = await rects();
+      assert.deepEqual(overlay, world, 'the overlay is where the canvas is');
+      const after = await cellToScreen(page, 100, 75);
+      assert.ok(Math.abs(after.x - middle.x) < 8 && Math.abs(after.y - middle.y) < 8,
+                `the middle cell stays in the middle (${middle.x},${middle.y} -> ${after.x},${after.y})`);
+      // What is painted lands under the ring: a dab at the middle is at the middle cell.
+      await page.keyboard.press('3');
+      await page.mouse.click(after.x, after.y);
+      const px = await canvasPixels(page);
+      assert.ok(!isDark(px, 100, 75), 'painted under the pointer');
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('on a phone, empty in the palette erases with a finger', async () => {
+    const b = await open(`${server.url}?size=120x160&paused`, {width: 412, height: 840, touch: true});
+    try {
+      const {page} = b;
+      await page.keyboard.press('3');
+      await page.keyboard.press('f');
+      const c = await cellToScreen(page, 60, 80);
+      await page.touchscreen.tap(c.x, c.y);  // the world filled with wall
+      await untilParticles(page, `n === ${120 * 160}`);
+      await page.click('#palette button[data-material="0"]');
+      await page.keyboard.press('b');
+      const a = await cellToScreen(page, 20, 80);
+      await page.touchscreen.touchStart(a.x, a.y);
+      for (let i = 1; i <= 10; ++i) await page.touchscreen.touchMove(a.x + (c.x - a.x) * i / 10, a.y);
+      await page.touchscreen.touchEnd();
+      const px = await canvasPixels(page);
+      assert.ok(isDark(px, 40, 80), 'erased along the finger');
+      await untilParticles(page, `n < ${120 * 160}`);
+      assert.deepEqual(b.errors, []);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('a replay without its scene, or a broken one, says so in the footer', async () => {
+    const b = await open(`${server.url}?size=60x40&paused`);
+    try {
+      const {page} = b;
+      const lonely = join(tmp, 'lonely.replay');
+      writeFileSync(lonely, 'sandfall-replay 1\nscene gone.png\nend 10\n');
+      await (await page.$('#file')).uploadFile(lonely);
+      await page.waitForFunction(() => /lonely\.replay/.test(document.getElementById('message').textContent));
+      let m = await message(page);
+      assert.ok(m.error);
+      assert.match(m.text, /^sandfall: lonely\.replay: the replay begins from the scene gone\.png/);
+      const broken = join(tmp, 'broken.replay');
+      writeFileSync(broken, 'sandfall-replay 1\nsize 60 40\n0 sprinkle sand\nend 10\n');
+      await (await page.$('#file')).uploadFile(broken);
+      await page.waitForFunction(() => /broken\.replay/.test(document.getElementById('message').textContent));
+      m = await message(page);
+      assert.ok(m.error);
+      assert.match(m.text, /^sandfall: broken\.replay/);
+      assert.deepEqual(b.errors, [], 'nothing thrown uncaught');
+    } finally {
+      await b.close();
+    }
+  });
+});

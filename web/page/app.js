@@ -1,5 +1,6 @@
-// The page: the world on a canvas, the palette, the tools and keys of the desktop window
-// (README "Playing"), files opened, dropped and saved, and the HUD line.
+// The page: the world on a canvas, the palette, files opened, dropped and saved, and the HUD
+// line, around the desktop window's game (the C API's sf_game: tools, strokes, undo steps, the
+// hotbar and the keymap), which the page drives with the mouse, pen, finger and keys.
 //
 // [SECTION] Start
 // [SECTION] State
@@ -8,7 +9,7 @@
 // [SECTION] Painting with the mouse, pen or finger
 // [SECTION] Files
 // [SECTION] Keys
-import {Engine, SandfallError} from './engine.js';
+import {Engine, Game, SandfallError} from './engine.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -21,8 +22,9 @@ const engine = await Engine.load(window.createSandfall);
 // Whether the worlds the page makes have rigid bodies: ?bodies=1 or 0, else the engine's
 // default; the bodies button sets it too.
 let bodies = params.has('bodies') ? params.get('bodies') !== '0' : engine.defaultWorldDef().bodies;
-let table = engine.defaultMaterials;  // for new worlds; a world keeps its own
-let world = null;
+let table = engine.defaultMaterials;  // for the worlds the page makes; a world keeps its own
+let game = null;   // the game, over the world it has now
+let world = null;  // game.world, as of the last change of world (worldChanged)
 
 const canvas = $('world');
 const ctx = canvas.getContext('2d');
@@ -38,44 +40,20 @@ const octx = overlay.getContext('2d');
 // [SECTION] State
 //-----------------------------------------------------------------------------
 
-const game = {
-  material: 0,
-  tool: 'brush',
-  radius: 4,
-  square: false,
-  density: 0.6,  // for powders, liquids and gases; solids are painted whole
-  over: -1,      // paint only over this material (0: empty); -1: anything
-  fanDirection: 0,  // the way a fan painted blows: eighths of a turn clockwise from up
-  paused: false,
+// What the page shows and how: the game itself is in `game`.
+const ui = {
   rate: 60,      // steps a second; 0: as fast as it goes
-  singleSteps: 0,
   view: 0,       // 0: materials, 1: heat, 3: air, 4: electric (the C API's SF_VIEW_*)
   zoom: 1, panX: 0, panY: 0,
   replayEnd: -1,  // the end of the replay being played, or -1
+  messages: 0,    // the game's messages shown so far
 };
 
-const SPRINKLED = new Set(['powder', 'liquid', 'gas']);
 const PALETTE_KINDS = ['powder', 'liquid', 'gas', 'fire', 'static'];
 
-/** The brush for a stroke of `material`, as the window makes it. */
-function strokeBrush(material) {
-  const kind = world.materials.list[material].kind;
-  const sprinkled = material !== 0 && SPRINKLED.has(kind);
-  return {radius: game.radius, square: game.square, density: sprinkled ? game.density : 1,
-          onlyOver: game.over, direction: paintsFan(material) ? game.fanDirection : 0};
-}
-
-const DIRECTIONS = ['up', 'up-right', 'right', 'down-right', 'down', 'down-left', 'left', 'up-left'];
 /** Whether `material` is a fan, which blows the way it was painted to. */
 function paintsFan(material) {
   return world.materials.list[material].behavior === 'fan';
-}
-
-/** The way fans are painted to blow: 0 up, 2 right, ... 7 up-left. */
-function setFanDirection(d) {
-  game.fanDirection = ((d % 8) + 8) % 8;
-  $('fan').value = game.fanDirection;
-  drawOverlay();
 }
 
 let messageTimer = 0;
@@ -93,18 +71,46 @@ function fail(e) {
   else { say(`sandfall: ${e.message || e}`, true); console.error(e); }
 }
 
-/** Puts `next` in the place of the world, which is freed. */
-function setWorld(next) {
-  if (world) world.free();
-  world = next;
+/** Puts `next` (which the game takes) in the place of the world, as an undo step. */
+function setWorld(next, name) {
+  game.openWorld(next, name);
+  ui.replayEnd = -1;
+  worldChanged();
+}
+
+/** What follows the world the game has: the canvas, the palette, the fit. */
+function worldChanged() {
+  world = game.world;
   canvas.width = world.width;
   canvas.height = world.height;
   image = ctx.createImageData(world.width, world.height);
-  game.replayEnd = -1;
   $('bodies').classList.toggle('on', world.bodies);
   buildPalette();
   fit();
   draw();
+}
+
+/** The page's controls as the game has them, after anything may have changed them, and the
+ *  game's new message. */
+function sync() {
+  if (game.worldChanged) worldChanged();
+  for (const b of document.querySelectorAll('[data-tool]'))
+    b.classList.toggle('on', b.dataset.tool === game.tool);
+  $('size').value = game.radius;
+  $('size-out').textContent = game.radius;
+  $('density').value = game.density;
+  $('density-out').textContent = `${Math.round(game.density * 100)}%`;
+  $('shape').textContent = game.square ? 'square' : 'round';
+  $('pause').textContent = game.paused ? 'go on' : 'pause';
+  $('pause').classList.toggle('on', game.paused);
+  $('fan').value = game.fanDirection;
+  $('fan-group').hidden = !paintsFan(game.material);
+  showHotbar();
+  if (game.messages !== ui.messages) {
+    ui.messages = game.messages;
+    say(game.message);
+  }
+  drawOverlay();
 }
 
 //-----------------------------------------------------------------------------
@@ -121,80 +127,77 @@ function paletteOrder() {
 
 function buildPalette() {
   const nav = $('palette');
-  nav.replaceChildren();
+  nav.replaceChildren($('search'));
   const order = paletteOrder();
-  if (!order.some((d) => d.id === game.material)) {
-    const sand = world.materials.find('sand');
-    game.material = sand > 0 ? sand : (order[0] ? order[0].id : 0);
-  }
   let kind = '';
-  order.forEach((d, n) => {
+  const button = (d, name) => {
+    const b = document.createElement('button');
+    b.dataset.material = d.id;
+    b.title = d.description;
+    const sw = document.createElement('span');
+    sw.className = 'swatch';
+    sw.style.background = d.id === 0 ? 'transparent' : hex(d.color);
+    const k = document.createElement('span');
+    k.className = 'key';
+    b.append(sw, name, k);
+    b.addEventListener('click', () => { game.material = d.id; sync(); });
+    return b;
+  };
+  for (const d of order) {
     if (d.kind !== kind) {
       kind = d.kind;
       const h = document.createElement('h3');
       h.textContent = kind;
       nav.append(h);
     }
-    const b = document.createElement('button');
-    b.dataset.material = d.id;
-    b.title = d.description;
-    const sw = document.createElement('span');
-    sw.className = 'swatch';
-    sw.style.background = hex(d.color);
-    b.append(sw, d.name);
-    if (n < 9) {
-      const k = document.createElement('span');
-      k.className = 'key';
-      k.textContent = n + 1;
-      b.append(k);
-    }
-    b.addEventListener('click', () => select(d.id));
-    nav.append(b);
-  });
+    nav.append(button(d, d.name));
+  }
+  // Empty, the eraser: what a finger, which has no right button, erases with.
+  const h = document.createElement('h3');
+  h.textContent = 'eraser';
+  nav.append(h, button(world.materials.list[0], 'empty'));
   // "Paint over" lists the materials too.
   const over = $('over');
   over.replaceChildren(new Option('anything', -1), new Option('empty', 0),
                        ...order.map((d) => new Option(d.name, d.id)));
-  if (game.over >= world.materials.list.length) game.over = -1;
   over.value = game.over;
-  select(game.material);
+  filterPalette();
+  sync();
 }
 
-function select(id) {
-  game.material = id;
-  $('fan-group').hidden = !paintsFan(id);
+/** The palette's buttons: the one selected, and the hotbar's keys 1 .. 9 beside theirs. */
+function showHotbar() {
+  const keys = new Map();
+  for (let slot = 0; slot < 9; ++slot) keys.set(game.hotbar(slot), slot + 1);
+  for (const b of $('palette').querySelectorAll('button')) {
+    const id = Number(b.dataset.material);
+    b.classList.toggle('on', id === game.material);
+    b.querySelector('.key').textContent = keys.get(id) || '';
+  }
+}
+
+/** The palette narrowed to the materials whose names hold the search. */
+function filterPalette() {
+  const text = $('search').value.trim().toLowerCase();
   for (const b of $('palette').querySelectorAll('button'))
-    b.classList.toggle('on', Number(b.dataset.material) === id);
+    b.hidden = text !== '' && !b.textContent.toLowerCase().includes(text);
 }
 
 function setTool(tool) {
   game.tool = tool;
-  for (const b of document.querySelectorAll('[data-tool]'))
-    b.classList.toggle('on', b.dataset.tool === tool);
+  sync();
 }
 
 function setRadius(r) {
   game.radius = Math.max(0, Math.min(64, r));
-  $('size').value = game.radius;
-  $('size-out').textContent = game.radius;
-}
-
-function setPaused(p) {
-  game.paused = p;
-  $('pause').textContent = p ? 'go on' : 'pause';
-  $('pause').classList.toggle('on', p);
-}
-
-function setSquare(s) {
-  game.square = s;
-  $('shape').textContent = s ? 'square' : 'round';
+  sync();
 }
 
 /** A view's key or button: that view, or back to the materials if it is the one shown. */
 function toggleView(v) {
-  game.view = game.view === v ? 0 : v;
+  ui.view = ui.view === v ? 0 : v;
   for (const b of document.querySelectorAll('[data-view]'))
-    b.classList.toggle('on', Number(b.dataset.view) === game.view);
+    b.classList.toggle('on', Number(b.dataset.view) === ui.view);
   draw();
 }
 
@@ -202,31 +205,53 @@ function toggleView(v) {
  *  steps are let go). */
 function toggleBodies() {
   bodies = !world.bodies;
-  try {
-    setWorld(engine.loadWorld(table, world.save(), 'world.sand', {bodies}));
-    say(bodies ? 'rigid bodies on: loose pieces of rigid solids fall (the body brush, d, drops one)'
-                      : 'rigid bodies off: rigid solids stay where they are');
-  } catch (e) { fail(e); }
+  game.setBodies(bodies);
+  $('bodies').classList.toggle('on', world.bodies);
+  sync();
 }
 
-function undo() { if (world.undo()) draw(); else say('nothing to undo'); }
-function redo() { if (world.redo()) draw(); else say('nothing to redo'); }
-function clearWorld() { world.clear(); draw(); }
+function undo() { game.undo(); sync(); draw(); }
+function redo() { game.redo(); sync(); draw(); }
+function clearWorld() { game.clear(); sync(); draw(); }
+
+/** A new empty world of the size of this one (ctrl+n), as an undo step. */
+function newWorld() {
+  try {
+    game.newWorld(world.width, world.height);
+    ui.replayEnd = -1;
+    sync();
+    say(`${game.message}; ?size=WxH in the address makes another size`);
+  } catch (e) { fail(e); }
+}
 
 for (const b of document.querySelectorAll('[data-tool]'))
   b.addEventListener('click', () => setTool(b.dataset.tool));
 $('size').addEventListener('input', (e) => setRadius(Number(e.target.value)));
-$('shape').addEventListener('click', () => setSquare(!game.square));
+$('density').addEventListener('input', (e) => { game.density = Number(e.target.value); sync(); });
+$('shape').addEventListener('click', () => { game.square = !game.square; sync(); });
 $('over').addEventListener('change', (e) => { game.over = Number(e.target.value); e.target.blur(); });
-$('fan').addEventListener('change', (e) => { setFanDirection(Number(e.target.value)); e.target.blur(); });
-$('pause').addEventListener('click', () => setPaused(!game.paused));
-$('step').addEventListener('click', () => { game.singleSteps++; });
-$('rate').addEventListener('change', (e) => { game.rate = Number(e.target.value); e.target.blur(); });
-// A button clicked with the mouse gives the keyboard back to the world, so that space pauses
-// rather than pressing the button again.
-document.addEventListener('click', (e) => {
-  const b = e.target.closest('button');
-  if (b && e.detail > 0) b.blur();
+$('fan').addEventListener('change', (e) => {
+  game.fanDirection = Number(e.target.value);
+  e.target.blur();
+  sync();
+});
+$('pause').addEventListener('click', () => { game.paused = !game.paused; sync(); });
+$('step').addEventListener('click', () => { singleSteps++; });
+$('rate').addEventListener('change', (e) => { ui.rate = Number(e.target.value); e.target.blur(); });
+$('search').addEventListener('input', filterPalette);
+$('search').addEventListener('keydown', (e) => {
+  if (e.key === 'Enter' || e.key === 'Escape') {
+    if (e.key === 'Enter') {
+      const id = game.search($('search').value.trim());
+      if (id > 0) game.material = id;
+      else say(`no material's name holds "${$('search').value.trim()}"`);
+    }
+    $('search').value = '';
+    filterPalette();
+    $('search').blur();
+    sync();
+    e.preventDefault();
+  }
 });
 $('undo').addEventListener('click', undo);
 $('redo').addEventListener('click', redo);
@@ -246,56 +271,53 @@ for (const b of document.querySelectorAll('[data-view]'))
 $('help').addEventListener('click', () => $('keys').showModal());
 $('bodies').addEventListener('click', toggleBodies);
 
-const KEYS = [
-  ['left drag', 'paint the selected material'], ['right drag', 'erase'],
-  ['shift + drag', 'a straight line'], ['B / L / R / F', 'brush, line, rectangle, flood fill'],
-  ['W', 'wind brush: drag to blow the air the way and as fast as you drag; held still, it keeps blowing that wind'],
-  ['S', 'spark brush: click or drag to spark the conductors under it; held still, it sparks them again as soon as they are ready'],
-  ['t / shift+t', 'turn the way a fan painted blows (an arrow at the cursor); painting fans over fans turns them'],
-  ['D', 'body brush: what one stroke paints of a rigid solid falls as one loose piece (bodies on)'],
-  ['wheel, [ ]', 'brush size (0 to 64)'], ['tab', 'round or square brush'],
-  ['1 .. 9', 'select the n-th material of the palette'], ['space', 'pause or go on'],
-  ['.', 'one step'], ['c', 'clear the world'], ['ctrl+z / ctrl+y', 'undo / redo'],
-  ['ctrl+s', 'save the world (.sand)'],
-  ['ctrl+o, or drop', 'open a scene PNG, a .sand save, a replay or a materials file'],
-  ['h / v / e', 'heat view / air view (pressure, wind) / electric view (pulses)'],
-  ['F12', 'screenshot PNG'], ['+ / - / 0, middle drag', 'zoom, reset, pan'],
-  ['F1 or ?', 'these keys'],
-];
-for (const [k, what] of KEYS) $('keys-table').insertRow().append(
-  Object.assign(document.createElement('td'), {textContent: k}),
-  Object.assign(document.createElement('td'), {textContent: what}));
+// The keys, as the keymap both front ends read lists them.
+for (const {label, words} of Game.keymap(engine)) $('keys-table').insertRow().append(
+  Object.assign(document.createElement('td'), {textContent: label}),
+  Object.assign(document.createElement('td'), {textContent: words}));
 
 //-----------------------------------------------------------------------------
 // [SECTION] Frame loop and drawing
 //-----------------------------------------------------------------------------
 
-/** Scales the world to fit the stage: whole screen pixels per cell when it is larger. */
+/** Scales the world to fit the stage (whole screen pixels per cell when it is larger), times
+ *  the zoom, and places the canvas and its overlay at the same spot: centred, then panned. */
 function fit() {
   const stage = $('stage');
   const sw = stage.clientWidth, sh = stage.clientHeight;
   let base = Math.min(sw / world.width, sh / world.height);
   if (base >= 1) base = Math.floor(base);
-  const scale = base * game.zoom;
+  const scale = base * ui.zoom;
   const w = Math.max(1, Math.round(world.width * scale));
   const h = Math.max(1, Math.round(world.height * scale));
   for (const c of [canvas, overlay]) {
+    c.style.position = 'absolute';
     c.style.width = `${w}px`;
     c.style.height = `${h}px`;
-    c.style.transform = `translate(${game.panX}px, ${game.panY}px)`;
+    c.style.left = `${Math.round((sw - w) / 2 + ui.panX)}px`;
+    c.style.top = `${Math.round((sh - h) / 2 + ui.panY)}px`;
+    c.style.transform = '';
   }
   const dpr = window.devicePixelRatio || 1;
   overlay.width = Math.round(w * dpr);
   overlay.height = Math.round(h * dpr);
-  // The overlay sits exactly over the canvas (both centred in the stage's grid).
-  overlay.style.left = `${(sw - w) / 2}px`;
-  overlay.style.top = `${(sh - h) / 2}px`;
+}
+
+/** Zooms by whole steps about the middle of the stage: the cell there stays there. */
+function zoomTo(zoom) {
+  const next = Math.max(1, Math.min(8, zoom));
+  ui.panX *= next / ui.zoom;
+  ui.panY *= next / ui.zoom;
+  ui.zoom = next;
+  if (ui.zoom === 1) ui.panX = ui.panY = 0;
+  fit();
+  drawOverlay();
 }
 new ResizeObserver(() => { if (world) fit(); }).observe($('stage'));
 
 let firstFrame = true;
 function draw() {
-  image.data.set(world.render(game.view));
+  image.data.set(world.render(ui.view));
   ctx.putImageData(image, 0, 0);
   drawOverlay();
   frames++;
@@ -367,34 +389,19 @@ function drawOverlay() {
   }
 }
 
-/** The spark or wind brush held still: once the world has stepped since it last acted, it
- *  sparks again (what is ready takes a pulse) or blows the stroke's last wind again. */
-function holdBrush() {
-  if (!drag || drag.actedAt === world.steps) return;
-  const c = drag.last;
-  if (drag.tool === 'spark') {
-    paint(() => world.spark(c.x, c.y, c.x, c.y, {radius: game.radius, square: game.square,
-                                                 density: 1, onlyOver: -1}));
-  } else if (drag.tool === 'wind' && drag.wind) {
-    paint(() => world.blow(c.x, c.y, c.x, c.y, drag.wind[0], drag.wind[1], game.radius));
-  } else {
-    return;
-  }
-  drag.actedAt = world.steps;
-}
-
-let last = performance.now(), owed = 0;
+let last = performance.now(), owed = 0, singleSteps = 0;
 let frames = 0, stepsThisSecond = 0, fps = 0, stepsPerS = 0, hudAt = 0, secondAt = last;
 
 /** Steps the world may take before a replay's end: a replay stops exactly there. */
 function stepsAllowed(n) {
-  if (game.replayEnd < 0) return n;
-  return Math.max(0, Math.min(n, game.replayEnd - world.steps));
+  if (ui.replayEnd < 0) return n;
+  return Math.max(0, Math.min(n, ui.replayEnd - world.steps));
 }
 
-/** Steps the world `k` steps, and says what the step has to tell (a body stroke left static). */
+/** Steps the game `k` steps (the brush held still acts again each), and says what the step has
+ *  to tell (a body stroke left static). */
 function stepWorld(k) {
-  world.step(k);
+  paint(() => game.step(k));
   const note = world.stepNote;
   if (note) say(note);
 }
@@ -403,31 +410,33 @@ function frame(now) {
   const dt = Math.min(now - last, 250);
   last = now;
   let n = 0;
+  if (drag) paint(() => game.pointerFrame(now / 1000));  // the wind brush blows
   if (!game.paused) {
-    if (game.rate === 0) {
+    if (ui.rate === 0) {
       // As fast as it goes: steps for most of a frame at 60 Hz.
       const until = performance.now() + 12;
       do { const k = stepsAllowed(1); if (k === 0) break; stepWorld(k); n += k; }
       while (performance.now() < until);
     } else {
-      owed += dt * game.rate / 1000;
+      owed += dt * ui.rate / 1000;
       let k = Math.floor(owed);
       owed -= k;
       // Behind by more than a few frames (a busy world): drop the debt rather than stall.
-      if (k > Math.max(8, game.rate / 15)) { k = Math.ceil(game.rate / 60); owed = 0; }
+      if (k > Math.max(8, ui.rate / 15)) { k = Math.ceil(ui.rate / 60); owed = 0; }
       k = stepsAllowed(k);
       if (k > 0) stepWorld(k);
       n += k;
     }
   }
-  if (game.singleSteps > 0) {
-    const k = stepsAllowed(game.singleSteps);
-    game.singleSteps = 0;
+  singleSteps += game.takeSingleSteps();
+  if (singleSteps > 0) {
+    const k = stepsAllowed(singleSteps);
+    singleSteps = 0;
     if (k > 0) stepWorld(k);
     n += k;
   }
-  if (n > 0) holdBrush();
-  if (game.replayEnd >= 0 && world.steps >= game.replayEnd) replayFinished();
+  if (ui.replayEnd >= 0 && world.steps >= ui.replayEnd) replayFinished();
+  if (game.messages !== ui.messages) sync();
   // A paused world is drawn again only when it changes (painting draws at once).
   if (n > 0) draw();
   stepsThisSecond += n;
@@ -455,7 +464,7 @@ function hud() {
       let under = `${world.materials.list[id].name} at (${hover.x}, ${hover.y}), ${Math.round(t)} °C`;
       const charge = world.chargeAt(hover.x, hover.y);
       if (charge > 0) under += charge === 1 ? ', pulse' : ', resting';
-      if (game.view === 3) {
+      if (ui.view === 3) {
         const [wx, wy] = world.windAt(hover.x, hover.y);
         const p = world.pressureAt(hover.x, hover.y);
         under += `, pressure ${p >= 0 ? '+' : ''}${p.toFixed(1)}, wind ${Math.hypot(wx, wy).toFixed(2)}`;
@@ -463,15 +472,16 @@ function hud() {
       parts.push(under);
     }
   }
-  if (game.replayEnd >= 0) parts.push(`replay to step ${game.replayEnd}`);
+  if (ui.replayEnd >= 0) parts.push(`replay to step ${ui.replayEnd}`);
   $('hud').textContent = parts.join(' · ');
-  $('undo').disabled = world.undoSteps === 0;
-  $('redo').disabled = world.redoSteps === 0;
+  $('undo').disabled = game.undoSteps === 0;
+  $('redo').disabled = game.redoSteps === 0;
 }
 
 function replayFinished() {
-  game.replayEnd = -1;
-  setPaused(true);
+  ui.replayEnd = -1;
+  game.paused = true;
+  sync();
   say(`replay done at step ${world.steps}: hash ${world.hash}`);
 }
 
@@ -500,74 +510,33 @@ canvas.addEventListener('pointerdown', (e) => {
     drag = {id: e.pointerId, tool: 'pan', x: e.clientX, y: e.clientY};
     return;
   }
+  // What the game paints is its own; the page keeps the drag to draw its previews.
   const erase = e.button === 2;
-  const material = erase ? 0 : game.material;
-  let tool = e.shiftKey && game.tool === 'brush' ? 'line' : game.tool;
-  // The right button erases with the brush.
+  let tool = e.shiftKey ? 'line' : game.tool;
   if (erase && (tool === 'wind' || tool === 'spark' || tool === 'body')) tool = 'brush';
-  drag = {id: e.pointerId, tool, material, start: c, last: c, at: e.timeStamp, points: [c],
-          actedAt: world.steps, wind: null};
-  if (tool === 'wind') {
-    paint(() => world.beginStroke());  // it blows once the pointer moves
-  } else if (tool === 'spark') {
-    paint(() => {
-      world.beginStroke();
-      world.spark(c.x, c.y, c.x, c.y, {radius: game.radius, square: game.square, density: 1,
-                                       onlyOver: -1});
-    });
-  } else if (tool === 'brush') {
-    paint(() => {
-      world.beginStroke();
-      world.line(c.x, c.y, c.x, c.y, material, strokeBrush(material));
-    });
-  } else if (tool === 'fill') {
-    paint(() => world.fill(c.x, c.y, material));
-    drag = null;
-  }
+  drag = {id: e.pointerId, tool, material: erase ? 0 : game.material, start: c, last: c,
+          points: [c]};
+  paint(() => game.pointerDown(c.x, c.y, erase, e.shiftKey, e.timeStamp / 1000));
+  if (tool === 'fill') drag = null;
+  sync();
   draw();
 });
 
 canvas.addEventListener('pointermove', (e) => {
   const c = cellOf(e);
   hover = c;
-  if (drag && drag.id === e.pointerId) {
-    if (drag.tool === 'pan') {
-      game.panX += e.clientX - drag.x;
-      game.panY += e.clientY - drag.y;
-      drag.x = e.clientX;
-      drag.y = e.clientY;
-      fit();
-    } else if (drag.tool === 'wind' && (c.x !== drag.last.x || c.y !== drag.last.y)) {
-      // As the window's: half a cell a step of wind for each cell a step of the drag (60 steps
-      // a second, at least one step's time), at most 4.
-      const from = drag.last;
-      const steps = Math.max((e.timeStamp - drag.at) * 60 / 1000, 1);
-      let wx = (c.x - from.x) / steps * 0.5, wy = (c.y - from.y) / steps * 0.5;
-      const speed = Math.hypot(wx, wy);
-      if (speed > 4) { wx *= 4 / speed; wy *= 4 / speed; }
-      paint(() => world.blow(from.x, from.y, c.x, c.y, wx, wy, game.radius));
-      drag.wind = [wx, wy];
-      drag.actedAt = world.steps;
+  if (drag && drag.id === e.pointerId && drag.tool === 'pan') {
+    ui.panX += e.clientX - drag.x;
+    ui.panY += e.clientY - drag.y;
+    drag.x = e.clientX;
+    drag.y = e.clientY;
+    fit();
+  } else if (!drag || drag.id === e.pointerId) {
+    paint(() => game.pointerMove(c.x, c.y, e.timeStamp / 1000));
+    if (drag && (c.x !== drag.last.x || c.y !== drag.last.y)) {
+      if (drag.tool === 'body') drag.points.push(c);
       drag.last = c;
-      drag.at = e.timeStamp;
-      draw();
-    } else if (drag.tool === 'spark' && (c.x !== drag.last.x || c.y !== drag.last.y)) {
-      const from = drag.last;
-      paint(() => world.spark(from.x, from.y, c.x, c.y, {radius: game.radius, square: game.square,
-                                                         density: 1, onlyOver: -1}));
-      drag.actedAt = world.steps;
-      drag.last = c;
-      draw();
-    } else if (drag.tool === 'body') {
-      if (c.x !== drag.last.x || c.y !== drag.last.y) drag.points.push(c);
-      drag.last = c;
-    } else if (drag.tool === 'brush') {
-      const from = drag.last;
-      paint(() => world.line(from.x, from.y, c.x, c.y, drag.material, strokeBrush(drag.material)));
-      drag.last = c;
-      draw();
-    } else {
-      drag.last = c;
+      if (drag.tool === 'brush' || drag.tool === 'spark') draw();
     }
   }
   drawOverlay();
@@ -577,26 +546,12 @@ function endDrag(e) {
   if (!drag || drag.id !== e.pointerId) return;
   const d = drag;
   drag = null;
-  if (d.tool === 'line') {
-    paint(() => {
-      world.beginStroke();
-      world.line(d.start.x, d.start.y, d.last.x, d.last.y, d.material, strokeBrush(d.material));
-    });
-  } else if (d.tool === 'rect') {
-    paint(() => world.rect(d.start.x, d.start.y, d.last.x, d.last.y, d.material,
-                           strokeBrush(d.material)));
-  } else if (d.tool === 'body') {
-    // The whole stroke at once, before the next step: one piece, as in the window.
-    paint(() => {
-      world.beginStroke();
-      const b = strokeBrush(d.material);
-      world.body(d.start.x, d.start.y, d.start.x, d.start.y, d.material, b);
-      for (let i = 1; i < d.points.length; ++i)
-        world.body(d.points[i - 1].x, d.points[i - 1].y, d.points[i].x, d.points[i].y, d.material, b);
-    });
-    if (!world.bodies) say('rigid bodies are off, so this stays put: the bodies button turns them on');
+  if (d.tool !== 'pan') {
+    const c = e.type === 'pointercancel' ? d.last : cellOf(e);
+    paint(() => game.pointerUp(c.x, c.y, e.timeStamp / 1000));
   }
   if (e.pointerType !== 'mouse') hover = null;
+  sync();
   draw();
 }
 canvas.addEventListener('pointerup', endDrag);
@@ -608,7 +563,6 @@ canvas.addEventListener('mousedown', (e) => { if (e.button === 1) e.preventDefau
 canvas.addEventListener('wheel', (e) => {
   e.preventDefault();
   setRadius(game.radius + (e.deltaY < 0 ? 1 : -1));
-  drawOverlay();
 }, {passive: false});
 
 //-----------------------------------------------------------------------------
@@ -660,7 +614,7 @@ async function openFiles(list) {
       ({name: f.name, bytes: new Uint8Array(await f.arrayBuffer())})));
     for (const f of files) f.kind = kindOf(f);
     const replay = files.find((f) => f.kind === 'replay');
-    if (replay) return openReplay(replay, files);
+    if (replay) return await openReplay(replay, files);
     if (files.length !== 1)
       throw new SandfallError('open one file at a time (or a replay with its scene)', 2);
     await openFile(files[0]);
@@ -672,13 +626,13 @@ async function openFiles(list) {
 async function openFile(f) {
   switch (f.kind) {
     case 'save':
-      setWorld(engine.loadWorld(table, f.bytes, f.name, {bodies}));
+      setWorld(engine.loadWorld(table, f.bytes, f.name, {bodies}), f.name);
       break;
     case 'png':
-      setWorld(await sceneWorld(f.bytes, f.name, world.seed));
+      setWorld(await sceneWorld(f.bytes, f.name, world.seed), f.name);
       break;
     case 'creation':
-      setWorld(engine.worldFromCreation(table, f.bytes, f.name, {bodies}));
+      setWorld(engine.worldFromCreation(table, f.bytes, f.name, {bodies}), f.name);
       break;
     case 'materials': {
       const next = engine.parseMaterials(new TextDecoder().decode(f.bytes), f.name);
@@ -691,7 +645,7 @@ async function openFile(f) {
       }
       if (table !== engine.defaultMaterials) table.free();
       table = next;
-      setWorld(moved);
+      setWorld(moved, f.name);
       say(`${f.name}: ${table.list.length} materials` +
           (dropped ? `; emptied ${dropped} cells of materials it lacks` : ''));
       return;
@@ -700,7 +654,7 @@ async function openFile(f) {
       throw new SandfallError(
         `${f.name}: neither a scene PNG, a .sand save, a replay nor a materials file`, 2);
   }
-  say(`opened ${f.name}`);
+  sync();  // the game says it opened, and how to have the last world back
 }
 
 async function openReplay(f, files) {
@@ -722,9 +676,10 @@ async function openReplay(f, files) {
     } finally {
       if (scene) scene.free();
     }
-    setWorld(started);
-    game.replayEnd = replay.end;
-    setPaused(false);
+    setWorld(started, f.name);
+    ui.replayEnd = replay.end;
+    game.paused = false;
+    sync();
     say(`playing ${f.name} to step ${replay.end}`);
   } finally {
     replay.free();
@@ -751,8 +706,8 @@ function download(blob, name) {
 
 function saveWorld() {
   try {
-    download(new Blob([world.save()], {type: 'application/octet-stream'}), 'world.sand');
-    say(`saved world.sand at step ${world.steps}`);
+    download(new Blob([game.save()], {type: 'application/octet-stream'}), 'world.sand');
+    say(`saved world.sand at step ${game.shownStep}`);
   } catch (e) {
     fail(e);
   }
@@ -796,52 +751,39 @@ addEventListener('drop', (e) => {
 // [SECTION] Keys
 //-----------------------------------------------------------------------------
 
+/** What the page does of the keymap's actions that are not the game's own. */
+const PAGE_ACTIONS = {
+  'heat': () => toggleView(1),
+  'air': () => toggleView(3),
+  'electric': () => toggleView(4),
+  'zoom-in': () => zoomTo(ui.zoom + 1),
+  'zoom-out': () => zoomTo(ui.zoom - 1),
+  'fit': () => { ui.panX = ui.panY = 0; zoomTo(1); },
+  'save': saveWorld,
+  'open': () => $('file').click(),
+  'share': shareCreation,
+  'new': newWorld,
+  'screenshot': screenshot,
+  'search': () => $('search').focus(),
+  'help': () => ($('keys').open ? $('keys').close() : $('keys').showModal()),
+  'clip': () => say('GIF clips are made by the desktop window (F9) and sandfall run --gif'),
+  'reload': () => say('open a materials file (or drop one) to use it in the page'),
+  'mute': () => say('the page makes no sound (the desktop window does; m mutes it there)'),
+  'undo': draw, 'redo': draw, 'clear': draw, 'pick': () => {},
+};
+
 addEventListener('keydown', (e) => {
+  // Typing in a field (the search, after /) is typing, never the game's keys.
   if (e.target.matches('input:not([type=range]), select, textarea')) return;
-  if ($('keys').open && e.key !== 'F1' && e.key !== '?') return;
+  if ($('keys').open && e.key !== 'F1' && e.key !== '?' && e.key !== 'Escape') return;
+  if (e.key === 'Escape') return;  // the browser closes the keys with it
   const ctrl = e.ctrlKey || e.metaKey;
-  const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-  let handled = true;
-  if (ctrl) {
-    if (key === 'z') e.shiftKey ? redo() : undo();
-    else if (key === 'y') redo();
-    else if (key === 's') saveWorld();
-    else if (key === 'o') $('file').click();
-    else handled = false;
-  } else if (key === ' ') setPaused(!game.paused);
-  else if (key === '.') game.singleSteps++;
-  else if (key === 'c') clearWorld();
-  else if (key === 'F1' || key === '?') $('keys').open ? $('keys').close() : $('keys').showModal();
-  else if (key === 'F12') screenshot();
-  else if (key === 'F9') say('GIF clips are made by the desktop window (F9) and sandfall run --gif');
-  else if (key === 'h') toggleView(1);
-  else if (key === 'v') toggleView(3);
-  else if (key === 'e') toggleView(4);
-  else if (key === 'w') setTool('wind');
-  else if (key === 's') setTool('spark');
-  else if (key === 'd') setTool('body');
-  else if (key === '[') setRadius(game.radius - 1);
-  else if (key === ']') setRadius(game.radius + 1);
-  else if (key === '+' || key === '=') { game.zoom = Math.min(8, game.zoom + 1); fit(); }
-  else if (key === '-') { game.zoom = Math.max(1, game.zoom - 1); fit(); }
-  else if (key === '0') { game.zoom = 1; game.panX = game.panY = 0; fit(); }
-  else if (key === 'b') setTool('brush');
-  else if (key === 'l') setTool('line');
-  else if (key === 'r') setTool('rect');
-  else if (key === 't' || key === 'T') {
-    setFanDirection(game.fanDirection + (e.shiftKey ? -1 : 1));
-    say(`fans painted blow ${DIRECTIONS[game.fanDirection]} (painted over a fan, a fan turns it)`);
-  }
-  else if (key === 'f') setTool('fill');
-  else if (key === 'Tab') setSquare(!game.square);
-  else if (key >= '1' && key <= '9') {
-    const d = paletteOrder()[Number(key) - 1];
-    if (d) select(d.id);
-  } else handled = false;
-  if (handled) {
-    e.preventDefault();
-    drawOverlay();
-  }
+  let action = '';
+  paint(() => { action = game.key(e.key, ctrl, e.shiftKey); });
+  if (!action) return;
+  e.preventDefault();
+  sync();  // what the game did, and said
+  if (PAGE_ACTIONS[action]) PAGE_ACTIONS[action]();
 });
 
 // The first world: ?scene=URL, ?size=WxH and ?seed=S as on the command line; 600x600 empty.
@@ -850,14 +792,16 @@ addEventListener('keydown', (e) => {
   let seed = 1n;
   try {
     seed = BigInt(params.get('seed') || '1');
-    setWorld(engine.createWorld(table, {width: w, height: h, seed, bodies}));
+    game = new Game(engine, engine.createWorld(table, {width: w, height: h, seed, bodies}));
   } catch (e) {
     fail(e);
-    setWorld(engine.createWorld(table, {bodies}));
+    game = new Game(engine, engine.createWorld(table, {bodies}));
   }
-  setRadius(game.radius);
+  game.radius = 4;
+  worldChanged();
   if (params.get('scene')) await openUrl(params.get('scene'));
-  if (params.get('paused') !== null) setPaused(true);
+  if (params.get('paused') !== null) game.paused = true;
+  sync();
   requestAnimationFrame(frame);
   document.documentElement.dataset.ready = 'true';
 }

@@ -170,6 +170,110 @@ export class Engine {
   }
 }
 
+/** The game the desktop window plays (tools, strokes, undo steps, keys, the hotbar) over a
+ *  world it takes over; its `world` is the one it has now, to draw and read. */
+export class Game {
+  /** A game over `world` (which it takes: the World object must not be used or freed after). */
+  constructor(engine, world) {
+    this.engine = engine;
+    this.m = engine.m;
+    const p = world.p;
+    world.p = 0;
+    this.p = engine.check(this.m._sf_game_create(p, engine._out));
+    this._world = null;
+    this._worlds = -1;
+  }
+
+  free() { this.m._sf_game_free(this.p); this.p = 0; }
+
+  /** The world the game has now (a new World object only when the game's world is another). */
+  get world() {
+    const worlds = Number(this.m._sf_game_worlds(this.p));
+    if (!this._world || worlds !== this._worlds) {
+      this._world = new World(this.engine, this.m._sf_game_world(this.p));
+      this._world.free = () => {};  // the game's own
+      this._worlds = worlds;
+    }
+    return this._world;
+  }
+
+  /** Whether the world is another than when `world` was last asked for. */
+  get worldChanged() { return Number(this.m._sf_game_worlds(this.p)) !== this._worlds; }
+
+  /** Puts `world` (which it takes) in the place of the game's, as one undo step. */
+  openWorld(world, name) {
+    const p = world.p;
+    world.p = 0;
+    this.engine.withString(name, (s) => this.engine.check(this.m._sf_game_open_world(this.p, p, s)));
+  }
+  newWorld(width, height) { this.engine.check(this.m._sf_game_new_world(this.p, width, height)); }
+  /** The world as the player sees it, as .sand bytes. */
+  save() {
+    return this.world.bytesOf(this.engine.check(this.m._sf_game_save(this.p, this.engine._out)));
+  }
+  setBodies(on) { this.m._sf_game_set_bodies(this.p, on ? 1 : 0); }
+
+  get tool() { return this.m.UTF8ToString(this.m._sf_game_tool(this.p)); }
+  set tool(name) { this.engine.withString(name, (s) => this.engine.check(this.m._sf_game_set_tool(this.p, s))); }
+  get material() { return this.m._sf_game_material(this.p); }
+  set material(id) { this.m._sf_game_set_material(this.p, id); }
+  hotbar(slot) { return this.m._sf_game_hotbar(this.p, slot); }
+  pick(x, y) { this.m._sf_game_pick(this.p, x, y); }
+  search(text) { return this.engine.withString(text, (s) => this.m._sf_game_search(this.p, s)); }
+  get radius() { return this.m._sf_game_brush_radius(this.p); }
+  set radius(r) { this.m._sf_game_set_brush(this.p, r, this.square ? 1 : 0); }
+  get square() { return this.m._sf_game_brush_square(this.p) !== 0; }
+  set square(s) { this.m._sf_game_set_brush(this.p, this.radius, s ? 1 : 0); }
+  get density() { return this.m._sf_game_density(this.p); }
+  set density(d) { this.m._sf_game_set_density(this.p, d); }
+  /** Paint only over this material (0: empty); -1: anything. */
+  get over() { return this.m._sf_game_over(this.p); }
+  set over(id) { this.m._sf_game_set_over(this.p, id); }
+  get fanDirection() { return this.m._sf_game_fan_direction(this.p); }
+  set fanDirection(d) { this.m._sf_game_set_fan_direction(this.p, d); }
+  get paused() { return this.m._sf_game_paused(this.p) !== 0; }
+  set paused(p) { this.m._sf_game_set_paused(this.p, p ? 1 : 0); }
+  get muted() { return this.m._sf_game_muted(this.p) !== 0; }
+  get shownStep() { return Number(this.m._sf_game_shown_step(this.p)); }
+  get replayDone() { return this.m._sf_game_replay_done(this.p) !== 0; }
+  takeSingleSteps() { return this.m._sf_game_take_single_steps(this.p); }
+
+  /** The pointer, in cells and seconds: pressed (erase: the right button; shift: a line),
+   *  moved, let go; `frame` once a frame while pressed (the wind brush blows then). */
+  pointerDown(x, y, erase, shift, seconds) {
+    this.engine.check(this.m._sf_game_pointer_down(this.p, x, y, erase ? 1 : 0, shift ? 1 : 0, seconds));
+  }
+  pointerMove(x, y, seconds) { this.engine.check(this.m._sf_game_pointer_move(this.p, x, y, seconds)); }
+  pointerUp(x, y, seconds) { this.engine.check(this.m._sf_game_pointer_up(this.p, x, y, seconds)); }
+  pointerFrame(seconds) { this.engine.check(this.m._sf_game_pointer_frame(this.p, seconds)); }
+  /** Steps as the game does: replay events due, the brush held still acting each step. */
+  step(n = 1) { this.engine.check(this.m._sf_game_step(this.p, n)); }
+
+  /** A key by KeyboardEvent.key: the game does its own, and the action's name comes back. */
+  key(key, ctrl, shift) {
+    return this.engine.withString(key, (s) => this.m.UTF8ToString(
+      this.m._sf_game_key(this.p, s, (ctrl ? 1 : 0) | (shift ? 2 : 0))));
+  }
+  undo() { return this.m._sf_game_undo(this.p) !== 0; }
+  redo() { return this.m._sf_game_redo(this.p) !== 0; }
+  get undoSteps() { return this.m._sf_game_undo_steps(this.p); }
+  get redoSteps() { return this.m._sf_game_redo_steps(this.p); }
+  clear() { this.m._sf_game_clear(this.p); }
+  get message() { return this.m.UTF8ToString(this.m._sf_game_message(this.p)); }
+  get messages() { return Number(this.m._sf_game_messages(this.p)); }
+
+  /** The keymap both front ends read: [{label, words, action}], those the help lists. */
+  static keymap(engine) {
+    const m = engine.m, list = [];
+    for (let i = 0; i < m._sf_keymap_count(); ++i) {
+      const words = m.UTF8ToString(m._sf_keymap_words(i));
+      if (words) list.push({label: m.UTF8ToString(m._sf_keymap_label(i)), words,
+                            action: m.UTF8ToString(m._sf_keymap_action(i))});
+    }
+    return list;
+  }
+}
+
 /** A materials table: names, kinds and colours for the palette. */
 export class Materials {
   constructor(engine, p, owned) {

@@ -322,7 +322,7 @@ sf_status sf_game_create(sf_world* world, sf_game** out);
 void sf_game_free(sf_game* game);
 /** The game's world, to draw and read (sf_world_render, sf_world_hash, ...; edit it through the
  *  game): valid as long as the game, and always the world the game has now, whose size changes
- *  with a new world or one opened. Not to be freed. */
+ *  with a new world or one opened. It goes with the game (sf_world_free does nothing to it). */
 sf_world* sf_game_world(sf_game* game);
 /** Counts the worlds put in the place of the game's (new, opened, or back with undo): the
  *  world's size and materials may have changed when it grows. */
