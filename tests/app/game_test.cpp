@@ -30,6 +30,13 @@ PlayOptions Empty(int w = 120, int h = 80) {
   return o;
 }
 
+/// The same, with the player's input recorded to `file`.
+PlayOptions Recorded(const std::filesystem::path& file, int w = 120, int h = 80) {
+  PlayOptions o = Empty(w, h);
+  o.record = file;
+  return o;
+}
+
 void Steps(Game& g, int n) {
   for (int i = 0; i < n; ++i) g.Step();
 }
@@ -151,8 +158,7 @@ TEST(Game, ShareIntoAFolderThatIsNotThereSaysSo) {
 
 TEST(Game, ARecordingWithUndoReplaysToTheSameWorldHeadless) {
   test::TempDir dir;
-  PlayOptions o = Empty();
-  o.record = dir / "r.replay";
+  PlayOptions o = Recorded(dir / "r.replay");
   Game g(o);
   Steps(g, 5);
   g.BeginStroke();
@@ -361,8 +367,7 @@ TEST(Game, TheHudPutsTheAirIntoWords) {
 
 TEST(Game, ARecordedBlowAndSparkReplayToTheSameWorld) {
   test::TempDir dir;
-  PlayOptions o = Empty();
-  o.record = dir / "r.replay";
+  PlayOptions o = Recorded(dir / "r.replay");
   Game g(o);
   g.material = g.table->Find("copper");
   g.Rect(5, 60, 110, 60, false);
@@ -435,8 +440,7 @@ TEST(Game, TheSparkAndWindBrushesHeldStillGoOnOnceAStep) {
 
 TEST(Game, FansArePaintedTheWayTheDirectionSaysAndTurnedByPaintingOver) {
   test::TempDir dir;
-  PlayOptions o = Empty(80, 60);
-  o.record = dir / "r.replay";
+  PlayOptions o = Recorded(dir / "r.replay", 80, 60);
   Game g(o);
   g.material = g.table->Find("fan");
   ASSERT_TRUE(g.PaintsFan());
@@ -662,8 +666,7 @@ TEST(Game, TheBrushHeldStillKeepsPouringAtItsDensityEachStep) {
 
 TEST(Game, TheBrushHeldStillPoursTheSameInAReplay) {
   test::TempDir dir;
-  PlayOptions o = Empty(100, 100);
-  o.record = dir / "held.replay";
+  PlayOptions o = Recorded(dir / "held.replay", 100, 100);
   Game g(o);
   g.material = g.table->Find("water");
   g.PointerDown(50, 10, false, false, 0.0);
