@@ -131,6 +131,10 @@ press space
 until_true "[ \"\$(hud step)\" -ge $((step1 + 60)) ]"
 wait_hud hud2 '.*   pressure [-+][0-9.]+, wind [0-9.]+ right( and (up|down))?'
 xdotool mouseup 1
+# Paused again at once, so that the recording ends about a second after the drag however
+# long a loaded machine takes to quit (the smoke spreads out evenly in time, wind or none).
+press space
+wait_hud paused 1
 quit_game
 
 # The recording holds the spark and the blow, and replays to the same world headless and in

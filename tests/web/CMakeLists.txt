@@ -33,8 +33,9 @@ add_test(NAME Web.ModuleUnderNodeMatchesTheDesktop
 set_tests_properties(Web.ModuleUnderNodeMatchesTheDesktop PROPERTIES TIMEOUT 120
   ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY}")
 
-# The page in chromium.
+# The page in chromium: some 20 sessions of a player, each in a browser of its own (about 4
+# minutes on a loaded machine), bounded as the window's end-to-end tests are.
 add_test(NAME Web.PageInChromium
          COMMAND ${NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/page_test.mjs)
-set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+set_tests_properties(Web.PageInChromium PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
   ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY};SANDFALL_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")
