@@ -30,7 +30,8 @@ set(SANDFALL_DESKTOP_BINARY ${PROJECT_SOURCE_DIR}/build/release/cli/sandfall
 # The module under node, through the page's engine.js, against the desktop program.
 add_test(NAME Web.ModuleUnderNodeMatchesTheDesktop
          COMMAND ${node_run} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/engine_test.mjs)
-set_tests_properties(Web.ModuleUnderNodeMatchesTheDesktop PROPERTIES TIMEOUT 120
+# Bounded as the window's end-to-end tests are: on a machine at load 30 it took over 120 s.
+set_tests_properties(Web.ModuleUnderNodeMatchesTheDesktop PROPERTIES TIMEOUT 600
   ENVIRONMENT "SANDFALL_SITE=${CMAKE_BINARY_DIR}/site;SANDFALL_BINARY=${SANDFALL_DESKTOP_BINARY}")
 
 # The page in chromium: some 20 sessions of a player, each in a browser of its own (about 4
