@@ -558,12 +558,13 @@ describe('the one game in the page', () => {
       await page.keyboard.press('3');  // wall
       await drag(page, 10, 100, 40);
       await untilParticles(page, 'n > 100');
-      const painted = await particles(page);
+      // The canvas is drawn as each event is handled; the HUD's count lags it by up to 200 ms.
+      const painted = await canvasPixels(page);
       await ctrl(page, 'n');
       assert.match((await message(page)).text, /new world, 120x80/);
       await untilParticles(page, 'n === 0');
       await ctrl(page, 'z');
-      await untilParticles(page, `n === ${painted}`);
+      assert.deepEqual((await canvasPixels(page)).data, painted.data, 'the painted world is back');
       await ctrl(page, 'y');
       await untilParticles(page, 'n === 0');
       assert.deepEqual(b.errors, []);
