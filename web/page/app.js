@@ -74,7 +74,7 @@ function fail(e) {
 }
 
 /** Puts `next` (which the game takes) in the place of the world, as an undo step. */
-function setWorld(next, name) {
+function setWorld(next, name = '') {
   game.openWorld(next, name);
   ui.replayEnd = -1;
   worldChanged();

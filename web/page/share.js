@@ -49,7 +49,7 @@ async function fetchBounded(path) {
 }
 
 /** The share dialog, the gallery and the page's address, on the page's own calls:
- *  {engine, world(), table(), bodies(), setWorld(w), openFiles([File]), say(text), fail(e),
+ *  {engine, world(), table(), bodies(), setWorld(w, name), openFiles([File]), say(text), fail(e),
  *  sharePicture(), pause()}. A world shared opens paused, as it was when it was shared. */
 export class Sharing {
   constructor(page) {
@@ -112,7 +112,7 @@ export class Sharing {
         const text = decodeURIComponent(location.hash.slice(LINK_PREFIX.length));
         const world = p.engine.worldFromLink(p.table(), text, 'link', {bodies: p.bodies()});
         p.pause();
-        p.setWorld(world);
+        p.setWorld(world, 'link');
         p.say(`opened the link's world at step ${p.world().steps}`);
       } catch (e) {
         p.fail(e instanceof URIError ? new SandfallError('link: the link is damaged', 2) : e);
