@@ -76,9 +76,17 @@ session() {
   echo "the rate slider dragged to its right end:" >&2
   until_true '[ "$(hud rate)" = 0 ]'
   xdotool mouseup 1
-  # Esc closes the keys and a dialog.
-  press F1
-  until_true '[ "$(hud help)" != "0 0 0 0" ]'
+  # Esc closes the keys and a dialog. A key that comes in the frame the slider is let go is the
+  # slider's (ImGui still holds the keyboard then): F1 again, a few frames apart, until the keys
+  # show.
+  local tries frame
+  for tries in 1 2 3 4 5; do
+    frame=$(hud frame)
+    press F1
+    until_true "[ \"\$(hud frame)\" -gt $((frame + 3)) ]"
+    [ "$(hud help)" != "0 0 0 0" ] && break
+  done
+  [ "$(hud help)" != "0 0 0 0" ] || die "F1 pressed $tries times did not show the keys"
   press Escape
   wait_hud help '0 0 0 0'
   open_dialog ctrl+o open
